@@ -1,0 +1,72 @@
+/* glEnable, glDisable, glIsEnabled (GL 2.1 spec 2.x; each cap's section). */
+#include "api/enable.h"
+
+bool *sgl_enable_flag(sgl_context *ctx, GLenum cap)
+{
+    if (cap >= GL_LIGHT0 && cap < GL_LIGHT0 + SGL_MAX_LIGHTS)
+        return &ctx->lighting.light[cap - GL_LIGHT0].enabled;
+    if (cap >= GL_CLIP_PLANE0 && cap < GL_CLIP_PLANE0 + SGL_MAX_CLIP_PLANES)
+        return &ctx->transform.clip_plane_enabled[cap - GL_CLIP_PLANE0];
+    switch (cap) {
+    case GL_LIGHTING: return &ctx->lighting.enabled;
+    case GL_COLOR_MATERIAL: return &ctx->lighting.color_material;
+    case GL_FOG: return &ctx->fog.enabled;
+    case GL_NORMALIZE: return &ctx->transform.normalize;
+    case GL_RESCALE_NORMAL: return &ctx->transform.rescale_normal;
+    case GL_CULL_FACE: return &ctx->raster.cull_face;
+    case GL_POINT_SMOOTH: return &ctx->raster.point_smooth;
+    case GL_LINE_SMOOTH: return &ctx->raster.line_smooth;
+    case GL_LINE_STIPPLE: return &ctx->raster.line_stipple;
+    case GL_POLYGON_SMOOTH: return &ctx->raster.polygon_smooth;
+    case GL_POLYGON_STIPPLE: return &ctx->raster.polygon_stipple;
+    case GL_POLYGON_OFFSET_FILL: return &ctx->raster.offset_fill;
+    case GL_POLYGON_OFFSET_LINE: return &ctx->raster.offset_line;
+    case GL_POLYGON_OFFSET_POINT: return &ctx->raster.offset_point;
+    case GL_SCISSOR_TEST: return &ctx->fragment.scissor_test;
+    case GL_ALPHA_TEST: return &ctx->fragment.alpha_test;
+    case GL_STENCIL_TEST: return &ctx->fragment.stencil_test;
+    case GL_DEPTH_TEST: return &ctx->fragment.depth_test;
+    case GL_BLEND: return &ctx->fragment.blend;
+    case GL_DITHER: return &ctx->fragment.dither;
+    case GL_COLOR_LOGIC_OP: return &ctx->fragment.color_logic_op;
+    case GL_TEXTURE_1D: return &ctx->texture_enabled[ctx->active_texture][0];
+    case GL_TEXTURE_2D: return &ctx->texture_enabled[ctx->active_texture][1];
+    case GL_TEXTURE_3D: return &ctx->texture_enabled[ctx->active_texture][2];
+    default: return NULL;
+    }
+}
+
+static void set_cap(GLenum cap, bool value)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    bool *flag = sgl_enable_flag(ctx, cap);
+    if (!flag) {
+        sgl_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    *flag = value;
+    sgl_invalidate(ctx);
+}
+
+SGL_EXPORT void GLAPIENTRY glEnable(GLenum cap) { set_cap(cap, true); }
+SGL_EXPORT void GLAPIENTRY glDisable(GLenum cap) { set_cap(cap, false); }
+
+SGL_EXPORT GLboolean GLAPIENTRY glIsEnabled(GLenum cap)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END_RET(ctx, GL_FALSE);
+    bool *flag = sgl_enable_flag(ctx, cap);
+    if (flag) return *flag ? GL_TRUE : GL_FALSE;
+    /* Client-side array enables are queried with glIsEnabled too (spec 6.1.1). */
+    const sgl_array_state *a = &ctx->arrays;
+    switch (cap) {
+    case GL_VERTEX_ARRAY: return a->vertex.enabled;
+    case GL_NORMAL_ARRAY: return a->normal.enabled;
+    case GL_COLOR_ARRAY: return a->color.enabled;
+    case GL_SECONDARY_COLOR_ARRAY: return a->secondary.enabled;
+    case GL_FOG_COORD_ARRAY: return a->fogcoord.enabled;
+    case GL_INDEX_ARRAY: return a->index.enabled;
+    case GL_EDGE_FLAG_ARRAY: return a->edgeflag.enabled;
+    case GL_TEXTURE_COORD_ARRAY: return a->texcoord[a->client_active_texture].enabled;
+    default: sgl_error(ctx, GL_INVALID_ENUM); return GL_FALSE;
+    }
+}

@@ -1,0 +1,240 @@
+/* The GL context: every piece of state the API layer touches, as plain
+ * structs with no logic (DESIGN.md, state/). Stages read it; only api/ and
+ * the context's own initialisation write it. Grouped the way the GL 2.1
+ * specification's state tables (chapter 6.2) group it. */
+#ifndef SGL_CONTEXT_H
+#define SGL_CONTEXT_H
+
+#include "common.h"
+#include "math/mat4.h"
+#include "geom/light_state.h"
+#include "fb/framebuffer.h"
+
+#define SGL_MAX_MODELVIEW_STACK 32
+#define SGL_MAX_PROJECTION_STACK 32
+#define SGL_MAX_TEXTURE_STACK 10
+#define SGL_MAX_TEXTURE_UNITS 4
+#define SGL_MAX_CLIP_PLANES 6
+#define SGL_MAX_VIEWPORT 16384
+#define SGL_MAX_ATTRIB_STACK 16
+/* Vertices kept by the primitive assembler (fan/polygon/loop need the first). */
+#define SGL_ASSEMBLY_SLOTS 4
+
+/* ---- per-vertex data after the geometry stage's vertex processing ---- */
+typedef struct sgl_vertex {
+    float obj[4];              /* object coordinates as submitted */
+    float eye[4];              /* eye coordinates (valid when needed: lighting, fog, clip planes) */
+    float clip[4];             /* clip coordinates */
+    float win[4];              /* window x, y, z and 1/w_clip (after divide + viewport) */
+    float color[2][4];         /* primary colour, front [0] and back [1] (back = front unless two-sided) */
+    float spec[2][4];          /* secondary (separate specular) colour, front and back */
+    float tex[SGL_MAX_TEXTURE_UNITS][4];
+    float fog;                 /* fog coordinate (eye distance or glFogCoord) */
+    float point_size;
+    unsigned clipmask;         /* bit i set: outside clip plane i (frustum 0..5, user 6..11) */
+    bool edge;                 /* edge flag (spec 2.6.2) */
+} sgl_vertex;
+
+/* ---- current vertex attributes (spec 2.7) ---- */
+typedef struct sgl_current {
+    float color[4];
+    float secondary[4];
+    float normal[3];
+    float tex[SGL_MAX_TEXTURE_UNITS][4];
+    float fogcoord;
+    float index;
+    bool edge;
+} sgl_current;
+
+typedef struct sgl_matrix_stack {
+    sgl_mat4 m[SGL_MAX_MODELVIEW_STACK];
+    int depth;                 /* index of the top (0 = only the current matrix) */
+    int max_depth;             /* stack depth limit (GL_MAX_*_STACK_DEPTH) */
+} sgl_matrix_stack;
+
+typedef struct sgl_transform_state {
+    GLenum matrix_mode;
+    sgl_matrix_stack modelview;
+    sgl_matrix_stack projection;
+    sgl_matrix_stack texture[SGL_MAX_TEXTURE_UNITS];
+    int viewport[4];           /* x, y, w, h */
+    double depth_range[2];     /* near, far (clamped to [0,1]) */
+    bool normalize;
+    bool rescale_normal;
+    /* user clip planes, in eye coordinates (spec 2.12) */
+    bool clip_plane_enabled[SGL_MAX_CLIP_PLANES];
+    double clip_plane[SGL_MAX_CLIP_PLANES][4];
+} sgl_transform_state;
+
+/* ---- client-side vertex arrays (spec 2.8) ---- */
+typedef struct sgl_array {
+    bool enabled;
+    GLint size;
+    GLenum type;
+    GLsizei stride;            /* as specified (0 = tightly packed) */
+    const void *pointer;
+} sgl_array;
+
+typedef struct sgl_array_state {
+    sgl_array vertex, normal, color, secondary, fogcoord, index, edgeflag;
+    sgl_array texcoord[SGL_MAX_TEXTURE_UNITS];
+    int client_active_texture; /* 0-based */
+} sgl_array_state;
+
+/* ---- rasterization state (spec 3.3–3.5) ---- */
+typedef struct sgl_raster_state {
+    float point_size;
+    bool point_smooth;
+    float line_width;
+    bool line_smooth;
+    bool line_stipple;
+    GLint line_stipple_factor;
+    GLushort line_stipple_pattern;
+    bool cull_face;
+    GLenum cull_face_mode;
+    GLenum front_face;
+    GLenum polygon_mode[2];    /* front, back */
+    bool polygon_smooth;
+    bool polygon_stipple;
+    GLubyte polygon_stipple_pattern[128];
+    bool offset_fill, offset_line, offset_point;
+    float offset_factor, offset_units;
+    GLenum shade_model;
+} sgl_raster_state;
+
+/* ---- per-fragment operations (spec 4.1) ---- */
+typedef struct sgl_fragment_state {
+    bool scissor_test;
+    int scissor[4];
+    bool alpha_test;
+    GLenum alpha_func;
+    float alpha_ref;
+    bool stencil_test;
+    GLenum stencil_func[2];     /* front, back */
+    GLint stencil_ref[2];
+    GLuint stencil_value_mask[2];
+    GLuint stencil_writemask[2];
+    GLenum stencil_fail[2], stencil_zfail[2], stencil_zpass[2];
+    bool depth_test;
+    GLenum depth_func;
+    bool depth_mask;
+    bool blend;
+    GLenum blend_src_rgb, blend_dst_rgb, blend_src_alpha, blend_dst_alpha;
+    GLenum blend_eq_rgb, blend_eq_alpha;
+    float blend_color[4];
+    bool dither;
+    bool color_logic_op;
+    GLenum logic_op;
+    bool color_mask[4];
+    float clear_color[4];
+    double clear_depth;
+    GLint clear_stencil;
+    float clear_accum[4];
+    GLenum draw_buffer;
+    GLenum read_buffer;
+} sgl_fragment_state;
+
+/* ---- pixel storage modes (spec 3.6.1, 4.3.2) ---- */
+typedef struct sgl_pixel_store {
+    GLint alignment;
+    GLint row_length;
+    GLint skip_pixels;
+    GLint skip_rows;
+    GLint image_height;
+    GLint skip_images;
+    bool swap_bytes;
+    bool lsb_first;
+} sgl_pixel_store;
+
+/* ---- the primitive being assembled between glBegin and glEnd ---- */
+typedef struct sgl_assembly {
+    bool inside;               /* between glBegin and glEnd */
+    GLenum mode;
+    unsigned count;            /* vertices received since glBegin */
+    sgl_vertex v[SGL_ASSEMBLY_SLOTS];
+    /* line stipple counter, reset at glBegin for strips (spec 3.4.2) */
+    unsigned stipple_counter;
+} sgl_assembly;
+
+typedef struct sgl_hints {
+    GLenum perspective_correction, point_smooth, line_smooth, polygon_smooth, fog;
+    GLenum generate_mipmap;
+} sgl_hints;
+
+typedef struct sgl_context {
+    GLenum error;              /* first error since the last glGetError (GL_NO_ERROR if none) */
+
+    sgl_current current;
+    sgl_transform_state transform;
+    sgl_array_state arrays;
+    sgl_raster_state raster;
+    sgl_fragment_state fragment;
+    sgl_lighting_state lighting;
+    sgl_fog_state fog;
+    sgl_pixel_store pack, unpack;
+    sgl_hints hints;
+    sgl_assembly assembly;
+    int active_texture;        /* 0-based, glActiveTexture */
+    bool texture_enabled[SGL_MAX_TEXTURE_UNITS][3];   /* 1D, 2D, 3D enables (texturing proper: later) */
+
+    /* Frozen per-vertex/per-primitive derived state, recomputed when dirty. */
+    bool derived_dirty;
+    sgl_mat4 mvp;              /* projection * modelview */
+    sgl_mat4 normal_matrix;    /* inverse transpose of the modelview's upper 3x3 (in a 4x4) */
+    bool need_eye;             /* lighting, fog or clip planes need eye coordinates */
+
+    bool viewport_initialised; /* set at the first framebuffer binding */
+    sgl_framebuffer *draw_fb;  /* bound by the window system (OSMesa/GLX); NULL if none */
+    sgl_framebuffer *read_fb;
+
+    void *winsys;              /* the window system's object that owns this context */
+    /* Called by glFlush/glFinish after rendering is complete, so the window
+     * system can present a single-buffered window; may be NULL. */
+    void (*winsys_flush)(struct sgl_context *ctx);
+} sgl_context;
+
+/* The calling thread's current context (NULL if none). */
+SGL_HIDDEN sgl_context *sgl_current_context(void);
+SGL_HIDDEN void sgl_set_current_context(sgl_context *ctx);
+
+/* Create a context with every state variable at its initial value
+ * (spec chapter 6 state tables). NULL on out-of-memory. */
+SGL_HIDDEN sgl_context *sgl_context_create(void);
+SGL_HIDDEN void sgl_context_destroy(sgl_context *ctx);
+/* Bind a framebuffer; the first binding of a context sets viewport and
+ * scissor to the framebuffer's size (spec 2.11.1 and GLX/OSMesa rules). */
+SGL_HIDDEN void sgl_context_bind_framebuffer(sgl_context *ctx, sgl_framebuffer *draw, sgl_framebuffer *read);
+
+/* Record an error: only the first error is kept until glGetError (spec 2.5). */
+SGL_HIDDEN void sgl_error(sgl_context *ctx, GLenum code);
+
+/* Mark derived state (composite matrices, normal matrix) for recomputation. */
+static inline void sgl_invalidate(sgl_context *ctx) { ctx->derived_dirty = true; }
+SGL_HIDDEN void sgl_update_derived(sgl_context *ctx);
+
+/* Current matrix stack for glMatrixMode. */
+SGL_HIDDEN sgl_matrix_stack *sgl_current_matrix_stack(sgl_context *ctx);
+
+/* Common prologue of entry points: fetch the current context, return if
+ * none; for commands not allowed between glBegin and glEnd (spec 2.6.3),
+ * raise GL_INVALID_OPERATION there. */
+#define SGL_GET_CONTEXT(ctx)                       \
+    sgl_context *ctx = sgl_current_context();     \
+    if (!ctx) return
+#define SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx)     \
+    SGL_GET_CONTEXT(ctx);                         \
+    if (ctx->assembly.inside) {                   \
+        sgl_error(ctx, GL_INVALID_OPERATION);     \
+        return;                                   \
+    }
+#define SGL_GET_CONTEXT_RET(ctx, ret)              \
+    sgl_context *ctx = sgl_current_context();     \
+    if (!ctx) return ret
+#define SGL_GET_CONTEXT_OUTSIDE_BEGIN_END_RET(ctx, ret) \
+    SGL_GET_CONTEXT_RET(ctx, ret);                 \
+    if (ctx->assembly.inside) {                   \
+        sgl_error(ctx, GL_INVALID_OPERATION);     \
+        return ret;                               \
+    }
+
+#endif
