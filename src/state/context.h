@@ -191,6 +191,39 @@ typedef struct sgl_context {
     /* Called by glFlush/glFinish after rendering is complete, so the window
      * system can present a single-buffered window; may be NULL. */
     void (*winsys_flush)(struct sgl_context *ctx);
+
+    /* ==== BEGIN attribute stacks — owned by api/gl_attrib.c ====
+     * glPushAttrib/glPopAttrib and glPushClientAttrib/glPopClientAttrib
+     * (GL 2.1 spec 6.1.14). A frame keeps whole copies of the state structs;
+     * glPopAttrib restores only the groups named by the frame's mask. */
+#define SGL_MAX_CLIENT_ATTRIB_STACK 16
+#define SGL_ATTRIB_MAX_ENABLES 64
+    struct sgl_attrib_frame {
+        GLbitfield mask;
+        sgl_current current;
+        sgl_raster_state raster;
+        sgl_fragment_state fragment;
+        sgl_lighting_state lighting;
+        sgl_fog_state fog;
+        sgl_hints hints;
+        GLenum matrix_mode;
+        int viewport[4];
+        double depth_range[2];
+        bool normalize, rescale_normal;
+        bool clip_plane_enabled[SGL_MAX_CLIP_PLANES];
+        double clip_plane[SGL_MAX_CLIP_PLANES][4];
+        int active_texture;
+        bool texture_enabled[SGL_MAX_TEXTURE_UNITS][3];
+        bool enables[SGL_ATTRIB_MAX_ENABLES]; /* GL_ENABLE_BIT, in gl_attrib.c's cap order */
+    } attrib_stack[SGL_MAX_ATTRIB_STACK];
+    int attrib_depth;              /* frames in use */
+    struct sgl_client_attrib_frame {
+        GLbitfield mask;
+        sgl_pixel_store pack, unpack;
+        sgl_array_state arrays;
+    } client_attrib_stack[SGL_MAX_CLIENT_ATTRIB_STACK];
+    int client_attrib_depth;
+    /* ==== END attribute stacks ==== */
 } sgl_context;
 
 /* The calling thread's current context (NULL if none). */
