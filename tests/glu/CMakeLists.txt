@@ -1,0 +1,71 @@
+# Tests for softgl's GLU (glu/).  See docs/GLU.md for what each binary checks.
+#
+#   glu_context_tests  gluPerspective & co. read back with glGetDoublev from an
+#                      OSMesa context (ctest puts build/lib first on the library
+#                      path, so this is softgl's OSMesa; unset LD_LIBRARY_PATH to
+#                      run the same binary on Mesa).
+#   glu_record_tests   everything that needs no real GL: the test binary itself
+#                      defines the gl* entry points GLU calls (exported with
+#                      -rdynamic, so libGLU binds to them) and records the stream.
+#   glu_probe          helper process: dlopens a given libGLU (ours or the
+#                      system's Mesa GLU) with the same recording gl* layer and
+#                      prints what it saw, so the two can be compared.
+#   glu_abi_check      compile-time test: every value and prototype of our glu.h
+#                      against the system's /usr/include/GL/glu.h.
+
+set(GLU_TEST_LIBDIR ${CMAKE_BINARY_DIR}/lib)
+set(GLU_SYSTEM_LIBGLU /usr/lib/x86_64-linux-gnu/libGLU.so.1)
+
+# --- compile-time ABI check against the system header --------------------------
+set(GLU_ABI_SRC ${CMAKE_CURRENT_BINARY_DIR}/glu_abi_check.c)
+set(GLU_ABI_MISSING_SRC ${CMAKE_CURRENT_BINARY_DIR}/glu_abi_missing.c)
+add_custom_command(
+  OUTPUT ${GLU_ABI_SRC} ${GLU_ABI_MISSING_SRC}
+  COMMAND ${CMAKE_COMMAND} -DOUR_HEADER=${PROJECT_SOURCE_DIR}/include/GL/glu.h
+          -DSYS_HEADER=/usr/include/GL/glu.h -DOUT=${GLU_ABI_SRC}
+          -DOUT_MISSING=${GLU_ABI_MISSING_SRC}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/gen_abi_check.cmake
+  DEPENDS ${PROJECT_SOURCE_DIR}/include/GL/glu.h ${CMAKE_CURRENT_SOURCE_DIR}/gen_abi_check.cmake
+  COMMENT "Generating the glu.h ABI check")
+# Values + prototypes of ours, compiled against the SYSTEM header only.
+add_library(glu_abi_check OBJECT ${GLU_ABI_SRC})
+target_include_directories(glu_abi_check BEFORE PRIVATE /usr/include)
+target_compile_options(glu_abi_check PRIVATE -Werror)
+# Every GLU_ name of the system header exists in ours; ours compiles as C and C++.
+add_library(glu_abi_missing OBJECT ${GLU_ABI_MISSING_SRC} header_cxx.cpp)
+target_include_directories(glu_abi_missing BEFORE PRIVATE ${PROJECT_SOURCE_DIR}/include)
+target_compile_options(glu_abi_missing PRIVATE -Werror -pedantic)
+
+# --- exported symbols ------------------------------------------------------------
+add_test(NAME glu_exports
+  COMMAND ${CMAKE_COMMAND} -DLIB=$<TARGET_FILE:softgl_glu>
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_exports.cmake)
+
+# --- probe helper (separate process) ---------------------------------------------
+add_executable(glu_probe glu_probe.c record.c shapes.c)
+target_include_directories(glu_probe PRIVATE ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(glu_probe PRIVATE ${CMAKE_DL_LIBS} m)
+set_target_properties(glu_probe PROPERTIES ENABLE_EXPORTS ON)
+
+# --- recording tests ----------------------------------------------------------------
+add_executable(glu_record_tests
+  record.c shapes.c test_strings.cpp test_project.cpp test_quadric.cpp test_tess.cpp test_mipmap.cpp
+  test_reference.cpp)
+target_link_libraries(glu_record_tests PRIVATE softgl_glu GTest::gtest GTest::gtest_main m)
+set_target_properties(glu_record_tests PROPERTIES ENABLE_EXPORTS ON)
+target_compile_definitions(glu_record_tests PRIVATE
+  GLU_PROBE="$<TARGET_FILE:glu_probe>"
+  OUR_LIBGLU="$<TARGET_FILE:softgl_glu>"
+  SYSTEM_LIBGLU="${GLU_SYSTEM_LIBGLU}")
+add_dependencies(glu_record_tests glu_probe)
+gtest_discover_tests(glu_record_tests
+  DISCOVERY_MODE PRE_TEST
+  PROPERTIES ENVIRONMENT "LD_LIBRARY_PATH=${GLU_TEST_LIBDIR}")
+
+# --- tests needing a real GL context -------------------------------------------------
+add_executable(glu_context_tests test_context.cpp)
+# libOSMesa first: its gl* entry points must be the ones libGLU binds to.
+target_link_libraries(glu_context_tests PRIVATE -l:libOSMesa.so.8 softgl_glu GTest::gtest GTest::gtest_main m)
+gtest_discover_tests(glu_context_tests
+  DISCOVERY_MODE PRE_TEST
+  PROPERTIES ENVIRONMENT "LD_LIBRARY_PATH=${GLU_TEST_LIBDIR}")
