@@ -7,6 +7,24 @@
 
 #define SGL_MAX_LIGHTS 8
 
+/* Per-light values derived from the parameters below, filled by
+ * sgl_light_derive() (geom/light.c) whenever glLight changes the light. They
+ * live inside sgl_light so that copying a light (glPushAttrib/glPopAttrib)
+ * keeps them consistent. valid == false (the zeroed state after calloc)
+ * makes the vertex stage derive them on the fly, so a light written
+ * directly, without sgl_light_derive(), is still lit correctly (slower). */
+typedef struct sgl_light_derived {
+    bool valid;
+    bool positional;           /* position w != 0 */
+    bool spot;                 /* spot cutoff != 180 */
+    bool attenuated;           /* attenuation is not (1, 0, 0) */
+    float pos[3];              /* positional: position / w (eye coordinates) */
+    float vp_inf[3];           /* directional: unit vector towards the light */
+    float h_inf[3];            /* directional, non-local viewer: unit half vector */
+    float spot_dir[3];         /* unit spot direction */
+    float cos_cutoff;          /* cos(spot cutoff) */
+} sgl_light_derived;
+
 typedef struct sgl_light {
     bool enabled;
     float ambient[4], diffuse[4], specular[4];
@@ -15,6 +33,7 @@ typedef struct sgl_light {
     float spot_exponent;
     float spot_cutoff;         /* degrees, [0,90] or 180 */
     float constant_attenuation, linear_attenuation, quadratic_attenuation;
+    sgl_light_derived d;       /* see sgl_light_derived */
 } sgl_light;
 
 typedef struct sgl_material {
