@@ -1,0 +1,27 @@
+/* glHint (GL 2.1 spec 5.6). softgl renders the same way whatever the hint
+ * says; the hints are still state, queried with glGet and saved by
+ * GL_HINT_BIT. */
+#include "state/context.h"
+
+SGL_EXPORT void GLAPIENTRY glHint(GLenum target, GLenum mode)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    /* Spec 5.6: mode is FASTEST, NICEST or DONT_CARE; anything else, or an
+     * unknown target, is INVALID_ENUM (table 2.6 lists both). */
+    if (mode != GL_FASTEST && mode != GL_NICEST && mode != GL_DONT_CARE) {
+        sgl_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    sgl_hints *h = &ctx->hints;
+    GLenum *slot;
+    switch (target) {
+    case GL_PERSPECTIVE_CORRECTION_HINT: slot = &h->perspective_correction; break;
+    case GL_POINT_SMOOTH_HINT: slot = &h->point_smooth; break;
+    case GL_LINE_SMOOTH_HINT: slot = &h->line_smooth; break;
+    case GL_POLYGON_SMOOTH_HINT: slot = &h->polygon_smooth; break;
+    case GL_FOG_HINT: slot = &h->fog; break;
+    case GL_GENERATE_MIPMAP_HINT: slot = &h->generate_mipmap; break;
+    default: sgl_error(ctx, GL_INVALID_ENUM); return;
+    }
+    *slot = mode;
+}

@@ -1,0 +1,27 @@
+/* Implementation-dependent values answered by glGet (GL 2.1 spec tables
+ * 6.35–6.38 "Implementation Dependent Values"). The stack depths and
+ * texture-unit count live in state/context.h next to the storage they size;
+ * this header holds the rest, so the commands that clamp (glPointSize,
+ * glLineWidth) and the queries that report the ranges agree. */
+#ifndef SGL_API_IMPL_LIMITS_H
+#define SGL_API_IMPL_LIMITS_H
+
+/* Point sizes and line widths: the spec requires at least 1.0 as the
+ * largest supported size (table 6.36); square non-antialiased points and
+ * wide lines of any integer width up to this are rasterized. */
+#define SGL_POINT_SIZE_MIN 1.0
+#define SGL_POINT_SIZE_MAX 255.0
+#define SGL_POINT_SIZE_GRANULARITY 0.125
+#define SGL_LINE_WIDTH_MIN 1.0
+#define SGL_LINE_WIDTH_MAX 255.0
+#define SGL_LINE_WIDTH_GRANULARITY 0.125
+
+/* Window coordinates carry 8 fractional bits into the rasterizer
+ * (issue 2: "at least 8 bits of subpixel precision"). */
+#define SGL_SUBPIXEL_BITS 8
+
+/* Recommended (not enforced) glDrawRangeElements batch sizes (spec 2.8). */
+#define SGL_MAX_ELEMENTS_VERTICES 65536
+#define SGL_MAX_ELEMENTS_INDICES 65536
+
+#endif

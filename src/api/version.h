@@ -1,0 +1,47 @@
+/* The strings glGetString returns (GL 2.1 spec 6.1.11). They must be
+ * honest (issue 2, "State queries and errors"): an application that reads
+ * GL_VERSION or GL_EXTENSIONS decides what to call from them, so nothing is
+ * advertised that softgl does not implement. */
+#ifndef SGL_API_VERSION_H
+#define SGL_API_VERSION_H
+
+#define SGL_GL_VENDOR_STRING "softgl"
+#define SGL_GL_RENDERER_STRING "softgl (software rasterizer)"
+
+/* "<major>.<minor> <vendor-specific>" (spec 6.1.11). The lead decides when
+ * the whole of a GL version is in place; until GL 2.1 is complete this
+ * stays below it. GL 2.0 is not reported, so GL_SHADING_LANGUAGE_VERSION is
+ * not a valid glGetString name (it is GL 2.0 state). */
+#define SGL_GL_VERSION_STRING "1.5 softgl 0.1"
+#define SGL_GL_VERSION_MAJOR 1
+#define SGL_GL_VERSION_MINOR 5
+
+/* The one extension table: X(name) for every extension softgl implements
+ * completely. Keep it honest: add a line only when every entry point and
+ * enum of the extension works (and drop one that stops working). What each
+ * one needs:
+ *   GL_ARB_transpose_matrix          glLoadTransposeMatrix{f,d}, glMultTransposeMatrix{f,d},
+ *                                    GL_TRANSPOSE_*_MATRIX queries
+ *   GL_EXT_bgra                      GL_BGR/GL_BGRA as pixel formats
+ *   GL_EXT_abgr                      GL_ABGR_EXT as a pixel format
+ *   GL_EXT_packed_pixels             the packed GL_UNSIGNED_BYTE_3_3_2 ... _10_10_10_2 types
+ *   GL_EXT_rescale_normal            GL_RESCALE_NORMAL
+ *   GL_EXT_separate_specular_color   GL_LIGHT_MODEL_COLOR_CONTROL
+ *   GL_EXT_multi_draw_arrays         glMultiDrawArraysEXT, glMultiDrawElementsEXT
+ *   GL_EXT_fog_coord                 glFogCoord*EXT, glFogCoordPointerEXT, GL_FOG_COORDINATE_SOURCE_EXT */
+#define SGL_EXTENSION_LIST(X)             \
+    X("GL_ARB_transpose_matrix")          \
+    X("GL_EXT_bgra")                      \
+    X("GL_EXT_abgr")                      \
+    X("GL_EXT_packed_pixels")             \
+    X("GL_EXT_rescale_normal")            \
+    X("GL_EXT_separate_specular_color")   \
+    X("GL_EXT_multi_draw_arrays")         \
+    X("GL_EXT_fog_coord")
+
+/* The GL_EXTENSIONS string: the names separated by single spaces (spec
+ * 6.1.11), built from the one table at compile time. */
+#define SGL_EXTENSION_STRING_ITEM(name) name " "
+#define SGL_GL_EXTENSIONS_STRING SGL_EXTENSION_LIST(SGL_EXTENSION_STRING_ITEM)
+
+#endif
