@@ -1,0 +1,104 @@
+/* glDrawBuffer and glReadBuffer (OpenGL 2.1 §4.2.1 "Selecting a Buffer for
+ * Writing", §4.3.2 "Reading Pixels"). softgl's window framebuffers have a
+ * front-left and, when double-buffered, a back-left colour buffer: no
+ * stereo (right) buffers and no auxiliary buffers. */
+#include "api/draw_buffer.h"
+
+/* Which of front/back a buffer name reaches. Returns false for names that
+ * are not buffer names at all (GL_INVALID_ENUM). */
+static bool buffer_targets(GLenum mode, bool *front, bool *back)
+{
+    *front = *back = false;
+    switch (mode) {
+    case GL_NONE: return true;
+    case GL_FRONT_LEFT:
+    case GL_FRONT: *front = true; return true;
+    case GL_BACK_LEFT:
+    case GL_BACK: *back = true; return true;
+    case GL_LEFT:
+    case GL_FRONT_AND_BACK: *front = *back = true; return true;
+    /* Right (stereo) and auxiliary buffers are valid names that name
+     * buffers softgl's framebuffers never have (table 4.4). */
+    case GL_FRONT_RIGHT:
+    case GL_BACK_RIGHT:
+    case GL_RIGHT: return true;
+    default:
+        if (mode >= GL_AUX0 && mode <= GL_AUX0 + 255) return true;
+        return false;
+    }
+}
+
+/* Does a buffer named by mode exist in fb? (GL 2.1 §4.2.1: "If a buffer
+ * ... does not exist ... the error INVALID_OPERATION is generated.") With
+ * no framebuffer bound every named buffer is accepted: nothing to check. */
+static bool buffer_exists(const sgl_framebuffer *fb, GLenum mode)
+{
+    if (mode == GL_NONE) return true;
+    bool front, back;
+    buffer_targets(mode, &front, &back);
+    if (!front && !back) return false;           /* right / aux */
+    if (!fb) return true;
+    bool has_back = fb->double_buffered && fb->color[SGL_FB_BACK].base;
+    /* Names that reach several buffers need at least one present; BACK on
+     * a single-buffered framebuffer reaches none. */
+    return front || (back && has_back);
+}
+
+void sgl_apply_draw_read_buffers(sgl_context *ctx)
+{
+    sgl_framebuffer *fb = ctx->draw_fb;
+    if (fb) {
+        bool front, back;
+        buffer_targets(ctx->fragment.draw_buffer, &front, &back);
+        bool has_back = fb->double_buffered && fb->color[SGL_FB_BACK].base;
+        if (!has_back) back = false;
+        /* GL_NONE: draw_index keeps pointing somewhere valid; the lead's
+         * fragment stage checks draw_buffer == GL_NONE to discard writes. */
+        fb->draw_both = front && back;
+        fb->draw_index = back && !front ? SGL_FB_BACK : SGL_FB_FRONT;
+        if (!front && !back && has_back) fb->draw_index = SGL_FB_BACK;
+    }
+    sgl_framebuffer *rf = ctx->read_fb;
+    if (rf) {
+        bool front, back;
+        buffer_targets(ctx->fragment.read_buffer, &front, &back);
+        bool has_back = rf->double_buffered && rf->color[SGL_FB_BACK].base;
+        rf->read_index = back && has_back && !front ? SGL_FB_BACK : SGL_FB_FRONT;
+        /* GL_LEFT / GL_FRONT_AND_BACK are not valid read buffers (checked
+         * by glReadBuffer); a double-buffered default reads the back. */
+    }
+}
+
+SGL_EXPORT void glDrawBuffer(GLenum mode)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    bool front, back;
+    if (!buffer_targets(mode, &front, &back)) {
+        sgl_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    if (!buffer_exists(ctx->draw_fb, mode)) {
+        sgl_error(ctx, GL_INVALID_OPERATION);
+        return;
+    }
+    ctx->fragment.draw_buffer = mode;
+    sgl_apply_draw_read_buffers(ctx);
+}
+
+SGL_EXPORT void glReadBuffer(GLenum mode)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    bool front, back;
+    /* GL 2.1 §4.3.2: the read buffer is one buffer: NONE, FRONT_AND_BACK
+     * and LEFT/RIGHT-pairs are not accepted (NONE became legal in 3.0). */
+    if (!buffer_targets(mode, &front, &back) || mode == GL_NONE || mode == GL_FRONT_AND_BACK) {
+        sgl_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    if (!buffer_exists(ctx->read_fb, mode)) {
+        sgl_error(ctx, GL_INVALID_OPERATION);
+        return;
+    }
+    ctx->fragment.read_buffer = mode;
+    sgl_apply_draw_read_buffers(ctx);
+}
