@@ -9,6 +9,7 @@
 #include "math/mat4.h"
 #include "geom/light_state.h"
 #include "fb/framebuffer.h"
+#include "fragment/fragment_batch.h"
 
 #define SGL_MAX_MODELVIEW_STACK 32
 #define SGL_MAX_PROJECTION_STACK 32
@@ -174,6 +175,7 @@ typedef struct sgl_context {
     sgl_pixel_store pack, unpack;
     sgl_hints hints;
     sgl_assembly assembly;
+    sgl_frag_batch frag_batch;  /* scratch: fragments on their way from raster/ to fragment/ */
     int active_texture;        /* 0-based, glActiveTexture */
     bool texture_enabled[SGL_MAX_TEXTURE_UNITS][3];   /* 1D, 2D, 3D enables (texturing proper: later) */
 

@@ -1,0 +1,423 @@
+/* Vertex arrays (GL 2.1 spec 2.8): pointers, client state, glArrayElement,
+ * glDrawArrays/Elements/RangeElements, glMultiDraw*, glInterleavedArrays.
+ * An array element is transferred exactly as the corresponding immediate-
+ * mode calls would be (spec 2.8), through the same vertex_attrib functions. */
+#include "api/vertex_attrib.h"
+#include "geom/geom.h"
+
+#include <string.h>
+
+static int type_bytes(GLenum type)
+{
+    switch (type) {
+    case GL_BYTE: case GL_UNSIGNED_BYTE: return 1;
+    case GL_SHORT: case GL_UNSIGNED_SHORT: return 2;
+    case GL_INT: case GL_UNSIGNED_INT: case GL_FLOAT: return 4;
+    case GL_DOUBLE: return 8;
+    default: return 0;
+    }
+}
+
+/* Read component k of element i as float; normalised when asked (colours,
+ * normals: spec table 2.9), plain conversion otherwise. */
+static float fetch(const sgl_array *a, GLint i, int k, bool normalized)
+{
+    int tb = type_bytes(a->type);
+    size_t stride = a->stride ? (size_t)a->stride : (size_t)tb * (size_t)a->size;
+    const uint8_t *p = (const uint8_t *)a->pointer + (size_t)i * stride + (size_t)k * (size_t)tb;
+    switch (a->type) {
+    case GL_BYTE: { int8_t v; memcpy(&v, p, 1); return normalized ? (2.0f * v + 1.0f) / 255.0f : (float)v; }
+    case GL_UNSIGNED_BYTE: return normalized ? *p / 255.0f : (float)*p;
+    case GL_SHORT: { int16_t v; memcpy(&v, p, 2); return normalized ? (2.0f * v + 1.0f) / 65535.0f : (float)v; }
+    case GL_UNSIGNED_SHORT: { uint16_t v; memcpy(&v, p, 2); return normalized ? v / 65535.0f : (float)v; }
+    case GL_INT: { int32_t v; memcpy(&v, p, 4); return normalized ? (float)((2.0 * v + 1.0) / 4294967295.0) : (float)v; }
+    case GL_UNSIGNED_INT: { uint32_t v; memcpy(&v, p, 4); return normalized ? (float)(v / 4294967295.0) : (float)v; }
+    case GL_FLOAT: { float v; memcpy(&v, p, 4); return v; }
+    case GL_DOUBLE: { double v; memcpy(&v, p, 8); return (float)v; }
+    default: return 0.0f;
+    }
+}
+
+static void fetch_vec(const sgl_array *a, GLint i, bool normalized, float out[4], const float defaults[4])
+{
+    for (int k = 0; k < 4; k++) out[k] = k < a->size ? fetch(a, i, k, normalized) : defaults[k];
+}
+
+static void array_element(sgl_context *ctx, GLint i)
+{
+    const sgl_array_state *as = &ctx->arrays;
+    static const float d0001[4] = {0, 0, 0, 1};
+    float v[4];
+    if (as->edgeflag.enabled) {
+        const uint8_t *p = (const uint8_t *)as->edgeflag.pointer +
+                           (size_t)i * (as->edgeflag.stride ? (size_t)as->edgeflag.stride : 1);
+        ctx->current.edge = *p != 0;
+    }
+    for (int u = 0; u < SGL_MAX_TEXTURE_UNITS; u++) {
+        if (!as->texcoord[u].enabled) continue;
+        fetch_vec(&as->texcoord[u], i, false, v, d0001);
+        sgl_attrib_texcoord(ctx, u, v[0], v[1], v[2], v[3]);
+    }
+    if (as->color.enabled) {
+        fetch_vec(&as->color, i, true, v, d0001);
+        if (as->color.size == 3) v[3] = 1.0f;
+        sgl_attrib_color(ctx, v[0], v[1], v[2], v[3]);
+    }
+    if (as->secondary.enabled) {
+        fetch_vec(&as->secondary, i, true, v, d0001);
+        sgl_attrib_secondary(ctx, v[0], v[1], v[2]);
+    }
+    if (as->normal.enabled) {
+        fetch_vec(&as->normal, i, true, v, d0001);
+        sgl_attrib_normal(ctx, v[0], v[1], v[2]);
+    }
+    if (as->fogcoord.enabled) ctx->current.fogcoord = fetch(&as->fogcoord, i, 0, false);
+    if (as->index.enabled) ctx->current.index = fetch(&as->index, i, 0, false);
+    if (as->vertex.enabled) {
+        fetch_vec(&as->vertex, i, false, v, d0001);
+        sgl_attrib_vertex(ctx, v[0], v[1], v[2], v[3]);
+    }
+}
+
+/* ---- pointers ---- */
+
+static void set_pointer(sgl_array *a, GLint size, GLenum type, GLsizei stride, const void *ptr)
+{
+    a->size = size;
+    a->type = type;
+    a->stride = stride;
+    a->pointer = ptr;
+}
+
+static bool check_pointer(sgl_context *ctx, bool size_ok, bool type_ok, GLsizei stride)
+{
+    if (!type_ok) {
+        sgl_error(ctx, GL_INVALID_ENUM);
+        return false;
+    }
+    if (!size_ok || stride < 0) {
+        sgl_error(ctx, GL_INVALID_VALUE);
+        return false;
+    }
+    return true;
+}
+
+SGL_EXPORT void GLAPIENTRY glVertexPointer(GLint size, GLenum type, GLsizei stride, const GLvoid *ptr)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    bool tok = type == GL_SHORT || type == GL_INT || type == GL_FLOAT || type == GL_DOUBLE;
+    if (!check_pointer(ctx, size >= 2 && size <= 4, tok, stride)) return;
+    set_pointer(&ctx->arrays.vertex, size, type, stride, ptr);
+}
+
+SGL_EXPORT void GLAPIENTRY glNormalPointer(GLenum type, GLsizei stride, const GLvoid *ptr)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    bool tok = type == GL_BYTE || type == GL_SHORT || type == GL_INT || type == GL_FLOAT || type == GL_DOUBLE;
+    if (!check_pointer(ctx, true, tok, stride)) return;
+    set_pointer(&ctx->arrays.normal, 3, type, stride, ptr);
+}
+
+SGL_EXPORT void GLAPIENTRY glColorPointer(GLint size, GLenum type, GLsizei stride, const GLvoid *ptr)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    bool tok = type_bytes(type) != 0;
+    if (!check_pointer(ctx, size == 3 || size == 4, tok, stride)) return;
+    set_pointer(&ctx->arrays.color, size, type, stride, ptr);
+}
+
+SGL_EXPORT void GLAPIENTRY glSecondaryColorPointer(GLint size, GLenum type, GLsizei stride, const GLvoid *ptr)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    bool tok = type_bytes(type) != 0;
+    if (!check_pointer(ctx, size == 3, tok, stride)) return;
+    set_pointer(&ctx->arrays.secondary, size, type, stride, ptr);
+}
+
+SGL_EXPORT void GLAPIENTRY glTexCoordPointer(GLint size, GLenum type, GLsizei stride, const GLvoid *ptr)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    bool tok = type == GL_SHORT || type == GL_INT || type == GL_FLOAT || type == GL_DOUBLE;
+    if (!check_pointer(ctx, size >= 1 && size <= 4, tok, stride)) return;
+    set_pointer(&ctx->arrays.texcoord[ctx->arrays.client_active_texture], size, type, stride, ptr);
+}
+
+SGL_EXPORT void GLAPIENTRY glFogCoordPointer(GLenum type, GLsizei stride, const GLvoid *ptr)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    if (!check_pointer(ctx, true, type == GL_FLOAT || type == GL_DOUBLE, stride)) return;
+    set_pointer(&ctx->arrays.fogcoord, 1, type, stride, ptr);
+}
+
+SGL_EXPORT void GLAPIENTRY glIndexPointer(GLenum type, GLsizei stride, const GLvoid *ptr)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    bool tok = type == GL_UNSIGNED_BYTE || type == GL_SHORT || type == GL_INT || type == GL_FLOAT ||
+               type == GL_DOUBLE;
+    if (!check_pointer(ctx, true, tok, stride)) return;
+    set_pointer(&ctx->arrays.index, 1, type, stride, ptr);
+}
+
+SGL_EXPORT void GLAPIENTRY glEdgeFlagPointer(GLsizei stride, const GLvoid *ptr)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    if (!check_pointer(ctx, true, true, stride)) return;
+    set_pointer(&ctx->arrays.edgeflag, 1, GL_BOOL, stride, ptr);
+}
+
+/* ---- client state ---- */
+
+static sgl_array *client_array(sgl_context *ctx, GLenum cap)
+{
+    sgl_array_state *a = &ctx->arrays;
+    switch (cap) {
+    case GL_VERTEX_ARRAY: return &a->vertex;
+    case GL_NORMAL_ARRAY: return &a->normal;
+    case GL_COLOR_ARRAY: return &a->color;
+    case GL_SECONDARY_COLOR_ARRAY: return &a->secondary;
+    case GL_FOG_COORD_ARRAY: return &a->fogcoord;
+    case GL_INDEX_ARRAY: return &a->index;
+    case GL_EDGE_FLAG_ARRAY: return &a->edgeflag;
+    case GL_TEXTURE_COORD_ARRAY: return &a->texcoord[a->client_active_texture];
+    default: return NULL;
+    }
+}
+
+static void client_state(GLenum cap, bool on)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    sgl_array *a = client_array(ctx, cap);
+    if (!a) {
+        sgl_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    a->enabled = on;
+}
+
+SGL_EXPORT void GLAPIENTRY glEnableClientState(GLenum cap) { client_state(cap, true); }
+SGL_EXPORT void GLAPIENTRY glDisableClientState(GLenum cap) { client_state(cap, false); }
+
+SGL_EXPORT void GLAPIENTRY glClientActiveTexture(GLenum texture)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    int unit = sgl_texture_unit_index(texture);
+    if (unit < 0) {
+        sgl_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    ctx->arrays.client_active_texture = unit;
+}
+
+SGL_EXPORT void GLAPIENTRY glActiveTexture(GLenum texture)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    int unit = sgl_texture_unit_index(texture);
+    if (unit < 0) {
+        sgl_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    ctx->active_texture = unit;
+}
+
+/* ---- drawing ---- */
+
+SGL_EXPORT void GLAPIENTRY glArrayElement(GLint i)
+{
+    SGL_GET_CONTEXT(ctx);
+    if (i < 0) {
+        sgl_error(ctx, GL_INVALID_VALUE);
+        return;
+    }
+    array_element(ctx, i);
+}
+
+static bool check_draw(sgl_context *ctx, GLenum mode, GLsizei count)
+{
+    if (ctx->assembly.inside) {
+        sgl_error(ctx, GL_INVALID_OPERATION);
+        return false;
+    }
+    if (mode > GL_POLYGON) {
+        sgl_error(ctx, GL_INVALID_ENUM);
+        return false;
+    }
+    if (count < 0) {
+        sgl_error(ctx, GL_INVALID_VALUE);
+        return false;
+    }
+    return true;
+}
+
+static void draw_arrays(sgl_context *ctx, GLenum mode, GLint first, GLsizei count)
+{
+    if (count == 0 || !ctx->arrays.vertex.enabled) return;
+    sgl_geom_begin(ctx, mode);
+    for (GLsizei i = 0; i < count; i++) array_element(ctx, first + i);
+    sgl_geom_end(ctx);
+}
+
+SGL_EXPORT void GLAPIENTRY glDrawArrays(GLenum mode, GLint first, GLsizei count)
+{
+    SGL_GET_CONTEXT(ctx);
+    if (!check_draw(ctx, mode, count)) return;
+    if (first < 0) {
+        sgl_error(ctx, GL_INVALID_VALUE);
+        return;
+    }
+    draw_arrays(ctx, mode, first, count);
+}
+
+static bool index_type_ok(GLenum type)
+{
+    return type == GL_UNSIGNED_BYTE || type == GL_UNSIGNED_SHORT || type == GL_UNSIGNED_INT;
+}
+
+static GLint index_at(GLenum type, const void *indices, GLsizei i)
+{
+    switch (type) {
+    case GL_UNSIGNED_BYTE: return ((const GLubyte *)indices)[i];
+    case GL_UNSIGNED_SHORT: return ((const GLushort *)indices)[i];
+    default: return (GLint)(((const GLuint *)indices)[i] & 0x7fffffff);
+    }
+}
+
+static void draw_elements(sgl_context *ctx, GLenum mode, GLsizei count, GLenum type, const void *indices)
+{
+    if (count == 0 || !ctx->arrays.vertex.enabled || !indices) return;
+    sgl_geom_begin(ctx, mode);
+    for (GLsizei i = 0; i < count; i++) array_element(ctx, index_at(type, indices, i));
+    sgl_geom_end(ctx);
+}
+
+SGL_EXPORT void GLAPIENTRY glDrawElements(GLenum mode, GLsizei count, GLenum type, const GLvoid *indices)
+{
+    SGL_GET_CONTEXT(ctx);
+    if (!check_draw(ctx, mode, count)) return;
+    if (!index_type_ok(type)) {
+        sgl_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    draw_elements(ctx, mode, count, type, indices);
+}
+
+SGL_EXPORT void GLAPIENTRY glDrawRangeElements(GLenum mode, GLuint start, GLuint end, GLsizei count, GLenum type,
+                                               const GLvoid *indices)
+{
+    SGL_GET_CONTEXT(ctx);
+    if (!check_draw(ctx, mode, count)) return;
+    if (end < start) {
+        sgl_error(ctx, GL_INVALID_VALUE);
+        return;
+    }
+    if (!index_type_ok(type)) {
+        sgl_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    /* Indices outside [start, end] are allowed to be drawn (spec 2.8: the
+     * range is a hint), so this is glDrawElements. */
+    draw_elements(ctx, mode, count, type, indices);
+}
+
+SGL_EXPORT void GLAPIENTRY glMultiDrawArrays(GLenum mode, const GLint *first, const GLsizei *count,
+                                             GLsizei primcount)
+{
+    SGL_GET_CONTEXT(ctx);
+    if (!check_draw(ctx, mode, primcount)) return;
+    for (GLsizei i = 0; i < primcount; i++)
+        if (count[i] < 0 || first[i] < 0) {
+            sgl_error(ctx, GL_INVALID_VALUE);
+            return;
+        }
+    for (GLsizei i = 0; i < primcount; i++) draw_arrays(ctx, mode, first[i], count[i]);
+}
+
+SGL_EXPORT void GLAPIENTRY glMultiDrawElements(GLenum mode, const GLsizei *count, GLenum type,
+                                               const GLvoid *const *indices, GLsizei primcount)
+{
+    SGL_GET_CONTEXT(ctx);
+    if (!check_draw(ctx, mode, primcount)) return;
+    if (!index_type_ok(type)) {
+        sgl_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    for (GLsizei i = 0; i < primcount; i++)
+        if (count[i] < 0) {
+            sgl_error(ctx, GL_INVALID_VALUE);
+            return;
+        }
+    for (GLsizei i = 0; i < primcount; i++) draw_elements(ctx, mode, count[i], type, indices[i]);
+}
+
+SGL_EXPORT void GLAPIENTRY glMultiDrawArraysEXT(GLenum mode, const GLint *first, const GLsizei *count,
+                                                GLsizei primcount)
+{
+    glMultiDrawArrays(mode, first, count, primcount);
+}
+
+SGL_EXPORT void GLAPIENTRY glMultiDrawElementsEXT(GLenum mode, const GLsizei *count, GLenum type,
+                                                  const GLvoid *const *indices, GLsizei primcount)
+{
+    glMultiDrawElements(mode, count, type, indices, primcount);
+}
+
+/* ---- glInterleavedArrays (spec 2.8, table 2.5) ---- */
+
+SGL_EXPORT void GLAPIENTRY glInterleavedArrays(GLenum format, GLsizei stride, const GLvoid *pointer)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    /* et, ec, en; st (texcoord size), sc (colour size), sv (vertex size),
+     * tc (colour type), pc/pn/pv offsets in units of floats, s (size). */
+    struct row {
+        GLenum fmt;
+        bool et, ec, en;
+        int st, sc, sv;
+        GLenum tc;
+        int pc, pn, pv, s;
+    };
+    const int f = (int)sizeof(GLfloat);
+    const int c4 = 4 * (int)sizeof(GLubyte);
+    /* Offsets in bytes, computed from the table's formulas. */
+    const struct row rows[] = {
+        {GL_V2F, false, false, false, 0, 0, 2, 0, 0, 0, 0, 2 * f},
+        {GL_V3F, false, false, false, 0, 0, 3, 0, 0, 0, 0, 3 * f},
+        {GL_C4UB_V2F, false, true, false, 0, 4, 2, GL_UNSIGNED_BYTE, 0, 0, c4, c4 + 2 * f},
+        {GL_C4UB_V3F, false, true, false, 0, 4, 3, GL_UNSIGNED_BYTE, 0, 0, c4, c4 + 3 * f},
+        {GL_C3F_V3F, false, true, false, 0, 3, 3, GL_FLOAT, 0, 0, 3 * f, 6 * f},
+        {GL_N3F_V3F, false, false, true, 0, 0, 3, 0, 0, 0, 3 * f, 6 * f},
+        {GL_C4F_N3F_V3F, false, true, true, 0, 4, 3, GL_FLOAT, 0, 4 * f, 7 * f, 10 * f},
+        {GL_T2F_V3F, true, false, false, 2, 0, 3, 0, 0, 0, 2 * f, 5 * f},
+        {GL_T4F_V4F, true, false, false, 4, 0, 4, 0, 0, 0, 4 * f, 8 * f},
+        {GL_T2F_C4UB_V3F, true, true, false, 2, 4, 3, GL_UNSIGNED_BYTE, 2 * f, 0, c4 + 2 * f, c4 + 5 * f},
+        {GL_T2F_C3F_V3F, true, true, false, 2, 3, 3, GL_FLOAT, 2 * f, 0, 5 * f, 8 * f},
+        {GL_T2F_N3F_V3F, true, false, true, 2, 0, 3, 0, 0, 2 * f, 5 * f, 8 * f},
+        {GL_T2F_C4F_N3F_V3F, true, true, true, 2, 4, 3, GL_FLOAT, 2 * f, 6 * f, 9 * f, 12 * f},
+        {GL_T4F_C4F_N3F_V4F, true, true, true, 4, 4, 4, GL_FLOAT, 4 * f, 8 * f, 11 * f, 15 * f},
+    };
+    const struct row *r = NULL;
+    for (size_t i = 0; i < SGL_ARRAY_SIZE(rows); i++)
+        if (rows[i].fmt == format) r = &rows[i];
+    if (!r) {
+        sgl_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    if (stride < 0) {
+        sgl_error(ctx, GL_INVALID_VALUE);
+        return;
+    }
+    GLsizei str = stride ? stride : r->s;
+    const uint8_t *p = pointer;
+    sgl_array_state *as = &ctx->arrays;
+    as->edgeflag.enabled = false;
+    as->index.enabled = false;
+    as->secondary.enabled = false;
+    as->fogcoord.enabled = false;
+    sgl_array *tc = &as->texcoord[as->client_active_texture];
+    tc->enabled = r->et;
+    if (r->et) set_pointer(tc, r->st, GL_FLOAT, str, p);
+    as->color.enabled = r->ec;
+    if (r->ec) set_pointer(&as->color, r->sc, r->tc, str, p + r->pc);
+    as->normal.enabled = r->en;
+    if (r->en) set_pointer(&as->normal, 3, GL_FLOAT, str, p + r->pn);
+    as->vertex.enabled = true;
+    set_pointer(&as->vertex, r->sv, GL_FLOAT, str, p + r->pv);
+}

@@ -1,0 +1,73 @@
+/* glClear (GL 2.1 spec 4.2.3): every selected buffer is set to its clear
+ * value inside the scissor box (when enabled), honouring the colour mask,
+ * depth mask and stencil write mask. */
+#include "fragment/fragment.h"
+
+#include <string.h>
+
+static void clear_color(sgl_context *ctx, const sgl_colorbuf *cb, sgl_rect r)
+{
+    const sgl_fragment_state *fs = &ctx->fragment;
+    /* Fast path: build one pixel, then copy it along the row. */
+    uint8_t pixel[16];
+    sgl_colorbuf tmp = *cb;
+    tmp.base = pixel;
+    tmp.stride = 0;
+    bool all[4] = {true, true, true, true};
+    sgl_colorbuf_write(&tmp, 0, 0, fs->clear_color, all);
+    bool full_mask = fs->color_mask[0] && fs->color_mask[1] && fs->color_mask[2] && fs->color_mask[3];
+    int bpp = cb->bytes_per_pixel;
+    for (int y = r.y0; y < r.y1; y++) {
+        if (full_mask) {
+            uint8_t *row = sgl_colorbuf_pixel(cb, r.x0, y);
+            for (int x = r.x0; x < r.x1; x++, row += bpp) memcpy(row, pixel, (size_t)bpp);
+        } else {
+            for (int x = r.x0; x < r.x1; x++) sgl_colorbuf_write(cb, x, y, fs->clear_color, fs->color_mask);
+        }
+    }
+}
+
+SGL_EXPORT void GLAPIENTRY glClear(GLbitfield mask)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    const GLbitfield valid = GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT;
+    if (mask & ~valid) {
+        sgl_error(ctx, GL_INVALID_VALUE);
+        return;
+    }
+    sgl_framebuffer *fb = ctx->draw_fb;
+    if (!fb) return;
+    sgl_rect r = sgl_fragment_bounds(ctx);
+    if (r.x0 >= r.x1 || r.y0 >= r.y1) return;
+    const sgl_fragment_state *fs = &ctx->fragment;
+
+    if (mask & GL_COLOR_BUFFER_BIT) {
+        if (fb->draw_both && fb->double_buffered) {
+            clear_color(ctx, &fb->color[SGL_FB_FRONT], r);
+            clear_color(ctx, &fb->color[SGL_FB_BACK], r);
+        } else if (fb->draw_index >= 0 && fb->color[fb->draw_index].base) {
+            clear_color(ctx, &fb->color[fb->draw_index], r);
+        }
+    }
+    if ((mask & GL_DEPTH_BUFFER_BIT) && fb->depth && fs->depth_mask) {
+        uint32_t z = sgl_depth_from_float(fs->clear_depth, fb->depth_bits);
+        for (int y = r.y0; y < r.y1; y++) {
+            uint32_t *row = fb->depth + (size_t)y * (size_t)fb->width;
+            for (int x = r.x0; x < r.x1; x++) row[x] = z;
+        }
+    }
+    if ((mask & GL_STENCIL_BUFFER_BIT) && fb->stencil) {
+        uint8_t wm = (uint8_t)fs->stencil_writemask[0];
+        uint8_t s = (uint8_t)(fs->clear_stencil & 0xff);
+        for (int y = r.y0; y < r.y1; y++) {
+            uint8_t *row = fb->stencil + (size_t)y * (size_t)fb->width;
+            for (int x = r.x0; x < r.x1; x++) row[x] = (uint8_t)((row[x] & ~wm) | (s & wm));
+        }
+    }
+    if ((mask & GL_ACCUM_BUFFER_BIT) && fb->accum) {
+        for (int y = r.y0; y < r.y1; y++)
+            for (int x = r.x0; x < r.x1; x++)
+                memcpy(fb->accum + ((size_t)y * (size_t)fb->width + (size_t)x) * 4, fs->clear_accum,
+                       4 * sizeof(float));
+    }
+}

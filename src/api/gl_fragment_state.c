@@ -1,0 +1,238 @@
+/* Per-fragment operation state (GL 2.1 spec 4.1, 4.2.2): scissor, alpha,
+ * stencil, depth, blending, logic op, masks, clear values. */
+#include "state/context.h"
+
+static bool valid_func(GLenum f) { return f >= GL_NEVER && f <= GL_ALWAYS; }
+
+SGL_EXPORT void GLAPIENTRY glScissor(GLint x, GLint y, GLsizei w, GLsizei h)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    if (w < 0 || h < 0) {
+        sgl_error(ctx, GL_INVALID_VALUE);
+        return;
+    }
+    int *s = ctx->fragment.scissor;
+    s[0] = x;
+    s[1] = y;
+    s[2] = w;
+    s[3] = h;
+}
+
+SGL_EXPORT void GLAPIENTRY glAlphaFunc(GLenum func, GLclampf ref)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    if (!valid_func(func)) {
+        sgl_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    ctx->fragment.alpha_func = func;
+    ctx->fragment.alpha_ref = sgl_clampf(ref, 0.0f, 1.0f);
+}
+
+static bool face_range(GLenum face, int *first, int *last)
+{
+    switch (face) {
+    case GL_FRONT: *first = *last = 0; return true;
+    case GL_BACK: *first = *last = 1; return true;
+    case GL_FRONT_AND_BACK: *first = 0; *last = 1; return true;
+    default: return false;
+    }
+}
+
+SGL_EXPORT void GLAPIENTRY glStencilFuncSeparate(GLenum face, GLenum func, GLint ref, GLuint mask)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    int f0, f1;
+    if (!face_range(face, &f0, &f1) || !valid_func(func)) {
+        sgl_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    for (int f = f0; f <= f1; f++) {
+        ctx->fragment.stencil_func[f] = func;
+        ctx->fragment.stencil_ref[f] = ref;
+        ctx->fragment.stencil_value_mask[f] = mask;
+    }
+}
+
+SGL_EXPORT void GLAPIENTRY glStencilFunc(GLenum func, GLint ref, GLuint mask)
+{
+    glStencilFuncSeparate(GL_FRONT_AND_BACK, func, ref, mask);
+}
+
+static bool valid_stencil_op(GLenum op)
+{
+    switch (op) {
+    case GL_KEEP: case GL_ZERO: case GL_REPLACE: case GL_INCR: case GL_DECR: case GL_INVERT:
+    case GL_INCR_WRAP: case GL_DECR_WRAP: return true;
+    default: return false;
+    }
+}
+
+SGL_EXPORT void GLAPIENTRY glStencilOpSeparate(GLenum face, GLenum sfail, GLenum zfail, GLenum zpass)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    int f0, f1;
+    if (!face_range(face, &f0, &f1) || !valid_stencil_op(sfail) || !valid_stencil_op(zfail) ||
+        !valid_stencil_op(zpass)) {
+        sgl_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    for (int f = f0; f <= f1; f++) {
+        ctx->fragment.stencil_fail[f] = sfail;
+        ctx->fragment.stencil_zfail[f] = zfail;
+        ctx->fragment.stencil_zpass[f] = zpass;
+    }
+}
+
+SGL_EXPORT void GLAPIENTRY glStencilOp(GLenum sfail, GLenum zfail, GLenum zpass)
+{
+    glStencilOpSeparate(GL_FRONT_AND_BACK, sfail, zfail, zpass);
+}
+
+SGL_EXPORT void GLAPIENTRY glStencilMaskSeparate(GLenum face, GLuint mask)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    int f0, f1;
+    if (!face_range(face, &f0, &f1)) {
+        sgl_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    for (int f = f0; f <= f1; f++) ctx->fragment.stencil_writemask[f] = mask;
+}
+
+SGL_EXPORT void GLAPIENTRY glStencilMask(GLuint mask) { glStencilMaskSeparate(GL_FRONT_AND_BACK, mask); }
+
+SGL_EXPORT void GLAPIENTRY glDepthFunc(GLenum func)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    if (!valid_func(func)) {
+        sgl_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    ctx->fragment.depth_func = func;
+}
+
+SGL_EXPORT void GLAPIENTRY glDepthMask(GLboolean flag)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    ctx->fragment.depth_mask = flag != GL_FALSE;
+}
+
+static bool valid_blend_factor(GLenum f, bool is_dst)
+{
+    switch (f) {
+    case GL_ZERO: case GL_ONE: case GL_SRC_COLOR: case GL_ONE_MINUS_SRC_COLOR: case GL_DST_COLOR:
+    case GL_ONE_MINUS_DST_COLOR: case GL_SRC_ALPHA: case GL_ONE_MINUS_SRC_ALPHA: case GL_DST_ALPHA:
+    case GL_ONE_MINUS_DST_ALPHA: case GL_CONSTANT_COLOR: case GL_ONE_MINUS_CONSTANT_COLOR:
+    case GL_CONSTANT_ALPHA: case GL_ONE_MINUS_CONSTANT_ALPHA: return true;
+    /* GL 2.1 table 4.2: SRC_ALPHA_SATURATE is a source factor only. */
+    case GL_SRC_ALPHA_SATURATE: return !is_dst;
+    default: return false;
+    }
+}
+
+SGL_EXPORT void GLAPIENTRY glBlendFuncSeparate(GLenum srgb, GLenum drgb, GLenum salpha, GLenum dalpha)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    if (!valid_blend_factor(srgb, false) || !valid_blend_factor(drgb, true) ||
+        !valid_blend_factor(salpha, false) || !valid_blend_factor(dalpha, true)) {
+        sgl_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    ctx->fragment.blend_src_rgb = srgb;
+    ctx->fragment.blend_dst_rgb = drgb;
+    ctx->fragment.blend_src_alpha = salpha;
+    ctx->fragment.blend_dst_alpha = dalpha;
+}
+
+SGL_EXPORT void GLAPIENTRY glBlendFunc(GLenum sfactor, GLenum dfactor)
+{
+    glBlendFuncSeparate(sfactor, dfactor, sfactor, dfactor);
+}
+
+static bool valid_blend_eq(GLenum e)
+{
+    return e == GL_FUNC_ADD || e == GL_FUNC_SUBTRACT || e == GL_FUNC_REVERSE_SUBTRACT || e == GL_MIN ||
+           e == GL_MAX;
+}
+
+SGL_EXPORT void GLAPIENTRY glBlendEquationSeparate(GLenum rgb, GLenum alpha)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    if (!valid_blend_eq(rgb) || !valid_blend_eq(alpha)) {
+        sgl_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    ctx->fragment.blend_eq_rgb = rgb;
+    ctx->fragment.blend_eq_alpha = alpha;
+}
+
+SGL_EXPORT void GLAPIENTRY glBlendEquation(GLenum mode) { glBlendEquationSeparate(mode, mode); }
+
+SGL_EXPORT void GLAPIENTRY glBlendColor(GLclampf r, GLclampf g, GLclampf b, GLclampf a)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    float *c = ctx->fragment.blend_color;
+    c[0] = sgl_clampf(r, 0, 1);
+    c[1] = sgl_clampf(g, 0, 1);
+    c[2] = sgl_clampf(b, 0, 1);
+    c[3] = sgl_clampf(a, 0, 1);
+}
+
+SGL_EXPORT void GLAPIENTRY glLogicOp(GLenum op)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    if (op < GL_CLEAR || op > GL_SET) {
+        sgl_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    ctx->fragment.logic_op = op;
+}
+
+SGL_EXPORT void GLAPIENTRY glColorMask(GLboolean r, GLboolean g, GLboolean b, GLboolean a)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    bool *m = ctx->fragment.color_mask;
+    m[0] = r != GL_FALSE;
+    m[1] = g != GL_FALSE;
+    m[2] = b != GL_FALSE;
+    m[3] = a != GL_FALSE;
+}
+
+SGL_EXPORT void GLAPIENTRY glClearColor(GLclampf r, GLclampf g, GLclampf b, GLclampf a)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    float *c = ctx->fragment.clear_color;
+    c[0] = sgl_clampf(r, 0, 1);
+    c[1] = sgl_clampf(g, 0, 1);
+    c[2] = sgl_clampf(b, 0, 1);
+    c[3] = sgl_clampf(a, 0, 1);
+}
+
+SGL_EXPORT void GLAPIENTRY glClearDepth(GLclampd depth)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    ctx->fragment.clear_depth = depth != depth ? 0.0 : SGL_CLAMP(depth, 0.0, 1.0);
+}
+
+SGL_EXPORT void GLAPIENTRY glClearStencil(GLint s)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    ctx->fragment.clear_stencil = s;
+}
+
+SGL_EXPORT void GLAPIENTRY glClearAccum(GLfloat r, GLfloat g, GLfloat b, GLfloat a)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    float *c = ctx->fragment.clear_accum;
+    c[0] = sgl_clampf(r, -1, 1);
+    c[1] = sgl_clampf(g, -1, 1);
+    c[2] = sgl_clampf(b, -1, 1);
+    c[3] = sgl_clampf(a, -1, 1);
+}
+
+SGL_EXPORT void GLAPIENTRY glClearIndex(GLfloat c)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    (void)c; /* colour-index mode is not supported; the value has no effect in RGBA mode */
+}

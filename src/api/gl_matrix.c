@@ -1,0 +1,218 @@
+/* Matrices and the viewport (GL 2.1 spec 2.11; course notes Part I,
+ * "Order of transformations in OpenGL"): every command multiplies the
+ * current matrix C on the right, C = C * M, so the transformation written
+ * last in the program is applied to vertices first. */
+#include "state/context.h"
+
+#include <math.h>
+
+static void mult_current(sgl_context *ctx, const sgl_mat4 *m)
+{
+    sgl_matrix_stack *s = sgl_current_matrix_stack(ctx);
+    sgl_mat4_mul(&s->m[s->depth], &s->m[s->depth], m);
+    sgl_invalidate(ctx);
+}
+
+static void load_current(sgl_context *ctx, const sgl_mat4 *m)
+{
+    sgl_matrix_stack *s = sgl_current_matrix_stack(ctx);
+    s->m[s->depth] = *m;
+    sgl_invalidate(ctx);
+}
+
+SGL_EXPORT void GLAPIENTRY glMatrixMode(GLenum mode)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    if (mode != GL_MODELVIEW && mode != GL_PROJECTION && mode != GL_TEXTURE) {
+        sgl_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    ctx->transform.matrix_mode = mode;
+}
+
+SGL_EXPORT void GLAPIENTRY glLoadIdentity(void)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    sgl_mat4 m;
+    sgl_mat4_identity(&m);
+    load_current(ctx, &m);
+}
+
+#define MATRIX_FROM(type, src, transpose)                                                                 \
+    sgl_mat4 m;                                                                                           \
+    for (int i = 0; i < 16; i++) m.m[i] = (float)(src)[i];                                                \
+    if (transpose) sgl_mat4_transpose(&m, &m)
+
+SGL_EXPORT void GLAPIENTRY glLoadMatrixf(const GLfloat *v)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    MATRIX_FROM(GLfloat, v, false);
+    load_current(ctx, &m);
+}
+
+SGL_EXPORT void GLAPIENTRY glLoadMatrixd(const GLdouble *v)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    MATRIX_FROM(GLdouble, v, false);
+    load_current(ctx, &m);
+}
+
+SGL_EXPORT void GLAPIENTRY glMultMatrixf(const GLfloat *v)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    MATRIX_FROM(GLfloat, v, false);
+    mult_current(ctx, &m);
+}
+
+SGL_EXPORT void GLAPIENTRY glMultMatrixd(const GLdouble *v)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    MATRIX_FROM(GLdouble, v, false);
+    mult_current(ctx, &m);
+}
+
+SGL_EXPORT void GLAPIENTRY glLoadTransposeMatrixf(const GLfloat *v)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    MATRIX_FROM(GLfloat, v, true);
+    load_current(ctx, &m);
+}
+
+SGL_EXPORT void GLAPIENTRY glLoadTransposeMatrixd(const GLdouble *v)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    MATRIX_FROM(GLdouble, v, true);
+    load_current(ctx, &m);
+}
+
+SGL_EXPORT void GLAPIENTRY glMultTransposeMatrixf(const GLfloat *v)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    MATRIX_FROM(GLfloat, v, true);
+    mult_current(ctx, &m);
+}
+
+SGL_EXPORT void GLAPIENTRY glMultTransposeMatrixd(const GLdouble *v)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    MATRIX_FROM(GLdouble, v, true);
+    mult_current(ctx, &m);
+}
+
+/* ARB_transpose_matrix names of the same commands. */
+SGL_EXPORT void GLAPIENTRY glLoadTransposeMatrixfARB(const GLfloat *v) { glLoadTransposeMatrixf(v); }
+SGL_EXPORT void GLAPIENTRY glLoadTransposeMatrixdARB(const GLdouble *v) { glLoadTransposeMatrixd(v); }
+SGL_EXPORT void GLAPIENTRY glMultTransposeMatrixfARB(const GLfloat *v) { glMultTransposeMatrixf(v); }
+SGL_EXPORT void GLAPIENTRY glMultTransposeMatrixdARB(const GLdouble *v) { glMultTransposeMatrixd(v); }
+
+SGL_EXPORT void GLAPIENTRY glTranslatef(GLfloat x, GLfloat y, GLfloat z)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    sgl_mat4 m;
+    sgl_mat4_translation(&m, x, y, z);
+    mult_current(ctx, &m);
+}
+
+SGL_EXPORT void GLAPIENTRY glTranslated(GLdouble x, GLdouble y, GLdouble z)
+{
+    glTranslatef((GLfloat)x, (GLfloat)y, (GLfloat)z);
+}
+
+SGL_EXPORT void GLAPIENTRY glScalef(GLfloat x, GLfloat y, GLfloat z)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    sgl_mat4 m;
+    sgl_mat4_scaling(&m, x, y, z);
+    mult_current(ctx, &m);
+}
+
+SGL_EXPORT void GLAPIENTRY glScaled(GLdouble x, GLdouble y, GLdouble z)
+{
+    glScalef((GLfloat)x, (GLfloat)y, (GLfloat)z);
+}
+
+SGL_EXPORT void GLAPIENTRY glRotatef(GLfloat angle, GLfloat x, GLfloat y, GLfloat z)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    sgl_mat4 m;
+    sgl_mat4_rotation(&m, angle, x, y, z);
+    mult_current(ctx, &m);
+}
+
+SGL_EXPORT void GLAPIENTRY glRotated(GLdouble angle, GLdouble x, GLdouble y, GLdouble z)
+{
+    glRotatef((GLfloat)angle, (GLfloat)x, (GLfloat)y, (GLfloat)z);
+}
+
+SGL_EXPORT void GLAPIENTRY glFrustum(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    /* Spec 2.11.1: INVALID_VALUE if n or f <= 0, l == r, b == t or n == f. */
+    if (n <= 0.0 || f <= 0.0 || l == r || b == t || n == f) {
+        sgl_error(ctx, GL_INVALID_VALUE);
+        return;
+    }
+    sgl_mat4 m;
+    sgl_mat4_frustum(&m, l, r, b, t, n, f);
+    mult_current(ctx, &m);
+}
+
+SGL_EXPORT void GLAPIENTRY glOrtho(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    if (l == r || b == t || n == f) {
+        sgl_error(ctx, GL_INVALID_VALUE);
+        return;
+    }
+    sgl_mat4 m;
+    sgl_mat4_ortho(&m, l, r, b, t, n, f);
+    mult_current(ctx, &m);
+}
+
+SGL_EXPORT void GLAPIENTRY glPushMatrix(void)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    sgl_matrix_stack *s = sgl_current_matrix_stack(ctx);
+    if (s->depth + 1 >= s->max_depth) {
+        sgl_error(ctx, GL_STACK_OVERFLOW);
+        return;
+    }
+    s->m[s->depth + 1] = s->m[s->depth];
+    s->depth++;
+}
+
+SGL_EXPORT void GLAPIENTRY glPopMatrix(void)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    sgl_matrix_stack *s = sgl_current_matrix_stack(ctx);
+    if (s->depth == 0) {
+        sgl_error(ctx, GL_STACK_UNDERFLOW);
+        return;
+    }
+    s->depth--;
+    sgl_invalidate(ctx);
+}
+
+SGL_EXPORT void GLAPIENTRY glViewport(GLint x, GLint y, GLsizei w, GLsizei h)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    if (w < 0 || h < 0) {
+        sgl_error(ctx, GL_INVALID_VALUE);
+        return;
+    }
+    /* Width and height are silently clamped to GL_MAX_VIEWPORT_DIMS. */
+    int *vp = ctx->transform.viewport;
+    vp[0] = x;
+    vp[1] = y;
+    vp[2] = SGL_MIN(w, SGL_MAX_VIEWPORT);
+    vp[3] = SGL_MIN(h, SGL_MAX_VIEWPORT);
+    sgl_invalidate(ctx);
+}
+
+SGL_EXPORT void GLAPIENTRY glDepthRange(GLclampd n, GLclampd f)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    ctx->transform.depth_range[0] = n != n ? 0.0 : SGL_CLAMP(n, 0.0, 1.0);
+    ctx->transform.depth_range[1] = f != f ? 0.0 : SGL_CLAMP(f, 0.0, 1.0);
+    sgl_invalidate(ctx);
+}

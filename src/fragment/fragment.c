@@ -1,0 +1,234 @@
+/* Per-fragment operations in the order of GL 2.1 spec chapter 4.1:
+ * (scissor — applied by raster/ clamping to sgl_fragment_bounds), alpha
+ * test, stencil test, depth buffer test, blending, logic op, masks.
+ * The depth test is the course's z-buffer (Part II, "Z-buffer"), with GL's
+ * convention that smaller window z is nearer and glDepthFunc choosing the
+ * comparison. */
+#include "fragment/fragment.h"
+#include "geom/light.h"
+
+#include <math.h>
+
+sgl_frag_needs sgl_fragment_needs(const sgl_context *ctx)
+{
+    sgl_frag_needs n;
+    n.spec = ctx->lighting.enabled && ctx->lighting.color_control == GL_SEPARATE_SPECULAR_COLOR;
+    n.fog = ctx->fog.enabled;
+    return n;
+}
+
+sgl_rect sgl_fragment_bounds(const sgl_context *ctx)
+{
+    sgl_rect r = {0, 0, 0, 0};
+    const sgl_framebuffer *fb = ctx->draw_fb;
+    if (!fb) return r;
+    r.x1 = fb->width;
+    r.y1 = fb->height;
+    if (ctx->fragment.scissor_test) {
+        const int *s = ctx->fragment.scissor;
+        r.x0 = SGL_MAX(r.x0, s[0]);
+        r.y0 = SGL_MAX(r.y0, s[1]);
+        r.x1 = SGL_MIN(r.x1, s[0] + s[2]);
+        r.y1 = SGL_MIN(r.y1, s[1] + s[3]);
+    }
+    if (r.x1 < r.x0) r.x1 = r.x0;
+    if (r.y1 < r.y0) r.y1 = r.y0;
+    return r;
+}
+
+uint32_t sgl_depth_from_float(double z, int bits)
+{
+    if (!(z > 0.0)) return 0;
+    if (z >= 1.0) z = 1.0;
+    double max = bits >= 32 ? 4294967295.0 : (double)((1ull << bits) - 1);
+    return (uint32_t)(z * max + 0.5);
+}
+
+static bool compare(GLenum func, uint32_t a, uint32_t b)
+{
+    switch (func) {
+    case GL_NEVER: return false;
+    case GL_LESS: return a < b;
+    case GL_EQUAL: return a == b;
+    case GL_LEQUAL: return a <= b;
+    case GL_GREATER: return a > b;
+    case GL_NOTEQUAL: return a != b;
+    case GL_GEQUAL: return a >= b;
+    default: return true; /* GL_ALWAYS */
+    }
+}
+
+static bool compare_f(GLenum func, float a, float b)
+{
+    switch (func) {
+    case GL_NEVER: return false;
+    case GL_LESS: return a < b;
+    case GL_EQUAL: return a == b;
+    case GL_LEQUAL: return a <= b;
+    case GL_GREATER: return a > b;
+    case GL_NOTEQUAL: return a != b;
+    case GL_GEQUAL: return a >= b;
+    default: return true;
+    }
+}
+
+static uint8_t stencil_op(GLenum op, uint8_t s, uint8_t ref)
+{
+    switch (op) {
+    case GL_ZERO: return 0;
+    case GL_REPLACE: return ref;
+    case GL_INCR: return s == 255 ? 255 : (uint8_t)(s + 1);
+    case GL_DECR: return s == 0 ? 0 : (uint8_t)(s - 1);
+    case GL_INVERT: return (uint8_t)~s;
+    case GL_INCR_WRAP: return (uint8_t)(s + 1);
+    case GL_DECR_WRAP: return (uint8_t)(s - 1);
+    default: return s; /* GL_KEEP */
+    }
+}
+
+static float blend_factor(GLenum f, const float src[4], const float dst[4], const float cc[4], int i)
+{
+    switch (f) {
+    case GL_ZERO: return 0.0f;
+    case GL_ONE: return 1.0f;
+    case GL_SRC_COLOR: return src[i];
+    case GL_ONE_MINUS_SRC_COLOR: return 1.0f - src[i];
+    case GL_DST_COLOR: return dst[i];
+    case GL_ONE_MINUS_DST_COLOR: return 1.0f - dst[i];
+    case GL_SRC_ALPHA: return src[3];
+    case GL_ONE_MINUS_SRC_ALPHA: return 1.0f - src[3];
+    case GL_DST_ALPHA: return dst[3];
+    case GL_ONE_MINUS_DST_ALPHA: return 1.0f - dst[3];
+    case GL_CONSTANT_COLOR: return cc[i];
+    case GL_ONE_MINUS_CONSTANT_COLOR: return 1.0f - cc[i];
+    case GL_CONSTANT_ALPHA: return cc[3];
+    case GL_ONE_MINUS_CONSTANT_ALPHA: return 1.0f - cc[3];
+    case GL_SRC_ALPHA_SATURATE:
+        return i == 3 ? 1.0f : SGL_MIN(src[3], 1.0f - dst[3]);
+    default: return 1.0f;
+    }
+}
+
+static void blend(const sgl_fragment_state *fs, float c[4], const float d[4])
+{
+    /* Spec 4.1.8. */
+    float out[4];
+    for (int i = 0; i < 4; i++) {
+        GLenum sf = i < 3 ? fs->blend_src_rgb : fs->blend_src_alpha;
+        GLenum df = i < 3 ? fs->blend_dst_rgb : fs->blend_dst_alpha;
+        GLenum eq = i < 3 ? fs->blend_eq_rgb : fs->blend_eq_alpha;
+        float s = c[i] * blend_factor(sf, c, d, fs->blend_color, i);
+        float t = d[i] * blend_factor(df, c, d, fs->blend_color, i);
+        switch (eq) {
+        case GL_FUNC_SUBTRACT: out[i] = s - t; break;
+        case GL_FUNC_REVERSE_SUBTRACT: out[i] = t - s; break;
+        case GL_MIN: out[i] = SGL_MIN(c[i], d[i]); break;
+        case GL_MAX: out[i] = SGL_MAX(c[i], d[i]); break;
+        default: out[i] = s + t; break;
+        }
+    }
+    for (int i = 0; i < 4; i++) c[i] = sgl_clampf(out[i], 0.0f, 1.0f);
+}
+
+static uint8_t logic_op(GLenum op, uint8_t s, uint8_t d)
+{
+    switch (op) {
+    case GL_CLEAR: return 0;
+    case GL_AND: return s & d;
+    case GL_AND_REVERSE: return s & (uint8_t)~d;
+    case GL_AND_INVERTED: return (uint8_t)~s & d;
+    case GL_NOOP: return d;
+    case GL_XOR: return s ^ d;
+    case GL_OR: return s | d;
+    case GL_NOR: return (uint8_t)~(s | d);
+    case GL_EQUIV: return (uint8_t)~(s ^ d);
+    case GL_INVERT: return (uint8_t)~d;
+    case GL_OR_REVERSE: return s | (uint8_t)~d;
+    case GL_COPY_INVERTED: return (uint8_t)~s;
+    case GL_OR_INVERTED: return (uint8_t)~s | d;
+    case GL_NAND: return (uint8_t)~(s & d);
+    case GL_SET: return 255;
+    default: return s; /* GL_COPY */
+    }
+}
+
+static void write_color(sgl_context *ctx, const sgl_colorbuf *cb, int x, int y, float c[4])
+{
+    const sgl_fragment_state *fs = &ctx->fragment;
+    if (fs->blend || fs->color_logic_op) {
+        float d[4];
+        sgl_colorbuf_read(cb, x, y, d);
+        if (fs->color_logic_op) {
+            uint8_t s8[4], d8[4];
+            for (int i = 0; i < 4; i++) {
+                s8[i] = (uint8_t)(sgl_clampf(c[i], 0, 1) * 255.0f + 0.5f);
+                d8[i] = (uint8_t)(sgl_clampf(d[i], 0, 1) * 255.0f + 0.5f);
+                s8[i] = logic_op(fs->logic_op, s8[i], d8[i]);
+            }
+            sgl_colorbuf_write_ub(cb, x, y, s8, fs->color_mask);
+            return;
+        }
+        blend(fs, c, d);
+    }
+    sgl_colorbuf_write(cb, x, y, c, fs->color_mask);
+}
+
+void sgl_fragment_flush(sgl_context *ctx, sgl_frag_batch *b)
+{
+    sgl_framebuffer *fb = ctx->draw_fb;
+    int n = b->n;
+    b->n = 0;
+    if (!fb || n == 0) return;
+    const sgl_fragment_state *fs = &ctx->fragment;
+    const sgl_frag_needs needs = sgl_fragment_needs(ctx);
+    const bool depth_test = fs->depth_test && fb->depth;
+    const bool stencil_test = fs->stencil_test && fb->stencil;
+    const int face = b->front_facing ? 0 : 1;
+    const bool any_color_write = fs->color_mask[0] || fs->color_mask[1] || fs->color_mask[2] || fs->color_mask[3];
+
+    for (int i = 0; i < n; i++) {
+        int x = b->x[i], y = b->y[i];
+        float *c = b->color[i];
+        if (needs.spec) {
+            /* Colour sum (spec 3.9): primary + secondary, clamped. */
+            for (int k = 0; k < 3; k++) c[k] = sgl_clampf(c[k] + b->spec[i][k], 0.0f, 1.0f);
+        }
+        if (needs.fog) sgl_fog_blend(&ctx->fog, b->fog[i], c);
+        if (fs->alpha_test && !compare_f(fs->alpha_func, sgl_clampf(c[3], 0, 1), sgl_clampf(fs->alpha_ref, 0, 1)))
+            continue;
+        size_t idx = (size_t)y * (size_t)fb->width + (size_t)x;
+        if (stencil_test) {
+            uint8_t *sp = &fb->stencil[idx];
+            uint8_t s = *sp;
+            uint8_t ref = (uint8_t)SGL_CLAMP(fs->stencil_ref[face], 0, 255);
+            uint8_t vm = (uint8_t)fs->stencil_value_mask[face];
+            uint8_t wm = (uint8_t)fs->stencil_writemask[face];
+            if (!compare(fs->stencil_func[face], ref & vm, s & vm)) {
+                uint8_t ns = stencil_op(fs->stencil_fail[face], s, ref);
+                *sp = (uint8_t)((s & ~wm) | (ns & wm));
+                continue;
+            }
+            bool zpass = true;
+            if (depth_test) {
+                uint32_t z = sgl_depth_from_float(b->z[i], fb->depth_bits);
+                zpass = compare(fs->depth_func, z, fb->depth[idx]);
+            }
+            uint8_t ns = stencil_op(zpass ? fs->stencil_zpass[face] : fs->stencil_zfail[face], s, ref);
+            *sp = (uint8_t)((s & ~wm) | (ns & wm));
+            if (!zpass) continue;
+            if (depth_test && fs->depth_mask) fb->depth[idx] = sgl_depth_from_float(b->z[i], fb->depth_bits);
+        } else if (depth_test) {
+            uint32_t z = sgl_depth_from_float(b->z[i], fb->depth_bits);
+            if (!compare(fs->depth_func, z, fb->depth[idx])) continue;
+            if (fs->depth_mask) fb->depth[idx] = z;
+        }
+        if (!any_color_write) continue;
+        if (fb->draw_both && fb->double_buffered) {
+            float c2[4] = {c[0], c[1], c[2], c[3]};
+            write_color(ctx, &fb->color[SGL_FB_FRONT], x, y, c);
+            write_color(ctx, &fb->color[SGL_FB_BACK], x, y, c2);
+        } else if (fb->draw_index >= 0) {
+            write_color(ctx, &fb->color[fb->draw_index], x, y, c);
+        }
+    }
+}

@@ -1,0 +1,35 @@
+/* The per-fragment stage (DESIGN.md, fragment/; GL 2.1 spec chapter 4.1):
+ * raster/ produces batches of fragments, this stage applies fog, colour
+ * sum, alpha, stencil and depth tests (the course's z-buffer), blending,
+ * logic op and the colour mask, and writes the framebuffer. */
+#ifndef SGL_FRAGMENT_H
+#define SGL_FRAGMENT_H
+
+#include "state/context.h"
+#include "fragment/fragment_batch.h"
+
+
+
+/* Which optional inputs the fragment stage will read for the current
+ * state, so raster/ interpolates only those. */
+typedef struct sgl_frag_needs {
+    bool spec;
+    bool fog;
+} sgl_frag_needs;
+
+SGL_HIDDEN sgl_frag_needs sgl_fragment_needs(const sgl_context *ctx);
+/* Run the batch through the per-fragment operations and reset it. */
+SGL_HIDDEN void sgl_fragment_flush(sgl_context *ctx, sgl_frag_batch *b);
+
+/* The region fragments may be written to: framebuffer ∩ scissor, as
+ * [x0,x1) x [y0,y1). Empty when no framebuffer is bound. */
+typedef struct sgl_rect {
+    int x0, y0, x1, y1;
+} sgl_rect;
+SGL_HIDDEN sgl_rect sgl_fragment_bounds(const sgl_context *ctx);
+
+/* Depth value of window z in [0,1] for a buffer with `bits` bits (spec 2.11.1:
+ * z_w scaled by 2^m - 1). */
+SGL_HIDDEN uint32_t sgl_depth_from_float(double z, int bits);
+
+#endif

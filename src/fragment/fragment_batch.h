@@ -1,0 +1,20 @@
+/* A batch of fragments from raster/ to fragment/ (a small struct between
+ * two stages, DESIGN.md). */
+#ifndef SGL_FRAGMENT_BATCH_H
+#define SGL_FRAGMENT_BATCH_H
+
+#include "common.h"
+
+#define SGL_FRAG_MAX 64
+
+typedef struct sgl_frag_batch {
+    int n;
+    int x[SGL_FRAG_MAX], y[SGL_FRAG_MAX];
+    float z[SGL_FRAG_MAX];           /* window z in [0,1] */
+    float color[SGL_FRAG_MAX][4];    /* primary colour */
+    float spec[SGL_FRAG_MAX][4];     /* secondary colour (used when colour sum is on) */
+    float fog[SGL_FRAG_MAX];         /* fog coordinate (used when fog is on) */
+    bool front_facing;
+} sgl_frag_batch;
+
+#endif

@@ -1,0 +1,147 @@
+/* Primitive assembly (GL 2.1 spec 2.6.1, figure 2.2/2.3; course notes
+ * Part I, the primitive list): turns the vertex stream between glBegin and
+ * glEnd into points, lines and triangles, with the spec's provoking vertex
+ * (table 2.? "provoking vertex": the last vertex of each line, triangle and
+ * quad, the first of a polygon) and edge flags. Incomplete primitives are
+ * dropped (spec 2.6.1: "extra vertices are ignored"). Only a few vertices
+ * are kept, so arbitrarily long strips and polygons need no storage. */
+#include "geom/geom.h"
+
+#include <string.h>
+
+static void emit_tri(sgl_context *ctx, const sgl_vertex *a, const sgl_vertex *b, const sgl_vertex *c,
+                     const sgl_vertex *provoking, bool e0, bool e1, bool e2)
+{
+    sgl_triangle t = {{a, b, c}, provoking, {e0, e1, e2}};
+    sgl_geom_triangle(ctx, &t);
+}
+
+void sgl_geom_begin(sgl_context *ctx, GLenum mode)
+{
+    sgl_update_derived(ctx);
+    ctx->assembly.inside = true;
+    ctx->assembly.mode = mode;
+    ctx->assembly.count = 0;
+    ctx->assembly.stipple_counter = 0;
+}
+
+void sgl_geom_vertex(sgl_context *ctx, const float obj[4])
+{
+    sgl_assembly *as = &ctx->assembly;
+    if (ctx->derived_dirty) sgl_update_derived(ctx);
+    sgl_vertex *v = as->v;
+    unsigned n = as->count++;
+
+    switch (as->mode) {
+    case GL_POINTS:
+        sgl_geom_process_vertex(ctx, obj, &v[0]);
+        sgl_geom_point(ctx, &v[0]);
+        break;
+    case GL_LINES:
+        sgl_geom_process_vertex(ctx, obj, &v[n & 1]);
+        if (n & 1) sgl_geom_line(ctx, &v[0], &v[1], &v[1], true);
+        break;
+    case GL_LINE_STRIP:
+    case GL_LINE_LOOP: {
+        /* slot 0: first vertex (for the loop), slots 1/2 alternate. */
+        if (n == 0) {
+            sgl_geom_process_vertex(ctx, obj, &v[0]);
+            break;
+        }
+        sgl_vertex *prev = (n == 1) ? &v[0] : &v[1 + ((n - 1) & 1)];
+        sgl_vertex *cur = &v[1 + (n & 1)];
+        sgl_geom_process_vertex(ctx, obj, cur);
+        sgl_geom_line(ctx, prev, cur, cur, n == 1);
+        break;
+    }
+    case GL_TRIANGLES: {
+        unsigned k = n % 3;
+        sgl_geom_process_vertex(ctx, obj, &v[k]);
+        if (k == 2)
+            emit_tri(ctx, &v[0], &v[1], &v[2], &v[2], v[0].edge, v[1].edge, v[2].edge);
+        break;
+    }
+    case GL_TRIANGLE_STRIP: {
+        sgl_vertex *cur = &v[n % 3];
+        sgl_geom_process_vertex(ctx, obj, cur);
+        if (n >= 2) {
+            const sgl_vertex *a = &v[(n - 2) % 3], *b = &v[(n - 1) % 3];
+            /* Odd triangles swap their first two vertices so every triangle
+             * of the strip has the orientation of the first (spec 2.6.1). */
+            if (n & 1)
+                emit_tri(ctx, b, a, cur, cur, true, true, true);
+            else
+                emit_tri(ctx, a, b, cur, cur, true, true, true);
+        }
+        break;
+    }
+    case GL_TRIANGLE_FAN: {
+        if (n == 0) {
+            sgl_geom_process_vertex(ctx, obj, &v[0]);
+            break;
+        }
+        sgl_vertex *cur = &v[1 + (n & 1)];
+        sgl_geom_process_vertex(ctx, obj, cur);
+        if (n >= 2) emit_tri(ctx, &v[0], &v[1 + ((n - 1) & 1)], cur, cur, true, true, true);
+        break;
+    }
+    case GL_QUADS: {
+        unsigned k = n & 3;
+        sgl_geom_process_vertex(ctx, obj, &v[k]);
+        if (k == 3) {
+            /* Split along the 0-2 diagonal; the diagonal is not a boundary
+             * edge for polygon mode GL_LINE. Provoking vertex: the 4th. */
+            emit_tri(ctx, &v[0], &v[1], &v[2], &v[3], v[0].edge, v[1].edge, false);
+            emit_tri(ctx, &v[0], &v[2], &v[3], &v[3], false, v[2].edge, v[3].edge);
+        }
+        break;
+    }
+    case GL_QUAD_STRIP: {
+        sgl_geom_process_vertex(ctx, obj, &v[n & 3]);
+        if (n >= 3 && (n & 1)) {
+            /* quad (2i, 2i+1, 2i+3, 2i+2), provoking vertex 2i+3 (0-based) */
+            const sgl_vertex *a = &v[(n - 3) & 3], *b = &v[(n - 2) & 3], *c = &v[n & 3],
+                             *d = &v[(n - 1) & 3];
+            emit_tri(ctx, a, b, c, c, true, true, false);
+            emit_tri(ctx, a, c, d, c, false, true, true);
+        }
+        break;
+    }
+    case GL_POLYGON: {
+        /* A convex polygon as a fan around its first vertex (spec 2.6.1).
+         * The newest triangle is kept pending until the next vertex or
+         * glEnd, because only then is it known whether its closing edge
+         * (back to vertex 0) is a boundary edge. slot 0: first vertex;
+         * slots 1,2,3 rotate. */
+        if (n == 0) {
+            sgl_geom_process_vertex(ctx, obj, &v[0]);
+            break;
+        }
+        sgl_vertex *cur = &v[1 + (n - 1) % 3];
+        sgl_geom_process_vertex(ctx, obj, cur);
+        if (n >= 3) {
+            const sgl_vertex *a = &v[1 + (n - 3) % 3], *b = &v[1 + (n - 2) % 3];
+            emit_tri(ctx, &v[0], a, b, &v[0], n == 3 ? v[0].edge : false, a->edge, false);
+        }
+        break;
+    }
+    default:
+        break;
+    }
+}
+
+void sgl_geom_end(sgl_context *ctx)
+{
+    sgl_assembly *as = &ctx->assembly;
+    sgl_vertex *v = as->v;
+    unsigned n = as->count;
+    if (as->mode == GL_LINE_LOOP && n >= 2) {
+        sgl_vertex *last = &v[1 + ((n - 1) & 1)];
+        sgl_geom_line(ctx, last, &v[0], &v[0], false);
+    } else if (as->mode == GL_POLYGON && n >= 3) {
+        const sgl_vertex *a = &v[1 + (n - 2) % 3], *b = &v[1 + (n - 1) % 3];
+        emit_tri(ctx, &v[0], a, b, &v[0], n == 3 ? v[0].edge : false, a->edge, b->edge);
+    }
+    as->inside = false;
+    as->count = 0;
+}

@@ -1,0 +1,40 @@
+/* The geometry stage (DESIGN.md, geom/): per-vertex processing, primitive
+ * assembly, clipping, perspective division, viewport mapping, culling and
+ * polygon mode. It hands screen-space primitives to raster/. */
+#ifndef SGL_GEOM_H
+#define SGL_GEOM_H
+
+#include "state/context.h"
+
+/* A triangle in clip space as it leaves primitive assembly. edge[i] is the
+ * boundary flag of the edge from v[i] to v[(i+1)%3] (spec 2.6.2, 3.5.4). */
+typedef struct sgl_triangle {
+    const sgl_vertex *v[3];
+    const sgl_vertex *provoking;
+    bool edge[3];
+} sgl_triangle;
+
+/* Called once at glBegin/draw-call time: freezes derived state. */
+SGL_HIDDEN void sgl_geom_begin(sgl_context *ctx, GLenum mode);
+SGL_HIDDEN void sgl_geom_end(sgl_context *ctx);
+/* Process one vertex whose object coordinates are obj, with the context's
+ * current attributes (spec 2.7), and feed it to primitive assembly. */
+SGL_HIDDEN void sgl_geom_vertex(sgl_context *ctx, const float obj[4]);
+
+/* Per-vertex transform and colouring without assembly. */
+SGL_HIDDEN void sgl_geom_process_vertex(sgl_context *ctx, const float obj[4], sgl_vertex *out);
+
+/* Primitive back end (geom/primitive.c): clip, divide, viewport, cull, rasterize. */
+SGL_HIDDEN void sgl_geom_point(sgl_context *ctx, const sgl_vertex *v);
+SGL_HIDDEN void sgl_geom_line(sgl_context *ctx, const sgl_vertex *a, const sgl_vertex *b,
+                              const sgl_vertex *provoking, bool reset_stipple);
+SGL_HIDDEN void sgl_geom_triangle(sgl_context *ctx, const sgl_triangle *tri);
+
+/* Clip-space to window-space mapping (spec 2.11.1): perspective division
+ * then viewport and depth range. */
+SGL_HIDDEN void sgl_geom_to_window(const sgl_context *ctx, sgl_vertex *v);
+/* Outcodes of v against the frustum planes (bits 0..5) and enabled user
+ * clip planes (bits 6..11). */
+SGL_HIDDEN unsigned sgl_geom_clipmask(const sgl_context *ctx, const sgl_vertex *v);
+
+#endif

@@ -1,0 +1,32 @@
+/* Attribute interpolation over a primitive (GL 2.1 spec 3.5.1, eq. 3.6:
+ * perspective-correct barycentric interpolation; 3.4.1 for lines). */
+#ifndef SGL_INTERP_H
+#define SGL_INTERP_H
+
+#include "fragment/fragment.h"
+#include "raster/raster.h"
+
+/* Attribute slots interpolated for a fragment: color(4), spec(4), fog(1). */
+#define SGL_INTERP_COLOR 0
+#define SGL_INTERP_SPEC 4
+#define SGL_INTERP_FOG 8
+#define SGL_INTERP_COUNT 9
+
+typedef struct sgl_interp {
+    int count;                 /* attributes in use (leading slots) */
+    bool perspective;          /* 1/w differs between the vertices */
+    bool flat;                 /* colours are constant */
+    float flat_color[4], flat_spec[4];
+    /* a(x,y) = a0 + dadx * x + dady * y, for a/w (perspective) or a */
+    float a0[SGL_INTERP_COUNT], dadx[SGL_INTERP_COUNT], dady[SGL_INTERP_COUNT];
+    float w0, dwdx, dwdy;      /* 1/w plane */
+    float z0, dzdx, dzdy;      /* window z plane (always linear) */
+} sgl_interp;
+
+/* Fill the per-vertex values of vertex v into vals[] (the slots above). */
+SGL_HIDDEN int sgl_interp_gather(const sgl_context *ctx, const sgl_vertex *v, int color_index,
+                                 float vals[SGL_INTERP_COUNT]);
+/* Evaluate at window position (x,y) into fragment i of batch b. */
+SGL_HIDDEN void sgl_interp_fragment(const sgl_interp *ip, float x, float y, sgl_frag_batch *b, int i);
+
+#endif

@@ -1,0 +1,50 @@
+/* Aliased points (GL 2.1 spec 3.3): a square of side w = the point size
+ * rounded to an integer (at least 1), centred on the pixel centre nearest
+ * the point for odd w and on the nearest pixel corner for even w; every
+ * pixel whose centre lies in the square is produced. */
+#include "raster/interp.h"
+
+#include <math.h>
+
+void sgl_raster_point(sgl_context *ctx, const sgl_raster_prim *p)
+{
+    const sgl_vertex *v = p->v[0];
+    float x = v->win[0], y = v->win[1];
+    if (!isfinite(x) || !isfinite(y)) return;
+    float size = v->point_size;
+    int w = (int)floorf(size + 0.5f);
+    if (w < 1) w = 1;
+    if (w > 2048) w = 2048;
+    long x0, y0;
+    if (w & 1) {
+        x0 = (long)floorf(x) - (w - 1) / 2;
+        y0 = (long)floorf(y) - (w - 1) / 2;
+    } else {
+        x0 = (long)floorf(x + 0.5f) - w / 2;
+        y0 = (long)floorf(y + 0.5f) - w / 2;
+    }
+    sgl_rect r = p->bounds;
+    long xs = SGL_MAX(x0, (long)r.x0), xe = SGL_MIN(x0 + w, (long)r.x1);
+    long ys = SGL_MAX(y0, (long)r.y0), ye = SGL_MIN(y0 + w, (long)r.y1);
+    float vals[SGL_INTERP_COUNT];
+    int count = sgl_interp_gather(ctx, v, 0, vals);
+    sgl_frag_batch *b = &ctx->frag_batch;
+    b->n = 0;
+    b->front_facing = true;
+    float z = sgl_clampf(v->win[2] + p->z_offset, 0.0f, 1.0f);
+    for (long py = ys; py < ye; py++) {
+        for (long px = xs; px < xe; px++) {
+            int i = b->n++;
+            b->x[i] = (int)px;
+            b->y[i] = (int)py;
+            b->z[i] = z;
+            for (int c = 0; c < 4; c++) {
+                b->color[i][c] = vals[SGL_INTERP_COLOR + c];
+                b->spec[i][c] = count > SGL_INTERP_SPEC ? vals[SGL_INTERP_SPEC + c] : 0.0f;
+            }
+            b->fog[i] = count > SGL_INTERP_FOG ? vals[SGL_INTERP_FOG] : 0.0f;
+            if (b->n == SGL_FRAG_MAX) sgl_fragment_flush(ctx, b);
+        }
+    }
+    sgl_fragment_flush(ctx, b);
+}

@@ -1,0 +1,37 @@
+/* Rasterization (DESIGN.md, raster/; GL 2.1 spec chapter 3): points, lines
+ * and polygons in window coordinates become fragments for fragment/. The
+ * vertices' win[] (x, y, z, 1/w) must be set; colours are read from
+ * color[color_index] (and spec[color_index]); `flat`, when not NULL, gives
+ * the colours of every fragment (flat shading, spec 2.14.7). */
+#ifndef SGL_RASTER_H
+#define SGL_RASTER_H
+
+#include "state/context.h"
+#include "fragment/fragment.h"
+
+/* Sub-pixel precision of vertex positions (GL_SUBPIXEL_BITS). */
+#define SGL_SUBPIXEL_BITS 8
+#define SGL_SUBPIXEL_ONE (1 << SGL_SUBPIXEL_BITS)
+
+typedef struct sgl_raster_prim {
+    const sgl_vertex *v[3];
+    const sgl_vertex *flat;
+    int color_index;        /* 0 front colours, 1 back colours */
+    bool front_facing;
+    float z_offset;         /* polygon offset, added to window z */
+    sgl_rect bounds;        /* pixels the primitive may produce: [x0,x1) x [y0,y1) */
+} sgl_raster_prim;
+
+SGL_HIDDEN void sgl_raster_triangle(sgl_context *ctx, const sgl_raster_prim *p);
+/* *stipple_counter carries the line stipple position across the segments
+ * of a strip (spec 3.4.2); NULL restarts the pattern. */
+SGL_HIDDEN void sgl_raster_line(sgl_context *ctx, const sgl_raster_prim *p, unsigned *stipple_counter);
+SGL_HIDDEN void sgl_raster_point(sgl_context *ctx, const sgl_raster_prim *p);
+
+/* Signed doubled area of the triangle after snapping to the sub-pixel grid
+ * (positive: counter-clockwise in window coordinates). The course's
+ * back-face test (Part II, "Backface removal") in its 2D form. */
+SGL_HIDDEN int64_t sgl_raster_snapped_area2(const sgl_vertex *a, const sgl_vertex *b, const sgl_vertex *c);
+SGL_HIDDEN int64_t sgl_raster_snap(float window_coord);
+
+#endif

@@ -1,0 +1,177 @@
+/* Triangle scan conversion: the course's scan-line polygon fill (Part II,
+ * "Filling polygons") done exactly in fixed point.
+ *
+ * Vertices are snapped to a grid of 1/256 pixel (8 sub-pixel bits). For each
+ * pixel row, the sample point is the pixel centre (x+0.5, y+0.5) (spec
+ * 3.5.1: fragments are produced for pixel centres inside the polygon); each
+ * edge's intersection with the row is found by exact integer division, and
+ * the pixels between the left and right intersections are filled — steps
+ * 1–3 of the course's algorithm, with questions (a)–(d) answered by the fill
+ * convention:
+ *
+ *   A centre lying exactly on an edge belongs to the polygon only if the
+ *   polygon lies to the right of the edge (a left edge) or above it (a
+ *   bottom horizontal edge).
+ *
+ * In edge-function terms, with the triangle oriented counter-clockwise in
+ * window coordinates (y up), a left edge runs downwards (dy < 0) and a
+ * bottom edge runs left to right (dy == 0, dx > 0): ties are inside for
+ * those edges and outside for right and top edges. This also gives the
+ * course's vertex rule: a y_min vertex is included, a y_max vertex is not,
+ * bottom horizontal edges are drawn and top ones omitted. Two triangles
+ * sharing an edge see it with opposite directions, so a centre on it is
+ * inside exactly one of them: never filled twice, never missed.
+ *
+ * Mesa's llvmpipe (the reference) renders OSMesa buffers upside down
+ * (gallium's y points down) and applies its rule there; the resulting rule in
+ * GL window coordinates was measured against it (tests/ref) and is the one
+ * above. */
+#include "raster/interp.h"
+
+#include <math.h>
+
+int64_t sgl_raster_snap(float window_coord)
+{
+    /* Sample positions are pixel centres: subtract the half pixel first so
+     * centres fall on integer multiples of SGL_SUBPIXEL_ONE. */
+    return (int64_t)llrintf((window_coord - 0.5f) * (float)SGL_SUBPIXEL_ONE);
+}
+
+int64_t sgl_raster_snapped_area2(const sgl_vertex *a, const sgl_vertex *b, const sgl_vertex *c)
+{
+    int64_t ax = sgl_raster_snap(a->win[0]), ay = sgl_raster_snap(a->win[1]);
+    int64_t bx = sgl_raster_snap(b->win[0]), by = sgl_raster_snap(b->win[1]);
+    int64_t cx = sgl_raster_snap(c->win[0]), cy = sgl_raster_snap(c->win[1]);
+    return (bx - ax) * (cy - ay) - (cx - ax) * (by - ay);
+}
+
+/* floor(n / d) and ceil(n / d) for d > 0 */
+static inline int64_t floor_div(int64_t n, int64_t d) { return n >= 0 ? n / d : -((-n + d - 1) / d); }
+static inline int64_t ceil_div(int64_t n, int64_t d) { return n >= 0 ? (n + d - 1) / d : -((-n) / d); }
+
+typedef struct edge {
+    int64_t x0, y0, dx, dy;
+    int64_t bias;               /* 0: a centre on the edge is inside; 1: outside */
+} edge;
+
+static void edge_setup(edge *e, int64_t x0, int64_t y0, int64_t x1, int64_t y1)
+{
+    e->x0 = x0;
+    e->y0 = y0;
+    e->dx = x1 - x0;
+    e->dy = y1 - y0;
+    bool left = e->dy < 0, bottom = e->dy == 0 && e->dx > 0;
+    e->bias = (left || bottom) ? 0 : 1;
+}
+
+/* Narrow [*lo, *hi] to the pixels of row py inside edge e. */
+static void edge_row_span(const edge *e, int64_t py, int64_t *lo, int64_t *hi)
+{
+    /* E(px) = dx*(py*S - y0) - dy*(px*S - x0) >= bias */
+    const int64_t S = SGL_SUBPIXEL_ONE;
+    int64_t c = e->dx * (py * S - e->y0) + e->dy * e->x0 - e->bias;
+    if (e->dy > 0) {
+        int64_t m = floor_div(c, e->dy * S);
+        if (m < *hi) *hi = m;
+    } else if (e->dy < 0) {
+        int64_t m = ceil_div(-c, -e->dy * S);
+        if (m > *lo) *lo = m;
+    } else if (c < 0) {
+        *lo = 1;
+        *hi = 0;
+    }
+}
+
+static void setup_plane(float f0, float f1, float f2, float x10, float y10, float x20, float y20,
+                        float inv_area, float x0, float y0, float *a0, float *dadx, float *dady)
+{
+    float d1 = f1 - f0, d2 = f2 - f0;
+    *dadx = (d1 * y20 - d2 * y10) * inv_area;
+    *dady = (d2 * x10 - d1 * x20) * inv_area;
+    *a0 = f0 - *dadx * x0 - *dady * y0;
+}
+
+void sgl_raster_triangle(sgl_context *ctx, const sgl_raster_prim *p)
+{
+    const sgl_vertex *v0 = p->v[0], *v1 = p->v[1], *v2 = p->v[2];
+    int64_t X[3], Y[3];
+    for (int i = 0; i < 3; i++) {
+        X[i] = sgl_raster_snap(p->v[i]->win[0]);
+        Y[i] = sgl_raster_snap(p->v[i]->win[1]);
+    }
+    int64_t area2 = (X[1] - X[0]) * (Y[2] - Y[0]) - (X[2] - X[0]) * (Y[1] - Y[0]);
+    if (area2 == 0) return; /* no interior: no fragments (spec 3.5.1) */
+
+    /* Edges of the counter-clockwise ordering. */
+    int order[3] = {0, 1, 2};
+    if (area2 < 0) {
+        order[1] = 2;
+        order[2] = 1;
+    }
+    edge e[3];
+    for (int i = 0; i < 3; i++) {
+        int a = order[i], b = order[(i + 1) % 3];
+        edge_setup(&e[i], X[a], Y[a], X[b], Y[b]);
+    }
+
+    sgl_rect r = p->bounds;
+    int64_t ymin = SGL_MIN(Y[0], SGL_MIN(Y[1], Y[2])), ymax = SGL_MAX(Y[0], SGL_MAX(Y[1], Y[2]));
+    int64_t xmin = SGL_MIN(X[0], SGL_MIN(X[1], X[2])), xmax = SGL_MAX(X[0], SGL_MAX(X[1], X[2]));
+    int64_t row0 = SGL_MAX(ceil_div(ymin, SGL_SUBPIXEL_ONE), (int64_t)r.y0);
+    int64_t row1 = SGL_MIN(floor_div(ymax, SGL_SUBPIXEL_ONE), (int64_t)r.y1 - 1);
+    int64_t col0 = SGL_MAX(ceil_div(xmin, SGL_SUBPIXEL_ONE), (int64_t)r.x0);
+    int64_t col1 = SGL_MIN(floor_div(xmax, SGL_SUBPIXEL_ONE), (int64_t)r.x1 - 1);
+    if (row0 > row1 || col0 > col1) return;
+
+    /* Attribute planes, in pixel-centre coordinates (x+0.5 of a pixel is
+     * its centre; fragments are evaluated at px + 0.5). */
+    sgl_interp ip;
+    float va[3][SGL_INTERP_COUNT];
+    ip.count = sgl_interp_gather(ctx, v0, p->color_index, va[0]);
+    sgl_interp_gather(ctx, v1, p->color_index, va[1]);
+    sgl_interp_gather(ctx, v2, p->color_index, va[2]);
+    float x0 = v0->win[0], y0 = v0->win[1];
+    float x10 = v1->win[0] - x0, y10 = v1->win[1] - y0;
+    float x20 = v2->win[0] - x0, y20 = v2->win[1] - y0;
+    float farea = x10 * y20 - x20 * y10;
+    if (farea == 0.0f || !isfinite(farea)) farea = (float)area2 / (float)(SGL_SUBPIXEL_ONE * SGL_SUBPIXEL_ONE);
+    float inv_area = 1.0f / farea;
+    float w[3] = {v0->win[3], v1->win[3], v2->win[3]};
+    ip.perspective = !(w[0] == w[1] && w[1] == w[2]);
+    ip.flat = p->flat != NULL;
+    if (ip.flat) {
+        for (int k = 0; k < 4; k++) {
+            ip.flat_color[k] = p->flat->color[p->color_index][k];
+            ip.flat_spec[k] = p->flat->spec[p->color_index][k];
+        }
+    }
+    for (int k = 0; k < ip.count; k++) {
+        float f0 = va[0][k], f1 = va[1][k], f2 = va[2][k];
+        if (ip.perspective) {
+            f0 *= w[0];
+            f1 *= w[1];
+            f2 *= w[2];
+        }
+        setup_plane(f0, f1, f2, x10, y10, x20, y20, inv_area, x0, y0, &ip.a0[k], &ip.dadx[k], &ip.dady[k]);
+    }
+    setup_plane(w[0], w[1], w[2], x10, y10, x20, y20, inv_area, x0, y0, &ip.w0, &ip.dwdx, &ip.dwdy);
+    setup_plane(v0->win[2] + p->z_offset, v1->win[2] + p->z_offset, v2->win[2] + p->z_offset, x10, y10, x20,
+                y20, inv_area, x0, y0, &ip.z0, &ip.dzdx, &ip.dzdy);
+
+    sgl_frag_batch *b = &ctx->frag_batch;
+    b->n = 0;
+    b->front_facing = p->front_facing;
+    for (int64_t py = row0; py <= row1; py++) {
+        int64_t lo = col0, hi = col1;
+        for (int i = 0; i < 3 && lo <= hi; i++) edge_row_span(&e[i], py, &lo, &hi);
+        float fy = (float)py + 0.5f;
+        for (int64_t px = lo; px <= hi; px++) {
+            int i = b->n++;
+            b->x[i] = (int)px;
+            b->y[i] = (int)py;
+            sgl_interp_fragment(&ip, (float)px + 0.5f, fy, b, i);
+            if (b->n == SGL_FRAG_MAX) sgl_fragment_flush(ctx, b);
+        }
+    }
+    sgl_fragment_flush(ctx, b);
+}
