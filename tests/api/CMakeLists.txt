@@ -1,0 +1,11 @@
+# State queries, hints, attribute stacks and the error paths of the API
+# layer (issue 2, "State queries and errors"): GoogleTest against the gl*
+# entry points and the hidden sgl_* state on a context with no framebuffer.
+add_executable(api_state_tests
+  get_test.cpp
+  string_error_test.cpp
+  hint_test.cpp
+  attrib_test.cpp
+  api_errors_test.cpp)
+target_link_libraries(api_state_tests PRIVATE softgl_internal GTest::gtest_main)
+gtest_discover_tests(api_state_tests DISCOVERY_MODE PRE_TEST)
