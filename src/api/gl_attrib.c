@@ -6,6 +6,7 @@
  * change made since the push. */
 #include <string.h>
 
+#include "api/draw_buffer.h"
 #include "api/enable.h"
 #include "state/context.h"
 
@@ -160,6 +161,9 @@ static void restore(sgl_context *ctx, const struct sgl_attrib_frame *f)
     }
     /* Table 6.27: the read buffer is in the pixel group. */
     if (m & GL_PIXEL_MODE_BIT) o->read_buffer = fo->read_buffer;
+    /* The bound framebuffers cache which colour buffers draw_buffer and
+     * read_buffer select; re-derive them (api/draw_buffer.h). */
+    if (m & (GL_COLOR_BUFFER_BIT | GL_PIXEL_MODE_BIT)) sgl_apply_draw_read_buffers(ctx);
     /* Texture enables are in both the enable and the texture groups. */
     if (m & (GL_ENABLE_BIT | GL_TEXTURE_BIT))
         memcpy(ctx->texture_enabled, f->texture_enabled, sizeof(ctx->texture_enabled));

@@ -28,16 +28,17 @@
  *   GL_EXT_rescale_normal            GL_RESCALE_NORMAL
  *   GL_EXT_separate_specular_color   GL_LIGHT_MODEL_COLOR_CONTROL
  *   GL_EXT_multi_draw_arrays         glMultiDrawArraysEXT, glMultiDrawElementsEXT
- *   GL_EXT_fog_coord                 glFogCoord*EXT, glFogCoordPointerEXT, GL_FOG_COORDINATE_SOURCE_EXT */
+ *   GL_EXT_fog_coord                 glFogCoord*EXT, glFogCoordPointerEXT, GL_FOG_COORDINATE_SOURCE_EXT
+ * Not listed yet, although asked for at the start: GL_EXT_abgr (glReadPixels
+ * does not take GL_ABGR_EXT) and GL_EXT_fog_coord (no glFogCoordPointerEXT
+ * entry point). Add each back when what it needs exists. */
 #define SGL_EXTENSION_LIST(X)             \
     X("GL_ARB_transpose_matrix")          \
     X("GL_EXT_bgra")                      \
-    X("GL_EXT_abgr")                      \
     X("GL_EXT_packed_pixels")             \
     X("GL_EXT_rescale_normal")            \
     X("GL_EXT_separate_specular_color")   \
-    X("GL_EXT_multi_draw_arrays")         \
-    X("GL_EXT_fog_coord")
+    X("GL_EXT_multi_draw_arrays")
 
 /* The GL_EXTENSIONS string: the names separated by single spaces (spec
  * 6.1.11), built from the one table at compile time. */
