@@ -1,0 +1,126 @@
+#!/bin/bash
+# Runs one X client under a private Xvfb the test starts and stops itself.
+#
+#   run_x.sh [options] -- client [args...]
+#     --softgl DIR      put DIR (build/lib) first on LD_LIBRARY_PATH and start
+#                       Xvfb WITHOUT the GLX extension: only a client-side GLX
+#                       (softgl's) can work there
+#     --mesa            reference run: system Mesa, Xvfb with GLX
+#     --need BIN        skip (exit 77) if BIN imports a gl*/glX* symbol that
+#                       libsoftgl.so does not define yet
+#     --wait            run the client to completion (it must exit 0);
+#                       otherwise it runs in the background and is stopped
+#                       after the screenshot
+#     --output REGEX    the client's stdout+stderr must match REGEX (grep -E)
+#     --shot ARGS       glx_shot arguments (screenshot/pixel expectations)
+#     --shot-bin PATH   the glx_shot program
+#     --env VAR=VALUE   extra environment for the client
+#     --size WxHxD      screen (default 640x480x24)
+# With --softgl the client's /proc/PID/maps must show libsoftgl.so and no
+# Mesa libGL/libGLX/libGLdispatch: proof of which library really ran.
+set -u
+mode=none libdir="" need="" wait=0 outre="" shot="" shotbin="" size=640x480x24
+envs=()
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --softgl) mode=softgl; libdir="$2"; shift 2 ;;
+    --mesa) mode=mesa; shift ;;
+    --need) need="$2"; shift 2 ;;
+    --wait) wait=1; shift ;;
+    --output) outre="$2"; shift 2 ;;
+    --shot) shot="$2"; shift 2 ;;
+    --shot-bin) shotbin="$2"; shift 2 ;;
+    --env) envs+=("$2"); shift 2 ;;
+    --size) size="$2"; shift 2 ;;
+    --) shift; break ;;
+    *) echo "run_x.sh: unknown option $1" >&2; exit 2 ;;
+  esac
+done
+[ $# -gt 0 ] || { echo "run_x.sh: no client" >&2; exit 2; }
+
+if [ -n "$need" ] && [ "$mode" = softgl ]; then
+  have=$(nm -D --defined-only "$libdir/libsoftgl.so" | awk '{print $3}' | sort -u)
+  # The client and every library it pulls in (freeglut, GLU, SDL link GL
+  # functions too), resolved the way the loader will resolve them.
+  objs=("$need" $(LD_LIBRARY_PATH="$libdir" ldd "$need" 2>/dev/null | awk '$3 ~ /^\// {print $3}' | grep -v libsoftgl))
+  missing=$(for o in "${objs[@]}"; do nm -D --undefined-only "$o" 2>/dev/null; done | awk '$2 ~ /^gl[A-Z]/ {print $2}' | sed 's/@.*//' | sort -u | comm -23 - <(echo "$have"))
+  if [ -n "$missing" ]; then
+    echo "SKIP: libsoftgl.so does not define yet:" $missing
+    exit 77
+  fi
+fi
+
+command -v Xvfb >/dev/null || { echo "SKIP: no Xvfb"; exit 77; }
+# A free display number: no lock file and no socket.
+disp=""
+for n in $(seq 20 199); do
+  if [ ! -e /tmp/.X$n-lock ] && [ ! -e /tmp/.X11-unix/X$n ]; then disp=$n; break; fi
+done
+[ -n "$disp" ] || { echo "run_x.sh: no free display" >&2; exit 2; }
+xargs_glx=(-extension GLX)
+[ "$mode" = mesa ] && xargs_glx=(+extension GLX)
+work=$(mktemp -d)
+Xvfb ":$disp" -screen 0 "$size" -nolisten tcp -noreset "${xargs_glx[@]}" >"$work/xvfb.log" 2>&1 &
+xpid=$!
+cleanup() {
+  [ -n "${cpid:-}" ] && kill "$cpid" 2>/dev/null && wait "$cpid" 2>/dev/null
+  kill "$xpid" 2>/dev/null; wait "$xpid" 2>/dev/null
+  rm -rf "$work"
+}
+trap cleanup EXIT
+for i in $(seq 100); do [ -e /tmp/.X11-unix/X$disp ] && break; sleep 0.05; done
+export DISPLAY=":$disp"
+if [ "$mode" = softgl ]; then
+  export LD_LIBRARY_PATH="$libdir${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
+  # The check below must see softgl, not a GLVND vendor chosen by name.
+  unset __GLX_VENDOR_LIBRARY_NAME
+fi
+for e in "${envs[@]+"${envs[@]}"}"; do export "$e"; done
+
+check_maps() {
+  local maps="$work/maps"
+  cp "/proc/$1/maps" "$maps" 2>/dev/null || { echo "FAIL: client $1 gone before the maps check"; return 1; }
+  if ! grep -q 'libsoftgl\.so' "$maps"; then echo "FAIL: libsoftgl.so not mapped"; return 1; fi
+  if grep -E 'libGLX_mesa|libGLdispatch|libGL\.so\.1\.[0-9]|libOpenGL\.so\.0\.0|libglapi' "$maps" >/dev/null; then
+    echo "FAIL: Mesa's GL libraries are mapped too:"; grep -E 'libGLX_mesa|libGLdispatch|libGL\.so|libOpenGL|libglapi' "$maps" | awk '{print $6}' | sort -u
+    return 1
+  fi
+  echo "maps: $(grep -o '/[^ ]*libsoftgl\.so' "$maps" | sort -u) loaded, no Mesa GL"
+}
+
+status=0
+if [ $wait = 1 ]; then
+  if [ "$mode" = softgl ]; then
+    # The client exits by itself: LD_DEBUG=files names every library the
+    # loader initialises (by the path it opened, e.g. $libdir/libGL.so.1).
+    LD_DEBUG=files LD_DEBUG_OUTPUT="$work/ld" "$@" >"$work/out" 2>&1; rc=$?
+    cat "$work/out"
+    inits=$(cat "$work/ld".* 2>/dev/null | grep -oE 'calling init: [^ ]*' | awk '{print $3}' | grep -E 'lib(GL|GLX|OpenGL|OSMesa|softgl|GLdispatch|glapi)' | sort -u)
+    if [ -z "$inits" ]; then echo "FAIL: no GL library loaded"; status=1
+    elif echo "$inits" | grep -v "^$libdir/" | grep -q .; then
+      echo "FAIL: GL libraries from outside $libdir were loaded:"; echo "$inits" | grep -v "^$libdir/"; status=1
+    else echo "loaded:" $inits; fi
+  else
+    "$@" >"$work/out" 2>&1; rc=$?
+    cat "$work/out"
+  fi
+  [ $rc = 0 ] || { echo "FAIL: client exited with $rc"; status=1; }
+else
+  "$@" >"$work/out" 2>&1 &
+  cpid=$!
+  if [ -n "$shot" ]; then
+    # shellcheck disable=SC2086
+    "$shotbin" $shot || { echo "FAIL: screenshot expectations not met"; status=1; }
+  fi
+  if ! kill -0 "$cpid" 2>/dev/null; then
+    wait "$cpid"; echo "FAIL: client exited early with $?"; status=1; cpid=""
+  elif [ "$mode" = softgl ]; then
+    check_maps "$cpid" || status=1
+  fi
+  if [ -n "$cpid" ]; then kill -TERM "$cpid" 2>/dev/null; sleep 0.3; kill -KILL "$cpid" 2>/dev/null; wait "$cpid" 2>/dev/null; cpid=""; fi
+  cat "$work/out"
+fi
+if [ -n "$outre" ] && ! grep -Eq "$outre" "$work/out"; then
+  echo "FAIL: output does not match /$outre/"; status=1
+fi
+exit $status
