@@ -139,7 +139,8 @@ void sgl_geom_end(sgl_context *ctx)
         sgl_vertex *last = &v[1 + ((n - 1) & 1)];
         sgl_geom_line(ctx, last, &v[0], &v[0], false);
     } else if (as->mode == GL_POLYGON && n >= 3) {
-        const sgl_vertex *a = &v[1 + (n - 2) % 3], *b = &v[1 + (n - 1) % 3];
+        /* the pending triangle (0, n-2, n-1) closes the polygon */
+        const sgl_vertex *a = &v[1 + (n - 3) % 3], *b = &v[1 + (n - 2) % 3];
         emit_tri(ctx, &v[0], a, b, &v[0], n == 3 ? v[0].edge : false, a->edge, b->edge);
     }
     as->inside = false;

@@ -19,7 +19,7 @@ typedef struct line_ctx {
     sgl_frag_batch *b;
     sgl_rect bounds;
     const sgl_raster_prim *p;
-    float ax, ay, dx, dy, inv_len2;
+    float ax, ay, dx, dy;
     float va[SGL_INTERP_COUNT], vb[SGL_INTERP_COUNT];
     int count;
     int width;
@@ -47,9 +47,9 @@ static void emit(line_ctx *lc, int px, int py)
     } else {
         (*counter)++;
     }
-    /* Parameter of the pixel centre's projection onto the segment. */
-    float cx = (float)px + 0.5f, cy = (float)py + 0.5f;
-    float t = ((cx - lc->ax) * lc->dx + (cy - lc->ay) * lc->dy) * lc->inv_len2;
+    /* Parameter along the major axis (spec 3.4.1, eq. 3.4 evaluates t at
+     * the fragment centre; a line's attributes are constant across it). */
+    float t = lc->x_major ? ((float)px + 0.5f - lc->ax) / lc->dx : ((float)py + 0.5f - lc->ay) / lc->dy;
     t = sgl_clampf(t, 0.0f, 1.0f);
     const sgl_raster_prim *p = lc->p;
     float wa = p->v[0]->win[3], wb = p->v[1]->win[3];
@@ -105,7 +105,6 @@ void sgl_raster_line(sgl_context *ctx, const sgl_raster_prim *p, unsigned *stipp
     lc.dy = by - ay;
     float len2 = lc.dx * lc.dx + lc.dy * lc.dy;
     if (len2 == 0.0f) return;
-    lc.inv_len2 = 1.0f / len2;
     lc.count = sgl_interp_gather(ctx, a, 0, lc.va);
     sgl_interp_gather(ctx, bv, 0, lc.vb);
     lc.width = (int)floorf(ctx->raster.line_width + 0.5f);
@@ -164,7 +163,12 @@ void sgl_raster_line(sgl_context *ctx, const sgl_raster_prim *p, unsigned *stipp
             if (step > 0 ? (i > last || i > hi_vis) : (i < last || i < lo_vis)) break;
             float cu = (float)i + 0.5f;
             float v = va + (cu - ua) * slope;
-            float pv = floorf(v);
+            /* A crossing exactly on the corner between two diamonds belongs
+             * to neither open diamond, and the spec leaves the choice open.
+             * Measured on llvmpipe: x-major lines of positive slope take
+             * the pixel above, of negative slope the one below; y-major
+             * lines take the pixel to the left. */
+            float pv = (lc.x_major && slope > 0.0f) ? floorf(v) : ceilf(v) - 1.0f;
             if (i == (long)pb_u && pv == pb_v && b_in) continue; /* the segment ends inside: no exit */
             if (lc.x_major)
                 emit(&lc, (int)i, (int)pv);
