@@ -29,10 +29,14 @@ typedef struct line_ctx {
     unsigned local_counter;
 } line_ctx;
 
-static bool in_diamond(float x, float y, float px, float py)
+/* (du, dv): offset from a pixel centre on the sub-pixel grid. */
+static bool in_diamond(int64_t du, int64_t dv, int64_t half)
 {
-    return fabsf(x - (px + 0.5f)) + fabsf(y - (py + 0.5f)) < 0.5f;
+    return (du < 0 ? -du : du) + (dv < 0 ? -dv : dv) < half;
 }
+
+static inline int64_t floor_div(int64_t n, int64_t d) { return n >= 0 ? n / d : -((-n + d - 1) / d); }
+static inline int64_t ceil_div(int64_t n, int64_t d) { return n >= 0 ? (n + d - 1) / d : -((-n) / d); }
 
 static void emit(line_ctx *lc, int px, int py)
 {
@@ -87,6 +91,14 @@ static void emit(line_ctx *lc, int px, int py)
     }
 }
 
+static void emit_uv(line_ctx *lc, int64_t u, int64_t v)
+{
+    if (lc->x_major)
+        emit(lc, (int)u, (int)v);
+    else
+        emit(lc, (int)v, (int)u);
+}
+
 void sgl_raster_line(sgl_context *ctx, const sgl_raster_prim *p, unsigned *stipple_counter)
 {
     const sgl_vertex *a = p->v[0], *bv = p->v[1];
@@ -114,66 +126,96 @@ void sgl_raster_line(sgl_context *ctx, const sgl_raster_prim *p, unsigned *stipp
     lc.stipple_counter = stipple_counter;
     lc.local_counter = 0;
 
-    /* Work in (u, v) = (major, minor) coordinates. */
-    float ua = lc.x_major ? ax : ay, va = lc.x_major ? ay : ax;
-    float ub = lc.x_major ? bx : by, vb = lc.x_major ? by : bx;
-    float du = ub - ua, slope = (vb - va) / du;
+    /* Work in (u, v) = (major, minor) coordinates on the sub-pixel grid
+     * (S units per pixel); pixel i's centre line is u = i*S + S/2. */
+    const int64_t S = SGL_SUBPIXEL_ONE, H = SGL_SUBPIXEL_ONE / 2;
+    float fua = lc.x_major ? ax : ay, fva = lc.x_major ? ay : ax;
+    float fub = lc.x_major ? bx : by, fvb = lc.x_major ? by : bx;
+    if (fabsf(fua) > 1e8f || fabsf(fva) > 1e8f || fabsf(fub) > 1e8f || fabsf(fvb) > 1e8f) {
+        sgl_fragment_flush(ctx, lc.b);
+        return; /* beyond any window; clipping keeps real lines far inside this */
+    }
+    int64_t Ua = llrintf(fua * (float)S), Va = llrintf(fva * (float)S);
+    int64_t Ub = llrintf(fub * (float)S), Vb = llrintf(fvb * (float)S);
+    int64_t du = Ub - Ua, dv = Vb - Va;
+    if (du == 0) {
+        sgl_fragment_flush(ctx, lc.b);
+        return;
+    }
     int step = du > 0 ? 1 : -1;
 
-    float pa_u = floorf(ua), pa_v = floorf(va), pb_u = floorf(ub), pb_v = floorf(vb);
-    bool a_in = in_diamond(ua, va, pa_u, pa_v);
-    bool b_in = in_diamond(ub, vb, pb_u, pb_v);
+    int64_t pa_u = floor_div(Ua, S), pa_v = floor_div(Va, S), pb_u = floor_div(Ub, S), pb_v = floor_div(Vb, S);
+    bool a_in = in_diamond(Ua - (pa_u * S + H), Va - (pa_v * S + H), H);
+    bool b_in = in_diamond(Ub - (pb_u * S + H), Vb - (pb_v * S + H), H);
     if (a_in && b_in && pa_u == pb_u && pa_v == pb_v) {
         sgl_fragment_flush(ctx, lc.b);
         return; /* the segment never leaves the diamond it starts in */
     }
 
-    /* Columns whose centre line u = i + 0.5 is crossed, in travel order:
-     * centres in [ua, ub) for step > 0, (ub, ua] for step < 0. */
-    long first, last;
-    if (step > 0) {
-        first = (long)ceilf(ua - 0.5f);
-        last = (long)ceilf(ub - 0.5f) - 1;
-    } else {
-        first = (long)floorf(ua - 0.5f);
-        last = (long)floorf(ub - 0.5f) + 1;
-    }
-    /* Bound the walk to the visible region (plus the width) so huge
-     * coordinates cost nothing. */
-    long lo_vis = (lc.x_major ? lc.bounds.x0 : lc.bounds.y0) - 1;
-    long hi_vis = (lc.x_major ? lc.bounds.x1 : lc.bounds.y1) + 1;
-
     /* A start point inside a diamond whose centre lies behind it. */
     if (a_in) {
-        float cu = pa_u + 0.5f;
-        bool behind = step > 0 ? cu < ua : cu > ua;
-        if (behind) {
-            if (lc.x_major)
-                emit(&lc, (int)pa_u, (int)pa_v);
-            else
-                emit(&lc, (int)pa_v, (int)pa_u);
-        }
+        int64_t cu = pa_u * S + H;
+        if (step > 0 ? cu < Ua : cu > Ua) emit_uv(&lc, pa_u, pa_v);
     }
-    long count = step > 0 ? last - first + 1 : first - last + 1;
-    if (count > 0) {
-        long i = first;
-        if (step > 0 && i < lo_vis) i = lo_vis;
-        if (step < 0 && i > hi_vis) i = hi_vis;
-        for (;; i += step) {
-            if (step > 0 ? (i > last || i > hi_vis) : (i < last || i < lo_vis)) break;
-            float cu = (float)i + 0.5f;
-            float v = va + (cu - ua) * slope;
-            /* A crossing exactly on the corner between two diamonds belongs
-             * to neither open diamond, and the spec leaves the choice open.
-             * Measured on llvmpipe: x-major lines of positive slope take
-             * the pixel above, of negative slope the one below; y-major
-             * lines take the pixel to the left. */
-            float pv = (lc.x_major && slope > 0.0f) ? floorf(v) : ceilf(v) - 1.0f;
-            if (i == (long)pb_u && pv == pb_v && b_in) continue; /* the segment ends inside: no exit */
-            if (lc.x_major)
-                emit(&lc, (int)i, (int)pv);
-            else
-                emit(&lc, (int)pv, (int)i);
+
+    /* Columns whose centre line is crossed, in travel order: centres in
+     * [Ua, Ub) going right, (Ub, Ua] going left. */
+    int64_t first, last;
+    if (step > 0) {
+        first = ceil_div(Ua - H, S);
+        last = ceil_div(Ub - H, S) - 1;
+    } else {
+        first = floor_div(Ua - H, S);
+        last = floor_div(Ub - H, S) + 1;
+    }
+    /* Only the visible columns are walked, so huge lines cost nothing. */
+    int64_t vis_lo = (lc.x_major ? lc.bounds.x0 : lc.bounds.y0) - 1;
+    int64_t vis_hi = (lc.x_major ? lc.bounds.x1 : lc.bounds.y1);
+    if (step > 0) {
+        first = SGL_MAX(first, vis_lo);
+        last = SGL_MIN(last, vis_hi);
+    } else {
+        first = SGL_MIN(first, vis_hi);
+        last = SGL_MAX(last, vis_lo);
+    }
+    if (step > 0 ? first > last : first < last) {
+        sgl_fragment_flush(ctx, lc.b);
+        return;
+    }
+
+    /* Bresenham's decision variable, generalised to sub-pixel end points
+     * (course notes, "Drawing a line"): the crossing of column i is
+     * v = num / (S * den); q is its pixel row and r the remainder, and each
+     * column step adds the constant inc to r — when r leaves [0, S*den) the
+     * row moves by one, exactly the course's d_i >= 0 test. */
+    int64_t den = du, num = Va * du + ((first * S + H) - Ua) * dv, inc = (int64_t)step * S * dv;
+    if (den < 0) {
+        den = -den;
+        num = -num;
+        inc = -inc;
+    }
+    const int64_t M = S * den;
+    int64_t q = floor_div(num, M), r = num - q * M;
+    /* A crossing exactly on the corner between two diamonds belongs to
+     * neither open diamond, and the spec leaves the choice open. As in the
+     * course's algorithm (d_i >= 0 steps towards the line's direction) and
+     * as measured on llvmpipe, an x-major line takes the pixel on the side
+     * it is heading to (above for a rising line, below for a falling one);
+     * a y-major line takes the pixel to its left. */
+    bool tie_low = !(lc.x_major && (dv > 0) == (du > 0));
+    for (int64_t i = first;; i += step) {
+        int64_t pv = (r == 0 && tie_low) ? q - 1 : q;
+        if (!(i == pb_u && pv == pb_v && b_in)) /* the segment ends inside: no exit */
+            emit_uv(&lc, i, pv);
+        if (i == last) break;
+        r += inc;
+        while (r >= M) {
+            r -= M;
+            q++;
+        }
+        while (r < 0) {
+            r += M;
+            q--;
         }
     }
     sgl_fragment_flush(ctx, lc.b);
