@@ -360,6 +360,7 @@ typedef struct {
     tedge *e;
     int ne, cape;
     int failed;
+    double snap_eps;   /* crossings this close to a vertex reuse it */
 } graph;
 
 static double orient(const tvert *a, const tvert *b, const tvert *c)
@@ -468,11 +469,13 @@ static int make_planar(graph *g)
                     P.xyz[k] = 0.5 * ((A->xyz[k] + s * (B->xyz[k] - A->xyz[k])) +
                                       (C->xyz[k] + u * (D->xyz[k] - C->xyz[k])));
                 P.contour = -1;
+                /* Several edges crossing at one point give crossings that
+                 * differ in the last bits; reuse a vertex that close instead
+                 * of creating slivers. */
                 int snap = -1;
-                const int ends[4] = { a, b, c, d };
-                for (int k = 0; k < 4; k++)
-                    if (same_pos(&P, &g->v[ends[k]]))
-                        snap = ends[k];
+                for (int k = 0; k < g->nv && snap < 0; k++)
+                    if (fabs(g->v[k].x - P.x) <= g->snap_eps && fabs(g->v[k].y - P.y) <= g->snap_eps)
+                        snap = k;
                 int pi;
                 if (snap >= 0) {
                     pi = snap;
@@ -518,6 +521,8 @@ static void merge_edges(graph *g)
             g->e[i].b = x;
             g->e[i].w = -g->e[i].w;
         }
+    if (g->ne == 0)
+        return;
     qsort(g->e, (size_t)g->ne, sizeof *g->e, cmp_edge);
     int n = 0;
     for (int i = 0; i < g->ne; i++) {
@@ -1072,6 +1077,15 @@ static void tessellate(GLUtesselator *t)
         int s = t->cstart[c], e = c + 1 < t->ncontours ? t->cstart[c + 1] : t->nv;
         for (int i = s; i < e; i++)
             g_add_edge(&g, map[i], map[i + 1 < e ? i + 1 : s], 1);
+    }
+    {
+        double lo[2] = { INFINITY, INFINITY }, hi[2] = { -INFINITY, -INFINITY };
+        for (int i = 0; i < g.nv; i++) {
+            lo[0] = fmin(lo[0], g.v[i].x); hi[0] = fmax(hi[0], g.v[i].x);
+            lo[1] = fmin(lo[1], g.v[i].y); hi[1] = fmax(hi[1], g.v[i].y);
+        }
+        double ext = fmax(hi[0] - lo[0], hi[1] - lo[1]);
+        g.snap_eps = isfinite(ext) ? ext * 1e-11 : 0.0;
     }
     if (g.failed || !make_planar(&g))
         goto out;
