@@ -8,13 +8,15 @@
 #define SGL_GL_VENDOR_STRING "softgl"
 #define SGL_GL_RENDERER_STRING "softgl (software rasterizer)"
 
-/* "<major>.<minor> <vendor-specific>" (spec 6.1.11). The lead decides when
- * the whole of a GL version is in place; until GL 2.1 is complete this
- * stays below it. GL 2.0 is not reported, so GL_SHADING_LANGUAGE_VERSION is
- * not a valid glGetString name (it is GL 2.0 state). */
-#define SGL_GL_VERSION_STRING "1.5 softgl 0.1"
+/* "<major>.<minor> <vendor-specific>" (spec 6.1.11). Texturing, display
+ * lists and feedback/selection are not implemented yet, so even 1.1 is not
+ * complete; 1.1 is the lowest number a GL string can carry, and the
+ * vendor part says what is missing. Raise it as versions are completed.
+ * GL 2.0 is not reported, so GL_SHADING_LANGUAGE_VERSION is not a valid
+ * glGetString name (it is GL 2.0 state). */
+#define SGL_GL_VERSION_STRING "1.1 softgl 0.1 (no texturing, display lists or feedback yet)"
 #define SGL_GL_VERSION_MAJOR 1
-#define SGL_GL_VERSION_MINOR 5
+#define SGL_GL_VERSION_MINOR 1
 
 /* The one extension table: X(name) for every extension softgl implements
  * completely. Keep it honest: add a line only when every entry point and

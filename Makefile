@@ -1,0 +1,24 @@
+# Thin wrapper over CMake: the two commands of the README.
+BUILD ?= build
+JOBS ?= 2
+
+.PHONY: course test build clean
+
+build:
+	tools/setup-deps.sh build
+	cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo
+	cmake --build $(BUILD) -j $(JOBS)
+
+# The main job: render the course's Part I examples to out/.
+course: build
+	$(BUILD)/bin/softgl_course out
+
+# Every test: unit, reference-vs-Mesa, client and sanitizer tests.
+test:
+	tools/setup-deps.sh test
+	cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSOFTGL_WERROR=ON
+	cmake --build $(BUILD) -j $(JOBS)
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+clean:
+	rm -rf $(BUILD) out
