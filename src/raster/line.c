@@ -10,6 +10,7 @@
  * the segments of a strip share no pixel ("last-pixel omission").
  * raster/bresenham.c has the integer algorithm of the course for integer
  * end points; the walk here reduces to it for those. */
+#include "api/impl_limits.h"
 #include "raster/interp.h"
 
 #include <math.h>
@@ -119,7 +120,10 @@ void sgl_raster_line(sgl_context *ctx, const sgl_raster_prim *p, unsigned *stipp
     if (len2 == 0.0f) return;
     lc.count = sgl_interp_gather(ctx, a, 0, lc.va);
     sgl_interp_gather(ctx, bv, 0, lc.vb);
-    lc.width = (int)floorf(ctx->raster.line_width + 0.5f);
+    /* The width is rounded to an integer (spec 3.4.2.1) within the range
+     * glGet(GL_ALIASED_LINE_WIDTH_RANGE) reports. */
+    float width = sgl_clampf(ctx->raster.line_width, SGL_LINE_WIDTH_MIN, SGL_LINE_WIDTH_MAX);
+    lc.width = (int)floorf(width + 0.5f);
     if (lc.width < 1) lc.width = 1;
     lc.x_major = fabsf(lc.dx) >= fabsf(lc.dy);
     lc.stipple = ctx->raster.line_stipple;

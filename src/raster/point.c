@@ -2,6 +2,7 @@
  * rounded to an integer (at least 1), centred on the pixel centre nearest
  * the point for odd w and on the nearest pixel corner for even w; every
  * pixel whose centre lies in the square is produced. */
+#include "api/impl_limits.h"
 #include "raster/interp.h"
 
 #include <math.h>
@@ -11,10 +12,10 @@ void sgl_raster_point(sgl_context *ctx, const sgl_raster_prim *p)
     const sgl_vertex *v = p->v[0];
     float x = v->win[0], y = v->win[1];
     if (!isfinite(x) || !isfinite(y)) return;
-    float size = v->point_size;
+    /* Rounded to an integer within GL_ALIASED_POINT_SIZE_RANGE (spec 3.3). */
+    float size = sgl_clampf(v->point_size, SGL_POINT_SIZE_MIN, SGL_POINT_SIZE_MAX);
     int w = (int)floorf(size + 0.5f);
     if (w < 1) w = 1;
-    if (w > 2048) w = 2048;
     long x0, y0;
     if (w & 1) {
         x0 = (long)floorf(x) - (w - 1) / 2;
