@@ -154,7 +154,9 @@ static void face_setup(const sgl_lighting_state *L, int face, const float color[
     }
 }
 
-/* (n (.) h)^s with the spec's clamp; powf(0, 0) = 1 as x^0 = 1. */
+/* (n (.) h)^s with the spec's clamp n (.) h = max(n . h, 0); 0^0 = 1, so
+ * with shininess 0 every vertex the light reaches (f_i = 1) gets the full
+ * specular term, as Mesa does too. */
 static inline float spec_power(float nh, float s)
 {
     if (nh <= 0.0f) return s == 0.0f ? 1.0f : 0.0f;
