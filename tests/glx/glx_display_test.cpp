@@ -400,7 +400,7 @@ TEST_F(GlxTest, SwapControl)
     ASSERT_TRUE(glXMakeCurrent(dpy, win, ctx));
     unsigned v = 99;
     glXQueryDrawable(dpy, win, GLX_SWAP_INTERVAL_EXT, &v);
-    EXPECT_EQ(v, 1u);  // GLX_EXT_swap_control default
+    EXPECT_EQ(v, 0u);  // unthrottled by default: there is no retrace to wait for
     auto ext = reinterpret_cast<PFNGLXSWAPINTERVALEXTPROC>(
         glXGetProcAddressARB(reinterpret_cast<const GLubyte *>("glXSwapIntervalEXT")));
     ext(dpy, win, 0);

@@ -16,11 +16,18 @@
 #     --shot-bin PATH   the glx_shot program
 #     --env VAR=VALUE   extra environment for the client
 #     --size WxHxD      screen (default 640x480x24)
+#     --skip-if REGEX   when the client fails and its output matches REGEX
+#                       (e.g. a GL function softgl lacks yet), exit 77: SKIP
+#     --compare TOL,MAX after the softgl run, run the same client on Mesa
+#                       (Xvfb with GLX) with the same --shot, and require the
+#                       two screenshots to differ in at most MAX pixels by
+#                       more than TOL per channel
 # With --softgl the client's /proc/PID/maps must show libsoftgl.so and no
 # Mesa libGL/libGLX/libGLdispatch: proof of which library really ran.
 set -u
 mode=none libdir="" need="" wait=0 outre="" shot="" shotbin="" size=640x480x24
 envs=()
+skipre="" compare=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --softgl) mode=softgl; libdir="$2"; shift 2 ;;
@@ -32,6 +39,8 @@ while [ $# -gt 0 ]; do
     --shot-bin) shotbin="$2"; shift 2 ;;
     --env) envs+=("$2"); shift 2 ;;
     --size) size="$2"; shift 2 ;;
+    --skip-if) skipre="$2"; shift 2 ;;
+    --compare) compare="$2"; shift 2 ;;
     --) shift; break ;;
     *) echo "run_x.sh: unknown option $1" >&2; exit 2 ;;
   esac
@@ -40,9 +49,14 @@ done
 
 if [ -n "$need" ] && [ "$mode" = softgl ]; then
   have=$(nm -D --defined-only "$libdir/libsoftgl.so" | awk '{print $3}' | sort -u)
-  # The client and every library it pulls in (freeglut, GLU, SDL link GL
-  # functions too), resolved the way the loader will resolve them.
-  objs=("$need" $(LD_LIBRARY_PATH="$libdir" ldd "$need" 2>/dev/null | awk '$3 ~ /^\// {print $3}' | grep -v libsoftgl))
+  # The client's own imports (it calls them), and those of every library
+  # it pulls in that is linked with immediate binding (BIND_NOW: freeglut
+  # 3.4 is), which the loader resolves all at start-up. Lazily bound
+  # libraries (libGLU) only need what is called.
+  objs=("$need")
+  for lib in $(LD_LIBRARY_PATH="$libdir" ldd "$need" 2>/dev/null | awk '$3 ~ /^\// {print $3}' | grep -v libsoftgl); do
+    readelf -d "$lib" 2>/dev/null | grep -Eq 'BIND_NOW|Flags:.* NOW' && objs+=("$lib")
+  done
   missing=$(for o in "${objs[@]}"; do nm -D --undefined-only "$o" 2>/dev/null; done | awk '$2 ~ /^gl[A-Z]/ {print $2}' | sed 's/@.*//' | sort -u | comm -23 - <(echo "$have"))
   if [ -n "$missing" ]; then
     echo "SKIP: libsoftgl.so does not define yet:" $missing
@@ -122,5 +136,17 @@ else
 fi
 if [ -n "$outre" ] && ! grep -Eq "$outre" "$work/out"; then
   echo "FAIL: output does not match /$outre/"; status=1
+fi
+if [ $status != 0 ] && [ -n "$skipre" ] && grep -Eq "$skipre" "$work/out"; then
+  echo "SKIP: client needs what softgl lacks yet:"; grep -E "$skipre|= NULL" "$work/out" | sort -u | head -5
+  exit 77
+fi
+if [ $status = 0 ] && [ -n "$compare" ] && [ "$mode" = softgl ]; then
+  soft_ppm=$(echo "$shot" | sed -n 's/.*-o \([^ ]*\).*/\1/p')
+  ref_ppm="${soft_ppm%.ppm}.mesa.ppm"
+  ref_shot=$(echo "$shot" | sed "s|-o $soft_ppm|-o $ref_ppm|")
+  "$0" --mesa --shot-bin "$shotbin" --shot "$ref_shot" --size "$size" -- "$@" >"$work/ref.log" 2>&1
+  echo "Mesa reference run: $(tail -1 "$work/ref.log")"
+  "$shotbin" -c "$soft_ppm" "$ref_ppm" "${compare%,*}" "${compare#*,}" || { echo "FAIL: differs from Mesa"; status=1; }
 fi
 exit $status

@@ -65,8 +65,14 @@ sgl_glx_drawable *sgl_glx_drawable_create(sgl_glx_display *d, XID xid, Drawable 
     dr->kind = kind;
     dr->config = c;
     dr->refcount = 1;
-    /* GLX_EXT_swap_control: "the default swap interval is 1". */
-    dr->swap_interval = 1;
+    /* No display refresh exists to synchronise with (a virtual X server, a
+     * software renderer): swaps are unthrottled by default, as Mesa's
+     * software GLX on Xvfb is; clients asking for an interval get swaps
+     * spaced that many 60 Hz periods apart (glx_swap.c).
+     * SOFTGL_SWAP_INTERVAL sets another default. */
+    const char *env = getenv("SOFTGL_SWAP_INTERVAL");
+    dr->swap_interval = env ? atoi(env) : 0;
+    if (dr->swap_interval < 0) dr->swap_interval = 0;
     sgl_framebuffer *fb = &dr->fb;
     fb->double_buffered = c->double_buffer;
     fb->draw_index = fb->read_index = c->double_buffer ? SGL_FB_BACK : SGL_FB_FRONT;

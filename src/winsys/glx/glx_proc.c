@@ -7,10 +7,23 @@
 #include "winsys/glx/glx_internal.h"
 #include "api/proc_table.h"
 
+#include <stdio.h>
+#include <stdlib.h>
+
 SGL_EXPORT __GLXextFuncPtr glXGetProcAddressARB(const GLubyte *procName)
 {
     if (!procName) return NULL;
-    return (__GLXextFuncPtr)sgl_proc_lookup((const char *)procName);
+    void *p = sgl_proc_lookup((const char *)procName);
+    /* SOFTGL_TRACE_GETPROC=1 lists every name a client asks for (and
+     * whether softgl has it): how docs/GLX.md's per-toolkit lists were
+     * made. */
+    static int trace = -1;
+    if (trace < 0) {
+        const char *e = getenv("SOFTGL_TRACE_GETPROC");
+        trace = e && *e && *e != '0';
+    }
+    if (trace) fprintf(stderr, "softgl: glXGetProcAddress(%s) = %s\n", (const char *)procName, p ? "found" : "NULL");
+    return (__GLXextFuncPtr)p;
 }
 
 SGL_EXPORT __GLXextFuncPtr glXGetProcAddress(const GLubyte *procName)
