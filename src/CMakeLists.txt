@@ -15,7 +15,8 @@ set(SOFTGL_INTERNAL_INCLUDE ${CMAKE_CURRENT_SOURCE_DIR} CACHE INTERNAL "internal
 add_library(softgl_objects OBJECT ${SOFTGL_SOURCES})
 set_target_properties(softgl_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(softgl_objects PUBLIC ${CMAKE_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_options(softgl_objects PRIVATE -fvisibility=hidden -fno-math-errno)
+# -O3: the per-pixel loops are written to be vectorised.
+target_compile_options(softgl_objects PRIVATE -fvisibility=hidden -fno-math-errno -O3)
 
 set(SOFTGL_LINK_LIBS m ${X11_LIBRARIES} ${X11_Xext_LIB} pthread)
 add_library(softgl SHARED $<TARGET_OBJECTS:softgl_objects>)

@@ -20,10 +20,11 @@
 
 static inline float sgl_clampf(float x, float lo, float hi)
 {
-    /* NaN compares false both ways and falls to lo: a NaN colour or depth
-     * never escapes into a buffer. */
-    if (x > lo) return x < hi ? x : hi;
-    return lo;
+    /* NaN compares false and falls to lo: a NaN colour or depth never
+     * escapes into a buffer. Two selects (maxss/minss), no branches, so
+     * per-pixel loops vectorise. */
+    x = x > lo ? x : lo;
+    return x < hi ? x : hi;
 }
 
 #endif

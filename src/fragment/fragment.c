@@ -173,6 +173,57 @@ static void write_color(sgl_context *ctx, const sgl_colorbuf *cb, int x, int y, 
     sgl_colorbuf_write(cb, x, y, c, fs->color_mask);
 }
 
+/* Byte positions of R, G, B, A in a 4-byte pixel, or NULL if the format
+ * is not one of those. */
+static const int *rgba8_order(sgl_pixel_format f)
+{
+    static const int rgba[4] = {0, 1, 2, 3}, bgra[4] = {2, 1, 0, 3}, argb[4] = {1, 2, 3, 0};
+    switch (f) {
+    case SGL_FMT_RGBA8: return rgba;
+    case SGL_FMT_BGRA8: return bgra;
+    case SGL_FMT_ARGB8: return argb;
+    default: return NULL;
+    }
+}
+
+/* The common state — no fog, colour sum, alpha, stencil, blend or logic op,
+ * every channel written, one 8-bit RGBA-like buffer — in one tight loop.
+ * It computes exactly what the general path computes. Returns false when
+ * the state is not that. */
+static bool flush_simple(sgl_context *ctx, sgl_frag_batch *b, int n, const sgl_frag_needs *needs)
+{
+    sgl_framebuffer *fb = ctx->draw_fb;
+    const sgl_fragment_state *fs = &ctx->fragment;
+    if (needs->spec || needs->fog || fs->alpha_test || (fs->stencil_test && fb->stencil) || fs->blend ||
+        fs->color_logic_op || !fs->color_mask[0] || !fs->color_mask[1] || !fs->color_mask[2] ||
+        !fs->color_mask[3] || fb->draw_both || fb->draw_index < 0)
+        return false;
+    const sgl_colorbuf *cb = &fb->color[fb->draw_index];
+    const int *ord = rgba8_order(cb->format);
+    if (!ord) return false;
+    const bool depth_test = fs->depth_test && fb->depth;
+    const bool depth_write = depth_test && fs->depth_mask;
+    const GLenum func = fs->depth_func;
+    const int bits = fb->depth_bits;
+    const int r = ord[0], g = ord[1], bl = ord[2], a = ord[3];
+    for (int i = 0; i < n; i++) {
+        int x = b->x[i], y = b->y[i];
+        if (depth_test) {
+            uint32_t *dp = &fb->depth[(size_t)y * (size_t)fb->width + (size_t)x];
+            uint32_t z = sgl_depth_from_float(b->z[i], bits);
+            if (!compare(func, z, *dp)) continue;
+            if (depth_write) *dp = z;
+        }
+        uint8_t *p = sgl_colorbuf_pixel(cb, x, y);
+        const float *c = b->color[i];
+        p[r] = (uint8_t)(sgl_clampf(c[0], 0.0f, 1.0f) * 255.0f + 0.5f);
+        p[g] = (uint8_t)(sgl_clampf(c[1], 0.0f, 1.0f) * 255.0f + 0.5f);
+        p[bl] = (uint8_t)(sgl_clampf(c[2], 0.0f, 1.0f) * 255.0f + 0.5f);
+        p[a] = (uint8_t)(sgl_clampf(c[3], 0.0f, 1.0f) * 255.0f + 0.5f);
+    }
+    return true;
+}
+
 void sgl_fragment_flush(sgl_context *ctx, sgl_frag_batch *b)
 {
     sgl_framebuffer *fb = ctx->draw_fb;
@@ -181,6 +232,7 @@ void sgl_fragment_flush(sgl_context *ctx, sgl_frag_batch *b)
     if (!fb || n == 0) return;
     const sgl_fragment_state *fs = &ctx->fragment;
     const sgl_frag_needs needs = sgl_fragment_needs(ctx);
+    if (flush_simple(ctx, b, n, &needs)) return;
     const bool depth_test = fs->depth_test && fb->depth;
     const bool stencil_test = fs->stencil_test && fb->stencil;
     const int face = b->front_facing ? 0 : 1;

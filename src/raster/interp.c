@@ -35,3 +35,68 @@ void sgl_interp_fragment(const sgl_interp *ip, float x, float y, sgl_frag_batch 
     }
     if (ip->count > SGL_INTERP_FOG) b->fog[i] = vals[SGL_INTERP_FOG];
 }
+
+void sgl_interp_span(const sgl_interp *ip, int x0, int y, int n, sgl_frag_batch *b)
+{
+    const float fx = (float)x0 + 0.5f, fy = (float)y + 0.5f;
+    const int base = b->n;
+    float z = ip->z0 + ip->dzdx * fx + ip->dzdy * fy;
+    for (int i = 0; i < n; i++) {
+        b->x[base + i] = x0 + i;
+        b->y[base + i] = y;
+        /* Evaluated directly (not accumulated) so every pixel gets the same
+         * value sgl_interp_fragment would give it. */
+        float zi = ip->z0 + ip->dzdx * (fx + (float)i) + ip->dzdy * fy;
+        b->z[base + i] = sgl_clampf(zi, 0.0f, 1.0f);
+    }
+    (void)z;
+    if (ip->flat) {
+        for (int i = 0; i < n; i++) {
+            memcpy(b->color[base + i], ip->flat_color, sizeof(ip->flat_color));
+            memcpy(b->spec[base + i], ip->flat_spec, sizeof(ip->flat_spec));
+        }
+        if (ip->count > SGL_INTERP_FOG) {
+            /* fog is never flat: evaluate it below with the general path */
+        } else {
+            b->n = base + n;
+            return;
+        }
+    }
+    float row[SGL_INTERP_COUNT];
+    for (int k = 0; k < ip->count; k++) row[k] = ip->a0[k] + ip->dady[k] * fy;
+    float wrow = ip->w0 + ip->dwdy * fy;
+    if (!ip->perspective && !ip->flat && ip->count == 4) {
+        /* The common case, colour only and affine: four planes. */
+        const float r0 = row[0], g0 = row[1], b0 = row[2], a0 = row[3];
+        const float dr = ip->dadx[0], dg = ip->dadx[1], db = ip->dadx[2], da = ip->dadx[3];
+        for (int i = 0; i < n; i++) {
+            float x = fx + (float)i;
+            float *c = b->color[base + i];
+            c[0] = sgl_clampf(r0 + dr * x, 0.0f, 1.0f);
+            c[1] = sgl_clampf(g0 + dg * x, 0.0f, 1.0f);
+            c[2] = sgl_clampf(b0 + db * x, 0.0f, 1.0f);
+            c[3] = sgl_clampf(a0 + da * x, 0.0f, 1.0f);
+        }
+        b->n = base + n;
+        return;
+    }
+    for (int i = 0; i < n; i++) {
+        float x = fx + (float)i;
+        float vals[SGL_INTERP_COUNT] = {0};
+        if (ip->perspective) {
+            float w = wrow + ip->dwdx * x;
+            float inv = w != 0.0f ? 1.0f / w : 0.0f;
+            for (int k = 0; k < ip->count; k++) vals[k] = (row[k] + ip->dadx[k] * x) * inv;
+        } else {
+            for (int k = 0; k < ip->count; k++) vals[k] = row[k] + ip->dadx[k] * x;
+        }
+        int j = base + i;
+        if (!ip->flat) {
+            for (int k = 0; k < 4; k++) b->color[j][k] = sgl_clampf(vals[SGL_INTERP_COLOR + k], 0.0f, 1.0f);
+            if (ip->count > SGL_INTERP_SPEC)
+                for (int k = 0; k < 4; k++) b->spec[j][k] = sgl_clampf(vals[SGL_INTERP_SPEC + k], 0.0f, 1.0f);
+        }
+        if (ip->count > SGL_INTERP_FOG) b->fog[j] = vals[SGL_INTERP_FOG];
+    }
+    b->n = base + n;
+}

@@ -26,6 +26,10 @@ typedef struct sgl_interp {
 /* Fill the per-vertex values of vertex v into vals[] (the slots above). */
 SGL_HIDDEN int sgl_interp_gather(const sgl_context *ctx, const sgl_vertex *v, int color_index,
                                  float vals[SGL_INTERP_COUNT]);
+/* Evaluate n fragments of row y starting at pixel x0 (centres x0+0.5 ...,
+ * y+0.5) into the batch from index b->n on, stepping the planes
+ * incrementally. The batch must have room for n fragments. */
+SGL_HIDDEN void sgl_interp_span(const sgl_interp *ip, int x0, int y, int n, sgl_frag_batch *b);
 /* Evaluate at window position (x,y) into fragment i of batch b. */
 SGL_HIDDEN void sgl_interp_fragment(const sgl_interp *ip, float x, float y, sgl_frag_batch *b, int i);
 

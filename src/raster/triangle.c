@@ -164,12 +164,11 @@ void sgl_raster_triangle(sgl_context *ctx, const sgl_raster_prim *p)
     for (int64_t py = row0; py <= row1; py++) {
         int64_t lo = col0, hi = col1;
         for (int i = 0; i < 3 && lo <= hi; i++) edge_row_span(&e[i], py, &lo, &hi);
-        float fy = (float)py + 0.5f;
-        for (int64_t px = lo; px <= hi; px++) {
-            int i = b->n++;
-            b->x[i] = (int)px;
-            b->y[i] = (int)py;
-            sgl_interp_fragment(&ip, (float)px + 0.5f, fy, b, i);
+        for (int64_t px = lo; px <= hi;) {
+            int room = SGL_FRAG_MAX - b->n;
+            int n = (int)SGL_MIN((int64_t)room, hi - px + 1);
+            sgl_interp_span(&ip, (int)px, (int)py, n, b);
+            px += n;
             if (b->n == SGL_FRAG_MAX) sgl_fragment_flush(ctx, b);
         }
     }
