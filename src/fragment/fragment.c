@@ -8,6 +8,7 @@
 #include "geom/light.h"
 
 #include <math.h>
+#include <string.h>
 
 sgl_frag_needs sgl_fragment_needs(const sgl_context *ctx)
 {
@@ -183,6 +184,51 @@ static const int *rgba8_order(sgl_pixel_format f)
     case SGL_FMT_BGRA8: return bgra;
     case SGL_FMT_ARGB8: return argb;
     default: return NULL;
+    }
+}
+
+bool sgl_fragment_span_ok(const sgl_context *ctx)
+{
+    const sgl_framebuffer *fb = ctx->draw_fb;
+    const sgl_fragment_state *fs = &ctx->fragment;
+    sgl_frag_needs needs = sgl_fragment_needs(ctx);
+    if (!fb || needs.spec || needs.fog || fs->alpha_test || (fs->stencil_test && fb->stencil) || fs->blend ||
+        fs->color_logic_op || !fs->color_mask[0] || !fs->color_mask[1] || !fs->color_mask[2] ||
+        !fs->color_mask[3] || fb->draw_both || fb->draw_index < 0)
+        return false;
+    return rgba8_order(fb->color[fb->draw_index].format) != NULL;
+}
+
+static inline uint32_t to_byte(float c) { return (uint32_t)(c * 255.0f + 0.5f); }
+
+void sgl_fragment_write_span(sgl_context *ctx, const sgl_span *s)
+{
+    sgl_framebuffer *fb = ctx->draw_fb;
+    const sgl_fragment_state *fs = &ctx->fragment;
+    const sgl_colorbuf *cb = &fb->color[fb->draw_index];
+    const int *ord = rgba8_order(cb->format);
+    const int n = s->n;
+    /* Pack each pixel into one little-endian word in the buffer's byte order. */
+    const unsigned sr = 8u * (unsigned)ord[0], sg = 8u * (unsigned)ord[1], sb = 8u * (unsigned)ord[2],
+                   sa = 8u * (unsigned)ord[3];
+    uint32_t px[SGL_FRAG_MAX];
+    for (int i = 0; i < n; i++)
+        px[i] = (to_byte(s->r[i]) << sr) | (to_byte(s->g[i]) << sg) | (to_byte(s->b[i]) << sb) |
+                (to_byte(s->a[i]) << sa);
+    uint8_t *row = sgl_colorbuf_pixel(cb, s->x, s->y);
+    if (!(fs->depth_test && fb->depth)) {
+        memcpy(row, px, (size_t)n * 4);
+        return;
+    }
+    uint32_t *zrow = fb->depth + (size_t)s->y * (size_t)fb->width + (size_t)s->x;
+    const GLenum func = fs->depth_func;
+    const bool write = fs->depth_mask;
+    const int bits = fb->depth_bits;
+    for (int i = 0; i < n; i++) {
+        uint32_t z = sgl_depth_from_float(s->z[i], bits);
+        if (!compare(func, z, zrow[i])) continue;
+        if (write) zrow[i] = z;
+        memcpy(row + (size_t)i * 4, &px[i], 4);
     }
 }
 

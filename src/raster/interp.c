@@ -100,3 +100,40 @@ void sgl_interp_span(const sgl_interp *ip, int x0, int y, int n, sgl_frag_batch 
     }
     b->n = base + n;
 }
+
+void sgl_interp_span_rgba(const sgl_interp *ip, int x0, int y, int n, sgl_span *s)
+{
+    const float fx = (float)x0 + 0.5f, fy = (float)y + 0.5f;
+    s->x = x0;
+    s->y = y;
+    s->n = n;
+    const float zr = ip->dzdy * fy + ip->z0;
+    for (int i = 0; i < n; i++) s->z[i] = sgl_clampf(zr + ip->dzdx * (fx + (float)i), 0.0f, 1.0f);
+    float *ch[4] = {s->r, s->g, s->b, s->a};
+    if (ip->flat) {
+        for (int k = 0; k < 4; k++)
+            for (int i = 0; i < n; i++) ch[k][i] = ip->flat_color[k];
+        return;
+    }
+    if (ip->perspective) {
+        float inv[SGL_FRAG_MAX];
+        const float wr = ip->w0 + ip->dwdy * fy;
+        for (int i = 0; i < n; i++) {
+            float w = wr + ip->dwdx * (fx + (float)i);
+            inv[i] = w != 0.0f ? 1.0f / w : 0.0f;
+        }
+        for (int k = 0; k < 4; k++) {
+            const float row = ip->a0[SGL_INTERP_COLOR + k] + ip->dady[SGL_INTERP_COLOR + k] * fy;
+            const float d = ip->dadx[SGL_INTERP_COLOR + k];
+            float *c = ch[k];
+            for (int i = 0; i < n; i++) c[i] = sgl_clampf((row + d * (fx + (float)i)) * inv[i], 0.0f, 1.0f);
+        }
+        return;
+    }
+    for (int k = 0; k < 4; k++) {
+        const float row = ip->a0[SGL_INTERP_COLOR + k] + ip->dady[SGL_INTERP_COLOR + k] * fy;
+        const float d = ip->dadx[SGL_INTERP_COLOR + k];
+        float *c = ch[k];
+        for (int i = 0; i < n; i++) c[i] = sgl_clampf(row + d * (fx + (float)i), 0.0f, 1.0f);
+    }
+}

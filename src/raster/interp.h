@@ -30,6 +30,8 @@ SGL_HIDDEN int sgl_interp_gather(const sgl_context *ctx, const sgl_vertex *v, in
  * y+0.5) into the batch from index b->n on, stepping the planes
  * incrementally. The batch must have room for n fragments. */
 SGL_HIDDEN void sgl_interp_span(const sgl_interp *ip, int x0, int y, int n, sgl_frag_batch *b);
+/* The same for the primary colour only, into a channel-major span. */
+SGL_HIDDEN void sgl_interp_span_rgba(const sgl_interp *ip, int x0, int y, int n, sgl_span *s);
 /* Evaluate at window position (x,y) into fragment i of batch b. */
 SGL_HIDDEN void sgl_interp_fragment(const sgl_interp *ip, float x, float y, sgl_frag_batch *b, int i);
 

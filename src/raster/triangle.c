@@ -158,6 +158,22 @@ void sgl_raster_triangle(sgl_context *ctx, const sgl_raster_prim *p)
     setup_plane(v0->win[2] + p->z_offset, v1->win[2] + p->z_offset, v2->win[2] + p->z_offset, x10, y10, x20,
                 y20, inv_area, x0, y0, &ip.z0, &ip.dzdx, &ip.dzdy);
 
+    if (ip.count == 4 && sgl_fragment_span_ok(ctx)) {
+        /* Fast path: primary colour only, written a span at a time. */
+        sgl_span *span = &ctx->frag_span;
+        for (int64_t py = row0; py <= row1; py++) {
+            int64_t lo = col0, hi = col1;
+            for (int i = 0; i < 3 && lo <= hi; i++) edge_row_span(&e[i], py, &lo, &hi);
+            for (int64_t px = lo; px <= hi;) {
+                int n = (int)SGL_MIN((int64_t)SGL_FRAG_MAX, hi - px + 1);
+                sgl_interp_span_rgba(&ip, (int)px, (int)py, n, span);
+                sgl_fragment_write_span(ctx, span);
+                px += n;
+            }
+        }
+        return;
+    }
+
     sgl_frag_batch *b = &ctx->frag_batch;
     b->n = 0;
     b->front_facing = p->front_facing;
