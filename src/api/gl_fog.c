@@ -11,8 +11,8 @@ static float int_to_color(GLint c)
     return (float)((2.0 * (double)c + 1.0) / 4294967295.0);
 }
 
-/* v holds the parameter's value(s) as floats; scalar_form for glFog{if}. */
-static void fog_param(sgl_context *ctx, GLenum pname, const float *v, bool scalar_form)
+/* v holds the parameter's value(s) as floats (4, zero-padded). */
+static void fog_param(sgl_context *ctx, GLenum pname, const float *v)
 {
     sgl_fog_state *fog = &ctx->fog;
     switch (pname) {
@@ -39,8 +39,8 @@ static void fog_param(sgl_context *ctx, GLenum pname, const float *v, bool scala
         return;
     }
     case GL_FOG_COLOR:
-        if (scalar_form) break;
-        /* The fog colour is clamped to [0,1] when specified (3.10). */
+        /* glFog{if} with GL_FOG_COLOR: (param, 0, 0, 0), as Mesa does. The
+         * fog colour is clamped to [0,1] when specified (3.10). */
         for (int k = 0; k < 4; k++) fog->color[k] = sgl_clampf(v[k], 0.0f, 1.0f);
         return;
     default: break;
@@ -52,14 +52,14 @@ SGL_EXPORT void GLAPIENTRY glFogf(GLenum pname, GLfloat param)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     float v[4] = {param, 0, 0, 0};
-    fog_param(ctx, pname, v, true);
+    fog_param(ctx, pname, v);
 }
 
 SGL_EXPORT void GLAPIENTRY glFogi(GLenum pname, GLint param)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     float v[4] = {(float)param, 0, 0, 0};
-    fog_param(ctx, pname, v, true);
+    fog_param(ctx, pname, v);
 }
 
 SGL_EXPORT void GLAPIENTRY glFogfv(GLenum pname, const GLfloat *params)
@@ -69,7 +69,7 @@ SGL_EXPORT void GLAPIENTRY glFogfv(GLenum pname, const GLfloat *params)
     float v[4] = {params[0], 0, 0, 0};
     if (pname == GL_FOG_COLOR)
         for (int k = 1; k < 4; k++) v[k] = params[k];
-    fog_param(ctx, pname, v, false);
+    fog_param(ctx, pname, v);
 }
 
 SGL_EXPORT void GLAPIENTRY glFogiv(GLenum pname, const GLint *params)
@@ -79,7 +79,7 @@ SGL_EXPORT void GLAPIENTRY glFogiv(GLenum pname, const GLint *params)
     float v[4] = {(float)params[0], 0, 0, 0};
     if (pname == GL_FOG_COLOR)
         for (int k = 0; k < 4; k++) v[k] = int_to_color(params[k]);
-    fog_param(ctx, pname, v, false);
+    fog_param(ctx, pname, v);
 }
 
 /* glFogCoord sets the current fog coordinate; allowed between glBegin and

@@ -69,15 +69,16 @@ static int light_pname_size(GLenum pname)
     }
 }
 
-static void light_param(sgl_context *ctx, GLenum light, GLenum pname, const float *v, bool scalar_form)
+static void light_param(sgl_context *ctx, GLenum light, GLenum pname, const float *v)
 {
     if (light < GL_LIGHT0 || light >= GL_LIGHT0 + SGL_MAX_LIGHTS) {
         sgl_error(ctx, GL_INVALID_ENUM);
         return;
     }
-    int size = light_pname_size(pname);
-    /* glLight{if} take only the single-valued parameters (spec 2.14.2). */
-    if (size == 0 || (scalar_form && size != 1)) {
+    /* glLight{if} are meant for the single-valued parameters (2.14.2); like
+     * Mesa, the reference, a vector parameter given through them is taken as
+     * (param, 0, 0, 0) instead of raising an error (docs/LIGHTING.md). */
+    if (light_pname_size(pname) == 0) {
         sgl_error(ctx, GL_INVALID_ENUM);
         return;
     }
@@ -133,33 +134,28 @@ static void light_param(sgl_context *ctx, GLenum light, GLenum pname, const floa
     sgl_light_derive(l);
 }
 
-/* Integer parameters: colours through table 2.9, the rest converted
- * directly (2.14.2). */
-static void light_param_i(sgl_context *ctx, GLenum light, GLenum pname, const GLint *iv, bool scalar_form)
+/* Integer parameters (iv zero-padded to 4): colours through table 2.9, the
+ * rest converted directly (2.14.2). */
+static void light_param_i(sgl_context *ctx, GLenum light, GLenum pname, const GLint *iv)
 {
     float v[4] = {0, 0, 0, 0};
     int size = light_pname_size(pname);
-    if (size == 0 || (scalar_form && size != 1)) {
-        /* Report the same way the float path does (light checked first). */
-        light_param(ctx, light, pname, v, scalar_form);
-        return;
-    }
     for (int k = 0; k < size; k++) v[k] = is_color_pname(pname) ? int_to_color(iv[k]) : (float)iv[k];
-    light_param(ctx, light, pname, v, scalar_form);
+    light_param(ctx, light, pname, v);
 }
 
 SGL_EXPORT void GLAPIENTRY glLightf(GLenum light, GLenum pname, GLfloat param)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     float v[4] = {param, 0, 0, 0};
-    light_param(ctx, light, pname, v, true);
+    light_param(ctx, light, pname, v);
 }
 
 SGL_EXPORT void GLAPIENTRY glLighti(GLenum light, GLenum pname, GLint param)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     GLint v[4] = {param, 0, 0, 0};
-    light_param_i(ctx, light, pname, v, true);
+    light_param_i(ctx, light, pname, v);
 }
 
 SGL_EXPORT void GLAPIENTRY glLightfv(GLenum light, GLenum pname, const GLfloat *params)
@@ -169,7 +165,7 @@ SGL_EXPORT void GLAPIENTRY glLightfv(GLenum light, GLenum pname, const GLfloat *
     float v[4] = {0, 0, 0, 0};
     int size = light_pname_size(pname);
     for (int k = 0; k < size; k++) v[k] = params[k];
-    light_param(ctx, light, pname, v, false);
+    light_param(ctx, light, pname, v);
 }
 
 SGL_EXPORT void GLAPIENTRY glLightiv(GLenum light, GLenum pname, const GLint *params)
@@ -179,17 +175,17 @@ SGL_EXPORT void GLAPIENTRY glLightiv(GLenum light, GLenum pname, const GLint *pa
     GLint v[4] = {0, 0, 0, 0};
     int size = light_pname_size(pname);
     for (int k = 0; k < size; k++) v[k] = params[k];
-    light_param_i(ctx, light, pname, v, false);
+    light_param_i(ctx, light, pname, v);
 }
 
 /* ----------------------------------------------------------- glLightModel */
 
-static void light_model(sgl_context *ctx, GLenum pname, const float *v, bool scalar_form)
+static void light_model(sgl_context *ctx, GLenum pname, const float *v)
 {
     sgl_lighting_state *L = &ctx->lighting;
     switch (pname) {
     case GL_LIGHT_MODEL_AMBIENT:
-        if (scalar_form) break;
+        /* scalar form: (param, 0, 0, 0), as Mesa does */
         for (int k = 0; k < 4; k++) L->model_ambient[k] = v[k];
         return;
     case GL_LIGHT_MODEL_LOCAL_VIEWER: L->local_viewer = v[0] != 0.0f; return;
@@ -209,14 +205,14 @@ SGL_EXPORT void GLAPIENTRY glLightModelf(GLenum pname, GLfloat param)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     float v[4] = {param, 0, 0, 0};
-    light_model(ctx, pname, v, true);
+    light_model(ctx, pname, v);
 }
 
 SGL_EXPORT void GLAPIENTRY glLightModeli(GLenum pname, GLint param)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     float v[4] = {(float)param, 0, 0, 0};
-    light_model(ctx, pname, v, true);
+    light_model(ctx, pname, v);
 }
 
 SGL_EXPORT void GLAPIENTRY glLightModelfv(GLenum pname, const GLfloat *params)
@@ -226,7 +222,7 @@ SGL_EXPORT void GLAPIENTRY glLightModelfv(GLenum pname, const GLfloat *params)
     float v[4] = {params[0], 0, 0, 0};
     if (pname == GL_LIGHT_MODEL_AMBIENT)
         for (int k = 1; k < 4; k++) v[k] = params[k];
-    light_model(ctx, pname, v, false);
+    light_model(ctx, pname, v);
 }
 
 SGL_EXPORT void GLAPIENTRY glLightModeliv(GLenum pname, const GLint *params)
@@ -236,7 +232,7 @@ SGL_EXPORT void GLAPIENTRY glLightModeliv(GLenum pname, const GLint *params)
     float v[4] = {(float)params[0], 0, 0, 0};
     if (pname == GL_LIGHT_MODEL_AMBIENT)
         for (int k = 0; k < 4; k++) v[k] = int_to_color(params[k]);
-    light_model(ctx, pname, v, false);
+    light_model(ctx, pname, v);
 }
 
 /* ------------------------------------------------------------- glMaterial */
@@ -255,14 +251,15 @@ static int material_pname_size(GLenum pname)
     }
 }
 
-static void material(sgl_context *ctx, GLenum face, GLenum pname, const float *v, bool scalar_form)
+static void material(sgl_context *ctx, GLenum face, GLenum pname, const float *v)
 {
     if (face != GL_FRONT && face != GL_BACK && face != GL_FRONT_AND_BACK) {
         sgl_error(ctx, GL_INVALID_ENUM);
         return;
     }
-    int size = material_pname_size(pname);
-    if (size == 0 || (scalar_form && size != 1)) {
+    /* A vector parameter through glMaterial{if} is taken as
+     * (param, 0, 0, 0): Mesa raises no error there either. */
+    if (material_pname_size(pname) == 0) {
         sgl_error(ctx, GL_INVALID_ENUM);
         return;
     }
@@ -304,14 +301,14 @@ SGL_EXPORT void GLAPIENTRY glMaterialf(GLenum face, GLenum pname, GLfloat param)
 {
     SGL_GET_CONTEXT(ctx);
     float v[4] = {param, 0, 0, 0};
-    material(ctx, face, pname, v, true);
+    material(ctx, face, pname, v);
 }
 
 SGL_EXPORT void GLAPIENTRY glMateriali(GLenum face, GLenum pname, GLint param)
 {
     SGL_GET_CONTEXT(ctx);
     float v[4] = {(float)param, 0, 0, 0};
-    material(ctx, face, pname, v, true);
+    material(ctx, face, pname, v);
 }
 
 SGL_EXPORT void GLAPIENTRY glMaterialfv(GLenum face, GLenum pname, const GLfloat *params)
@@ -321,7 +318,7 @@ SGL_EXPORT void GLAPIENTRY glMaterialfv(GLenum face, GLenum pname, const GLfloat
     float v[4] = {0, 0, 0, 0};
     int size = material_pname_size(pname);
     for (int k = 0; k < size; k++) v[k] = params[k];
-    material(ctx, face, pname, v, false);
+    material(ctx, face, pname, v);
 }
 
 SGL_EXPORT void GLAPIENTRY glMaterialiv(GLenum face, GLenum pname, const GLint *params)
@@ -331,7 +328,7 @@ SGL_EXPORT void GLAPIENTRY glMaterialiv(GLenum face, GLenum pname, const GLint *
     float v[4] = {0, 0, 0, 0};
     int size = material_pname_size(pname);
     for (int k = 0; k < size; k++) v[k] = is_color_pname(pname) ? int_to_color(params[k]) : (float)params[k];
-    material(ctx, face, pname, v, false);
+    material(ctx, face, pname, v);
 }
 
 SGL_EXPORT void GLAPIENTRY glColorMaterial(GLenum face, GLenum mode)

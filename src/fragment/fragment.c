@@ -6,6 +6,7 @@
  * comparison. */
 #include "fragment/fragment.h"
 #include "geom/light.h"
+#include "texture/texture.h"
 
 #include <math.h>
 #include <string.h>
@@ -15,6 +16,7 @@ sgl_frag_needs sgl_fragment_needs(const sgl_context *ctx)
     sgl_frag_needs n;
     n.spec = ctx->lighting.enabled && ctx->lighting.color_control == GL_SEPARATE_SPECULAR_COLOR;
     n.fog = ctx->fog.enabled;
+    n.tex_units = sgl_texture_active_units(ctx);
     return n;
 }
 
@@ -187,16 +189,23 @@ static const int *rgba8_order(sgl_pixel_format f)
     }
 }
 
-bool sgl_fragment_span_ok(const sgl_context *ctx)
+/* The common state: no texturing, fog, colour sum, alpha, stencil, blend
+ * or logic op, every channel written, one 8-bit RGBA-like colour buffer. */
+static bool simple_state(const sgl_context *ctx, const sgl_frag_needs *needs)
 {
     const sgl_framebuffer *fb = ctx->draw_fb;
     const sgl_fragment_state *fs = &ctx->fragment;
-    sgl_frag_needs needs = sgl_fragment_needs(ctx);
-    if (!fb || needs.spec || needs.fog || fs->alpha_test || (fs->stencil_test && fb->stencil) || fs->blend ||
-        fs->color_logic_op || !fs->color_mask[0] || !fs->color_mask[1] || !fs->color_mask[2] ||
-        !fs->color_mask[3] || fb->draw_both || fb->draw_index < 0)
+    if (!fb || needs->spec || needs->fog || needs->tex_units || fs->alpha_test ||
+        (fs->stencil_test && fb->stencil) || fs->blend || fs->color_logic_op || !fs->color_mask[0] ||
+        !fs->color_mask[1] || !fs->color_mask[2] || !fs->color_mask[3] || fb->draw_both || fb->draw_index < 0)
         return false;
     return rgba8_order(fb->color[fb->draw_index].format) != NULL;
+}
+
+bool sgl_fragment_span_ok(const sgl_context *ctx)
+{
+    sgl_frag_needs needs = sgl_fragment_needs(ctx);
+    return simple_state(ctx, &needs);
 }
 
 static inline uint32_t to_byte(float c) { return (uint32_t)(c * 255.0f + 0.5f); }
@@ -232,21 +241,15 @@ void sgl_fragment_write_span(sgl_context *ctx, const sgl_span *s)
     }
 }
 
-/* The common state — no fog, colour sum, alpha, stencil, blend or logic op,
- * every channel written, one 8-bit RGBA-like buffer — in one tight loop.
- * It computes exactly what the general path computes. Returns false when
- * the state is not that. */
+/* The common state (simple_state) in one tight loop; it computes exactly
+ * what the general path computes. Returns false when the state is not that. */
 static bool flush_simple(sgl_context *ctx, sgl_frag_batch *b, int n, const sgl_frag_needs *needs)
 {
+    if (!simple_state(ctx, needs)) return false;
     sgl_framebuffer *fb = ctx->draw_fb;
     const sgl_fragment_state *fs = &ctx->fragment;
-    if (needs->spec || needs->fog || fs->alpha_test || (fs->stencil_test && fb->stencil) || fs->blend ||
-        fs->color_logic_op || !fs->color_mask[0] || !fs->color_mask[1] || !fs->color_mask[2] ||
-        !fs->color_mask[3] || fb->draw_both || fb->draw_index < 0)
-        return false;
     const sgl_colorbuf *cb = &fb->color[fb->draw_index];
     const int *ord = rgba8_order(cb->format);
-    if (!ord) return false;
     const bool depth_test = fs->depth_test && fb->depth;
     const bool depth_write = depth_test && fs->depth_mask;
     const GLenum func = fs->depth_func;
@@ -279,6 +282,7 @@ void sgl_fragment_flush(sgl_context *ctx, sgl_frag_batch *b)
     const sgl_fragment_state *fs = &ctx->fragment;
     const sgl_frag_needs needs = sgl_fragment_needs(ctx);
     if (flush_simple(ctx, b, n, &needs)) return;
+    if (needs.tex_units) sgl_texture_shade(ctx, b, needs.tex_units);
     const bool depth_test = fs->depth_test && fb->depth;
     const bool stencil_test = fs->stencil_test && fb->stencil;
     const int face = b->front_facing ? 0 : 1;

@@ -15,6 +15,7 @@
 typedef struct sgl_frag_needs {
     bool spec;
     bool fog;
+    unsigned tex_units;        /* bit u: texture unit u is active */
 } sgl_frag_needs;
 
 SGL_HIDDEN sgl_frag_needs sgl_fragment_needs(const sgl_context *ctx);

@@ -5,6 +5,8 @@
 
 #include "common.h"
 
+#define SGL_FRAG_TEX_UNITS 4 /* = SGL_MAX_TEXTURE_UNITS */
+
 #define SGL_FRAG_MAX 64
 
 typedef struct sgl_frag_batch {
@@ -14,6 +16,11 @@ typedef struct sgl_frag_batch {
     float color[SGL_FRAG_MAX][4];    /* primary colour */
     float spec[SGL_FRAG_MAX][4];     /* secondary colour (used when colour sum is on) */
     float fog[SGL_FRAG_MAX];         /* fog coordinate (used when fog is on) */
+    /* Texture coordinates (s, t, r, q) of the active units, and their
+     * screen-space derivatives (ds/dx dt/dx dr/dx dq/dx ds/dy dt/dy dr/dy
+     * dq/dy) for the level-of-detail computation (spec 3.8.8). */
+    float tex[SGL_FRAG_TEX_UNITS][SGL_FRAG_MAX][4];
+    float tex_deriv[SGL_FRAG_TEX_UNITS][SGL_FRAG_MAX][8];
     bool front_facing;
 } sgl_frag_batch;
 

@@ -8,9 +8,33 @@ int sgl_interp_gather(const sgl_context *ctx, const sgl_vertex *v, int color_ind
     memcpy(&vals[SGL_INTERP_COLOR], v->color[color_index], 4 * sizeof(float));
     memcpy(&vals[SGL_INTERP_SPEC], v->spec[color_index], 4 * sizeof(float));
     vals[SGL_INTERP_FOG] = v->fog;
-    if (needs.fog) return SGL_INTERP_COUNT;
+    for (int u = 0; u < SGL_MAX_TEXTURE_UNITS; u++) memcpy(&vals[SGL_INTERP_TEX0 + 4 * u], v->tex[u], 4 * sizeof(float));
+    if (needs.tex_units) {
+        int top = 0;
+        for (int u = 0; u < SGL_MAX_TEXTURE_UNITS; u++)
+            if (needs.tex_units & (1u << u)) top = u + 1;
+        return SGL_INTERP_TEX0 + 4 * top;
+    }
+    if (needs.fog) return SGL_INTERP_FOG + 1;
     if (needs.spec) return SGL_INTERP_SPEC + 4;
     return 4;
+}
+
+void sgl_interp_store(const float *vals, int count, const sgl_vertex *flat, int color_index, sgl_frag_batch *b,
+                      int i)
+{
+    const float *col = flat ? flat->color[color_index] : &vals[SGL_INTERP_COLOR];
+    const float *spec = flat ? flat->spec[color_index] : &vals[SGL_INTERP_SPEC];
+    bool has_spec = flat || count > SGL_INTERP_SPEC;
+    for (int c = 0; c < 4; c++) {
+        b->color[i][c] = sgl_clampf(col[c], 0.0f, 1.0f);
+        b->spec[i][c] = has_spec ? sgl_clampf(spec[c], 0.0f, 1.0f) : 0.0f;
+    }
+    b->fog[i] = count > SGL_INTERP_FOG ? vals[SGL_INTERP_FOG] : 0.0f;
+    for (int u = 0; u < SGL_MAX_TEXTURE_UNITS && SGL_INTERP_TEX0 + 4 * u < count; u++) {
+        memcpy(b->tex[u][i], &vals[SGL_INTERP_TEX0 + 4 * u], 4 * sizeof(float));
+        memset(b->tex_deriv[u][i], 0, sizeof(b->tex_deriv[u][i]));
+    }
 }
 
 void sgl_interp_fragment(const sgl_interp *ip, float x, float y, sgl_frag_batch *b, int i)
@@ -18,85 +42,45 @@ void sgl_interp_fragment(const sgl_interp *ip, float x, float y, sgl_frag_batch 
     float z = ip->z0 + ip->dzdx * x + ip->dzdy * y;
     b->z[i] = sgl_clampf(z, 0.0f, 1.0f);
     float vals[SGL_INTERP_COUNT];
+    float inv = 1.0f;
     if (ip->perspective) {
         float w = ip->w0 + ip->dwdx * x + ip->dwdy * y;
-        float inv = w != 0.0f ? 1.0f / w : 0.0f;
+        inv = w != 0.0f ? 1.0f / w : 0.0f;
         for (int k = 0; k < ip->count; k++) vals[k] = (ip->a0[k] + ip->dadx[k] * x + ip->dady[k] * y) * inv;
     } else {
         for (int k = 0; k < ip->count; k++) vals[k] = ip->a0[k] + ip->dadx[k] * x + ip->dady[k] * y;
     }
+    int count = ip->count;
     if (ip->flat) {
-        memcpy(b->color[i], ip->flat_color, sizeof(ip->flat_color));
-        memcpy(b->spec[i], ip->flat_spec, sizeof(ip->flat_spec));
-    } else {
-        for (int k = 0; k < 4; k++) b->color[i][k] = sgl_clampf(vals[SGL_INTERP_COLOR + k], 0.0f, 1.0f);
-        if (ip->count > SGL_INTERP_SPEC)
-            for (int k = 0; k < 4; k++) b->spec[i][k] = sgl_clampf(vals[SGL_INTERP_SPEC + k], 0.0f, 1.0f);
+        /* flat colours replace the interpolated ones, secondary included */
+        memcpy(vals, ip->flat_color, sizeof(ip->flat_color));
+        memcpy(vals + SGL_INTERP_SPEC, ip->flat_spec, sizeof(ip->flat_spec));
+        count = SGL_MAX(count, SGL_INTERP_SPEC + 4);
     }
-    if (ip->count > SGL_INTERP_FOG) b->fog[i] = vals[SGL_INTERP_FOG];
+    sgl_interp_store(vals, count, NULL, 0, b, i);
+    for (int u = 0; u < SGL_MAX_TEXTURE_UNITS && SGL_INTERP_TEX0 + 4 * u < ip->count; u++) {
+        for (int c = 0; c < 4; c++) {
+            int k = SGL_INTERP_TEX0 + 4 * u + c;
+            /* d(P/W)/dx = (dP/dx - a dW/dx) / W with a = P/W (the value). */
+            if (ip->perspective) {
+                b->tex_deriv[u][i][c] = (ip->dadx[k] - vals[k] * ip->dwdx) * inv;
+                b->tex_deriv[u][i][4 + c] = (ip->dady[k] - vals[k] * ip->dwdy) * inv;
+            } else {
+                b->tex_deriv[u][i][c] = ip->dadx[k];
+                b->tex_deriv[u][i][4 + c] = ip->dady[k];
+            }
+        }
+    }
 }
 
 void sgl_interp_span(const sgl_interp *ip, int x0, int y, int n, sgl_frag_batch *b)
 {
-    const float fx = (float)x0 + 0.5f, fy = (float)y + 0.5f;
+    const float fy = (float)y + 0.5f;
     const int base = b->n;
-    float z = ip->z0 + ip->dzdx * fx + ip->dzdy * fy;
     for (int i = 0; i < n; i++) {
         b->x[base + i] = x0 + i;
         b->y[base + i] = y;
-        /* Evaluated directly (not accumulated) so every pixel gets the same
-         * value sgl_interp_fragment would give it. */
-        float zi = ip->z0 + ip->dzdx * (fx + (float)i) + ip->dzdy * fy;
-        b->z[base + i] = sgl_clampf(zi, 0.0f, 1.0f);
-    }
-    (void)z;
-    if (ip->flat) {
-        for (int i = 0; i < n; i++) {
-            memcpy(b->color[base + i], ip->flat_color, sizeof(ip->flat_color));
-            memcpy(b->spec[base + i], ip->flat_spec, sizeof(ip->flat_spec));
-        }
-        if (ip->count > SGL_INTERP_FOG) {
-            /* fog is never flat: evaluate it below with the general path */
-        } else {
-            b->n = base + n;
-            return;
-        }
-    }
-    float row[SGL_INTERP_COUNT];
-    for (int k = 0; k < ip->count; k++) row[k] = ip->a0[k] + ip->dady[k] * fy;
-    float wrow = ip->w0 + ip->dwdy * fy;
-    if (!ip->perspective && !ip->flat && ip->count == 4) {
-        /* The common case, colour only and affine: four planes. */
-        const float r0 = row[0], g0 = row[1], b0 = row[2], a0 = row[3];
-        const float dr = ip->dadx[0], dg = ip->dadx[1], db = ip->dadx[2], da = ip->dadx[3];
-        for (int i = 0; i < n; i++) {
-            float x = fx + (float)i;
-            float *c = b->color[base + i];
-            c[0] = sgl_clampf(r0 + dr * x, 0.0f, 1.0f);
-            c[1] = sgl_clampf(g0 + dg * x, 0.0f, 1.0f);
-            c[2] = sgl_clampf(b0 + db * x, 0.0f, 1.0f);
-            c[3] = sgl_clampf(a0 + da * x, 0.0f, 1.0f);
-        }
-        b->n = base + n;
-        return;
-    }
-    for (int i = 0; i < n; i++) {
-        float x = fx + (float)i;
-        float vals[SGL_INTERP_COUNT] = {0};
-        if (ip->perspective) {
-            float w = wrow + ip->dwdx * x;
-            float inv = w != 0.0f ? 1.0f / w : 0.0f;
-            for (int k = 0; k < ip->count; k++) vals[k] = (row[k] + ip->dadx[k] * x) * inv;
-        } else {
-            for (int k = 0; k < ip->count; k++) vals[k] = row[k] + ip->dadx[k] * x;
-        }
-        int j = base + i;
-        if (!ip->flat) {
-            for (int k = 0; k < 4; k++) b->color[j][k] = sgl_clampf(vals[SGL_INTERP_COLOR + k], 0.0f, 1.0f);
-            if (ip->count > SGL_INTERP_SPEC)
-                for (int k = 0; k < 4; k++) b->spec[j][k] = sgl_clampf(vals[SGL_INTERP_SPEC + k], 0.0f, 1.0f);
-        }
-        if (ip->count > SGL_INTERP_FOG) b->fog[j] = vals[SGL_INTERP_FOG];
+        sgl_interp_fragment(ip, (float)(x0 + i) + 0.5f, fy, b, base + i);
     }
     b->n = base + n;
 }

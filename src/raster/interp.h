@@ -6,11 +6,14 @@
 #include "fragment/fragment.h"
 #include "raster/raster.h"
 
-/* Attribute slots interpolated for a fragment: color(4), spec(4), fog(1). */
+/* Attribute slots interpolated for a fragment: color(4), spec(4), fog(1),
+ * then (s,t,r,q) of each texture unit. Only the leading `count` slots
+ * that the current state needs are interpolated. */
 #define SGL_INTERP_COLOR 0
 #define SGL_INTERP_SPEC 4
 #define SGL_INTERP_FOG 8
-#define SGL_INTERP_COUNT 9
+#define SGL_INTERP_TEX0 9
+#define SGL_INTERP_COUNT (SGL_INTERP_TEX0 + 4 * SGL_MAX_TEXTURE_UNITS)
 
 typedef struct sgl_interp {
     int count;                 /* attributes in use (leading slots) */
@@ -32,6 +35,12 @@ SGL_HIDDEN int sgl_interp_gather(const sgl_context *ctx, const sgl_vertex *v, in
 SGL_HIDDEN void sgl_interp_span(const sgl_interp *ip, int x0, int y, int n, sgl_frag_batch *b);
 /* The same for the primary colour only, into a channel-major span. */
 SGL_HIDDEN void sgl_interp_span_rgba(const sgl_interp *ip, int x0, int y, int n, sgl_span *s);
+/* Store interpolated values (the slots above, `count` of them) as fragment
+ * i's colour, secondary colour, fog and texture coordinates; colours come
+ * from `flat` instead when it is not NULL. Texture derivatives are set to
+ * zero (the caller may overwrite them). */
+SGL_HIDDEN void sgl_interp_store(const float *vals, int count, const sgl_vertex *flat, int color_index,
+                                 sgl_frag_batch *b, int i);
 /* Evaluate at window position (x,y) into fragment i of batch b. */
 SGL_HIDDEN void sgl_interp_fragment(const sgl_interp *ip, float x, float y, sgl_frag_batch *b, int i);
 

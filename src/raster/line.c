@@ -81,13 +81,14 @@ static void emit(line_ctx *lc, int px, int py)
         b->x[i] = x;
         b->y[i] = y;
         b->z[i] = sgl_clampf(z, 0.0f, 1.0f);
-        const float *col = p->flat ? p->flat->color[0] : &vals[SGL_INTERP_COLOR];
-        const float *spec = p->flat ? p->flat->spec[0] : &vals[SGL_INTERP_SPEC];
-        for (int c = 0; c < 4; c++) {
-            b->color[i][c] = sgl_clampf(col[c], 0.0f, 1.0f);
-            b->spec[i][c] = lc->count > SGL_INTERP_SPEC || p->flat ? sgl_clampf(spec[c], 0.0f, 1.0f) : 0.0f;
-        }
-        b->fog[i] = lc->count > SGL_INTERP_FOG ? vals[SGL_INTERP_FOG] : 0.0f;
+        sgl_interp_store(vals, lc->count, p->flat, 0, b, i);
+        /* Texture coordinates change only along the line. */
+        for (int u = 0; u < SGL_MAX_TEXTURE_UNITS && SGL_INTERP_TEX0 + 4 * u < lc->count; u++)
+            for (int c = 0; c < 4; c++) {
+                int k = SGL_INTERP_TEX0 + 4 * u + c;
+                float d = (lc->vb[k] - lc->va[k]) / (lc->x_major ? lc->dx : lc->dy);
+                b->tex_deriv[u][i][lc->x_major ? c : 4 + c] = d;
+            }
         if (b->n == SGL_FRAG_MAX) sgl_fragment_flush(lc->ctx, b);
     }
 }

@@ -39,11 +39,7 @@ void sgl_raster_point(sgl_context *ctx, const sgl_raster_prim *p)
             b->x[i] = (int)px;
             b->y[i] = (int)py;
             b->z[i] = z;
-            for (int c = 0; c < 4; c++) {
-                b->color[i][c] = vals[SGL_INTERP_COLOR + c];
-                b->spec[i][c] = count > SGL_INTERP_SPEC ? vals[SGL_INTERP_SPEC + c] : 0.0f;
-            }
-            b->fog[i] = count > SGL_INTERP_FOG ? vals[SGL_INTERP_FOG] : 0.0f;
+            sgl_interp_store(vals, count, NULL, 0, b, i);
             if (b->n == SGL_FRAG_MAX) sgl_fragment_flush(ctx, b);
         }
     }
