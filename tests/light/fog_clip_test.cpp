@@ -83,6 +83,8 @@ TEST_F(FogTest, ColourClampedAndIntegerForms)
     const float start = 3.5f;
     glFogfv(GL_FOG_START, &start);
     EXPECT_FLOAT_EQ(c->fog.start, 3.5f);
+    glFogf(GL_FOG_COLOR, 0.5f); /* scalar form: (0.5, 0, 0, 0), as in Mesa */
+    EXPECT_RGBA(c->fog.color, 0.5f, 0, 0, 0);
     glFogf(GL_FOG_INDEX, 4.0f);
     EXPECT_FLOAT_EQ(c->fog.index, 4.0f);
     EXPECT_EQ(c->error, (GLenum)GL_NO_ERROR);
@@ -98,9 +100,6 @@ TEST_F(FogTest, ErrorsChangeNothing)
     EXPECT_EQ(c->error, (GLenum)GL_INVALID_ENUM);
     c->error = GL_NO_ERROR;
     glFogi(GL_FOG_COORD_SRC, GL_LINEAR);
-    EXPECT_EQ(c->error, (GLenum)GL_INVALID_ENUM);
-    c->error = GL_NO_ERROR;
-    glFogf(GL_FOG_COLOR, 1.0f); /* vector parameter, scalar form */
     EXPECT_EQ(c->error, (GLenum)GL_INVALID_ENUM);
     c->error = GL_NO_ERROR;
     glFogf(GL_SHININESS, 1.0f);

@@ -129,9 +129,6 @@ TEST_F(LightTest, LightModel)
     glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_LINEAR);
     EXPECT_EQ(c->error, (GLenum)GL_INVALID_ENUM);
     c->error = GL_NO_ERROR;
-    glLightModelf(GL_LIGHT_MODEL_AMBIENT, 0.5f); /* vector parameter, scalar form */
-    EXPECT_EQ(c->error, (GLenum)GL_INVALID_ENUM);
-    c->error = GL_NO_ERROR;
     glLightModeli(GL_SHININESS, 1);
     EXPECT_EQ(c->error, (GLenum)GL_INVALID_ENUM);
     EXPECT_TRUE(s.same(c));
@@ -213,9 +210,7 @@ const BadCall kBadCalls[] = {
     {"light GL_TEXTURE_2D", [] { glLighti(GL_TEXTURE_2D, GL_SPOT_EXPONENT, 1); }, GL_INVALID_ENUM},
     {"bad light pname", [] { glLightfv(GL_LIGHT0, GL_SHININESS, kVec4); }, GL_INVALID_ENUM},
     {"bad light pname (iv)", [] { const GLint v[4] = {1, 1, 1, 1}; glLightiv(GL_LIGHT0, GL_EMISSION, v); }, GL_INVALID_ENUM},
-    {"vector pname, scalar glLightf", [] { glLightf(GL_LIGHT0, GL_DIFFUSE, 0.5f); }, GL_INVALID_ENUM},
     {"bad material pname", [] { glMaterialfv(GL_FRONT, GL_POSITION, kVec4); }, GL_INVALID_ENUM},
-    {"vector pname, scalar glMaterialf", [] { glMaterialf(GL_FRONT, GL_DIFFUSE, 0.5f); }, GL_INVALID_ENUM},
     {"bad material face", [] { glMaterialfv(GL_LEFT, GL_DIFFUSE, kVec4); }, GL_INVALID_ENUM},
     {"bad colour material face", [] { glColorMaterial(GL_LEFT, GL_DIFFUSE); }, GL_INVALID_ENUM},
     {"bad colour material mode", [] { glColorMaterial(GL_FRONT, GL_SHININESS); }, GL_INVALID_ENUM},
@@ -252,6 +247,29 @@ TEST_F(LightTest, BadQueries)
     glGetMaterialiv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, iv);
     EXPECT_EQ(c->error, (GLenum)GL_INVALID_ENUM);
     EXPECT_EQ(iv[0], 42);
+}
+
+TEST_F(LightTest, VectorParameterThroughScalarFormIsPadded)
+{
+    /* Like Mesa (measured): no error, the value is (param, 0, 0, 0). */
+    float v[4];
+    glLightf(GL_LIGHT1, GL_DIFFUSE, 0.5f);
+    glGetLightfv(GL_LIGHT1, GL_DIFFUSE, v);
+    EXPECT_RGBA(v, 0.5f, 0, 0, 0);
+    glLightf(GL_LIGHT1, GL_POSITION, 0.5f);
+    glGetLightfv(GL_LIGHT1, GL_POSITION, v);
+    EXPECT_RGBA(v, 0.5f, 0, 0, 0);
+    EXPECT_FALSE(c->lighting.light[1].d.positional);
+    glLighti(GL_LIGHT1, GL_AMBIENT, INT_MAX);
+    glGetLightfv(GL_LIGHT1, GL_AMBIENT, v);
+    EXPECT_NEAR(v[0], 1.0f, 1e-6);
+    EXPECT_NEAR(v[1], 0.0f, 1e-6);
+    glMaterialf(GL_FRONT, GL_EMISSION, 0.25f);
+    glGetMaterialfv(GL_FRONT, GL_EMISSION, v);
+    EXPECT_RGBA(v, 0.25f, 0, 0, 0);
+    glLightModelf(GL_LIGHT_MODEL_AMBIENT, 0.5f);
+    EXPECT_RGBA(c->lighting.model_ambient, 0.5f, 0, 0, 0);
+    EXPECT_EQ(c->error, (GLenum)GL_NO_ERROR);
 }
 
 TEST_F(LightTest, DerivedStateFollowsGlLight)
