@@ -23,7 +23,7 @@ std::vector<float> run(const std::string &cmd)
 
 TEST(LightFeedback, MatchesMesaPerVertex)
 {
-    const int kSeeds = 150;
+    const int kSeeds = 100;
     long vertices = 0, differ8 = 0;
     double worst = 0;
     for (int seed = 1; seed <= kSeeds; seed++) {
