@@ -178,7 +178,12 @@ typedef struct sgl_context {
     sgl_frag_batch frag_batch;  /* scratch: fragments on their way from raster/ to fragment/ */
     sgl_span frag_span;         /* scratch: the same for the fast span path */
     int active_texture;        /* 0-based, glActiveTexture */
-    bool texture_enabled[SGL_MAX_TEXTURE_UNITS][3];   /* 1D, 2D, 3D enables (texturing proper: later) */
+    bool texture_enabled[SGL_MAX_TEXTURE_UNITS][3];   /* 1D, 2D, 3D enables (glEnable) */
+    /* ==== BEGIN texture state — owned by texture/ (texture/texture_state.h) ====
+     * Texture objects, per-unit bindings, environment and texgen (spec 3.8,
+     * 2.11.4); created with the context, never NULL in a live context. */
+    struct sgl_texture_state *tex;
+    /* ==== END texture state ==== */
 
     /* Frozen per-vertex/per-primitive derived state, recomputed when dirty. */
     bool derived_dirty;
