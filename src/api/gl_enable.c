@@ -1,5 +1,6 @@
 /* glEnable, glDisable, glIsEnabled (GL 2.1 spec 2.x; each cap's section). */
 #include "api/enable.h"
+#include "geom/light.h"
 
 bool *sgl_enable_flag(sgl_context *ctx, GLenum cap)
 {
@@ -45,6 +46,9 @@ static void set_cap(GLenum cap, bool value)
         return;
     }
     *flag = value;
+    /* Spec 2.14.3: while GL_COLOR_MATERIAL is enabled the tracked material
+     * properties take the current colour, from the moment it is enabled. */
+    if (cap == GL_COLOR_MATERIAL && value) sgl_lighting_track_color(ctx, ctx->current.color);
     sgl_invalidate(ctx);
 }
 

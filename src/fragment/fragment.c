@@ -292,10 +292,14 @@ void sgl_fragment_flush(sgl_context *ctx, sgl_frag_batch *b)
         int x = b->x[i], y = b->y[i];
         float *c = b->color[i];
         if (needs.spec) {
-            /* Colour sum (spec 3.9): primary + secondary, clamped. */
-            for (int k = 0; k < 3; k++) c[k] = sgl_clampf(c[k] + b->spec[i][k], 0.0f, 1.0f);
+            /* Colour sum (spec 3.9): primary + secondary. Clamped after fog
+             * rather than before it, as llvmpipe does (the two agree
+             * without fog; tests/light measured the difference with it). */
+            for (int k = 0; k < 3; k++) c[k] += b->spec[i][k];
         }
         if (needs.fog) sgl_fog_blend(&ctx->fog, b->fog[i], c);
+        if (needs.spec)
+            for (int k = 0; k < 3; k++) c[k] = sgl_clampf(c[k], 0.0f, 1.0f);
         if (fs->alpha_test && !compare_f(fs->alpha_func, sgl_clampf(c[3], 0, 1), sgl_clampf(fs->alpha_ref, 0, 1)))
             continue;
         size_t idx = (size_t)y * (size_t)fb->width + (size_t)x;

@@ -48,7 +48,7 @@ struct GlxTest : ::testing::Test {
     XVisualInfo *choose(bool db)
     {
         int attribs[] = {GLX_RGBA, GLX_RED_SIZE, 1, GLX_GREEN_SIZE, 1, GLX_BLUE_SIZE, 1, GLX_DEPTH_SIZE, 1,
-                         db ? GLX_DOUBLEBUFFER : None, None};
+                         db ? GLX_DOUBLEBUFFER : (int)None, (int)None};
         return glXChooseVisual(dpy, DefaultScreen(dpy), attribs);
     }
     Window window(XVisualInfo *vi, int w, int h, int x = 0, int y = 0)
