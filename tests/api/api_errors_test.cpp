@@ -199,7 +199,8 @@ std::vector<ErrCase> invalid_calls()
         // Lighting (2.14), fog (3.10), clip planes (2.12).
         CASE(GL_INVALID_ENUM, glLightf(GL_LIGHT0 + SGL_MAX_LIGHTS, GL_SPOT_EXPONENT, 1)),
         CASE(GL_INVALID_ENUM, glLightf(GL_LIGHT0, BAD, 1)),
-        CASE(GL_INVALID_ENUM, glLightf(GL_LIGHT0, GL_AMBIENT, 1)),  // a vector parameter
+        // glLightf with a vector pname (GL_AMBIENT ...) is accepted as (p,0,0,0)
+        // without an error, as Mesa does (docs/LIGHTING.md); not an error case.
         CASE(GL_INVALID_VALUE, glLightf(GL_LIGHT0, GL_SPOT_EXPONENT, -1)),
         CASE(GL_INVALID_VALUE, glLightfv(GL_LIGHT0, GL_SPOT_EXPONENT, kBigExp)),
         CASE(GL_INVALID_VALUE, glLightfv(GL_LIGHT1, GL_SPOT_CUTOFF, kCut)),
