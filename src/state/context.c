@@ -1,6 +1,7 @@
 /* Context creation with the initial state of the GL 2.1 specification's
  * state tables (chapter 6.2), the current-context pointer and errors. */
 #include "state/context.h"
+#include "state/shared.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -85,6 +86,11 @@ sgl_context *sgl_context_create(void)
 {
     sgl_context *ctx = calloc(1, sizeof(*ctx));
     if (!ctx) return NULL;
+    ctx->shared = sgl_shared_create();
+    if (!ctx->shared) {
+        free(ctx);
+        return NULL;
+    }
     ctx->error = GL_NO_ERROR;
 
     sgl_current *cur = &ctx->current;
@@ -168,7 +174,17 @@ void sgl_context_destroy(sgl_context *ctx)
 {
     if (!ctx) return;
     if (current_context == ctx) current_context = NULL;
+    sgl_dlist_free(ctx->dlist.building);
+    sgl_shared_unref(ctx->shared);
     free(ctx);
+}
+
+void sgl_context_share(sgl_context *ctx, sgl_context *share)
+{
+    if (!share || share->shared == ctx->shared) return;
+    sgl_shared_ref(share->shared);
+    sgl_shared_unref(ctx->shared);
+    ctx->shared = share->shared;
 }
 
 void sgl_context_bind_framebuffer(sgl_context *ctx, sgl_framebuffer *draw, sgl_framebuffer *read)

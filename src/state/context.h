@@ -200,6 +200,23 @@ typedef struct sgl_context {
      * system can present a single-buffered window; may be NULL. */
     void (*winsys_flush)(struct sgl_context *ctx);
 
+    /* ==== BEGIN display lists and shared objects — owned by api/gl_dlist.c ====
+     * GL 2.1 spec 5.4. The objects contexts can share (display lists, later
+     * texture objects) live in *shared (state/shared.h), one per share
+     * group; the rest is this context's compilation/execution state. */
+    struct sgl_shared *shared;
+    struct {
+        bool compiling;                       /* between glNewList and glEndList */
+        bool execute;                         /* GL_COMPILE_AND_EXECUTE */
+        GLenum mode;                          /* GL_LIST_MODE (0 when not compiling) */
+        GLuint index;                         /* GL_LIST_INDEX */
+        struct sgl_display_list *building;    /* the list being compiled */
+        size_t cap;                           /* its allocated words */
+        GLuint base;                          /* GL_LIST_BASE */
+        int nesting;                          /* glCallList depth (GL_MAX_LIST_NESTING) */
+    } dlist;
+    /* ==== END display lists ==== */
+
     /* ==== BEGIN attribute stacks — owned by api/gl_attrib.c ====
      * glPushAttrib/glPopAttrib and glPushClientAttrib/glPopClientAttrib
      * (GL 2.1 spec 6.1.14). A frame keeps whole copies of the state structs;
@@ -242,6 +259,9 @@ SGL_HIDDEN void sgl_set_current_context(sgl_context *ctx);
  * (spec chapter 6 state tables). NULL on out-of-memory. */
 SGL_HIDDEN sgl_context *sgl_context_create(void);
 SGL_HIDDEN void sgl_context_destroy(sgl_context *ctx);
+/* Make ctx use share's shared objects (display lists, textures): GLX share
+ * contexts, OSMesa sharelists. Call right after creation. */
+SGL_HIDDEN void sgl_context_share(sgl_context *ctx, sgl_context *share);
 /* Bind a framebuffer; the first binding of a context sets viewport and
  * scissor to the framebuffer's size (spec 2.11.1 and GLX/OSMesa rules). */
 SGL_HIDDEN void sgl_context_bind_framebuffer(sgl_context *ctx, sgl_framebuffer *draw, sgl_framebuffer *read);

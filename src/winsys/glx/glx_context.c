@@ -52,10 +52,11 @@ static sgl_glx_context *context_new(Display *dpy, const sgl_glx_config *config, 
     c->config = config;
     c->render_type = render_type;
     /* Sharing (GLX 1.4 §3.3.7): contexts created with a share context join
-     * its group; display lists and texture objects will be looked up
-     * through the group once softgl has them. */
+     * its group; the GL objects themselves (display lists, texture
+     * objects) are shared through the contexts' sgl_shared. */
     if (share) {
         c->share = share->share;
+        sgl_context_share(c->gl, share->gl);
     } else {
         c->share = calloc(1, sizeof(*c->share));
         if (!c->share) {

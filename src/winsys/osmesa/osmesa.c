@@ -55,8 +55,11 @@ static OSMesaContext create(GLenum format, GLint depth_bits, GLint stencil_bits,
 SGL_EXPORT OSMesaContext GLAPIENTRY OSMesaCreateContextExt(GLenum format, GLint depthBits, GLint stencilBits,
                                                            GLint accumBits, OSMesaContext sharelist)
 {
-    (void)sharelist; /* no shareable objects (display lists, textures) exist yet */
-    return create(format, depthBits, stencilBits, accumBits);
+    OSMesaContext c = create(format, depthBits, stencilBits, accumBits);
+    /* The new context shares display lists (and texture objects) with
+     * sharelist's share group. */
+    if (c && sharelist) sgl_context_share(c->gl, sharelist->gl);
+    return c;
 }
 
 SGL_EXPORT OSMesaContext GLAPIENTRY OSMesaCreateContext(GLenum format, OSMesaContext sharelist)
@@ -85,8 +88,9 @@ SGL_EXPORT OSMesaContext GLAPIENTRY OSMesaCreateContextAttribs(const int *attrib
     /* Only a compatibility context of a version softgl implements. */
     if (profile != OSMESA_COMPAT_PROFILE) return NULL;
     if (major > 2 || (major == 2 && minor > 1) || major < 1) return NULL;
-    (void)sharelist;
-    return create(format, depth, stencil, accum);
+    OSMesaContext c = create(format, depth, stencil, accum);
+    if (c && sharelist) sgl_context_share(c->gl, sharelist->gl);
+    return c;
 }
 
 SGL_EXPORT void GLAPIENTRY OSMesaDestroyContext(OSMesaContext c)
