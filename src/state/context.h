@@ -217,6 +217,47 @@ typedef struct sgl_context {
     } dlist;
     /* ==== END display lists ==== */
 
+    /* ==== BEGIN evaluators, feedback and selection — owned by api/gl_eval.c,
+     * api/gl_feedback.c and geom/feedback.c ====
+     * GL 2.1 spec 5.1 (evaluators: maps, grids, enables), 5.2 (selection:
+     * name stack, hit records) and 5.3 (feedback buffer). Initialised by
+     * sgl_eval_context_init (api/eval.h), freed by sgl_eval_context_free. */
+#define SGL_MAX_EVAL_ORDER 30          /* GL_MAX_EVAL_ORDER, as Mesa */
+#define SGL_EVAL_MAP_COUNT 9           /* targets per dimension, in enum order from GL_MAP1_COLOR_4 */
+#define SGL_MAX_NAME_STACK 64          /* GL_MAX_NAME_STACK_DEPTH, as Mesa */
+    GLenum render_mode;                /* GL_RENDER, GL_FEEDBACK or GL_SELECT */
+    struct sgl_eval_state {
+        struct sgl_eval_map {
+            int uorder, vorder;        /* vorder is 1 for the one-dimensional maps */
+            float u1, u2, v1, v2;
+            float *points;             /* uorder*vorder*k floats, u-major; NULL: `initial` */
+            float initial[4];          /* the one control point of the initial map (table 6.26) */
+        } map1[SGL_EVAL_MAP_COUNT], map2[SGL_EVAL_MAP_COUNT];
+        bool map1_enabled[SGL_EVAL_MAP_COUNT], map2_enabled[SGL_EVAL_MAP_COUNT];
+        bool auto_normal;
+        GLint grid1_un;                /* glMapGrid1 */
+        float grid1_u1, grid1_u2;
+        GLint grid2_un, grid2_vn;      /* glMapGrid2 */
+        float grid2_u1, grid2_u2, grid2_v1, grid2_v2;
+    } eval;
+    struct {
+        GLenum type;                   /* GL_2D ... GL_4D_COLOR_TEXTURE */
+        GLfloat *buffer;
+        GLsizei size;                  /* GL_FEEDBACK_BUFFER_SIZE */
+        GLsizei count;                 /* values produced so far (may exceed size: overflow) */
+    } feedback;
+    struct {
+        GLuint *buffer;
+        GLsizei size;                  /* GL_SELECTION_BUFFER_SIZE */
+        GLsizei count;                 /* values produced so far (may exceed size: overflow) */
+        GLuint hits;
+        GLuint names[SGL_MAX_NAME_STACK];
+        int depth;                     /* GL_NAME_STACK_DEPTH */
+        bool hit;                      /* a primitive hit since the last hit record */
+        float zmin, zmax;              /* window z range of the hits, in [0,1] */
+    } select;
+    /* ==== END evaluators, feedback and selection ==== */
+
     /* ==== BEGIN attribute stacks — owned by api/gl_attrib.c ====
      * glPushAttrib/glPopAttrib and glPushClientAttrib/glPopClientAttrib
      * (GL 2.1 spec 6.1.14). A frame keeps whole copies of the state structs;
