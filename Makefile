@@ -13,12 +13,18 @@ build:
 course: build
 	$(BUILD)/bin/softgl_course out
 
-# Every test: unit, reference-vs-Mesa, client and sanitizer tests.
+# Every test: unit, reference-vs-Mesa and client tests, then the unit
+# tests again with softgl built under AddressSanitizer + UBSan.
+ASAN_BUILD ?= build-asan
 test:
 	tools/setup-deps.sh test
 	cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSOFTGL_WERROR=ON
 	cmake --build $(BUILD) -j $(JOBS)
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+	cmake -S . -B $(ASAN_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Debug -DSOFTGL_SANITIZE=ON
+	cmake --build $(ASAN_BUILD) -j $(JOBS)
+	cd $(ASAN_BUILD) && ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	  ctest --output-on-failure -j $(JOBS)
 
 clean:
-	rm -rf $(BUILD) out
+	rm -rf $(BUILD) $(ASAN_BUILD) out

@@ -1,0 +1,131 @@
+// Primitive assembly (GL 2.1 spec 2.6.1): each mode is the triangles or
+// lines the spec says, incomplete primitives are dropped, strips keep one
+// orientation, and flat shading takes the provoking vertex's colour.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <vector>
+
+#include "offscreen.h"
+
+namespace {
+
+struct V { float x, y; };
+
+std::vector<uint8_t> draw(GLenum mode, const std::vector<V> &vs, bool flat = false)
+{
+    Offscreen o(64, 64);
+    if (flat) glShadeModel(GL_FLAT);
+    glBegin(mode);
+    for (size_t i = 0; i < vs.size(); i++) {
+        glColor3ub(GLubyte(40 + 20 * i), GLubyte(200 - 10 * i), GLubyte(7 * i));
+        glVertex2f(vs[i].x, vs[i].y);
+    }
+    glEnd();
+    glFinish();
+    return o.px;
+}
+
+// The same primitives as independent triangles, flat with the given colours.
+std::vector<uint8_t> draw_triangles(const std::vector<std::array<int, 4>> &tris, const std::vector<V> &vs)
+{
+    Offscreen o(64, 64);
+    glShadeModel(GL_FLAT);
+    glBegin(GL_TRIANGLES);
+    for (auto &t : tris) {
+        int pv = t[3];
+        glColor3ub(GLubyte(40 + 20 * pv), GLubyte(200 - 10 * pv), GLubyte(7 * pv));
+        for (int k = 0; k < 3; k++) glVertex2f(vs[t[k]].x, vs[t[k]].y);
+    }
+    glEnd();
+    glFinish();
+    return o.px;
+}
+
+const std::vector<V> kStrip = {{5.3f, 5.1f}, {9.7f, 40.2f}, {20.1f, 8.3f}, {27.9f, 44.6f}, {38.2f, 6.1f},
+                               {47.3f, 50.2f}, {58.8f, 9.9f}};
+
+TEST(Assembly, TriangleStripIsItsTrianglesWithLastVertexProvoking)
+{
+    std::vector<std::array<int, 4>> tris;
+    for (int i = 0; i + 2 < 7; i++) tris.push_back({i, i + 1, i + 2, i + 2});
+    EXPECT_EQ(draw(GL_TRIANGLE_STRIP, kStrip, true), draw_triangles(tris, kStrip));
+}
+
+TEST(Assembly, TriangleFanAndPolygonProvokingVertices)
+{
+    const std::vector<V> fan = {{32.2f, 32.1f}, {60.1f, 30.3f}, {50.2f, 55.7f}, {20.3f, 60.1f}, {4.4f, 30.2f},
+                                {20.6f, 3.3f}};
+    std::vector<std::array<int, 4>> tris, poly;
+    for (int i = 1; i + 1 < 6; i++) {
+        tris.push_back({0, i, i + 1, i + 1});  // fan: vertex i+2 (1-based)
+        poly.push_back({0, i, i + 1, 0});      // polygon: the first vertex
+    }
+    EXPECT_EQ(draw(GL_TRIANGLE_FAN, fan, true), draw_triangles(tris, fan));
+    EXPECT_EQ(draw(GL_POLYGON, fan, true), draw_triangles(poly, fan));
+}
+
+TEST(Assembly, QuadsAndQuadStripProvokeWithTheirLastVertex)
+{
+    const std::vector<V> q = {{4.1f, 4.2f}, {30.3f, 6.1f}, {28.2f, 30.4f}, {6.3f, 28.1f},
+                              {34.1f, 34.2f}, {60.3f, 36.1f}, {58.2f, 60.4f}, {36.3f, 58.1f}};
+    EXPECT_EQ(draw(GL_QUADS, q, true),
+              draw_triangles({{0, 1, 2, 3}, {0, 2, 3, 3}, {4, 5, 6, 7}, {4, 6, 7, 7}}, q));
+    // quad strip: quad i is (2i, 2i+1, 2i+3, 2i+2), provoking 2i+3
+    EXPECT_EQ(draw(GL_QUAD_STRIP, kStrip, true),
+              draw_triangles({{0, 1, 3, 3}, {0, 3, 2, 3}, {2, 3, 5, 5}, {2, 5, 4, 5}}, kStrip));
+}
+
+TEST(Assembly, IncompletePrimitivesAreDropped)
+{
+    std::vector<V> four = {{4.1f, 4.2f}, {40.3f, 6.1f}, {20.2f, 40.4f}, {50.3f, 50.1f}};
+    EXPECT_EQ(draw(GL_TRIANGLES, four), draw(GL_TRIANGLES, {four[0], four[1], four[2]}));
+    std::vector<V> seven = {{4.1f, 4.2f}, {30.3f, 6.1f}, {28.2f, 30.4f}, {6.3f, 28.1f},
+                            {34.1f, 34.2f}, {60.3f, 36.1f}, {58.2f, 60.4f}};
+    EXPECT_EQ(draw(GL_QUADS, seven), draw(GL_QUADS, {seven[0], seven[1], seven[2], seven[3]}));
+    std::vector<V> three = {{4.1f, 4.2f}, {40.3f, 6.1f}, {20.2f, 40.4f}};
+    EXPECT_EQ(draw(GL_LINES, three), draw(GL_LINES, {three[0], three[1]}));
+    Offscreen o(64, 64);
+    glBegin(GL_TRIANGLE_STRIP);  // two vertices: nothing
+    glVertex2f(3, 3);
+    glVertex2f(40, 40);
+    glEnd();
+    glBegin(GL_POLYGON);
+    glVertex2f(3, 3);
+    glVertex2f(40, 40);
+    glEnd();
+    glFinish();
+    EXPECT_EQ(o.count_nonzero(), 0);
+}
+
+TEST(Assembly, StripTrianglesKeepTheFirstTrianglesOrientation)
+{
+    // With back faces culled, a counter-clockwise strip loses no triangle.
+    Offscreen o(64, 64);
+    glEnable(GL_CULL_FACE);
+    glColor3f(1, 1, 1);
+    glBegin(GL_TRIANGLE_STRIP);
+    glVertex2f(4, 40); glVertex2f(4, 4); glVertex2f(20, 40); glVertex2f(20, 4); glVertex2f(36, 40); glVertex2f(36, 4);
+    glEnd();
+    glFinish();
+    int lit = o.count_nonzero();
+    Offscreen ref(64, 64);
+    glColor3f(1, 1, 1);
+    glRectf(4, 4, 36, 40);
+    glFinish();
+    EXPECT_GT(lit, 0);
+    EXPECT_EQ(o.px, ref.px);
+}
+
+TEST(Assembly, LineLoopClosesAndStripSharesNoPixel)
+{
+    std::vector<V> pts = {{10.5f, 10.5f}, {50.5f, 10.5f}, {50.5f, 50.5f}, {10.5f, 50.5f}};
+    auto loop = draw(GL_LINE_LOOP, pts);
+    auto strip = draw(GL_LINE_STRIP, {pts[0], pts[1], pts[2], pts[3], pts[0]});
+    // Same pixels (colours differ only at the closing segment's colour source).
+    int diff = 0;
+    for (size_t i = 0; i < loop.size(); i += 4) diff += (loop[i + 1] != 0) != (strip[i + 1] != 0);
+    EXPECT_EQ(diff, 0);
+}
+
+}  // namespace
