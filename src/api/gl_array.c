@@ -3,6 +3,7 @@
  * An array element is transferred exactly as the corresponding immediate-
  * mode calls would be (spec 2.8), through the same vertex_attrib functions. */
 #include "api/vertex_attrib.h"
+#include "api/dlist_wrap.h"
 #include "geom/geom.h"
 
 #include <string.h>
@@ -43,7 +44,57 @@ static void fetch_vec(const sgl_array *a, GLint i, bool normalized, float out[4]
     for (int k = 0; k < 4; k++) out[k] = k < a->size ? fetch(a, i, k, normalized) : defaults[k];
 }
 
-static void array_element(sgl_context *ctx, GLint i)
+/* Where the attributes of array elements go: into the current state and
+ * the primitive being assembled (drawing), or into the display list being
+ * compiled, as the immediate-mode commands they are equivalent to (spec
+ * 5.4: vertex-array commands are compiled by dereferencing the arrays). */
+typedef struct element_sink {
+    void (*begin)(sgl_context *ctx, GLenum mode);
+    void (*end)(sgl_context *ctx);
+    void (*edge)(sgl_context *ctx, bool flag);
+    void (*texcoord)(sgl_context *ctx, int unit, const float v[4]);
+    void (*color)(sgl_context *ctx, const float v[4]);
+    void (*secondary)(sgl_context *ctx, const float v[4]);
+    void (*normal)(sgl_context *ctx, const float v[4]);
+    void (*fogcoord)(sgl_context *ctx, float f);
+    void (*index)(sgl_context *ctx, float c);
+    void (*vertex)(sgl_context *ctx, const float v[4]);
+} element_sink;
+
+static void draw_edge(sgl_context *ctx, bool flag) { ctx->current.edge = flag; }
+static void draw_texcoord(sgl_context *ctx, int u, const float v[4]) { sgl_attrib_texcoord(ctx, u, v[0], v[1], v[2], v[3]); }
+static void draw_color(sgl_context *ctx, const float v[4]) { sgl_attrib_color(ctx, v[0], v[1], v[2], v[3]); }
+static void draw_secondary(sgl_context *ctx, const float v[4]) { sgl_attrib_secondary(ctx, v[0], v[1], v[2]); }
+static void draw_normal(sgl_context *ctx, const float v[4]) { sgl_attrib_normal(ctx, v[0], v[1], v[2]); }
+static void draw_fogcoord(sgl_context *ctx, float f) { ctx->current.fogcoord = f; }
+static void draw_index(sgl_context *ctx, float c) { ctx->current.index = c; }
+static void draw_vertex(sgl_context *ctx, const float v[4]) { sgl_attrib_vertex(ctx, v[0], v[1], v[2], v[3]); }
+
+static const element_sink draw_sink = {
+    sgl_geom_begin, sgl_geom_end, draw_edge, draw_texcoord, draw_color, draw_secondary,
+    draw_normal, draw_fogcoord, draw_index, draw_vertex,
+};
+
+static void rec_begin(sgl_context *ctx, GLenum mode) { sgl_rec_glBegin(ctx, mode); }
+static void rec_end(sgl_context *ctx) { sgl_rec_glEnd(ctx); }
+static void rec_edge(sgl_context *ctx, bool flag) { sgl_rec_glEdgeFlag(ctx, flag ? GL_TRUE : GL_FALSE); }
+static void rec_texcoord(sgl_context *ctx, int u, const float v[4])
+{
+    sgl_rec_glMultiTexCoord4f(ctx, GL_TEXTURE0 + (GLenum)u, v[0], v[1], v[2], v[3]);
+}
+static void rec_color(sgl_context *ctx, const float v[4]) { sgl_rec_glColor4f(ctx, v[0], v[1], v[2], v[3]); }
+static void rec_secondary(sgl_context *ctx, const float v[4]) { sgl_rec_glSecondaryColor3f(ctx, v[0], v[1], v[2]); }
+static void rec_normal(sgl_context *ctx, const float v[4]) { sgl_rec_glNormal3f(ctx, v[0], v[1], v[2]); }
+static void rec_fogcoord(sgl_context *ctx, float f) { sgl_rec_glFogCoordf(ctx, f); }
+static void rec_index(sgl_context *ctx, float c) { sgl_rec_glIndexf(ctx, c); }
+static void rec_vertex(sgl_context *ctx, const float v[4]) { sgl_rec_glVertex4f(ctx, v[0], v[1], v[2], v[3]); }
+
+static const element_sink record_sink = {
+    rec_begin, rec_end, rec_edge, rec_texcoord, rec_color, rec_secondary,
+    rec_normal, rec_fogcoord, rec_index, rec_vertex,
+};
+
+static void array_element(sgl_context *ctx, const element_sink *sink, GLint i)
 {
     const sgl_array_state *as = &ctx->arrays;
     static const float d0001[4] = {0, 0, 0, 1};
@@ -51,31 +102,31 @@ static void array_element(sgl_context *ctx, GLint i)
     if (as->edgeflag.enabled) {
         const uint8_t *p = (const uint8_t *)as->edgeflag.pointer +
                            (size_t)i * (as->edgeflag.stride ? (size_t)as->edgeflag.stride : 1);
-        ctx->current.edge = *p != 0;
+        sink->edge(ctx, *p != 0);
     }
     for (int u = 0; u < SGL_MAX_TEXTURE_UNITS; u++) {
         if (!as->texcoord[u].enabled) continue;
         fetch_vec(&as->texcoord[u], i, false, v, d0001);
-        sgl_attrib_texcoord(ctx, u, v[0], v[1], v[2], v[3]);
+        sink->texcoord(ctx, u, v);
     }
     if (as->color.enabled) {
         fetch_vec(&as->color, i, true, v, d0001);
         if (as->color.size == 3) v[3] = 1.0f;
-        sgl_attrib_color(ctx, v[0], v[1], v[2], v[3]);
+        sink->color(ctx, v);
     }
     if (as->secondary.enabled) {
         fetch_vec(&as->secondary, i, true, v, d0001);
-        sgl_attrib_secondary(ctx, v[0], v[1], v[2]);
+        sink->secondary(ctx, v);
     }
     if (as->normal.enabled) {
         fetch_vec(&as->normal, i, true, v, d0001);
-        sgl_attrib_normal(ctx, v[0], v[1], v[2]);
+        sink->normal(ctx, v);
     }
-    if (as->fogcoord.enabled) ctx->current.fogcoord = fetch(&as->fogcoord, i, 0, false);
-    if (as->index.enabled) ctx->current.index = fetch(&as->index, i, 0, false);
+    if (as->fogcoord.enabled) sink->fogcoord(ctx, fetch(&as->fogcoord, i, 0, false));
+    if (as->index.enabled) sink->index(ctx, fetch(&as->index, i, 0, false));
     if (as->vertex.enabled) {
         fetch_vec(&as->vertex, i, false, v, d0001);
-        sgl_attrib_vertex(ctx, v[0], v[1], v[2], v[3]);
+        sink->vertex(ctx, v);
     }
 }
 
@@ -208,7 +259,7 @@ SGL_EXPORT void GLAPIENTRY glClientActiveTexture(GLenum texture)
     ctx->arrays.client_active_texture = unit;
 }
 
-SGL_EXPORT void GLAPIENTRY glActiveTexture(GLenum texture)
+SGL_API(glActiveTexture)(GLenum texture)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     int unit = sgl_texture_unit_index(texture);
@@ -221,14 +272,14 @@ SGL_EXPORT void GLAPIENTRY glActiveTexture(GLenum texture)
 
 /* ---- drawing ---- */
 
-SGL_EXPORT void GLAPIENTRY glArrayElement(GLint i)
+SGL_API(glArrayElement)(GLint i)
 {
     SGL_GET_CONTEXT(ctx);
     if (i < 0) {
         sgl_error(ctx, GL_INVALID_VALUE);
         return;
     }
-    array_element(ctx, i);
+    array_element(ctx, &draw_sink, i);
 }
 
 static bool check_draw(sgl_context *ctx, GLenum mode, GLsizei count)
@@ -248,15 +299,15 @@ static bool check_draw(sgl_context *ctx, GLenum mode, GLsizei count)
     return true;
 }
 
-static void draw_arrays(sgl_context *ctx, GLenum mode, GLint first, GLsizei count)
+static void draw_arrays(sgl_context *ctx, const element_sink *sink, GLenum mode, GLint first, GLsizei count)
 {
     if (count == 0 || !ctx->arrays.vertex.enabled) return;
-    sgl_geom_begin(ctx, mode);
-    for (GLsizei i = 0; i < count; i++) array_element(ctx, first + i);
-    sgl_geom_end(ctx);
+    sink->begin(ctx, mode);
+    for (GLsizei i = 0; i < count; i++) array_element(ctx, sink, first + i);
+    sink->end(ctx);
 }
 
-SGL_EXPORT void GLAPIENTRY glDrawArrays(GLenum mode, GLint first, GLsizei count)
+SGL_API(glDrawArrays)(GLenum mode, GLint first, GLsizei count)
 {
     SGL_GET_CONTEXT(ctx);
     if (!check_draw(ctx, mode, count)) return;
@@ -264,7 +315,7 @@ SGL_EXPORT void GLAPIENTRY glDrawArrays(GLenum mode, GLint first, GLsizei count)
         sgl_error(ctx, GL_INVALID_VALUE);
         return;
     }
-    draw_arrays(ctx, mode, first, count);
+    draw_arrays(ctx, &draw_sink, mode, first, count);
 }
 
 static bool index_type_ok(GLenum type)
@@ -281,15 +332,16 @@ static GLint index_at(GLenum type, const void *indices, GLsizei i)
     }
 }
 
-static void draw_elements(sgl_context *ctx, GLenum mode, GLsizei count, GLenum type, const void *indices)
+static void draw_elements(sgl_context *ctx, const element_sink *sink, GLenum mode, GLsizei count, GLenum type,
+                          const void *indices)
 {
     if (count == 0 || !ctx->arrays.vertex.enabled || !indices) return;
-    sgl_geom_begin(ctx, mode);
-    for (GLsizei i = 0; i < count; i++) array_element(ctx, index_at(type, indices, i));
-    sgl_geom_end(ctx);
+    sink->begin(ctx, mode);
+    for (GLsizei i = 0; i < count; i++) array_element(ctx, sink, index_at(type, indices, i));
+    sink->end(ctx);
 }
 
-SGL_EXPORT void GLAPIENTRY glDrawElements(GLenum mode, GLsizei count, GLenum type, const GLvoid *indices)
+SGL_API(glDrawElements)(GLenum mode, GLsizei count, GLenum type, const GLvoid *indices)
 {
     SGL_GET_CONTEXT(ctx);
     if (!check_draw(ctx, mode, count)) return;
@@ -297,10 +349,10 @@ SGL_EXPORT void GLAPIENTRY glDrawElements(GLenum mode, GLsizei count, GLenum typ
         sgl_error(ctx, GL_INVALID_ENUM);
         return;
     }
-    draw_elements(ctx, mode, count, type, indices);
+    draw_elements(ctx, &draw_sink, mode, count, type, indices);
 }
 
-SGL_EXPORT void GLAPIENTRY glDrawRangeElements(GLenum mode, GLuint start, GLuint end, GLsizei count, GLenum type,
+SGL_API(glDrawRangeElements)(GLenum mode, GLuint start, GLuint end, GLsizei count, GLenum type,
                                                const GLvoid *indices)
 {
     SGL_GET_CONTEXT(ctx);
@@ -315,10 +367,10 @@ SGL_EXPORT void GLAPIENTRY glDrawRangeElements(GLenum mode, GLuint start, GLuint
     }
     /* Indices outside [start, end] are allowed to be drawn (spec 2.8: the
      * range is a hint), so this is glDrawElements. */
-    draw_elements(ctx, mode, count, type, indices);
+    draw_elements(ctx, &draw_sink, mode, count, type, indices);
 }
 
-SGL_EXPORT void GLAPIENTRY glMultiDrawArrays(GLenum mode, const GLint *first, const GLsizei *count,
+SGL_API(glMultiDrawArrays)(GLenum mode, const GLint *first, const GLsizei *count,
                                              GLsizei primcount)
 {
     SGL_GET_CONTEXT(ctx);
@@ -328,10 +380,10 @@ SGL_EXPORT void GLAPIENTRY glMultiDrawArrays(GLenum mode, const GLint *first, co
             sgl_error(ctx, GL_INVALID_VALUE);
             return;
         }
-    for (GLsizei i = 0; i < primcount; i++) draw_arrays(ctx, mode, first[i], count[i]);
+    for (GLsizei i = 0; i < primcount; i++) draw_arrays(ctx, &draw_sink, mode, first[i], count[i]);
 }
 
-SGL_EXPORT void GLAPIENTRY glMultiDrawElements(GLenum mode, const GLsizei *count, GLenum type,
+SGL_API(glMultiDrawElements)(GLenum mode, const GLsizei *count, GLenum type,
                                                const GLvoid *const *indices, GLsizei primcount)
 {
     SGL_GET_CONTEXT(ctx);
@@ -345,19 +397,72 @@ SGL_EXPORT void GLAPIENTRY glMultiDrawElements(GLenum mode, const GLsizei *count
             sgl_error(ctx, GL_INVALID_VALUE);
             return;
         }
-    for (GLsizei i = 0; i < primcount; i++) draw_elements(ctx, mode, count[i], type, indices[i]);
+    for (GLsizei i = 0; i < primcount; i++) draw_elements(ctx, &draw_sink, mode, count[i], type, indices[i]);
 }
 
-SGL_EXPORT void GLAPIENTRY glMultiDrawArraysEXT(GLenum mode, const GLint *first, const GLsizei *count,
+SGL_API(glMultiDrawArraysEXT)(GLenum mode, const GLint *first, const GLsizei *count,
                                                 GLsizei primcount)
 {
-    glMultiDrawArrays(mode, first, count, primcount);
+    sgl_impl_glMultiDrawArrays(mode, first, count, primcount);
 }
 
-SGL_EXPORT void GLAPIENTRY glMultiDrawElementsEXT(GLenum mode, const GLsizei *count, GLenum type,
+SGL_API(glMultiDrawElementsEXT)(GLenum mode, const GLsizei *count, GLenum type,
                                                   const GLvoid *const *indices, GLsizei primcount)
 {
-    glMultiDrawElements(mode, count, type, indices, primcount);
+    sgl_impl_glMultiDrawElements(mode, count, type, indices, primcount);
+}
+
+/* ---- compiling the draw commands into a display list (spec 5.4) ----
+ * The arguments are checked here only when the list is not also executed
+ * (GL_COMPILE); with GL_COMPILE_AND_EXECUTE the command itself raises the
+ * error. An erroneous command records nothing. */
+
+static bool rec_ok(sgl_context *ctx, bool enum_ok, bool value_ok)
+{
+    if (enum_ok && value_ok) return true;
+    if (!ctx->dlist.execute) sgl_error(ctx, enum_ok ? GL_INVALID_VALUE : GL_INVALID_ENUM);
+    return false;
+}
+
+void sgl_rec_glArrayElement(sgl_context *ctx, GLint i)
+{
+    if (rec_ok(ctx, true, i >= 0)) array_element(ctx, &record_sink, i);
+}
+
+void sgl_rec_glDrawArrays(sgl_context *ctx, GLenum mode, GLint first, GLsizei count)
+{
+    if (rec_ok(ctx, mode <= GL_POLYGON, count >= 0 && first >= 0)) draw_arrays(ctx, &record_sink, mode, first, count);
+}
+
+void sgl_rec_glDrawElements(sgl_context *ctx, GLenum mode, GLsizei count, GLenum type, const GLvoid *indices)
+{
+    if (rec_ok(ctx, mode <= GL_POLYGON && index_type_ok(type), count >= 0))
+        draw_elements(ctx, &record_sink, mode, count, type, indices);
+}
+
+void sgl_rec_glDrawRangeElements(sgl_context *ctx, GLenum mode, GLuint start, GLuint end, GLsizei count, GLenum type,
+                                 const GLvoid *indices)
+{
+    if (rec_ok(ctx, mode <= GL_POLYGON && index_type_ok(type), count >= 0 && end >= start))
+        draw_elements(ctx, &record_sink, mode, count, type, indices);
+}
+
+void sgl_rec_glMultiDrawArrays(sgl_context *ctx, GLenum mode, const GLint *first, const GLsizei *count,
+                               GLsizei primcount)
+{
+    bool ok = primcount >= 0;
+    for (GLsizei i = 0; ok && i < primcount; i++) ok = count[i] >= 0 && first[i] >= 0;
+    if (!rec_ok(ctx, mode <= GL_POLYGON, ok)) return;
+    for (GLsizei i = 0; i < primcount; i++) draw_arrays(ctx, &record_sink, mode, first[i], count[i]);
+}
+
+void sgl_rec_glMultiDrawElements(sgl_context *ctx, GLenum mode, const GLsizei *count, GLenum type,
+                                 const GLvoid *const *indices, GLsizei primcount)
+{
+    bool ok = primcount >= 0;
+    for (GLsizei i = 0; ok && i < primcount; i++) ok = count[i] >= 0;
+    if (!rec_ok(ctx, mode <= GL_POLYGON && index_type_ok(type), ok)) return;
+    for (GLsizei i = 0; i < primcount; i++) draw_elements(ctx, &record_sink, mode, count[i], type, indices[i]);
 }
 
 /* ---- glInterleavedArrays (spec 2.8, table 2.5) ---- */

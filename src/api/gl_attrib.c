@@ -5,6 +5,7 @@
  * only the groups the frame's mask named, so state outside them keeps any
  * change made since the push. */
 #include <string.h>
+#include "api/dlist_wrap.h"
 
 #include "api/draw_buffer.h"
 #include "api/enable.h"
@@ -177,7 +178,7 @@ static void restore(sgl_context *ctx, const struct sgl_attrib_frame *f)
     sgl_invalidate(ctx);
 }
 
-SGL_EXPORT void GLAPIENTRY glPushAttrib(GLbitfield mask)
+SGL_API(glPushAttrib)(GLbitfield mask)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if (ctx->attrib_depth >= SGL_MAX_ATTRIB_STACK) {
@@ -189,7 +190,7 @@ SGL_EXPORT void GLAPIENTRY glPushAttrib(GLbitfield mask)
     ctx->attrib_depth++;
 }
 
-SGL_EXPORT void GLAPIENTRY glPopAttrib(void)
+SGL_API(glPopAttrib)(void)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if (ctx->attrib_depth == 0) {

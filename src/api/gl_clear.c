@@ -2,6 +2,7 @@
  * value inside the scissor box (when enabled), honouring the colour mask,
  * depth mask and stencil write mask. */
 #include "fragment/fragment.h"
+#include "api/dlist_wrap.h"
 
 #include <string.h>
 
@@ -27,7 +28,7 @@ static void clear_color(sgl_context *ctx, const sgl_colorbuf *cb, sgl_rect r)
     }
 }
 
-SGL_EXPORT void GLAPIENTRY glClear(GLbitfield mask)
+SGL_API(glClear)(GLbitfield mask)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     const GLbitfield valid = GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT;

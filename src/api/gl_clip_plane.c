@@ -2,6 +2,7 @@
  * itself is the geometry stage's: a vertex is inside plane p when
  * (p1 p2 p3 p4) . (x_e y_e z_e w_e) >= 0. */
 #include <math.h>
+#include "api/dlist_wrap.h"
 
 #include "state/context.h"
 
@@ -41,7 +42,7 @@ static bool invert4d(double out[16], const float in[16])
     return true;
 }
 
-SGL_EXPORT void GLAPIENTRY glClipPlane(GLenum plane, const GLdouble *equation)
+SGL_API(glClipPlane)(GLenum plane, const GLdouble *equation)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if (plane < GL_CLIP_PLANE0 || plane >= GL_CLIP_PLANE0 + SGL_MAX_CLIP_PLANES) {

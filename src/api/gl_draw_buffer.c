@@ -3,6 +3,7 @@
  * front-left and, when double-buffered, a back-left colour buffer: no
  * stereo (right) buffers and no auxiliary buffers. */
 #include "api/draw_buffer.h"
+#include "api/dlist_wrap.h"
 
 /* Which of front/back a buffer name reaches. Returns false for names that
  * are not buffer names at all (GL_INVALID_ENUM). */
@@ -69,7 +70,7 @@ void sgl_apply_draw_read_buffers(sgl_context *ctx)
     }
 }
 
-SGL_EXPORT void glDrawBuffer(GLenum mode)
+SGL_API(glDrawBuffer)(GLenum mode)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     bool front, back;
@@ -85,7 +86,7 @@ SGL_EXPORT void glDrawBuffer(GLenum mode)
     sgl_apply_draw_read_buffers(ctx);
 }
 
-SGL_EXPORT void glReadBuffer(GLenum mode)
+SGL_API(glReadBuffer)(GLenum mode)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     bool front, back;

@@ -1,5 +1,6 @@
 /* glEnable, glDisable, glIsEnabled (GL 2.1 spec 2.x; each cap's section). */
 #include "api/enable.h"
+#include "api/dlist_wrap.h"
 #include "geom/light.h"
 
 bool *sgl_enable_flag(sgl_context *ctx, GLenum cap)
@@ -52,8 +53,8 @@ static void set_cap(GLenum cap, bool value)
     sgl_invalidate(ctx);
 }
 
-SGL_EXPORT void GLAPIENTRY glEnable(GLenum cap) { set_cap(cap, true); }
-SGL_EXPORT void GLAPIENTRY glDisable(GLenum cap) { set_cap(cap, false); }
+SGL_API(glEnable)(GLenum cap) { set_cap(cap, true); }
+SGL_API(glDisable)(GLenum cap) { set_cap(cap, false); }
 
 SGL_EXPORT GLboolean GLAPIENTRY glIsEnabled(GLenum cap)
 {

@@ -4,6 +4,7 @@
 #define GL_GLEXT_PROTOTYPES 1
 #endif
 #include "state/context.h"
+#include "api/dlist_wrap.h"
 
 /* Integer colour -> float, table 2.9: (2c + 1) / (2^32 - 1). */
 static float int_to_color(GLint c)
@@ -48,21 +49,21 @@ static void fog_param(sgl_context *ctx, GLenum pname, const float *v)
     sgl_error(ctx, GL_INVALID_ENUM);
 }
 
-SGL_EXPORT void GLAPIENTRY glFogf(GLenum pname, GLfloat param)
+SGL_API(glFogf)(GLenum pname, GLfloat param)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     float v[4] = {param, 0, 0, 0};
     fog_param(ctx, pname, v);
 }
 
-SGL_EXPORT void GLAPIENTRY glFogi(GLenum pname, GLint param)
+SGL_API(glFogi)(GLenum pname, GLint param)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     float v[4] = {(float)param, 0, 0, 0};
     fog_param(ctx, pname, v);
 }
 
-SGL_EXPORT void GLAPIENTRY glFogfv(GLenum pname, const GLfloat *params)
+SGL_API(glFogfv)(GLenum pname, const GLfloat *params)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if (!params) return;
@@ -72,7 +73,7 @@ SGL_EXPORT void GLAPIENTRY glFogfv(GLenum pname, const GLfloat *params)
     fog_param(ctx, pname, v);
 }
 
-SGL_EXPORT void GLAPIENTRY glFogiv(GLenum pname, const GLint *params)
+SGL_API(glFogiv)(GLenum pname, const GLint *params)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if (!params) return;
@@ -84,32 +85,32 @@ SGL_EXPORT void GLAPIENTRY glFogiv(GLenum pname, const GLint *params)
 
 /* glFogCoord sets the current fog coordinate; allowed between glBegin and
  * glEnd (spec 2.6.3, 2.7). */
-SGL_EXPORT void GLAPIENTRY glFogCoordf(GLfloat coord)
+SGL_API(glFogCoordf)(GLfloat coord)
 {
     SGL_GET_CONTEXT(ctx);
     ctx->current.fogcoord = coord;
 }
 
-SGL_EXPORT void GLAPIENTRY glFogCoordd(GLdouble coord)
+SGL_API(glFogCoordd)(GLdouble coord)
 {
     SGL_GET_CONTEXT(ctx);
     ctx->current.fogcoord = (float)coord;
 }
 
-SGL_EXPORT void GLAPIENTRY glFogCoordfv(const GLfloat *coord)
+SGL_API(glFogCoordfv)(const GLfloat *coord)
 {
     SGL_GET_CONTEXT(ctx);
     if (coord) ctx->current.fogcoord = coord[0];
 }
 
-SGL_EXPORT void GLAPIENTRY glFogCoorddv(const GLdouble *coord)
+SGL_API(glFogCoorddv)(const GLdouble *coord)
 {
     SGL_GET_CONTEXT(ctx);
     if (coord) ctx->current.fogcoord = (float)coord[0];
 }
 
 /* EXT_fog_coord names of the same commands. */
-SGL_EXPORT void GLAPIENTRY glFogCoordfEXT(GLfloat coord) { glFogCoordf(coord); }
-SGL_EXPORT void GLAPIENTRY glFogCoorddEXT(GLdouble coord) { glFogCoordd(coord); }
-SGL_EXPORT void GLAPIENTRY glFogCoordfvEXT(const GLfloat *coord) { glFogCoordfv(coord); }
-SGL_EXPORT void GLAPIENTRY glFogCoorddvEXT(const GLdouble *coord) { glFogCoorddv(coord); }
+SGL_API(glFogCoordfEXT)(GLfloat coord) { glFogCoordf(coord); }
+SGL_API(glFogCoorddEXT)(GLdouble coord) { glFogCoordd(coord); }
+SGL_API(glFogCoordfvEXT)(const GLfloat *coord) { glFogCoordfv(coord); }
+SGL_API(glFogCoorddvEXT)(const GLdouble *coord) { glFogCoorddv(coord); }

@@ -1,10 +1,11 @@
 /* Per-fragment operation state (GL 2.1 spec 4.1, 4.2.2): scissor, alpha,
  * stencil, depth, blending, logic op, masks, clear values. */
 #include "state/context.h"
+#include "api/dlist_wrap.h"
 
 static bool valid_func(GLenum f) { return f >= GL_NEVER && f <= GL_ALWAYS; }
 
-SGL_EXPORT void GLAPIENTRY glScissor(GLint x, GLint y, GLsizei w, GLsizei h)
+SGL_API(glScissor)(GLint x, GLint y, GLsizei w, GLsizei h)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if (w < 0 || h < 0) {
@@ -18,7 +19,7 @@ SGL_EXPORT void GLAPIENTRY glScissor(GLint x, GLint y, GLsizei w, GLsizei h)
     s[3] = h;
 }
 
-SGL_EXPORT void GLAPIENTRY glAlphaFunc(GLenum func, GLclampf ref)
+SGL_API(glAlphaFunc)(GLenum func, GLclampf ref)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if (!valid_func(func)) {
@@ -39,7 +40,7 @@ static bool face_range(GLenum face, int *first, int *last)
     }
 }
 
-SGL_EXPORT void GLAPIENTRY glStencilFuncSeparate(GLenum face, GLenum func, GLint ref, GLuint mask)
+SGL_API(glStencilFuncSeparate)(GLenum face, GLenum func, GLint ref, GLuint mask)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     int f0, f1;
@@ -54,9 +55,9 @@ SGL_EXPORT void GLAPIENTRY glStencilFuncSeparate(GLenum face, GLenum func, GLint
     }
 }
 
-SGL_EXPORT void GLAPIENTRY glStencilFunc(GLenum func, GLint ref, GLuint mask)
+SGL_API(glStencilFunc)(GLenum func, GLint ref, GLuint mask)
 {
-    glStencilFuncSeparate(GL_FRONT_AND_BACK, func, ref, mask);
+    sgl_impl_glStencilFuncSeparate(GL_FRONT_AND_BACK, func, ref, mask);
 }
 
 static bool valid_stencil_op(GLenum op)
@@ -68,7 +69,7 @@ static bool valid_stencil_op(GLenum op)
     }
 }
 
-SGL_EXPORT void GLAPIENTRY glStencilOpSeparate(GLenum face, GLenum sfail, GLenum zfail, GLenum zpass)
+SGL_API(glStencilOpSeparate)(GLenum face, GLenum sfail, GLenum zfail, GLenum zpass)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     int f0, f1;
@@ -84,12 +85,12 @@ SGL_EXPORT void GLAPIENTRY glStencilOpSeparate(GLenum face, GLenum sfail, GLenum
     }
 }
 
-SGL_EXPORT void GLAPIENTRY glStencilOp(GLenum sfail, GLenum zfail, GLenum zpass)
+SGL_API(glStencilOp)(GLenum sfail, GLenum zfail, GLenum zpass)
 {
-    glStencilOpSeparate(GL_FRONT_AND_BACK, sfail, zfail, zpass);
+    sgl_impl_glStencilOpSeparate(GL_FRONT_AND_BACK, sfail, zfail, zpass);
 }
 
-SGL_EXPORT void GLAPIENTRY glStencilMaskSeparate(GLenum face, GLuint mask)
+SGL_API(glStencilMaskSeparate)(GLenum face, GLuint mask)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     int f0, f1;
@@ -100,9 +101,9 @@ SGL_EXPORT void GLAPIENTRY glStencilMaskSeparate(GLenum face, GLuint mask)
     for (int f = f0; f <= f1; f++) ctx->fragment.stencil_writemask[f] = mask;
 }
 
-SGL_EXPORT void GLAPIENTRY glStencilMask(GLuint mask) { glStencilMaskSeparate(GL_FRONT_AND_BACK, mask); }
+SGL_API(glStencilMask)(GLuint mask) { glStencilMaskSeparate(GL_FRONT_AND_BACK, mask); }
 
-SGL_EXPORT void GLAPIENTRY glDepthFunc(GLenum func)
+SGL_API(glDepthFunc)(GLenum func)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if (!valid_func(func)) {
@@ -112,7 +113,7 @@ SGL_EXPORT void GLAPIENTRY glDepthFunc(GLenum func)
     ctx->fragment.depth_func = func;
 }
 
-SGL_EXPORT void GLAPIENTRY glDepthMask(GLboolean flag)
+SGL_API(glDepthMask)(GLboolean flag)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     ctx->fragment.depth_mask = flag != GL_FALSE;
@@ -131,7 +132,7 @@ static bool valid_blend_factor(GLenum f, bool is_dst)
     }
 }
 
-SGL_EXPORT void GLAPIENTRY glBlendFuncSeparate(GLenum srgb, GLenum drgb, GLenum salpha, GLenum dalpha)
+SGL_API(glBlendFuncSeparate)(GLenum srgb, GLenum drgb, GLenum salpha, GLenum dalpha)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if (!valid_blend_factor(srgb, false) || !valid_blend_factor(drgb, true) ||
@@ -145,9 +146,9 @@ SGL_EXPORT void GLAPIENTRY glBlendFuncSeparate(GLenum srgb, GLenum drgb, GLenum 
     ctx->fragment.blend_dst_alpha = dalpha;
 }
 
-SGL_EXPORT void GLAPIENTRY glBlendFunc(GLenum sfactor, GLenum dfactor)
+SGL_API(glBlendFunc)(GLenum sfactor, GLenum dfactor)
 {
-    glBlendFuncSeparate(sfactor, dfactor, sfactor, dfactor);
+    sgl_impl_glBlendFuncSeparate(sfactor, dfactor, sfactor, dfactor);
 }
 
 static bool valid_blend_eq(GLenum e)
@@ -156,7 +157,7 @@ static bool valid_blend_eq(GLenum e)
            e == GL_MAX;
 }
 
-SGL_EXPORT void GLAPIENTRY glBlendEquationSeparate(GLenum rgb, GLenum alpha)
+SGL_API(glBlendEquationSeparate)(GLenum rgb, GLenum alpha)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if (!valid_blend_eq(rgb) || !valid_blend_eq(alpha)) {
@@ -167,9 +168,9 @@ SGL_EXPORT void GLAPIENTRY glBlendEquationSeparate(GLenum rgb, GLenum alpha)
     ctx->fragment.blend_eq_alpha = alpha;
 }
 
-SGL_EXPORT void GLAPIENTRY glBlendEquation(GLenum mode) { glBlendEquationSeparate(mode, mode); }
+SGL_API(glBlendEquation)(GLenum mode) { glBlendEquationSeparate(mode, mode); }
 
-SGL_EXPORT void GLAPIENTRY glBlendColor(GLclampf r, GLclampf g, GLclampf b, GLclampf a)
+SGL_API(glBlendColor)(GLclampf r, GLclampf g, GLclampf b, GLclampf a)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     float *c = ctx->fragment.blend_color;
@@ -179,7 +180,7 @@ SGL_EXPORT void GLAPIENTRY glBlendColor(GLclampf r, GLclampf g, GLclampf b, GLcl
     c[3] = sgl_clampf(a, 0, 1);
 }
 
-SGL_EXPORT void GLAPIENTRY glLogicOp(GLenum op)
+SGL_API(glLogicOp)(GLenum op)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if (op < GL_CLEAR || op > GL_SET) {
@@ -189,7 +190,7 @@ SGL_EXPORT void GLAPIENTRY glLogicOp(GLenum op)
     ctx->fragment.logic_op = op;
 }
 
-SGL_EXPORT void GLAPIENTRY glColorMask(GLboolean r, GLboolean g, GLboolean b, GLboolean a)
+SGL_API(glColorMask)(GLboolean r, GLboolean g, GLboolean b, GLboolean a)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     bool *m = ctx->fragment.color_mask;
@@ -199,7 +200,7 @@ SGL_EXPORT void GLAPIENTRY glColorMask(GLboolean r, GLboolean g, GLboolean b, GL
     m[3] = a != GL_FALSE;
 }
 
-SGL_EXPORT void GLAPIENTRY glClearColor(GLclampf r, GLclampf g, GLclampf b, GLclampf a)
+SGL_API(glClearColor)(GLclampf r, GLclampf g, GLclampf b, GLclampf a)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     float *c = ctx->fragment.clear_color;
@@ -209,19 +210,19 @@ SGL_EXPORT void GLAPIENTRY glClearColor(GLclampf r, GLclampf g, GLclampf b, GLcl
     c[3] = sgl_clampf(a, 0, 1);
 }
 
-SGL_EXPORT void GLAPIENTRY glClearDepth(GLclampd depth)
+SGL_API(glClearDepth)(GLclampd depth)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     ctx->fragment.clear_depth = depth != depth ? 0.0 : SGL_CLAMP(depth, 0.0, 1.0);
 }
 
-SGL_EXPORT void GLAPIENTRY glClearStencil(GLint s)
+SGL_API(glClearStencil)(GLint s)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     ctx->fragment.clear_stencil = s;
 }
 
-SGL_EXPORT void GLAPIENTRY glClearAccum(GLfloat r, GLfloat g, GLfloat b, GLfloat a)
+SGL_API(glClearAccum)(GLfloat r, GLfloat g, GLfloat b, GLfloat a)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     float *c = ctx->fragment.clear_accum;
@@ -231,7 +232,7 @@ SGL_EXPORT void GLAPIENTRY glClearAccum(GLfloat r, GLfloat g, GLfloat b, GLfloat
     c[3] = sgl_clampf(a, -1, 1);
 }
 
-SGL_EXPORT void GLAPIENTRY glClearIndex(GLfloat c)
+SGL_API(glClearIndex)(GLfloat c)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     (void)c; /* colour-index mode is not supported; the value has no effect in RGBA mode */

@@ -2,8 +2,9 @@
  * says; the hints are still state, queried with glGet and saved by
  * GL_HINT_BIT. */
 #include "state/context.h"
+#include "api/dlist_wrap.h"
 
-SGL_EXPORT void GLAPIENTRY glHint(GLenum target, GLenum mode)
+SGL_API(glHint)(GLenum target, GLenum mode)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     /* Spec 5.6: mode is FASTEST, NICEST or DONT_CARE; anything else, or an

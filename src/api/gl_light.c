@@ -5,6 +5,7 @@
  * Every command validates all of its arguments before touching state, so an
  * erroneous call changes nothing (spec 2.5). */
 #include <math.h>
+#include "api/dlist_wrap.h"
 
 #include "geom/light.h"
 #include "state/context.h"
@@ -144,21 +145,21 @@ static void light_param_i(sgl_context *ctx, GLenum light, GLenum pname, const GL
     light_param(ctx, light, pname, v);
 }
 
-SGL_EXPORT void GLAPIENTRY glLightf(GLenum light, GLenum pname, GLfloat param)
+SGL_API(glLightf)(GLenum light, GLenum pname, GLfloat param)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     float v[4] = {param, 0, 0, 0};
     light_param(ctx, light, pname, v);
 }
 
-SGL_EXPORT void GLAPIENTRY glLighti(GLenum light, GLenum pname, GLint param)
+SGL_API(glLighti)(GLenum light, GLenum pname, GLint param)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     GLint v[4] = {param, 0, 0, 0};
     light_param_i(ctx, light, pname, v);
 }
 
-SGL_EXPORT void GLAPIENTRY glLightfv(GLenum light, GLenum pname, const GLfloat *params)
+SGL_API(glLightfv)(GLenum light, GLenum pname, const GLfloat *params)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if (!params) return;
@@ -168,7 +169,7 @@ SGL_EXPORT void GLAPIENTRY glLightfv(GLenum light, GLenum pname, const GLfloat *
     light_param(ctx, light, pname, v);
 }
 
-SGL_EXPORT void GLAPIENTRY glLightiv(GLenum light, GLenum pname, const GLint *params)
+SGL_API(glLightiv)(GLenum light, GLenum pname, const GLint *params)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if (!params) return;
@@ -201,21 +202,21 @@ static void light_model(sgl_context *ctx, GLenum pname, const float *v)
     sgl_error(ctx, GL_INVALID_ENUM);
 }
 
-SGL_EXPORT void GLAPIENTRY glLightModelf(GLenum pname, GLfloat param)
+SGL_API(glLightModelf)(GLenum pname, GLfloat param)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     float v[4] = {param, 0, 0, 0};
     light_model(ctx, pname, v);
 }
 
-SGL_EXPORT void GLAPIENTRY glLightModeli(GLenum pname, GLint param)
+SGL_API(glLightModeli)(GLenum pname, GLint param)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     float v[4] = {(float)param, 0, 0, 0};
     light_model(ctx, pname, v);
 }
 
-SGL_EXPORT void GLAPIENTRY glLightModelfv(GLenum pname, const GLfloat *params)
+SGL_API(glLightModelfv)(GLenum pname, const GLfloat *params)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if (!params) return;
@@ -225,7 +226,7 @@ SGL_EXPORT void GLAPIENTRY glLightModelfv(GLenum pname, const GLfloat *params)
     light_model(ctx, pname, v);
 }
 
-SGL_EXPORT void GLAPIENTRY glLightModeliv(GLenum pname, const GLint *params)
+SGL_API(glLightModeliv)(GLenum pname, const GLint *params)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if (!params) return;
@@ -297,21 +298,21 @@ static void material(sgl_context *ctx, GLenum face, GLenum pname, const float *v
 
 /* glMaterial is one of the commands allowed between glBegin and glEnd
  * (spec 2.6.3); it applies to the vertices that follow. */
-SGL_EXPORT void GLAPIENTRY glMaterialf(GLenum face, GLenum pname, GLfloat param)
+SGL_API(glMaterialf)(GLenum face, GLenum pname, GLfloat param)
 {
     SGL_GET_CONTEXT(ctx);
     float v[4] = {param, 0, 0, 0};
     material(ctx, face, pname, v);
 }
 
-SGL_EXPORT void GLAPIENTRY glMateriali(GLenum face, GLenum pname, GLint param)
+SGL_API(glMateriali)(GLenum face, GLenum pname, GLint param)
 {
     SGL_GET_CONTEXT(ctx);
     float v[4] = {(float)param, 0, 0, 0};
     material(ctx, face, pname, v);
 }
 
-SGL_EXPORT void GLAPIENTRY glMaterialfv(GLenum face, GLenum pname, const GLfloat *params)
+SGL_API(glMaterialfv)(GLenum face, GLenum pname, const GLfloat *params)
 {
     SGL_GET_CONTEXT(ctx);
     if (!params) return;
@@ -321,7 +322,7 @@ SGL_EXPORT void GLAPIENTRY glMaterialfv(GLenum face, GLenum pname, const GLfloat
     material(ctx, face, pname, v);
 }
 
-SGL_EXPORT void GLAPIENTRY glMaterialiv(GLenum face, GLenum pname, const GLint *params)
+SGL_API(glMaterialiv)(GLenum face, GLenum pname, const GLint *params)
 {
     SGL_GET_CONTEXT(ctx);
     if (!params) return;
@@ -331,7 +332,7 @@ SGL_EXPORT void GLAPIENTRY glMaterialiv(GLenum face, GLenum pname, const GLint *
     material(ctx, face, pname, v);
 }
 
-SGL_EXPORT void GLAPIENTRY glColorMaterial(GLenum face, GLenum mode)
+SGL_API(glColorMaterial)(GLenum face, GLenum mode)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if ((face != GL_FRONT && face != GL_BACK && face != GL_FRONT_AND_BACK) ||

@@ -3,6 +3,7 @@
  * current matrix C on the right, C = C * M, so the transformation written
  * last in the program is applied to vertices first. */
 #include "state/context.h"
+#include "api/dlist_wrap.h"
 
 #include <math.h>
 
@@ -20,7 +21,7 @@ static void load_current(sgl_context *ctx, const sgl_mat4 *m)
     sgl_invalidate(ctx);
 }
 
-SGL_EXPORT void GLAPIENTRY glMatrixMode(GLenum mode)
+SGL_API(glMatrixMode)(GLenum mode)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if (mode != GL_MODELVIEW && mode != GL_PROJECTION && mode != GL_TEXTURE) {
@@ -30,7 +31,7 @@ SGL_EXPORT void GLAPIENTRY glMatrixMode(GLenum mode)
     ctx->transform.matrix_mode = mode;
 }
 
-SGL_EXPORT void GLAPIENTRY glLoadIdentity(void)
+SGL_API(glLoadIdentity)(void)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     sgl_mat4 m;
@@ -43,56 +44,56 @@ SGL_EXPORT void GLAPIENTRY glLoadIdentity(void)
     for (int i = 0; i < 16; i++) m.m[i] = (float)(src)[i];                                                \
     if (transpose) sgl_mat4_transpose(&m, &m)
 
-SGL_EXPORT void GLAPIENTRY glLoadMatrixf(const GLfloat *v)
+SGL_API(glLoadMatrixf)(const GLfloat *v)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     MATRIX_FROM(GLfloat, v, false);
     load_current(ctx, &m);
 }
 
-SGL_EXPORT void GLAPIENTRY glLoadMatrixd(const GLdouble *v)
+SGL_API(glLoadMatrixd)(const GLdouble *v)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     MATRIX_FROM(GLdouble, v, false);
     load_current(ctx, &m);
 }
 
-SGL_EXPORT void GLAPIENTRY glMultMatrixf(const GLfloat *v)
+SGL_API(glMultMatrixf)(const GLfloat *v)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     MATRIX_FROM(GLfloat, v, false);
     mult_current(ctx, &m);
 }
 
-SGL_EXPORT void GLAPIENTRY glMultMatrixd(const GLdouble *v)
+SGL_API(glMultMatrixd)(const GLdouble *v)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     MATRIX_FROM(GLdouble, v, false);
     mult_current(ctx, &m);
 }
 
-SGL_EXPORT void GLAPIENTRY glLoadTransposeMatrixf(const GLfloat *v)
+SGL_API(glLoadTransposeMatrixf)(const GLfloat *v)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     MATRIX_FROM(GLfloat, v, true);
     load_current(ctx, &m);
 }
 
-SGL_EXPORT void GLAPIENTRY glLoadTransposeMatrixd(const GLdouble *v)
+SGL_API(glLoadTransposeMatrixd)(const GLdouble *v)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     MATRIX_FROM(GLdouble, v, true);
     load_current(ctx, &m);
 }
 
-SGL_EXPORT void GLAPIENTRY glMultTransposeMatrixf(const GLfloat *v)
+SGL_API(glMultTransposeMatrixf)(const GLfloat *v)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     MATRIX_FROM(GLfloat, v, true);
     mult_current(ctx, &m);
 }
 
-SGL_EXPORT void GLAPIENTRY glMultTransposeMatrixd(const GLdouble *v)
+SGL_API(glMultTransposeMatrixd)(const GLdouble *v)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     MATRIX_FROM(GLdouble, v, true);
@@ -100,12 +101,12 @@ SGL_EXPORT void GLAPIENTRY glMultTransposeMatrixd(const GLdouble *v)
 }
 
 /* ARB_transpose_matrix names of the same commands. */
-SGL_EXPORT void GLAPIENTRY glLoadTransposeMatrixfARB(const GLfloat *v) { glLoadTransposeMatrixf(v); }
-SGL_EXPORT void GLAPIENTRY glLoadTransposeMatrixdARB(const GLdouble *v) { glLoadTransposeMatrixd(v); }
-SGL_EXPORT void GLAPIENTRY glMultTransposeMatrixfARB(const GLfloat *v) { glMultTransposeMatrixf(v); }
-SGL_EXPORT void GLAPIENTRY glMultTransposeMatrixdARB(const GLdouble *v) { glMultTransposeMatrixd(v); }
+SGL_API(glLoadTransposeMatrixfARB)(const GLfloat *v) { glLoadTransposeMatrixf(v); }
+SGL_API(glLoadTransposeMatrixdARB)(const GLdouble *v) { glLoadTransposeMatrixd(v); }
+SGL_API(glMultTransposeMatrixfARB)(const GLfloat *v) { glMultTransposeMatrixf(v); }
+SGL_API(glMultTransposeMatrixdARB)(const GLdouble *v) { glMultTransposeMatrixd(v); }
 
-SGL_EXPORT void GLAPIENTRY glTranslatef(GLfloat x, GLfloat y, GLfloat z)
+SGL_API(glTranslatef)(GLfloat x, GLfloat y, GLfloat z)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     sgl_mat4 m;
@@ -113,12 +114,12 @@ SGL_EXPORT void GLAPIENTRY glTranslatef(GLfloat x, GLfloat y, GLfloat z)
     mult_current(ctx, &m);
 }
 
-SGL_EXPORT void GLAPIENTRY glTranslated(GLdouble x, GLdouble y, GLdouble z)
+SGL_API(glTranslated)(GLdouble x, GLdouble y, GLdouble z)
 {
-    glTranslatef((GLfloat)x, (GLfloat)y, (GLfloat)z);
+    sgl_impl_glTranslatef((GLfloat)x, (GLfloat)y, (GLfloat)z);
 }
 
-SGL_EXPORT void GLAPIENTRY glScalef(GLfloat x, GLfloat y, GLfloat z)
+SGL_API(glScalef)(GLfloat x, GLfloat y, GLfloat z)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     sgl_mat4 m;
@@ -126,12 +127,12 @@ SGL_EXPORT void GLAPIENTRY glScalef(GLfloat x, GLfloat y, GLfloat z)
     mult_current(ctx, &m);
 }
 
-SGL_EXPORT void GLAPIENTRY glScaled(GLdouble x, GLdouble y, GLdouble z)
+SGL_API(glScaled)(GLdouble x, GLdouble y, GLdouble z)
 {
-    glScalef((GLfloat)x, (GLfloat)y, (GLfloat)z);
+    sgl_impl_glScalef((GLfloat)x, (GLfloat)y, (GLfloat)z);
 }
 
-SGL_EXPORT void GLAPIENTRY glRotatef(GLfloat angle, GLfloat x, GLfloat y, GLfloat z)
+SGL_API(glRotatef)(GLfloat angle, GLfloat x, GLfloat y, GLfloat z)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     sgl_mat4 m;
@@ -139,12 +140,12 @@ SGL_EXPORT void GLAPIENTRY glRotatef(GLfloat angle, GLfloat x, GLfloat y, GLfloa
     mult_current(ctx, &m);
 }
 
-SGL_EXPORT void GLAPIENTRY glRotated(GLdouble angle, GLdouble x, GLdouble y, GLdouble z)
+SGL_API(glRotated)(GLdouble angle, GLdouble x, GLdouble y, GLdouble z)
 {
-    glRotatef((GLfloat)angle, (GLfloat)x, (GLfloat)y, (GLfloat)z);
+    sgl_impl_glRotatef((GLfloat)angle, (GLfloat)x, (GLfloat)y, (GLfloat)z);
 }
 
-SGL_EXPORT void GLAPIENTRY glFrustum(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f)
+SGL_API(glFrustum)(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     /* Spec 2.11.1: INVALID_VALUE if n or f <= 0, l == r, b == t or n == f. */
@@ -157,7 +158,7 @@ SGL_EXPORT void GLAPIENTRY glFrustum(GLdouble l, GLdouble r, GLdouble b, GLdoubl
     mult_current(ctx, &m);
 }
 
-SGL_EXPORT void GLAPIENTRY glOrtho(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f)
+SGL_API(glOrtho)(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if (l == r || b == t || n == f) {
@@ -169,7 +170,7 @@ SGL_EXPORT void GLAPIENTRY glOrtho(GLdouble l, GLdouble r, GLdouble b, GLdouble 
     mult_current(ctx, &m);
 }
 
-SGL_EXPORT void GLAPIENTRY glPushMatrix(void)
+SGL_API(glPushMatrix)(void)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     sgl_matrix_stack *s = sgl_current_matrix_stack(ctx);
@@ -181,7 +182,7 @@ SGL_EXPORT void GLAPIENTRY glPushMatrix(void)
     s->depth++;
 }
 
-SGL_EXPORT void GLAPIENTRY glPopMatrix(void)
+SGL_API(glPopMatrix)(void)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     sgl_matrix_stack *s = sgl_current_matrix_stack(ctx);
@@ -193,7 +194,7 @@ SGL_EXPORT void GLAPIENTRY glPopMatrix(void)
     sgl_invalidate(ctx);
 }
 
-SGL_EXPORT void GLAPIENTRY glViewport(GLint x, GLint y, GLsizei w, GLsizei h)
+SGL_API(glViewport)(GLint x, GLint y, GLsizei w, GLsizei h)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if (w < 0 || h < 0) {
@@ -209,7 +210,7 @@ SGL_EXPORT void GLAPIENTRY glViewport(GLint x, GLint y, GLsizei w, GLsizei h)
     sgl_invalidate(ctx);
 }
 
-SGL_EXPORT void GLAPIENTRY glDepthRange(GLclampd n, GLclampd f)
+SGL_API(glDepthRange)(GLclampd n, GLclampd f)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     ctx->transform.depth_range[0] = n != n ? 0.0 : SGL_CLAMP(n, 0.0, 1.0);

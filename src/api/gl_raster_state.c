@@ -2,10 +2,11 @@
  * width and stipple, culling, front face, polygon mode, offset, stipple,
  * shade model. */
 #include "state/context.h"
+#include "api/dlist_wrap.h"
 
 #include <string.h>
 
-SGL_EXPORT void GLAPIENTRY glPointSize(GLfloat size)
+SGL_API(glPointSize)(GLfloat size)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if (!(size > 0.0f)) {
@@ -15,7 +16,7 @@ SGL_EXPORT void GLAPIENTRY glPointSize(GLfloat size)
     ctx->raster.point_size = size;
 }
 
-SGL_EXPORT void GLAPIENTRY glLineWidth(GLfloat width)
+SGL_API(glLineWidth)(GLfloat width)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if (!(width > 0.0f)) {
@@ -25,7 +26,7 @@ SGL_EXPORT void GLAPIENTRY glLineWidth(GLfloat width)
     ctx->raster.line_width = width;
 }
 
-SGL_EXPORT void GLAPIENTRY glLineStipple(GLint factor, GLushort pattern)
+SGL_API(glLineStipple)(GLint factor, GLushort pattern)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     /* factor is clamped to [1, 256] (spec 3.4.2). */
@@ -33,7 +34,7 @@ SGL_EXPORT void GLAPIENTRY glLineStipple(GLint factor, GLushort pattern)
     ctx->raster.line_stipple_pattern = pattern;
 }
 
-SGL_EXPORT void GLAPIENTRY glCullFace(GLenum mode)
+SGL_API(glCullFace)(GLenum mode)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if (mode != GL_FRONT && mode != GL_BACK && mode != GL_FRONT_AND_BACK) {
@@ -43,7 +44,7 @@ SGL_EXPORT void GLAPIENTRY glCullFace(GLenum mode)
     ctx->raster.cull_face_mode = mode;
 }
 
-SGL_EXPORT void GLAPIENTRY glFrontFace(GLenum mode)
+SGL_API(glFrontFace)(GLenum mode)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if (mode != GL_CW && mode != GL_CCW) {
@@ -53,7 +54,7 @@ SGL_EXPORT void GLAPIENTRY glFrontFace(GLenum mode)
     ctx->raster.front_face = mode;
 }
 
-SGL_EXPORT void GLAPIENTRY glPolygonMode(GLenum face, GLenum mode)
+SGL_API(glPolygonMode)(GLenum face, GLenum mode)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if ((face != GL_FRONT && face != GL_BACK && face != GL_FRONT_AND_BACK) ||
@@ -65,14 +66,14 @@ SGL_EXPORT void GLAPIENTRY glPolygonMode(GLenum face, GLenum mode)
     if (face != GL_FRONT) ctx->raster.polygon_mode[1] = mode;
 }
 
-SGL_EXPORT void GLAPIENTRY glPolygonOffset(GLfloat factor, GLfloat units)
+SGL_API(glPolygonOffset)(GLfloat factor, GLfloat units)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     ctx->raster.offset_factor = factor;
     ctx->raster.offset_units = units;
 }
 
-SGL_EXPORT void GLAPIENTRY glPolygonStipple(const GLubyte *mask)
+SGL_API(glPolygonStipple)(const GLubyte *mask)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     /* Stored as given; unpacking with GL_UNPACK_LSB_FIRST and the polygon
@@ -86,7 +87,7 @@ SGL_EXPORT void GLAPIENTRY glGetPolygonStipple(GLubyte *mask)
     memcpy(mask, ctx->raster.polygon_stipple_pattern, 128);
 }
 
-SGL_EXPORT void GLAPIENTRY glShadeModel(GLenum mode)
+SGL_API(glShadeModel)(GLenum mode)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if (mode != GL_FLAT && mode != GL_SMOOTH) {

@@ -3,6 +3,7 @@
  * Integer colour components convert as spec table 2.9 says: unsigned c ->
  * c / (2^b - 1), signed c -> (2c + 1) / (2^b - 1). */
 #include "api/vertex_attrib.h"
+#include "api/dlist_wrap.h"
 #include "geom/geom.h"
 #include "geom/light.h"
 
@@ -15,7 +16,7 @@
 
 /* ---- glBegin / glEnd ---- */
 
-SGL_EXPORT void GLAPIENTRY glBegin(GLenum mode)
+SGL_API(glBegin)(GLenum mode)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if (mode > GL_POLYGON) {
@@ -25,7 +26,7 @@ SGL_EXPORT void GLAPIENTRY glBegin(GLenum mode)
     sgl_geom_begin(ctx, mode);
 }
 
-SGL_EXPORT void GLAPIENTRY glEnd(void)
+SGL_API(glEnd)(void)
 {
     SGL_GET_CONTEXT(ctx);
     if (!ctx->assembly.inside) {
@@ -47,32 +48,32 @@ void sgl_attrib_vertex(sgl_context *ctx, float x, float y, float z, float w)
 }
 
 #define VERTEX_FUNCS(suffix, type)                                                                         \
-    SGL_EXPORT void GLAPIENTRY glVertex2##suffix(type x, type y)                                           \
+    SGL_API(glVertex2##suffix)(type x, type y)                                           \
     {                                                                                                      \
         SGL_GET_CONTEXT(ctx);                                                                              \
         sgl_attrib_vertex(ctx, (float)x, (float)y, 0.0f, 1.0f);                                            \
     }                                                                                                      \
-    SGL_EXPORT void GLAPIENTRY glVertex3##suffix(type x, type y, type z)                                   \
+    SGL_API(glVertex3##suffix)(type x, type y, type z)                                   \
     {                                                                                                      \
         SGL_GET_CONTEXT(ctx);                                                                              \
         sgl_attrib_vertex(ctx, (float)x, (float)y, (float)z, 1.0f);                                        \
     }                                                                                                      \
-    SGL_EXPORT void GLAPIENTRY glVertex4##suffix(type x, type y, type z, type w)                           \
+    SGL_API(glVertex4##suffix)(type x, type y, type z, type w)                           \
     {                                                                                                      \
         SGL_GET_CONTEXT(ctx);                                                                              \
         sgl_attrib_vertex(ctx, (float)x, (float)y, (float)z, (float)w);                                    \
     }                                                                                                      \
-    SGL_EXPORT void GLAPIENTRY glVertex2##suffix##v(const type *v)                                         \
+    SGL_API(glVertex2##suffix##v)(const type *v)                                         \
     {                                                                                                      \
         SGL_GET_CONTEXT(ctx);                                                                              \
         sgl_attrib_vertex(ctx, (float)v[0], (float)v[1], 0.0f, 1.0f);                                      \
     }                                                                                                      \
-    SGL_EXPORT void GLAPIENTRY glVertex3##suffix##v(const type *v)                                         \
+    SGL_API(glVertex3##suffix##v)(const type *v)                                         \
     {                                                                                                      \
         SGL_GET_CONTEXT(ctx);                                                                              \
         sgl_attrib_vertex(ctx, (float)v[0], (float)v[1], (float)v[2], 1.0f);                               \
     }                                                                                                      \
-    SGL_EXPORT void GLAPIENTRY glVertex4##suffix##v(const type *v)                                         \
+    SGL_API(glVertex4##suffix##v)(const type *v)                                         \
     {                                                                                                      \
         SGL_GET_CONTEXT(ctx);                                                                              \
         sgl_attrib_vertex(ctx, (float)v[0], (float)v[1], (float)v[2], (float)v[3]);                        \
@@ -96,22 +97,22 @@ void sgl_attrib_color(sgl_context *ctx, float r, float g, float b, float a)
 }
 
 #define COLOR_FUNCS(suffix, type, CONV)                                                                    \
-    SGL_EXPORT void GLAPIENTRY glColor3##suffix(type r, type g, type b)                                    \
+    SGL_API(glColor3##suffix)(type r, type g, type b)                                    \
     {                                                                                                      \
         SGL_GET_CONTEXT(ctx);                                                                              \
         sgl_attrib_color(ctx, CONV(r), CONV(g), CONV(b), 1.0f);                                            \
     }                                                                                                      \
-    SGL_EXPORT void GLAPIENTRY glColor4##suffix(type r, type g, type b, type a)                            \
+    SGL_API(glColor4##suffix)(type r, type g, type b, type a)                            \
     {                                                                                                      \
         SGL_GET_CONTEXT(ctx);                                                                              \
         sgl_attrib_color(ctx, CONV(r), CONV(g), CONV(b), CONV(a));                                         \
     }                                                                                                      \
-    SGL_EXPORT void GLAPIENTRY glColor3##suffix##v(const type *v)                                          \
+    SGL_API(glColor3##suffix##v)(const type *v)                                          \
     {                                                                                                      \
         SGL_GET_CONTEXT(ctx);                                                                              \
         sgl_attrib_color(ctx, CONV(v[0]), CONV(v[1]), CONV(v[2]), 1.0f);                                   \
     }                                                                                                      \
-    SGL_EXPORT void GLAPIENTRY glColor4##suffix##v(const type *v)                                          \
+    SGL_API(glColor4##suffix##v)(const type *v)                                          \
     {                                                                                                      \
         SGL_GET_CONTEXT(ctx);                                                                              \
         sgl_attrib_color(ctx, CONV(v[0]), CONV(v[1]), CONV(v[2]), CONV(v[3]));                             \
@@ -139,12 +140,12 @@ void sgl_attrib_secondary(sgl_context *ctx, float r, float g, float b)
 }
 
 #define SECONDARY_FUNCS(suffix, type, CONV)                                                                \
-    SGL_EXPORT void GLAPIENTRY glSecondaryColor3##suffix(type r, type g, type b)                           \
+    SGL_API(glSecondaryColor3##suffix)(type r, type g, type b)                           \
     {                                                                                                      \
         SGL_GET_CONTEXT(ctx);                                                                              \
         sgl_attrib_secondary(ctx, CONV(r), CONV(g), CONV(b));                                              \
     }                                                                                                      \
-    SGL_EXPORT void GLAPIENTRY glSecondaryColor3##suffix##v(const type *v)                                 \
+    SGL_API(glSecondaryColor3##suffix##v)(const type *v)                                 \
     {                                                                                                      \
         SGL_GET_CONTEXT(ctx);                                                                              \
         sgl_attrib_secondary(ctx, CONV(v[0]), CONV(v[1]), CONV(v[2]));                                     \
@@ -169,12 +170,12 @@ void sgl_attrib_normal(sgl_context *ctx, float x, float y, float z)
 }
 
 #define NORMAL_FUNCS(suffix, type, CONV)                                                                   \
-    SGL_EXPORT void GLAPIENTRY glNormal3##suffix(type x, type y, type z)                                   \
+    SGL_API(glNormal3##suffix)(type x, type y, type z)                                   \
     {                                                                                                      \
         SGL_GET_CONTEXT(ctx);                                                                              \
         sgl_attrib_normal(ctx, CONV(x), CONV(y), CONV(z));                                                 \
     }                                                                                                      \
-    SGL_EXPORT void GLAPIENTRY glNormal3##suffix##v(const type *v)                                         \
+    SGL_API(glNormal3##suffix##v)(const type *v)                                         \
     {                                                                                                      \
         SGL_GET_CONTEXT(ctx);                                                                              \
         sgl_attrib_normal(ctx, CONV(v[0]), CONV(v[1]), CONV(v[2]));                                        \
@@ -198,89 +199,89 @@ void sgl_attrib_texcoord(sgl_context *ctx, int unit, float s, float t, float r, 
 }
 
 #define TEXCOORD_FUNCS(suffix, type)                                                                       \
-    SGL_EXPORT void GLAPIENTRY glTexCoord1##suffix(type s)                                                 \
+    SGL_API(glTexCoord1##suffix)(type s)                                                 \
     {                                                                                                      \
         SGL_GET_CONTEXT(ctx);                                                                              \
         sgl_attrib_texcoord(ctx, 0, (float)s, 0.0f, 0.0f, 1.0f);                                           \
     }                                                                                                      \
-    SGL_EXPORT void GLAPIENTRY glTexCoord2##suffix(type s, type t)                                         \
+    SGL_API(glTexCoord2##suffix)(type s, type t)                                         \
     {                                                                                                      \
         SGL_GET_CONTEXT(ctx);                                                                              \
         sgl_attrib_texcoord(ctx, 0, (float)s, (float)t, 0.0f, 1.0f);                                       \
     }                                                                                                      \
-    SGL_EXPORT void GLAPIENTRY glTexCoord3##suffix(type s, type t, type r)                                 \
+    SGL_API(glTexCoord3##suffix)(type s, type t, type r)                                 \
     {                                                                                                      \
         SGL_GET_CONTEXT(ctx);                                                                              \
         sgl_attrib_texcoord(ctx, 0, (float)s, (float)t, (float)r, 1.0f);                                   \
     }                                                                                                      \
-    SGL_EXPORT void GLAPIENTRY glTexCoord4##suffix(type s, type t, type r, type q)                         \
+    SGL_API(glTexCoord4##suffix)(type s, type t, type r, type q)                         \
     {                                                                                                      \
         SGL_GET_CONTEXT(ctx);                                                                              \
         sgl_attrib_texcoord(ctx, 0, (float)s, (float)t, (float)r, (float)q);                               \
     }                                                                                                      \
-    SGL_EXPORT void GLAPIENTRY glTexCoord1##suffix##v(const type *v)                                       \
+    SGL_API(glTexCoord1##suffix##v)(const type *v)                                       \
     {                                                                                                      \
         SGL_GET_CONTEXT(ctx);                                                                              \
         sgl_attrib_texcoord(ctx, 0, (float)v[0], 0.0f, 0.0f, 1.0f);                                        \
     }                                                                                                      \
-    SGL_EXPORT void GLAPIENTRY glTexCoord2##suffix##v(const type *v)                                       \
+    SGL_API(glTexCoord2##suffix##v)(const type *v)                                       \
     {                                                                                                      \
         SGL_GET_CONTEXT(ctx);                                                                              \
         sgl_attrib_texcoord(ctx, 0, (float)v[0], (float)v[1], 0.0f, 1.0f);                                 \
     }                                                                                                      \
-    SGL_EXPORT void GLAPIENTRY glTexCoord3##suffix##v(const type *v)                                       \
+    SGL_API(glTexCoord3##suffix##v)(const type *v)                                       \
     {                                                                                                      \
         SGL_GET_CONTEXT(ctx);                                                                              \
         sgl_attrib_texcoord(ctx, 0, (float)v[0], (float)v[1], (float)v[2], 1.0f);                          \
     }                                                                                                      \
-    SGL_EXPORT void GLAPIENTRY glTexCoord4##suffix##v(const type *v)                                       \
+    SGL_API(glTexCoord4##suffix##v)(const type *v)                                       \
     {                                                                                                      \
         SGL_GET_CONTEXT(ctx);                                                                              \
         sgl_attrib_texcoord(ctx, 0, (float)v[0], (float)v[1], (float)v[2], (float)v[3]);                   \
     }                                                                                                      \
-    SGL_EXPORT void GLAPIENTRY glMultiTexCoord1##suffix(GLenum u, type s)                                  \
+    SGL_API(glMultiTexCoord1##suffix)(GLenum u, type s)                                  \
     {                                                                                                      \
         SGL_GET_CONTEXT(ctx);                                                                              \
         int unit = sgl_texture_unit_index(u);                                                              \
         if (unit >= 0) sgl_attrib_texcoord(ctx, unit, (float)s, 0.0f, 0.0f, 1.0f);                         \
     }                                                                                                      \
-    SGL_EXPORT void GLAPIENTRY glMultiTexCoord2##suffix(GLenum u, type s, type t)                          \
+    SGL_API(glMultiTexCoord2##suffix)(GLenum u, type s, type t)                          \
     {                                                                                                      \
         SGL_GET_CONTEXT(ctx);                                                                              \
         int unit = sgl_texture_unit_index(u);                                                              \
         if (unit >= 0) sgl_attrib_texcoord(ctx, unit, (float)s, (float)t, 0.0f, 1.0f);                    \
     }                                                                                                      \
-    SGL_EXPORT void GLAPIENTRY glMultiTexCoord3##suffix(GLenum u, type s, type t, type r)                  \
+    SGL_API(glMultiTexCoord3##suffix)(GLenum u, type s, type t, type r)                  \
     {                                                                                                      \
         SGL_GET_CONTEXT(ctx);                                                                              \
         int unit = sgl_texture_unit_index(u);                                                              \
         if (unit >= 0) sgl_attrib_texcoord(ctx, unit, (float)s, (float)t, (float)r, 1.0f);                \
     }                                                                                                      \
-    SGL_EXPORT void GLAPIENTRY glMultiTexCoord4##suffix(GLenum u, type s, type t, type r, type q)          \
+    SGL_API(glMultiTexCoord4##suffix)(GLenum u, type s, type t, type r, type q)          \
     {                                                                                                      \
         SGL_GET_CONTEXT(ctx);                                                                              \
         int unit = sgl_texture_unit_index(u);                                                              \
         if (unit >= 0) sgl_attrib_texcoord(ctx, unit, (float)s, (float)t, (float)r, (float)q);            \
     }                                                                                                      \
-    SGL_EXPORT void GLAPIENTRY glMultiTexCoord1##suffix##v(GLenum u, const type *v)                        \
+    SGL_API(glMultiTexCoord1##suffix##v)(GLenum u, const type *v)                        \
     {                                                                                                      \
         SGL_GET_CONTEXT(ctx);                                                                              \
         int unit = sgl_texture_unit_index(u);                                                              \
         if (unit >= 0) sgl_attrib_texcoord(ctx, unit, (float)v[0], 0.0f, 0.0f, 1.0f);                     \
     }                                                                                                      \
-    SGL_EXPORT void GLAPIENTRY glMultiTexCoord2##suffix##v(GLenum u, const type *v)                        \
+    SGL_API(glMultiTexCoord2##suffix##v)(GLenum u, const type *v)                        \
     {                                                                                                      \
         SGL_GET_CONTEXT(ctx);                                                                              \
         int unit = sgl_texture_unit_index(u);                                                              \
         if (unit >= 0) sgl_attrib_texcoord(ctx, unit, (float)v[0], (float)v[1], 0.0f, 1.0f);              \
     }                                                                                                      \
-    SGL_EXPORT void GLAPIENTRY glMultiTexCoord3##suffix##v(GLenum u, const type *v)                        \
+    SGL_API(glMultiTexCoord3##suffix##v)(GLenum u, const type *v)                        \
     {                                                                                                      \
         SGL_GET_CONTEXT(ctx);                                                                              \
         int unit = sgl_texture_unit_index(u);                                                              \
         if (unit >= 0) sgl_attrib_texcoord(ctx, unit, (float)v[0], (float)v[1], (float)v[2], 1.0f);       \
     }                                                                                                      \
-    SGL_EXPORT void GLAPIENTRY glMultiTexCoord4##suffix##v(GLenum u, const type *v)                        \
+    SGL_API(glMultiTexCoord4##suffix##v)(GLenum u, const type *v)                        \
     {                                                                                                      \
         SGL_GET_CONTEXT(ctx);                                                                              \
         int unit = sgl_texture_unit_index(u);                                                              \
@@ -302,25 +303,25 @@ int sgl_texture_unit_index(GLenum unit)
 
 /* ---- glEdgeFlag, glIndex ---- */
 
-SGL_EXPORT void GLAPIENTRY glEdgeFlag(GLboolean flag)
+SGL_API(glEdgeFlag)(GLboolean flag)
 {
     SGL_GET_CONTEXT(ctx);
     ctx->current.edge = flag != GL_FALSE;
 }
 
-SGL_EXPORT void GLAPIENTRY glEdgeFlagv(const GLboolean *flag)
+SGL_API(glEdgeFlagv)(const GLboolean *flag)
 {
     SGL_GET_CONTEXT(ctx);
     ctx->current.edge = *flag != GL_FALSE;
 }
 
 #define INDEX_FUNCS(suffix, type)                                                                          \
-    SGL_EXPORT void GLAPIENTRY glIndex##suffix(type c)                                                     \
+    SGL_API(glIndex##suffix)(type c)                                                     \
     {                                                                                                      \
         SGL_GET_CONTEXT(ctx);                                                                              \
         ctx->current.index = (float)c;                                                                     \
     }                                                                                                      \
-    SGL_EXPORT void GLAPIENTRY glIndex##suffix##v(const type *c)                                           \
+    SGL_API(glIndex##suffix##v)(const type *c)                                           \
     {                                                                                                      \
         SGL_GET_CONTEXT(ctx);                                                                              \
         ctx->current.index = (float)*c;                                                                    \
@@ -345,11 +346,11 @@ static void rect(float x1, float y1, float x2, float y2)
 }
 
 #define RECT_FUNCS(suffix, type)                                                                           \
-    SGL_EXPORT void GLAPIENTRY glRect##suffix(type x1, type y1, type x2, type y2)                          \
+    SGL_API(glRect##suffix)(type x1, type y1, type x2, type y2)                          \
     {                                                                                                      \
         rect((float)x1, (float)y1, (float)x2, (float)y2);                                                  \
     }                                                                                                      \
-    SGL_EXPORT void GLAPIENTRY glRect##suffix##v(const type *a, const type *b)                             \
+    SGL_API(glRect##suffix##v)(const type *a, const type *b)                             \
     {                                                                                                      \
         rect((float)a[0], (float)a[1], (float)b[0], (float)b[1]);                                          \
     }
