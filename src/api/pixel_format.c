@@ -44,38 +44,136 @@ int sgl_pixel_type_size(GLenum type, GLenum format, bool *packed)
     }
 }
 
-bool sgl_pixel_layout_init(sgl_pixel_layout *l, const sgl_pixel_store *ps, GLsizei width, GLsizei height,
-                           GLenum format, GLenum type)
+GLenum sgl_pixel_layout_init(GLenum format, GLenum type, sgl_pixel_layout *l)
 {
     memset(l, 0, sizeof(*l));
+    l->format = format;
+    l->type = type;
     l->components = sgl_pixel_format_components(format);
     bool packed;
     int size = sgl_pixel_type_size(type, format, &packed);
-    if (l->components == 0 || size == 0 || size == -1) return false;
-    size_t a = (size_t)ps->alignment;
-    size_t groups_per_row = ps->row_length > 0 ? (size_t)ps->row_length : (size_t)(width > 0 ? width : 0);
-    size_t rows_per_image = ps->image_height > 0 ? (size_t)ps->image_height : (size_t)(height > 0 ? height : 0);
+    if (l->components == 0 || size == 0) return GL_INVALID_ENUM;
+    if (size == -1) return GL_INVALID_OPERATION;
     if (size == -2) {
-        /* Bitmaps (spec 3.6.4 "Unpacking", k = a * ceil(l / 8a)). */
         l->bitmap = true;
-        l->row_bytes = (groups_per_row + 8 * a - 1) / (8 * a) * a;
-        l->offset = (size_t)ps->skip_rows * l->row_bytes + (size_t)ps->skip_pixels / 8;
-        l->bit_offset = ps->skip_pixels % 8;
-        l->image_bytes = l->row_bytes * rows_per_image;
-        return true;
+        return GL_NO_ERROR;
     }
     l->packed = packed;
     l->elem_size = size;
     l->group_bytes = packed ? (size_t)size : (size_t)l->components * (size_t)size;
+    return GL_NO_ERROR;
+}
+
+GLenum sgl_pixel_color_layout(GLenum format, GLenum type, sgl_pixel_layout *l)
+{
+    switch (format) {
+    case GL_COLOR_INDEX: case GL_STENCIL_INDEX: case GL_DEPTH_COMPONENT: return GL_INVALID_ENUM;
+    default: return sgl_pixel_layout_init(format, type, l);
+    }
+}
+
+sgl_pixel_addr sgl_pixel_address(const sgl_pixel_store *ps, const sgl_pixel_layout *l, int width, int height)
+{
+    sgl_pixel_addr a = {0, 0, 0, 0};
+    size_t al = (size_t)ps->alignment;
+    size_t groups_per_row = ps->row_length > 0 ? (size_t)ps->row_length : (size_t)(width > 0 ? width : 0);
+    size_t rows_per_image = ps->image_height > 0 ? (size_t)ps->image_height : (size_t)(height > 0 ? height : 0);
+    if (l->bitmap) {
+        /* k = a * ceil(l / 8a) (spec 3.6.4, bitmaps) */
+        a.row_bytes = (groups_per_row + 8 * al - 1) / (8 * al) * al;
+        a.image_bytes = a.row_bytes * rows_per_image;
+        a.skip_bytes = (size_t)ps->skip_images * a.image_bytes + (size_t)ps->skip_rows * a.row_bytes +
+                       (size_t)ps->skip_pixels / 8;
+        a.skip_bits = ps->skip_pixels % 8;
+        return a;
+    }
     size_t row = l->group_bytes * groups_per_row;
     /* Rows start on multiples of the alignment unless the components are
      * larger than it (spec 3.6.4: k = a/s * ceil(s n l / a) for s < a). */
-    if ((size_t)size < a || packed) row = (row + a - 1) / a * a;
-    l->row_bytes = row;
-    l->image_bytes = row * rows_per_image;
-    l->offset = (size_t)ps->skip_images * l->image_bytes + (size_t)ps->skip_rows * row +
-                (size_t)ps->skip_pixels * l->group_bytes;
-    return true;
+    if ((size_t)l->elem_size < al || l->packed) row = (row + al - 1) / al * al;
+    a.row_bytes = row;
+    a.image_bytes = row * rows_per_image;
+    a.skip_bytes = (size_t)ps->skip_images * a.image_bytes + (size_t)ps->skip_rows * row +
+                   (size_t)ps->skip_pixels * l->group_bytes;
+    return a;
+}
+
+static uint32_t load_group(const uint8_t *p, int size, bool swap)
+{
+    uint8_t b[4];
+    memcpy(b, p, (size_t)size);
+    if (swap) sgl_pixel_swap_bytes(b, size);
+    if (size == 1) return b[0];
+    if (size == 2) {
+        uint16_t v;
+        memcpy(&v, b, 2);
+        return v;
+    }
+    uint32_t v;
+    memcpy(&v, b, 4);
+    return v;
+}
+
+void sgl_pixel_unpack_rgba(const sgl_pixel_layout *l, bool swap, const uint8_t *src, int w, float (*rgba)[4])
+{
+    for (int i = 0; i < w; i++, src += l->group_bytes) {
+        float c[4] = {0, 0, 0, 0};
+        if (l->packed) {
+            sgl_pixel_unpack_group(l->type, load_group(src, l->elem_size, swap), c);
+        } else {
+            uint32_t idx;
+            for (int k = 0; k < l->components; k++)
+                c[k] = sgl_pixel_load_value(src + (size_t)k * (size_t)l->elem_size, l->type, swap, &idx);
+        }
+        sgl_pixel_format_to_rgba(l->format, c, rgba[i]);
+    }
+}
+
+void sgl_pixel_pack_rgba(const sgl_pixel_layout *l, bool swap, bool sum_luminance, const float (*rgba)[4], int w,
+                         uint8_t *dst)
+{
+    for (int i = 0; i < w; i++, dst += l->group_bytes) {
+        float c[4];
+        sgl_pixel_rgba_to_format(l->format, rgba[i], c);
+        if (!sum_luminance && (l->format == GL_LUMINANCE || l->format == GL_LUMINANCE_ALPHA)) c[0] = rgba[i][0];
+        if (l->packed) {
+            uint32_t v = sgl_pixel_pack_group(l->type, c);
+            if (l->elem_size == 1) {
+                *dst = (uint8_t)v;
+            } else if (l->elem_size == 2) {
+                uint16_t s16 = (uint16_t)v;
+                memcpy(dst, &s16, 2);
+            } else {
+                memcpy(dst, &v, 4);
+            }
+            if (swap) sgl_pixel_swap_bytes(dst, l->elem_size);
+        } else {
+            for (int k = 0; k < l->components; k++) {
+                uint8_t *p = dst + (size_t)k * (size_t)l->elem_size;
+                sgl_pixel_store_value(p, l->type, c[k], false, 0);
+                if (swap) sgl_pixel_swap_bytes(p, l->elem_size);
+            }
+        }
+    }
+}
+
+void sgl_pixel_unpack_values(const sgl_pixel_layout *l, bool swap, bool lsb_first, int bit, const uint8_t *src,
+                             int w, float *value, uint32_t *index)
+{
+    for (int i = 0; i < w; i++) {
+        uint32_t idx;
+        float v;
+        if (l->bitmap) {
+            int b = bit + i;
+            uint8_t byte = src[b / 8];
+            idx = lsb_first ? (byte >> (b % 8)) & 1u : (byte >> (7 - b % 8)) & 1u;
+            v = (float)idx;
+        } else {
+            v = sgl_pixel_load_value(src + (size_t)i * l->group_bytes, l->type, swap, &idx);
+        }
+        if (value) value[i] = v;
+        if (index) index[i] = idx;
+    }
 }
 
 size_t sgl_pixel_tight_bytes(GLsizei w, GLsizei h, GLsizei d, GLenum format, GLenum type)
@@ -93,22 +191,23 @@ void sgl_pixel_copy_tight(const sgl_pixel_store *ps, void *dst, const void *src,
                           GLenum format, GLenum type)
 {
     sgl_pixel_layout l;
-    if (w <= 0 || h <= 0 || d <= 0 || !sgl_pixel_layout_init(&l, ps, w, h, format, type)) return;
+    if (w <= 0 || h <= 0 || d <= 0 || sgl_pixel_layout_init(format, type, &l) != GL_NO_ERROR) return;
+    sgl_pixel_addr a = sgl_pixel_address(ps, &l, w, h);
     uint8_t *out = dst;
+    const uint8_t *base = (const uint8_t *)src + a.skip_bytes;
     if (l.bitmap) {
         size_t out_row = ((size_t)w + 7) / 8;
         memset(out, 0, out_row * (size_t)h * (size_t)d);
         for (GLsizei k = 0; k < d; k++)
             for (GLsizei j = 0; j < h; j++) {
-                const uint8_t *row = (const uint8_t *)src + l.offset + (size_t)k * l.image_bytes +
-                                     (size_t)j * l.row_bytes;
+                const uint8_t *row = base + (size_t)k * a.image_bytes + (size_t)j * a.row_bytes;
                 uint8_t *orow = out + ((size_t)k * (size_t)h + (size_t)j) * out_row;
                 for (GLsizei i = 0; i < w; i++) {
-                    size_t bit = (size_t)l.bit_offset + (size_t)i;
-                    uint8_t byte = row[bit / 8];
+                    int b = a.skip_bits + i;
+                    uint8_t byte = row[b / 8];
                     /* GL_UNPACK_LSB_FIRST: bit 0 of a byte is its first pixel. */
-                    int b = ps->lsb_first ? (byte >> (bit % 8)) & 1 : (byte >> (7 - bit % 8)) & 1;
-                    if (b) orow[i / 8] |= (uint8_t)(0x80 >> (i % 8));
+                    int on = ps->lsb_first ? (byte >> (b % 8)) & 1 : (byte >> (7 - b % 8)) & 1;
+                    if (on) orow[i / 8] |= (uint8_t)(0x80 >> (i % 8));
                 }
             }
         return;
@@ -116,9 +215,7 @@ void sgl_pixel_copy_tight(const sgl_pixel_store *ps, void *dst, const void *src,
     size_t out_row = (size_t)w * l.group_bytes;
     for (GLsizei k = 0; k < d; k++)
         for (GLsizei j = 0; j < h; j++) {
-            const uint8_t *row = (const uint8_t *)src + l.offset + (size_t)k * l.image_bytes +
-                                 (size_t)j * l.row_bytes;
-            memcpy(out, row, out_row);
+            memcpy(out, base + (size_t)k * a.image_bytes + (size_t)j * a.row_bytes, out_row);
             if (ps->swap_bytes && l.elem_size > 1)
                 for (size_t b = 0; b < out_row; b += (size_t)l.elem_size) sgl_pixel_swap_bytes(out + b, l.elem_size);
             out += out_row;

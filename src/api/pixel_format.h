@@ -13,22 +13,47 @@ SGL_HIDDEN int sgl_pixel_format_components(GLenum format);
  * an index format. *packed says the type is a packed one. */
 SGL_HIDDEN int sgl_pixel_type_size(GLenum type, GLenum format, bool *packed);
 
-/* Where the groups of an image are in client memory under a pixel-store
- * state (spec 3.6.4, "Unpacking"; 4.3.2 for packing). */
+/* A format/type pair of client memory (spec 3.6.4). */
 typedef struct sgl_pixel_layout {
+    GLenum format, type;
     int components;
     int elem_size;            /* bytes per component (per group if packed); 0 for bitmaps */
     bool packed, bitmap;
     size_t group_bytes;       /* 0 for bitmaps */
-    size_t row_bytes;         /* distance of consecutive rows */
-    size_t image_bytes;       /* distance of consecutive images (3D) */
-    size_t offset;            /* byte offset of the first group (skips) */
-    int bit_offset;           /* bitmaps: first bit in the byte at offset */
 } sgl_pixel_layout;
 
-/* false if format/type are not a valid pair (no layout). */
-SGL_HIDDEN bool sgl_pixel_layout_init(sgl_pixel_layout *l, const sgl_pixel_store *ps, GLsizei width,
-                                      GLsizei height, GLenum format, GLenum type);
+/* Where a w x h (x depth) image is in client memory under a pixel-store
+ * state (spec 3.6.4 "Unpacking", 4.3.2 for packing). */
+typedef struct sgl_pixel_addr {
+    size_t skip_bytes;        /* offset of the first group (skip images/rows/pixels) */
+    size_t row_bytes;         /* distance of consecutive rows */
+    size_t image_bytes;       /* distance of consecutive images (3D) */
+    int skip_bits;            /* bitmaps: first bit within the byte at skip_bytes */
+} sgl_pixel_addr;
+
+/* Any format/type pair: GL_NO_ERROR, GL_INVALID_ENUM (not a format or
+ * type) or GL_INVALID_OPERATION (a packed type the format does not allow,
+ * GL_BITMAP with a non-index format). */
+SGL_HIDDEN GLenum sgl_pixel_layout_init(GLenum format, GLenum type, sgl_pixel_layout *l);
+/* The same for colour formats only (RED ... BGRA, LUMINANCE[_ALPHA]):
+ * index, depth and stencil formats are GL_INVALID_ENUM. */
+SGL_HIDDEN GLenum sgl_pixel_color_layout(GLenum format, GLenum type, sgl_pixel_layout *l);
+SGL_HIDDEN sgl_pixel_addr sgl_pixel_address(const sgl_pixel_store *ps, const sgl_pixel_layout *l, int width,
+                                            int height);
+/* One row of w groups <-> RGBA colours. Unpacking converts to RGBA as spec
+ * 3.6.4 "Conversion to RGBA" says; packing takes the format's components
+ * from RGBA, with L = R + G + B clamped when sum_luminance (glReadPixels,
+ * spec 4.3.2) or L = R otherwise (glGetTexImage, spec 6.1.4). */
+SGL_HIDDEN void sgl_pixel_unpack_rgba(const sgl_pixel_layout *l, bool swap, const uint8_t *src, int w,
+                                      float (*rgba)[4]);
+SGL_HIDDEN void sgl_pixel_pack_rgba(const sgl_pixel_layout *l, bool swap, bool sum_luminance,
+                                    const float (*rgba)[4], int w, uint8_t *dst);
+/* One row of single values (depth, stencil or colour indices): unpacked
+ * as floats (normalised, for depth) and integers (for indices). Bitmaps
+ * read w bits from bit `bit` of src, MSB first unless lsb_first. */
+SGL_HIDDEN void sgl_pixel_unpack_values(const sgl_pixel_layout *l, bool swap, bool lsb_first, int bit,
+                                        const uint8_t *src, int w, float *value, uint32_t *index);
+
 /* Bytes of a tightly packed image (alignment 1, no skips). */
 SGL_HIDDEN size_t sgl_pixel_tight_bytes(GLsizei w, GLsizei h, GLsizei d, GLenum format, GLenum type);
 /* Copy an image from client memory (read with ps) into tight form: host
