@@ -258,6 +258,31 @@ typedef struct sgl_context {
     } select;
     /* ==== END evaluators, feedback and selection ==== */
 
+    /* ==== BEGIN raster position and pixel rectangles — owned by api/gl_raster_pos.c, api/gl_pixels.c ====
+     * GL 2.1 spec 2.13 (current raster position, table 6.9), 3.6.3 (pixel
+     * transfer, tables 6.17/6.18), 3.6.5 (zoom). */
+#define SGL_MAX_PIXEL_MAP 256
+    struct {
+        float win[4];              /* GL_CURRENT_RASTER_POSITION: window x, y, z, clip w */
+        bool valid;                /* GL_CURRENT_RASTER_POSITION_VALID */
+        float color[4];            /* GL_CURRENT_RASTER_COLOR */
+        float secondary[4];        /* GL_CURRENT_RASTER_SECONDARY_COLOR */
+        float tex[SGL_MAX_TEXTURE_UNITS][4]; /* GL_CURRENT_RASTER_TEXTURE_COORDS */
+        float distance;            /* GL_CURRENT_RASTER_DISTANCE */
+        float index;               /* GL_CURRENT_RASTER_INDEX */
+    } rasterpos;
+    struct {
+        float zoom_x, zoom_y;              /* glPixelZoom */
+        float scale[4], bias[4];           /* GL_RED_SCALE ... GL_ALPHA_BIAS */
+        float depth_scale, depth_bias;
+        GLint index_shift, index_offset;
+        bool map_color, map_stencil;
+        /* glPixelMap tables, in the order of GL_PIXEL_MAP_I_TO_I .. _A_TO_A */
+        int map_size[10];
+        float map[10][SGL_MAX_PIXEL_MAP];
+    } pixel;
+    /* ==== END raster position and pixel rectangles ==== */
+
     /* ==== BEGIN attribute stacks — owned by api/gl_attrib.c ====
      * glPushAttrib/glPopAttrib and glPushClientAttrib/glPopClientAttrib
      * (GL 2.1 spec 6.1.14). A frame keeps whole copies of the state structs;
