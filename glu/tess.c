@@ -14,8 +14,11 @@
  *  4. GLU_TESS_BOUNDARY_ONLY: emit the boundary loops as GL_LINE_LOOPs;
  *     otherwise a top-to-bottom sweep line splits the region into y-monotone
  *     pieces (adding diagonals at split and merge vertices, the classic
- *     monotone-decomposition sweep), the pieces are walked as faces of the
- *     planar graph and each is cut into triangles by ear clipping, emitted as
+ *     monotone-decomposition sweep, with per-interval helpers so that any
+ *     number of boundary loops may meet at a vertex), the pieces are walked as
+ *     faces of the planar graph (half-edges ordered by exact angular
+ *     comparisons, not atan2) and each is cut into triangles by the monotone
+ *     stack algorithm (ear clipping only as a fallback), emitted as
  *     GL_TRIANGLES with edge flags marking boundary edges.
  * All stages are bounded loops over finite arrays; degenerate input produces
  * fewer (or no) triangles, never a hang.
@@ -26,9 +29,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#ifndef M_PI
-#define M_PI 3.14159265358979323846
-#endif
 
 typedef void (GLAPIENTRY *cb_begin)(GLenum);
 typedef void (GLAPIENTRY *cb_begin_d)(GLenum, void *);
@@ -363,9 +363,14 @@ typedef struct {
     double snap_eps;   /* crossings this close to a vertex reuse it */
 } graph;
 
+/* Twice the signed area of abc.  In long double (64-bit mantissa on x86):
+ * the differences of nearby doubles are then exact and the sign is right for
+ * the nearly collinear triples that crossings on one edge produce. */
 static double orient(const tvert *a, const tvert *b, const tvert *c)
 {
-    return (b->x - a->x) * (c->y - a->y) - (b->y - a->y) * (c->x - a->x);
+    long double bx = (long double)b->x - a->x, by = (long double)b->y - a->y;
+    long double cx = (long double)c->x - a->x, cy = (long double)c->y - a->y;
+    return (double)(bx * cy - by * cx);
 }
 
 static int g_add_vertex(graph *g, const tvert *src)
@@ -442,7 +447,14 @@ static int make_planar(graph *g)
                 for (int k = 0; k < 4 && !did; k++) {
                     int p = cand[k][0], ed = cand[k][1];
                     tedge *E = &g->e[ed];
-                    if (os[k] == 0.0 && p != E->a && p != E->b &&
+                    /* Within snap_eps of the edge counts as on it: input
+                     * meant to be collinear (decimal coordinates) is rarely
+                     * exactly collinear in binary, and treating such a vertex
+                     * as a crossing would create slivers and dangling
+                     * vertices.  Splitting bends the edge by at most snap_eps. */
+                    const tvert *EA = &g->v[E->a], *EB = &g->v[E->b];
+                    double elen = hypot(EB->x - EA->x, EB->y - EA->y);
+                    if (fabs(os[k]) <= g->snap_eps * elen && p != E->a && p != E->b &&
                         strictly_between(&g->v[E->a], &g->v[E->b], &g->v[p])) {
                         split_edge(g, ed, p);
                         did = 1;
@@ -465,6 +477,11 @@ static int make_planar(graph *g)
                 memset(&P, 0, sizeof P);
                 P.x = A->x + s * (B->x - A->x);
                 P.y = A->y + s * (B->y - A->y);
+                /* A crossing on a horizontal or vertical edge lies exactly on
+                 * it (grids, rectangles): computed along the other edge it
+                 * would be off by rounding and leave zero-area slivers. */
+                if (C->y == D->y) P.y = C->y;
+                if (C->x == D->x) P.x = C->x;
                 for (int k = 0; k < 3; k++)
                     P.xyz[k] = 0.5 * ((A->xyz[k] + s * (B->xyz[k] - A->xyz[k])) +
                                       (C->xyz[k] + u * (D->xyz[k] - C->xyz[k])));
@@ -590,7 +607,7 @@ static int winding_beside(const graph *g, int k, int rot)
 
 /* =========================================================== triangulation */
 
-typedef struct { int from, to; int boundary; int interior; int next; int used; double ang; } hedge;
+typedef struct { int from, to; int boundary; int interior; int next; int used; } hedge;
 
 typedef struct {
     graph *g;
@@ -606,22 +623,17 @@ static int above(const tvert *p, const tvert *q)
     return p->y > q->y || (p->y == q->y && p->x < q->x);
 }
 
-typedef struct { int v; int in_e; int out_e; int type; } wedge;
-enum { V_START, V_END, V_SPLIT, V_MERGE, V_REGULAR };
-
-static double edge_x_at(const graph *g, const region *r, int e, double y)
-{
-    const tvert *A = &g->v[r->bfrom[e]], *B = &g->v[r->bto[e]];
-    if (A->y == B->y)
-        return A->x < B->x ? A->x : B->x;
-    double tt = (y - A->y) / (B->y - A->y);
-    return A->x + tt * (B->x - A->x);
-}
 
 static void add_diag(region *r, int a, int b)
 {
     if (a == b || same_pos(&r->g->v[a], &r->g->v[b]))
         return;
+    for (int e = 0; e < r->nb; e++)         /* never double a boundary edge */
+        if ((r->bfrom[e] == a && r->bto[e] == b) || (r->bfrom[e] == b && r->bto[e] == a))
+            return;
+    for (int d = 0; d < r->ndiag; d++)      /* one diagonal may be found twice */
+        if ((r->diag[d][0] == a && r->diag[d][1] == b) || (r->diag[d][0] == b && r->diag[d][1] == a))
+            return;
     if (r->ndiag == r->capdiag) {
         int nc = r->capdiag ? r->capdiag * 2 : 32;
         int (*p)[2] = realloc(r->diag, (size_t)nc * sizeof *p);
@@ -635,154 +647,192 @@ static void add_diag(region *r, int a, int b)
 }
 
 static const graph *sort_graph;
-static wedge *sort_wedges;
-static int cmp_wedge(const void *pa, const void *pb)
+/* Angular order of the directions from -> a and from -> b, counter-clockwise
+ * from angle -pi (exclusive) to pi, without atan2: its rounding ties or swaps
+ * nearly parallel directions (edges through almost collinear crossings),
+ * which breaks the face structure.  Half-plane first, then the sign of the
+ * cross product.  <0: a first, >0: b first, 0: the same direction. */
+static int dir_half(double dx, double dy) { return dy > 0 || (dy == 0 && dx < 0); }
+static int dir_cmp(const graph *g, int from, int a, int b)
 {
-    const tvert *a = &sort_graph->v[sort_wedges[*(const int *)pa].v];
-    const tvert *b = &sort_graph->v[sort_wedges[*(const int *)pb].v];
-    if (above(a, b)) return -1;
-    if (above(b, a)) return 1;
-    return (*(const int *)pa > *(const int *)pb) - (*(const int *)pa < *(const int *)pb);
+    double ax = g->v[a].x - g->v[from].x, ay = g->v[a].y - g->v[from].y;
+    double bx = g->v[b].x - g->v[from].x, by = g->v[b].y - g->v[from].y;
+    int ha = dir_half(ax, ay), hb = dir_half(bx, by);
+    if (ha != hb)
+        return ha - hb;
+    double c = ax * by - ay * bx;
+    return c > 0 ? -1 : c < 0 ? 1 : 0;
 }
 
-static double hedge_angle(const graph *g, int from, int to)
+/* Of the directions v -> a and v -> b, which comes first turning clockwise
+ * from v -> back (<0: a, >0: b). */
+static int cw_from_cmp(const graph *g, int v, int back, int a, int b)
 {
-    return atan2(g->v[to].y - g->v[from].y, g->v[to].x - g->v[from].x);
+    int ca = dir_cmp(g, v, a, back) < 0 ? 0 : 1;   /* 0: a lies below back's angle */
+    int cb = dir_cmp(g, v, b, back) < 0 ? 0 : 1;
+    if (ca != cb)
+        return ca - cb;
+    return -dir_cmp(g, v, a, b);                   /* the larger angle first */
 }
 
-/* Monotone decomposition sweep (diagonals at split and merge vertices). */
+/* Monotone decomposition sweep (diagonals at split and merge vertices), in
+ * the form that allows any number of boundary edges at one vertex (several
+ * boundary loops may touch there).
+ *
+ * Vertices are visited top to bottom (above(): ties left to right, which is
+ * a symbolic tilt that makes horizontal edges run "downwards" to the right).
+ * The active list holds the boundary edges crossing the sweep line, left to
+ * right.  Every active edge bounds the region on exactly one side, so the
+ * intervals between consecutive active edges alternate outside / inside; the
+ * interval right of edge e is inside iff e runs downwards (the region lies
+ * left of every boundary edge).  Each inside interval remembers its helper:
+ * the lowest vertex seen on it, and whether that vertex closed an interval
+ * from below (a "merge").  At vertex v with upper edges U (ending at v) and
+ * lower edges D (starting at v):
+ *  - U empty: v lies inside an interval or outside.  Inside, v is a split
+ *    vertex and gets a diagonal to the interval's helper;
+ *  - U not empty: each inside interval touching v from above whose helper is
+ *    a merge vertex gets a diagonal from v to it;
+ *  then U is replaced by D in the active list; the interval left of v gets
+ *  helper v, a merge when D is empty (its two neighbours join below v).
+ * This is the textbook sweep with per-interval helpers; a face of the result
+ * has neither split nor merge vertices and so is y-monotone. */
+static int sweep_top(const graph *g, const region *r, int e)
+{
+    return above(&g->v[r->bfrom[e]], &g->v[r->bto[e]]) ? r->bfrom[e] : r->bto[e];
+}
+
+static int sweep_bot(const graph *g, const region *r, int e)
+{
+    return above(&g->v[r->bfrom[e]], &g->v[r->bto[e]]) ? r->bto[e] : r->bfrom[e];
+}
+
+static int cmp_vert_sweep(const void *pa, const void *pb)
+{
+    int a = *(const int *)pa, b = *(const int *)pb;
+    if (above(&sort_graph->v[a], &sort_graph->v[b])) return -1;
+    if (above(&sort_graph->v[b], &sort_graph->v[a])) return 1;
+    return (a > b) - (a < b);
+}
+
 static void monotone_diagonals(region *r)
 {
     graph *g = r->g;
     int nb = r->nb;
     if (nb == 0)
         return;
-    /* Pair, at every vertex, each outgoing boundary edge with the incoming
-     * edge that bounds the same interior wedge: the first incoming edge met
-     * turning counter-clockwise from the outgoing one. */
-    wedge *w = calloc((size_t)nb, sizeof *w);
-    int *order = malloc((size_t)nb * sizeof *order);
-    int *in_of_v = NULL;
-    int *status = malloc((size_t)nb * sizeof *status);
-    int *helper = malloc((size_t)nb * sizeof *helper);   /* per edge: wedge index */
-    if (!w || !order || !status || !helper) {
+    int *verts = malloc((size_t)2 * nb * sizeof *verts);
+    int *act = malloc(((size_t)nb + 1) * sizeof *act);
+    int *helper = malloc((size_t)nb * sizeof *helper);
+    char *hmerge = malloc((size_t)nb);
+    int *lower = malloc((size_t)nb * sizeof *lower);
+    int *lang = malloc((size_t)nb * sizeof *lang);     /* far end of lower[] */
+    int *first = malloc(((size_t)g->nv + 1) * sizeof *first);
+    int *nextl = malloc((size_t)nb * sizeof *nextl);
+    if (!verts || !act || !helper || !hmerge || !lower || !lang || !first || !nextl) {
         g->failed = 1;
         goto out;
     }
+    /* lower edges of each vertex, as linked lists */
+    for (int v = 0; v <= g->nv; v++)
+        first[v] = -1;
+    int nvert = 0;
     for (int e = 0; e < nb; e++) {
-        int v = r->bfrom[e];
-        double ao = hedge_angle(g, v, r->bto[e]);
-        int best = -1;
-        double bestd = 1e9;
-        for (int f = 0; f < nb; f++) {
-            if (r->bto[f] != v)
-                continue;
-            double ai = hedge_angle(g, v, r->bfrom[f]);
-            double d = ai - ao;
-            while (d <= 0) d += 2 * M_PI;
-            while (d > 2 * M_PI) d -= 2 * M_PI;
-            if (d < bestd) { bestd = d; best = f; }
+        int t = sweep_top(g, r, e);
+        if (first[t] == -1)
+            verts[nvert++] = t;
+        nextl[e] = first[t] >= 0 ? first[t] : -1;
+        first[t] = e;
+    }
+    /* vertices that only end edges */
+    for (int e = 0; e < nb; e++) {
+        int b = sweep_bot(g, r, e);
+        if (first[b] == -1) {
+            first[b] = -2;      /* seen, no lower edges */
+            verts[nvert++] = b;
         }
-        w[e].v = v;
-        w[e].out_e = e;
-        w[e].in_e = best;
-        int prev = best >= 0 ? r->bfrom[best] : v, next = r->bto[e];
-        const tvert *P = &g->v[prev], *V = &g->v[v], *N = &g->v[next];
-        int pb = above(V, P), nbl = above(V, N);   /* neighbour below v */
-        int reflex = bestd > M_PI;
-        if (pb && nbl) w[e].type = reflex ? V_SPLIT : V_START;
-        else if (!pb && !nbl) w[e].type = reflex ? V_MERGE : V_END;
-        else w[e].type = V_REGULAR;
-        order[e] = e;
     }
     sort_graph = g;
-    sort_wedges = w;
-    qsort(order, (size_t)nb, sizeof *order, cmp_wedge);
-    int nst = 0;
-    for (int e = 0; e < nb; e++)
-        helper[e] = -1;
-    /* wedge owning an incoming edge (to find helper types) */
-    in_of_v = malloc((size_t)nb * sizeof *in_of_v);
-    if (!in_of_v) { g->failed = 1; goto out; }
-    for (int e = 0; e < nb; e++)
-        in_of_v[e] = -1;
-    for (int k = 0; k < nb; k++)
-        if (w[k].in_e >= 0)
-            in_of_v[w[k].in_e] = k;
-
-#define IS_MERGE(h) ((h) >= 0 && w[h].type == V_MERGE)
-#define ST_REMOVE(e) do { for (int q_ = 0; q_ < nst; q_++) if (status[q_] == (e)) { status[q_] = status[--nst]; break; } } while (0)
-    for (int k = 0; k < nb; k++) {
-        int wi = order[k];
-        wedge *W = &w[wi];
-        const tvert *V = &g->v[W->v];
-        int ein = W->in_e, eout = W->out_e;
-        /* edge directly left of v among the status edges */
-        int left = -1;
-        double lx = -INFINITY;
-        if (W->type == V_SPLIT || W->type == V_MERGE || W->type == V_REGULAR) {
-            for (int q = 0; q < nst; q++) {
-                int e = status[q];
-                if (e == ein)
-                    continue;
-                double x = edge_x_at(g, r, e, V->y);
-                if (x <= V->x && x > lx) { lx = x; left = e; }
+    qsort(verts, (size_t)nvert, sizeof *verts, cmp_vert_sweep);
+    int nact = 0;
+    for (int k = 0; k < nvert; k++) {
+        int v = verts[k];
+        const tvert *V = &g->v[v];
+        /* upper edges: active edges ending at v */
+        int i0 = -1, i1 = -1;
+        for (int i = 0; i < nact; i++)
+            if (sweep_bot(g, r, act[i]) == v) {
+                if (i0 < 0) i0 = i;
+                i1 = i;
+            }
+        /* lower edges, left to right (angles in (-pi, 0]) */
+        int nl = 0;
+        for (int e = first[v] >= 0 ? first[v] : -1; e >= 0; e = nextl[e]) {
+            int o = r->bfrom[e] == v ? r->bto[e] : r->bfrom[e];
+            int j = nl++;
+            while (j > 0 && dir_cmp(g, v, lang[j - 1], o) > 0) {
+                lang[j] = lang[j - 1];
+                lower[j] = lower[j - 1];
+                j--;
+            }
+            lang[j] = o;
+            lower[j] = e;
+        }
+        int pos;
+        if (i0 < 0) {
+            /* insertion point: the number of active edges left of v */
+            pos = 0;
+            for (int i = 0; i < nact; i++) {
+                int e = act[i];
+                if (orient(&g->v[sweep_top(g, r, e)], &g->v[sweep_bot(g, r, e)], V) > 0)
+                    pos++;
+            }
+            if (pos > 0) {
+                int L = act[pos - 1];
+                if (r->bfrom[L] == sweep_top(g, r, L) && helper[L] >= 0) {
+                    add_diag(r, v, helper[L]);     /* split vertex */
+                    helper[L] = v;
+                    hmerge[L] = 0;
+                }
+            }
+        } else {
+            int lo = i0 > 0 ? i0 - 1 : i0;
+            for (int i = lo; i <= i1; i++) {
+                int e = act[i];
+                if (r->bfrom[e] == sweep_top(g, r, e) && helper[e] >= 0 && hmerge[e])
+                    add_diag(r, v, helper[e]);
+            }
+            /* remove the upper edges (all of them, even if not contiguous) */
+            int m = 0;
+            for (int i = 0; i < nact; i++)
+                if (sweep_bot(g, r, act[i]) != v)
+                    act[m++] = act[i];
+            nact = m;
+            pos = i0;
+            if (pos > nact)
+                pos = nact;
+            if (pos > 0) {
+                helper[act[pos - 1]] = v;
+                hmerge[act[pos - 1]] = (char)(nl == 0);
             }
         }
-        switch (W->type) {
-        case V_START:
-            status[nst++] = eout;
-            helper[eout] = wi;
-            break;
-        case V_END:
-            if (ein >= 0 && IS_MERGE(helper[ein]))
-                add_diag(r, W->v, w[helper[ein]].v);
-            if (ein >= 0) ST_REMOVE(ein);
-            break;
-        case V_SPLIT:
-            if (left >= 0 && helper[left] >= 0) {
-                add_diag(r, W->v, w[helper[left]].v);
-                helper[left] = wi;
-            }
-            status[nst++] = eout;
-            helper[eout] = wi;
-            break;
-        case V_MERGE:
-            if (ein >= 0 && IS_MERGE(helper[ein]))
-                add_diag(r, W->v, w[helper[ein]].v);
-            if (ein >= 0) ST_REMOVE(ein);
-            if (left >= 0) {
-                if (IS_MERGE(helper[left]))
-                    add_diag(r, W->v, w[helper[left]].v);
-                helper[left] = wi;
-            }
-            break;
-        default: {
-            /* Region to the right of v: the boundary runs downwards here. */
-            const tvert *N = &g->v[r->bto[eout]];
-            if (above(V, N)) {
-                if (ein >= 0 && IS_MERGE(helper[ein]))
-                    add_diag(r, W->v, w[helper[ein]].v);
-                if (ein >= 0) ST_REMOVE(ein);
-                status[nst++] = eout;
-                helper[eout] = wi;
-            } else if (left >= 0) {
-                if (IS_MERGE(helper[left]))
-                    add_diag(r, W->v, w[helper[left]].v);
-                helper[left] = wi;
-            }
-            break;
+        memmove(act + pos + nl, act + pos, (size_t)(nact - pos) * sizeof *act);
+        for (int j = 0; j < nl; j++) {
+            act[pos + j] = lower[j];
+            helper[lower[j]] = v;
+            hmerge[lower[j]] = 0;
         }
-        }
+        nact += nl;
     }
-#undef IS_MERGE
-#undef ST_REMOVE
 out:
-    free(w);
-    free(order);
-    free(in_of_v);
-    free(status);
+    free(verts);
+    free(act);
     free(helper);
+    free(hmerge);
+    free(lower);
+    free(lang);
+    free(first);
+    free(nextl);
 }
 
 typedef struct {
@@ -805,6 +855,106 @@ static void emit_vertex(emitter *em, int v, GLboolean flag)
         em->last_flag = flag;
     }
     t_vertex(em->t, em->g->v[v].data);
+}
+
+/* Triangulation of one y-monotone face (the textbook stack algorithm, in the
+ * sweep order of above()).  ids/bnd as for clip_face, counter-clockwise.
+ * Every triangle edge is either a face edge (keeping its boundary flag) or a
+ * chord between two face vertices, so a collinear vertex on the boundary is
+ * never covered by a triangle edge that also spans an interior chord, which
+ * keeps the edge flags exact.  Returns 0 (emitting nothing) if the face is
+ * not monotone after all (rounding), so that the caller can fall back. */
+static void emit_tri_pos(emitter *em, const int *ids, const int *bnd, int n, int a, int b, int c)
+{
+    emit_vertex(em, ids[a], (GLboolean)(b == (a + 1) % n && bnd[a]));
+    emit_vertex(em, ids[b], (GLboolean)(c == (b + 1) % n && bnd[b]));
+    emit_vertex(em, ids[c], (GLboolean)(a == (c + 1) % n && bnd[c]));
+    em->ntri++;
+}
+
+static int monotone_face(emitter *em, const int *ids, const int *bnd, int n)
+{
+    const graph *g = em->g;
+    int top = 0, bot = 0;
+    for (int i = 1; i < n; i++) {
+        if (above(&g->v[ids[i]], &g->v[ids[top]])) top = i;
+        if (above(&g->v[ids[bot]], &g->v[ids[i]])) bot = i;
+    }
+    /* forward from top to bottom: the left chain, going down; forward from
+     * bottom to top: the right chain, going up */
+    for (int i = top; i != bot; i = (i + 1) % n)
+        if (!above(&g->v[ids[i]], &g->v[ids[(i + 1) % n]]))
+            return 0;
+    for (int i = bot; i != top; i = (i + 1) % n)
+        if (!above(&g->v[ids[(i + 1) % n]], &g->v[ids[i]]))
+            return 0;
+    int *u = malloc((size_t)n * 2 * sizeof *u);   /* positions, sweep order */
+    if (!u)
+        return 0;
+    int *st = u + n;
+    int l = (top + 1) % n, r = (top + n - 1) % n, k = 0;
+    u[k++] = top;
+    while (l != bot || r != bot) {
+        if (l == bot) { u[k++] = r; r = (r + n - 1) % n; }
+        else if (r == bot) { u[k++] = l; l = (l + 1) % n; }
+        else if (above(&g->v[ids[l]], &g->v[ids[r]])) { u[k++] = l; l = (l + 1) % n; }
+        else { u[k++] = r; r = (r + n - 1) % n; }
+    }
+    u[k++] = bot;
+#define ON_LEFT(p) ((((p) - top + n) % n) < ((bot - top + n) % n))
+    int ns = 0;
+    st[ns++] = u[0];
+    st[ns++] = u[1];
+    for (int j = 2; j < n - 1; j++) {
+        int p = u[j];
+        int pl = ON_LEFT(p);
+        if (pl != ON_LEFT(st[ns - 1])) {
+            /* opposite chain: fan from p to the whole stack */
+            int sl = ON_LEFT(st[ns - 1]);
+            for (int q = 0; q + 1 < ns; q++) {
+                if (sl) emit_tri_pos(em, ids, bnd, n, st[q], st[q + 1], p);
+                else emit_tri_pos(em, ids, bnd, n, p, st[q + 1], st[q]);
+            }
+            int last = st[ns - 1];
+            ns = 0;
+            st[ns++] = last;
+            st[ns++] = p;
+        } else {
+            int last = st[--ns];
+            while (ns > 0) {
+                int s = st[ns - 1];
+                const tvert *S = &g->v[ids[s]], *L = &g->v[ids[last]], *P = &g->v[ids[p]];
+                double o = pl ? orient(S, L, P) : orient(P, L, S);
+                /* Nearly collinear counts as reflex: vertices made by
+                 * COMBINE on one input edge are collinear only up to
+                 * rounding, and clipping such a flat "ear" would leave a
+                 * chord along the boundary beside a zero-area triangle.  (A
+                 * chain that folds back keeps the exact sign.) */
+                double ls = hypot(L->x - S->x, L->y - S->y), pl2 = hypot(P->x - L->x, P->y - L->y);
+                double fwd = (L->x - S->x) * (P->x - L->x) + (L->y - S->y) * (P->y - L->y);
+                if (o <= 0 || (fwd > 0 && o <= 1e-10 * ls * pl2))
+                    break;
+                if (pl) emit_tri_pos(em, ids, bnd, n, s, last, p);
+                else emit_tri_pos(em, ids, bnd, n, p, last, s);
+                last = s;
+                ns--;
+            }
+            st[ns++] = last;
+            st[ns++] = p;
+        }
+    }
+    /* the bottom vertex closes the fan with what is left */
+    {
+        int p = u[n - 1];
+        int sl = ON_LEFT(st[ns - 1]);
+        for (int q = 0; q + 1 < ns; q++) {
+            if (sl) emit_tri_pos(em, ids, bnd, n, st[q], st[q + 1], p);
+            else emit_tri_pos(em, ids, bnd, n, p, st[q + 1], st[q]);
+        }
+    }
+#undef ON_LEFT
+    free(u);
+    return 1;
 }
 
 /* Ear clipping of one face (a simple, y-monotone polygon, counter-clockwise)
@@ -863,12 +1013,14 @@ static void clip_face(emitter *em, int *ids, int *bnd, int n)
     }
 }
 
+static const graph *hedge_graph;
 static int cmp_hedge_from_ang(const void *pa, const void *pb)
 {
     const hedge *a = pa, *b = pb;
     if (a->from != b->from) return a->from < b->from ? -1 : 1;
-    if (a->ang != b->ang) return a->ang < b->ang ? -1 : 1;
-    return 0;
+    int c = dir_cmp(hedge_graph, a->from, a->to, b->to);
+    if (c) return c;
+    return (a->to > b->to) - (a->to < b->to);
 }
 
 /* The tail of the fan emitted for the last triangle needs the exact edge flag
@@ -891,16 +1043,15 @@ static void triangulate(GLUtesselator *t, region *r, emitter *em)
     }
     int k = 0;
     for (int e = 0; e < r->nb; e++) {
-        h[k++] = (hedge){ r->bfrom[e], r->bto[e], 1, 1, -1, 0, 0 };
-        h[k++] = (hedge){ r->bto[e], r->bfrom[e], 1, 0, -1, 0, 0 };
+        h[k++] = (hedge){ r->bfrom[e], r->bto[e], 1, 1, -1, 0 };
+        h[k++] = (hedge){ r->bto[e], r->bfrom[e], 1, 0, -1, 0 };
     }
     for (int d = 0; d < r->ndiag; d++) {
-        h[k++] = (hedge){ r->diag[d][0], r->diag[d][1], 0, 1, -1, 0, 0 };
-        h[k++] = (hedge){ r->diag[d][1], r->diag[d][0], 0, 1, -1, 0, 0 };
+        h[k++] = (hedge){ r->diag[d][0], r->diag[d][1], 0, 1, -1, 0 };
+        h[k++] = (hedge){ r->diag[d][1], r->diag[d][0], 0, 1, -1, 0 };
     }
     nh = k;
-    for (int i = 0; i < nh; i++)
-        h[i].ang = hedge_angle(g, h[i].from, h[i].to);
+    hedge_graph = g;
     qsort(h, (size_t)nh, sizeof *h, cmp_hedge_from_ang);
     for (int v = 0; v <= g->nv; v++)
         first[v] = -1;
@@ -915,10 +1066,9 @@ static void triangulate(GLUtesselator *t, region *r, emitter *em)
         int cnt = 0;
         while (s + cnt < nh && h[s + cnt].from == v)
             cnt++;
-        double back = hedge_angle(g, v, u);
         int twin = -1;
         for (int c = 0; c < cnt; c++)
-            if (h[s + c].to == u && h[s + c].ang == back) {
+            if (h[s + c].to == u) {
                 twin = c;
                 break;
             }
@@ -941,7 +1091,8 @@ static void triangulate(GLUtesselator *t, region *r, emitter *em)
             if (j < 0 || n > nh) { ok = 0; break; }
         }
         if (ok && j == i && n >= 3)
-            clip_face(em, ids, bnd, n);
+            if (!monotone_face(em, ids, bnd, n))
+                clip_face(em, ids, bnd, n);
     }
 out:
     (void)t;
@@ -1023,15 +1174,11 @@ static void emit_boundary(GLUtesselator *t, graph *g, region *r)
              * most to the right relative to the way back, keeping loops that
              * touch at a vertex apart */
             int v = r->bto[e], best = -1;
-            double back = hedge_angle(g, v, r->bfrom[e]), bestd = 1e9;
             for (int f = 0; f < r->nb; f++) {
                 if (used[f] || r->bfrom[f] != v)
                     continue;
-                double d = hedge_angle(g, v, r->bto[f]) - back;
-                while (d <= 0) d += 2 * M_PI;
-                while (d > 2 * M_PI) d -= 2 * M_PI;
-                d = 2 * M_PI - d;
-                if (d < bestd) { bestd = d; best = f; }
+                if (best < 0 || cw_from_cmp(g, v, r->bfrom[e], r->bto[f], r->bto[best]) < 0)
+                    best = f;
             }
             if (best < 0)
                 break;

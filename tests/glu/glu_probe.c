@@ -240,7 +240,10 @@ int main(int argc, char **argv)
         fprintf(stderr, "usage: glu_probe LIBGLU SCENARIO [args]\n");
         return 2;
     }
-    lib = dlopen(argv[1], RTLD_NOW | RTLD_LOCAL);
+    /* Lazy: on the library path softgl's libOpenGL.so.0 comes first, and the
+     * system GLU also references entry points softgl does not have (the
+     * evaluators its NURBS code uses); the probe never calls those. */
+    lib = dlopen(argv[1], RTLD_LAZY | RTLD_LOCAL);
     if (!lib) {
         fprintf(stderr, "glu_probe: %s\n", dlerror());
         return 2;

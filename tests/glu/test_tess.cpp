@@ -7,6 +7,7 @@
 #include <GL/glu.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -252,7 +253,7 @@ TEST(GluTess, SquareWithHole)
     EXPECT_NEAR(area, 55.5 * 55.5 - 23.5 * 23.5, 1e-9);
 }
 
-TEST(GluTess, DISABLED_RandomPolygonsExactCoverage)
+TEST(GluTess, RandomPolygonsExactCoverage)
 {
     for (int seed = 0; seed < 300; seed++) {
         shape s;
@@ -270,7 +271,7 @@ TEST(GluTess, DISABLED_RandomPolygonsExactCoverage)
 // Heavily degenerate input: points on a 5x5 lattice (many coincident,
 // collinear and overlapping edges).  Must never crash or hang, and the
 // coverage must still be right.
-TEST(GluTess, DISABLED_FuzzLatticeExactCoverage)
+TEST(GluTess, FuzzLatticeExactCoverage)
 {
     uint32_t st = 99;
     auto rnd = [&]() { st = st * 1664525u + 1013904223u; return st >> 8; };
@@ -329,8 +330,13 @@ TEST(GluTess, BoundaryOnlyLoopsEncloseTheRegion)
 // flagged edge separates inside from outside while an unflagged one does not.
 TEST(GluTess, EdgeFlagsMarkBoundaryEdges)
 {
-    for (int id : { (int)SHAPE_STAR, (int)SHAPE_SQUARE_HOLE, (int)SHAPE_SPIRAL, (int)SHAPE_COMB,
-                    (int)SHAPE_OVERLAP, (int)SHAPE_COLLINEAR, SHAPE_RANDOM_BASE + 3 }) {
+    std::vector<int> ids = { (int)SHAPE_STAR, (int)SHAPE_SQUARE_HOLE, (int)SHAPE_SPIRAL, (int)SHAPE_COMB,
+                             (int)SHAPE_OVERLAP, (int)SHAPE_COLLINEAR };
+    // Random (self-intersecting) shapes too; 1017 once had an unflagged
+    // boundary edge.
+    for (int seed = 0; seed < 1200; seed++)
+        ids.push_back(SHAPE_RANDOM_BASE + seed);
+    for (int id : ids) {
         shape s;
         shape_get(id, &s);
         Opts o;
@@ -339,8 +345,21 @@ TEST(GluTess, EdgeFlagsMarkBoundaryEdges)
         Rec r = tessellate(s, rule, o);
         for (GLenum p : r.prims)
             EXPECT_EQ(p, (GLenum)GL_TRIANGLES);
-        int flagged = 0;
-        for (auto &t : r.tris)
+        int flagged = 0, solid = 0;
+        for (auto &t : r.tris) {
+            // A sliver (height below the probe distance) covers no area and
+            // its edges separate nothing measurable: crossings computed on a
+            // lattice line lie on it only up to rounding, and the tessellator
+            // may join them with zero-area triangles.  Judge the others.
+            double area2 = std::fabs((t.p[1][0] - t.p[0][0]) * (t.p[2][1] - t.p[0][1]) -
+                                     (t.p[2][0] - t.p[0][0]) * (t.p[1][1] - t.p[0][1]));
+            double longest = 0;
+            for (int k = 0; k < 3; k++)
+                longest = std::max(longest, std::hypot(t.p[(k + 1) % 3][0] - t.p[k][0],
+                                                       t.p[(k + 1) % 3][1] - t.p[k][1]));
+            if (longest == 0 || area2 / longest < 1e-5)
+                continue;
+            solid++;
             for (int k = 0; k < 3; k++) {
                 const double *a = t.p[k], *b = t.p[(k + 1) % 3];
                 double mx = (a[0] + b[0]) / 2, my = (a[1] + b[1]) / 2;
@@ -354,7 +373,9 @@ TEST(GluTess, EdgeFlagsMarkBoundaryEdges)
                                                  << ")-(" << b[0] << "," << b[1] << ")";
                 flagged += t.flag[k];
             }
-        EXPECT_GT(flagged, 0);
+        }
+        if (solid > 0)
+            EXPECT_GT(flagged, 0) << shape_name(id);
     }
 }
 
@@ -516,8 +537,8 @@ TEST(GluTess, DegenerateInputNeverCrashes)
 
 // Fuzz: many random and heavily degenerate inputs.  Never crashes or hangs
 // (ctest would time out), begin/end balance, every emitted vertex is finite.
-// Exact coverage for these inputs is the DISABLED_ tests above: some
-// degenerate inputs are still tessellated wrongly (docs/GLU.md, known gaps).
+// Exact coverage of random and lattice inputs is checked by
+// RandomPolygonsExactCoverage and FuzzLatticeExactCoverage above.
 TEST(GluTess, FuzzNeverCrashesOrHangs)
 {
     uint32_t st = 99;
