@@ -12,6 +12,7 @@
 
 #include "api/enable.h"
 #include "api/impl_limits.h"
+#include "api/texture_get.h"
 
 typedef enum storage {
     ST_BOOL,   /* bool */
@@ -359,6 +360,8 @@ bool sgl_get_lookup(sgl_context *ctx, GLenum pname, sgl_get_values *out)
         }
         return true;
     }
+    /* Texture bindings and limits (tables 6.16-6.20, 6.36): api/gl_texture_param.c. */
+    if (sgl_texture_get_lookup(ctx, pname, out)) return true;
     /* Every enable cap is a boolean state variable (spec 6.1.1). */
     bool *flag = sgl_enable_flag(ctx, pname);
     if (flag) {

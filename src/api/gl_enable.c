@@ -1,5 +1,6 @@
 /* glEnable, glDisable, glIsEnabled (GL 2.1 spec 2.x; each cap's section). */
 #include "api/enable.h"
+#include "texture/texture.h"
 #include "api/dlist_wrap.h"
 #include "geom/light.h"
 
@@ -34,7 +35,7 @@ bool *sgl_enable_flag(sgl_context *ctx, GLenum cap)
     case GL_TEXTURE_1D: return &ctx->texture_enabled[ctx->active_texture][0];
     case GL_TEXTURE_2D: return &ctx->texture_enabled[ctx->active_texture][1];
     case GL_TEXTURE_3D: return &ctx->texture_enabled[ctx->active_texture][2];
-    default: return NULL;
+    default: return sgl_texture_enable_flag(ctx, cap); /* GL_TEXTURE_GEN_S/T/R/Q (texture/texgen.c) */
     }
 }
 

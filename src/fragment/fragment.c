@@ -282,7 +282,12 @@ void sgl_fragment_flush(sgl_context *ctx, sgl_frag_batch *b)
     const sgl_fragment_state *fs = &ctx->fragment;
     const sgl_frag_needs needs = sgl_fragment_needs(ctx);
     if (flush_simple(ctx, b, n, &needs)) return;
-    if (needs.tex_units) sgl_texture_shade(ctx, b, needs.tex_units);
+    if (needs.tex_units) {
+        /* The texture hook shades b->n fragments: hand it the count. */
+        b->n = n;
+        sgl_texture_shade(ctx, b, needs.tex_units);
+        b->n = 0;
+    }
     const bool depth_test = fs->depth_test && fb->depth;
     const bool stencil_test = fs->stencil_test && fb->stencil;
     const int face = b->front_facing ? 0 : 1;

@@ -4,6 +4,7 @@
  * multiplied by the model-view matrix, then by the projection. */
 #include "geom/geom.h"
 #include "geom/light.h"
+#include "texture/texture.h"
 
 #include <string.h>
 
@@ -61,6 +62,16 @@ void sgl_geom_process_vertex(sgl_context *ctx, const float obj[4], sgl_vertex *v
 
     for (int u = 0; u < SGL_MAX_TEXTURE_UNITS; u++) {
         const sgl_matrix_stack *ts = &ctx->transform.texture[u];
+        /* Texture coordinate generation replaces the current coordinates
+         * before the texture matrix (spec 2.11.4); it implies need_eye. */
+        if (ctx->need_eye && sgl_texgen_enabled(ctx, u)) {
+            float tc[4], n[3] = {0, 0, 1};
+            copy4(tc, cur->tex[u]);
+            if (sgl_texgen_needs_normal(ctx, u)) sgl_eye_normal(ctx, cur->normal, n);
+            sgl_texgen_vertex(ctx, u, obj, v->eye, n, tc);
+            sgl_mat4_transform(v->tex[u], &ts->m[ts->depth], tc);
+            continue;
+        }
         sgl_mat4_transform(v->tex[u], &ts->m[ts->depth], cur->tex[u]);
     }
     v->fog = ctx->fog.enabled ? sgl_fog_vertex_coord(ctx, v->eye, cur->fogcoord) : 0.0f;

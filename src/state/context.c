@@ -2,6 +2,8 @@
  * state tables (chapter 6.2), the current-context pointer and errors. */
 #include "state/context.h"
 #include "state/shared.h"
+#include "api/eval.h"
+#include "texture/texture.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -166,6 +168,13 @@ sgl_context *sgl_context_create(void)
     ctx->hints.perspective_correction = ctx->hints.point_smooth = ctx->hints.line_smooth =
         ctx->hints.polygon_smooth = ctx->hints.fog = ctx->hints.generate_mipmap = GL_DONT_CARE;
 
+    ctx->tex = sgl_texture_state_create();
+    if (!ctx->tex) {
+        free(ctx);
+        return NULL;
+    }
+
+    sgl_eval_context_init(ctx); /* evaluators, feedback, selection (api/gl_eval.c) */
     ctx->derived_dirty = true;
     return ctx;
 }
@@ -176,6 +185,7 @@ void sgl_context_destroy(sgl_context *ctx)
     if (current_context == ctx) current_context = NULL;
     sgl_dlist_free(ctx->dlist.building);
     sgl_shared_unref(ctx->shared);
+    sgl_texture_state_destroy(ctx->tex);
     free(ctx);
 }
 
@@ -232,6 +242,7 @@ void sgl_update_derived(sgl_context *ctx)
     sgl_mat4_transpose(&ctx->normal_matrix, &inv);
     bool clip_planes = false;
     for (int i = 0; i < SGL_MAX_CLIP_PLANES; i++) clip_planes |= ctx->transform.clip_plane_enabled[i];
-    ctx->need_eye = ctx->lighting.enabled || ctx->fog.enabled || clip_planes;
+    /* Texture coordinate generation reads eye coordinates too (2.11.4). */
+    ctx->need_eye = ctx->lighting.enabled || ctx->fog.enabled || clip_planes || sgl_texgen_needs_eye(ctx);
     ctx->derived_dirty = false;
 }

@@ -1,18 +1,365 @@
-/* Texture application. softgl has no texture objects or images yet
- * (glTexImage*, glBindTexture are to come), so no unit can be complete and
- * none is active: fragments keep their colour, exactly as the spec says
- * for a unit without a complete texture (3.8.10). */
+/* Texture application (GL 2.1 spec 3.8.8-3.8.9 sampling, 3.8.13 texture
+ * environments, 3.8.15 enables): for every active unit the fragment's
+ * (s, t, r, q) is sampled with the level of detail computed from the
+ * coordinates' screen derivatives, then the units' environments are
+ * applied in order, each taking the previous unit's colour. */
 #include "texture/texture.h"
+
+#include <math.h>
+#include <string.h>
 
 unsigned sgl_texture_active_units(const sgl_context *ctx)
 {
-    (void)ctx;
-    return 0;
+    unsigned m = 0;
+    if (!ctx->tex) return 0;
+    for (int u = 0; u < SGL_MAX_TEX_UNITS; u++) {
+        int t = sgl_tex_unit_target(ctx, u);
+        if (t < 0) continue;
+        sgl_tex_object *o = ctx->tex->unit[u].bound[t];
+        /* 3.8.10: a unit whose texture is not complete behaves as if
+         * texturing were disabled for it. */
+        if (sgl_tex_complete(o)) m |= 1u << u;
+    }
+    return m;
+}
+
+/* ---- wrap modes (3.8.7) and texel selection (3.8.8) ---- */
+
+static inline float mirror(float s)
+{
+    float f = floorf(s);
+    float fr = s - f;
+    return ((int)f & 1) ? 1.0f - fr : fr;
+}
+
+/* Index of the nearest texel along one dimension of size n; n and -1
+ * mean the border. */
+static inline int wrap_nearest(GLenum wrap, float s, int n)
+{
+    int i;
+    switch (wrap) {
+    case GL_REPEAT:
+        i = (int)floorf(s * (float)n);
+        i %= n;
+        return i < 0 ? i + n : i;
+    case GL_MIRRORED_REPEAT:
+        i = (int)floorf(mirror(s) * (float)n);
+        return SGL_CLAMP(i, 0, n - 1);
+    case GL_CLAMP:
+        i = (int)floorf(sgl_clampf(s, 0.0f, 1.0f) * (float)n);
+        return SGL_MIN(i, n - 1);
+    case GL_CLAMP_TO_BORDER: {
+        float u = sgl_clampf(s, -1.0f, 2.0f) * (float)n;
+        i = (int)floorf(u);
+        return SGL_CLAMP(i, -1, n);
+    }
+    default: /* GL_CLAMP_TO_EDGE */
+        i = (int)floorf(sgl_clampf(s, -1.0f, 2.0f) * (float)n);
+        return SGL_CLAMP(i, 0, n - 1);
+    }
+}
+
+/* The two texels i0, i0 + 1 and the weight of the second for linear
+ * filtering along one dimension. */
+static inline void wrap_linear(GLenum wrap, float s, int n, int *i0, int *i1, float *frac)
+{
+    float u;
+    switch (wrap) {
+    case GL_REPEAT: {
+        u = s * (float)n - 0.5f;
+        float f = floorf(u);
+        *frac = u - f;
+        int i = (int)f % n;
+        if (i < 0) i += n;
+        *i0 = i;
+        *i1 = i + 1 == n ? 0 : i + 1;
+        return;
+    }
+    case GL_MIRRORED_REPEAT: u = mirror(s) * (float)n - 0.5f; break;
+    case GL_CLAMP: u = sgl_clampf(s, 0.0f, 1.0f) * (float)n - 0.5f; break;
+    case GL_CLAMP_TO_BORDER: u = sgl_clampf(s * (float)n, -0.5f, (float)n + 0.5f) - 0.5f; break;
+    default: u = sgl_clampf(s * (float)n, 0.5f, (float)n - 0.5f) - 0.5f; break; /* CLAMP_TO_EDGE */
+    }
+    float f = floorf(u);
+    *frac = u - f;
+    int i = (int)f;
+    if (wrap == GL_MIRRORED_REPEAT) {
+        *i0 = SGL_CLAMP(i, 0, n - 1);
+        *i1 = SGL_CLAMP(i + 1, 0, n - 1);
+    } else {
+        *i0 = SGL_CLAMP(i, -1, n);
+        *i1 = SGL_CLAMP(i + 1, -1, n);
+    }
+}
+
+/* Texel (i, j, k) of img, or the border colour for an index outside the
+ * image (and its border texels, if any). */
+static inline const uint8_t *texel_or_border(const sgl_tex_object *o, const sgl_tex_image *img, int i, int j, int k)
+{
+    if (i < -img->bx || i >= img->width + img->bx || j < -img->by || j >= img->height + img->by ||
+        k < -img->bz || k >= img->depth + img->bz)
+        return o->border_ub;
+    return sgl_tex_texel(img, i, j, k);
+}
+
+static const float inv255 = 1.0f / 255.0f;
+
+static void sample_nearest(const sgl_tex_object *o, const sgl_tex_image *img, const float c[3], float out[4])
+{
+    int i = wrap_nearest(o->wrap_s, c[0], img->width);
+    int j = o->dims >= 2 ? wrap_nearest(o->wrap_t, c[1], img->height) : 0;
+    int k = o->dims >= 3 ? wrap_nearest(o->wrap_r, c[2], img->depth) : 0;
+    const uint8_t *t = texel_or_border(o, img, i, j, k);
+    for (int ch = 0; ch < 4; ch++) out[ch] = (float)t[ch] * inv255;
+}
+
+static void sample_linear(const sgl_tex_object *o, const sgl_tex_image *img, const float c[3], float out[4])
+{
+    int i0, i1, j0 = 0, j1 = 0, k0 = 0, k1 = 0;
+    float a, b = 0.0f, g = 0.0f;
+    wrap_linear(o->wrap_s, c[0], img->width, &i0, &i1, &a);
+    if (o->dims >= 2) wrap_linear(o->wrap_t, c[1], img->height, &j0, &j1, &b);
+    if (o->dims >= 3) wrap_linear(o->wrap_r, c[2], img->depth, &k0, &k1, &g);
+    float acc[4] = {0, 0, 0, 0};
+    const int nk = o->dims >= 3 ? 2 : 1, nj = o->dims >= 2 ? 2 : 1;
+    for (int kk = 0; kk < nk; kk++) {
+        float wk = nk == 1 ? 1.0f : (kk ? g : 1.0f - g);
+        for (int jj = 0; jj < nj; jj++) {
+            float wj = wk * (nj == 1 ? 1.0f : (jj ? b : 1.0f - b));
+            const uint8_t *t0 = texel_or_border(o, img, i0, jj ? j1 : j0, kk ? k1 : k0);
+            const uint8_t *t1 = texel_or_border(o, img, i1, jj ? j1 : j0, kk ? k1 : k0);
+            float w0 = wj * (1.0f - a), w1 = wj * a;
+            for (int ch = 0; ch < 4; ch++) acc[ch] += w0 * (float)t0[ch] + w1 * (float)t1[ch];
+        }
+    }
+    for (int ch = 0; ch < 4; ch++) out[ch] = acc[ch] * inv255;
+}
+
+static inline void sample_level(const sgl_tex_object *o, int level, bool linear, const float c[3], float out[4])
+{
+    if (linear) sample_linear(o, &o->image[level], c, out);
+    else sample_nearest(o, &o->image[level], c, out);
+}
+
+/* Level of detail lambda (3.8.8, equations 3.17-3.19): rho is the larger
+ * of the two scale factors |d(u,v,w)/dx| and |d(u,v,w)/dy|. */
+static float compute_lambda(const sgl_tex_object *o, const sgl_tex_image *base, const float d[8], float bias)
+{
+    float w = (float)base->width, h = (float)base->height, dp = (float)base->depth;
+    float ux = d[0] * w, uy = d[4] * w;
+    float vx = o->dims >= 2 ? d[1] * h : 0.0f, vy = o->dims >= 2 ? d[5] * h : 0.0f;
+    float wx = o->dims >= 3 ? d[2] * dp : 0.0f, wy = o->dims >= 3 ? d[6] * dp : 0.0f;
+    float rx = ux * ux + vx * vx + wx * wx, ry = uy * uy + vy * vy + wy * wy;
+    float rho2 = SGL_MAX(rx, ry);
+    /* log2(sqrt(x)) = log2(x) / 2 */
+    float lambda = rho2 > 0.0f ? 0.5f * log2f(rho2) : -1000.0f;
+    lambda += bias;
+    return sgl_clampf(lambda, o->min_lod, o->max_lod);
+}
+
+static void sample(const sgl_tex_object *o, const float c[3], const float d[8], float bias, float out[4])
+{
+    const int base = o->base_level;
+    GLenum minf = o->min_filter, magf = o->mag_filter;
+    if (minf == magf && (minf == GL_NEAREST || minf == GL_LINEAR)) {
+        /* Magnification and minification filter alike: no LOD needed. */
+        sample_level(o, base, minf == GL_LINEAR, c, out);
+        return;
+    }
+    float lambda = compute_lambda(o, &o->image[base], d, bias);
+    /* The switch-over point c (3.8.9): 0.5 when magnifying with LINEAR and
+     * minifying with a NEAREST-level mipmap filter, else 0. */
+    float cth = (magf == GL_LINEAR && (minf == GL_NEAREST_MIPMAP_NEAREST || minf == GL_LINEAR_MIPMAP_NEAREST)) ? 0.5f
+                                                                                                            : 0.0f;
+    if (lambda <= cth) {
+        sample_level(o, base, magf == GL_LINEAR, c, out);
+        return;
+    }
+    const int q = o->last_level;
+    switch (minf) {
+    case GL_NEAREST: case GL_LINEAR: sample_level(o, base, minf == GL_LINEAR, c, out); return;
+    case GL_NEAREST_MIPMAP_NEAREST: case GL_LINEAR_MIPMAP_NEAREST: {
+        /* d = b if lambda <= 1/2, else b + ceil(lambda + 1/2) - 1, clamped to q. */
+        int lv = lambda <= 0.5f ? base : base + (int)ceilf(lambda + 0.5f) - 1;
+        if (lv > q) lv = q;
+        sample_level(o, lv, minf == GL_LINEAR_MIPMAP_NEAREST, c, out);
+        return;
+    }
+    default: { /* GL_NEAREST_MIPMAP_LINEAR, GL_LINEAR_MIPMAP_LINEAR */
+        bool lin = minf == GL_LINEAR_MIPMAP_LINEAR;
+        float fl = floorf(lambda);
+        int d1 = base + (int)fl;
+        if (d1 >= q) {
+            sample_level(o, q, lin, c, out);
+            return;
+        }
+        float f = lambda - fl;
+        float t1[4], t2[4];
+        sample_level(o, d1, lin, c, t1);
+        sample_level(o, d1 + 1, lin, c, t2);
+        for (int ch = 0; ch < 4; ch++) out[ch] = (1.0f - f) * t1[ch] + f * t2[ch];
+        return;
+    }
+    }
+}
+
+/* ---- texture environments (3.8.13, tables 3.22-3.24) ---- */
+
+static inline bool has_rgb(GLenum base) { return base != GL_ALPHA; }
+static inline bool has_alpha(GLenum base) { return base == GL_ALPHA || base == GL_LUMINANCE_ALPHA || base == GL_RGBA || base == GL_INTENSITY; }
+
+static void combine_arg(const sgl_tex_unit *tu, GLenum src, GLenum op, bool alpha, int k, const float *tex,
+                        const float (*texall)[4], const float *prim, const float *prev, float out[4])
+{
+    (void)k;
+    const float *s;
+    switch (src) {
+    case GL_TEXTURE: s = tex; break;
+    case GL_CONSTANT: s = tu->env_color; break;
+    case GL_PRIMARY_COLOR: s = prim; break;
+    case GL_PREVIOUS: s = prev; break;
+    default: s = (src >= GL_TEXTURE0 && src < GL_TEXTURE0 + SGL_MAX_TEX_UNITS) ? texall[src - GL_TEXTURE0] : prev; break;
+    }
+    switch (op) {
+    case GL_SRC_COLOR: out[0] = s[0]; out[1] = s[1]; out[2] = s[2]; break;
+    case GL_ONE_MINUS_SRC_COLOR: out[0] = 1 - s[0]; out[1] = 1 - s[1]; out[2] = 1 - s[2]; break;
+    case GL_SRC_ALPHA: out[0] = out[1] = out[2] = s[3]; break;
+    default: out[0] = out[1] = out[2] = 1 - s[3]; break; /* GL_ONE_MINUS_SRC_ALPHA */
+    }
+    if (alpha) out[3] = op == GL_SRC_ALPHA ? s[3] : 1 - s[3];
+}
+
+static void combine(const sgl_tex_unit *tu, const float *tex, const float (*texall)[4], const float *prim,
+                    float c[4])
+{
+    float prev[4] = {c[0], c[1], c[2], c[3]};
+    float a[3][4], r[4];
+    int nrgb = tu->combine_rgb == GL_REPLACE ? 1 : tu->combine_rgb == GL_INTERPOLATE ? 3 : 2;
+    int nalpha = tu->combine_alpha == GL_REPLACE ? 1 : tu->combine_alpha == GL_INTERPOLATE ? 3 : 2;
+    for (int k = 0; k < nrgb; k++) combine_arg(tu, tu->source_rgb[k], tu->operand_rgb[k], false, k, tex, texall, prim, prev, a[k]);
+    /* RGB function (table 3.23). */
+    switch (tu->combine_rgb) {
+    case GL_REPLACE: for (int i = 0; i < 3; i++) r[i] = a[0][i]; break;
+    case GL_MODULATE: for (int i = 0; i < 3; i++) r[i] = a[0][i] * a[1][i]; break;
+    case GL_ADD: for (int i = 0; i < 3; i++) r[i] = a[0][i] + a[1][i]; break;
+    case GL_ADD_SIGNED: for (int i = 0; i < 3; i++) r[i] = a[0][i] + a[1][i] - 0.5f; break;
+    case GL_INTERPOLATE: for (int i = 0; i < 3; i++) r[i] = a[0][i] * a[2][i] + a[1][i] * (1 - a[2][i]); break;
+    case GL_SUBTRACT: for (int i = 0; i < 3; i++) r[i] = a[0][i] - a[1][i]; break;
+    default: { /* GL_DOT3_RGB, GL_DOT3_RGBA */
+        float d = 4.0f * ((a[0][0] - 0.5f) * (a[1][0] - 0.5f) + (a[0][1] - 0.5f) * (a[1][1] - 0.5f) +
+                          (a[0][2] - 0.5f) * (a[1][2] - 0.5f));
+        r[0] = r[1] = r[2] = d;
+        break;
+    }
+    }
+    if (tu->combine_rgb == GL_DOT3_RGBA) {
+        /* The dot product goes to alpha as well; the alpha function is not
+         * used (ARB_texture_env_dot3). */
+        r[3] = r[0];
+        for (int i = 0; i < 4; i++) c[i] = sgl_clampf(r[i] * tu->rgb_scale, 0.0f, 1.0f);
+        return;
+    }
+    float b[3][4];
+    for (int k = 0; k < nalpha; k++) combine_arg(tu, tu->source_alpha[k], tu->operand_alpha[k], true, k, tex, texall, prim, prev, b[k]);
+    float ra;
+    switch (tu->combine_alpha) {
+    case GL_REPLACE: ra = b[0][3]; break;
+    case GL_MODULATE: ra = b[0][3] * b[1][3]; break;
+    case GL_ADD: ra = b[0][3] + b[1][3]; break;
+    case GL_ADD_SIGNED: ra = b[0][3] + b[1][3] - 0.5f; break;
+    case GL_INTERPOLATE: ra = b[0][3] * b[2][3] + b[1][3] * (1 - b[2][3]); break;
+    default: ra = b[0][3] - b[1][3]; break; /* GL_SUBTRACT */
+    }
+    for (int i = 0; i < 3; i++) c[i] = sgl_clampf(r[i] * tu->rgb_scale, 0.0f, 1.0f);
+    c[3] = sgl_clampf(ra * tu->alpha_scale, 0.0f, 1.0f);
+}
+
+/* The classic functions, table 3.22 (Cf, Af the incoming colour; Cs, As
+ * the texture's; Cc, Ac the environment colour). */
+static void apply_env(const sgl_tex_unit *tu, GLenum base, const float *t, float c[4])
+{
+    const bool rgb = has_rgb(base), alpha = has_alpha(base);
+    switch (tu->env_mode) {
+    case GL_REPLACE:
+        if (rgb) { c[0] = t[0]; c[1] = t[1]; c[2] = t[2]; }
+        if (alpha) c[3] = t[3];
+        return;
+    case GL_MODULATE:
+        if (rgb) { c[0] *= t[0]; c[1] *= t[1]; c[2] *= t[2]; }
+        if (alpha) c[3] *= t[3];
+        return;
+    case GL_DECAL:
+        /* Defined for RGB and RGBA only; the others leave the colour. */
+        if (base == GL_RGB) { c[0] = t[0]; c[1] = t[1]; c[2] = t[2]; }
+        else if (base == GL_RGBA)
+            for (int i = 0; i < 3; i++) c[i] = c[i] * (1 - t[3]) + t[i] * t[3];
+        return;
+    case GL_BLEND:
+        if (rgb)
+            for (int i = 0; i < 3; i++) c[i] = c[i] * (1 - t[i]) + tu->env_color[i] * t[i];
+        if (base == GL_INTENSITY) c[3] = c[3] * (1 - t[3]) + tu->env_color[3] * t[3];
+        else if (alpha) c[3] *= t[3];
+        return;
+    case GL_ADD:
+        if (rgb)
+            for (int i = 0; i < 3; i++) c[i] = sgl_clampf(c[i] + t[i], 0.0f, 1.0f);
+        if (base == GL_INTENSITY) c[3] = sgl_clampf(c[3] + t[3], 0.0f, 1.0f);
+        else if (alpha) c[3] *= t[3];
+        return;
+    default: return;
+    }
 }
 
 void sgl_texture_shade(sgl_context *ctx, sgl_frag_batch *b, unsigned units)
 {
-    (void)ctx;
-    (void)b;
-    (void)units;
+    const sgl_texture_state *ts = ctx->tex;
+    const sgl_tex_object *obj[SGL_MAX_TEX_UNITS] = {0};
+    float bias[SGL_MAX_TEX_UNITS];
+    bool any_combine = false;
+    for (int u = 0; u < SGL_MAX_TEX_UNITS; u++) {
+        if (!(units & (1u << u))) continue;
+        int t = sgl_tex_unit_target(ctx, u);
+        obj[u] = ts->unit[u].bound[t];
+        bias[u] = ts->unit[u].lod_bias + obj[u]->lod_bias;
+        any_combine |= ts->unit[u].env_mode == GL_COMBINE;
+    }
+    const int n = b->n;
+    for (int i = 0; i < n; i++) {
+        float texc[SGL_MAX_TEX_UNITS][4];
+        /* A combiner may name an inactive unit's texture (GL_TEXTUREn,
+         * 3.8.13: undefined); it reads zero then. */
+        if (any_combine) memset(texc, 0, sizeof(texc));
+        for (int u = 0; u < SGL_MAX_TEX_UNITS; u++) {
+            if (!obj[u]) continue;
+            const float *tc = b->tex[u][i];
+            float q = tc[3];
+            float c[3], d[8];
+            const float *dv = b->tex_deriv[u][i];
+            if (q == 1.0f) {
+                c[0] = tc[0];
+                c[1] = tc[1];
+                c[2] = tc[2];
+                memcpy(d, dv, sizeof(d));
+            } else {
+                /* The coordinates used are s/q, t/q, r/q (3.8.8); their
+                 * derivatives follow the quotient rule. */
+                float iq = q != 0.0f ? 1.0f / q : 0.0f;
+                for (int k = 0; k < 3; k++) {
+                    c[k] = tc[k] * iq;
+                    d[k] = (dv[k] - c[k] * dv[3]) * iq;
+                    d[4 + k] = (dv[4 + k] - c[k] * dv[7]) * iq;
+                }
+                d[3] = d[7] = 0.0f;
+            }
+            sample(obj[u], c, d, bias[u], texc[u]);
+        }
+        float *col = b->color[i];
+        float prim[4] = {col[0], col[1], col[2], col[3]};
+        for (int u = 0; u < SGL_MAX_TEX_UNITS; u++) {
+            if (!obj[u]) continue;
+            const sgl_tex_unit *tu = &ts->unit[u];
+            if (tu->env_mode == GL_COMBINE) combine(tu, texc[u], (const float (*)[4])texc, prim, col);
+            else apply_env(tu, obj[u]->image[obj[u]->base_level].base_format, texc[u], col);
+        }
+    }
 }

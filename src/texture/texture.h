@@ -1,9 +1,11 @@
-/* Texturing (GL 2.1 spec 3.8), the fragment stage's first step. */
+/* Texturing (GL 2.1 spec 3.8), the fragment stage's first step, and the
+ * texture objects, images and coordinate generation behind it. */
 #ifndef SGL_TEXTURE_H
 #define SGL_TEXTURE_H
 
 #include "fragment/fragment_batch.h"
 #include "state/context.h"
+#include "texture/texture_state.h"
 
 /* Bit u is set when texture unit u is enabled with a complete texture, so
  * raster/ must interpolate its coordinates (spec 3.8.10: an incomplete or
@@ -12,5 +14,61 @@ SGL_HIDDEN unsigned sgl_texture_active_units(const sgl_context *ctx);
 /* Replace each fragment's colour by the texture environment's result for
  * every active unit in turn (spec 3.8.13), using b->tex and b->tex_deriv. */
 SGL_HIDDEN void sgl_texture_shade(sgl_context *ctx, sgl_frag_batch *b, unsigned units);
+
+/* ---- state and objects (texture_obj.c) ---- */
+SGL_HIDDEN sgl_texture_state *sgl_texture_state_create(void);
+SGL_HIDDEN void sgl_texture_state_destroy(sgl_texture_state *ts);
+/* SGL_TEX_1D/2D/3D for GL_TEXTURE_1D/2D/3D, else -1. */
+SGL_HIDDEN int sgl_tex_target_index(GLenum target);
+SGL_HIDDEN sgl_tex_object *sgl_tex_lookup(const sgl_texture_state *ts, GLuint name);
+/* A new object called name (> 0) in the name table; NULL on out of memory. */
+SGL_HIDDEN sgl_tex_object *sgl_tex_create(sgl_texture_state *ts, GLuint name);
+SGL_HIDDEN void sgl_tex_object_init(sgl_tex_object *o, GLuint name, GLenum target);
+SGL_HIDDEN void sgl_tex_unref(sgl_tex_object *o);
+/* The texture a unit uses for target index t (its binding). */
+static inline sgl_tex_object *sgl_tex_bound(const sgl_context *ctx, int unit, int t)
+{
+    return ctx->tex->unit[unit].bound[t];
+}
+/* The highest-priority enabled target of unit u (3D > 2D > 1D, 3.8.15), or -1. */
+SGL_HIDDEN int sgl_tex_unit_target(const sgl_context *ctx, int unit);
+/* Completeness (3.8.10), cached in the object. */
+SGL_HIDDEN bool sgl_tex_complete(sgl_tex_object *o);
+/* (Re)allocate level's storage; false on out of memory (image cleared). */
+SGL_HIDDEN bool sgl_tex_image_alloc(sgl_tex_image *img, int dims, int w, int h, int d, int border,
+                                    GLenum internal_format, bool proxy);
+SGL_HIDDEN void sgl_tex_image_free(sgl_tex_image *img);
+/* Texel (i, j, k) with -border <= i < width + border etc. */
+static inline uint8_t *sgl_tex_texel(const sgl_tex_image *img, int i, int j, int k)
+{
+    return img->data + 4 * ((size_t)(k + img->bz) * (size_t)img->image_texels +
+                            (size_t)(j + img->by) * (size_t)img->row_texels + (size_t)(i + img->bx));
+}
+/* GL_GENERATE_MIPMAP (3.8.8, "Automatic mipmap generation"): rebuild
+ * levels base+1 .. q from the base level with a box filter. */
+SGL_HIDDEN void sgl_tex_generate_mipmap(sgl_tex_object *o);
+/* Base internal format of an internal format (table 3.16/3.17), or 0. */
+SGL_HIDDEN GLenum sgl_tex_base_format(GLint internal_format);
+/* Store one RGBA float texel in img's format (quantised to its sized
+ * component resolution, then 8 bits). */
+SGL_HIDDEN void sgl_tex_store_texel(const sgl_tex_image *img, uint8_t *dst, const float rgba[4]);
+/* Read a stored texel back as RGBA float for glGetTexImage (table 6.1's
+ * base format -> RGBA: L -> (L,0,0,1), I -> (I,0,0,1) ...). */
+SGL_HIDDEN void sgl_tex_fetch_rgba(const sgl_tex_image *img, const uint8_t *t, float rgba[4]);
+
+/* ---- texture coordinate generation (texgen.c, spec 2.11.4) ---- */
+/* Replace the coordinates of tc that unit generates. obj and eye are the
+ * vertex's object and eye coordinates, eye_normal its eye-space normal
+ * (as lighting uses it). */
+SGL_HIDDEN void sgl_texgen_vertex(const sgl_context *ctx, int unit, const float obj[4], const float eye[4],
+                                  const float eye_normal[3], float tc[4]);
+/* Whether unit generates any coordinate. */
+SGL_HIDDEN bool sgl_texgen_enabled(const sgl_context *ctx, int unit);
+/* Whether unit's generation needs the eye normal (sphere/reflection/normal map). */
+SGL_HIDDEN bool sgl_texgen_needs_normal(const sgl_context *ctx, int unit);
+/* Whether any unit generates coordinates (then eye coordinates are needed). */
+SGL_HIDDEN bool sgl_texgen_needs_eye(const sgl_context *ctx);
+/* The enable flag behind GL_TEXTURE_GEN_S/T/R/Q of the active unit, else NULL. */
+SGL_HIDDEN bool *sgl_texture_enable_flag(sgl_context *ctx, GLenum cap);
 
 #endif

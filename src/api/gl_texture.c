@@ -1,0 +1,494 @@
+/* Texture objects and images (GL 2.1 spec 3.8.1-3.8.3, 3.8.12):
+ * glGenTextures ... glPrioritizeTextures, glTexImage{1,2,3}D,
+ * glTexSubImage{1,2,3}D, glCopyTex{Sub}Image*, glGetTexImage. Pixel data is
+ * converted by api/pixel_format.c; the objects live in texture/. */
+#ifndef GL_GLEXT_PROTOTYPES
+#define GL_GLEXT_PROTOTYPES 1
+#endif
+#include <stdlib.h>
+#include <string.h>
+
+#include "api/pixel_format.h"
+#include "api/version.h"
+#include "api/dlist_wrap.h"
+#include "state/context.h"
+#include "texture/texture.h"
+
+/* Non-power-of-two sizes are allowed from GL 2.0 on (ARB_texture_non_power_
+ * of_two folded into 2.0); below that a size must be 2^n + 2 border. */
+#define SGL_TEX_NPOT (SGL_GL_VERSION_MAJOR >= 2)
+
+static sgl_tex_object *bound_object(sgl_context *ctx, int t)
+{
+    return ctx->tex->unit[ctx->active_texture].bound[t];
+}
+
+/* ---- objects (3.8.12) ---- */
+
+SGL_API(glGenTextures)(GLsizei n, GLuint *textures)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    if (n < 0) {
+        sgl_error(ctx, GL_INVALID_VALUE);
+        return;
+    }
+    sgl_texture_state *ts = ctx->tex;
+    for (GLsizei i = 0; i < n; i++) {
+        GLuint name = ts->next_name;
+        while (name == 0 || sgl_tex_lookup(ts, name)) name++;
+        /* The name is marked used; the object gets its target (and
+         * becomes a texture for glIsTexture) when first bound. */
+        if (!sgl_tex_create(ts, name)) {
+            sgl_error(ctx, GL_OUT_OF_MEMORY);
+            return;
+        }
+        textures[i] = name;
+    }
+}
+
+SGL_API(glDeleteTextures)(GLsizei n, const GLuint *textures)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    if (n < 0) {
+        sgl_error(ctx, GL_INVALID_VALUE);
+        return;
+    }
+    sgl_texture_state *ts = ctx->tex;
+    for (GLsizei i = 0; i < n; i++) {
+        GLuint name = textures[i];
+        if (name == 0) continue; /* silently ignored (3.8.12) */
+        sgl_tex_object *o = sgl_tex_lookup(ts, name);
+        if (!o) continue;
+        /* A bound texture reverts to the default binding of its target. */
+        for (int u = 0; u < SGL_MAX_TEX_UNITS; u++)
+            for (int t = 0; t < SGL_TEX_TARGETS; t++)
+                if (ts->unit[u].bound[t] == o) {
+                    ts->unit[u].bound[t] = ts->default_obj[t];
+                    ts->default_obj[t]->refcount++;
+                    sgl_tex_unref(o);
+                }
+        sgl_tex_object **pp = &ts->hash[name % SGL_TEX_HASH];
+        while (*pp != o) pp = &(*pp)->next;
+        *pp = o->next;
+        sgl_tex_unref(o);
+    }
+}
+
+SGL_API(glBindTexture)(GLenum target, GLuint texture)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    int t = sgl_tex_target_index(target);
+    if (t < 0) {
+        sgl_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    sgl_texture_state *ts = ctx->tex;
+    sgl_tex_object *o;
+    if (texture == 0) {
+        o = ts->default_obj[t];
+    } else {
+        o = sgl_tex_lookup(ts, texture);
+        if (o && o->target != 0 && o->target != target) {
+            /* 3.8.12: binding an object to a target other than its own. */
+            sgl_error(ctx, GL_INVALID_OPERATION);
+            return;
+        }
+        if (!o) o = sgl_tex_create(ts, texture);
+        if (!o) {
+            sgl_error(ctx, GL_OUT_OF_MEMORY);
+            return;
+        }
+        if (o->target == 0) {
+            o->target = target;
+            o->dims = t + 1;
+        }
+    }
+    sgl_tex_unit *tu = &ts->unit[ctx->active_texture];
+    o->refcount++;
+    sgl_tex_unref(tu->bound[t]);
+    tu->bound[t] = o;
+}
+
+SGL_API(glIsTexture)(GLuint texture)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END_RET(ctx, GL_FALSE);
+    if (texture == 0) return GL_FALSE;
+    const sgl_tex_object *o = sgl_tex_lookup(ctx->tex, texture);
+    return o && o->target != 0 ? GL_TRUE : GL_FALSE;
+}
+
+SGL_API(glAreTexturesResident)(GLsizei n, const GLuint *textures, GLboolean *residences)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END_RET(ctx, GL_FALSE);
+    (void)residences;
+    if (n < 0) {
+        sgl_error(ctx, GL_INVALID_VALUE);
+        return GL_FALSE;
+    }
+    for (GLsizei i = 0; i < n; i++) {
+        const sgl_tex_object *o = textures[i] ? sgl_tex_lookup(ctx->tex, textures[i]) : NULL;
+        if (!o || o->target == 0) {
+            sgl_error(ctx, GL_INVALID_VALUE);
+            return GL_FALSE;
+        }
+    }
+    /* Every texture is resident in system memory: TRUE, and residences is
+     * left alone (3.8.12). */
+    return GL_TRUE;
+}
+
+SGL_API(glPrioritizeTextures)(GLsizei n, const GLuint *textures, const GLclampf *priorities)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    if (n < 0) {
+        sgl_error(ctx, GL_INVALID_VALUE);
+        return;
+    }
+    for (GLsizei i = 0; i < n; i++) {
+        if (textures[i] == 0) continue;
+        sgl_tex_object *o = sgl_tex_lookup(ctx->tex, textures[i]);
+        if (o) o->priority = sgl_clampf(priorities[i], 0.0f, 1.0f);
+    }
+}
+
+/* ---- images ---- */
+
+/* Target of a TexImage command with dims dimensions: the object to change
+ * and whether it is the proxy; NULL (error raised) for a bad target. */
+static sgl_tex_object *image_target(sgl_context *ctx, GLenum target, int dims, bool allow_proxy, bool *proxy)
+{
+    static const GLenum tex[3] = {GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_3D};
+    static const GLenum prx[3] = {GL_PROXY_TEXTURE_1D, GL_PROXY_TEXTURE_2D, GL_PROXY_TEXTURE_3D};
+    *proxy = false;
+    if (target == tex[dims - 1]) return bound_object(ctx, dims - 1);
+    if (allow_proxy && target == prx[dims - 1]) {
+        *proxy = true;
+        return ctx->tex->proxy[dims - 1];
+    }
+    sgl_error(ctx, GL_INVALID_ENUM);
+    return NULL;
+}
+
+static int max_levels(int dims) { return dims == 3 ? SGL_MAX_3D_TEXTURE_LEVELS : SGL_MAX_TEXTURE_LEVELS; }
+static int max_size(int dims) { return dims == 3 ? SGL_MAX_3D_TEXTURE_SIZE : SGL_MAX_TEXTURE_SIZE; }
+
+static bool is_pot(int v) { return v > 0 && (v & (v - 1)) == 0; }
+
+/* Size check of one dimension (3.8.1): 0 <= size - 2b, power of two before
+ * GL 2.0; too large for the implementation is reported separately, since a
+ * proxy turns it into zero state instead of an error. */
+static bool size_valid(int size, int border)
+{
+    int s = size - 2 * border;
+    if (size < 0 || s < 0) return false;
+    if (!SGL_TEX_NPOT && s != 0 && !is_pot(s)) return false;
+    return true;
+}
+
+/* Common validation of glTexImage* and glCopyTexImage*; the image size
+ * (without border) in w, h, d. */
+static bool check_image(sgl_context *ctx, int dims, GLint level, GLint internalformat, GLsizei width, GLsizei height,
+                        GLsizei depth, GLint border)
+{
+    if (level < 0 || level >= max_levels(dims)) {
+        sgl_error(ctx, GL_INVALID_VALUE);
+        return false;
+    }
+    if (sgl_tex_base_format(internalformat) == 0) {
+        sgl_error(ctx, GL_INVALID_VALUE);
+        return false;
+    }
+    if (border != 0 && border != 1) {
+        sgl_error(ctx, GL_INVALID_VALUE);
+        return false;
+    }
+    if (!size_valid(width, border) || (dims >= 2 && !size_valid(height, border)) ||
+        (dims >= 3 && !size_valid(depth, border))) {
+        sgl_error(ctx, GL_INVALID_VALUE);
+        return false;
+    }
+    return true;
+}
+
+static bool too_large(int dims, int level, int w, int h, int d)
+{
+    int m = max_size(dims) >> level;
+    return w > m || h > m || d > m;
+}
+
+/* Unpack a w x h x d block of client pixels into img at (x0, y0, z0). */
+static void unpack_into(sgl_context *ctx, const sgl_pixel_layout *l, const void *pixels, sgl_tex_image *img, int x0,
+                        int y0, int z0, int w, int h, int d)
+{
+    if (!pixels || w <= 0 || h <= 0 || d <= 0) return;
+    const sgl_pixel_store *ps = &ctx->unpack;
+    sgl_pixel_addr a = sgl_pixel_address(ps, l, w, h);
+    float (*row)[4] = malloc(sizeof(float[4]) * (size_t)w);
+    if (!row) {
+        sgl_error(ctx, GL_OUT_OF_MEMORY);
+        return;
+    }
+    const uint8_t *base = (const uint8_t *)pixels + a.skip_bytes;
+    for (int k = 0; k < d; k++)
+        for (int j = 0; j < h; j++) {
+            sgl_pixel_unpack_rgba(l, ps->swap_bytes, base + (size_t)k * a.image_bytes + (size_t)j * a.row_bytes, w, row);
+            uint8_t *dst = sgl_tex_texel(img, x0, y0 + j, z0 + k);
+            for (int i = 0; i < w; i++) sgl_tex_store_texel(img, dst + 4 * i, row[i]);
+        }
+    free(row);
+}
+
+static void image_changed(sgl_tex_object *o, int level)
+{
+    o->dirty = true;
+    /* GL_GENERATE_MIPMAP (3.8.8): a change of the base level rebuilds the
+     * levels above it. */
+    if (o->generate_mipmap && level == o->base_level) sgl_tex_generate_mipmap(o);
+}
+
+static void tex_image(int dims, GLenum target, GLint level, GLint internalformat, GLsizei width, GLsizei height,
+                      GLsizei depth, GLint border, GLenum format, GLenum type, const GLvoid *pixels)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    bool proxy;
+    sgl_tex_object *o = image_target(ctx, target, dims, true, &proxy);
+    if (!o) return;
+    sgl_pixel_layout l;
+    GLenum err = sgl_pixel_color_layout(format, type, &l);
+    if (err == GL_INVALID_ENUM) {
+        sgl_error(ctx, err);
+        return;
+    }
+    if (!check_image(ctx, dims, level, internalformat, width, height, depth, border)) return;
+    if (err != GL_NO_ERROR) {
+        sgl_error(ctx, err);
+        return;
+    }
+    int w = width - 2 * border, h = dims >= 2 ? height - 2 * border : 1, d = dims >= 3 ? depth - 2 * border : 1;
+    sgl_tex_image *img = &o->image[level];
+    if (too_large(dims, level, w, h, d)) {
+        if (proxy) {
+            sgl_tex_image_free(img); /* 3.8.11: the proxy's state becomes zero */
+            return;
+        }
+        sgl_error(ctx, GL_INVALID_VALUE);
+        return;
+    }
+    if (!sgl_tex_image_alloc(img, dims, w, h, d, border, (GLenum)internalformat, proxy)) {
+        sgl_error(ctx, GL_OUT_OF_MEMORY);
+        return;
+    }
+    if (proxy) return;
+    if (img->data) unpack_into(ctx, &l, pixels, img, -img->bx, -img->by, -img->bz, width, dims >= 2 ? height : 1,
+                               dims >= 3 ? depth : 1);
+    image_changed(o, level);
+}
+
+SGL_API(glTexImage1D)(GLenum target, GLint level, GLint internalformat, GLsizei width, GLint border,
+                                        GLenum format, GLenum type, const GLvoid *pixels)
+{
+    tex_image(1, target, level, internalformat, width, 1, 1, border, format, type, pixels);
+}
+
+SGL_API(glTexImage2D)(GLenum target, GLint level, GLint internalformat, GLsizei width,
+                                        GLsizei height, GLint border, GLenum format, GLenum type, const GLvoid *pixels)
+{
+    tex_image(2, target, level, internalformat, width, height, 1, border, format, type, pixels);
+}
+
+SGL_API(glTexImage3D)(GLenum target, GLint level, GLint internalformat, GLsizei width,
+                                        GLsizei height, GLsizei depth, GLint border, GLenum format, GLenum type,
+                                        const GLvoid *pixels)
+{
+    tex_image(3, target, level, internalformat, width, height, depth, border, format, type, pixels);
+}
+
+/* Sub-image region checks (3.8.2): the region must lie within the level's
+ * image, border included. */
+static sgl_tex_image *check_sub(sgl_context *ctx, sgl_tex_object *o, int dims, GLint level, GLint x, GLint y, GLint z,
+                                GLsizei w, GLsizei h, GLsizei d)
+{
+    if (level < 0 || level >= max_levels(dims)) {
+        sgl_error(ctx, GL_INVALID_VALUE);
+        return NULL;
+    }
+    sgl_tex_image *img = &o->image[level];
+    if (!img->data) {
+        sgl_error(ctx, GL_INVALID_OPERATION);
+        return NULL;
+    }
+    if (w < 0 || h < 0 || d < 0 || x < -img->bx || x + w > img->width + img->bx || y < -img->by ||
+        y + h > img->height + img->by || z < -img->bz || z + d > img->depth + img->bz) {
+        sgl_error(ctx, GL_INVALID_VALUE);
+        return NULL;
+    }
+    return img;
+}
+
+static void tex_sub_image(int dims, GLenum target, GLint level, GLint x, GLint y, GLint z, GLsizei w, GLsizei h,
+                          GLsizei d, GLenum format, GLenum type, const GLvoid *pixels)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    bool proxy;
+    sgl_tex_object *o = image_target(ctx, target, dims, false, &proxy);
+    if (!o) return;
+    sgl_pixel_layout l;
+    GLenum err = sgl_pixel_color_layout(format, type, &l);
+    if (err == GL_INVALID_ENUM) {
+        sgl_error(ctx, err);
+        return;
+    }
+    sgl_tex_image *img = check_sub(ctx, o, dims, level, x, y, z, w, h, d);
+    if (!img) return;
+    if (err != GL_NO_ERROR) {
+        sgl_error(ctx, err);
+        return;
+    }
+    unpack_into(ctx, &l, pixels, img, x, y, z, w, h, d);
+    image_changed(o, level);
+}
+
+SGL_API(glTexSubImage1D)(GLenum target, GLint level, GLint xoffset, GLsizei width, GLenum format,
+                                           GLenum type, const GLvoid *pixels)
+{
+    tex_sub_image(1, target, level, xoffset, 0, 0, width, 1, 1, format, type, pixels);
+}
+
+SGL_API(glTexSubImage2D)(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLsizei width,
+                                           GLsizei height, GLenum format, GLenum type, const GLvoid *pixels)
+{
+    tex_sub_image(2, target, level, xoffset, yoffset, 0, width, height, 1, format, type, pixels);
+}
+
+SGL_API(glTexSubImage3D)(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint zoffset,
+                                           GLsizei width, GLsizei height, GLsizei depth, GLenum format, GLenum type,
+                                           const GLvoid *pixels)
+{
+    tex_sub_image(3, target, level, xoffset, yoffset, zoffset, width, height, depth, format, type, pixels);
+}
+
+/* Copy w x h pixels of the read buffer at (x, y) into img at (x0, y0, z0)
+ * (3.8.2, "Alternate texture image specification commands"). Pixels
+ * outside the framebuffer are undefined; they read as zero here. */
+static void copy_into(sgl_context *ctx, sgl_tex_image *img, int x0, int y0, int z0, int x, int y, int w, int h)
+{
+    const sgl_framebuffer *fb = ctx->read_fb;
+    if (!fb || fb->read_index < 0) return;
+    const sgl_colorbuf *cb = &fb->color[fb->read_index];
+    for (int j = 0; j < h; j++)
+        for (int i = 0; i < w; i++) {
+            float c[4] = {0, 0, 0, 0};
+            int sx = x + i, sy = y + j;
+            if (sx >= 0 && sy >= 0 && sx < fb->width && sy < fb->height) sgl_colorbuf_read(cb, sx, sy, c);
+            sgl_tex_store_texel(img, sgl_tex_texel(img, x0 + i, y0 + j, z0), c);
+        }
+}
+
+static void copy_tex_image(int dims, GLenum target, GLint level, GLenum internalformat, GLint x, GLint y,
+                           GLsizei width, GLsizei height, GLint border)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    bool proxy;
+    sgl_tex_object *o = image_target(ctx, target, dims, false, &proxy);
+    if (!o) return;
+    if (!check_image(ctx, dims, level, (GLint)internalformat, width, height, 1, border)) return;
+    int w = width - 2 * border, h = dims >= 2 ? height - 2 * border : 1;
+    if (too_large(dims, level, w, h, 1)) {
+        sgl_error(ctx, GL_INVALID_VALUE);
+        return;
+    }
+    sgl_tex_image *img = &o->image[level];
+    if (!sgl_tex_image_alloc(img, dims, w, h, 1, border, internalformat, false)) {
+        sgl_error(ctx, GL_OUT_OF_MEMORY);
+        return;
+    }
+    if (img->data) copy_into(ctx, img, -img->bx, -img->by, 0, x, y, width, dims >= 2 ? height : 1);
+    image_changed(o, level);
+}
+
+SGL_API(glCopyTexImage1D)(GLenum target, GLint level, GLenum internalformat, GLint x, GLint y,
+                                            GLsizei width, GLint border)
+{
+    copy_tex_image(1, target, level, internalformat, x, y, width, 1, border);
+}
+
+SGL_API(glCopyTexImage2D)(GLenum target, GLint level, GLenum internalformat, GLint x, GLint y,
+                                            GLsizei width, GLsizei height, GLint border)
+{
+    copy_tex_image(2, target, level, internalformat, x, y, width, height, border);
+}
+
+static void copy_tex_sub_image(int dims, GLenum target, GLint level, GLint xo, GLint yo, GLint zo, GLint x, GLint y,
+                               GLsizei w, GLsizei h)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    bool proxy;
+    sgl_tex_object *o = image_target(ctx, target, dims, false, &proxy);
+    if (!o) return;
+    sgl_tex_image *img = check_sub(ctx, o, dims, level, xo, yo, zo, w, h, 1);
+    if (!img) return;
+    copy_into(ctx, img, xo, yo, zo, x, y, w, h);
+    image_changed(o, level);
+}
+
+SGL_API(glCopyTexSubImage1D)(GLenum target, GLint level, GLint xoffset, GLint x, GLint y,
+                                               GLsizei width)
+{
+    copy_tex_sub_image(1, target, level, xoffset, 0, 0, x, y, width, 1);
+}
+
+SGL_API(glCopyTexSubImage2D)(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint x,
+                                               GLint y, GLsizei width, GLsizei height)
+{
+    copy_tex_sub_image(2, target, level, xoffset, yoffset, 0, x, y, width, height);
+}
+
+SGL_API(glCopyTexSubImage3D)(GLenum target, GLint level, GLint xoffset, GLint yoffset,
+                                               GLint zoffset, GLint x, GLint y, GLsizei width, GLsizei height)
+{
+    copy_tex_sub_image(3, target, level, xoffset, yoffset, zoffset, x, y, width, height);
+}
+
+SGL_API(glGetTexImage)(GLenum target, GLint level, GLenum format, GLenum type, GLvoid *pixels)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    int t = sgl_tex_target_index(target);
+    if (t < 0) {
+        sgl_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    sgl_pixel_layout l;
+    GLenum err = sgl_pixel_color_layout(format, type, &l);
+    if (err == GL_INVALID_ENUM) {
+        sgl_error(ctx, err);
+        return;
+    }
+    if (level < 0 || level >= max_levels(t + 1)) {
+        sgl_error(ctx, GL_INVALID_VALUE);
+        return;
+    }
+    if (err != GL_NO_ERROR) {
+        sgl_error(ctx, err);
+        return;
+    }
+    const sgl_tex_image *img = &bound_object(ctx, t)->image[level];
+    if (!img->data || !pixels) return;
+    /* The whole image, border included (6.1.4). */
+    int w = img->width + 2 * img->bx, h = img->height + 2 * img->by, d = img->depth + 2 * img->bz;
+    const sgl_pixel_store *ps = &ctx->pack;
+    sgl_pixel_addr a = sgl_pixel_address(ps, &l, w, h);
+    float (*row)[4] = malloc(sizeof(float[4]) * (size_t)w);
+    if (!row) {
+        sgl_error(ctx, GL_OUT_OF_MEMORY);
+        return;
+    }
+    uint8_t *base = (uint8_t *)pixels + a.skip_bytes;
+    for (int k = 0; k < d; k++)
+        for (int j = 0; j < h; j++) {
+            const uint8_t *src = sgl_tex_texel(img, -img->bx, j - img->by, k - img->bz);
+            for (int i = 0; i < w; i++) sgl_tex_fetch_rgba(img, src + 4 * i, row[i]);
+            sgl_pixel_pack_rgba(&l, ps->swap_bytes, false, (const float (*)[4])row, w,
+                                base + (size_t)k * a.image_bytes + (size_t)j * a.row_bytes);
+        }
+    free(row);
+}

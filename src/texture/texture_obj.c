@@ -1,0 +1,352 @@
+/* Texture objects, their images and completeness (GL 2.1 spec 3.8.1,
+ * 3.8.10, 3.8.12), automatic mipmap generation (3.8.8). */
+#include "texture/texture.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+int sgl_tex_target_index(GLenum target)
+{
+    switch (target) {
+    case GL_TEXTURE_1D: return SGL_TEX_1D;
+    case GL_TEXTURE_2D: return SGL_TEX_2D;
+    case GL_TEXTURE_3D: return SGL_TEX_3D;
+    default: return -1;
+    }
+}
+
+static const GLenum target_enums[SGL_TEX_TARGETS] = {GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_3D};
+
+void sgl_tex_object_init(sgl_tex_object *o, GLuint name, GLenum target)
+{
+    memset(o, 0, sizeof(*o));
+    o->name = name;
+    o->target = target;
+    o->dims = target == GL_TEXTURE_1D ? 1 : target == GL_TEXTURE_3D ? 3 : 2;
+    /* Table 6.17 initial values. */
+    o->min_filter = GL_NEAREST_MIPMAP_LINEAR;
+    o->mag_filter = GL_LINEAR;
+    o->wrap_s = o->wrap_t = o->wrap_r = GL_REPEAT;
+    o->min_lod = -1000.0f;
+    o->max_lod = 1000.0f;
+    o->base_level = 0;
+    o->max_level = 1000;
+    o->priority = 1.0f;
+    o->dirty = true;
+    o->refcount = 1;
+}
+
+static sgl_tex_object *new_object(GLuint name, GLenum target)
+{
+    sgl_tex_object *o = malloc(sizeof(*o));
+    if (o) sgl_tex_object_init(o, name, target);
+    return o;
+}
+
+static void free_object(sgl_tex_object *o)
+{
+    for (int l = 0; l < SGL_MAX_TEXTURE_LEVELS; l++) sgl_tex_image_free(&o->image[l]);
+    free(o);
+}
+
+void sgl_tex_unref(sgl_tex_object *o)
+{
+    if (o && --o->refcount == 0) free_object(o);
+}
+
+sgl_texture_state *sgl_texture_state_create(void)
+{
+    sgl_texture_state *ts = calloc(1, sizeof(*ts));
+    if (!ts) return NULL;
+    ts->next_name = 1;
+    for (int t = 0; t < SGL_TEX_TARGETS; t++) {
+        ts->default_obj[t] = new_object(0, target_enums[t]);
+        ts->proxy[t] = new_object(0, target_enums[t]);
+        if (!ts->default_obj[t] || !ts->proxy[t]) {
+            sgl_texture_state_destroy(ts);
+            return NULL;
+        }
+    }
+    for (int u = 0; u < SGL_MAX_TEX_UNITS; u++) {
+        sgl_tex_unit *tu = &ts->unit[u];
+        for (int t = 0; t < SGL_TEX_TARGETS; t++) {
+            tu->bound[t] = ts->default_obj[t];
+            ts->default_obj[t]->refcount++;
+        }
+        /* Table 6.19/6.20 initial values. */
+        tu->env_mode = GL_MODULATE;
+        tu->combine_rgb = tu->combine_alpha = GL_MODULATE;
+        tu->source_rgb[0] = tu->source_alpha[0] = GL_TEXTURE;
+        tu->source_rgb[1] = tu->source_alpha[1] = GL_PREVIOUS;
+        tu->source_rgb[2] = tu->source_alpha[2] = GL_CONSTANT;
+        for (int i = 0; i < 3; i++) tu->operand_alpha[i] = GL_SRC_ALPHA;
+        tu->operand_rgb[0] = tu->operand_rgb[1] = GL_SRC_COLOR;
+        tu->operand_rgb[2] = GL_SRC_ALPHA;
+        tu->rgb_scale = tu->alpha_scale = 1.0f;
+        for (int c = 0; c < 4; c++) {
+            tu->gen[c].mode = GL_EYE_LINEAR;
+        }
+        /* Table 6.18: s plane (1,0,0,0), t plane (0,1,0,0), r, q zero. */
+        tu->gen[0].object_plane[0] = tu->gen[0].eye_plane[0] = 1.0f;
+        tu->gen[1].object_plane[1] = tu->gen[1].eye_plane[1] = 1.0f;
+    }
+    return ts;
+}
+
+void sgl_texture_state_destroy(sgl_texture_state *ts)
+{
+    if (!ts) return;
+    for (int u = 0; u < SGL_MAX_TEX_UNITS; u++)
+        for (int t = 0; t < SGL_TEX_TARGETS; t++) sgl_tex_unref(ts->unit[u].bound[t]);
+    for (int h = 0; h < SGL_TEX_HASH; h++) {
+        sgl_tex_object *o = ts->hash[h];
+        while (o) {
+            sgl_tex_object *n = o->next;
+            sgl_tex_unref(o);
+            o = n;
+        }
+    }
+    for (int t = 0; t < SGL_TEX_TARGETS; t++) {
+        sgl_tex_unref(ts->default_obj[t]);
+        sgl_tex_unref(ts->proxy[t]);
+    }
+    free(ts);
+}
+
+sgl_tex_object *sgl_tex_lookup(const sgl_texture_state *ts, GLuint name)
+{
+    for (sgl_tex_object *o = ts->hash[name % SGL_TEX_HASH]; o; o = o->next)
+        if (o->name == name) return o;
+    return NULL;
+}
+
+sgl_tex_object *sgl_tex_create(sgl_texture_state *ts, GLuint name)
+{
+    sgl_tex_object *o = new_object(name, 0);
+    if (!o) return NULL;
+    o->dims = 0;
+    o->next = ts->hash[name % SGL_TEX_HASH];
+    ts->hash[name % SGL_TEX_HASH] = o;
+    if (name >= ts->next_name) ts->next_name = name + 1;
+    return o;
+}
+
+int sgl_tex_unit_target(const sgl_context *ctx, int unit)
+{
+    /* 3.8.15: "If more than one of the ... targets is enabled, the one with
+     * the highest dimensionality is used" (3D, then 2D, then 1D). */
+    const bool *en = ctx->texture_enabled[unit];
+    if (en[2]) return SGL_TEX_3D;
+    if (en[1]) return SGL_TEX_2D;
+    if (en[0]) return SGL_TEX_1D;
+    return -1;
+}
+
+/* ---- formats ---- */
+
+GLenum sgl_tex_base_format(GLint f)
+{
+    switch (f) {
+    case GL_ALPHA: case GL_ALPHA4: case GL_ALPHA8: case GL_ALPHA12: case GL_ALPHA16: return GL_ALPHA;
+    case 1: case GL_LUMINANCE: case GL_LUMINANCE4: case GL_LUMINANCE8: case GL_LUMINANCE12: case GL_LUMINANCE16:
+        return GL_LUMINANCE;
+    case 2: case GL_LUMINANCE_ALPHA: case GL_LUMINANCE4_ALPHA4: case GL_LUMINANCE6_ALPHA2: case GL_LUMINANCE8_ALPHA8:
+    case GL_LUMINANCE12_ALPHA4: case GL_LUMINANCE12_ALPHA12: case GL_LUMINANCE16_ALPHA16:
+        return GL_LUMINANCE_ALPHA;
+    case GL_INTENSITY: case GL_INTENSITY4: case GL_INTENSITY8: case GL_INTENSITY12: case GL_INTENSITY16:
+        return GL_INTENSITY;
+    case 3: case GL_RGB: case GL_R3_G3_B2: case GL_RGB4: case GL_RGB5: case GL_RGB8: case GL_RGB10: case GL_RGB12:
+    case GL_RGB16:
+        return GL_RGB;
+    case 4: case GL_RGBA: case GL_RGBA2: case GL_RGBA4: case GL_RGB5_A1: case GL_RGBA8: case GL_RGB10_A2:
+    case GL_RGBA12: case GL_RGBA16:
+        return GL_RGBA;
+    default: return 0;
+    }
+}
+
+/* Stored resolution: the sized formats below 8 bits keep their precision
+ * (the chosen formats of an 8-bit-per-channel implementation: R3G3B2,
+ * R5G6B5 for RGB4/RGB5, RGBA4 for RGBA2/RGBA4, RGB5A1); everything else is
+ * 8 bits per component. */
+static void format_bits(GLenum internal, GLenum base, unsigned char bits[4])
+{
+    unsigned char r = 8, g = 8, b = 8, a = 8;
+    switch (internal) {
+    case GL_R3_G3_B2: r = 3; g = 3; b = 2; break;
+    case GL_RGB4: case GL_RGB5: r = 5; g = 6; b = 5; break;
+    case GL_RGBA2: case GL_RGBA4: r = g = b = a = 4; break;
+    case GL_RGB5_A1: r = g = b = 5; a = 1; break;
+    default: break;
+    }
+    switch (base) {
+    case GL_ALPHA: r = g = b = 0; break;
+    case GL_LUMINANCE: case GL_INTENSITY: g = b = 0; a = base == GL_INTENSITY ? 0 : 0; break;
+    case GL_LUMINANCE_ALPHA: g = b = 0; break;
+    case GL_RGB: a = 0; break;
+    default: break;
+    }
+    bits[0] = r;
+    bits[1] = g;
+    bits[2] = b;
+    bits[3] = a;
+}
+
+static uint8_t quant(float c, int bits)
+{
+    c = sgl_clampf(c, 0.0f, 1.0f);
+    if (bits >= 8 || bits == 0) return (uint8_t)(c * 255.0f + 0.5f);
+    int m = (1 << bits) - 1;
+    int q = (int)(c * (float)m + 0.5f);
+    return (uint8_t)((q * 255 * 2 + m) / (2 * m));
+}
+
+void sgl_tex_store_texel(const sgl_tex_image *img, uint8_t *t, const float c[4])
+{
+    const unsigned char *bits = img->bits;
+    switch (img->base_format) {
+    case GL_ALPHA: t[0] = t[1] = t[2] = 0; t[3] = quant(c[3], 8); break;
+    case GL_LUMINANCE: t[0] = t[1] = t[2] = quant(c[0], 8); t[3] = 255; break;
+    case GL_LUMINANCE_ALPHA: t[0] = t[1] = t[2] = quant(c[0], 8); t[3] = quant(c[3], 8); break;
+    case GL_INTENSITY: t[0] = t[1] = t[2] = t[3] = quant(c[0], 8); break;
+    case GL_RGB:
+        t[0] = quant(c[0], bits[0]); t[1] = quant(c[1], bits[1]); t[2] = quant(c[2], bits[2]); t[3] = 255;
+        break;
+    default:
+        for (int k = 0; k < 4; k++) t[k] = quant(c[k], bits[k]);
+        break;
+    }
+}
+
+void sgl_tex_fetch_rgba(const sgl_tex_image *img, const uint8_t *t, float c[4])
+{
+    const float s = 1.0f / 255.0f;
+    c[0] = t[0] * s;
+    c[1] = t[1] * s;
+    c[2] = t[2] * s;
+    c[3] = t[3] * s;
+    switch (img->base_format) {
+    case GL_LUMINANCE: case GL_LUMINANCE_ALPHA: c[1] = c[2] = 0.0f; break;
+    case GL_INTENSITY: c[1] = c[2] = 0.0f; c[3] = 1.0f; break;
+    default: break;
+    }
+}
+
+void sgl_tex_image_free(sgl_tex_image *img)
+{
+    free(img->data);
+    memset(img, 0, sizeof(*img));
+}
+
+bool sgl_tex_image_alloc(sgl_tex_image *img, int dims, int w, int h, int d, int border, GLenum internal_format,
+                         bool proxy)
+{
+    sgl_tex_image_free(img);
+    if (w == 0 || h == 0 || d == 0) return true; /* a zero-sized image: the level is "not there" */
+    img->width = w;
+    img->height = h;
+    img->depth = d;
+    img->border = border;
+    img->bx = border;
+    img->by = dims >= 2 ? border : 0;
+    img->bz = dims >= 3 ? border : 0;
+    img->internal_format = internal_format;
+    img->base_format = sgl_tex_base_format((GLint)internal_format);
+    format_bits(internal_format, img->base_format, img->bits);
+    img->row_texels = w + 2 * img->bx;
+    img->image_texels = img->row_texels * (h + 2 * img->by);
+    if (proxy) return true;
+    size_t n = (size_t)img->image_texels * (size_t)(d + 2 * img->bz);
+    img->data = calloc(n, 4);
+    if (!img->data) {
+        memset(img, 0, sizeof(*img));
+        return false;
+    }
+    return true;
+}
+
+/* ---- completeness (3.8.10) ---- */
+
+static int floor_log2(int v)
+{
+    int l = 0;
+    while (v > 1) {
+        v >>= 1;
+        l++;
+    }
+    return l;
+}
+
+bool sgl_tex_complete(sgl_tex_object *o)
+{
+    if (!o->dirty) return o->complete;
+    o->dirty = false;
+    o->complete = false;
+    o->last_level = o->base_level;
+    if (o->base_level >= SGL_MAX_TEXTURE_LEVELS || o->base_level > o->max_level) return false;
+    const sgl_tex_image *b = &o->image[o->base_level];
+    if (b->width == 0 || !b->data) return false;
+    /* Border colour as the base format shows it (3.8.9: the border colour
+     * is treated as a texel of the base internal format). */
+    sgl_tex_store_texel(b, o->border_ub, o->border_color);
+    if (o->min_filter == GL_NEAREST || o->min_filter == GL_LINEAR) {
+        o->complete = true;
+        return true;
+    }
+    int size = SGL_MAX(b->width, SGL_MAX(o->dims >= 2 ? b->height : 1, o->dims >= 3 ? b->depth : 1));
+    int p = floor_log2(size) + o->base_level;
+    int q = SGL_MIN(p, o->max_level);
+    if (q >= SGL_MAX_TEXTURE_LEVELS) q = SGL_MAX_TEXTURE_LEVELS - 1;
+    for (int l = o->base_level + 1; l <= q; l++) {
+        const sgl_tex_image *im = &o->image[l];
+        int k = l - o->base_level;
+        int w = SGL_MAX(1, b->width >> k);
+        int h = o->dims >= 2 ? SGL_MAX(1, b->height >> k) : 1;
+        int d = o->dims >= 3 ? SGL_MAX(1, b->depth >> k) : 1;
+        if (!im->data || im->width != w || im->height != h || im->depth != d) return false;
+        if (im->internal_format != b->internal_format || im->border != b->border) return false;
+    }
+    o->last_level = q;
+    o->complete = true;
+    return true;
+}
+
+/* ---- automatic mipmap generation ---- */
+
+void sgl_tex_generate_mipmap(sgl_tex_object *o)
+{
+    int base = o->base_level;
+    if (base >= SGL_MAX_TEXTURE_LEVELS) return;
+    const sgl_tex_image *b = &o->image[base];
+    if (!b->data) return;
+    int size = SGL_MAX(b->width, SGL_MAX(b->height, b->depth));
+    int q = SGL_MIN(floor_log2(size) + base, o->max_level);
+    if (q >= SGL_MAX_TEXTURE_LEVELS) q = SGL_MAX_TEXTURE_LEVELS - 1;
+    for (int l = base + 1; l <= q; l++) {
+        const sgl_tex_image *s = &o->image[l - 1];
+        sgl_tex_image *d = &o->image[l];
+        int w = SGL_MAX(1, s->width / 2), h = SGL_MAX(1, s->height / 2), dp = SGL_MAX(1, s->depth / 2);
+        /* "derived arrays ... have the same border width as the base" but
+         * the border texels are not filtered: GL 2.1 leaves them as the
+         * box filter of the interior's edge; they are rebuilt as zero
+         * here. */
+        if (!sgl_tex_image_alloc(d, o->dims, w, h, dp, s->border, s->internal_format, false)) return;
+        int fx = s->width > 1 ? 2 : 1, fy = s->height > 1 ? 2 : 1, fz = s->depth > 1 ? 2 : 1;
+        int nsum = fx * fy * fz;
+        for (int k = 0; k < dp; k++)
+            for (int j = 0; j < h; j++)
+                for (int i = 0; i < w; i++) {
+                    int acc[4] = {0, 0, 0, 0};
+                    for (int c = 0; c < fz; c++)
+                        for (int bb = 0; bb < fy; bb++)
+                            for (int a = 0; a < fx; a++) {
+                                const uint8_t *t = sgl_tex_texel(s, i * fx + a, j * fy + bb, k * fz + c);
+                                for (int ch = 0; ch < 4; ch++) acc[ch] += t[ch];
+                            }
+                    uint8_t *out = sgl_tex_texel(d, i, j, k);
+                    for (int ch = 0; ch < 4; ch++) out[ch] = (uint8_t)((acc[ch] + nsum / 2) / nsum);
+                }
+    }
+    o->dirty = true;
+}

@@ -1,0 +1,90 @@
+/* Texture state (GL 2.1 spec 3.8, state tables 6.16-6.19): texture
+ * objects with their images and parameters, and per texture unit the
+ * bindings, the texture environment and coordinate generation (2.11.4).
+ * Reached from sgl_context through ctx->tex (state/context.h).
+ *
+ * Texture objects live here, per context: softgl has no shared-object
+ * store yet (state/shared.h); when it exists the name table moves there. */
+#ifndef SGL_TEXTURE_STATE_H
+#define SGL_TEXTURE_STATE_H
+
+#include "common.h"
+
+#define SGL_MAX_TEXTURE_LEVELS 13          /* 4096 = 2^12: levels 0..12 */
+#define SGL_MAX_TEXTURE_SIZE 4096
+#define SGL_MAX_3D_TEXTURE_LEVELS 9        /* 256 = 2^8 */
+#define SGL_MAX_3D_TEXTURE_SIZE 256
+#define SGL_MAX_TEX_UNITS 4                /* = SGL_MAX_TEXTURE_UNITS */
+
+enum { SGL_TEX_1D, SGL_TEX_2D, SGL_TEX_3D, SGL_TEX_TARGETS };
+
+/* One mipmap level: texels stored as RGBA8 (the base format's components
+ * expanded as in table 3.21: ALPHA -> (0,0,0,A), LUMINANCE -> (L,L,L,1),
+ * INTENSITY -> (I,I,I,I), RGB -> (R,G,B,1)), border texels included:
+ * (width + 2b) x (height + 2b) x (depth + 2b). */
+typedef struct sgl_tex_image {
+    int width, height, depth;  /* without the border; 0 = no image */
+    int border;
+    int bx, by, bz;            /* border texels per dimension (0 in the unused dimensions) */
+    GLenum internal_format;    /* as the application gave it (GL_TEXTURE_INTERNAL_FORMAT) */
+    GLenum base_format;        /* GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_INTENSITY, GL_RGB, GL_RGBA */
+    unsigned char bits[4];     /* stored resolution of R, G, B, A (the sized format's, at most 8) */
+    int row_texels;            /* width + 2 bx */
+    int image_texels;          /* (width + 2 bx) * (height + 2 by) */
+    uint8_t *data;             /* NULL for proxies */
+} sgl_tex_image;
+
+typedef struct sgl_tex_object {
+    GLuint name;
+    GLenum target;             /* 0 until first bound */
+    int dims;                  /* 1, 2, 3 */
+    sgl_tex_image image[SGL_MAX_TEXTURE_LEVELS];
+    GLenum min_filter, mag_filter;
+    GLenum wrap_s, wrap_t, wrap_r;
+    float border_color[4];
+    uint8_t border_ub[4];      /* border colour in the base format's expansion, 8-bit (per base level) */
+    float min_lod, max_lod, lod_bias;
+    int base_level, max_level;
+    float priority;
+    bool generate_mipmap;
+    /* Completeness (3.8.10), recomputed when images or parameters change. */
+    bool dirty;
+    bool complete;
+    int last_level;            /* q: the last level used by mipmapping */
+    struct sgl_tex_object *next; /* hash chain */
+    int refcount;              /* bindings (units) + 1 while the name exists */
+    bool deleted;
+} sgl_tex_object;
+
+typedef struct sgl_texgen {
+    GLenum mode;               /* GL_OBJECT_LINEAR, GL_EYE_LINEAR, GL_SPHERE_MAP, GL_REFLECTION_MAP, GL_NORMAL_MAP */
+    float object_plane[4];
+    float eye_plane[4];        /* as transformed by the inverse model-view when given */
+} sgl_texgen;
+
+/* Per-unit texture environment (3.8.13) and coordinate generation. */
+typedef struct sgl_tex_unit {
+    sgl_tex_object *bound[SGL_TEX_TARGETS];
+    GLenum env_mode;
+    float env_color[4];
+    float lod_bias;            /* GL_TEXTURE_FILTER_CONTROL / GL_TEXTURE_LOD_BIAS */
+    GLenum combine_rgb, combine_alpha;
+    GLenum source_rgb[3], source_alpha[3];
+    GLenum operand_rgb[3], operand_alpha[3];
+    float rgb_scale, alpha_scale;
+    bool gen_enabled[4];       /* S, T, R, Q */
+    sgl_texgen gen[4];
+} sgl_tex_unit;
+
+#define SGL_TEX_HASH 256
+
+typedef struct sgl_texture_state {
+    sgl_tex_object *hash[SGL_TEX_HASH];
+    GLuint next_name;          /* glGenTextures hands out names from here on */
+    sgl_tex_object *default_obj[SGL_TEX_TARGETS]; /* texture object 0 of each target */
+    sgl_tex_unit unit[SGL_MAX_TEX_UNITS];
+    /* The proxy targets' single object each (3.8.11). */
+    sgl_tex_object *proxy[SGL_TEX_TARGETS];
+} sgl_texture_state;
+
+#endif
