@@ -184,6 +184,7 @@ void sgl_context_destroy(sgl_context *ctx)
     if (!ctx) return;
     if (current_context == ctx) current_context = NULL;
     sgl_dlist_free(ctx->dlist.building);
+    sgl_eval_context_free(ctx);
     sgl_shared_unref(ctx->shared);
     sgl_texture_state_destroy(ctx->tex);
     free(ctx);
