@@ -2,6 +2,7 @@
  * state tables (chapter 6.2), the current-context pointer and errors. */
 #include "state/context.h"
 #include "state/shared.h"
+#include "api/raster_pos.h"
 #include "api/eval.h"
 #include "texture/texture.h"
 
@@ -175,6 +176,7 @@ sgl_context *sgl_context_create(void)
     }
 
     sgl_eval_context_init(ctx); /* evaluators, feedback, selection (api/gl_eval.c) */
+    sgl_raster_pos_init(ctx);
     ctx->derived_dirty = true;
     return ctx;
 }
@@ -184,7 +186,6 @@ void sgl_context_destroy(sgl_context *ctx)
     if (!ctx) return;
     if (current_context == ctx) current_context = NULL;
     sgl_dlist_free(ctx->dlist.building);
-    sgl_eval_context_free(ctx);
     sgl_shared_unref(ctx->shared);
     sgl_texture_state_destroy(ctx->tex);
     free(ctx);
