@@ -4,6 +4,7 @@
  * area), two-sided colour selection (2.14.1), flat shading (2.14.7),
  * polygon mode and offset (3.5.4–3.5.5); then raster/. */
 #include "geom/clip.h"
+#include "geom/feedback.h"
 #include "geom/geom.h"
 #include "raster/raster.h"
 
@@ -65,6 +66,11 @@ void sgl_geom_point(sgl_context *ctx, const sgl_vertex *v)
     if (v->clipmask) return;
     sgl_vertex w = *v;
     sgl_geom_to_window(ctx, &w);
+    /* Feedback/selection (spec 5.2-5.3): reported instead of rasterized. */
+    if (ctx->render_mode != GL_RENDER) {
+        sgl_feedback_point(ctx, &w);
+        return;
+    }
     sgl_raster_prim p = {{&w, NULL, NULL}, NULL, 0, true, 0.0f, sgl_fragment_bounds(ctx)};
     sgl_raster_point(ctx, &p);
 }
@@ -80,7 +86,7 @@ void sgl_geom_line(sgl_context *ctx, const sgl_vertex *a, const sgl_vertex *b, c
                    bool reset_stipple)
 {
     if (reset_stipple) ctx->assembly.stipple_counter = 0;
-    if (a->clipmask & b->clipmask) return;
+    if ((a->clipmask & b->clipmask) || ((a->clipmask | b->clipmask) & SGL_CLIP_INVALID)) return;
     sgl_vertex va = *a, vb = *b;
     unsigned or_mask = a->clipmask | b->clipmask;
     if (or_mask) {
@@ -91,6 +97,11 @@ void sgl_geom_line(sgl_context *ctx, const sgl_vertex *a, const sgl_vertex *b, c
     sgl_geom_to_window(ctx, &va);
     sgl_geom_to_window(ctx, &vb);
     const sgl_vertex *flat = ctx->raster.shade_model == GL_FLAT ? provoking : NULL;
+    /* Feedback/selection (spec 5.2-5.3): reported instead of rasterized. */
+    if (ctx->render_mode != GL_RENDER) {
+        sgl_feedback_line(ctx, &va, &vb, reset_stipple);
+        return;
+    }
     draw_line(ctx, &va, &vb, flat, 0.0f, &ctx->assembly.stipple_counter);
 }
 
@@ -117,8 +128,8 @@ void sgl_geom_triangle(sgl_context *ctx, const sgl_triangle *tri)
 {
     const sgl_vertex *const *in = tri->v;
     unsigned and_mask = in[0]->clipmask & in[1]->clipmask & in[2]->clipmask;
-    if (and_mask) return;
     unsigned or_mask = in[0]->clipmask | in[1]->clipmask | in[2]->clipmask;
+    if (and_mask || (or_mask & SGL_CLIP_INVALID)) return;
 
     sgl_vertex verts[SGL_CLIP_MAX_VERTS];
     int n = 3;
@@ -162,6 +173,12 @@ void sgl_geom_triangle(sgl_context *ctx, const sgl_triangle *tri)
                   (mode == GL_POINT && ctx->raster.offset_point);
     float z_offset = offset ? polygon_offset(ctx, vp, n) : 0.0f;
 
+    /* Feedback/selection (spec 5.2-5.3): the clipped, unculled polygon in
+     * its face's polygon mode, reported instead of rasterized. */
+    if (ctx->render_mode != GL_RENDER) {
+        sgl_feedback_polygon(ctx, vp, n, color_index, mode, z_offset);
+        return;
+    }
     sgl_rect bounds = viewport_bounds(ctx);
     if (mode == GL_FILL) {
         for (int i = 1; i + 1 < n; i++) {
