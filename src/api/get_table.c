@@ -358,6 +358,19 @@ static const entry table[] = {
     /* Table 6.40-6.41: attribute stacks. */
     INTV(GL_ATTRIB_STACK_DEPTH, 1, attrib_depth),
     INTV(GL_CLIENT_ATTRIB_STACK_DEPTH, 1, client_attrib_depth),
+
+    /* Tables 6.26, 6.31 and 6.38: evaluators, selection and feedback. */
+    INTV(GL_MAP1_GRID_SEGMENTS, 1, eval.grid1_un),
+    FLOATV(GL_MAP1_GRID_DOMAIN, 2, eval.grid1_u1),     /* u1, u2 */
+    INTV(GL_MAP2_GRID_SEGMENTS, 2, eval.grid2_un),     /* un, vn */
+    FLOATV(GL_MAP2_GRID_DOMAIN, 4, eval.grid2_u1),     /* u1, u2, v1, v2 */
+    CONST1(GL_MAX_EVAL_ORDER, SGL_GET_KIND_INT, SGL_MAX_EVAL_ORDER),
+    ENUMV(GL_RENDER_MODE, 1, render_mode),
+    INTV(GL_FEEDBACK_BUFFER_SIZE, 1, feedback.size),
+    ENUMV(GL_FEEDBACK_BUFFER_TYPE, 1, feedback.type),
+    INTV(GL_SELECTION_BUFFER_SIZE, 1, select.size),
+    INTV(GL_NAME_STACK_DEPTH, 1, select.depth),
+    CONST1(GL_MAX_NAME_STACK_DEPTH, SGL_GET_KIND_INT, SGL_MAX_NAME_STACK),
 };
 
 static double read_value(const unsigned char *p, storage st, int i)

@@ -3,6 +3,7 @@
 #include "texture/texture.h"
 #include "api/dlist_wrap.h"
 #include "geom/light.h"
+#include "api/eval.h"
 
 bool *sgl_enable_flag(sgl_context *ctx, GLenum cap)
 {
@@ -10,6 +11,8 @@ bool *sgl_enable_flag(sgl_context *ctx, GLenum cap)
         return &ctx->lighting.light[cap - GL_LIGHT0].enabled;
     if (cap >= GL_CLIP_PLANE0 && cap < GL_CLIP_PLANE0 + SGL_MAX_CLIP_PLANES)
         return &ctx->transform.clip_plane_enabled[cap - GL_CLIP_PLANE0];
+    bool *eval_flag = sgl_eval_enable_flag(ctx, cap); /* GL_MAP1_*, GL_MAP2_*, GL_AUTO_NORMAL (5.1) */
+    if (eval_flag) return eval_flag;
     switch (cap) {
     case GL_LIGHTING: return &ctx->lighting.enabled;
     case GL_COLOR_MATERIAL: return &ctx->lighting.color_material;

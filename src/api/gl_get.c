@@ -87,8 +87,9 @@ SGL_EXPORT void GLAPIENTRY glGetPointerv(GLenum pname, GLvoid **params)
     case GL_EDGE_FLAG_ARRAY_POINTER: p = a->edgeflag.pointer; break;
     /* Table 6.8: the client active texture unit's array. */
     case GL_TEXTURE_COORD_ARRAY_POINTER: p = a->texcoord[a->client_active_texture].pointer; break;
-    /* GL_FEEDBACK_BUFFER_POINTER / GL_SELECTION_BUFFER_POINTER join when
-     * feedback and selection exist. */
+    /* Table 6.31 (spec 5.2, 5.3) */
+    case GL_FEEDBACK_BUFFER_POINTER: p = ctx->feedback.buffer; break;
+    case GL_SELECTION_BUFFER_POINTER: p = ctx->select.buffer; break;
     default: sgl_error(ctx, GL_INVALID_ENUM); return;
     }
     *params = (GLvoid *)p;
