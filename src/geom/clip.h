@@ -9,6 +9,9 @@
 #define SGL_CLIP_FRUSTUM_Z 0x30u
 #define SGL_CLIP_USER_SHIFT 6
 #define SGL_CLIP_MAX_VERTS (3 + 12)
+/* A vertex with a non-finite clip coordinate: its primitive is dropped
+ * (the spec gives such input no meaning; it must only never crash). */
+#define SGL_CLIP_INVALID (1u << 31)
 
 /* Signed distance of v from clip plane `plane` (>= 0 inside). */
 SGL_HIDDEN float sgl_clip_distance(const sgl_context *ctx, const sgl_vertex *v, int plane);

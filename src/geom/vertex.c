@@ -3,7 +3,10 @@
  * outcodes. Course notes Part I, "Order of transformations": the vertex is
  * multiplied by the model-view matrix, then by the projection. */
 #include "geom/geom.h"
+#include "geom/clip.h"
 #include "geom/light.h"
+
+#include <math.h>
 #include "texture/texture.h"
 
 #include <string.h>
@@ -19,6 +22,7 @@ unsigned sgl_geom_clipmask(const sgl_context *ctx, const sgl_vertex *v)
 {
     const float x = v->clip[0], y = v->clip[1], z = v->clip[2], w = v->clip[3];
     unsigned m = 0;
+    if (!isfinite(x + y + z + w)) return SGL_CLIP_INVALID | 0x3fu;
     /* -w <= x,y,z <= w (spec 2.12); written so NaN counts as outside. */
     if (!(x >= -w)) m |= 1u << 0;
     if (!(x <= w)) m |= 1u << 1;

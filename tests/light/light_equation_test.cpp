@@ -329,17 +329,20 @@ TEST_F(LightTest, ColorMaterialFromVertexColour)
     /* ambient 0.2*0.5, diffuse 0.5 etc.; alpha from the tracked diffuse */
     sgl_vertex v = lit(0, 0, -1, 0, 0, 1, col);
     EXPECT_RGBA(v.color[0], 0.6f, 0.3f, 0, 0.5f);
-    /* tracking off: the material's own 0.2/0.8 again */
+    /* tracking off: the material keeps what was tracked last — here the
+     * current colour (white) copied when GL_COLOR_MATERIAL was enabled
+     * (spec 2.14.3; Mesa does the same): 0.2*1 + 1*1 clamps to 1. */
     glDisable(GL_COLOR_MATERIAL);
     v = lit(0, 0, -1, 0, 0, 1, col);
-    EXPECT_RGBA(v.color[0], 0.84f, 0.84f, 0.84f, 1.0f);
+    EXPECT_RGBA(v.color[0], 1.0f, 1.0f, 1.0f, 1.0f);
 }
 
 TEST_F(LightTest, ColorMaterialEmissionOnFrontOnly)
 {
     glEnable(GL_LIGHT0);
-    glEnable(GL_COLOR_MATERIAL);
+    /* mode first, then enable: only the front emission ever tracks */
     glColorMaterial(GL_FRONT, GL_EMISSION);
+    glEnable(GL_COLOR_MATERIAL);
     glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
     const float col[4] = {0.1f, 0.2f, 0.3f, 0.4f};
     sgl_vertex v = lit(0, 0, -1, 0, 0, 1, col);
