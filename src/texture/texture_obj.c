@@ -168,14 +168,14 @@ GLenum sgl_tex_base_format(GLint f)
 
 /* Stored resolution: the sized formats below 8 bits keep their precision
  * (the chosen formats of an 8-bit-per-channel implementation: R3G3B2,
- * R5G6B5 for RGB4/RGB5, RGBA4 for RGBA2/RGBA4, RGB5A1); everything else is
+ * RGB5 for RGB4/RGB5, RGBA4 for RGBA2/RGBA4, RGB5A1); everything else is
  * 8 bits per component. */
 static void format_bits(GLenum internal, GLenum base, unsigned char bits[4])
 {
     unsigned char r = 8, g = 8, b = 8, a = 8;
     switch (internal) {
     case GL_R3_G3_B2: r = 3; g = 3; b = 2; break;
-    case GL_RGB4: case GL_RGB5: r = 5; g = 6; b = 5; break;
+    case GL_RGB4: case GL_RGB5: r = g = b = 5; break;
     case GL_RGBA2: case GL_RGBA4: r = g = b = a = 4; break;
     case GL_RGB5_A1: r = g = b = 5; a = 1; break;
     default: break;

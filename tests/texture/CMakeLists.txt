@@ -1,0 +1,22 @@
+# Texturing (GL 2.1 spec 3.8): API/state unit tests on the internal library,
+# and textured scenes compared with Mesa llvmpipe (tex_probe run twice:
+# LD_LIBRARY_PATH = softgl's lib dir, then unset).
+add_executable(texture_tests texture_api_test.cpp)
+target_link_libraries(texture_tests PRIVATE softgl_internal GTest::gtest_main)
+gtest_discover_tests(texture_tests)
+
+find_library(TEX_SYSTEM_OSMESA NAMES libOSMesa.so.8 OSMesa PATHS /usr/lib/x86_64-linux-gnu NO_DEFAULT_PATH)
+if(TEX_SYSTEM_OSMESA)
+  # System headers and the system libOSMesa.so.8 by soname, no rpath: which
+  # library runs is decided by LD_LIBRARY_PATH alone.
+  add_executable(tex_probe tex_probe.c)
+  target_include_directories(tex_probe BEFORE PRIVATE /usr/include)
+  target_link_libraries(tex_probe PRIVATE -l:libOSMesa.so.8 m)
+  set_target_properties(tex_probe PROPERTIES SKIP_BUILD_RPATH ON)
+  add_executable(tex_ref_test tex_ref_test.cpp)
+  target_compile_definitions(tex_ref_test PRIVATE TEX_PROBE="$<TARGET_FILE:tex_probe>"
+                             SOFTGL_LIB_DIR="${SOFTGL_LIB_DIR}" TEX_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+  target_link_libraries(tex_ref_test PRIVATE GTest::gtest_main)
+  add_dependencies(tex_ref_test tex_probe softgl)
+  add_test(NAME texture_vs_mesa COMMAND tex_ref_test)
+endif()
