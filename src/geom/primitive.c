@@ -34,6 +34,9 @@ static bool outside_guard_band(const sgl_vertex *v)
 static unsigned planes_to_clip(const sgl_context *ctx, const sgl_vertex *const *v, int n, unsigned or_mask)
 {
     unsigned planes = or_mask & (SGL_CLIP_FRUSTUM_Z | user_plane_mask(ctx));
+    /* Feedback and selection report the clipped primitive itself (spec
+     * 5.2, 5.3): no guard band, every plane a vertex is outside of clips. */
+    if (ctx->render_mode != GL_RENDER) return planes | (or_mask & SGL_CLIP_FRUSTUM_XY);
     if (or_mask & SGL_CLIP_FRUSTUM_XY) {
         for (int i = 0; i < n; i++)
             if (outside_guard_band(v[i])) {
