@@ -144,21 +144,25 @@ GLUAPI void GLAPIENTRY gluCylinder(GLUquadric *q, GLdouble base, GLdouble top,
     }
     float nz = fdr / len;
     float xy = fh / len;
-    if (inside) {
-        nz = -nz;
+    /* GLU_INSIDE reverses the radial part only; the z part keeps its sign.
+     * That is how the reference GLU (Debian's libGLU, observed through the
+     * recording layer) lights the inside of a cone, and the images must be
+     * the same (issue 4); for a cylinder (base == top) nz is 0 anyway. */
+    if (inside)
         xy = -xy;
-    }
     angle_table(slices, 0.0, 2.0 * Q_PI, 1, sn, cs);
     if (q->normals == GLU_FLAT) {
         for (int i = 0; i <= slices; i++) {
             float a = (float)(2.0 * Q_PI * (i - 0.5) / slices);
-            nsn[i] = xy * (float)sin(a);
-            ncs[i] = xy * (float)cos(a);
+            nsn[i] = (float)(xy * sin(a));
+            ncs[i] = (float)(xy * cos(a));
         }
     } else {
+        /* the product in double, rounded once (as the reference does) */
         for (int i = 0; i <= slices; i++) {
-            nsn[i] = xy * sn[i];
-            ncs[i] = xy * cs[i];
+            float a = (float)(2.0 * Q_PI * i / slices);
+            nsn[i] = (float)(xy * sin(a));
+            ncs[i] = (float)(xy * cos(a));
         }
     }
     nsn[slices] = nsn[0];
@@ -223,12 +227,16 @@ GLUAPI void GLAPIENTRY gluCylinder(GLUquadric *q, GLdouble base, GLdouble top,
             }
             glEnd();
         }
+        /* One normal per line, set before glBegin: the slice's radial
+         * direction in smooth and flat mode alike, with no z part (observed
+         * reference behaviour, kept for identical images). */
         for (int i = 0; i < slices; i++) {
+            if (normals)
+                glNormal3f((float)(xy * sn[i]), (float)(xy * cs[i]), 0.0f);
             glBegin(GL_LINE_STRIP);
             for (int j = 0; j <= stacks; j++) {
                 float z = (float)(j * height / stacks);
                 float r = (float)(base - dr * ((double)j / stacks));
-                if (normals) glNormal3f(nsn[i], ncs[i], nz);
                 if (tex) glTexCoord2f(1.0f - (float)i / slices, (float)j / stacks);
                 glVertex3f(r * sn[i], r * cs[i], z);
             }
@@ -355,11 +363,16 @@ GLUAPI void GLAPIENTRY gluSphere(GLUquadric *q, GLdouble radius, GLint slices, G
         break;
     case GLU_LINE:
     case GLU_SILHOUETTE:
-        /* Parallels between the poles, then meridians pole to pole. */
+        /* Parallels between the poles, then meridians pole to pole.  With
+         * GLU_FLAT a parallel's normals sit half a slice back (i - 1/2) and a
+         * meridian's half a stack up (j - 1/2), as the reference GLU emits
+         * them (observed; the images must be the same). */
         for (int j = 1; j < stacks; j++) {
             glBegin(GL_LINE_STRIP);
             for (int i = 0; i <= slices; i++) {
-                if (nmode != GLU_NONE)
+                if (nmode == GLU_FLAT)
+                    glNormal3f(nsign * fsn[i] * ps[j], nsign * fcs[i] * ps[j], nsign * pc[j]);
+                else if (nmode != GLU_NONE)
                     glNormal3f(nsign * sn[i] * ps[j], nsign * cs[i] * ps[j], nsign * pc[j]);
                 TEX(i, j);
                 VTX(i, j);
@@ -369,7 +382,9 @@ GLUAPI void GLAPIENTRY gluSphere(GLUquadric *q, GLdouble radius, GLint slices, G
         for (int i = 0; i < slices; i++) {
             glBegin(GL_LINE_STRIP);
             for (int j = 0; j <= stacks; j++) {
-                if (nmode != GLU_NONE)
+                if (nmode == GLU_FLAT)
+                    glNormal3f(nsign * sn[i] * fps[j], nsign * cs[i] * fps[j], nsign * fpc[j]);
+                else if (nmode != GLU_NONE)
                     glNormal3f(nsign * sn[i] * ps[j], nsign * cs[i] * ps[j], nsign * pc[j]);
                 TEX(i, j);
                 VTX(i, j);
