@@ -40,7 +40,22 @@
     X("GL_EXT_packed_pixels")             \
     X("GL_EXT_rescale_normal")            \
     X("GL_EXT_separate_specular_color")   \
-    X("GL_EXT_multi_draw_arrays")
+    X("GL_EXT_multi_draw_arrays")         \
+    /* Texturing (texture/, api/gl_texture*.c; tests/texture vs Mesa): */ \
+    X("GL_ARB_multitexture")              \
+    X("GL_ARB_texture_env_add")           \
+    X("GL_EXT_texture_env_add")           \
+    X("GL_ARB_texture_env_combine")       \
+    X("GL_EXT_texture_env_combine")       \
+    X("GL_ARB_texture_env_crossbar")      \
+    X("GL_ARB_texture_env_dot3")          \
+    X("GL_SGIS_texture_edge_clamp")       \
+    X("GL_EXT_texture_edge_clamp")        \
+    X("GL_ARB_texture_border_clamp")      \
+    X("GL_ARB_texture_mirrored_repeat")   \
+    X("GL_SGIS_generate_mipmap")          \
+    X("GL_EXT_texture_lod_bias")          \
+    X("GL_SGIS_texture_lod")
 
 /* The GL_EXTENSIONS string: the names separated by single spaces (spec
  * 6.1.11), built from the one table at compile time. */
