@@ -1,0 +1,23 @@
+# Display lists (GL 2.1 spec 5.4): unit tests on the internal library, and
+# rendered scenes (display-list gears, bitmap text, pixel rectangles,
+# compiled vertex arrays) against Mesa in separate processes.
+add_executable(lists_tests lists_test.cpp)
+target_link_libraries(lists_tests PRIVATE softgl_internal GTest::gtest_main)
+gtest_discover_tests(lists_tests)
+
+find_library(LISTS_SYSTEM_OSMESA NAMES libOSMesa.so.8 PATHS /usr/lib/x86_64-linux-gnu NO_DEFAULT_PATH)
+if(LISTS_SYSTEM_OSMESA)
+  # Linked against the system libOSMesa.so.8 by soname; which library runs
+  # is chosen with LD_LIBRARY_PATH (build/lib holds softgl's libOSMesa.so.8).
+  add_executable(lists_ref_scenes ref_scenes.c)
+  target_link_libraries(lists_ref_scenes PRIVATE ${LISTS_SYSTEM_OSMESA} m)
+  add_executable(lists_ref_compare_test ref_compare_test.cpp)
+  target_compile_definitions(lists_ref_compare_test PRIVATE
+    REF_SCENES="$<TARGET_FILE:lists_ref_scenes>" SGL_LIB_DIR="${CMAKE_BINARY_DIR}/lib"
+    REF_OUT="${CMAKE_CURRENT_BINARY_DIR}/ref_out")
+  target_link_libraries(lists_ref_compare_test PRIVATE GTest::gtest_main)
+  add_dependencies(lists_ref_compare_test lists_ref_scenes softgl)
+  gtest_discover_tests(lists_ref_compare_test TEST_PREFIX lists.vs_mesa.)
+else()
+  message(STATUS "tests/lists: no system libOSMesa.so.8, Mesa comparison skipped")
+endif()
