@@ -1,0 +1,15 @@
+# cmake -DREADELF=readelf -DFILES="a;b" -P check_no_rpath.cmake
+# Fails if a client has an RPATH/RUNPATH entry or does not NEED libOSMesa.so.8.
+foreach(f ${FILES})
+  execute_process(COMMAND ${READELF} -d ${f} OUTPUT_VARIABLE dyn RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "readelf -d ${f} failed")
+  endif()
+  if(dyn MATCHES "RPATH|RUNPATH")
+    message(FATAL_ERROR "${f} has an rpath/runpath:\n${dyn}")
+  endif()
+  if(NOT dyn MATCHES "NEEDED[^\n]*\\[libOSMesa\\.so\\.8\\]")
+    message(FATAL_ERROR "${f} does not need libOSMesa.so.8:\n${dyn}")
+  endif()
+  message(STATUS "${f}: no rpath/runpath, NEEDED libOSMesa.so.8")
+endforeach()
