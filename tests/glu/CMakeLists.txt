@@ -47,6 +47,13 @@ target_include_directories(glu_probe PRIVATE ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(glu_probe PRIVATE ${CMAKE_DL_LIBS} m)
 set_target_properties(glu_probe PROPERTIES ENABLE_EXPORTS ON)
 
+# --- render helper: lit quadrics on softgl with a given libGLU (separate process) ---
+if(TARGET softgl)
+  add_executable(glu_render glu_render.c)
+  target_include_directories(glu_render PRIVATE ${PROJECT_SOURCE_DIR}/include)
+  target_link_libraries(glu_render PRIVATE softgl ${CMAKE_DL_LIBS})
+endif()
+
 # --- recording tests ----------------------------------------------------------------
 add_executable(glu_record_tests
   record.c shapes.c test_strings.cpp test_project.cpp test_quadric.cpp test_tess.cpp test_mipmap.cpp
@@ -56,8 +63,12 @@ set_target_properties(glu_record_tests PROPERTIES ENABLE_EXPORTS ON)
 target_compile_definitions(glu_record_tests PRIVATE
   GLU_PROBE="$<TARGET_FILE:glu_probe>"
   OUR_LIBGLU="$<TARGET_FILE:softgl_glu>"
-  SYSTEM_LIBGLU="${GLU_SYSTEM_LIBGLU}")
+  SYSTEM_LIBGLU="${GLU_SYSTEM_LIBGLU}"
+  GLU_RENDER="$<IF:$<TARGET_EXISTS:glu_render>,$<TARGET_FILE_DIR:glu_probe>/glu_render,/bin/false>")
 add_dependencies(glu_record_tests glu_probe)
+if(TARGET glu_render)
+  add_dependencies(glu_record_tests glu_render)
+endif()
 gtest_discover_tests(glu_record_tests
   DISCOVERY_MODE PRE_TEST
   PROPERTIES ENVIRONMENT "LD_LIBRARY_PATH=${GLU_TEST_LIBDIR}")
