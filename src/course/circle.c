@@ -54,7 +54,22 @@ static int walk(int R, int p, int q, bool eight, emit_fn emit, void *user)
     const int64_t P2 = (int64_t)p * p, Q2 = (int64_t)q * q;
     int64_t x = 0, y = R, n = 0;
     int64_t fa = 4 * P2 - 4 * Q2 * R + Q2;
-    while (eight ? x <= y : P2 * x < Q2 * y) {
+    /* Region 1 lasts while the tangent is flatter than 45 degrees. The
+     * notes test p^2 x < q^2 y at the pixel P_i; for an ellipse the slope
+     * can pass -1 before the next pixel, and a last region-1 step then lands
+     * more than half a pixel off the curve (p/q = 5, R = 1 steps to x = 1
+     * where the curve ends at x = 0.2). So the test is made where the choice
+     * is made, at the midpoint A = (x+1, y-1/2): p^2 (x+1) < q^2 (y-1/2).
+     * Region 2 steps y and can move x by at most one per row, so it must
+     * start from a pixel within half a pixel of the curve horizontally:
+     * region 1 also goes on while f(x+1/2, y) < 0 (the curve still reaches
+     * beyond x + 1/2 on this row). Without this, the first region-2 pixel
+     * can be 0.53 px off in both directions (p/q = 3/2, R = 8: (3,6)).
+     * For p == q the eight-way walk stops at the diagonal, x <= y, whose
+     * mirror image is the rest of the quadrant. */
+    while (eight ? x <= y
+                 : 2 * P2 * (x + 1) < Q2 * (2 * y - 1) ||
+                       P2 * (2 * x + 1) * (2 * x + 1) + 4 * Q2 * y * y < 4 * Q2 * R * R) {
         emit(user, (int)x, (int)y);
         n++;
         x++;
