@@ -86,9 +86,18 @@ static const float *map_points(const struct sgl_eval_map *m) { return m->points 
 
 /* Spec 5.1 errors, checked in the order Mesa checks them (so the first
  * recorded error agrees when a call has several; tests/eval measures it):
- * u1 == u2, order outside [1, MAX_EVAL_ORDER], the target, the stride
- * smaller than k. A NULL pointer with a valid target is INVALID_VALUE too,
- * as in Mesa. */
+ * u1 == u2, order outside [1, MAX_EVAL_ORDER], not a map target at all,
+ * the stride smaller than k (k of the target's kind whatever its
+ * dimension), a target of the other dimension. A NULL pointer is
+ * INVALID_VALUE too, as in Mesa. Like Mesa, the maps can only be loaded
+ * while the active texture unit is unit 0 (the evaluators feed unit 0;
+ * GL 1.2.1's ARB_multitexture appendix): INVALID_OPERATION otherwise. */
+static int any_map_index(GLenum target)
+{
+    int i = sgl_eval_map1_index(target);
+    return i >= 0 ? i : sgl_eval_map2_index(target);
+}
+
 static void map1(GLenum target, float u1, float u2, GLint stride, GLint order, const float *pf,
                  const double *pd)
 {
@@ -97,14 +106,23 @@ static void map1(GLenum target, float u1, float u2, GLint stride, GLint order, c
         sgl_error(ctx, GL_INVALID_VALUE);
         return;
     }
+    int any = any_map_index(target);
+    if (any < 0) {
+        sgl_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    int k = sgl_eval_map_components(any);
+    if (stride < k) {
+        sgl_error(ctx, GL_INVALID_VALUE);
+        return;
+    }
     int idx = sgl_eval_map1_index(target);
     if (idx < 0) {
         sgl_error(ctx, GL_INVALID_ENUM);
         return;
     }
-    int k = sgl_eval_map_components(idx);
-    if (stride < k) {
-        sgl_error(ctx, GL_INVALID_VALUE);
+    if (ctx->active_texture != 0) {
+        sgl_error(ctx, GL_INVALID_OPERATION);
         return;
     }
     float *pts = malloc((size_t)order * (size_t)k * sizeof(float));
@@ -133,14 +151,23 @@ static void map2(GLenum target, float u1, float u2, GLint ustride, GLint uorder,
         sgl_error(ctx, GL_INVALID_VALUE);
         return;
     }
+    int any = any_map_index(target);
+    if (any < 0) {
+        sgl_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    int k = sgl_eval_map_components(any);
+    if (ustride < k || vstride < k) {
+        sgl_error(ctx, GL_INVALID_VALUE);
+        return;
+    }
     int idx = sgl_eval_map2_index(target);
     if (idx < 0) {
         sgl_error(ctx, GL_INVALID_ENUM);
         return;
     }
-    int k = sgl_eval_map_components(idx);
-    if (ustride < k || vstride < k) {
-        sgl_error(ctx, GL_INVALID_VALUE);
+    if (ctx->active_texture != 0) {
+        sgl_error(ctx, GL_INVALID_OPERATION);
         return;
     }
     float *pts = malloc((size_t)uorder * (size_t)vorder * (size_t)k * sizeof(float));
@@ -545,8 +572,12 @@ SGL_API(glEvalMesh2)(GLenum mode, GLint i1, GLint i2, GLint j1, GLint j2)
             sgl_geom_end(ctx);
         }
     } else {
+        /* The spec's quad strips, as triangle strips of the same vertices:
+         * a quad's split diagonal is the implementation's choice, and
+         * llvmpipe draws these quads split from (u_i, v_j+1) to
+         * (u_i+1, v_j) (tests/eval measures it in feedback mode). */
         for (int j = j1; j < j2; j++) {
-            sgl_geom_begin(ctx, GL_QUAD_STRIP);
+            sgl_geom_begin(ctx, GL_TRIANGLE_STRIP);
             for (int i = i1; i <= i2; i++) {
                 eval_coord2(ctx, U(i), V(j));
                 eval_coord2(ctx, U(i), V(j + 1));
