@@ -121,8 +121,14 @@ TEST(GluQuadric, SphereCountsNormalsTexcoords)
                         // outward: along the position (flat normals: facet
                         // centre, still within the facet's half-angle)
                         double d = (v.n[0] * v.p[0] + v.n[1] * v.p[1] + v.n[2] * v.p[2]) / r;
-                        if (o == GLU_OUTSIDE) EXPECT_GT(d, 0.5); else EXPECT_LT(d, -0.5);
-                        if (nm == GLU_SMOOTH) EXPECT_NEAR(std::fabs(d), 1.0, 1e-5);
+                        if (o == GLU_OUTSIDE) {
+                            EXPECT_GT(d, 0.5);
+                        } else {
+                            EXPECT_LT(d, -0.5);
+                        }
+                        if (nm == GLU_SMOOTH) {
+                            EXPECT_NEAR(std::fabs(d), 1.0, 1e-5);
+                        }
                         if (tex) expect_tex_range(v, "sphere");
                     }
             }
@@ -173,7 +179,11 @@ TEST(GluQuadric, CylinderAndConeCountsNormalsTexcoords)
                         // the reference GLU does (see glu/quadric.c).
                         if (r > 1e-6) {
                             double d = (v.n[0] * v.p[0] + v.n[1] * v.p[1]) / r;
-                            if (o == GLU_OUTSIDE) EXPECT_GT(d, 0.5); else EXPECT_LT(d, -0.5);
+                            if (o == GLU_OUTSIDE) {
+                                EXPECT_GT(d, 0.5);
+                            } else {
+                                EXPECT_LT(d, -0.5);
+                            }
                         }
                         double slope = (s.base - s.top) / std::hypot(s.base - s.top, s.h);
                         EXPECT_NEAR(v.n[2], slope, 1e-6);

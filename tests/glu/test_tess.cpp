@@ -374,8 +374,9 @@ TEST(GluTess, EdgeFlagsMarkBoundaryEdges)
                 flagged += t.flag[k];
             }
         }
-        if (solid > 0)
+        if (solid > 0) {
             EXPECT_GT(flagged, 0) << shape_name(id);
+        }
     }
 }
 
