@@ -60,12 +60,8 @@ target_compile_definitions(sgl_refcmp PRIVATE
   SGL_SYSTEM_OSMESA="${SGL_SYSTEM_OSMESA}"
   SGL_OUT_DIR="${CMAKE_BINARY_DIR}/ref-out")
 add_dependencies(sgl_refcmp sgl_scene sgl_fuzz_api)
-# make sure the library under test is (re)built before the comparison runs
-foreach(t softgl softgl_shared softgl_links)
-  if(TARGET ${t})
-    add_dependencies(sgl_refcmp ${t})
-  endif()
-endforeach()
+# No build dependency on softgl on purpose: the harness must build (and run
+# Mesa against Mesa) while src/ is mid-edit; `cmake --build` builds both.
 
 # One ctest test per scene and per fuzz seed.
 gtest_discover_tests(sgl_refcmp
