@@ -83,13 +83,14 @@ endif()
 # glxgears (mesa-utils): the three gears in their colours (red 0.8,0.1,0;
 # green 0,0.8,0.2; blue 0.2,0.2,1, lit) in the 300x300 window, and its
 # frame-rate report. Counts are a third of what Mesa's frame shows.
+# (No ';' inside the sh -c script: CMake would split the argument there.)
 find_program(GLX_GEARS glxgears)
 if(GLX_GEARS)
   glx_test(glx.glxgears --softgl ${GLX_LIB} --need ${GLX_GEARS} ${GLX_SHOT}
     --shot "-o ${CMAKE_CURRENT_BINARY_DIR}/glxgears.ppm -t 20 -e 200,30,0,60,5000 -e 0,200,50,60,1200 -e 50,50,230,60,1000"
     -- ${GLX_GEARS})
   glx_test(glx.glxgears_fps --softgl ${GLX_LIB} --need ${GLX_GEARS} --wait --output "frames in [0-9.]+ seconds"
-    -- sh -c "timeout -s INT 7 ${GLX_GEARS}; test $? = 124")
+    -- sh -c "timeout -s INT 7 ${GLX_GEARS} || test $? = 124")
 endif()
 
 # SDL2's and sdl12-compat's own GL test programs (libsdl2-tests,
