@@ -15,4 +15,10 @@ SGL_HIDDEN void sgl_eval_context_free(sgl_context *ctx);
  * other caps (for api/gl_enable.c). */
 SGL_HIDDEN bool *sgl_eval_enable_flag(sgl_context *ctx, GLenum cap);
 
+/* glPushAttrib/glPopAttrib (spec 6.1.14): save the evaluator state of
+ * frame `depth`; restore it for a frame pushed with `mask` (GL_EVAL_BIT:
+ * enables, AUTO_NORMAL and grids; GL_ENABLE_BIT: the enables). */
+SGL_HIDDEN void sgl_eval_attrib_save(sgl_context *ctx, int depth);
+SGL_HIDDEN void sgl_eval_attrib_restore(sgl_context *ctx, int depth, GLbitfield mask);
+
 #endif

@@ -80,6 +80,48 @@ bool *sgl_eval_enable_flag(sgl_context *ctx, GLenum cap)
     return NULL;
 }
 
+void sgl_eval_attrib_save(sgl_context *ctx, int depth)
+{
+    const struct sgl_eval_state *e = &ctx->eval;
+    struct sgl_eval_attrib *a = &ctx->eval_attrib[depth];
+    memcpy(a->map1_enabled, e->map1_enabled, sizeof(a->map1_enabled));
+    memcpy(a->map2_enabled, e->map2_enabled, sizeof(a->map2_enabled));
+    a->auto_normal = e->auto_normal;
+    a->grid1_un = e->grid1_un;
+    a->grid1_u1 = e->grid1_u1;
+    a->grid1_u2 = e->grid1_u2;
+    a->grid2_un = e->grid2_un;
+    a->grid2_vn = e->grid2_vn;
+    a->grid2_u1 = e->grid2_u1;
+    a->grid2_u2 = e->grid2_u2;
+    a->grid2_v1 = e->grid2_v1;
+    a->grid2_v2 = e->grid2_v2;
+}
+
+void sgl_eval_attrib_restore(sgl_context *ctx, int depth, GLbitfield mask)
+{
+    struct sgl_eval_state *e = &ctx->eval;
+    const struct sgl_eval_attrib *a = &ctx->eval_attrib[depth];
+    /* Table 6.26: the map enables and AUTO_NORMAL are in both groups, the
+     * grids in the eval group only; the maps themselves in neither. */
+    if (mask & (GL_EVAL_BIT | GL_ENABLE_BIT)) {
+        memcpy(e->map1_enabled, a->map1_enabled, sizeof(e->map1_enabled));
+        memcpy(e->map2_enabled, a->map2_enabled, sizeof(e->map2_enabled));
+        e->auto_normal = a->auto_normal;
+    }
+    if (mask & GL_EVAL_BIT) {
+        e->grid1_un = a->grid1_un;
+        e->grid1_u1 = a->grid1_u1;
+        e->grid1_u2 = a->grid1_u2;
+        e->grid2_un = a->grid2_un;
+        e->grid2_vn = a->grid2_vn;
+        e->grid2_u1 = a->grid2_u1;
+        e->grid2_u2 = a->grid2_u2;
+        e->grid2_v1 = a->grid2_v1;
+        e->grid2_v2 = a->grid2_v2;
+    }
+}
+
 static const float *map_points(const struct sgl_eval_map *m) { return m->points ? m->points : m->initial; }
 
 /* ---- glMap1, glMap2 ---- */

@@ -256,6 +256,15 @@ typedef struct sgl_context {
         bool hit;                      /* a primitive hit since the last hit record */
         float zmin, zmax;              /* window z range of the hits, in [0,1] */
     } select;
+    /* The evaluator part of each glPushAttrib frame (GL_EVAL_BIT, and the
+     * map/AUTO_NORMAL enables of GL_ENABLE_BIT; table 6.26), index =
+     * attrib_depth at the push; saved/restored by api/gl_eval.c. */
+    struct sgl_eval_attrib {
+        bool map1_enabled[SGL_EVAL_MAP_COUNT], map2_enabled[SGL_EVAL_MAP_COUNT];
+        bool auto_normal;
+        GLint grid1_un, grid2_un, grid2_vn;
+        float grid1_u1, grid1_u2, grid2_u1, grid2_u2, grid2_v1, grid2_v2;
+    } eval_attrib[SGL_MAX_ATTRIB_STACK];
     /* ==== END evaluators, feedback and selection ==== */
 
     /* ==== BEGIN raster position and pixel rectangles — owned by api/gl_raster_pos.c, api/gl_pixels.c ====
