@@ -9,6 +9,7 @@
 
 #include "api/draw_buffer.h"
 #include "api/enable.h"
+#include "api/eval.h"
 #include "state/context.h"
 
 /* The caps of the enable group (GL_ENABLE_BIT) that are not per texture
@@ -187,6 +188,7 @@ SGL_API(glPushAttrib)(GLbitfield mask)
     }
     /* Bits naming no group are ignored (spec 6.1.14 defines no error). */
     save(ctx, &ctx->attrib_stack[ctx->attrib_depth], mask);
+    sgl_eval_attrib_save(ctx, ctx->attrib_depth); /* GL_EVAL_BIT state (api/gl_eval.c) */
     ctx->attrib_depth++;
 }
 
@@ -199,6 +201,7 @@ SGL_API(glPopAttrib)(void)
     }
     ctx->attrib_depth--;
     restore(ctx, &ctx->attrib_stack[ctx->attrib_depth]);
+    sgl_eval_attrib_restore(ctx, ctx->attrib_depth, ctx->attrib_stack[ctx->attrib_depth].mask);
 }
 
 SGL_EXPORT void GLAPIENTRY glPushClientAttrib(GLbitfield mask)
