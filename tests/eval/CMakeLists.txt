@@ -13,7 +13,7 @@ gtest_discover_tests(eval_tests)
 add_executable(eval_probe eval_probe.c)
 set_property(TARGET eval_probe PROPERTY INCLUDE_DIRECTORIES "")
 set_target_properties(eval_probe PROPERTIES SKIP_BUILD_RPATH TRUE INSTALL_RPATH "" BUILD_WITH_INSTALL_RPATH FALSE)
-target_link_libraries(eval_probe PRIVATE -l:libOSMesa.so.8 m)
+target_link_libraries(eval_probe PRIVATE -l:libOSMesa.so.8 m ${CMAKE_DL_LIBS})
 target_link_options(eval_probe PRIVATE -Wl,--disable-new-dtags)
 
 add_executable(eval_mesa_test eval_mesa_test.cpp)

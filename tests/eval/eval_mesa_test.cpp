@@ -172,12 +172,12 @@ TEST(EvalVsMesa, RenderedSurfaces)
         // or given with glColor/glVertex (a rasterizer matter, measured
         // outside the evaluators), so only coverage and the step bound
         // hold there.
-        if (name == "render_patch_color" || name == "render_patch_lit") {
+        if (name == "render_patch_color" || name == "render_patch_lit" || name == "render_glu_nurbs") {
             EXPECT_EQ(color_diff, 0) << name;
         }
         images++;
     }
-    EXPECT_EQ(images, 4);
+    EXPECT_EQ(images, 5);
 }
 
 } // namespace

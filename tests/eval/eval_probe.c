@@ -10,6 +10,7 @@
  *   R <value>                     glRenderMode's return value
  *   E <hex>                       glGetError after the scene
  *   I <w> <h> <hex RGBA rows>     a rendered image
+ *   V ...                         other values (must be equal)
  *
  * Canonical primitives, so that choices the spec leaves open do not count
  * as differences: polygons as the triangles of the fan from their first
@@ -20,7 +21,9 @@
  * spec 5.3 says). With `sorted` the primitives of a scene are sorted too
  * (the order of a polygon's edges in GL_LINE mode). */
 #include <GL/gl.h>
+#include <GL/glu.h>
 #include <GL/osmesa.h>
+#include <dlfcn.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -530,6 +533,69 @@ static void scenes(void)
     image();
 }
 
+
+/* A real client of the evaluators: Debian's libGLU, opened by its full
+ * path (so build/lib's own libGLU cannot stand in) with RTLD_NOW, which
+ * fails if the GL library lacks any symbol it imports. Its NURBS renderer
+ * draws through glMap2f/glMapGrid2f/glEvalMesh2 inside
+ * glPushAttrib(GL_EVAL_BIT). */
+static void glu_nurbs(void)
+{
+    void *glu = dlopen("/usr/lib/x86_64-linux-gnu/libGLU.so.1", RTLD_NOW | RTLD_GLOBAL);
+    printf("S glu_dlopen\nV %s\n", glu ? "ok" : "failed");
+    if (!glu) {
+        fprintf(stderr, "dlopen: %s\n", dlerror());
+        return;
+    }
+    GLUnurbs *(*new_nurbs)(void) = (GLUnurbs * (*)(void)) dlsym(glu, "gluNewNurbsRenderer");
+    void (*del_nurbs)(GLUnurbs *) = (void (*)(GLUnurbs *))dlsym(glu, "gluDeleteNurbsRenderer");
+    void (*prop)(GLUnurbs *, GLenum, GLfloat) = (void (*)(GLUnurbs *, GLenum, GLfloat))dlsym(glu, "gluNurbsProperty");
+    void (*bsurf)(GLUnurbs *) = (void (*)(GLUnurbs *))dlsym(glu, "gluBeginSurface");
+    void (*esurf)(GLUnurbs *) = (void (*)(GLUnurbs *))dlsym(glu, "gluEndSurface");
+    void (*surf)(GLUnurbs *, GLint, GLfloat *, GLint, GLfloat *, GLint, GLint, GLfloat *, GLint, GLint, GLenum) =
+        (void (*)(GLUnurbs *, GLint, GLfloat *, GLint, GLfloat *, GLint, GLint, GLfloat *, GLint, GLint, GLenum))dlsym(glu, "gluNurbsSurface");
+    void (*bcurve)(GLUnurbs *) = (void (*)(GLUnurbs *))dlsym(glu, "gluBeginCurve");
+    void (*ecurve)(GLUnurbs *) = (void (*)(GLUnurbs *))dlsym(glu, "gluEndCurve");
+    void (*ncurve)(GLUnurbs *, GLint, GLfloat *, GLint, GLfloat *, GLint, GLenum) =
+        (void (*)(GLUnurbs *, GLint, GLfloat *, GLint, GLfloat *, GLint, GLenum))dlsym(glu, "gluNurbsCurve");
+    if (!new_nurbs || !del_nurbs || !prop || !bsurf || !esurf || !surf || !bcurve || !ecurve || !ncurve) return;
+    static GLfloat ctl[5][4][3];
+    for (int i = 0; i < 5; i++)
+        for (int j = 0; j < 4; j++) {
+            ctl[i][j][0] = -0.85f + 0.42f * i;
+            ctl[i][j][1] = -0.8f + 0.53f * j;
+            ctl[i][j][2] = ((i >= 1 && i <= 3) && (j == 1 || j == 2)) ? 0.6f - 0.2f * (i == 2) : -0.2f;
+        }
+    GLfloat uk[9] = {0, 0, 0, 0, 0.5f, 1, 1, 1, 1}, vk[8] = {0, 0, 0, 0, 1, 1, 1, 1};
+    GLfloat cp[4][3] = {{-0.9f, 0.8f, 0}, {-0.3f, -0.9f, 0}, {0.3f, 0.9f, 0}, {0.9f, -0.8f, 0}};
+    for (int pass = 0; pass < 2; pass++) {
+        reset_state();
+        perspective();
+        lights();
+        glEnable(GL_AUTO_NORMAL);
+        glEnable(GL_DEPTH_TEST);
+        if (pass == 0) begin_fb("glu_nurbs_feedback", GL_3D_COLOR);
+        GLUnurbs *n = new_nurbs();
+        prop(n, GLU_SAMPLING_TOLERANCE, 20.0f);
+        bsurf(n);
+        surf(n, 9, uk, 8, vk, 4 * 3, 3, &ctl[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+        esurf(n);
+        glDisable(GL_LIGHTING);
+        bcurve(n);
+        ncurve(n, 8, vk, 3, &cp[0][0], 4, GL_MAP1_VERTEX_3);
+        ecurve(n);
+        del_nurbs(n);
+        if (pass == 0) {
+            end_fb(0);
+            /* GLU enabled the maps inside glPushAttrib(GL_EVAL_BIT) */
+            printf("S glu_nurbs_state\nV %d %d\n", glIsEnabled(GL_MAP2_VERTEX_3), glIsEnabled(GL_MAP1_VERTEX_3));
+        } else {
+            printf("S render_glu_nurbs\n");
+            image();
+        }
+    }
+}
+
 /* The library really mapped for OSMesa: the system's, or softgl's. */
 static void which_osmesa(void)
 {
@@ -555,6 +621,7 @@ int main(void)
     OSMesaPixelStore(OSMESA_Y_UP, 1);
     which_osmesa();
     scenes();
+    glu_nurbs();
     OSMesaDestroyContext(c);
     return 0;
 }
