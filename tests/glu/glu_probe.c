@@ -201,37 +201,113 @@ static void scenario_tess(int argc, char **argv)
     GLU(gluDeleteTess)(t);
 }
 
-/* mipmap W H FORMAT TYPE — build 2D mipmaps of a fixed pattern, print levels */
-static void scenario_mipmap(int argc, char **argv)
+/* Deterministic source pixels: LCG bytes; GL_FLOAT gets values in [0, 1]. */
+static unsigned char *make_pixels(size_t bytes, GLenum type)
 {
-    if (argc < 5)
-        exit(2);
-    int w = atoi(argv[0]), h = atoi(argv[1]);
-    GLenum format = (GLenum)atoi(argv[2]), type = (GLenum)atoi(argv[3]);
-    int dims = atoi(argv[4]);
-    size_t bpp = rec_pixel_size(format, type);
-    unsigned char *img = malloc((size_t)w * h * bpp + 16);
+    unsigned char *img = malloc(bytes + 16);
     unsigned st = 12345;
-    for (size_t i = 0; i < (size_t)w * h * bpp; i++) {
+    for (size_t i = 0; i < bytes; i++) {
         st = st * 1103515245u + 12345u;
         img[i] = (unsigned char)(st >> 16);
     }
     if (type == GL_FLOAT)
-        for (size_t i = 0; i < (size_t)w * h * bpp / 4; i++)
+        for (size_t i = 0; i < bytes / 4; i++)
             ((float *)img)[i] = (float)(i % 97) / 96.0f;
-    rec_reset();
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    GLint r = dims == 1 ? GLU(gluBuild1DMipmaps)(GL_TEXTURE_1D, 4, w, format, type, img)
-                        : GLU(gluBuild2DMipmaps)(GL_TEXTURE_2D, 4, w, h, format, type, img);
-    printf("result %d\n", r);
+    return img;
+}
+
+static void dump_uploads(void)
+{
     for (size_t i = 0; i < rec_ntex; i++) {
         rec_teximage *t = &rec_tex[i];
-        printf("level %d %dx%d fmt %u type %u:", t->level, t->w, t->h, t->format, t->type);
+        printf("level %d %dx%dx%d fmt %u type %u ifmt %d target %u:", t->level, t->w, t->h, t->d,
+               t->format, t->type, t->internalformat, t->target);
         for (size_t k = 0; k < t->size; k++)
             printf(" %u", t->pixels[k]);
         printf("\n");
     }
+}
+
+/*
+ * mipmap DIMS W H D FORMAT TYPE [ALIGN ROWLEN SKIPROWS SKIPPIXELS SWAP [LEVEL BASE MAX]]
+ * Builds DIMS-dimensional mipmaps (gluBuildNDMipmapLevels when LEVEL BASE MAX
+ * are given) of a fixed pattern with the given unpack modes; prints the
+ * result, every uploaded level (tightly packed bytes) and the unpack state
+ * left behind.
+ */
+static void scenario_mipmap(int argc, char **argv)
+{
+    if (argc < 6)
+        exit(2);
+    int dims = atoi(argv[0]), w = atoi(argv[1]), h = atoi(argv[2]), d = atoi(argv[3]);
+    GLenum format = (GLenum)atoi(argv[4]), type = (GLenum)atoi(argv[5]);
+    int align = argc > 6 ? atoi(argv[6]) : 1, rowlen = argc > 7 ? atoi(argv[7]) : 0;
+    int skiprows = argc > 8 ? atoi(argv[8]) : 0, skippix = argc > 9 ? atoi(argv[9]) : 0;
+    int swap = argc > 10 ? atoi(argv[10]) : 0;
+    int levels = argc > 13;
+    GLint level = levels ? atoi(argv[11]) : 0, base = levels ? atoi(argv[12]) : 0;
+    GLint max = levels ? atoi(argv[13]) : 0;
+    size_t bpp = rec_pixel_size(format, type);
+    if (!bpp)
+        bpp = 4;
+    size_t rl = (size_t)(rowlen > w ? rowlen : w);
+    size_t bytes = (rl * bpp + 8) * (size_t)(h + skiprows) * (size_t)d + (size_t)skippix * bpp + 64;
+    unsigned char *img = make_pixels(bytes, type);
+    rec_reset();
+    glPixelStorei(GL_UNPACK_ALIGNMENT, align);
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, rowlen);
+    glPixelStorei(GL_UNPACK_SKIP_ROWS, skiprows);
+    glPixelStorei(GL_UNPACK_SKIP_PIXELS, skippix);
+    glPixelStorei(GL_UNPACK_SWAP_BYTES, swap);
+    GLint r;
+    GLenum target = dims == 1 ? GL_TEXTURE_1D : dims == 2 ? GL_TEXTURE_2D : GL_TEXTURE_3D;
+    if (!levels)
+        r = dims == 1 ? GLU(gluBuild1DMipmaps)(target, GL_RGBA, w, format, type, img)
+          : dims == 2 ? GLU(gluBuild2DMipmaps)(target, GL_RGBA, w, h, format, type, img)
+          : GLU(gluBuild3DMipmaps)(target, GL_RGBA, w, h, d, format, type, img);
+    else
+        r = dims == 1 ? GLU(gluBuild1DMipmapLevels)(target, GL_RGBA, w, format, type, level, base, max, img)
+          : dims == 2 ? GLU(gluBuild2DMipmapLevels)(target, GL_RGBA, w, h, format, type, level, base, max, img)
+          : GLU(gluBuild3DMipmapLevels)(target, GL_RGBA, w, h, d, format, type, level, base, max, img);
+    printf("result %d\n", r);
+    dump_uploads();
+    GLint st[5];
+    glGetIntegerv(GL_UNPACK_ALIGNMENT, &st[0]);
+    glGetIntegerv(GL_UNPACK_ROW_LENGTH, &st[1]);
+    glGetIntegerv(GL_UNPACK_SKIP_ROWS, &st[2]);
+    glGetIntegerv(GL_UNPACK_SKIP_PIXELS, &st[3]);
+    glGetIntegerv(GL_UNPACK_SWAP_BYTES, &st[4]);
+    printf("unpack %d %d %d %d %d\n", st[0], st[1], st[2], st[3], st[4]);
     free(img);
+}
+
+/* scale FORMAT WIN HIN TYPEIN WOUT HOUT TYPEOUT — gluScaleImage with
+ * alignment 1; prints the result and the output bytes. */
+static void scenario_scale(int argc, char **argv)
+{
+    if (argc < 7)
+        exit(2);
+    GLenum format = (GLenum)atoi(argv[0]);
+    int wi = atoi(argv[1]), hi = atoi(argv[2]);
+    GLenum ti = (GLenum)atoi(argv[3]);
+    int wo = atoi(argv[4]), ho = atoi(argv[5]);
+    GLenum to = (GLenum)atoi(argv[6]);
+    size_t bi = rec_pixel_size(format, ti), bo = rec_pixel_size(format, to);
+    if (!bi) bi = 4;
+    if (!bo) bo = 4;
+    unsigned char *in = make_pixels((size_t)(wi > 0 ? wi : 1) * (hi > 0 ? hi : 1) * bi, ti);
+    size_t osize = (size_t)(wo > 0 ? wo : 1) * (ho > 0 ? ho : 1) * bo;
+    unsigned char *out = calloc(osize + 16, 1);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    GLint r = GLU(gluScaleImage)(format, wi, hi, ti, in, wo, ho, to, out);
+    printf("result %d\n", r);
+    printf("out");
+    for (size_t k = 0; k < osize; k++)
+        printf(" %u", out[k]);
+    printf("\n");
+    free(in);
+    free(out);
 }
 
 int main(int argc, char **argv)
@@ -256,6 +332,7 @@ int main(int argc, char **argv)
     else if (!strcmp(sc, "quadric")) scenario_quadric(argc - 3, argv + 3);
     else if (!strcmp(sc, "tess")) scenario_tess(argc - 3, argv + 3);
     else if (!strcmp(sc, "mipmap")) scenario_mipmap(argc - 3, argv + 3);
+    else if (!strcmp(sc, "scale")) scenario_scale(argc - 3, argv + 3);
     else {
         fprintf(stderr, "glu_probe: unknown scenario %s\n", sc);
         return 2;
