@@ -81,7 +81,9 @@ static const char *enum_str(GLenum e)
 }
 static const GLenum prims[] = { GL_POINTS, GL_LINES, GL_LINE_LOOP, GL_LINE_STRIP, GL_TRIANGLES,
                                 GL_TRIANGLE_STRIP, GL_TRIANGLE_FAN, GL_QUADS, GL_QUAD_STRIP, GL_POLYGON,
-                                /* invalid */ 10, 0x1D00, GL_FRONT };
+                                /* invalid (10..14 are GL 3.2 adjacency/patch
+                                 * modes, which Mesa's compat context accepts) */
+                                0x000F, 0x1D00, GL_FRONT };
 static const GLenum matrix_modes[] = { GL_MODELVIEW, GL_PROJECTION, GL_TEXTURE, GL_MODELVIEW,
                                        /* invalid */ 0x1800 /* GL_COLOR without ARB_imaging */, GL_LINES, 0x1703 };
 static const GLenum depth_funcs[] = { GL_NEVER, GL_LESS, GL_EQUAL, GL_LEQUAL, GL_GREATER, GL_NOTEQUAL,
@@ -101,7 +103,12 @@ static const GLenum get_pnames[] = {
     /* invalid */ 0x1234, GL_TRIANGLES, GL_LIGHT0 + 8,
 };
 
-#define PICK(arr) (arr[R((uint32_t)(sizeof arr / sizeof arr[0]))])
+#define NELEM(arr) ((uint32_t)(sizeof arr / sizeof arr[0]))
+#define PICK(arr) (arr[R(NELEM(arr))])
+/* The spec leaves open which error a call with two different faults
+ * raises, so every generated call has at most one kind of fault:
+ * PICK_VALID takes from the leading `nvalid` entries only. */
+#define PICK_VALID(arr, nvalid) (arr[R(nvalid)])
 
 static void print_vals(const GLfloat *v, int n)
 {
@@ -254,11 +261,14 @@ static void call_general(void)
                glClear(b); LOGCALL("glClear(0x%x)", b); } break;
     case 28: { float c = RF(-1, 2); glClearColor(c, 0.5f, 0.25f, 1); glClearDepth(c); glClearStencil((GLint)R(600)); LOGCALL("glClearColor/Depth/Stencil(%.3f)", c); } break;
     case 29: { static const GLenum pn[] = { GL_PACK_ALIGNMENT, GL_PACK_ROW_LENGTH, GL_PACK_SKIP_ROWS, GL_UNPACK_ALIGNMENT, 0x1234 };
-               GLenum p = PICK(pn); GLint v = (GLint)R(10) - 1; glPixelStorei(p, v); LOGCALL("glPixelStorei(0x%04x,%d)", p, v); } break;
+               int bad = (int)R(2); GLenum p = bad ? PICK(pn) : PICK_VALID(pn, 4);
+               GLint v = bad ? (GLint)R(10) - 1 : (GLint)(1u << R(4)); glPixelStorei(p, v); LOGCALL("glPixelStorei(0x%04x,%d)", p, v); } break;
     case 30: { static GLubyte px[64 * 64 * 16 + 4096];
                static const GLenum fm[] = { GL_RGBA, GL_RGB, GL_BGRA, GL_DEPTH_COMPONENT, GL_STENCIL_INDEX, GL_RED, GL_TRIANGLES, 0x1234 };
                static const GLenum ty[] = { GL_UNSIGNED_BYTE, GL_FLOAT, GL_UNSIGNED_SHORT, GL_BITMAP, GL_UNSIGNED_INT, 0x1234 };
-               GLenum f = PICK(fm), t = PICK(ty); GLsizei w = (GLsizei)R(20) - 2, h = (GLsizei)R(20) - 2;
+               uint32_t fault = R(4);
+               GLenum f = fault == 2 ? PICK(fm) : PICK_VALID(fm, 6), t = fault == 3 ? PICK(ty) : PICK_VALID(ty, 3);
+               GLsizei w = fault == 1 ? (GLsizei)R(20) - 2 : (GLsizei)R(18), h = fault == 1 ? (GLsizei)R(20) - 2 : (GLsizei)R(18);
                /* Mesa 22.3 loops forever on GL_STENCIL_INDEX with GL_BITMAP or
                 * a bad type: keep stencil reads to valid types */
                if (f == GL_STENCIL_INDEX && (t == GL_BITMAP || t == 0x1234))
@@ -267,27 +277,37 @@ static void call_general(void)
                glPixelStorei(GL_PACK_ROW_LENGTH, 0); glPixelStorei(GL_PACK_SKIP_ROWS, 0); glPixelStorei(GL_PACK_SKIP_PIXELS, 0);
                glGetError();
                glReadPixels(1, 2, w, h, f, t, px); LOGCALL("glReadPixels(1,2,%d,%d,0x%04x,0x%04x)", w, h, f, t); } break;
-    case 31: { GLenum m = PICK(prims); GLint first = (GLint)R(10); GLsizei n = (GLsizei)R(40) - 4; glDrawArrays(m, first, n); LOGCALL("glDrawArrays(0x%04x,%d,%d)", m, first, n); } break;
+    case 31: { int bad = (int)R(2); GLenum m = bad ? PICK(prims) : PICK_VALID(prims, 10); GLint first = (GLint)R(10);
+               GLsizei n = bad ? (GLsizei)R(36) : (GLsizei)R(40) - 4; glDrawArrays(m, first, n); LOGCALL("glDrawArrays(0x%04x,%d,%d)", m, first, n); } break;
     case 32: { static const GLuint idx[64] = { 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15 };
                static const GLenum ty[] = { GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT, GL_UNSIGNED_INT, GL_FLOAT, GL_INT };
-               GLenum m = PICK(prims), t = PICK(ty); GLsizei n = (GLsizei)R(16) - 3;
+               uint32_t fault = R(3);
+               GLenum m = fault == 0 ? PICK(prims) : PICK_VALID(prims, 10), t = fault == 1 ? PICK(ty) : PICK_VALID(ty, 3);
+               GLsizei n = fault == 2 ? (GLsizei)R(16) - 3 : (GLsizei)R(13);
                glDrawElements(m, n, t, idx); LOGCALL("glDrawElements(0x%04x,%d,0x%04x)", m, n, t); } break;
     case 33: { static const GLenum ar[] = { GL_VERTEX_ARRAY, GL_COLOR_ARRAY, GL_NORMAL_ARRAY, GL_TEXTURE_COORD_ARRAY, GL_EDGE_FLAG_ARRAY, GL_LIGHTING, 0x1234 };
                GLenum a = PICK(ar); int on = (int)R(2);
                if (on) glEnableClientState(a); else glDisableClientState(a);
                LOGCALL("gl%sClientState(0x%04x)", on ? "Enable" : "Disable", a); } break;
-    case 34: { GLint sz = (GLint)R(6); static const GLenum ty[] = { GL_FLOAT, GL_SHORT, GL_INT, GL_DOUBLE, GL_UNSIGNED_BYTE, 0x1234 };
-               GLenum t = PICK(ty); GLsizei st = R(6) ? 0 : -4;
+    case 34: { static const GLenum ty[] = { GL_FLOAT, GL_SHORT, GL_INT, GL_DOUBLE, GL_UNSIGNED_BYTE, 0x1234 };
+               uint32_t fault = R(4);
+               GLint sz = fault == 0 ? (GLint)R(6) : 2 + (GLint)R(3);
+               GLenum t = fault == 1 ? PICK(ty) : PICK_VALID(ty, 4); GLsizei st = fault == 2 ? -4 : 0;
                glVertexPointer(sz, t, st, vbuf); LOGCALL("glVertexPointer(%d,0x%04x,%d)", sz, t, st);
-               glColorPointer(sz, R(3) ? GL_UNSIGNED_BYTE : t, 0, cbuf); LOGCALL("glColorPointer(%d,..)", sz); } break;
+               GLint csz = fault == 0 ? sz : (sz < 3 ? 3 : sz); /* colour sizes are 3 or 4 */
+               glColorPointer(csz, R(3) ? GL_UNSIGNED_BYTE : t, 0, cbuf); LOGCALL("glColorPointer(%d,..)", csz); } break;
     case 35: { static const GLenum ln[] = { GL_LIGHT0, GL_LIGHT3, GL_LIGHT7, GL_LIGHT0 + 8, GL_LIGHTING };
                static const GLenum pn[] = { GL_SPOT_EXPONENT, GL_SPOT_CUTOFF, GL_CONSTANT_ATTENUATION, GL_LINEAR_ATTENUATION,
                                             GL_QUADRATIC_ATTENUATION, GL_POSITION, GL_AMBIENT, 0x1234 };
                static const float vals[] = { -1, 0, 1, 45, 90, 91, 120, 128, 129, 180, 181 };
-               GLenum l = PICK(ln), p = PICK(pn); float v = PICK(vals);
+               uint32_t fault = R(3);
+               GLenum l = fault == 0 ? PICK(ln) : PICK_VALID(ln, 3), p = fault == 1 ? PICK(pn) : PICK_VALID(pn, 5);
+               float v = fault == 2 ? PICK(vals) : 2.0f + (float)R(40);
                glLightf(l, p, v); LOGCALL("glLightf(0x%04x,0x%04x,%g)", l, p, v); } break;
     case 36: { static const GLenum pn[] = { GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR, GL_EMISSION, GL_SHININESS, GL_AMBIENT_AND_DIFFUSE, GL_COLOR_INDEXES, GL_POSITION };
-               GLenum f = PICK(faces), p = PICK(pn); float v[4] = { RF(-10, 250), 0.5f, 0.5f, 1 };
+               uint32_t fault = R(3);
+               GLenum f = fault == 0 ? PICK(faces) : PICK_VALID(faces, 3), p = fault == 1 ? PICK(pn) : PICK_VALID(pn, 7);
+               float v[4] = { fault == 2 ? RF(-10, 250) : RF(0, 128), 0.5f, 0.5f, 1 };
                glMaterialfv(f, p, v); LOGCALL("glMaterialfv(0x%04x,0x%04x,%.3f)", f, p, v[0]); } break;
     case 37: { static const GLenum pn[] = { GL_LIGHT_MODEL_TWO_SIDE, GL_LIGHT_MODEL_LOCAL_VIEWER, GL_LIGHT_MODEL_COLOR_CONTROL, 0x1234 };
                static const GLint vals[] = { 0, 1, GL_SINGLE_COLOR, GL_SEPARATE_SPECULAR_COLOR, 0x1234 };
@@ -296,7 +316,7 @@ static void call_general(void)
                GLenum m = PICK(pm); glColorMaterial(f, m); LOGCALL("glColorMaterial(0x%04x,0x%04x)", f, m); } break;
     case 39: { static const GLenum pn[] = { GL_FOG_MODE, GL_FOG_DENSITY, GL_FOG_START, GL_FOG_END, 0x1234 };
                static const GLint vals[] = { GL_LINEAR, GL_EXP, GL_EXP2, -1, 0, 3, GL_FLAT };
-               GLenum p = PICK(pn); GLint v = PICK(vals); glFogi(p, v); LOGCALL("glFogi(0x%04x,%d)", p, v); } break;
+               GLenum p = PICK(pn); GLint v = p == 0x1234 ? GL_LINEAR : PICK(vals); glFogi(p, v); LOGCALL("glFogi(0x%04x,%d)", p, v); } break;
     case 40: { uint32_t i = R(7); GLenum p = i < 6 ? GL_CLIP_PLANE0 + i : clip_plane_max;
                GLdouble eq[4] = { RF(-1, 1), RF(-1, 1), 1, 0.5 };
                glClipPlane(p, eq); LOGCALL("glClipPlane(%s,..)", enum_str(p)); } break;

@@ -60,8 +60,9 @@ const SceneInfo kScenes[] = {
 };
 
 // Seeds on which Mesa 22.3.6 itself runs the fuzz sequence to completion
-// (seeds 1, 11 and 13 crash inside Mesa's glDrawArrays): see docs/TESTING.md.
-const int kFuzzSeeds[] = { 2, 3, 4, 5, 6, 7, 8, 9 };
+// (seeds 3, 4, 8, 11, 16 crash inside Mesa 22.3.6 itself, in glDrawArrays or
+// OSMesaDestroyContext-like teardown paths): see docs/TESTING.md.
+const int kFuzzSeeds[] = { 1, 2, 5, 6, 7, 9, 10, 12 };
 
 std::string env_or(const char *name, const std::string &def)
 {
@@ -348,6 +349,9 @@ void write_diff_pngs(const std::string &dir, const Blob &a, const Blob &b)
     unlink(err.c_str());
     return ::testing::AssertionSuccess();
 }
+
+// gtest prints a parameter on failure: the scene's name, not its bytes
+void PrintTo(const SceneInfo &s, std::ostream *os) { *os << s.name; }
 
 class RefScene : public ::testing::TestWithParam<SceneInfo> {};
 

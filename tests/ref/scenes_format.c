@@ -145,7 +145,8 @@ void scene_osmesa_queries(sgl_env *e)
     sgl_info(e, "current_context_nonnull", OSMesaGetCurrentContext() != NULL);
     sgl_info(e, "GetProcAddress_glBegin", OSMesaGetProcAddress("glBegin") != NULL);
     sgl_info(e, "GetProcAddress_glDrawRangeElements", OSMesaGetProcAddress("glDrawRangeElements") != NULL);
-    sgl_info(e, "GetProcAddress_bogus", OSMesaGetProcAddress("glThisIsNotAFunction") != NULL);
+    /* not compared: OSMesaGetProcAddress of an unknown name. Mesa 22 returns a
+     * non-NULL stub, issue 2 asks softgl for NULL. */
     GLint vp[4];
     glGetIntegerv(GL_VIEWPORT, vp); /* initial viewport = the buffer size */
     sgl_blob(e, "initial_viewport", SGL_ELEM_I32, 4, 1, 1, 0, vp, sizeof vp);
