@@ -13,6 +13,7 @@ double rec_matrix[16];
 rec_teximage *rec_tex;
 size_t rec_ntex;
 GLint rec_max_texture_size = 1024;
+GLint rec_proxy_limit;
 int rec_begin_depth_error;
 static int in_begin;
 static GLint unpack_row_length, unpack_skip_rows, unpack_skip_pixels, unpack_alignment = 4;
@@ -43,6 +44,8 @@ void rec_reset(void)
     unpack_alignment = 4;
     unpack_swap = unpack_lsb = unpack_image_height = unpack_skip_images = 0;
     memset(pack_state, 0, sizeof pack_state);
+    rec_proxy_limit = 0;
+    rec_max_texture_size = 1024;
 }
 
 static void push(int kind, GLenum prim, float a, float b, float c, float d)
@@ -218,10 +221,27 @@ size_t rec_pixel_size(GLenum format, GLenum type)
     case GL_UNSIGNED_BYTE: case GL_BYTE: return comps;
     case GL_UNSIGNED_SHORT: case GL_SHORT: return comps * 2;
     case GL_UNSIGNED_INT: case GL_INT: case GL_FLOAT: return comps * 4;
+    case GL_UNSIGNED_BYTE_3_3_2: case GL_UNSIGNED_BYTE_2_3_3_REV: return 1;
     case GL_UNSIGNED_SHORT_5_6_5: case GL_UNSIGNED_SHORT_4_4_4_4:
-    case GL_UNSIGNED_SHORT_5_5_5_1: return 2;
-    case GL_UNSIGNED_INT_8_8_8_8: case GL_UNSIGNED_INT_8_8_8_8_REV: return 4;
+    case GL_UNSIGNED_SHORT_5_5_5_1: case GL_UNSIGNED_SHORT_5_6_5_REV:
+    case GL_UNSIGNED_SHORT_4_4_4_4_REV: case GL_UNSIGNED_SHORT_1_5_5_5_REV: return 2;
+    case GL_UNSIGNED_INT_8_8_8_8: case GL_UNSIGNED_INT_8_8_8_8_REV:
+    case GL_UNSIGNED_INT_10_10_10_2: case GL_UNSIGNED_INT_2_10_10_10_REV: return 4;
     default: return 0;
+    }
+}
+
+size_t rec_element_size(GLenum type)
+{
+    switch (type) {
+    case GL_UNSIGNED_SHORT: case GL_SHORT: case GL_UNSIGNED_SHORT_5_6_5:
+    case GL_UNSIGNED_SHORT_4_4_4_4: case GL_UNSIGNED_SHORT_5_5_5_1:
+    case GL_UNSIGNED_SHORT_5_6_5_REV: case GL_UNSIGNED_SHORT_4_4_4_4_REV:
+    case GL_UNSIGNED_SHORT_1_5_5_5_REV: return 2;
+    case GL_UNSIGNED_INT: case GL_INT: case GL_FLOAT:
+    case GL_UNSIGNED_INT_8_8_8_8: case GL_UNSIGNED_INT_8_8_8_8_REV:
+    case GL_UNSIGNED_INT_10_10_10_2: case GL_UNSIGNED_INT_2_10_10_10_REV: return 4;
+    default: return 1;
     }
 }
 
@@ -231,7 +251,8 @@ static void store_image(GLenum target, GLint level, GLint ifmt, GLsizei w, GLsiz
 {
     if (target == GL_PROXY_TEXTURE_1D || target == GL_PROXY_TEXTURE_2D ||
         target == 0x8070 /* GL_PROXY_TEXTURE_3D */) {
-        int ok = w <= rec_max_texture_size && h <= rec_max_texture_size;
+        GLint lim = rec_proxy_limit > 0 ? rec_proxy_limit : rec_max_texture_size;
+        int ok = w <= lim && h <= lim && d <= lim;
         proxy_w = ok ? w : 0;
         proxy_h = ok ? h : 0;
         proxy_d = ok ? d : 0;
@@ -266,6 +287,16 @@ static void store_image(GLenum target, GLint level, GLint ifmt, GLsizei w, GLsiz
                    src + ((size_t)z + unpack_skip_images) * ih * stride +
                    ((size_t)y + unpack_skip_rows) * stride + (size_t)unpack_skip_pixels * bpp,
                    row);
+    /* GL_UNPACK_SWAP_BYTES swaps each element (GL 2.1 §3.6.4): the whole
+     * word for packed types, each component otherwise. */
+    size_t es = rec_element_size(type);
+    if (unpack_swap && es > 1)
+        for (size_t i = 0; i + es <= t->size; i += es)
+            for (size_t k = 0; k < es / 2; k++) {
+                unsigned char c = t->pixels[i + k];
+                t->pixels[i + k] = t->pixels[i + es - 1 - k];
+                t->pixels[i + es - 1 - k] = c;
+            }
 }
 
 EXPORT void glTexImage1D(GLenum target, GLint level, GLint ifmt, GLsizei w, GLint border,

@@ -38,12 +38,15 @@ extern size_t rec_nevents;
 extern double rec_matrix[16];        /* column-major, all matrix calls compose here */
 extern rec_teximage *rec_tex;
 extern size_t rec_ntex;
-extern GLint rec_max_texture_size;   /* answered for GL_MAX_TEXTURE_SIZE */
+extern GLint rec_max_texture_size;   /* answered for GL_MAX_TEXTURE_SIZE (reset: 1024) */
+extern GLint rec_proxy_limit;        /* proxies fail above this size (0: the max size) */
 extern int rec_begin_depth_error;    /* glBegin inside glBegin / glEnd without glBegin */
 
 void rec_reset(void);
 /* Bytes per pixel of a (format, type) pair, 0 when unknown. */
 size_t rec_pixel_size(GLenum format, GLenum type);
+/* Bytes per element (the unit GL_UNPACK_SWAP_BYTES swaps). */
+size_t rec_element_size(GLenum type);
 void rec_dump_events(FILE *f);
 void rec_dump_matrix(FILE *f);
 
