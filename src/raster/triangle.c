@@ -27,6 +27,7 @@
  * GL window coordinates was measured against it (tests/ref) and is the one
  * above. */
 #include "raster/interp.h"
+#include "raster/workers.h"
 
 #include <math.h>
 
@@ -79,6 +80,35 @@ static void edge_row_span(const edge *e, int64_t py, int64_t *lo, int64_t *hi)
     } else if (c < 0) {
         *lo = 1;
         *hi = 0;
+    }
+}
+
+/* Triangles of at least this many pixels are rasterized by all threads. */
+#define SGL_PARALLEL_MIN_PIXELS 2048
+
+typedef struct span_job {
+    sgl_context *ctx;
+    const sgl_interp *ip;
+    const edge *e;
+    int64_t row0, row1, col0, col1;
+} span_job;
+
+/* Rows of the fast path; participant `band` of `bands` takes the rows of
+ * every bands-th group of 8 (interleaved, so the work is balanced). */
+static void span_rows(void *arg, int band, int bands)
+{
+    const span_job *j = arg;
+    sgl_span span;
+    for (int64_t py = j->row0; py <= j->row1; py++) {
+        if (((py >> 3) % bands) != band) continue;
+        int64_t lo = j->col0, hi = j->col1;
+        for (int i = 0; i < 3 && lo <= hi; i++) edge_row_span(&j->e[i], py, &lo, &hi);
+        for (int64_t px = lo; px <= hi;) {
+            int n = (int)SGL_MIN((int64_t)SGL_FRAG_MAX, hi - px + 1);
+            sgl_interp_span_rgba(j->ip, (int)px, (int)py, n, &span);
+            sgl_fragment_write_span(j->ctx, &span);
+            px += n;
+        }
     }
 }
 
@@ -159,18 +189,14 @@ void sgl_raster_triangle(sgl_context *ctx, const sgl_raster_prim *p)
                 y20, inv_area, x0, y0, &ip.z0, &ip.dzdx, &ip.dzdy);
 
     if (ip.count == 4 && sgl_fragment_span_ok(ctx)) {
-        /* Fast path: primary colour only, written a span at a time. */
-        sgl_span *span = &ctx->frag_span;
-        for (int64_t py = row0; py <= row1; py++) {
-            int64_t lo = col0, hi = col1;
-            for (int i = 0; i < 3 && lo <= hi; i++) edge_row_span(&e[i], py, &lo, &hi);
-            for (int64_t px = lo; px <= hi;) {
-                int n = (int)SGL_MIN((int64_t)SGL_FRAG_MAX, hi - px + 1);
-                sgl_interp_span_rgba(&ip, (int)px, (int)py, n, span);
-                sgl_fragment_write_span(ctx, span);
-                px += n;
-            }
-        }
+        /* Fast path: primary colour only, written a span at a time; large
+         * triangles are shared among the rasterizer threads by rows. */
+        span_job job = {ctx, &ip, e, row0, row1, col0, col1};
+        int64_t pixels = (area2 < 0 ? -area2 : area2) / (2 * SGL_SUBPIXEL_ONE * SGL_SUBPIXEL_ONE);
+        if (pixels >= SGL_PARALLEL_MIN_PIXELS && row1 - row0 >= 16)
+            sgl_workers_run(span_rows, &job);
+        else
+            span_rows(&job, 0, 1);
         return;
     }
 

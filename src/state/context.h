@@ -176,7 +176,6 @@ typedef struct sgl_context {
     sgl_hints hints;
     sgl_assembly assembly;
     sgl_frag_batch frag_batch;  /* scratch: fragments on their way from raster/ to fragment/ */
-    sgl_span frag_span;         /* scratch: the same for the fast span path */
     int active_texture;        /* 0-based, glActiveTexture */
     bool texture_enabled[SGL_MAX_TEXTURE_UNITS][3];   /* 1D, 2D, 3D enables (glEnable) */
     /* ==== BEGIN texture state — owned by texture/ (texture/texture_state.h) ====
