@@ -85,6 +85,82 @@ static void emit(const char *name)
     printf("%s %016llx %d\n", name, (unsigned long long)h, lit);
 }
 
+/*
+ * glu_render LIBGLU mipmap — a quad receding in perspective, textured with
+ * gluBuild2DMipmaps levels (GL_LINEAR_MIPMAP_LINEAR, so every level shows),
+ * for several square power-of-two images, formats and types; one hash line
+ * per case, and one per level read back with glGetTexImage.
+ */
+static int render_mipmap(void)
+{
+    static const struct { int size; GLenum format, type; const char *n; } cases[] = {
+        { 64, GL_RGB, GL_UNSIGNED_BYTE, "rgb_ubyte64" },
+        { 32, GL_RGBA, GL_UNSIGNED_BYTE, "rgba_ubyte32" },
+        { 16, GL_LUMINANCE, GL_UNSIGNED_SHORT, "lum_ushort16" },
+        { 32, GL_RGBA, GL_FLOAT, "rgba_float32" },
+        { 32, GL_RGB, GL_UNSIGNED_SHORT_5_6_5, "rgb_565_32" },
+    };
+    static unsigned char src[64 * 64 * 16], lvl[64 * 64 * 16];
+    for (size_t c = 0; c < sizeof cases / sizeof *cases; c++) {
+        int n = cases[c].format == GL_RGBA ? 4 : cases[c].format == GL_RGB ? 3 : 1;
+        int bpc = cases[c].type == GL_UNSIGNED_SHORT ? 2 : cases[c].type == GL_FLOAT ? 4 : 1;
+        if (cases[c].type == GL_UNSIGNED_SHORT_5_6_5) { n = 1; bpc = 2; }
+        size_t bytes = (size_t)cases[c].size * cases[c].size * n * bpc;
+        unsigned st = 99 + (unsigned)c;
+        for (size_t i = 0; i < bytes; i++) {
+            st = st * 1103515245u + 12345u;
+            /* checker of 4x4 blocks plus noise, so that every level differs */
+            size_t px = i / ((size_t)n * bpc), x = px % cases[c].size, y = px / cases[c].size;
+            src[i] = (unsigned char)((((x / 4) ^ (y / 4)) & 1 ? 200 : 40) + (int)((st >> 16) % 50));
+        }
+        if (cases[c].type == GL_FLOAT)
+            for (size_t i = 0; i < bytes / 4; i++)
+                ((float *)src)[i] = (float)(src[4 * i] % 251) / 250.0f;
+        glViewport(0, 0, W, H);
+        glClearColor(0.1f, 0.1f, 0.2f, 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        glMatrixMode(GL_PROJECTION);
+        glLoadIdentity();
+        glFrustum(-0.5, 0.5, -0.5, 0.5, 1.0, 60.0);
+        glMatrixMode(GL_MODELVIEW);
+        glLoadIdentity();
+        GLuint tex;
+        glGenTextures(1, &tex);
+        glBindTexture(GL_TEXTURE_2D, tex);
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+        GLint r = GLU(gluBuild2DMipmaps)(GL_TEXTURE_2D, GL_RGBA, cases[c].size, cases[c].size,
+                                         cases[c].format, cases[c].type, src);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+        glEnable(GL_TEXTURE_2D);
+        glBegin(GL_QUADS);
+        glTexCoord2f(0, 0); glVertex3f(-1.5f, -0.6f, -1.2f);
+        glTexCoord2f(8, 0); glVertex3f(1.5f, -0.6f, -1.2f);
+        glTexCoord2f(8, 40); glVertex3f(1.5f, -0.6f, -50.0f);
+        glTexCoord2f(0, 40); glVertex3f(-1.5f, -0.6f, -50.0f);
+        glEnd();
+        glDisable(GL_TEXTURE_2D);
+        char name[96];
+        snprintf(name, sizeof name, "mipmap/%s/result%d/glerror%u", cases[c].n, r, glGetError());
+        emit(name);
+        glPixelStorei(GL_PACK_ALIGNMENT, 1);
+        for (int l = 0; (cases[c].size >> l) > 0; l++) {
+            memset(lvl, 0, sizeof lvl);
+            glGetTexImage(GL_TEXTURE_2D, l, GL_RGBA, GL_UNSIGNED_BYTE, lvl);
+            uint64_t h = 1469598103934665603ull;
+            size_t nb = (size_t)(cases[c].size >> l) * (cases[c].size >> l) * 4;
+            for (size_t i = 0; i < nb; i++) {
+                h ^= lvl[i];
+                h *= 1099511628211ull;
+            }
+            printf("mipmap/%s/level%d %016llx\n", cases[c].n, l, (unsigned long long)h);
+        }
+        glDeleteTextures(1, &tex);
+    }
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
     if (argc < 2) {
@@ -101,6 +177,8 @@ int main(int argc, char **argv)
         fprintf(stderr, "glu_render: no OSMesa context\n");
         return 3;
     }
+    if (argc > 2 && !strcmp(argv[2], "mipmap"))
+        return render_mipmap();
     static const struct { GLenum v; const char *n; } styles[] = {
         { GLU_FILL, "fill" }, { GLU_LINE, "line" }, { GLU_SILHOUETTE, "silhouette" }, { GLU_POINT, "point" } };
     static const struct { GLenum v; const char *n; } norms[] = {

@@ -525,3 +525,47 @@ TEST(GluMipmapReference, ErrorReturnsAgreeWithSystemGlu)
         EXPECT_TRUE(ours.empty()) << args;
     }
 }
+
+// The same-renderer check for mipmaps: glu_render (a separate process
+// linked with softgl) draws a mipmapped quad with levels from each GLU and reads
+// every level back with glGetTexImage.  Integer types with square images only
+// meet 2x2 blocks, where both GLUs round the mean the same way: identical
+// images and levels.  GL_FLOAT and GL_UNSIGNED_SHORT_5_6_5 levels differ in the
+// last bit (the reference averages in float), so there only the calls' results
+// and GL errors must agree.
+TEST(GluMipmapReference, MipmappedQuadRendersIdenticallyOnSoftgl)
+{
+    if (!have_system_glu())
+        GTEST_SKIP() << "no system libGLU";
+    bool ok1, ok2;
+    auto run = [](const char *lib, bool *ok) {
+        std::string cmd = std::string(GLU_RENDER) + " " + lib + " mipmap";
+        FILE *p = popen(cmd.c_str(), "r");
+        std::string out;
+        char buf[4096];
+        size_t n;
+        while (p && (n = fread(buf, 1, sizeof buf, p)) > 0)
+            out.append(buf, n);
+        *ok = p && pclose(p) == 0;
+        return split_lines(out);
+    };
+    auto mesa = run(SYSTEM_LIBGLU, &ok1), ours = run(OUR_LIBGLU, &ok2);
+    ASSERT_TRUE(ok1 && ok2);
+    ASSERT_EQ(mesa.size(), ours.size());
+    ASSERT_GE(ours.size(), 25u);
+    int identical = 0;
+    for (size_t i = 0; i < ours.size(); i++) {
+        auto wm = split_words(mesa[i]), wo = split_words(ours[i]);
+        ASSERT_GE(wo.size(), 2u);
+        ASSERT_EQ(wm[0], wo[0]);
+        if (wo[0].find("/result") != std::string::npos) {
+            EXPECT_NE(wo[0].find("/result0/glerror0"), std::string::npos) << wo[0];
+        }
+        bool exact = wo[0].find("float") == std::string::npos && wo[0].find("565") == std::string::npos;
+        if (exact) {
+            EXPECT_EQ(mesa[i], ours[i]);
+            identical += mesa[i] == ours[i];
+        }
+    }
+    EXPECT_GE(identical, 3 + 7 + 6 + 5);   // 3 images + their levels
+}
