@@ -55,6 +55,14 @@ if(GLX_GLUT_LIB AND GLX_GLU_LIB)
   glx_test(glx.freeglut_single_buffered --softgl ${GLX_LIB} --need $<TARGET_FILE:glx_red_triangle_glut> ${GLX_SHOT}
     --shot "-o ${CMAKE_CURRENT_BINARY_DIR}/freeglut_single.ppm ${RED_SHOT}"
     -- $<TARGET_FILE:glx_red_triangle_glut> single)
+  # Bitmap fonts (glutBitmapString -> glRasterPos/glBitmap), directly and
+  # from a display list: yellow, cyan and pink text, exactly Mesa's pixels.
+  add_executable(glx_text_glut text_glut.c)
+  target_link_libraries(glx_text_glut PRIVATE ${GLX_GLUT_LIB} ${GLX_SYSTEM_GL_LIB})
+  glx_test(glx.freeglut_bitmap_text --softgl ${GLX_LIB} --need $<TARGET_FILE:glx_text_glut> ${GLX_SHOT}
+    --shot "-o ${CMAKE_CURRENT_BINARY_DIR}/freeglut_text.ppm -t 15 -e 255,255,0,8,150 -e 0,255,255,8,150 -e 255,128,255,8,150"
+    --compare 0,0
+    -- $<TARGET_FILE:glx_text_glut>)
 endif()
 
 # The course's SDL program on sdl12-compat.
