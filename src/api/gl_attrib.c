@@ -42,6 +42,9 @@ static void save(sgl_context *ctx, struct sgl_attrib_frame *f, GLbitfield mask)
 {
     f->mask = mask;
     f->current = ctx->current;
+    f->rasterpos = ctx->rasterpos;
+    f->pixel = ctx->pixel;
+    f->list_base = ctx->dlist.base;
     f->raster = ctx->raster;
     f->fragment = ctx->fragment;
     f->lighting = ctx->lighting;
@@ -72,7 +75,12 @@ static void restore(sgl_context *ctx, const struct sgl_attrib_frame *f)
     const sgl_fragment_state *fo = &f->fragment;
     sgl_transform_state *t = &ctx->transform;
 
-    if (m & GL_CURRENT_BIT) ctx->current = f->current;
+    if (m & GL_CURRENT_BIT) {
+        ctx->current = f->current;
+        ctx->rasterpos = f->rasterpos;
+    }
+    if (m & GL_PIXEL_MODE_BIT) ctx->pixel = f->pixel;
+    if (m & GL_LIST_BIT) ctx->dlist.base = f->list_base;
     if (m & GL_POINT_BIT) {
         r->point_size = fr->point_size;
         r->point_smooth = fr->point_smooth;

@@ -270,7 +270,7 @@ typedef struct sgl_context {
      * GL 2.1 spec 2.13 (current raster position, table 6.9), 3.6.3 (pixel
      * transfer, tables 6.17/6.18), 3.6.5 (zoom). */
 #define SGL_MAX_PIXEL_MAP 256
-    struct {
+    struct sgl_rasterpos {
         float win[4];              /* GL_CURRENT_RASTER_POSITION: window x, y, z, clip w */
         bool valid;                /* GL_CURRENT_RASTER_POSITION_VALID */
         float color[4];            /* GL_CURRENT_RASTER_COLOR */
@@ -279,7 +279,7 @@ typedef struct sgl_context {
         float distance;            /* GL_CURRENT_RASTER_DISTANCE */
         float index;               /* GL_CURRENT_RASTER_INDEX */
     } rasterpos;
-    struct {
+    struct sgl_pixel_transfer {
         float zoom_x, zoom_y;              /* glPixelZoom */
         float scale[4], bias[4];           /* GL_RED_SCALE ... GL_ALPHA_BIAS */
         float depth_scale, depth_bias;
@@ -314,6 +314,9 @@ typedef struct sgl_context {
         int active_texture;
         bool texture_enabled[SGL_MAX_TEXTURE_UNITS][3];
         bool enables[SGL_ATTRIB_MAX_ENABLES]; /* GL_ENABLE_BIT, in gl_attrib.c's cap order */
+        struct sgl_rasterpos rasterpos;          /* GL_CURRENT_BIT */
+        struct sgl_pixel_transfer pixel;         /* GL_PIXEL_MODE_BIT */
+        GLuint list_base;                        /* GL_LIST_BIT */
     } attrib_stack[SGL_MAX_ATTRIB_STACK];
     int attrib_depth;              /* frames in use */
     struct sgl_client_attrib_frame {

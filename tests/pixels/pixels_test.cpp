@@ -392,4 +392,27 @@ TEST_F(Pixels, FragmentsGoThroughTheFragmentStage)
     EXPECT_EQ(px(13, 12)[1], 255);
 }
 
+TEST_F(Pixels, AttribStacksSaveRasterPixelAndListState)
+{
+    glRasterPos2i(3, 4);
+    glPixelZoom(2, 2);
+    glListBase(7);
+    glPushAttrib(GL_CURRENT_BIT | GL_PIXEL_MODE_BIT | GL_LIST_BIT);
+    glRasterPos2i(9, 9);
+    glPixelZoom(1, 1);
+    glPixelTransferf(GL_RED_BIAS, 0.5f);
+    glListBase(0);
+    glPopAttrib();
+    EXPECT_EQ(get(GL_CURRENT_RASTER_POSITION, 2), (std::vector<GLfloat>{3, 4}));
+    EXPECT_EQ(get(GL_ZOOM_X, 1)[0], 2.0f);
+    EXPECT_EQ(get(GL_RED_BIAS, 1)[0], 0.0f);
+    GLint base = 0;
+    glGetIntegerv(GL_LIST_BASE, &base);
+    EXPECT_EQ(base, 7);
+    glPushAttrib(GL_PIXEL_MODE_BIT); // only that group comes back
+    glRasterPos2i(5, 5);
+    glPopAttrib();
+    EXPECT_EQ(get(GL_CURRENT_RASTER_POSITION, 1)[0], 5.0f);
+}
+
 } // namespace
