@@ -9,6 +9,7 @@
 #include "api/dlist_wrap.h"
 #include "api/pixel_format.h"
 #include "fragment/fragment.h"
+#include "geom/feedback.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -252,7 +253,11 @@ SGL_API(glBitmap)(GLsizei width, GLsizei height, GLfloat xorig, GLfloat yorig, G
     /* An invalid raster position: the bitmap is ignored, the position
      * does not move (3.7). */
     if (!ctx->rasterpos.valid) return;
-    if (bitmap && width > 0 && height > 0 && ctx->draw_fb) {
+    /* Feedback/selection (spec 5.2-5.3): a token instead of pixels; the
+     * raster position still moves. */
+    if (ctx->render_mode != GL_RENDER)
+        sgl_feedback_pixels(ctx, GL_BITMAP_TOKEN);
+    else if (bitmap && width > 0 && height > 0 && ctx->draw_fb) {
         sgl_pixel_layout l;
         sgl_pixel_layout_init(GL_COLOR_INDEX, GL_BITMAP, &l);
         sgl_pixel_addr a = sgl_pixel_address(&ctx->unpack, &l, width, height);
@@ -298,6 +303,11 @@ SGL_API(glDrawPixels)(GLsizei width, GLsizei height, GLenum format, GLenum type,
     sgl_framebuffer *fb = ctx->draw_fb;
     if (fb && ((format == GL_DEPTH_COMPONENT && !fb->depth) || (format == GL_STENCIL_INDEX && !fb->stencil))) {
         sgl_error(ctx, GL_INVALID_OPERATION);
+        return;
+    }
+    /* Feedback/selection (spec 5.2-5.3): a token instead of pixels. */
+    if (ctx->render_mode != GL_RENDER) {
+        sgl_feedback_pixels(ctx, GL_DRAW_PIXEL_TOKEN);
         return;
     }
     if (!ctx->rasterpos.valid || !fb || !pixels || width == 0 || height == 0) return;
@@ -362,6 +372,11 @@ SGL_API(glCopyPixels)(GLint x, GLint y, GLsizei width, GLsizei height, GLenum ty
     }
     if (type == GL_COLOR && rfb && rfb->read_index < 0) {
         sgl_error(ctx, GL_INVALID_OPERATION);
+        return;
+    }
+    /* Feedback/selection (spec 5.2-5.3): a token instead of pixels. */
+    if (ctx->render_mode != GL_RENDER) {
+        sgl_feedback_pixels(ctx, GL_COPY_PIXEL_TOKEN);
         return;
     }
     if (!ctx->rasterpos.valid || !rfb || !dfb || width == 0 || height == 0) return;

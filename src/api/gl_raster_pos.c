@@ -6,6 +6,7 @@
  * glCopyPixels draw at it (api/gl_pixels.c). */
 #include "api/dlist_wrap.h"
 #include "api/raster_pos.h"
+#include "geom/feedback.h"
 #include "geom/geom.h"
 
 #include <math.h>
@@ -67,6 +68,7 @@ static void raster_pos(float x, float y, float z, float w)
     ctx->rasterpos.distance = ctx->fog.coord_src == GL_FOG_COORD
                                   ? ctx->current.fogcoord
                                   : sqrtf(v.eye[0] * v.eye[0] + v.eye[1] * v.eye[1] + v.eye[2] * v.eye[2]);
+    sgl_select_raster_pos(ctx); /* a hit in selection mode (spec 5.2) */
 }
 
 #define RASTER_POS_FUNCS(suffix, type)                                                                     \
@@ -107,6 +109,7 @@ static void window_pos(float x, float y, float z)
     memcpy(ctx->rasterpos.tex, ctx->current.tex, sizeof(ctx->current.tex));
     ctx->rasterpos.index = ctx->current.index;
     ctx->rasterpos.distance = ctx->fog.coord_src == GL_FOG_COORD ? ctx->current.fogcoord : 0.0f;
+    sgl_select_raster_pos(ctx); /* a hit in selection mode (spec 5.2) */
 }
 
 #define WINDOW_POS_FUNCS(suffix, type)                                                                     \

@@ -125,12 +125,22 @@ void sgl_feedback_polygon(sgl_context *ctx, const sgl_vertex *const *v, int n, i
     }
 }
 
-void sgl_feedback_raster_token(sgl_context *ctx, GLenum token, const sgl_vertex *v)
+void sgl_feedback_pixels(sgl_context *ctx, GLenum token)
 {
-    if (ctx->render_mode == GL_SELECT) {
-        hit(ctx, v->win[2]);
-        return;
-    }
+    const struct sgl_rasterpos *r = &ctx->rasterpos;
+    if (ctx->render_mode != GL_FEEDBACK || !r->valid) return;
     put(ctx, (float)token);
-    put_vertex(ctx, v, 0, 0.0f);
+    GLenum type = ctx->feedback.type;
+    /* the raster position's vertex: its win[3] is the clip w already */
+    int n = type == GL_2D ? 2 : type == GL_4D_COLOR_TEXTURE ? 4 : 3;
+    for (int i = 0; i < n; i++) put(ctx, r->win[i]);
+    if (type == GL_2D || type == GL_3D) return;
+    for (int k = 0; k < 4; k++) put(ctx, r->color[k]);
+    if (type == GL_3D_COLOR) return;
+    for (int k = 0; k < 4; k++) put(ctx, r->tex[0][k]);
+}
+
+void sgl_select_raster_pos(sgl_context *ctx)
+{
+    if (ctx->render_mode == GL_SELECT && ctx->rasterpos.valid) hit(ctx, ctx->rasterpos.win[2]);
 }

@@ -17,11 +17,16 @@ SGL_HIDDEN void sgl_feedback_line(sgl_context *ctx, const sgl_vertex *a, const s
 SGL_HIDDEN void sgl_feedback_polygon(sgl_context *ctx, const sgl_vertex *const *v, int n, int color_index,
                                      GLenum mode, float z_offset);
 
-/* The token and one vertex of a raster position (glBitmap, glDrawPixels,
- * glCopyPixels: GL_BITMAP_TOKEN, ...) for those commands once they exist:
- * v holds the raster position's window coordinates, colour and texture
- * coordinates. */
-SGL_HIDDEN void sgl_feedback_raster_token(sgl_context *ctx, GLenum token, const sgl_vertex *v);
+/* glBitmap (GL_BITMAP_TOKEN), glDrawPixels (GL_DRAW_PIXEL_TOKEN) and
+ * glCopyPixels (GL_COPY_PIXEL_TOKEN) when the render mode is not
+ * GL_RENDER, instead of drawing: in feedback mode the token and the
+ * current raster position as a vertex, if it is valid (spec 5.3); in
+ * selection mode nothing (the raster position made its hit when it was
+ * set; Mesa agrees). */
+SGL_HIDDEN void sgl_feedback_pixels(sgl_context *ctx, GLenum token);
+/* glRasterPos/glWindowPos: in selection mode a valid raster position is a
+ * hit at its window z (spec 5.2). */
+SGL_HIDDEN void sgl_select_raster_pos(sgl_context *ctx);
 
 /* Selection (spec 5.2): write the pending hit record, if any. */
 SGL_HIDDEN void sgl_select_flush_hit(sgl_context *ctx);
