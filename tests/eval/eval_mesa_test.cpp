@@ -90,7 +90,7 @@ TEST(EvalVsMesa, FeedbackStreams)
     size_t prims = 0;
     double worst = 0;
     for (const std::string &name : mesa().order) {
-        if (name == "select" || name.rfind("render_", 0) == 0) continue;
+        if (name == "select" || name == "pixels_select" || name.rfind("render_", 0) == 0) continue;
         const auto &a = mesa().scenes.at(name);
         const auto &b = ours().scenes.at(name);
         ASSERT_EQ(a.size(), b.size()) << name;
@@ -118,8 +118,9 @@ TEST(EvalVsMesa, FeedbackStreams)
 TEST(EvalVsMesa, SelectionHits)
 {
     ASSERT_TRUE(mesa().ok && ours().ok);
-    const auto &a = mesa().scenes.at("select");
-    const auto &b = ours().scenes.at("select");
+    for (const char *scene : {"select", "pixels_select"}) {
+    const auto &a = mesa().scenes.at(scene);
+    const auto &b = ours().scenes.at(scene);
     ASSERT_EQ(a.size(), b.size());
     ASSERT_GE(a.size(), 4u);
     for (size_t i = 0; i < a.size(); i++) {
@@ -134,6 +135,7 @@ TEST(EvalVsMesa, SelectionHits)
                 EXPECT_EQ(x[k], y[k]) << a[i] << " | " << b[i];
             }
         }
+    }
     }
 }
 

@@ -20,6 +20,7 @@
  * for edges of unfilled polygons, softgl whenever the stipple is reset, as
  * spec 5.3 says). With `sorted` the primitives of a scene are sorted too
  * (the order of a polygon's edges in GL_LINE mode). */
+#define GL_GLEXT_PROTOTYPES
 #include <GL/gl.h>
 #include <GL/glu.h>
 #include <GL/osmesa.h>
@@ -35,7 +36,7 @@ static unsigned char pixels[W * H * 4];
 static GLfloat fb[1 << 16];
 
 typedef struct prim {
-    int kind; /* 1 point, 2 line, 3 triangle, 4 pass-through, 5 bitmap/pixels */
+    int kind; /* 1 point, 2 line, 3 triangle, 4 pass-through, 5 bitmap, 6 draw, 7 copy pixels */
     int n;    /* values */
     float v[64];
 } prim;
@@ -49,7 +50,7 @@ static int vsize(GLenum type)
     case GL_3D: return 3;
     case GL_3D_COLOR: return 7;
     case GL_3D_COLOR_TEXTURE: return 11;
-    default: return 16;
+    default: return 12; /* GL_4D_COLOR_TEXTURE */
     }
 }
 
@@ -88,7 +89,7 @@ static void parse(int count, GLenum type)
         case GL_DRAW_PIXEL_TOKEN:
         case GL_COPY_PIXEL_TOKEN:
             p = &prims[nprims++];
-            p->kind = tok == GL_POINT_TOKEN ? 1 : 5;
+            p->kind = tok == GL_POINT_TOKEN ? 1 : tok == GL_BITMAP_TOKEN ? 5 : tok == GL_DRAW_PIXEL_TOKEN ? 6 : 7;
             p->n = k;
             memcpy(p->v, &fb[i], (size_t)k * sizeof(float));
             i += k;
@@ -495,6 +496,65 @@ static void scenes(void)
         i += 3 + (int)n;
     }
     printf("E %x\n", glGetError());
+
+
+    /* Pixel rectangles and the raster position in feedback and selection. */
+    reset_state();
+    glMatrixMode(GL_PROJECTION);
+    glOrtho(0, W, 0, H, -1, 1);
+    glMatrixMode(GL_MODELVIEW);
+    {
+        static const GLubyte bits[8] = {0xff, 0x81, 0x81, 0x81, 0x81, 0x81, 0x81, 0xff};
+        static const GLubyte rgba[16] = {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 9, 9, 9, 9};
+        begin_fb("pixels_feedback", GL_4D_COLOR_TEXTURE);
+        glColor4f(0.2f, 0.4f, 0.6f, 0.8f);
+        glTexCoord4f(1, 2, 3, 4);
+        glRasterPos3f(10, 20, 0.5f);
+        glBitmap(8, 8, 0, 0, 5, 3, bits);
+        glBitmap(8, 8, 0, 0, 5, 3, bits); /* at the moved position */
+        glDrawPixels(2, 2, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
+        glCopyPixels(0, 0, 2, 2, GL_COLOR);
+        glRasterPos2f(-5, 10); /* invalid: nothing */
+        glBitmap(8, 8, 0, 0, 5, 3, bits);
+        glDrawPixels(2, 2, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
+        glWindowPos2f(30, 40);
+        glDrawPixels(2, 2, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
+        end_fb(0);
+        glLoadIdentity();
+        glMatrixMode(GL_PROJECTION);
+        glLoadIdentity();
+        perspective();
+        begin_fb("pixels_feedback_perspective", GL_4D_COLOR_TEXTURE);
+        glRasterPos3f(0.1f, 0.2f, 0.3f);
+        glCopyPixels(0, 0, 2, 2, GL_COLOR);
+        end_fb(0);
+        reset_state();
+        glMatrixMode(GL_PROJECTION);
+        glOrtho(0, W, 0, H, -1, 1);
+        glMatrixMode(GL_MODELVIEW);
+        printf("S pixels_select\n");
+        glSelectBuffer(4096, sel);
+        glRenderMode(GL_SELECT);
+        glPushName(1);
+        glRasterPos3f(10, 20, 0.5f);
+        glBitmap(8, 8, 0, 0, 5, 3, bits);
+        glLoadName(2);
+        glRasterPos2f(-5, 10);
+        glDrawPixels(2, 2, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
+        glLoadName(3);
+        glWindowPos3f(3, 4, 0.25f);
+        glLoadName(4);
+        glDrawPixels(2, 2, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
+        int h = glRenderMode(GL_RENDER);
+        printf("R %d\n", h);
+        for (int k = 0, i = 0; k < h; k++) {
+            printf("H %u %u %u", sel[i], sel[i + 1], sel[i + 2]);
+            for (GLuint j = 0; j < sel[i]; j++) printf(" %u", sel[i + 3 + j]);
+            printf("\n");
+            i += 3 + (int)sel[i];
+        }
+        printf("E %x\n", glGetError());
+    }
 
     /* Rendered: the lit patch, the coloured flat patch, the curve. */
     reset_state();
