@@ -1,6 +1,7 @@
 /* Rasterization state (GL 2.1 spec 3.3–3.5, 2.14.7): point size, line
  * width and stipple, culling, front face, polygon mode, offset, stipple,
  * shade model. */
+#include "api/pixel_format.h"
 #include "state/context.h"
 #include "api/dlist_wrap.h"
 
@@ -73,18 +74,38 @@ SGL_API(glPolygonOffset)(GLfloat factor, GLfloat units)
     ctx->raster.offset_units = units;
 }
 
+/* The pattern is a 32x32 bitmap unpacked like glBitmap's (spec 3.5.6) and
+ * kept tight, most significant bit first, row 0 at the bottom. */
 SGL_API(glPolygonStipple)(const GLubyte *mask)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
-    /* Stored as given; unpacking with GL_UNPACK_LSB_FIRST and the polygon
-     * stipple test belong with glBitmap-style unpacking (not done yet). */
-    memcpy(ctx->raster.polygon_stipple_pattern, mask, 128);
+    if (!mask) return;
+    sgl_pixel_copy_tight(&ctx->unpack, ctx->raster.polygon_stipple_pattern, mask, 32, 32, 1, GL_COLOR_INDEX,
+                         GL_BITMAP);
 }
 
+/* Packed with the pack modes (spec 6.1.5): row length and skips in bits,
+ * alignment in bytes, GL_PACK_LSB_FIRST. */
 SGL_EXPORT void GLAPIENTRY glGetPolygonStipple(GLubyte *mask)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
-    memcpy(mask, ctx->raster.polygon_stipple_pattern, 128);
+    if (!mask) return;
+    const sgl_pixel_store *ps = &ctx->pack;
+    size_t row_bits = (size_t)(ps->row_length > 0 ? ps->row_length : 32);
+    size_t a = (size_t)ps->alignment;
+    size_t row_bytes = ((row_bits + 7) / 8 + a - 1) / a * a;
+    for (int y = 0; y < 32; y++) {
+        uint8_t *row = mask + (size_t)(y + ps->skip_rows) * row_bytes;
+        for (int x = 0; x < 32; x++) {
+            bool on = (ctx->raster.polygon_stipple_pattern[y * 4 + x / 8] >> (7 - x % 8)) & 1;
+            size_t bit = (size_t)(x + ps->skip_pixels);
+            uint8_t m = (uint8_t)(ps->lsb_first ? 1u << (bit % 8) : 0x80u >> (bit % 8));
+            if (on)
+                row[bit / 8] |= m;
+            else
+                row[bit / 8] &= (uint8_t)~m;
+        }
+    }
 }
 
 SGL_API(glShadeModel)(GLenum mode)

@@ -176,6 +176,21 @@ static void write_color(sgl_context *ctx, const sgl_colorbuf *cb, int x, int y, 
     sgl_colorbuf_write(cb, x, y, c, fs->color_mask);
 }
 
+/* Fragment i of the batch becomes fragment m. */
+static void sgl_frag_batch_move(sgl_frag_batch *b, int m, int i)
+{
+    b->x[m] = b->x[i];
+    b->y[m] = b->y[i];
+    b->z[m] = b->z[i];
+    memcpy(b->color[m], b->color[i], sizeof(b->color[m]));
+    memcpy(b->spec[m], b->spec[i], sizeof(b->spec[m]));
+    b->fog[m] = b->fog[i];
+    for (int u = 0; u < SGL_FRAG_TEX_UNITS; u++) {
+        memcpy(b->tex[u][m], b->tex[u][i], sizeof(b->tex[u][m]));
+        memcpy(b->tex_deriv[u][m], b->tex_deriv[u][i], sizeof(b->tex_deriv[u][m]));
+    }
+}
+
 /* Byte positions of R, G, B, A in a 4-byte pixel, or NULL if the format
  * is not one of those. */
 static const int *rgba8_order(sgl_pixel_format f)
@@ -195,7 +210,7 @@ static bool simple_state(const sgl_context *ctx, const sgl_frag_needs *needs)
 {
     const sgl_framebuffer *fb = ctx->draw_fb;
     const sgl_fragment_state *fs = &ctx->fragment;
-    if (!fb || needs->spec || needs->fog || needs->tex_units || fs->alpha_test ||
+    if (!fb || needs->spec || needs->fog || needs->tex_units || fs->alpha_test || ctx->raster.polygon_stipple ||
         (fs->stencil_test && fb->stencil) || fs->blend || fs->color_logic_op || !fs->color_mask[0] ||
         !fs->color_mask[1] || !fs->color_mask[2] || !fs->color_mask[3] || fb->draw_both || fb->draw_index < 0)
         return false;
@@ -281,6 +296,20 @@ void sgl_fragment_flush(sgl_context *ctx, sgl_frag_batch *b)
     if (!fb || n == 0) return;
     const sgl_fragment_state *fs = &ctx->fragment;
     const sgl_frag_needs needs = sgl_fragment_needs(ctx);
+    if (b->polygon && ctx->raster.polygon_stipple) {
+        /* Polygon stipple (spec 3.5.6): keep fragments whose bit at window
+         * (x mod 32, y mod 32) is set; the rest are discarded first. */
+        const GLubyte *pat = ctx->raster.polygon_stipple_pattern;
+        int m = 0;
+        for (int i = 0; i < n; i++) {
+            int x = b->x[i] & 31, y = b->y[i] & 31;
+            if (!((pat[y * 4 + x / 8] >> (7 - x % 8)) & 1)) continue;
+            if (m != i) sgl_frag_batch_move(b, m, i);
+            m++;
+        }
+        n = m;
+        if (n == 0) return;
+    }
     if (flush_simple(ctx, b, n, &needs)) return;
     if (needs.tex_units) {
         /* The texture hook shades b->n fragments: hand it the count. */

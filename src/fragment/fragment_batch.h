@@ -22,6 +22,7 @@ typedef struct sgl_frag_batch {
     float tex[SGL_FRAG_TEX_UNITS][SGL_FRAG_MAX][4];
     float tex_deriv[SGL_FRAG_TEX_UNITS][SGL_FRAG_MAX][8];
     bool front_facing;
+    bool polygon;                    /* from a polygon: the polygon stipple applies */
 } sgl_frag_batch;
 
 /* A run of n fragments of one row, x .. x+n-1, stored by channel so that

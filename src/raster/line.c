@@ -111,6 +111,7 @@ void sgl_raster_line(sgl_context *ctx, const sgl_raster_prim *p, unsigned *stipp
     lc.b = &ctx->frag_batch;
     lc.b->n = 0;
     lc.b->front_facing = true;
+    lc.b->polygon = false;
     lc.bounds = p->bounds;
     lc.p = p;
     lc.ax = ax;

@@ -32,6 +32,7 @@ void sgl_raster_point(sgl_context *ctx, const sgl_raster_prim *p)
     sgl_frag_batch *b = &ctx->frag_batch;
     b->n = 0;
     b->front_facing = true;
+    b->polygon = false;
     float z = sgl_clampf(v->win[2] + p->z_offset, 0.0f, 1.0f);
     for (long py = ys; py < ye; py++) {
         for (long px = xs; px < xe; px++) {

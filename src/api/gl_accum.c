@@ -1,0 +1,62 @@
+/* The accumulation buffer (GL 2.1 spec 4.2.4): glAccum combines the colour
+ * read buffer into the accumulation buffer, or writes the accumulation
+ * buffer back into the colour draw buffers, within the scissor box. Values
+ * are kept as floats clamped to [-1, 1], the range a signed fixed-point
+ * accumulation buffer holds. */
+#include "fragment/fragment.h"
+#include "api/dlist_wrap.h"
+
+static void write_return(sgl_context *ctx, const sgl_colorbuf *cb, sgl_rect r, float value)
+{
+    const sgl_framebuffer *fb = ctx->draw_fb;
+    for (int y = r.y0; y < r.y1; y++)
+        for (int x = r.x0; x < r.x1; x++) {
+            const float *a = fb->accum + ((size_t)y * (size_t)fb->width + (size_t)x) * 4;
+            float c[4];
+            for (int k = 0; k < 4; k++) c[k] = sgl_clampf(a[k] * value, 0.0f, 1.0f);
+            sgl_colorbuf_write(cb, x, y, c, ctx->fragment.color_mask);
+        }
+}
+
+SGL_API(glAccum)(GLenum op, GLfloat value)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    if (op != GL_ACCUM && op != GL_LOAD && op != GL_RETURN && op != GL_MULT && op != GL_ADD) {
+        sgl_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    sgl_framebuffer *fb = ctx->draw_fb;
+    if (!fb || !fb->accum) {
+        sgl_error(ctx, GL_INVALID_OPERATION);
+        return;
+    }
+    sgl_rect r = sgl_fragment_bounds(ctx);
+    if (op == GL_RETURN) {
+        if (fb->draw_both && fb->double_buffered) {
+            write_return(ctx, &fb->color[SGL_FB_FRONT], r, value);
+            write_return(ctx, &fb->color[SGL_FB_BACK], r, value);
+        } else if (fb->draw_index >= 0 && fb->color[fb->draw_index].base) {
+            write_return(ctx, &fb->color[fb->draw_index], r, value);
+        }
+        return;
+    }
+    const sgl_framebuffer *rfb = ctx->read_fb;
+    bool reads = op == GL_ACCUM || op == GL_LOAD;
+    if (reads && (!rfb || rfb->read_index < 0 || !rfb->color[rfb->read_index].base)) return;
+    for (int y = r.y0; y < r.y1; y++)
+        for (int x = r.x0; x < r.x1; x++) {
+            float *a = fb->accum + ((size_t)y * (size_t)fb->width + (size_t)x) * 4;
+            float c[4] = {0, 0, 0, 0};
+            if (reads && x < rfb->width && y < rfb->height) sgl_colorbuf_read(&rfb->color[rfb->read_index], x, y, c);
+            for (int k = 0; k < 4; k++) {
+                float v;
+                switch (op) {
+                case GL_ACCUM: v = a[k] + c[k] * value; break;
+                case GL_LOAD: v = c[k] * value; break;
+                case GL_MULT: v = a[k] * value; break;
+                default: v = a[k] + value; break; /* GL_ADD */
+                }
+                a[k] = sgl_clampf(v, -1.0f, 1.0f);
+            }
+        }
+}
