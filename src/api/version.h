@@ -8,15 +8,17 @@
 #define SGL_GL_VENDOR_STRING "softgl"
 #define SGL_GL_RENDERER_STRING "softgl (software rasterizer)"
 
-/* "<major>.<minor> <vendor-specific>" (spec 6.1.11). Texturing, display
- * lists and feedback/selection are not implemented yet, so even 1.1 is not
- * complete; 1.1 is the lowest number a GL string can carry, and the
- * vendor part says what is missing. Raise it as versions are completed.
- * GL 2.0 is not reported, so GL_SHADING_LANGUAGE_VERSION is not a valid
- * glGetString name (it is GL 2.0 state). */
-#define SGL_GL_VERSION_STRING "1.1 softgl 0.1 (no texturing, display lists or feedback yet)"
+/* "<major>.<minor> <vendor-specific>" (spec 6.1.11). Everything of GL 1.2
+ * is implemented (3D textures, BGRA and packed pixels, rescale normal,
+ * separate specular colour, edge clamp, LOD control, DrawRangeElements)
+ * except antialiased points, lines and polygons (GL_*_SMOOTH are accepted
+ * and ignored), which the vendor part says. 1.3 needs cube maps and the
+ * compressed-texture API, so the number stays at 1.2. GL 2.0 is not
+ * reported, so GL_SHADING_LANGUAGE_VERSION is not a valid glGetString name
+ * (it is GL 2.0 state). */
+#define SGL_GL_VERSION_STRING "1.2 softgl 0.1 (no antialiasing yet)"
 #define SGL_GL_VERSION_MAJOR 1
-#define SGL_GL_VERSION_MINOR 1
+#define SGL_GL_VERSION_MINOR 2
 
 /* The one extension table: X(name) for every extension softgl implements
  * completely. Keep it honest: add a line only when every entry point and
