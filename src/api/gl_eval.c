@@ -322,8 +322,12 @@ SGL_API(glGetMapiv)(GLenum target, GLenum query, GLint *v)
     const float *src;
     float tmp[4];
     int n = get_map(ctx, target, query, &src, tmp);
-    /* Spec 6.1.2: floating-point values are rounded to the nearest integer. */
-    for (int i = 0; i < n; i++) v[i] = (GLint)lroundf(src[i]);
+    /* Spec 6.1.2: floating-point values are rounded to the nearest
+     * integer (saturated, so huge control points stay defined). */
+    for (int i = 0; i < n; i++) {
+        float x = src[i];
+        v[i] = x >= 2147483647.0f ? 2147483647 : x <= -2147483648.0f ? (GLint)-2147483647 - 1 : x == x ? (GLint)lroundf(x) : 0;
+    }
 }
 
 /* ---- evaluation ---- */

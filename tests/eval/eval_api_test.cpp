@@ -427,6 +427,45 @@ TEST_F(EvalApi, AutoNormalIsTheNormalizedCrossProduct)
     EXPECT_EQ(fb[4], 0.0f);
 }
 
+TEST_F(EvalApi, AttribStackSavesTheEvalGroup)
+{
+    glEnable(GL_MAP2_VERTEX_3);
+    glMapGrid1f(5, 0.25f, 0.5f);
+    glPushAttrib(GL_EVAL_BIT);
+    glDisable(GL_MAP2_VERTEX_3);
+    glEnable(GL_MAP1_NORMAL);
+    glEnable(GL_AUTO_NORMAL);
+    glMapGrid1f(9, -1, 1);
+    glPopAttrib();
+    EXPECT_TRUE(glIsEnabled(GL_MAP2_VERTEX_3));
+    EXPECT_FALSE(glIsEnabled(GL_MAP1_NORMAL));
+    EXPECT_FALSE(glIsEnabled(GL_AUTO_NORMAL));
+    GLint n;
+    GLfloat d[2];
+    glGetIntegerv(GL_MAP1_GRID_SEGMENTS, &n);
+    glGetFloatv(GL_MAP1_GRID_DOMAIN, d);
+    EXPECT_EQ(n, 5);
+    EXPECT_EQ(d[0], 0.25f);
+    EXPECT_EQ(d[1], 0.5f);
+    // GL_ENABLE_BIT: the enables, not the grid (table 6.26)
+    glPushAttrib(GL_ENABLE_BIT);
+    glEnable(GL_AUTO_NORMAL);
+    glMapGrid1f(9, -1, 1);
+    glPopAttrib();
+    EXPECT_FALSE(glIsEnabled(GL_AUTO_NORMAL));
+    glGetIntegerv(GL_MAP1_GRID_SEGMENTS, &n);
+    EXPECT_EQ(n, 9);
+    // the maps themselves belong to no group
+    GLfloat p[2] = {3, 4};
+    glPushAttrib(GL_ALL_ATTRIB_BITS);
+    glMap1f(GL_MAP1_INDEX, 0, 1, 1, 2, p);
+    glPopAttrib();
+    GLint order;
+    glGetMapiv(GL_MAP1_INDEX, GL_ORDER, &order);
+    EXPECT_EQ(order, 2);
+    EXPECT_EQ(glGetError(), (GLenum)GL_NO_ERROR);
+}
+
 TEST_F(EvalApi, DisplayListsRecordMapsAndMeshes)
 {
     GLfloat pts[4][3];
