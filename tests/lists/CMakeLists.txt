@@ -21,3 +21,19 @@ if(LISTS_SYSTEM_OSMESA)
 else()
   message(STATUS "tests/lists: no system libOSMesa.so.8, Mesa comparison skipped")
 endif()
+
+# The implementations behind SGL_API are checked against the registry's
+# prototypes (declared in src/api/dlist_wrap.h): the same source with a
+# wrong parameter type must not compile, and with the right one must.
+get_filename_component(LISTS_SRC_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../../src ABSOLUTE)
+foreach(variant right wrong)
+  add_library(lists_impl_${variant} OBJECT EXCLUDE_FROM_ALL impl_prototype.c)
+  target_include_directories(lists_impl_${variant} PRIVATE ${LISTS_SRC_DIR})
+  target_compile_options(lists_impl_${variant} PRIVATE -fvisibility=hidden)
+  if(variant STREQUAL "wrong")
+    target_compile_definitions(lists_impl_${variant} PRIVATE SGL_WRONG_PROTOTYPE)
+  endif()
+  add_test(NAME lists.impl_prototype_${variant}
+    COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target lists_impl_${variant})
+endforeach()
+set_tests_properties(lists.impl_prototype_wrong PROPERTIES WILL_FAIL TRUE)
