@@ -427,3 +427,45 @@ SGL_API(glCopyPixels)(GLint x, GLint y, GLsizei width, GLsizei height, GLenum ty
     free(val);
     free(idx);
 }
+
+/* ---- glGetPixelMap (6.1.3) ---- */
+
+static int map_index(sgl_context *ctx, GLenum map)
+{
+    if (map < GL_PIXEL_MAP_I_TO_I || map > GL_PIXEL_MAP_A_TO_A) {
+        sgl_error(ctx, GL_INVALID_ENUM);
+        return -1;
+    }
+    return (int)(map - GL_PIXEL_MAP_I_TO_I);
+}
+
+SGL_EXPORT void GLAPIENTRY glGetPixelMapfv(GLenum map, GLfloat *values)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    int m = map_index(ctx, map);
+    if (m < 0 || !values) return;
+    for (int i = 0; i < ctx->pixel.map_size[m]; i++) values[i] = ctx->pixel.map[m][i];
+}
+
+SGL_EXPORT void GLAPIENTRY glGetPixelMapuiv(GLenum map, GLuint *values)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    int m = map_index(ctx, map);
+    if (m < 0 || !values) return;
+    for (int i = 0; i < ctx->pixel.map_size[m]; i++) {
+        float v = ctx->pixel.map[m][i];
+        /* indices as integers, colours scaled to the full range (table 2.9 inverse) */
+        values[i] = m <= MAP_S_TO_S ? (GLuint)v : sgl_pixel_unorm(v, 32);
+    }
+}
+
+SGL_EXPORT void GLAPIENTRY glGetPixelMapusv(GLenum map, GLushort *values)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    int m = map_index(ctx, map);
+    if (m < 0 || !values) return;
+    for (int i = 0; i < ctx->pixel.map_size[m]; i++) {
+        float v = ctx->pixel.map[m][i];
+        values[i] = m <= MAP_S_TO_S ? (GLushort)v : (GLushort)sgl_pixel_unorm(v, 16);
+    }
+}

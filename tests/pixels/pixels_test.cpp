@@ -315,6 +315,18 @@ TEST_F(Pixels, ColorMaps)
     EXPECT_EQ(px(1, 1)[0], 0);
     glPixelMapfv(GL_PIXEL_MAP_I_TO_R, 3, r_to_r); // index maps: a power of two
     EXPECT_EQ(glGetError(), GLenum(GL_INVALID_VALUE));
+    GLfloat back[2] = {-1, -1};
+    glGetPixelMapfv(GL_PIXEL_MAP_R_TO_R, back);
+    EXPECT_EQ(back[0], 1.0f);
+    EXPECT_EQ(back[1], 0.0f);
+    GLushort us[2] = {0, 0};
+    glGetPixelMapusv(GL_PIXEL_MAP_R_TO_R, us);
+    EXPECT_EQ(us[0], 65535);
+    GLuint s_to_s[2] = {3, 9};
+    glPixelMapuiv(GL_PIXEL_MAP_S_TO_S, 2, s_to_s);
+    GLuint ui[2] = {0, 0};
+    glGetPixelMapuiv(GL_PIXEL_MAP_S_TO_S, ui);
+    EXPECT_EQ(ui[1], 9u);
 }
 
 TEST_F(Pixels, DepthAndStencilRectangles)
