@@ -38,6 +38,25 @@ static const GLenum enable_caps[] = {
 _Static_assert(SGL_ARRAY_SIZE(enable_caps) <= SGL_ATTRIB_MAX_ENABLES,
                "sgl_attrib_frame.enables is too small for the enable group");
 
+/* The per-unit texgen enables (GL_TEXTURE_GEN_S..Q of each unit, in the
+ * enable and texture groups), read or written through glEnable's table. */
+static void texgen_enables(sgl_context *ctx, bool (*v)[4], bool restore)
+{
+    int active = ctx->active_texture;
+    for (int u = 0; u < SGL_MAX_TEXTURE_UNITS; u++) {
+        ctx->active_texture = u;
+        for (int k = 0; k < 4; k++) {
+            bool *flag = sgl_enable_flag(ctx, (GLenum)(GL_TEXTURE_GEN_S + k));
+            if (!flag) continue;
+            if (restore)
+                *flag = v[u][k];
+            else
+                v[u][k] = *flag;
+        }
+    }
+    ctx->active_texture = active;
+}
+
 static void save(sgl_context *ctx, struct sgl_attrib_frame *f, GLbitfield mask)
 {
     f->mask = mask;
@@ -60,6 +79,7 @@ static void save(sgl_context *ctx, struct sgl_attrib_frame *f, GLbitfield mask)
     memcpy(f->clip_plane, t->clip_plane, sizeof(f->clip_plane));
     f->active_texture = ctx->active_texture;
     memcpy(f->texture_enabled, ctx->texture_enabled, sizeof(f->texture_enabled));
+    texgen_enables(ctx, f->texgen_enabled, false);
     for (size_t i = 0; i < SGL_ARRAY_SIZE(enable_caps); i++) {
         bool *flag = sgl_enable_flag(ctx, enable_caps[i]);
         f->enables[i] = flag ? *flag : false;
@@ -175,8 +195,10 @@ static void restore(sgl_context *ctx, const struct sgl_attrib_frame *f)
      * read_buffer select; re-derive them (api/draw_buffer.h). */
     if (m & (GL_COLOR_BUFFER_BIT | GL_PIXEL_MODE_BIT)) sgl_apply_draw_read_buffers(ctx);
     /* Texture enables are in both the enable and the texture groups. */
-    if (m & (GL_ENABLE_BIT | GL_TEXTURE_BIT))
+    if (m & (GL_ENABLE_BIT | GL_TEXTURE_BIT)) {
         memcpy(ctx->texture_enabled, f->texture_enabled, sizeof(ctx->texture_enabled));
+        texgen_enables(ctx, f->texgen_enabled, true);
+    }
     if (m & GL_TEXTURE_BIT) ctx->active_texture = f->active_texture;
     if (m & GL_ENABLE_BIT) {
         for (size_t i = 0; i < SGL_ARRAY_SIZE(enable_caps); i++) {

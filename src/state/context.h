@@ -313,6 +313,7 @@ typedef struct sgl_context {
         double clip_plane[SGL_MAX_CLIP_PLANES][4];
         int active_texture;
         bool texture_enabled[SGL_MAX_TEXTURE_UNITS][3];
+        bool texgen_enabled[SGL_MAX_TEXTURE_UNITS][4]; /* GL_TEXTURE_GEN_S..Q per unit */
         bool enables[SGL_ATTRIB_MAX_ENABLES]; /* GL_ENABLE_BIT, in gl_attrib.c's cap order */
         struct sgl_rasterpos rasterpos;          /* GL_CURRENT_BIT */
         struct sgl_pixel_transfer pixel;         /* GL_PIXEL_MODE_BIT */
