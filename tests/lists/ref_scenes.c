@@ -234,6 +234,7 @@ static void scene_bitmap(void)
     glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
     glPixelStorei(GL_UNPACK_SKIP_ROWS, 0);
     glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     /* glWindowPos */
     glColor3f(0.5f, 1, 0.5f);
     glWindowPos2i(130, 100);
