@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 namespace {
 
 struct Run {
@@ -26,7 +28,10 @@ struct Run {
 Run run(const std::string &env)
 {
     Run r;
-    std::string err = std::string(EVAL_OUT_DIR) + "/probe_stderr.txt";
+    // ctest runs the tests of this file as parallel processes: one file each
+    static int runs = 0;
+    std::string err = std::string(EVAL_OUT_DIR) + "/probe_stderr." + std::to_string(getpid()) + "." +
+                      std::to_string(runs++) + ".txt";
     FILE *p = popen((env + " " EVAL_PROBE " 2>" + err).c_str(), "r");
     if (!p) return r;
     std::string cur, line;
@@ -49,6 +54,7 @@ Run run(const std::string &env)
         if (std::fgets(buf, sizeof buf, e)) r.lib = buf;
         std::fclose(e);
     }
+    std::remove(err.c_str());
     return r;
 }
 
