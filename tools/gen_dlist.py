@@ -73,6 +73,17 @@ IMMEDIATE = {
 }
 IMMEDIATE_PREFIXES = ("glGet", "glIs", "glGen", "glDelete", "glAre")
 
+# Spec 5.4: these are executed immediately, not compiled, when called with
+# a proxy target (C condition over the parameters).
+PROXY = {
+    "glTexImage1D": "target == GL_PROXY_TEXTURE_1D",
+    "glTexImage2D": "target == GL_PROXY_TEXTURE_2D || target == GL_PROXY_TEXTURE_CUBE_MAP",
+    "glTexImage3D": "target == GL_PROXY_TEXTURE_3D",
+    "glHistogram": "target == GL_PROXY_HISTOGRAM",
+    "glColorTable": "target == GL_PROXY_COLOR_TABLE || target == GL_PROXY_POST_CONVOLUTION_COLOR_TABLE"
+                    " || target == GL_PROXY_POST_COLOR_MATRIX_COLOR_TABLE",
+}
+
 # Vertex-array draw commands: dereferenced at compile time (spec 5.4).
 EXPANDED = {
     "glArrayElement", "glDrawArrays", "glDrawElements", "glDrawRangeElements",
@@ -227,7 +238,10 @@ def main(argv):
             if ret != "void":
                 raise SystemExit("%s: compiled command returns a value" % n)
             body.append("struct sgl_context *sgl_c_ = sgl_current_context();")
-            body.append("if (sgl_c_ && sgl_c_->dlist.compiling) {")
+            cond = "sgl_c_ && sgl_c_->dlist.compiling"
+            if n in PROXY or cmds[n][2] in PROXY:
+                cond += " && !(%s)" % PROXY.get(n, PROXY.get(cmds[n][2]))
+            body.append("if (%s) {" % cond)
             body.append("sgl_rec_%s(sgl_c_%s);" % (target, (", " + pnames) if params else ""))
             body.append("if (!sgl_c_->dlist.execute) return; }")
             body.append("sgl_impl_%s(%s); }" % (n, pnames))

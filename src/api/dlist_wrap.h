@@ -1672,7 +1672,7 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glWindowPos3svARB(const GLshort *v);
 #define SGL_WRAP_glColorTable \
     SGL_EXPORT void GLAPIENTRY glColorTable(GLenum target, GLenum internalformat, GLsizei width, GLenum format, GLenum type, const void *table) { \
     struct sgl_context *sgl_c_ = sgl_current_context(); \
-    if (sgl_c_ && sgl_c_->dlist.compiling) { \
+    if (sgl_c_ && sgl_c_->dlist.compiling && !(target == GL_PROXY_COLOR_TABLE || target == GL_PROXY_POST_CONVOLUTION_COLOR_TABLE || target == GL_PROXY_POST_COLOR_MATRIX_COLOR_TABLE)) { \
     sgl_rec_glColorTable(sgl_c_, target, internalformat, width, format, type, table); \
     if (!sgl_c_->dlist.execute) return; } \
     sgl_impl_glColorTable(target, internalformat, width, format, type, table); } \
@@ -2576,7 +2576,7 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glWindowPos3svARB(const GLshort *v);
 #define SGL_WRAP_glHistogram \
     SGL_EXPORT void GLAPIENTRY glHistogram(GLenum target, GLsizei width, GLenum internalformat, GLboolean sink) { \
     struct sgl_context *sgl_c_ = sgl_current_context(); \
-    if (sgl_c_ && sgl_c_->dlist.compiling) { \
+    if (sgl_c_ && sgl_c_->dlist.compiling && !(target == GL_PROXY_HISTOGRAM)) { \
     sgl_rec_glHistogram(sgl_c_, target, width, internalformat, sink); \
     if (!sgl_c_->dlist.execute) return; } \
     sgl_impl_glHistogram(target, width, internalformat, sink); } \
@@ -4892,7 +4892,7 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glWindowPos3svARB(const GLshort *v);
 #define SGL_WRAP_glTexImage1D \
     SGL_EXPORT void GLAPIENTRY glTexImage1D(GLenum target, GLint level, GLint internalformat, GLsizei width, GLint border, GLenum format, GLenum type, const void *pixels) { \
     struct sgl_context *sgl_c_ = sgl_current_context(); \
-    if (sgl_c_ && sgl_c_->dlist.compiling) { \
+    if (sgl_c_ && sgl_c_->dlist.compiling && !(target == GL_PROXY_TEXTURE_1D)) { \
     sgl_rec_glTexImage1D(sgl_c_, target, level, internalformat, width, border, format, type, pixels); \
     if (!sgl_c_->dlist.execute) return; } \
     sgl_impl_glTexImage1D(target, level, internalformat, width, border, format, type, pixels); } \
@@ -4900,7 +4900,7 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glWindowPos3svARB(const GLshort *v);
 #define SGL_WRAP_glTexImage2D \
     SGL_EXPORT void GLAPIENTRY glTexImage2D(GLenum target, GLint level, GLint internalformat, GLsizei width, GLsizei height, GLint border, GLenum format, GLenum type, const void *pixels) { \
     struct sgl_context *sgl_c_ = sgl_current_context(); \
-    if (sgl_c_ && sgl_c_->dlist.compiling) { \
+    if (sgl_c_ && sgl_c_->dlist.compiling && !(target == GL_PROXY_TEXTURE_2D || target == GL_PROXY_TEXTURE_CUBE_MAP)) { \
     sgl_rec_glTexImage2D(sgl_c_, target, level, internalformat, width, height, border, format, type, pixels); \
     if (!sgl_c_->dlist.execute) return; } \
     sgl_impl_glTexImage2D(target, level, internalformat, width, height, border, format, type, pixels); } \
@@ -4908,7 +4908,7 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glWindowPos3svARB(const GLshort *v);
 #define SGL_WRAP_glTexImage3D \
     SGL_EXPORT void GLAPIENTRY glTexImage3D(GLenum target, GLint level, GLint internalformat, GLsizei width, GLsizei height, GLsizei depth, GLint border, GLenum format, GLenum type, const void *pixels) { \
     struct sgl_context *sgl_c_ = sgl_current_context(); \
-    if (sgl_c_ && sgl_c_->dlist.compiling) { \
+    if (sgl_c_ && sgl_c_->dlist.compiling && !(target == GL_PROXY_TEXTURE_3D)) { \
     sgl_rec_glTexImage3D(sgl_c_, target, level, internalformat, width, height, depth, border, format, type, pixels); \
     if (!sgl_c_->dlist.execute) return; } \
     sgl_impl_glTexImage3D(target, level, internalformat, width, height, depth, border, format, type, pixels); } \

@@ -140,6 +140,25 @@ TEST_F(Lists, ImmediateCommandsAreNotCompiled)
     EXPECT_FALSE(glIsEnabled(GL_VERTEX_ARRAY));
 }
 
+TEST_F(Lists, ProxyTextureImagesAreExecutedImmediately)
+{
+    glNewList(13, GL_COMPILE);
+    glTexImage2D(GL_PROXY_TEXTURE_2D, 0, GL_RGBA, 8, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    glEndList();
+    GLint w = 0;
+    glGetTexLevelParameteriv(GL_PROXY_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, &w);
+    EXPECT_EQ(w, 8); // (spec 5.4: proxy targets are not compiled)
+    // a real target is compiled, not executed
+    glNewList(14, GL_COMPILE);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 2, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    glEndList();
+    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, &w);
+    EXPECT_EQ(w, 0);
+    glCallList(14);
+    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, &w);
+    EXPECT_EQ(w, 2);
+}
+
 TEST_F(Lists, PointerDataIsCopied)
 {
     GLfloat c[4] = {0.25f, 0.5f, 0.75f, 1};
