@@ -27,4 +27,15 @@ static inline float sgl_clampf(float x, float lo, float hi)
     return x < hi ? x : hi;
 }
 
+
+/* A colour component in [0,1] as an unsigned normalised integer of `max`
+ * = 2^b - 1 (spec 2.14.9: round(c * max)), rounding halves to even as
+ * llvmpipe's conversion does (0.3f * 255 = 76.5 -> 76). lrintf under the
+ * default rounding mode; vectorises to cvtps2dq with -fno-math-errno. */
+static inline uint32_t sgl_float_to_unorm(float c, float max)
+{
+    return (uint32_t)__builtin_lrintf(sgl_clampf(c, 0.0f, 1.0f) * max);
+}
+static inline uint8_t sgl_float_to_unorm8(float c) { return (uint8_t)sgl_float_to_unorm(c, 255.0f); }
+
 #endif

@@ -39,22 +39,32 @@ _Static_assert(SGL_ARRAY_SIZE(enable_caps) <= SGL_ATTRIB_MAX_ENABLES,
                "sgl_attrib_frame.enables is too small for the enable group");
 
 /* The per-unit texgen enables (GL_TEXTURE_GEN_S..Q of each unit, in the
- * enable and texture groups), read or written through glEnable's table. */
-static void texgen_enables(sgl_context *ctx, bool (*v)[4], bool restore)
+ * enable and texture groups), through glEnable's table for that unit. */
+static bool *texgen_flag(sgl_context *ctx, int unit, int coord)
 {
     int active = ctx->active_texture;
-    for (int u = 0; u < SGL_MAX_TEXTURE_UNITS; u++) {
-        ctx->active_texture = u;
-        for (int k = 0; k < 4; k++) {
-            bool *flag = sgl_enable_flag(ctx, (GLenum)(GL_TEXTURE_GEN_S + k));
-            if (!flag) continue;
-            if (restore)
-                *flag = v[u][k];
-            else
-                v[u][k] = *flag;
-        }
-    }
+    ctx->active_texture = unit;
+    bool *flag = sgl_enable_flag(ctx, (GLenum)(GL_TEXTURE_GEN_S + coord));
     ctx->active_texture = active;
+    return flag;
+}
+
+static void save_texgen(sgl_context *ctx, bool out[SGL_MAX_TEXTURE_UNITS][4])
+{
+    for (int u = 0; u < SGL_MAX_TEXTURE_UNITS; u++)
+        for (int k = 0; k < 4; k++) {
+            bool *flag = texgen_flag(ctx, u, k);
+            out[u][k] = flag && *flag;
+        }
+}
+
+static void restore_texgen(sgl_context *ctx, const bool in[SGL_MAX_TEXTURE_UNITS][4])
+{
+    for (int u = 0; u < SGL_MAX_TEXTURE_UNITS; u++)
+        for (int k = 0; k < 4; k++) {
+            bool *flag = texgen_flag(ctx, u, k);
+            if (flag) *flag = in[u][k];
+        }
 }
 
 static void save(sgl_context *ctx, struct sgl_attrib_frame *f, GLbitfield mask)
@@ -79,7 +89,7 @@ static void save(sgl_context *ctx, struct sgl_attrib_frame *f, GLbitfield mask)
     memcpy(f->clip_plane, t->clip_plane, sizeof(f->clip_plane));
     f->active_texture = ctx->active_texture;
     memcpy(f->texture_enabled, ctx->texture_enabled, sizeof(f->texture_enabled));
-    texgen_enables(ctx, f->texgen_enabled, false);
+    save_texgen(ctx, f->texgen_enabled);
     for (size_t i = 0; i < SGL_ARRAY_SIZE(enable_caps); i++) {
         bool *flag = sgl_enable_flag(ctx, enable_caps[i]);
         f->enables[i] = flag ? *flag : false;
@@ -197,7 +207,7 @@ static void restore(sgl_context *ctx, const struct sgl_attrib_frame *f)
     /* Texture enables are in both the enable and the texture groups. */
     if (m & (GL_ENABLE_BIT | GL_TEXTURE_BIT)) {
         memcpy(ctx->texture_enabled, f->texture_enabled, sizeof(ctx->texture_enabled));
-        texgen_enables(ctx, f->texgen_enabled, true);
+        restore_texgen(ctx, f->texgen_enabled);
     }
     if (m & GL_TEXTURE_BIT) ctx->active_texture = f->active_texture;
     if (m & GL_ENABLE_BIT) {

@@ -66,11 +66,7 @@ oom:
     return false;
 }
 
-static inline uint8_t float_to_ub(float c)
-{
-    c = sgl_clampf(c, 0.0f, 1.0f);
-    return (uint8_t)(c * 255.0f + 0.5f);
-}
+static inline uint8_t float_to_ub(float c) { return sgl_float_to_unorm8(c); }
 
 static inline float ub_to_float(uint8_t c) { return c * (1.0f / 255.0f); }
 
@@ -165,6 +161,19 @@ void sgl_colorbuf_write(const sgl_colorbuf *cb, int x, int y, const float rgba[4
         for (int i = 0; i < 4; i++)
             if (mask[i]) f[i] = cb->clamp ? sgl_clampf(rgba[i], 0.0f, 1.0f) : rgba[i];
         memcpy(p, f, 16);
+        return;
+    }
+    if (cb->format == SGL_FMT_RGB565) {
+        /* straight from float to 5/6/5 bits: one rounding, not two */
+        uint8_t *p = sgl_colorbuf_pixel(cb, x, y);
+        uint16_t v;
+        memcpy(&v, p, 2);
+        uint32_t r = sgl_float_to_unorm(rgba[0], 31.0f), g = sgl_float_to_unorm(rgba[1], 63.0f),
+                 b = sgl_float_to_unorm(rgba[2], 31.0f);
+        if (mask[0]) v = (uint16_t)((v & ~0xf800u) | (r << 11));
+        if (mask[1]) v = (uint16_t)((v & ~0x07e0u) | (g << 5));
+        if (mask[2]) v = (uint16_t)((v & ~0x001fu) | b);
+        memcpy(p, &v, 2);
         return;
     }
     uint8_t c[4] = {float_to_ub(rgba[0]), float_to_ub(rgba[1]), float_to_ub(rgba[2]), float_to_ub(rgba[3])};

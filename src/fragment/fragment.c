@@ -164,8 +164,8 @@ static void write_color(sgl_context *ctx, const sgl_colorbuf *cb, int x, int y, 
         if (fs->color_logic_op) {
             uint8_t s8[4], d8[4];
             for (int i = 0; i < 4; i++) {
-                s8[i] = (uint8_t)(sgl_clampf(c[i], 0, 1) * 255.0f + 0.5f);
-                d8[i] = (uint8_t)(sgl_clampf(d[i], 0, 1) * 255.0f + 0.5f);
+                s8[i] = sgl_float_to_unorm8(c[i]);
+                d8[i] = sgl_float_to_unorm8(d[i]);
                 s8[i] = logic_op(fs->logic_op, s8[i], d8[i]);
             }
             sgl_colorbuf_write_ub(cb, x, y, s8, fs->color_mask);
@@ -223,7 +223,7 @@ bool sgl_fragment_span_ok(const sgl_context *ctx)
     return simple_state(ctx, &needs);
 }
 
-static inline uint32_t to_byte(float c) { return (uint32_t)(c * 255.0f + 0.5f); }
+static inline uint32_t to_byte(float c) { return sgl_float_to_unorm8(c); }
 
 void sgl_fragment_write_span(sgl_context *ctx, const sgl_span *s)
 {
@@ -280,10 +280,10 @@ static bool flush_simple(sgl_context *ctx, sgl_frag_batch *b, int n, const sgl_f
         }
         uint8_t *p = sgl_colorbuf_pixel(cb, x, y);
         const float *c = b->color[i];
-        p[r] = (uint8_t)(sgl_clampf(c[0], 0.0f, 1.0f) * 255.0f + 0.5f);
-        p[g] = (uint8_t)(sgl_clampf(c[1], 0.0f, 1.0f) * 255.0f + 0.5f);
-        p[bl] = (uint8_t)(sgl_clampf(c[2], 0.0f, 1.0f) * 255.0f + 0.5f);
-        p[a] = (uint8_t)(sgl_clampf(c[3], 0.0f, 1.0f) * 255.0f + 0.5f);
+        p[r] = sgl_float_to_unorm8(c[0]);
+        p[g] = sgl_float_to_unorm8(c[1]);
+        p[bl] = sgl_float_to_unorm8(c[2]);
+        p[a] = sgl_float_to_unorm8(c[3]);
     }
     return true;
 }
