@@ -21,6 +21,7 @@
 //   LP_NUM_THREADS   passed through; defaults to 0 (see run_side)
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cerrno>
 #include <climits>
 #include <cmath>
@@ -431,6 +432,36 @@ INSTANTIATE_TEST_SUITE_P(Scene, RefScene, ::testing::ValuesIn(kScenes), scene_na
 
 class FuzzApi : public ::testing::TestWithParam<int> {};
 
+// Two log lines agree if identical, or if they differ only in numbers that
+// are within 1e-3 relative (1e-4 absolute): matrices after many float
+// operations and float-to-int conversions of them (GL 2.1 6.1.2) may differ
+// in the last place between implementations. Error names, enums and call
+// text must match exactly.
+bool lines_agree(const std::string &a, const std::string &b)
+{
+    if (a == b)
+        return true;
+    size_t i = 0, j = 0;
+    while (i < a.size() && j < b.size()) {
+        bool na = isdigit((unsigned char)a[i]) || ((a[i] == '-' || a[i] == '.') && i + 1 < a.size() && isdigit((unsigned char)a[i + 1]));
+        bool nb = isdigit((unsigned char)b[j]) || ((b[j] == '-' || b[j] == '.') && j + 1 < b.size() && isdigit((unsigned char)b[j + 1]));
+        if (na && nb && !(a.compare(i, 2, "0x") == 0)) {
+            char *ea, *eb;
+            double x = strtod(a.c_str() + i, &ea), y = strtod(b.c_str() + j, &eb);
+            if (std::fabs(x - y) > std::max(1e-4, 1e-3 * std::max(std::fabs(x), std::fabs(y))))
+                return false;
+            i = (size_t)(ea - a.c_str());
+            j = (size_t)(eb - b.c_str());
+            continue;
+        }
+        if (a[i] != b[j])
+            return false;
+        i++;
+        j++;
+    }
+    return i == a.size() && j == b.size();
+}
+
 std::vector<std::string> lines_of(const std::string &s)
 {
     std::vector<std::string> v;
@@ -466,7 +497,7 @@ TEST_P(FuzzApi, SameErrorsAsMesa)
     auto a = lines_of(logs[1]), b = lines_of(logs[0]);
     size_t ndiff = 0, first = SIZE_MAX;
     for (size_t i = 0; i < std::max(a.size(), b.size()); i++) {
-        if (i >= a.size() || i >= b.size() || a[i] != b[i]) {
+        if (i >= a.size() || i >= b.size() || !lines_agree(a[i], b[i])) {
             ndiff++;
             if (first == SIZE_MAX)
                 first = i;

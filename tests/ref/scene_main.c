@@ -238,6 +238,17 @@ int main(int argc, char **argv)
     sgl_info(&e, "create_context_ok", ctx != NULL);
     if (ctx) {
         e.made_current = OSMesaMakeCurrent(ctx, e.buf, e.type, e.w, e.h) ? 1 : 0;
+        if (!e.made_current && e.format == OSMESA_BGR && e.type == GL_UNSIGNED_BYTE) {
+            /* Mesa 22 refuses OSMESA_BGR, which issue 2 asks softgl for: the
+             * reference image then comes from OSMESA_RGB, converted by
+             * buffer_to_rgba8 like every format, so BGR output is compared
+             * against the same picture. */
+            fprintf(stderr, "sgl_scene: OSMESA_BGR refused, reference rendered as OSMESA_RGB\n");
+            OSMesaDestroyContext(ctx);
+            e.format = OSMESA_RGB;
+            ctx = OSMesaCreateContextExt(e.format, sc->depth, sc->stencil, 0, NULL);
+            e.made_current = ctx && OSMesaMakeCurrent(ctx, e.buf, e.type, e.w, e.h) ? 1 : 0;
+        }
         sgl_info(&e, "make_current_ok", e.made_current);
     }
     if (ctx && e.made_current) {

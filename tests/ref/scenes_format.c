@@ -63,6 +63,7 @@ void scene_fmt_content(sgl_env *e)
     exact_content(e);
     add_readback_rgba(e);
     if (e->type == GL_FLOAT) {
+        glFinish(); /* the application buffer holds the image only after a flush */
         /* the raw floats too: within half an 8-bit step */
         sgl_blob(e, "raw_float_buffer", SGL_ELEM_F32, e->w * 4, e->h, 1, 0.5 / 255.0, e->buf,
                  (size_t)e->w * (size_t)e->h * 16);
