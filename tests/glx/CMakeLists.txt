@@ -88,6 +88,17 @@ if(GLX_PYTHON3)
     -- ${GLX_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/red_triangle_glut.py)
 endif()
 
+# glXUseXFont: the server's "fixed" font as display lists of glBitmap,
+# drawn with glCallLists; exactly Mesa's pixels.
+if(GLX_SYSTEM_GL_LIB)
+  add_executable(glx_usexfont usexfont.c)
+  target_link_libraries(glx_usexfont PRIVATE ${GLX_SYSTEM_GL_LIB} ${X11_LIBRARIES})
+  glx_test(glx.usexfont --softgl ${GLX_LIB} --need $<TARGET_FILE:glx_usexfont> ${GLX_SHOT}
+    --shot "-o ${CMAKE_CURRENT_BINARY_DIR}/usexfont.ppm -t 15 -e 255,255,0,8,150 -e 0,255,0,8,150 -e 0,255,255,8,150"
+    --compare 0,0
+    -- $<TARGET_FILE:glx_usexfont>)
+endif()
+
 # glxgears (mesa-utils): the three gears in their colours (red 0.8,0.1,0;
 # green 0,0.8,0.2; blue 0.2,0.2,1, lit) in the 300x300 window, and its
 # frame-rate report. Counts are a third of what Mesa's frame shows.
