@@ -7,7 +7,60 @@
  * are kept, so arbitrarily long strips and polygons need no storage. */
 #include "geom/geom.h"
 
+#include <stdlib.h>
 #include <string.h>
+
+/* Quadrilaterals are split into two triangles along a diagonal the spec
+ * leaves open. Mesa splits along 0-2 when no vertex of the draw needs
+ * clipping and along 1-3 (v0 v1 v3, v1 v2 v3) when one does (its clipping
+ * path decomposes primitives differently). With smooth shading the
+ * diagonal shows, so softgl holds the quads of a glBegin/glEnd (or of a
+ * vertex-array draw) until the end and splits them the same way. (Quad
+ * strips are split along 2i - 2i+3 on both of Mesa's paths; they are held
+ * too, to share the code.) */
+static void emit_quad(sgl_context *ctx, const sgl_vertex *a, const sgl_vertex *b, const sgl_vertex *c,
+                      const sgl_vertex *d, const sgl_vertex *provoking, bool ea, bool eb, bool ec, bool ed,
+                      bool split13);
+
+static bool hold_vertex(sgl_context *ctx, const float obj[4])
+{
+    sgl_assembly *as = &ctx->assembly;
+    unsigned n = as->count - 1;
+    if (n >= as->held_cap) {
+        unsigned cap = as->held_cap ? as->held_cap * 2 : 64;
+        sgl_vertex *nb = realloc(as->held, (size_t)cap * sizeof(*nb));
+        if (!nb) {
+            sgl_error(ctx, GL_OUT_OF_MEMORY);
+            as->count--;
+            return false;
+        }
+        as->held = nb;
+        as->held_cap = cap;
+    }
+    sgl_geom_process_vertex(ctx, obj, &as->held[n]);
+    if (as->held[n].clipmask) as->held_clipped = true;
+    return true;
+}
+
+static void emit_held(sgl_context *ctx)
+{
+    sgl_assembly *as = &ctx->assembly;
+    const sgl_vertex *h = as->held;
+    unsigned n = as->count;
+    /* Mesa's 1-3 split of quads: whenever the draw needs clipping or is
+     * flat shaded (measured: tests/ref quads, flat_provoking). */
+    bool split13 = as->held_clipped || ctx->raster.shade_model == GL_FLAT;
+    if (as->mode == GL_QUADS) {
+        for (unsigned i = 0; i + 3 < n; i += 4)
+            emit_quad(ctx, &h[i], &h[i + 1], &h[i + 2], &h[i + 3], &h[i + 3], h[i].edge, h[i + 1].edge,
+                      h[i + 2].edge, h[i + 3].edge, split13);
+    } else {
+        /* quad strip: quad (2i, 2i+1, 2i+3, 2i+2), every edge a boundary;
+         * Mesa splits these along 2i - 2i+3 on both of its paths */
+        for (unsigned i = 0; i + 3 < n; i += 2)
+            emit_quad(ctx, &h[i], &h[i + 1], &h[i + 3], &h[i + 2], &h[i + 3], true, true, true, true, false);
+    }
+}
 
 static void emit_tri(sgl_context *ctx, const sgl_vertex *a, const sgl_vertex *b, const sgl_vertex *c,
                      const sgl_vertex *provoking, bool e0, bool e1, bool e2)
@@ -23,6 +76,7 @@ void sgl_geom_begin(sgl_context *ctx, GLenum mode)
     ctx->assembly.mode = mode;
     ctx->assembly.count = 0;
     ctx->assembly.stipple_counter = 0;
+    ctx->assembly.held_clipped = false;
 }
 
 void sgl_geom_vertex(sgl_context *ctx, const float obj[4])
@@ -85,28 +139,10 @@ void sgl_geom_vertex(sgl_context *ctx, const float obj[4])
         if (n >= 2) emit_tri(ctx, &v[0], &v[1 + ((n - 1) & 1)], cur, cur, true, true, true);
         break;
     }
-    case GL_QUADS: {
-        unsigned k = n & 3;
-        sgl_geom_process_vertex(ctx, obj, &v[k]);
-        if (k == 3) {
-            /* Split along the 0-2 diagonal; the diagonal is not a boundary
-             * edge for polygon mode GL_LINE. Provoking vertex: the 4th. */
-            emit_tri(ctx, &v[0], &v[1], &v[2], &v[3], v[0].edge, v[1].edge, false);
-            emit_tri(ctx, &v[0], &v[2], &v[3], &v[3], false, v[2].edge, v[3].edge);
-        }
+    case GL_QUADS:
+    case GL_QUAD_STRIP:
+        hold_vertex(ctx, obj);
         break;
-    }
-    case GL_QUAD_STRIP: {
-        sgl_geom_process_vertex(ctx, obj, &v[n & 3]);
-        if (n >= 3 && (n & 1)) {
-            /* quad (2i, 2i+1, 2i+3, 2i+2), provoking vertex 2i+3 (0-based) */
-            const sgl_vertex *a = &v[(n - 3) & 3], *b = &v[(n - 2) & 3], *c = &v[n & 3],
-                             *d = &v[(n - 1) & 3];
-            emit_tri(ctx, a, b, c, c, true, true, false);
-            emit_tri(ctx, a, c, d, c, false, true, true);
-        }
-        break;
-    }
     case GL_POLYGON: {
         /* A convex polygon as a fan around its first vertex (spec 2.6.1).
          * The newest triangle is kept pending until the next vertex or
@@ -135,7 +171,9 @@ void sgl_geom_end(sgl_context *ctx)
     sgl_assembly *as = &ctx->assembly;
     sgl_vertex *v = as->v;
     unsigned n = as->count;
-    if (as->mode == GL_LINE_LOOP && n >= 2) {
+    if (as->mode == GL_QUADS || as->mode == GL_QUAD_STRIP) {
+        emit_held(ctx);
+    } else if (as->mode == GL_LINE_LOOP && n >= 2) {
         sgl_vertex *last = &v[1 + ((n - 1) & 1)];
         sgl_geom_line(ctx, last, &v[0], &v[0], false);
     } else if (as->mode == GL_POLYGON && n >= 3) {
@@ -145,4 +183,19 @@ void sgl_geom_end(sgl_context *ctx)
     }
     as->inside = false;
     as->count = 0;
+}
+
+/* The quad a b c d (its vertices in order around it), split along a-c or,
+ * with split13, along b-d. */
+static void emit_quad(sgl_context *ctx, const sgl_vertex *a, const sgl_vertex *b, const sgl_vertex *c,
+                      const sgl_vertex *d, const sgl_vertex *provoking, bool ea, bool eb, bool ec, bool ed,
+                      bool split13)
+{
+    if (split13) {
+        emit_tri(ctx, a, b, d, provoking, ea, false, ed);
+        emit_tri(ctx, b, c, d, provoking, eb, ec, false);
+    } else {
+        emit_tri(ctx, a, b, c, provoking, ea, eb, false);
+        emit_tri(ctx, a, c, d, provoking, false, ec, ed);
+    }
 }

@@ -2,8 +2,8 @@
  * state tables (chapter 6.2), the current-context pointer and errors. */
 #include "state/context.h"
 #include "state/shared.h"
-#include "api/raster_pos.h"
 #include "api/eval.h"
+#include "api/raster_pos.h"
 #include "texture/texture.h"
 
 #include <stdlib.h>
@@ -175,8 +175,8 @@ sgl_context *sgl_context_create(void)
         return NULL;
     }
 
-    sgl_eval_context_init(ctx); /* evaluators, feedback, selection (api/gl_eval.c) */
     sgl_raster_pos_init(ctx);
+    sgl_eval_context_init(ctx); /* evaluators, feedback, selection (api/gl_eval.c) */
     ctx->derived_dirty = true;
     return ctx;
 }
@@ -186,8 +186,10 @@ void sgl_context_destroy(sgl_context *ctx)
     if (!ctx) return;
     if (current_context == ctx) current_context = NULL;
     sgl_dlist_free(ctx->dlist.building);
+    sgl_eval_context_free(ctx);
     sgl_shared_unref(ctx->shared);
     sgl_texture_state_destroy(ctx->tex);
+    free(ctx->assembly.held);
     free(ctx);
 }
 

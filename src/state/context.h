@@ -155,6 +155,10 @@ typedef struct sgl_assembly {
     sgl_vertex v[SGL_ASSEMBLY_SLOTS];
     /* line stipple counter, reset at glBegin for strips (spec 3.4.2) */
     unsigned stipple_counter;
+    /* Quads and quad strips are held until glEnd (geom/assemble.c says why). */
+    sgl_vertex *held;
+    unsigned held_cap;
+    bool held_clipped;         /* some held vertex lies outside the clip volume */
 } sgl_assembly;
 
 typedef struct sgl_hints {
