@@ -25,7 +25,9 @@ int sgl_pixel_type_size(GLenum type, GLenum format, bool *packed)
     case GL_UNSIGNED_BYTE: case GL_BYTE: return 1;
     case GL_UNSIGNED_SHORT: case GL_SHORT: return 2;
     case GL_UNSIGNED_INT: case GL_INT: case GL_FLOAT: return 4;
-    case GL_BITMAP: return format == GL_STENCIL_INDEX || format == GL_COLOR_INDEX ? -2 : -1;
+    /* spec 3.6.4: GL_BITMAP with a format other than COLOR_INDEX or
+     * STENCIL_INDEX is INVALID_ENUM (not a bad format/type pairing) */
+    case GL_BITMAP: return format == GL_STENCIL_INDEX || format == GL_COLOR_INDEX ? -2 : 0;
     default: break;
     }
     *packed = true;

@@ -197,8 +197,8 @@ TEST_F(Pixels, DrawPixelsErrors)
     EXPECT_EQ(glGetError(), GLenum(GL_INVALID_VALUE));
     glDrawPixels(1, 1, GL_RGBA, GL_UNSIGNED_SHORT_5_6_5, d);
     EXPECT_EQ(glGetError(), GLenum(GL_INVALID_OPERATION));
-    glDrawPixels(1, 1, GL_RGB, GL_BITMAP, d);
-    EXPECT_EQ(glGetError(), GLenum(GL_INVALID_OPERATION));
+    glDrawPixels(1, 1, GL_RGB, GL_BITMAP, d);  // spec 3.6.4 and Mesa: INVALID_ENUM
+    EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));
     glBegin(GL_POINTS);
     glDrawPixels(1, 1, GL_RGBA, GL_UNSIGNED_BYTE, d);
     glEnd();
