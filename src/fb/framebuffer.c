@@ -102,9 +102,11 @@ void sgl_colorbuf_read(const sgl_colorbuf *cb, int x, int y, float rgba[4])
     case SGL_FMT_RGB565: {
         uint16_t v;
         memcpy(&v, p, 2);
-        rgba[0] = ((v >> 11) & 31) / 31.0f;
-        rgba[1] = ((v >> 5) & 63) / 63.0f;
-        rgba[2] = (v & 31) / 31.0f;
+        /* widened by bit replication (exactly c/31 or c/63 to 8 bits) */
+        unsigned r = (v >> 11) & 31, g = (v >> 5) & 63, b = v & 31;
+        rgba[0] = ub_to_float((uint8_t)((r << 3) | (r >> 2)));
+        rgba[1] = ub_to_float((uint8_t)((g << 2) | (g >> 4)));
+        rgba[2] = ub_to_float((uint8_t)((b << 3) | (b >> 2)));
         rgba[3] = 1.0f;
         break;
     }
@@ -129,9 +131,10 @@ void sgl_colorbuf_write_ub(const sgl_colorbuf *cb, int x, int y, const uint8_t c
     case SGL_FMT_RGB565: {
         uint16_t v;
         memcpy(&v, p, 2);
-        /* 8-bit to 5/6-bit: round(c/255 * 31) */
-        unsigned r = (c[0] * 31u + 127u) / 255u, g = (c[1] * 63u + 127u) / 255u,
-                 b = (c[2] * 31u + 127u) / 255u;
+        /* 8-bit to 5/6-bit by dropping the low bits, as llvmpipe stores
+         * 565 (measured: tests/ref fmt_rgb565; the spec asks only for the
+         * nearest representable value in some implementation-chosen way) */
+        unsigned r = c[0] >> 3, g = c[1] >> 2, b = c[2] >> 3;
         if (mask[0]) v = (uint16_t)((v & ~0xf800u) | (r << 11));
         if (mask[1]) v = (uint16_t)((v & ~0x07e0u) | (g << 5));
         if (mask[2]) v = (uint16_t)((v & ~0x001fu) | b);
@@ -161,19 +164,6 @@ void sgl_colorbuf_write(const sgl_colorbuf *cb, int x, int y, const float rgba[4
         for (int i = 0; i < 4; i++)
             if (mask[i]) f[i] = cb->clamp ? sgl_clampf(rgba[i], 0.0f, 1.0f) : rgba[i];
         memcpy(p, f, 16);
-        return;
-    }
-    if (cb->format == SGL_FMT_RGB565) {
-        /* straight from float to 5/6/5 bits: one rounding, not two */
-        uint8_t *p = sgl_colorbuf_pixel(cb, x, y);
-        uint16_t v;
-        memcpy(&v, p, 2);
-        uint32_t r = sgl_float_to_unorm(rgba[0], 31.0f), g = sgl_float_to_unorm(rgba[1], 63.0f),
-                 b = sgl_float_to_unorm(rgba[2], 31.0f);
-        if (mask[0]) v = (uint16_t)((v & ~0xf800u) | (r << 11));
-        if (mask[1]) v = (uint16_t)((v & ~0x07e0u) | (g << 5));
-        if (mask[2]) v = (uint16_t)((v & ~0x001fu) | b);
-        memcpy(p, &v, 2);
         return;
     }
     uint8_t c[4] = {float_to_ub(rgba[0]), float_to_ub(rgba[1]), float_to_ub(rgba[2]), float_to_ub(rgba[3])};

@@ -133,7 +133,8 @@ SGL_EXPORT GLboolean GLAPIENTRY OSMesaMakeCurrent(OSMesaContext c, void *buffer,
     }
     if (!buffer || width < 1 || height < 1 || width > OSMESA_MAX_SIZE || height > OSMESA_MAX_SIZE)
         return GL_FALSE;
-    bool type_ok = c->format == OSMESA_RGB_565 ? (type == GL_UNSIGNED_SHORT_5_6_5 || type == GL_UNSIGNED_BYTE)
+    /* As Mesa: 565 only with its packed type, float only for RGBA. */
+    bool type_ok = c->format == OSMESA_RGB_565 ? type == GL_UNSIGNED_SHORT_5_6_5
                                                : (type == GL_UNSIGNED_BYTE || (type == GL_FLOAT && c->format == OSMESA_RGBA));
     if (!type_ok) return GL_FALSE;
 
