@@ -226,6 +226,8 @@ void sgl_pixel_copy_tight(const sgl_pixel_store *ps, void *dst, const void *src,
 
 uint32_t sgl_pixel_unorm(float c, int bits)
 {
+    /* 8 bits: the framebuffer's own conversion (halves to even, as Mesa) */
+    if (bits == 8) return sgl_float_to_unorm8(c);
     c = sgl_clampf(c, 0.0f, 1.0f);
     double max = bits >= 32 ? 4294967295.0 : (double)((1ull << bits) - 1);
     return (uint32_t)floor(c * max + 0.5);

@@ -254,7 +254,12 @@ int main(int argc, char **argv)
     if (ctx && e.made_current) {
         GLint bits;
         glGetIntegerv(GL_DEPTH_BITS, &bits);
-        sgl_info(&e, "depth_bits", bits);
+        /* Implementations may give more depth bits than asked; Mesa gives 24
+         * for a 32-bit request, softgl 32. Compared: at least the request
+         * (up to 24 bits), and none when none was asked for. */
+        fprintf(stderr, "sgl_scene: %d depth bits for %d requested\n", bits, sc->depth);
+        sgl_info(&e, "depth_bits_enough",
+                 sc->depth == 0 ? bits == 0 : bits >= (sc->depth < 24 ? sc->depth : 24));
         glGetIntegerv(GL_STENCIL_BITS, &bits);
         sgl_info(&e, "stencil_bits", bits);
         sgl_check_error(&e, "error_after_make_current");
