@@ -343,7 +343,10 @@ void sgl_lighting_track_color(sgl_context *ctx, const float color[4])
 
 float sgl_fog_vertex_coord(const sgl_context *ctx, const float eye[4], float current_fogcoord)
 {
-    if (ctx->fog.coord_src == GL_FOG_COORD) return current_fogcoord;
+    /* GL_FOG_COORD: the specified coordinate. Mesa (llvmpipe) uses its
+     * absolute value, as it does for the eye distance; so does softgl, so a
+     * negative coordinate fogs like its mirror (tests/ref fog_coord). */
+    if (ctx->fog.coord_src == GL_FOG_COORD) return fabsf(current_fogcoord);
     /* Spec 3.10: c is the eye-coordinate distance from the eye to the
      * fragment, which an implementation may approximate with |z_e|. */
     return fabsf(eye[2]);
