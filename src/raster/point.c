@@ -1,7 +1,5 @@
-/* Aliased points (GL 2.1 spec 3.3): a square of side w = the point size
- * rounded to an integer (at least 1), centred on the pixel centre nearest
- * the point for odd w and on the nearest pixel corner for even w; every
- * pixel whose centre lies in the square is produced. */
+/* Aliased points (GL 2.1 spec 3.3): a square of w x w pixels around the
+ * point; every pixel whose centre lies in the square is produced. */
 #include "api/impl_limits.h"
 #include "raster/interp.h"
 
@@ -12,10 +10,13 @@ void sgl_raster_point(sgl_context *ctx, const sgl_raster_prim *p)
     const sgl_vertex *v = p->v[0];
     float x = v->win[0], y = v->win[1];
     if (!isfinite(x) || !isfinite(y)) return;
-    /* Rounded to an integer within GL_ALIASED_POINT_SIZE_RANGE (spec 3.3). */
+    /* Spec 3.3: a square of side w, the size as an integer, centred on the
+     * pixel centre nearest the point for odd w and on the nearest pixel
+     * corner for even w. llvmpipe drops the fraction of a non-integer size
+     * (4.5 draws as 4; measured by tests/ref points_subpixel) where the
+     * spec would round it; softgl follows llvmpipe. */
     float size = sgl_clampf(v->point_size, SGL_POINT_SIZE_MIN, SGL_POINT_SIZE_MAX);
-    int w = (int)floorf(size + 0.5f);
-    if (w < 1) w = 1;
+    int w = (int)size;
     long x0, y0;
     if (w & 1) {
         x0 = (long)floorf(x) - (w - 1) / 2;
@@ -24,9 +25,10 @@ void sgl_raster_point(sgl_context *ctx, const sgl_raster_prim *p)
         x0 = (long)floorf(x + 0.5f) - w / 2;
         y0 = (long)floorf(y + 0.5f) - w / 2;
     }
+    long x1 = x0 + w, y1 = y0 + w;
     sgl_rect r = p->bounds;
-    long xs = SGL_MAX(x0, (long)r.x0), xe = SGL_MIN(x0 + w, (long)r.x1);
-    long ys = SGL_MAX(y0, (long)r.y0), ye = SGL_MIN(y0 + w, (long)r.y1);
+    long xs = SGL_MAX(x0, (long)r.x0), xe = SGL_MIN(x1, (long)r.x1);
+    long ys = SGL_MAX(y0, (long)r.y0), ye = SGL_MIN(y1, (long)r.y1);
     float vals[SGL_INTERP_COUNT];
     int count = sgl_interp_gather(ctx, v, 0, vals);
     sgl_frag_batch *b = &ctx->frag_batch;
