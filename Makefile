@@ -25,6 +25,9 @@ test:
 	cmake --build $(ASAN_BUILD) -j $(JOBS)
 	cd $(ASAN_BUILD) && ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  ctest --output-on-failure -j $(JOBS)
+	# The random API sequences and the huge/NaN-coordinate scenes against
+	# the sanitized library (the clients get the ASan runtime preloaded).
+	tests/ref/run_sanitized.sh $(ASAN_BUILD)/lib $(BUILD) --gtest_filter='*Fuzz*:*clip_huge*:*clip_near*'
 
 clean:
 	rm -rf $(BUILD) $(ASAN_BUILD) out

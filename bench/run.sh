@@ -9,6 +9,8 @@
 # threads, llvmpipe single-threaded (LP_NUM_THREADS=0, the fair comparison
 # for a single-threaded rasterizer), softpipe (GALLIUM_DRIVER=softpipe).
 # Ratio columns are softgl time / Mesa time: below 1 means softgl is faster.
+# softgl-mt is softgl with its rasterizer thread pool on (SOFTGL_THREADS=auto);
+# its ratio is against llvmpipe with its default threads.
 set -eu
 here=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$here/build}
@@ -21,6 +23,7 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
 env -u LD_LIBRARY_PATH LD_LIBRARY_PATH="$lib" "$bench" "$@" > "$tmp/softgl"
+env -u LD_LIBRARY_PATH LD_LIBRARY_PATH="$lib" SOFTGL_THREADS=auto "$bench" "$@" > "$tmp/softglmt"
 env -u LD_LIBRARY_PATH "$bench" "$@" > "$tmp/llvmpipe"
 env -u LD_LIBRARY_PATH LP_NUM_THREADS=0 "$bench" "$@" > "$tmp/llvmpipe1"
 env -u LD_LIBRARY_PATH GALLIUM_DRIVER=softpipe "$bench" "$@" > "$tmp/softpipe"
@@ -38,10 +41,10 @@ awk '
   /^#/ { next }
   { t[f, $1] = $2; if (f == 1) order[++n] = $1 }
   END {
-    printf "%-12s %10s %10s %10s %10s | %9s %9s %9s\n", "ms/frame", "softgl", "llvmpipe", "llvmpipe1", "softpipe", "/llvmpipe", "/llvm1thr", "/softpipe"
+    printf "%-12s %10s %10s %10s %10s %10s | %9s %9s %9s %9s\n", "ms/frame", "softgl", "softgl-mt", "llvmpipe", "llvmpipe1", "softpipe", "/llvmpipe", "/llvm1thr", "/softpipe", "mt/llvmpipe"
     for (i = 1; i <= n; i++) {
       s = order[i]
-      printf "%-12s %10.3f %10.3f %10.3f %10.3f | %9.2f %9.2f %9.2f\n", s, t[1, s], t[2, s], t[3, s], t[4, s],
-        t[1, s] / t[2, s], t[1, s] / t[3, s], t[1, s] / t[4, s]
+      printf "%-12s %10.3f %10.3f %10.3f %10.3f %10.3f | %9.2f %9.2f %9.2f %9.2f\n", s, t[1, s], t[5, s], t[2, s], t[3, s], t[4, s],
+        t[1, s] / t[2, s], t[1, s] / t[3, s], t[1, s] / t[4, s], t[5, s] / t[2, s]
     }
-  }' "$tmp/softgl" "$tmp/llvmpipe" "$tmp/llvmpipe1" "$tmp/softpipe"
+  }' "$tmp/softgl" "$tmp/llvmpipe" "$tmp/llvmpipe1" "$tmp/softpipe" "$tmp/softglmt"
