@@ -9,8 +9,9 @@
 # threads, llvmpipe single-threaded (LP_NUM_THREADS=0, the fair comparison
 # for a single-threaded rasterizer), softpipe (GALLIUM_DRIVER=softpipe).
 # Ratio columns are softgl time / Mesa time: below 1 means softgl is faster.
-# softgl-mt is softgl with its rasterizer thread pool on (SOFTGL_THREADS=auto);
-# its ratio is against llvmpipe with its default threads.
+# softgl runs single-threaded here (SOFTGL_THREADS=1); softgl-mt is its
+# default, the rasterizer thread pool on; mt's ratio is against llvmpipe with
+# its default threads.
 set -eu
 here=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$here/build}
@@ -22,7 +23,7 @@ lib=${SGL_BENCH_LIB:-$build/lib}   # SGL_BENCH_LIB: another softgl lib dir
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
-env -u LD_LIBRARY_PATH LD_LIBRARY_PATH="$lib" "$bench" "$@" > "$tmp/softgl"
+env -u LD_LIBRARY_PATH LD_LIBRARY_PATH="$lib" SOFTGL_THREADS=1 "$bench" "$@" > "$tmp/softgl"
 env -u LD_LIBRARY_PATH LD_LIBRARY_PATH="$lib" SOFTGL_THREADS=auto "$bench" "$@" > "$tmp/softglmt"
 env -u LD_LIBRARY_PATH "$bench" "$@" > "$tmp/llvmpipe"
 env -u LD_LIBRARY_PATH LP_NUM_THREADS=0 "$bench" "$@" > "$tmp/llvmpipe1"

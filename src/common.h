@@ -34,7 +34,13 @@ static inline float sgl_clampf(float x, float lo, float hi)
  * default rounding mode; vectorises to cvtps2dq with -fno-math-errno. */
 static inline uint32_t sgl_float_to_unorm(float c, float max)
 {
-    return (uint32_t)__builtin_lrintf(sgl_clampf(c, 0.0f, 1.0f) * max);
+    /* Adding and removing 1.5 * 2^23 rounds a float in [0, 2^22) to the
+     * nearest integer, halves to even, in the default rounding mode — the
+     * same result as lrintf, but in plain float arithmetic that vectorises. */
+    /* (never build softgl with -ffast-math / -fassociative-math) */
+    float v = sgl_clampf(c, 0.0f, 1.0f) * max;
+    v = (v + 12582912.0f) - 12582912.0f;
+    return (uint32_t)(int32_t)v;
 }
 static inline uint8_t sgl_float_to_unorm8(float c) { return (uint8_t)sgl_float_to_unorm(c, 255.0f); }
 

@@ -223,7 +223,13 @@ bool sgl_fragment_span_ok(const sgl_context *ctx)
     return simple_state(ctx, &needs);
 }
 
-static inline uint32_t to_byte(float c) { return sgl_float_to_unorm8(c); }
+/* Span colours are already in [0,1] (raster/interp.c clamps them): the
+ * same conversion as sgl_float_to_unorm8 without the clamp, branch-free. */
+static inline uint32_t to_byte(float c)
+{
+    float v = (c * 255.0f + 12582912.0f) - 12582912.0f;
+    return (uint32_t)(int32_t)v;
+}
 
 void sgl_fragment_write_span(sgl_context *ctx, const sgl_span *s)
 {
@@ -232,13 +238,20 @@ void sgl_fragment_write_span(sgl_context *ctx, const sgl_span *s)
     const sgl_colorbuf *cb = &fb->color[fb->draw_index];
     const int *ord = rgba8_order(cb->format);
     const int n = s->n;
-    /* Pack each pixel into one little-endian word in the buffer's byte order. */
-    const unsigned sr = 8u * (unsigned)ord[0], sg = 8u * (unsigned)ord[1], sb = 8u * (unsigned)ord[2],
-                   sa = 8u * (unsigned)ord[3];
+    /* Pack each pixel into one little-endian word in the buffer's byte
+     * order; constant shifts per format so the loop vectorises. */
     uint32_t px[SGL_FRAG_MAX];
-    for (int i = 0; i < n; i++)
-        px[i] = (to_byte(s->r[i]) << sr) | (to_byte(s->g[i]) << sg) | (to_byte(s->b[i]) << sb) |
-                (to_byte(s->a[i]) << sa);
+#define PACK_LOOP(SR, SG, SB, SA)                                                                   \
+    for (int i = 0; i < n; i++)                                                                     \
+        px[i] = (to_byte(s->r[i]) << (SR)) | (to_byte(s->g[i]) << (SG)) | (to_byte(s->b[i]) << (SB)) | \
+                (to_byte(s->a[i]) << (SA))
+    if (ord[0] == 0)
+        PACK_LOOP(0, 8, 16, 24); /* RGBA */
+    else if (ord[0] == 2)
+        PACK_LOOP(16, 8, 0, 24); /* BGRA */
+    else
+        PACK_LOOP(8, 16, 24, 0); /* ARGB */
+#undef PACK_LOOP
     uint8_t *row = sgl_colorbuf_pixel(cb, s->x, s->y);
     if (!(fs->depth_test && fb->depth)) {
         memcpy(row, px, (size_t)n * 4);
@@ -248,10 +261,14 @@ void sgl_fragment_write_span(sgl_context *ctx, const sgl_span *s)
     const GLenum func = fs->depth_func;
     const bool write = fs->depth_mask;
     const int bits = fb->depth_bits;
+    /* Span depths are in [0,1] already: sgl_depth_from_float without its
+     * range checks, in one vectorisable loop. */
+    const double zmax = bits >= 32 ? 4294967295.0 : (double)((1ull << bits) - 1);
+    uint32_t zq[SGL_FRAG_MAX];
+    for (int i = 0; i < n; i++) zq[i] = (uint32_t)((double)s->z[i] * zmax + 0.5);
     for (int i = 0; i < n; i++) {
-        uint32_t z = sgl_depth_from_float(s->z[i], bits);
-        if (!compare(func, z, zrow[i])) continue;
-        if (write) zrow[i] = z;
+        if (!compare(func, zq[i], zrow[i])) continue;
+        if (write) zrow[i] = zq[i];
         memcpy(row + (size_t)i * 4, &px[i], 4);
     }
 }

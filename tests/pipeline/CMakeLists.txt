@@ -5,3 +5,9 @@ add_executable(pipeline_tests
   accum_stipple_test.cpp formats_test.cpp)
 target_link_libraries(pipeline_tests PRIVATE softgl_internal GTest::gtest_main)
 gtest_discover_tests(pipeline_tests DISCOVERY_TIMEOUT 60)
+
+if(TARGET softgl_course)
+  add_test(NAME pipeline.threads_identical
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/threads_identical.sh $<TARGET_FILE:softgl_course>
+                   ${CMAKE_CURRENT_BINARY_DIR}/threads_out)
+endif()
