@@ -27,16 +27,7 @@ sgl_rect sgl_fragment_bounds(const sgl_context *ctx)
     if (!fb) return r;
     r.x1 = fb->width;
     r.y1 = fb->height;
-    if (ctx->fragment.scissor_test) {
-        const int *s = ctx->fragment.scissor;
-        r.x0 = SGL_MAX(r.x0, s[0]);
-        r.y0 = SGL_MAX(r.y0, s[1]);
-        r.x1 = SGL_MIN(r.x1, s[0] + s[2]);
-        r.y1 = SGL_MIN(r.y1, s[1] + s[3]);
-    }
-    if (r.x1 < r.x0) r.x1 = r.x0;
-    if (r.y1 < r.y0) r.y1 = r.y0;
-    return r;
+    return ctx->fragment.scissor_test ? sgl_rect_clip_box(r, ctx->fragment.scissor) : r;
 }
 
 uint32_t sgl_depth_from_float(double z, int bits)

@@ -35,6 +35,18 @@ typedef struct sgl_rect {
     int x0, y0, x1, y1;
 } sgl_rect;
 SGL_HIDDEN sgl_rect sgl_fragment_bounds(const sgl_context *ctx);
+/* r ∩ the box (x, y, w, h) of GL's glScissor/glViewport form; an empty
+ * result keeps x0 == x1 or y0 == y1. */
+static inline sgl_rect sgl_rect_clip_box(sgl_rect r, const int box[4])
+{
+    r.x0 = SGL_MAX(r.x0, box[0]);
+    r.y0 = SGL_MAX(r.y0, box[1]);
+    r.x1 = SGL_MIN(r.x1, box[0] + box[2]);
+    r.y1 = SGL_MIN(r.y1, box[1] + box[3]);
+    if (r.x1 < r.x0) r.x1 = r.x0;
+    if (r.y1 < r.y0) r.y1 = r.y0;
+    return r;
+}
 
 /* Depth value of window z in [0,1] for a buffer with `bits` bits (spec 2.11.1:
  * z_w scaled by 2^m - 1). */

@@ -52,15 +52,7 @@ static unsigned planes_to_clip(const sgl_context *ctx, const sgl_vertex *const *
  * clipping of everything that was not clipped geometrically. */
 static sgl_rect viewport_bounds(const sgl_context *ctx)
 {
-    sgl_rect r = sgl_fragment_bounds(ctx);
-    const int *vp = ctx->transform.viewport;
-    r.x0 = SGL_MAX(r.x0, vp[0]);
-    r.y0 = SGL_MAX(r.y0, vp[1]);
-    r.x1 = SGL_MIN(r.x1, vp[0] + vp[2]);
-    r.y1 = SGL_MIN(r.y1, vp[1] + vp[3]);
-    if (r.x1 < r.x0) r.x1 = r.x0;
-    if (r.y1 < r.y0) r.y1 = r.y0;
-    return r;
+    return sgl_rect_clip_box(sgl_fragment_bounds(ctx), ctx->transform.viewport);
 }
 
 void sgl_geom_point(sgl_context *ctx, const sgl_vertex *v)
