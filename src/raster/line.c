@@ -39,8 +39,11 @@ static bool in_diamond(int64_t du, int64_t dv, int64_t half)
 static inline int64_t floor_div(int64_t n, int64_t d) { return n >= 0 ? n / d : -((-n + d - 1) / d); }
 static inline int64_t ceil_div(int64_t n, int64_t d) { return n >= 0 ? (n + d - 1) / d : -((-n) / d); }
 
-static void emit(line_ctx *lc, int px, int py)
+/* One step along the line: the run of n pixels v0 .. v0+n-1 across it at
+ * major coordinate u (n = 1 for a thin line). */
+static void emit_run(line_ctx *lc, int64_t u, int64_t v0, int n)
 {
+    int px = lc->x_major ? (int)u : (int)v0, py = lc->x_major ? (int)v0 : (int)u;
     /* Stipple (spec 3.4.2): the counter advances once per fragment of the
      * width-1 line; pattern bit (s / factor) mod 16 decides. */
     unsigned *counter = lc->stipple_counter ? lc->stipple_counter : &lc->local_counter;
@@ -68,13 +71,12 @@ static void emit(line_ctx *lc, int px, int py)
     float vals[SGL_INTERP_COUNT];
     for (int k = 0; k < lc->count; k++) vals[k] = lc->va[k] + (lc->vb[k] - lc->va[k]) * tp;
 
-    int half_lo = (lc->width - 1) / 2;
-    for (int k = 0; k < lc->width; k++) {
+    for (int k = 0; k < n; k++) {
         int x = px, y = py;
         if (lc->x_major)
-            y = py - half_lo + k;
+            y = py + k;
         else
-            x = px - half_lo + k;
+            x = px + k;
         if (x < lc->bounds.x0 || x >= lc->bounds.x1 || y < lc->bounds.y0 || y >= lc->bounds.y1) continue;
         sgl_frag_batch *b = lc->b;
         int i = b->n++;
@@ -93,12 +95,33 @@ static void emit(line_ctx *lc, int px, int py)
     }
 }
 
-static void emit_uv(line_ctx *lc, int64_t u, int64_t v)
+static void emit_uv(line_ctx *lc, int64_t u, int64_t v) { emit_run(lc, u, v, 1); }
+
+/* Wide lines (width > 1) cover what llvmpipe covers: its wide-line stage
+ * draws the segment as a parallelogram extended by width/2 along the minor
+ * axis, filled with the polygon fill convention. That is the spec's shape
+ * for aliased wide lines (3.4.2.1: a run of w fragments across the line in
+ * each column), with the columns taken between the end points instead of by
+ * the diamond rule and the width not rounded. */
+static void wide_line(line_ctx *lc, float ua, float va, float ub, float vb, float width)
 {
-    if (lc->x_major)
-        emit(lc, (int)u, (int)v);
-    else
-        emit(lc, (int)v, (int)u);
+    float du = ub - ua, slope = (vb - va) / du, hw = width * 0.5f;
+    float umin = du > 0 ? ua : ub, umax = du > 0 ? ub : ua;
+    /* columns whose centre is in [umin, umax), walked from a towards b */
+    int64_t first = (int64_t)ceilf(umin - 0.5f), last = (int64_t)ceilf(umax - 0.5f) - 1;
+    int64_t lo_vis = (lc->x_major ? lc->bounds.x0 : lc->bounds.y0) - 1;
+    int64_t hi_vis = (lc->x_major ? lc->bounds.x1 : lc->bounds.y1);
+    first = SGL_MAX(first, lo_vis);
+    last = SGL_MIN(last, hi_vis);
+    if (first > last) return;
+    int64_t n = last - first + 1;
+    for (int64_t k = 0; k < n; k++) {
+        int64_t i = du > 0 ? first + k : last - k;
+        float vc = va + ((float)i + 0.5f - ua) * slope;
+        /* rows whose centre is in [vc - hw, vc + hw) */
+        int64_t r0 = (int64_t)ceilf(vc - hw - 0.5f), r1 = (int64_t)ceilf(vc + hw - 0.5f);
+        if (r1 > r0) emit_run(lc, i, r0, (int)SGL_MIN(r1 - r0, 1024));
+    }
 }
 
 void sgl_raster_line(sgl_context *ctx, const sgl_raster_prim *p, unsigned *stipple_counter)
@@ -140,6 +163,11 @@ void sgl_raster_line(sgl_context *ctx, const sgl_raster_prim *p, unsigned *stipp
     if (fabsf(fua) > 1e8f || fabsf(fva) > 1e8f || fabsf(fub) > 1e8f || fabsf(fvb) > 1e8f) {
         sgl_fragment_flush(ctx, lc.b);
         return; /* beyond any window; clipping keeps real lines far inside this */
+    }
+    if (width > 1.0f) { /* llvmpipe's threshold for its wide-line path */
+        wide_line(&lc, fua, fva, fub, fvb, width);
+        sgl_fragment_flush(ctx, lc.b);
+        return;
     }
     int64_t Ua = llrintf(fua * (float)S), Va = llrintf(fva * (float)S);
     int64_t Ub = llrintf(fub * (float)S), Vb = llrintf(fvb * (float)S);
