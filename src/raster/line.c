@@ -11,6 +11,7 @@
  * raster/bresenham.c has the integer algorithm of the course for integer
  * end points; the walk here reduces to it for those. */
 #include "api/impl_limits.h"
+#include "geom/clip.h" /* sgl_clip_lerp: one vertex interpolation for the whole pipeline */
 #include "raster/interp.h"
 
 #include <math.h>
@@ -124,7 +125,52 @@ static void wide_line(line_ctx *lc, float ua, float va, float ub, float vb, floa
     }
 }
 
+static void line_walk(sgl_context *ctx, const sgl_raster_prim *p, unsigned *stipple_counter, bool stipple);
+
+/* A stippled thin line as llvmpipe draws it: cut into pieces one pixel long
+ * along the major axis, each run of pieces whose pattern bit is set drawn as
+ * a line of its own (with the diamond rule at its cut ends). For lines drawn
+ * left to right this is the same as stippling each fragment; in the other
+ * direction the cut points decide (tests/ref lines_stipple). */
+static void stippled_line(sgl_context *ctx, const sgl_raster_prim *p, unsigned *stipple_counter)
+{
+    const sgl_vertex *a = p->v[0], *b = p->v[1];
+    float len = fmaxf(fabsf(b->win[0] - a->win[0]), fabsf(b->win[1] - a->win[1]));
+    if (!(len > 0.0f) || len > 1e6f) return;
+    unsigned local = 0, *counter = stipple_counter ? stipple_counter : &local;
+    const sgl_raster_state *rs = &ctx->raster;
+    int pieces = (int)ceilf(len);
+    for (int i = 0; i < pieces;) {
+        unsigned bit = ((*counter + (unsigned)i) / (unsigned)rs->line_stipple_factor) & 15u;
+        if (!((rs->line_stipple_pattern >> bit) & 1u)) {
+            i++;
+            continue;
+        }
+        int j = i + 1;
+        while (j < pieces && ((rs->line_stipple_pattern >> (((*counter + (unsigned)j) / (unsigned)rs->line_stipple_factor) & 15u)) & 1u))
+            j++;
+        sgl_vertex va, vb;
+        sgl_clip_lerp(&va, a, b, (float)i / len);
+        sgl_clip_lerp(&vb, a, b, SGL_MIN((float)j / len, 1.0f));
+        sgl_raster_prim piece = *p;
+        piece.v[0] = &va;
+        piece.v[1] = &vb;
+        line_walk(ctx, &piece, NULL, false);
+        i = j;
+    }
+    *counter += (unsigned)pieces;
+}
+
 void sgl_raster_line(sgl_context *ctx, const sgl_raster_prim *p, unsigned *stipple_counter)
+{
+    float width = sgl_clampf(ctx->raster.line_width, SGL_LINE_WIDTH_MIN, SGL_LINE_WIDTH_MAX);
+    if (ctx->raster.line_stipple && !(width > 1.0f))
+        stippled_line(ctx, p, stipple_counter);
+    else
+        line_walk(ctx, p, stipple_counter, ctx->raster.line_stipple);
+}
+
+static void line_walk(sgl_context *ctx, const sgl_raster_prim *p, unsigned *stipple_counter, bool stipple)
 {
     const sgl_vertex *a = p->v[0], *bv = p->v[1];
     float ax = a->win[0], ay = a->win[1], bx = bv->win[0], by = bv->win[1];
@@ -151,7 +197,7 @@ void sgl_raster_line(sgl_context *ctx, const sgl_raster_prim *p, unsigned *stipp
     lc.width = (int)floorf(width + 0.5f);
     if (lc.width < 1) lc.width = 1;
     lc.x_major = fabsf(lc.dx) >= fabsf(lc.dy);
-    lc.stipple = ctx->raster.line_stipple;
+    lc.stipple = stipple;
     lc.stipple_counter = stipple_counter;
     lc.local_counter = 0;
 
