@@ -161,9 +161,9 @@ static void projection_scene(void)
 {
     for (int i = 0; i < 4; i++) {
         glPushMatrix();
-        glTranslatef(-6.0f + 4.0f * (float)i, -1.0f, -8.0f - 8.0f * (float)i);
+        glTranslatef(-4.5f + 3.0f * (float)i, -1.0f, -14.0f - 8.0f * (float)i);
         glRotatef(35, 1, 1, 0);
-        cube(1.5f);
+        cube(1.0f);
         glPopMatrix();
     }
 }
