@@ -8,8 +8,9 @@
  * segment crosses inside the diamond, except that a start point lying in a
  * diamond produces that pixel and an end point lying in one does not — so
  * the segments of a strip share no pixel ("last-pixel omission").
- * raster/bresenham.c has the integer algorithm of the course for integer
- * end points; the walk here reduces to it for those. */
+ * course/line_bresenham.c has the course's integer algorithm for integer
+ * end points; the walk here reduces to it for those (tests/pipeline
+ * Lines.BresenhamInAllEightOctants checks it in all eight octants). */
 #include "api/impl_limits.h"
 #include "geom/clip.h" /* sgl_clip_lerp: one vertex interpolation for the whole pipeline */
 #include "raster/interp.h"
