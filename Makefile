@@ -9,9 +9,12 @@ build:
 	cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo
 	cmake --build $(BUILD) -j $(JOBS)
 
-# The main job: render the course's Part I examples to out/.
+# The main job: render the course's examples to out/ (Part I listings on
+# softgl's GL) and out/part2/ (the Part II raster algorithms).
 course: build
 	$(BUILD)/bin/softgl_course out
+	mkdir -p out/part2
+	$(BUILD)/bin/softgl_course_part2 out/part2
 
 # Every test: unit, reference-vs-Mesa and client tests, then the unit
 # tests again with softgl built under AddressSanitizer + UBSan.
