@@ -12,6 +12,10 @@ unsigned sgl_texture_active_units(const sgl_context *ctx)
 {
     unsigned m = 0;
     if (!ctx->tex) return 0;
+    /* Asked per primitive and per fragment batch: the common answer, no
+     * texture target enabled on any unit, without looking at objects. */
+    static const bool none[sizeof ctx->texture_enabled] = {false};
+    if (memcmp(ctx->texture_enabled, none, sizeof none) == 0) return 0;
     for (int u = 0; u < SGL_MAX_TEX_UNITS; u++) {
         int t = sgl_tex_unit_target(ctx, u);
         if (t < 0) continue;
