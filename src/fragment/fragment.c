@@ -208,10 +208,9 @@ static bool simple_state(const sgl_context *ctx, const sgl_frag_needs *needs)
     return rgba8_order(fb->color[fb->draw_index].format) != NULL;
 }
 
-bool sgl_fragment_span_ok(const sgl_context *ctx)
+bool sgl_fragment_span_ok(const sgl_context *ctx, const sgl_frag_needs *needs)
 {
-    sgl_frag_needs needs = sgl_fragment_needs(ctx);
-    return simple_state(ctx, &needs);
+    return simple_state(ctx, needs);
 }
 
 /* Span colours are already in [0,1] (raster/interp.c clamps them): the

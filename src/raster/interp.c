@@ -2,21 +2,21 @@
 
 #include <string.h>
 
-int sgl_interp_gather(const sgl_context *ctx, const sgl_vertex *v, int color_index, float vals[SGL_INTERP_COUNT])
+int sgl_interp_gather(const sgl_frag_needs *needs, const sgl_vertex *v, int color_index,
+                      float vals[SGL_INTERP_COUNT])
 {
-    sgl_frag_needs needs = sgl_fragment_needs(ctx);
     memcpy(&vals[SGL_INTERP_COLOR], v->color[color_index], 4 * sizeof(float));
     memcpy(&vals[SGL_INTERP_SPEC], v->spec[color_index], 4 * sizeof(float));
     vals[SGL_INTERP_FOG] = v->fog;
     for (int u = 0; u < SGL_MAX_TEXTURE_UNITS; u++) memcpy(&vals[SGL_INTERP_TEX0 + 4 * u], v->tex[u], 4 * sizeof(float));
-    if (needs.tex_units) {
+    if (needs->tex_units) {
         int top = 0;
         for (int u = 0; u < SGL_MAX_TEXTURE_UNITS; u++)
-            if (needs.tex_units & (1u << u)) top = u + 1;
+            if (needs->tex_units & (1u << u)) top = u + 1;
         return SGL_INTERP_TEX0 + 4 * top;
     }
-    if (needs.fog) return SGL_INTERP_FOG + 1;
-    if (needs.spec) return SGL_INTERP_SPEC + 4;
+    if (needs->fog) return SGL_INTERP_FOG + 1;
+    if (needs->spec) return SGL_INTERP_SPEC + 4;
     return 4;
 }
 

@@ -27,7 +27,7 @@ typedef struct sgl_interp {
 } sgl_interp;
 
 /* Fill the per-vertex values of vertex v into vals[] (the slots above). */
-SGL_HIDDEN int sgl_interp_gather(const sgl_context *ctx, const sgl_vertex *v, int color_index,
+SGL_HIDDEN int sgl_interp_gather(const sgl_frag_needs *needs, const sgl_vertex *v, int color_index,
                                  float vals[SGL_INTERP_COUNT]);
 /* Evaluate n fragments of row y starting at pixel x0 (centres x0+0.5 ...,
  * y+0.5) into the batch from index b->n on, stepping the planes

@@ -190,8 +190,9 @@ static void line_walk(sgl_context *ctx, const sgl_raster_prim *p, unsigned *stip
     lc.dy = by - ay;
     float len2 = lc.dx * lc.dx + lc.dy * lc.dy;
     if (len2 == 0.0f) return;
-    lc.count = sgl_interp_gather(ctx, a, 0, lc.va);
-    sgl_interp_gather(ctx, bv, 0, lc.vb);
+    const sgl_frag_needs needs = sgl_fragment_needs(ctx);
+    lc.count = sgl_interp_gather(&needs, a, 0, lc.va);
+    sgl_interp_gather(&needs, bv, 0, lc.vb);
     /* The width is rounded to an integer (spec 3.4.2.1) within the range
      * glGet(GL_ALIASED_LINE_WIDTH_RANGE) reports. */
     float width = sgl_clampf(ctx->raster.line_width, SGL_LINE_WIDTH_MIN, SGL_LINE_WIDTH_MAX);

@@ -30,7 +30,8 @@ void sgl_raster_point(sgl_context *ctx, const sgl_raster_prim *p)
     long xs = SGL_MAX(x0, (long)r.x0), xe = SGL_MIN(x1, (long)r.x1);
     long ys = SGL_MAX(y0, (long)r.y0), ye = SGL_MIN(y1, (long)r.y1);
     float vals[SGL_INTERP_COUNT];
-    int count = sgl_interp_gather(ctx, v, 0, vals);
+    const sgl_frag_needs needs = sgl_fragment_needs(ctx);
+    int count = sgl_interp_gather(&needs, v, 0, vals);
     sgl_frag_batch *b = &ctx->frag_batch;
     b->n = 0;
     b->front_facing = true;

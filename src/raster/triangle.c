@@ -157,9 +157,11 @@ void sgl_raster_triangle(sgl_context *ctx, const sgl_raster_prim *p)
      * its centre; fragments are evaluated at px + 0.5). */
     sgl_interp ip;
     float va[3][SGL_INTERP_COUNT];
-    ip.count = sgl_interp_gather(ctx, v0, p->color_index, va[0]);
-    sgl_interp_gather(ctx, v1, p->color_index, va[1]);
-    sgl_interp_gather(ctx, v2, p->color_index, va[2]);
+    /* What the fragment stage needs, asked once per triangle. */
+    const sgl_frag_needs needs = sgl_fragment_needs(ctx);
+    ip.count = sgl_interp_gather(&needs, v0, p->color_index, va[0]);
+    sgl_interp_gather(&needs, v1, p->color_index, va[1]);
+    sgl_interp_gather(&needs, v2, p->color_index, va[2]);
     float x0 = v0->win[0], y0 = v0->win[1];
     float x10 = v1->win[0] - x0, y10 = v1->win[1] - y0;
     float x20 = v2->win[0] - x0, y20 = v2->win[1] - y0;
@@ -188,7 +190,7 @@ void sgl_raster_triangle(sgl_context *ctx, const sgl_raster_prim *p)
     setup_plane(v0->win[2] + p->z_offset, v1->win[2] + p->z_offset, v2->win[2] + p->z_offset, x10, y10, x20,
                 y20, inv_area, x0, y0, &ip.z0, &ip.dzdx, &ip.dzdy);
 
-    if (ip.count == 4 && sgl_fragment_span_ok(ctx)) {
+    if (ip.count == 4 && sgl_fragment_span_ok(ctx, &needs)) {
         /* Fast path: primary colour only, written a span at a time; large
          * triangles are shared among the rasterizer threads by rows. */
         span_job job = {ctx, &ip, e, row0, row1, col0, col1};
