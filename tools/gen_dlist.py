@@ -39,8 +39,8 @@ This script writes two files:
                           command).
 
 Usage:
-    tools/gen_dlist.py --gl-xml PATH/gl.xml [--outdir src/api]
-(getting gl.xml: see tools/gen_headers.py)
+    tools/gen_dlist.py [--gl-xml PATH/gl.xml] [--outdir src/api]
+(default registry: third_party/khronos/, see tools/gen_headers.py)
 """
 
 import argparse
@@ -196,7 +196,7 @@ def c_len(cmd, p):
 def main(argv):
     ap = argparse.ArgumentParser(description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--gl-xml", required=True)
+    ap.add_argument("--gl-xml", default=gh.DEFAULT_GL_XML)
     ap.add_argument("--outdir", default=os.path.join(ROOT, "src", "api"))
     args = ap.parse_args(argv)
 

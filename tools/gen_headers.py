@@ -8,14 +8,14 @@ form as gl.xml and glx.xml (the OpenGL API Registry). This script reads those
 two files and writes the headers; nothing is copied from any other header.
 
 Usage:
-    tools/gen_headers.py --gl-xml PATH/gl.xml --glx-xml PATH/glx.xml \
+    tools/gen_headers.py [--gl-xml PATH/gl.xml] [--glx-xml PATH/glx.xml]
                          [--outdir include/GL]
     tools/gen_headers.py --abi-check OUT.c [--abi-coverage OUT2.c]
                          [--headers-dir include/GL]
 
-The registry files are not part of the tree. One way to get them:
-    pip download --no-deps -d /tmp/glad glad2 && cd /tmp/glad && unzip glad2-*.whl
-    -> /tmp/glad/glad/files/gl.xml and glx.xml
+The registry files are vendored in third_party/khronos/ (origin, license
+and sha256 in its README.md) and are the default for --gl-xml / --glx-xml.
+tools/regen.sh runs all three generators.
 
 The second form does not need the registry: it reads the headers in
 include/GL (ours) and writes the C files of the ABI check in tests/abi (see
@@ -31,6 +31,12 @@ import os
 import re
 import sys
 import xml.etree.ElementTree as ET
+
+# The vendored registry (third_party/khronos/README.md): the default input.
+REGISTRY_DIR = os.path.normpath(os.path.join(
+    os.path.dirname(os.path.abspath(__file__)), "..", "third_party", "khronos"))
+DEFAULT_GL_XML = os.path.join(REGISTRY_DIR, "gl.xml")
+DEFAULT_GLX_XML = os.path.join(REGISTRY_DIR, "glx.xml")
 
 # ---------------------------------------------------------------------------
 # What goes into the headers. Keep these lists the single place to edit.
@@ -769,8 +775,8 @@ def write_function_list(headers_dir, out_c):
 def main(argv):
     ap = argparse.ArgumentParser(description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--gl-xml")
-    ap.add_argument("--glx-xml")
+    ap.add_argument("--gl-xml", default=DEFAULT_GL_XML)
+    ap.add_argument("--glx-xml", default=DEFAULT_GLX_XML)
     ap.add_argument("--outdir", default=os.path.join(
         os.path.dirname(os.path.abspath(__file__)), "..", "include", "GL"))
     ap.add_argument("--abi-check", metavar="OUT_C")

@@ -9,8 +9,9 @@ functions declared in include/GL/osmesa.h, and writes a sorted table of them
 with a binary-search lookup, sgl_proc_lookup().
 
 Usage:
-    tools/gen_proc_table.py --gl-xml PATH/gl.xml --glx-xml PATH/glx.xml \
+    tools/gen_proc_table.py [--gl-xml PATH/gl.xml] [--glx-xml PATH/glx.xml]
                             [--out src/api/proc_table.c]
+(default registry: third_party/khronos/, see tools/gen_headers.py)
 
 How an entry can be NULL while softgl is being written: see the comment the
 script writes at the top of the table (TRICK_COMMENT).
@@ -167,8 +168,8 @@ def write_table(entries, sources, out):
 def main(argv):
     ap = argparse.ArgumentParser(description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--gl-xml", required=True)
-    ap.add_argument("--glx-xml", required=True)
+    ap.add_argument("--gl-xml", default=gh.DEFAULT_GL_XML)
+    ap.add_argument("--glx-xml", default=gh.DEFAULT_GLX_XML)
     ap.add_argument("--out", default=os.path.join(ROOT, "src", "api", "proc_table.c"))
     args = ap.parse_args(argv)
     gl = gh.Registry(args.gl_xml, "gl")
