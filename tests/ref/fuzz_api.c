@@ -110,14 +110,74 @@ static const GLenum get_pnames[] = {
  * PICK_VALID takes from the leading `nvalid` entries only. */
 #define PICK_VALID(arr, nvalid) (arr[R(nvalid)])
 
-static void print_vals(const GLfloat *v, int n)
+/* How a state value is logged, so that the comparer (refcmp.cpp,
+ * lines_agree) knows what may differ between implementations:
+ *   e:0x1d00  an enum (GL_SHADE_MODEL, GL_FRONT_FACE...)   exact
+ *   i:5       an integer (stack depths, viewport...)         exact
+ *   b:1       a boolean (write masks, enables...)            exact
+ *   f:0.5     a float (matrices, colours, sizes...)          within a tolerance
+ * The kind is that of the state variable (GL 2.1 tables 6.5-6.36), not of
+ * the query: glGetFloatv of an enum or integer state must return that
+ * integer converted exactly (GL 2.1 6.1.2), so it is logged and compared as
+ * the integer; a non-integral value there is logged with a '?' and fails.
+ * glGetIntegerv of float state rounds, or for colours, normals and depth
+ * values maps [-1,1] linearly to the integer range (6.1.2): still a float
+ * quantity, compared with the float tolerance. */
+enum vkind { VK_FLOAT, VK_INT, VK_ENUM, VK_BOOL };
+
+static enum vkind kind_of(GLenum pname)
 {
-    for (int i = 0; i < n; i++) {
-        float x = v[i];
-        if (fabsf(x) < 5e-4f)
-            x = 0; /* no "-0.000" vs "0.000" noise */
-        fprintf(logf_, "%s%.4g", i ? "," : "", x);
+    switch (pname) {
+    case GL_MATRIX_MODE: case GL_DEPTH_FUNC: case GL_CULL_FACE_MODE: case GL_FRONT_FACE:
+    case GL_SHADE_MODEL: case GL_POLYGON_MODE: case GL_FOG_MODE: case GL_COLOR_MATERIAL_FACE:
+    case GL_COLOR_MATERIAL_PARAMETER:
+        return VK_ENUM;
+    case GL_COLOR_WRITEMASK: case GL_DEPTH_WRITEMASK: case GL_LIGHT_MODEL_TWO_SIDE:
+    case GL_LIGHT_MODEL_LOCAL_VIEWER: case GL_DEPTH_TEST: case GL_CULL_FACE: case GL_LIGHTING:
+    case GL_EDGE_FLAG:
+        return VK_BOOL;
+    case GL_DEPTH_RANGE: case GL_COLOR_CLEAR_VALUE: case GL_DEPTH_CLEAR_VALUE: case GL_CURRENT_COLOR:
+    case GL_CURRENT_NORMAL: case GL_POINT_SIZE: case GL_LINE_WIDTH: case GL_FOG_DENSITY:
+    case GL_FOG_START: case GL_FOG_END: case GL_FOG_COLOR: case GL_LIGHT_MODEL_AMBIENT:
+    case GL_MODELVIEW_MATRIX: case GL_PROJECTION_MATRIX:
+        return VK_FLOAT;
+    default:
+        /* stack depths, limits, viewport, scissor box, stencil clear value,
+         * stipple, pack parameters; and the invalid pnames, whose -777
+         * sentinel must come back untouched */
+        return VK_INT;
     }
+}
+
+static const char vk_tag[] = { 'f', 'i', 'e', 'b' };
+
+static void print_float(float x)
+{
+    if (fabsf(x) < 5e-4f)
+        x = 0; /* no "-0" vs "0" or 1e-9 vs -3e-8 noise */
+    fprintf(logf_, "f:%.7g", x);
+}
+
+/* an exact kind read through glGetFloatv */
+static void print_exact_f(enum vkind k, float x)
+{
+    if (x != floorf(x) || fabsf(x) > 2147483520.0f) {
+        fprintf(logf_, "%c?%.9g", vk_tag[k], x); /* not an integer: never agrees */
+        return;
+    }
+    long v = (long)x;
+    if (k == VK_ENUM && v >= 0)
+        fprintf(logf_, "e:0x%04lx", v);
+    else
+        fprintf(logf_, "%c:%ld", vk_tag[k], v);
+}
+
+static void print_exact_i(enum vkind k, GLint v)
+{
+    if (k == VK_ENUM && v >= 0)
+        fprintf(logf_, "e:0x%04x", (unsigned)v);
+    else
+        fprintf(logf_, "%c:%d", vk_tag[k], v);
 }
 
 static int n_values(GLenum pname)
@@ -150,14 +210,20 @@ static void do_get(GLenum pname, int as_float)
     else
         glGetIntegerv(pname, iv);
     GLenum err = quiet ? GL_NO_ERROR : glGetError();
+    enum vkind k = kind_of(pname);
+    /* an invalid pname leaves the -777 sentinels: exact either way */
+    if (err != GL_NO_ERROR)
+        k = VK_INT;
     fprintf(logf_, "%05ld glGet%sv(0x%04x) = ", callno++, as_float ? "Float" : "Integer", pname);
-    if (as_float) {
-        print_vals(f, n);
-    } else {
-        /* integer queries of colours/matrices are implementation-rounded
-         * only in the spec's defined way; log them too */
-        for (int i = 0; i < n; i++)
-            fprintf(logf_, "%s%d", i ? "," : "", iv[i]);
+    for (int i = 0; i < n; i++) {
+        if (i)
+            fputc(',', logf_);
+        if (k == VK_FLOAT)
+            print_float(as_float ? f[i] : (float)iv[i]);
+        else if (as_float)
+            print_exact_f(k, f[i]);
+        else
+            print_exact_i(k, iv[i]);
     }
     if (!quiet)
         fprintf(logf_, " -> %s\n", err_name(err));

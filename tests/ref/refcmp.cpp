@@ -8,7 +8,7 @@
 // compares the results with the scene's tolerance. On failure both images
 // and a diff image are written as PNG under <build>/ref-out/<scene>/.
 // For every fuzz seed it runs sgl_fuzz_api on both sides and requires
-// byte-identical logs.
+// identical logs (float state within a tolerance: see lines_agree).
 //
 // Environment (all optional):
 //   SGL_REF_LIBDIR   library dir of side A; "system" compares Mesa with Mesa
@@ -432,23 +432,29 @@ INSTANTIATE_TEST_SUITE_P(Scene, RefScene, ::testing::ValuesIn(kScenes), scene_na
 
 class FuzzApi : public ::testing::TestWithParam<int> {};
 
-// Two log lines agree if identical, or if they differ only in numbers that
-// are within 1e-3 relative (1e-4 absolute): matrices after many float
-// operations and float-to-int conversions of them (GL 2.1 6.1.2) may differ
-// in the last place between implementations. Error names, enums and call
-// text must match exactly.
+// Two log lines agree if identical, or if they differ only in float state
+// values: the numbers sgl_fuzz_api tags "f:" (matrices, colours, sizes; see
+// vkind in fuzz_api.c) may differ by 1e-3 relative (1e-4 absolute), since
+// matrices after many float operations and float-to-int conversions of them
+// (GL 2.1 6.1.2) may differ in the last place between implementations.
+// Everything else must match character for character: error names, call
+// text, and the enum ("e:"), integer ("i:") and boolean ("b:") state, where
+// GL_FLAT vs GL_SMOOTH or GL_CW vs GL_CCW differ by one.
 bool lines_agree(const std::string &a, const std::string &b)
 {
     if (a == b)
         return true;
     size_t i = 0, j = 0;
     while (i < a.size() && j < b.size()) {
-        bool na = isdigit((unsigned char)a[i]) || ((a[i] == '-' || a[i] == '.') && i + 1 < a.size() && isdigit((unsigned char)a[i + 1]));
-        bool nb = isdigit((unsigned char)b[j]) || ((b[j] == '-' || b[j] == '.') && j + 1 < b.size() && isdigit((unsigned char)b[j + 1]));
-        if (na && nb && !(a.compare(i, 2, "0x") == 0)) {
+        const bool fa = a.compare(i, 2, "f:") == 0 && (i == 0 || !isalnum((unsigned char)a[i - 1]));
+        const bool fb = b.compare(j, 2, "f:") == 0 && (j == 0 || !isalnum((unsigned char)b[j - 1]));
+        if (fa && fb) {
+            const char *sa = a.c_str() + i + 2, *sb = b.c_str() + j + 2;
             char *ea, *eb;
-            double x = strtod(a.c_str() + i, &ea), y = strtod(b.c_str() + j, &eb);
-            if (std::fabs(x - y) > std::max(1e-4, 1e-3 * std::max(std::fabs(x), std::fabs(y))))
+            double x = strtod(sa, &ea), y = strtod(sb, &eb);
+            if (ea == sa || eb == sb)
+                return false;
+            if (!(std::fabs(x - y) <= std::max(1e-4, 1e-3 * std::max(std::fabs(x), std::fabs(y)))))
                 return false;
             i = (size_t)(ea - a.c_str());
             j = (size_t)(eb - b.c_str());
@@ -460,6 +466,48 @@ bool lines_agree(const std::string &a, const std::string &b)
         j++;
     }
     return i == a.size() && j == b.size();
+}
+
+// The comparer itself: a GL_FLAT/GL_SMOOTH difference in a snapshot must
+// fail, whichever query logged it, and only float state may differ a little.
+TEST(FuzzLogCompare, EnumsIntegersAndBooleansAreExact)
+{
+    // glShadeModel: GL_FLAT 0x1d00 vs GL_SMOOTH 0x1d01
+    EXPECT_FALSE(lines_agree("00012 glGetFloatv(0x0b54) = e:0x1d00 -> NO_ERROR",
+                             "00012 glGetFloatv(0x0b54) = e:0x1d01 -> NO_ERROR"));
+    // glFrontFace: GL_CW 0x0900 vs GL_CCW 0x0901; glCullFace GL_FRONT vs GL_BACK
+    EXPECT_FALSE(lines_agree("00013 glGetIntegerv(0x0b46) = e:0x0900 -> NO_ERROR",
+                             "00013 glGetIntegerv(0x0b46) = e:0x0901 -> NO_ERROR"));
+    EXPECT_FALSE(lines_agree("00014 glGetFloatv(0x0b45) = e:0x0404 -> NO_ERROR",
+                             "00014 glGetFloatv(0x0b45) = e:0x0405 -> NO_ERROR"));
+    // integers (a line stipple pattern of 43981 vs 43982) and booleans
+    EXPECT_FALSE(lines_agree("00015 glGetIntegerv(0x0b25) = i:43981 -> NO_ERROR",
+                             "00015 glGetIntegerv(0x0b25) = i:43982 -> NO_ERROR"));
+    EXPECT_FALSE(lines_agree("00016 glGetFloatv(0x0c23) = b:1,b:1,b:0,b:1 -> NO_ERROR",
+                             "00016 glGetFloatv(0x0c23) = b:1,b:1,b:1,b:1 -> NO_ERROR"));
+    // a kind mismatch or a non-integral value of an exact kind never agrees
+    EXPECT_FALSE(lines_agree("00017 glGetFloatv(0x0b54) = e:0x1d00 -> NO_ERROR",
+                             "00017 glGetFloatv(0x0b54) = f:7424 -> NO_ERROR"));
+    EXPECT_FALSE(lines_agree("00018 glGetFloatv(0x0ba2) = i?1.5 -> NO_ERROR",
+                             "00018 glGetFloatv(0x0ba2) = i:1 -> NO_ERROR"));
+    // numbers outside "f:" values are exact too (call text, glIsEnabled)
+    EXPECT_FALSE(lines_agree("00019 glIsEnabled(0x0b44) = 1 -> NO_ERROR",
+                             "00019 glIsEnabled(0x0b44) = 0 -> NO_ERROR"));
+    EXPECT_FALSE(lines_agree("10000 glEnd() -> NO_ERROR", "10001 glEnd() -> NO_ERROR"));
+    EXPECT_FALSE(lines_agree("00020 glGetFloatv(0x0b44) = e:0x0404 -> NO_ERROR",
+                             "00020 glGetFloatv(0x0b44) = e:0x0404 -> INVALID_ENUM"));
+}
+
+TEST(FuzzLogCompare, FloatsHaveATolerance)
+{
+    EXPECT_TRUE(lines_agree("00021 glGetFloatv(0x0ba6) = f:1,f:0.3333333,f:-2.5e-05 -> NO_ERROR",
+                            "00021 glGetFloatv(0x0ba6) = f:1,f:0.3333334,f:1.5e-05 -> NO_ERROR"));
+    EXPECT_TRUE(lines_agree("00022 glGetIntegerv(0x0b00) = f:2.147484e+09 -> NO_ERROR",
+                            "00022 glGetIntegerv(0x0b00) = f:2.147483e+09 -> NO_ERROR"));
+    EXPECT_FALSE(lines_agree("00023 glGetFloatv(0x0b11) = f:1.5 -> NO_ERROR",
+                             "00023 glGetFloatv(0x0b11) = f:1.502 -> NO_ERROR"));
+    EXPECT_FALSE(lines_agree("00024 glGetFloatv(0x0b11) = f:1.5 -> NO_ERROR",
+                             "00024 glGetFloatv(0x0b11) = f:1.5,f:2 -> NO_ERROR"));
 }
 
 std::vector<std::string> lines_of(const std::string &s)
