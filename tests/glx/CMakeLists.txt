@@ -75,7 +75,7 @@ if(GLX_SDL_CONFIG AND GLX_GLU_LIB)
   add_executable(glx_course_sdl course_sdl.cpp)
   target_compile_options(glx_course_sdl PRIVATE ${SDL12_CFLAGS} -Wno-unused-parameter)
   target_link_libraries(glx_course_sdl PRIVATE ${SDL12_LIBS} ${GLX_GLU_LIB} ${GLX_SYSTEM_GL_LIB})
-  glx_test(glx.course_sdl12 --softgl ${GLX_LIB} --need $<TARGET_FILE:glx_course_sdl> --env SOFTGL_TRACE_GETPROC=1 --skip-if "= NULL" ${GLX_SHOT}
+  glx_test(glx.course_sdl12 --softgl ${GLX_LIB} --need $<TARGET_FILE:glx_course_sdl> --env SOFTGL_TRACE_GETPROC=1 ${GLX_SHOT}
     --shot "-o ${CMAKE_CURRENT_BINARY_DIR}/course_sdl.ppm ${RED_SHOT}" --compare 8,200
     -- $<TARGET_FILE:glx_course_sdl>)
 endif()
@@ -83,7 +83,7 @@ endif()
 # PyOpenGL + GLUT: the system python3 with python3-opengl.
 find_program(GLX_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(GLX_PYTHON3)
-  glx_test(glx.pyopengl_red_triangle --softgl ${GLX_LIB} --skip-if "undefined symbol|NullFunctionError|No module named" ${GLX_SHOT}
+  glx_test(glx.pyopengl_red_triangle --softgl ${GLX_LIB} --require-python-module OpenGL ${GLX_SHOT}
     --shot "-o ${CMAKE_CURRENT_BINARY_DIR}/pyopengl.ppm ${RED_SHOT}" --compare 8,200
     -- ${GLX_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/red_triangle_glut.py)
 endif()
@@ -119,8 +119,7 @@ foreach(prog /usr/libexec/installed-tests/SDL2/testgl2 /usr/libexec/installed-te
     get_filename_component(pname ${prog} NAME)
     get_filename_component(pdir ${prog} DIRECTORY)
     get_filename_component(pkg ${pdir} NAME)
-    glx_test(glx.${pkg}_${pname} --softgl ${GLX_LIB} --need ${prog} --env SOFTGL_TRACE_GETPROC=1
-      --skip-if "= NULL|Could not load GL functions|undefined symbol" ${GLX_SHOT}
+    glx_test(glx.${pkg}_${pname} --softgl ${GLX_LIB} --need ${prog} --env SOFTGL_TRACE_GETPROC=1 ${GLX_SHOT}
       --shot "-o ${CMAKE_CURRENT_BINARY_DIR}/${pkg}_${pname}.ppm -t 15 -e 255,0,0,90,500 -e 0,0,255,90,500"
       -- ${prog})
   endif()

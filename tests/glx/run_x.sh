@@ -16,8 +16,14 @@
 #     --shot-bin PATH   the glx_shot program
 #     --env VAR=VALUE   extra environment for the client
 #     --size WxHxD      screen (default 640x480x24)
-#     --skip-if REGEX   when the client fails and its output matches REGEX
-#                       (e.g. a GL function softgl lacks yet), exit 77: SKIP
+#     --require-cmd CMD           skip (exit 77) if CMD is not on PATH
+#     --require-file PATH         skip (exit 77) if PATH does not exist
+#     --require-python-module MOD skip (exit 77) if the client (a Python
+#                       interpreter) cannot import MOD; checked with the
+#                       system libraries, before softgl is put on the path
+#     All skips are decided before the client runs, from a stated
+#     prerequisite: once it has run, any failure is a failure, whatever the
+#     client printed.
 #     --compare TOL,MAX after the softgl run, run the same client on Mesa
 #                       (Xvfb with GLX) with the same --shot, and require the
 #                       two screenshots to differ in at most MAX pixels by
@@ -27,7 +33,8 @@
 set -u
 mode=none libdir="" need="" wait=0 outre="" shot="" shotbin="" size=640x480x24
 envs=()
-skipre="" compare=""
+compare=""
+req_cmds=() req_files=() req_pymods=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --softgl) mode=softgl; libdir="$2"; shift 2 ;;
@@ -39,13 +46,26 @@ while [ $# -gt 0 ]; do
     --shot-bin) shotbin="$2"; shift 2 ;;
     --env) envs+=("$2"); shift 2 ;;
     --size) size="$2"; shift 2 ;;
-    --skip-if) skipre="$2"; shift 2 ;;
+    --require-cmd) req_cmds+=("$2"); shift 2 ;;
+    --require-file) req_files+=("$2"); shift 2 ;;
+    --require-python-module) req_pymods+=("$2"); shift 2 ;;
     --compare) compare="$2"; shift 2 ;;
     --) shift; break ;;
     *) echo "run_x.sh: unknown option $1" >&2; exit 2 ;;
   esac
 done
 [ $# -gt 0 ] || { echo "run_x.sh: no client" >&2; exit 2; }
+
+# Prerequisites (tests/glx/DEPENDENCIES), before anything runs.
+for c in "${req_cmds[@]+"${req_cmds[@]}"}"; do
+  command -v "$c" >/dev/null || { echo "SKIP: prerequisite command '$c' is not installed"; exit 77; }
+done
+for f in "${req_files[@]+"${req_files[@]}"}"; do
+  [ -e "$f" ] || { echo "SKIP: prerequisite file $f does not exist"; exit 77; }
+done
+for m in "${req_pymods[@]+"${req_pymods[@]}"}"; do
+  "$1" -c "import $m" >/dev/null 2>&1 || { echo "SKIP: prerequisite Python module '$m' is not importable by $1"; exit 77; }
+done
 
 if [ -n "$need" ] && [ "$mode" = softgl ]; then
   have=$(nm -D --defined-only "$libdir/libsoftgl.so" | awk '{print $3}' | sort -u)
@@ -136,10 +156,6 @@ else
 fi
 if [ -n "$outre" ] && ! grep -Eq "$outre" "$work/out"; then
   echo "FAIL: output does not match /$outre/"; status=1
-fi
-if [ $status != 0 ] && [ -n "$skipre" ] && grep -Eq "$skipre" "$work/out"; then
-  echo "SKIP: client needs what softgl lacks yet:"; grep -E "$skipre|= NULL" "$work/out" | sort -u | head -5
-  exit 77
 fi
 if [ $status = 0 ] && [ -n "$compare" ] && [ "$mode" = softgl ]; then
   soft_ppm=$(echo "$shot" | sed -n 's/.*-o \([^ ]*\).*/\1/p')
