@@ -5,6 +5,7 @@
  * A job is published by bumping a generation counter; workers spin briefly
  * (jobs are short and frequent), then sleep on a condition variable. */
 #include "raster/workers.h"
+#include "common/env.h"
 
 #include <pthread.h>
 #include <stdatomic.h>
@@ -62,10 +63,9 @@ static void pool_start(void)
     pthread_atfork(NULL, NULL, after_fork_in_child);
     long cpus = sysconf(_SC_NPROCESSORS_ONLN);
     int n = cpus > 0 ? (int)cpus : 1;
-    const char *env = getenv("SOFTGL_THREADS");
-    if (env && *env && strcmp(env, "auto") != 0 && atoi(env) > 0) n = atoi(env);
-    if (n < 1) n = 1;
     if (n > MAX_WORKERS + 1) n = MAX_WORKERS + 1;
+    int asked = sgl_env_int_auto("SOFTGL_THREADS", n, 0, MAX_WORKERS + 1);
+    if (asked > 0) n = asked;
     int started = 1;
     for (int i = 1; i < n; i++) {
         pthread_t t;

@@ -5,6 +5,7 @@
 #include "api/eval.h"
 #include "api/raster_pos.h"
 #include "texture/texture.h"
+#include "common/gl_debug.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -14,9 +15,11 @@ static _Thread_local sgl_context *current_context;
 sgl_context *sgl_current_context(void) { return current_context; }
 void sgl_set_current_context(sgl_context *ctx) { current_context = ctx; }
 
-void sgl_error(sgl_context *ctx, GLenum code)
+void sgl_error_at(sgl_context *ctx, GLenum code, const char *func, const char *why)
 {
-    if (ctx->error == GL_NO_ERROR) ctx->error = code;
+    GLenum kept = ctx->error;
+    if (kept == GL_NO_ERROR) ctx->error = code;
+    if (sgl_gl_debug_on()) sgl_gl_debug_report(code, kept, func, why);
 }
 
 static void set4(float d[4], float a, float b, float c, float e)

@@ -348,8 +348,22 @@ SGL_HIDDEN void sgl_context_share(sgl_context *ctx, sgl_context *share);
  * scissor to the framebuffer's size (spec 2.11.1 and GLX/OSMesa rules). */
 SGL_HIDDEN void sgl_context_bind_framebuffer(sgl_context *ctx, sgl_framebuffer *draw, sgl_framebuffer *read);
 
-/* Record an error: only the first error is kept until glGetError (spec 2.5). */
-SGL_HIDDEN void sgl_error(sgl_context *ctx, GLenum code);
+/* Record an error: only the first error is kept until glGetError (spec
+ * 2.5). sgl_error_why also says why, for SOFTGL_DEBUG=1, which prints
+ * every error raised (common/gl_debug.h); plain sgl_error names the C
+ * function that raised it. Both are statements.
+ *
+ * The empty asm after the call keeps the caller's frame: without it a
+ * function whose last act is raising an error jumps to sgl_error_at (a
+ * tail call), and SOFTGL_DEBUG could no longer find the entry point on the
+ * stack. It is on the error path only and emits no instruction. */
+SGL_HIDDEN void sgl_error_at(sgl_context *ctx, GLenum code, const char *func, const char *why);
+#define sgl_error_why(ctx, code, why)                   \
+    do {                                                \
+        sgl_error_at((ctx), (code), __func__, (why));   \
+        __asm__ volatile("");                           \
+    } while (0)
+#define sgl_error(ctx, code) sgl_error_why(ctx, code, NULL)
 
 /* Mark derived state (composite matrices, normal matrix) for recomputation. */
 static inline void sgl_invalidate(sgl_context *ctx) { ctx->derived_dirty = true; }
@@ -357,6 +371,8 @@ SGL_HIDDEN void sgl_update_derived(sgl_context *ctx);
 
 /* Current matrix stack for glMatrixMode. */
 SGL_HIDDEN sgl_matrix_stack *sgl_current_matrix_stack(sgl_context *ctx);
+
+#define SGL_WHY_INSIDE_BEGIN_END "not allowed between glBegin and glEnd (spec 2.6.3)"
 
 /* Common prologue of entry points: fetch the current context, return if
  * none; for commands not allowed between glBegin and glEnd (spec 2.6.3),
@@ -367,7 +383,7 @@ SGL_HIDDEN sgl_matrix_stack *sgl_current_matrix_stack(sgl_context *ctx);
 #define SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx)     \
     SGL_GET_CONTEXT(ctx);                         \
     if (ctx->assembly.inside) {                   \
-        sgl_error(ctx, GL_INVALID_OPERATION);     \
+        sgl_error_why(ctx, GL_INVALID_OPERATION, SGL_WHY_INSIDE_BEGIN_END); \
         return;                                   \
     }
 #define SGL_GET_CONTEXT_RET(ctx, ret)              \
@@ -376,7 +392,7 @@ SGL_HIDDEN sgl_matrix_stack *sgl_current_matrix_stack(sgl_context *ctx);
 #define SGL_GET_CONTEXT_OUTSIDE_BEGIN_END_RET(ctx, ret) \
     SGL_GET_CONTEXT_RET(ctx, ret);                 \
     if (ctx->assembly.inside) {                   \
-        sgl_error(ctx, GL_INVALID_OPERATION);     \
+        sgl_error_why(ctx, GL_INVALID_OPERATION, SGL_WHY_INSIDE_BEGIN_END); \
         return ret;                               \
     }
 

@@ -5,6 +5,7 @@
  * allocates. Windows are resized when the X server reports a new size,
  * checked when made current and after every swap. */
 #include "winsys/glx/glx_internal.h"
+#include "common/env.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -70,9 +71,7 @@ sgl_glx_drawable *sgl_glx_drawable_create(sgl_glx_display *d, XID xid, Drawable 
      * software GLX on Xvfb is; clients asking for an interval get swaps
      * spaced that many 60 Hz periods apart (glx_swap.c).
      * SOFTGL_SWAP_INTERVAL sets another default. */
-    const char *env = getenv("SOFTGL_SWAP_INTERVAL");
-    dr->swap_interval = env ? atoi(env) : 0;
-    if (dr->swap_interval < 0) dr->swap_interval = 0;
+    dr->swap_interval = sgl_env_int("SOFTGL_SWAP_INTERVAL", 0, 0, 100);
     sgl_framebuffer *fb = &dr->fb;
     fb->double_buffered = c->double_buffer;
     fb->draw_index = fb->read_index = c->double_buffer ? SGL_FB_BACK : SGL_FB_FRONT;

@@ -4,6 +4,7 @@
  * the pixels from shared memory instead of the socket). Nothing is
  * converted per frame. */
 #include "winsys/glx/glx_internal.h"
+#include "common/env.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -12,8 +13,7 @@
 
 bool sgl_glx_shm_probe(Display *dpy)
 {
-    const char *env = getenv("SOFTGL_NO_SHM");
-    if (env && *env && *env != '0') return false;
+    if (sgl_env_bool("SOFTGL_NO_SHM", false)) return false;
     int major, minor;
     Bool pixmaps;
     if (!XShmQueryExtension(dpy) || !XShmQueryVersion(dpy, &major, &minor, &pixmaps)) return false;

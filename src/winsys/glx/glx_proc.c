@@ -6,6 +6,7 @@
  * (api/proc_table.c), shared with OSMesaGetProcAddress. */
 #include "winsys/glx/glx_internal.h"
 #include "api/proc_table.h"
+#include "common/env.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -18,10 +19,7 @@ SGL_EXPORT __GLXextFuncPtr glXGetProcAddressARB(const GLubyte *procName)
      * whether softgl has it): how docs/GLX.md's per-toolkit lists were
      * made. */
     static int trace = -1;
-    if (trace < 0) {
-        const char *e = getenv("SOFTGL_TRACE_GETPROC");
-        trace = e && *e && *e != '0';
-    }
+    if (trace < 0) trace = sgl_env_bool("SOFTGL_TRACE_GETPROC", false);
     if (trace) fprintf(stderr, "softgl: glXGetProcAddress(%s) = %s\n", (const char *)procName, p ? "found" : "NULL");
     return (__GLXextFuncPtr)p;
 }

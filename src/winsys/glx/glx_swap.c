@@ -3,6 +3,7 @@
  * calls glXWaitGL/glXWaitX (§3.3.9). */
 #include "winsys/glx/glx_internal.h"
 #include "state/context.h"
+#include "common/env.h"
 
 
 #include <errno.h>
@@ -22,9 +23,7 @@ static void throttle(sgl_glx_drawable *dr, struct timespec *last)
     if (dr->swap_interval <= 0) return;
     static double period = 0;
     if (period == 0) {
-        const char *env = getenv("SOFTGL_REFRESH_HZ");
-        double hz = env ? atof(env) : 60.0;
-        period = hz > 0 ? 1.0 / hz : 1.0 / 60.0;
+        period = 1.0 / sgl_env_double("SOFTGL_REFRESH_HZ", 60.0, 1.0, 1000.0);
     }
     struct timespec now;
     clock_gettime(CLOCK_MONOTONIC, &now);
