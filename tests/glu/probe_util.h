@@ -7,6 +7,22 @@
 #include <string>
 #include <vector>
 
+// The system's Mesa libGLU (SYSTEM_LIBGLU) is the reference the comparison
+// tests run against. It is a stated prerequisite of the test suite
+// (tools/setup-deps.sh test installs libglu1-mesa), so its absence is a
+// broken setup and fails the test rather than hiding it as a skip.
+inline bool system_glu_present()
+{
+    FILE *f = fopen(SYSTEM_LIBGLU, "rb");
+    if (f)
+        fclose(f);
+    return f != nullptr;
+}
+#define REQUIRE_SYSTEM_GLU()                                                             \
+    ASSERT_TRUE(system_glu_present())                                                    \
+        << "the reference " SYSTEM_LIBGLU " is missing: it is a prerequisite of these " \
+           "tests (tools/setup-deps.sh test installs libglu1-mesa)"
+
 // Runs glu_probe on the given library; returns stdout (empty on failure, and
 // *ok is set false).
 inline std::string run_probe(const std::string &lib, const std::string &args, bool *ok = nullptr)

@@ -15,9 +15,12 @@ protected:
     std::vector<unsigned char> buf = std::vector<unsigned char>(64 * 64 * 4);
     void SetUp() override
     {
+        // The context is the thing under test as much as GLU (softgl's
+        // OSMesa under ctest): failing to create one is a failure, not a
+        // skip. A fatal failure in SetUp skips the test body.
         ctx = OSMesaCreateContextExt(OSMESA_RGBA, 16, 0, 0, nullptr);
-        if (!ctx || !OSMesaMakeCurrent(ctx, buf.data(), GL_UNSIGNED_BYTE, 64, 64))
-            GTEST_SKIP() << "no OSMesa context available";
+        ASSERT_NE(ctx, nullptr) << "OSMesaCreateContextExt(OSMESA_RGBA, 16, 0, 0, NULL) failed";
+        ASSERT_TRUE(OSMesaMakeCurrent(ctx, buf.data(), GL_UNSIGNED_BYTE, 64, 64)) << "OSMesaMakeCurrent failed";
         glMatrixMode(GL_PROJECTION);
         glLoadIdentity();
     }

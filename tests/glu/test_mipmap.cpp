@@ -420,14 +420,6 @@ std::vector<Level> parse_levels(const std::string &out, int *result)
     return L;
 }
 
-bool have_system_glu()
-{
-    FILE *f = fopen(SYSTEM_LIBGLU, "rb");
-    if (f)
-        fclose(f);
-    return f != nullptr;
-}
-
 }  // namespace
 
 // Power-of-two inputs: the same levels (sizes, level numbers) and values within
@@ -439,8 +431,7 @@ bool have_system_glu()
 // (sign flips at the 1x1 level of the probe's random data).
 TEST(GluMipmapReference, LevelsAgreeWithSystemGlu)
 {
-    if (!have_system_glu())
-        GTEST_SKIP() << "no system libGLU";
+    REQUIRE_SYSTEM_GLU();
     struct { const char *args; double tol; } cases[] = {
         { "2 8 4 1 6408 5121", 1.01 / 255 }, { "2 16 16 1 6407 5121", 1.01 / 255 },
         { "2 4 32 1 6409 5121", 1.01 / 255 }, { "2 8 8 1 6410 5121", 1.01 / 255 },
@@ -485,8 +476,7 @@ TEST(GluMipmapReference, LevelsAgreeWithSystemGlu)
 // checked against the spec above.
 TEST(GluMipmapReference, NonPowerOfTwoSizesAgreeWithSystemGlu)
 {
-    if (!have_system_glu())
-        GTEST_SKIP() << "no system libGLU";
+    REQUIRE_SYSTEM_GLU();
     const char *cases[] = { "2 9 4 1 6408 5121", "2 6 5 1 6408 5121", "2 5 7 1 6407 5121",
                             "2 3 3 1 6409 5121", "2 13 1 1 6409 5126", "2 100 60 1 6407 5121",
                             "1 12 1 1 6409 5121", "1 11 1 1 6409 5121" };
@@ -508,8 +498,7 @@ TEST(GluMipmapReference, NonPowerOfTwoSizesAgreeWithSystemGlu)
 // Error returns of both libraries agree.
 TEST(GluMipmapReference, ErrorReturnsAgreeWithSystemGlu)
 {
-    if (!have_system_glu())
-        GTEST_SKIP() << "no system libGLU";
+    REQUIRE_SYSTEM_GLU();
     const char *cases[] = { "2 0 4 1 6408 5121", "2 4 -1 1 6408 5121", "2 4 4 1 4660 5121",
                             "2 4 4 1 6408 4660", "2 4 4 1 6408 33635", "2 4 4 1 6407 32819",
                             "2 4 4 1 6408 5121 1 0 0 0 0 1 0 2", "2 4 4 1 6408 5121 1 0 0 0 0 0 2 1",
@@ -535,8 +524,7 @@ TEST(GluMipmapReference, ErrorReturnsAgreeWithSystemGlu)
 // and GL errors must agree.
 TEST(GluMipmapReference, MipmappedQuadRendersIdenticallyOnSoftgl)
 {
-    if (!have_system_glu())
-        GTEST_SKIP() << "no system libGLU";
+    REQUIRE_SYSTEM_GLU();
     bool ok1, ok2;
     auto run = [](const char *lib, bool *ok) {
         std::string cmd = std::string(GLU_RENDER) + " " + lib + " mipmap";

@@ -304,9 +304,7 @@ static std::map<std::string, std::string> render(const char *lib, bool *ok)
 
 TEST(GluQuadricReference, LitQuadricsRenderIdenticallyOnSoftgl)
 {
-    FILE *f = fopen(SYSTEM_LIBGLU, "rb");
-    if (!f) GTEST_SKIP() << "no system libGLU";
-    fclose(f);
+    REQUIRE_SYSTEM_GLU();
     bool ok1 = false, ok2 = false;
     auto mesa = render(SYSTEM_LIBGLU, &ok1);
     auto ours = render(OUR_LIBGLU, &ok2);

@@ -8,15 +8,6 @@
 #include <cstdlib>
 #include <string>
 
-static bool system_glu_available()
-{
-    FILE *f = fopen(SYSTEM_LIBGLU, "rb");
-    if (!f)
-        return false;
-    fclose(f);
-    return true;
-}
-
 // Compares two outputs line by line; words that parse as numbers must agree to
 // a relative tolerance, everything else exactly.
 static void expect_same_numbers(const std::string &mesa, const std::string &ours, double tol)
@@ -39,9 +30,6 @@ static void expect_same_numbers(const std::string &mesa, const std::string &ours
         }
     }
 }
-
-#define REQUIRE_SYSTEM_GLU() \
-    do { if (!system_glu_available()) GTEST_SKIP() << "no system libGLU"; } while (0)
 
 TEST(GluReference, MatricesMatchMesa)
 {

@@ -587,8 +587,7 @@ std::vector<Tri> parse_triangles(const std::string &out)
 
 TEST(GluTessReference, CoverageAgreesWithMesa)
 {
-    if (FILE *f = fopen(SYSTEM_LIBGLU, "rb")) fclose(f);
-    else GTEST_SKIP() << "no system libGLU";
+    REQUIRE_SYSTEM_GLU();
     std::vector<int> ids;
     for (int id = 0; id < SHAPE_NUM_FIXED; id++) ids.push_back(id);
     for (int seed = 0; seed < 40; seed++) ids.push_back(SHAPE_RANDOM_BASE + seed);
