@@ -143,11 +143,11 @@ static void set_pointer(sgl_array *a, GLint size, GLenum type, GLsizei stride, c
 static bool check_pointer(sgl_context *ctx, bool size_ok, bool type_ok, GLsizei stride)
 {
     if (!type_ok) {
-        sgl_error(ctx, GL_INVALID_ENUM);
+        sgl_error_why(ctx, GL_INVALID_ENUM, "type is not accepted for this array");
         return false;
     }
     if (!size_ok || stride < 0) {
-        sgl_error(ctx, GL_INVALID_VALUE);
+        sgl_error_why(ctx, GL_INVALID_VALUE, "size is not accepted for this array, or stride is negative");
         return false;
     }
     return true;
@@ -239,7 +239,7 @@ static void client_state(GLenum cap, bool on)
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     sgl_array *a = client_array(ctx, cap);
     if (!a) {
-        sgl_error(ctx, GL_INVALID_ENUM);
+        sgl_error_why(ctx, GL_INVALID_ENUM, "array is not a client array");
         return;
     }
     a->enabled = on;
@@ -253,7 +253,7 @@ SGL_EXPORT void GLAPIENTRY glClientActiveTexture(GLenum texture)
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     int unit = sgl_texture_unit_index(texture);
     if (unit < 0) {
-        sgl_error(ctx, GL_INVALID_ENUM);
+        sgl_error_why(ctx, GL_INVALID_ENUM, "texture is not GL_TEXTURE0 + a unit softgl has");
         return;
     }
     ctx->arrays.client_active_texture = unit;
@@ -264,7 +264,7 @@ SGL_API(glActiveTexture)(GLenum texture)
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     int unit = sgl_texture_unit_index(texture);
     if (unit < 0) {
-        sgl_error(ctx, GL_INVALID_ENUM);
+        sgl_error_why(ctx, GL_INVALID_ENUM, "texture is not GL_TEXTURE0 + a unit softgl has");
         return;
     }
     ctx->active_texture = unit;
@@ -276,7 +276,7 @@ SGL_API(glArrayElement)(GLint i)
 {
     SGL_GET_CONTEXT(ctx);
     if (i < 0) {
-        sgl_error(ctx, GL_INVALID_VALUE);
+        sgl_error_why(ctx, GL_INVALID_VALUE, "i is negative");
         return;
     }
     array_element(ctx, &draw_sink, i);
@@ -285,15 +285,15 @@ SGL_API(glArrayElement)(GLint i)
 static bool check_draw(sgl_context *ctx, GLenum mode, GLsizei count)
 {
     if (ctx->assembly.inside) {
-        sgl_error(ctx, GL_INVALID_OPERATION);
+        sgl_error_why(ctx, GL_INVALID_OPERATION, "not allowed between glBegin and glEnd (spec 2.6.3)");
         return false;
     }
     if (mode > GL_POLYGON) {
-        sgl_error(ctx, GL_INVALID_ENUM);
+        sgl_error_why(ctx, GL_INVALID_ENUM, "mode is not a primitive type");
         return false;
     }
     if (count < 0) {
-        sgl_error(ctx, GL_INVALID_VALUE);
+        sgl_error_why(ctx, GL_INVALID_VALUE, "count is negative");
         return false;
     }
     return true;
@@ -312,7 +312,7 @@ SGL_API(glDrawArrays)(GLenum mode, GLint first, GLsizei count)
     SGL_GET_CONTEXT(ctx);
     if (!check_draw(ctx, mode, count)) return;
     if (first < 0) {
-        sgl_error(ctx, GL_INVALID_VALUE);
+        sgl_error_why(ctx, GL_INVALID_VALUE, "first is negative");
         return;
     }
     draw_arrays(ctx, &draw_sink, mode, first, count);
@@ -346,7 +346,7 @@ SGL_API(glDrawElements)(GLenum mode, GLsizei count, GLenum type, const GLvoid *i
     SGL_GET_CONTEXT(ctx);
     if (!check_draw(ctx, mode, count)) return;
     if (!index_type_ok(type)) {
-        sgl_error(ctx, GL_INVALID_ENUM);
+        sgl_error_why(ctx, GL_INVALID_ENUM, "type is not GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT or GL_UNSIGNED_INT");
         return;
     }
     draw_elements(ctx, &draw_sink, mode, count, type, indices);
@@ -358,11 +358,11 @@ SGL_API(glDrawRangeElements)(GLenum mode, GLuint start, GLuint end, GLsizei coun
     SGL_GET_CONTEXT(ctx);
     if (!check_draw(ctx, mode, count)) return;
     if (end < start) {
-        sgl_error(ctx, GL_INVALID_VALUE);
+        sgl_error_why(ctx, GL_INVALID_VALUE, "end is less than start");
         return;
     }
     if (!index_type_ok(type)) {
-        sgl_error(ctx, GL_INVALID_ENUM);
+        sgl_error_why(ctx, GL_INVALID_ENUM, "type is not GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT or GL_UNSIGNED_INT");
         return;
     }
     /* Indices outside [start, end] are allowed to be drawn (spec 2.8: the
@@ -377,7 +377,7 @@ SGL_API(glMultiDrawArrays)(GLenum mode, const GLint *first, const GLsizei *count
     if (!check_draw(ctx, mode, primcount)) return;
     for (GLsizei i = 0; i < primcount; i++)
         if (count[i] < 0 || first[i] < 0) {
-            sgl_error(ctx, GL_INVALID_VALUE);
+            sgl_error_why(ctx, GL_INVALID_VALUE, "a count or first is negative");
             return;
         }
     for (GLsizei i = 0; i < primcount; i++) draw_arrays(ctx, &draw_sink, mode, first[i], count[i]);
@@ -389,12 +389,12 @@ SGL_API(glMultiDrawElements)(GLenum mode, const GLsizei *count, GLenum type,
     SGL_GET_CONTEXT(ctx);
     if (!check_draw(ctx, mode, primcount)) return;
     if (!index_type_ok(type)) {
-        sgl_error(ctx, GL_INVALID_ENUM);
+        sgl_error_why(ctx, GL_INVALID_ENUM, "type is not GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT or GL_UNSIGNED_INT");
         return;
     }
     for (GLsizei i = 0; i < primcount; i++)
         if (count[i] < 0) {
-            sgl_error(ctx, GL_INVALID_VALUE);
+            sgl_error_why(ctx, GL_INVALID_VALUE, "a count is negative");
             return;
         }
     for (GLsizei i = 0; i < primcount; i++) draw_elements(ctx, &draw_sink, mode, count[i], type, indices[i]);
@@ -420,7 +420,7 @@ SGL_API(glMultiDrawElementsEXT)(GLenum mode, const GLsizei *count, GLenum type,
 static bool rec_ok(sgl_context *ctx, bool enum_ok, bool value_ok)
 {
     if (enum_ok && value_ok) return true;
-    if (!ctx->dlist.execute) sgl_error(ctx, enum_ok ? GL_INVALID_VALUE : GL_INVALID_ENUM);
+    if (!ctx->dlist.execute) sgl_error_why(ctx, enum_ok ? GL_INVALID_VALUE : GL_INVALID_ENUM, "a parameter is not accepted (raised while compiling the display list)");
     return false;
 }
 
@@ -502,11 +502,11 @@ SGL_EXPORT void GLAPIENTRY glInterleavedArrays(GLenum format, GLsizei stride, co
     for (size_t i = 0; i < SGL_ARRAY_SIZE(rows); i++)
         if (rows[i].fmt == format) r = &rows[i];
     if (!r) {
-        sgl_error(ctx, GL_INVALID_ENUM);
+        sgl_error_why(ctx, GL_INVALID_ENUM, "format is not an interleaved array format");
         return;
     }
     if (stride < 0) {
-        sgl_error(ctx, GL_INVALID_VALUE);
+        sgl_error_why(ctx, GL_INVALID_VALUE, "stride is negative");
         return;
     }
     GLsizei str = stride ? stride : r->s;

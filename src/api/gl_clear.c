@@ -33,7 +33,7 @@ SGL_API(glClear)(GLbitfield mask)
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     const GLbitfield valid = GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT;
     if (mask & ~valid) {
-        sgl_error(ctx, GL_INVALID_VALUE);
+        sgl_error_why(ctx, GL_INVALID_VALUE, "mask has bits other than the four buffer bits");
         return;
     }
     sgl_framebuffer *fb = ctx->draw_fb;

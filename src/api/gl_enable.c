@@ -47,7 +47,7 @@ static void set_cap(GLenum cap, bool value)
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     bool *flag = sgl_enable_flag(ctx, cap);
     if (!flag) {
-        sgl_error(ctx, GL_INVALID_ENUM);
+        sgl_error_why(ctx, GL_INVALID_ENUM, "cap is not a capability");
         return;
     }
     *flag = value;
@@ -76,6 +76,6 @@ SGL_EXPORT GLboolean GLAPIENTRY glIsEnabled(GLenum cap)
     case GL_INDEX_ARRAY: return a->index.enabled;
     case GL_EDGE_FLAG_ARRAY: return a->edgeflag.enabled;
     case GL_TEXTURE_COORD_ARRAY: return a->texcoord[a->client_active_texture].enabled;
-    default: sgl_error(ctx, GL_INVALID_ENUM); return GL_FALSE;
+    default: sgl_error_why(ctx, GL_INVALID_ENUM, "cap is not a capability"); return GL_FALSE;
     }
 }

@@ -145,31 +145,31 @@ static void map1(GLenum target, float u1, float u2, GLint stride, GLint order, c
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if (u1 == u2 || order < 1 || order > SGL_MAX_EVAL_ORDER || (!pf && !pd)) {
-        sgl_error(ctx, GL_INVALID_VALUE);
+        sgl_error_why(ctx, GL_INVALID_VALUE, "u1 == u2, or order is not in [1, GL_MAX_EVAL_ORDER]");
         return;
     }
     int any = any_map_index(target);
     if (any < 0) {
-        sgl_error(ctx, GL_INVALID_ENUM);
+        sgl_error_why(ctx, GL_INVALID_ENUM, "target is not a map target");
         return;
     }
     int k = sgl_eval_map_components(any);
     if (stride < k) {
-        sgl_error(ctx, GL_INVALID_VALUE);
+        sgl_error_why(ctx, GL_INVALID_VALUE, "stride is less than the number of components of the map");
         return;
     }
     int idx = sgl_eval_map1_index(target);
     if (idx < 0) {
-        sgl_error(ctx, GL_INVALID_ENUM);
+        sgl_error_why(ctx, GL_INVALID_ENUM, "target is not a one-dimensional map");
         return;
     }
     if (ctx->active_texture != 0) {
-        sgl_error(ctx, GL_INVALID_OPERATION);
+        sgl_error_why(ctx, GL_INVALID_OPERATION, "the active texture unit is not GL_TEXTURE0");
         return;
     }
     float *pts = malloc((size_t)order * (size_t)k * sizeof(float));
     if (!pts) {
-        sgl_error(ctx, GL_OUT_OF_MEMORY);
+        sgl_error_why(ctx, GL_OUT_OF_MEMORY, "no memory for the control points");
         return;
     }
     for (int i = 0; i < order; i++)
@@ -190,31 +190,31 @@ static void map2(GLenum target, float u1, float u2, GLint ustride, GLint uorder,
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if (u1 == u2 || v1 == v2 || uorder < 1 || uorder > SGL_MAX_EVAL_ORDER || vorder < 1 ||
         vorder > SGL_MAX_EVAL_ORDER || (!pf && !pd)) {
-        sgl_error(ctx, GL_INVALID_VALUE);
+        sgl_error_why(ctx, GL_INVALID_VALUE, "u1 == u2, v1 == v2, or an order is not in [1, GL_MAX_EVAL_ORDER]");
         return;
     }
     int any = any_map_index(target);
     if (any < 0) {
-        sgl_error(ctx, GL_INVALID_ENUM);
+        sgl_error_why(ctx, GL_INVALID_ENUM, "target is not a map target");
         return;
     }
     int k = sgl_eval_map_components(any);
     if (ustride < k || vstride < k) {
-        sgl_error(ctx, GL_INVALID_VALUE);
+        sgl_error_why(ctx, GL_INVALID_VALUE, "a stride is less than the number of components of the map");
         return;
     }
     int idx = sgl_eval_map2_index(target);
     if (idx < 0) {
-        sgl_error(ctx, GL_INVALID_ENUM);
+        sgl_error_why(ctx, GL_INVALID_ENUM, "target is not a two-dimensional map");
         return;
     }
     if (ctx->active_texture != 0) {
-        sgl_error(ctx, GL_INVALID_OPERATION);
+        sgl_error_why(ctx, GL_INVALID_OPERATION, "the active texture unit is not GL_TEXTURE0");
         return;
     }
     float *pts = malloc((size_t)uorder * (size_t)vorder * (size_t)k * sizeof(float));
     if (!pts) {
-        sgl_error(ctx, GL_OUT_OF_MEMORY);
+        sgl_error_why(ctx, GL_OUT_OF_MEMORY, "no memory for the control points");
         return;
     }
     /* Stored u-major and tight: point (i, j) at (i * vorder + j) * k, the
@@ -273,7 +273,7 @@ static int get_map(sgl_context *ctx, GLenum target, GLenum query, const float **
         m = &ctx->eval.map2[idx];
         two = true;
     } else {
-        sgl_error(ctx, GL_INVALID_ENUM);
+        sgl_error_why(ctx, GL_INVALID_ENUM, "target is not a map target");
         return -1;
     }
     switch (query) {
@@ -293,7 +293,7 @@ static int get_map(sgl_context *ctx, GLenum target, GLenum query, const float **
         *src = tmp;
         return two ? 4 : 2;
     default:
-        sgl_error(ctx, GL_INVALID_ENUM);
+        sgl_error_why(ctx, GL_INVALID_ENUM, "query is not GL_COEFF, GL_ORDER or GL_DOMAIN");
         return -1;
     }
 }
@@ -518,7 +518,7 @@ static void map_grid1(GLint un, float u1, float u2)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if (un < 1) {
-        sgl_error(ctx, GL_INVALID_VALUE);
+        sgl_error_why(ctx, GL_INVALID_VALUE, "un is less than 1");
         return;
     }
     ctx->eval.grid1_un = un;
@@ -530,7 +530,7 @@ static void map_grid2(GLint un, float u1, float u2, GLint vn, float v1, float v2
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if (un < 1 || vn < 1) {
-        sgl_error(ctx, GL_INVALID_VALUE);
+        sgl_error_why(ctx, GL_INVALID_VALUE, "un or vn is less than 1");
         return;
     }
     struct sgl_eval_state *e = &ctx->eval;
@@ -579,7 +579,7 @@ SGL_API(glEvalMesh1)(GLenum mode, GLint i1, GLint i2)
     switch (mode) {
     case GL_POINT: prim = GL_POINTS; break;
     case GL_LINE: prim = GL_LINE_STRIP; break;
-    default: sgl_error(ctx, GL_INVALID_ENUM); return;
+    default: sgl_error_why(ctx, GL_INVALID_ENUM, "mode is not GL_POINT or GL_LINE"); return;
     }
     /* Without a vertex map no vertex is generated: no primitive at all. */
     if (!vertex_map_enabled(ctx->eval.map1_enabled)) return;
@@ -593,7 +593,7 @@ SGL_API(glEvalMesh2)(GLenum mode, GLint i1, GLint i2, GLint j1, GLint j2)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if (mode != GL_POINT && mode != GL_LINE && mode != GL_FILL) {
-        sgl_error(ctx, GL_INVALID_ENUM);
+        sgl_error_why(ctx, GL_INVALID_ENUM, "mode is not GL_POINT, GL_LINE or GL_FILL");
         return;
     }
     if (!vertex_map_enabled(ctx->eval.map2_enabled)) return;

@@ -9,7 +9,7 @@ SGL_API(glScissor)(GLint x, GLint y, GLsizei w, GLsizei h)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if (w < 0 || h < 0) {
-        sgl_error(ctx, GL_INVALID_VALUE);
+        sgl_error_why(ctx, GL_INVALID_VALUE, "width or height is negative");
         return;
     }
     int *s = ctx->fragment.scissor;
@@ -23,7 +23,7 @@ SGL_API(glAlphaFunc)(GLenum func, GLclampf ref)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if (!valid_func(func)) {
-        sgl_error(ctx, GL_INVALID_ENUM);
+        sgl_error_why(ctx, GL_INVALID_ENUM, "func is not a comparison function");
         return;
     }
     ctx->fragment.alpha_func = func;
@@ -45,7 +45,7 @@ SGL_API(glStencilFuncSeparate)(GLenum face, GLenum func, GLint ref, GLuint mask)
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     int f0, f1;
     if (!face_range(face, &f0, &f1) || !valid_func(func)) {
-        sgl_error(ctx, GL_INVALID_ENUM);
+        sgl_error_why(ctx, GL_INVALID_ENUM, "face or func is not accepted");
         return;
     }
     for (int f = f0; f <= f1; f++) {
@@ -75,7 +75,7 @@ SGL_API(glStencilOpSeparate)(GLenum face, GLenum sfail, GLenum zfail, GLenum zpa
     int f0, f1;
     if (!face_range(face, &f0, &f1) || !valid_stencil_op(sfail) || !valid_stencil_op(zfail) ||
         !valid_stencil_op(zpass)) {
-        sgl_error(ctx, GL_INVALID_ENUM);
+        sgl_error_why(ctx, GL_INVALID_ENUM, "face or a stencil operation is not accepted");
         return;
     }
     for (int f = f0; f <= f1; f++) {
@@ -95,7 +95,7 @@ SGL_API(glStencilMaskSeparate)(GLenum face, GLuint mask)
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     int f0, f1;
     if (!face_range(face, &f0, &f1)) {
-        sgl_error(ctx, GL_INVALID_ENUM);
+        sgl_error_why(ctx, GL_INVALID_ENUM, "face is not GL_FRONT, GL_BACK or GL_FRONT_AND_BACK");
         return;
     }
     for (int f = f0; f <= f1; f++) ctx->fragment.stencil_writemask[f] = mask;
@@ -107,7 +107,7 @@ SGL_API(glDepthFunc)(GLenum func)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if (!valid_func(func)) {
-        sgl_error(ctx, GL_INVALID_ENUM);
+        sgl_error_why(ctx, GL_INVALID_ENUM, "func is not a comparison function");
         return;
     }
     ctx->fragment.depth_func = func;
@@ -137,7 +137,7 @@ SGL_API(glBlendFuncSeparate)(GLenum srgb, GLenum drgb, GLenum salpha, GLenum dal
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if (!valid_blend_factor(srgb, false) || !valid_blend_factor(drgb, true) ||
         !valid_blend_factor(salpha, false) || !valid_blend_factor(dalpha, true)) {
-        sgl_error(ctx, GL_INVALID_ENUM);
+        sgl_error_why(ctx, GL_INVALID_ENUM, "a blend factor is not accepted");
         return;
     }
     ctx->fragment.blend_src_rgb = srgb;
@@ -161,7 +161,7 @@ SGL_API(glBlendEquationSeparate)(GLenum rgb, GLenum alpha)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if (!valid_blend_eq(rgb) || !valid_blend_eq(alpha)) {
-        sgl_error(ctx, GL_INVALID_ENUM);
+        sgl_error_why(ctx, GL_INVALID_ENUM, "mode is not a blend equation");
         return;
     }
     ctx->fragment.blend_eq_rgb = rgb;
@@ -184,7 +184,7 @@ SGL_API(glLogicOp)(GLenum op)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if (op < GL_CLEAR || op > GL_SET) {
-        sgl_error(ctx, GL_INVALID_ENUM);
+        sgl_error_why(ctx, GL_INVALID_ENUM, "opcode is not a logic operation");
         return;
     }
     ctx->fragment.logic_op = op;

@@ -26,7 +26,7 @@ SGL_EXPORT const GLubyte *GLAPIENTRY glGetString(GLenum name)
     case GL_EXTENSIONS: return (const GLubyte *)SGL_GL_EXTENSIONS_STRING;
     /* GL_SHADING_LANGUAGE_VERSION exists from GL 2.0 on; while softgl does
      * not report 2.0 it is not a valid name here. */
-    default: sgl_error(ctx, GL_INVALID_ENUM); return NULL;
+    default: sgl_error_why(ctx, GL_INVALID_ENUM, "name is not a string name"); return NULL;
     }
 }
 
@@ -36,7 +36,7 @@ static bool lookup(GLenum pname, sgl_get_values *v)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END_RET(ctx, false);
     if (!sgl_get_lookup(ctx, pname, v)) {
-        sgl_error(ctx, GL_INVALID_ENUM);
+        sgl_error_why(ctx, GL_INVALID_ENUM, "pname is not a state variable");
         return false;
     }
     return true;
@@ -90,7 +90,7 @@ SGL_EXPORT void GLAPIENTRY glGetPointerv(GLenum pname, GLvoid **params)
     /* Table 6.31 (spec 5.2, 5.3) */
     case GL_FEEDBACK_BUFFER_POINTER: p = ctx->feedback.buffer; break;
     case GL_SELECTION_BUFFER_POINTER: p = ctx->select.buffer; break;
-    default: sgl_error(ctx, GL_INVALID_ENUM); return;
+    default: sgl_error_why(ctx, GL_INVALID_ENUM, "pname is not a pointer name"); return;
     }
     *params = (GLvoid *)p;
 }

@@ -10,7 +10,7 @@ SGL_API(glHint)(GLenum target, GLenum mode)
     /* Spec 5.6: mode is FASTEST, NICEST or DONT_CARE; anything else, or an
      * unknown target, is INVALID_ENUM (table 2.6 lists both). */
     if (mode != GL_FASTEST && mode != GL_NICEST && mode != GL_DONT_CARE) {
-        sgl_error(ctx, GL_INVALID_ENUM);
+        sgl_error_why(ctx, GL_INVALID_ENUM, "mode is not GL_FASTEST, GL_NICEST or GL_DONT_CARE");
         return;
     }
     sgl_hints *h = &ctx->hints;
@@ -22,7 +22,7 @@ SGL_API(glHint)(GLenum target, GLenum mode)
     case GL_POLYGON_SMOOTH_HINT: slot = &h->polygon_smooth; break;
     case GL_FOG_HINT: slot = &h->fog; break;
     case GL_GENERATE_MIPMAP_HINT: slot = &h->generate_mipmap; break;
-    default: sgl_error(ctx, GL_INVALID_ENUM); return;
+    default: sgl_error_why(ctx, GL_INVALID_ENUM, "target is not a hint"); return;
     }
     *slot = mode;
 }

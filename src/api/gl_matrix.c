@@ -25,7 +25,7 @@ SGL_API(glMatrixMode)(GLenum mode)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if (mode != GL_MODELVIEW && mode != GL_PROJECTION && mode != GL_TEXTURE) {
-        sgl_error(ctx, GL_INVALID_ENUM);
+        sgl_error_why(ctx, GL_INVALID_ENUM, "mode is not GL_MODELVIEW, GL_PROJECTION or GL_TEXTURE");
         return;
     }
     ctx->transform.matrix_mode = mode;
@@ -150,7 +150,7 @@ SGL_API(glFrustum)(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, G
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     /* Spec 2.11.1: INVALID_VALUE if n or f <= 0, l == r, b == t or n == f. */
     if (n <= 0.0 || f <= 0.0 || l == r || b == t || n == f) {
-        sgl_error(ctx, GL_INVALID_VALUE);
+        sgl_error_why(ctx, GL_INVALID_VALUE, "near or far <= 0, left == right, bottom == top or near == far");
         return;
     }
     sgl_mat4 m;
@@ -162,7 +162,7 @@ SGL_API(glOrtho)(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLd
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if (l == r || b == t || n == f) {
-        sgl_error(ctx, GL_INVALID_VALUE);
+        sgl_error_why(ctx, GL_INVALID_VALUE, "left == right, bottom == top or near == far");
         return;
     }
     sgl_mat4 m;
@@ -175,7 +175,7 @@ SGL_API(glPushMatrix)(void)
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     sgl_matrix_stack *s = sgl_current_matrix_stack(ctx);
     if (s->depth + 1 >= s->max_depth) {
-        sgl_error(ctx, GL_STACK_OVERFLOW);
+        sgl_error_why(ctx, GL_STACK_OVERFLOW, "the current matrix stack is full");
         return;
     }
     s->m[s->depth + 1] = s->m[s->depth];
@@ -187,7 +187,7 @@ SGL_API(glPopMatrix)(void)
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     sgl_matrix_stack *s = sgl_current_matrix_stack(ctx);
     if (s->depth == 0) {
-        sgl_error(ctx, GL_STACK_UNDERFLOW);
+        sgl_error_why(ctx, GL_STACK_UNDERFLOW, "the current matrix stack holds one matrix only");
         return;
     }
     s->depth--;
@@ -198,7 +198,7 @@ SGL_API(glViewport)(GLint x, GLint y, GLsizei w, GLsizei h)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if (w < 0 || h < 0) {
-        sgl_error(ctx, GL_INVALID_VALUE);
+        sgl_error_why(ctx, GL_INVALID_VALUE, "width or height is negative");
         return;
     }
     /* Width and height are silently clamped to GL_MAX_VIEWPORT_DIMS. */

@@ -45,7 +45,7 @@ static void pixel_transfer(GLenum pname, float v)
     case GL_ALPHA_BIAS: ctx->pixel.bias[3] = v; break;
     case GL_DEPTH_SCALE: ctx->pixel.depth_scale = v; break;
     case GL_DEPTH_BIAS: ctx->pixel.depth_bias = v; break;
-    default: sgl_error(ctx, GL_INVALID_ENUM); break;
+    default: sgl_error_why(ctx, GL_INVALID_ENUM, "pname is not a pixel transfer parameter"); break;
     }
 }
 
@@ -56,7 +56,7 @@ static void pixel_map(GLenum map, GLsizei mapsize, const void *values, int kind)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if (map < GL_PIXEL_MAP_I_TO_I || map > GL_PIXEL_MAP_A_TO_A) {
-        sgl_error(ctx, GL_INVALID_ENUM);
+        sgl_error_why(ctx, GL_INVALID_ENUM, "map is not a pixel map");
         return;
     }
     int m = (int)(map - GL_PIXEL_MAP_I_TO_I);
@@ -64,7 +64,7 @@ static void pixel_map(GLenum map, GLsizei mapsize, const void *values, int kind)
      * maps indexed by colour or stencil indices. */
     bool index_map = m <= MAP_I_TO_A;
     if (mapsize < 1 || mapsize > SGL_MAX_PIXEL_MAP || (index_map && (mapsize & (mapsize - 1)))) {
-        sgl_error(ctx, GL_INVALID_VALUE);
+        sgl_error_why(ctx, GL_INVALID_VALUE, "mapsize is not in [1, GL_MAX_PIXEL_MAP_TABLE] or, for a map indexed by colour or stencil index, not a power of two");
         return;
     }
     if (!values) return;
@@ -247,7 +247,7 @@ SGL_API(glBitmap)(GLsizei width, GLsizei height, GLfloat xorig, GLfloat yorig, G
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if (width < 0 || height < 0) {
-        sgl_error(ctx, GL_INVALID_VALUE);
+        sgl_error_why(ctx, GL_INVALID_VALUE, "width or height is negative");
         return;
     }
     /* An invalid raster position: the bitmap is ignored, the position
@@ -289,20 +289,20 @@ SGL_API(glDrawPixels)(GLsizei width, GLsizei height, GLenum format, GLenum type,
     sgl_pixel_layout l;
     GLenum err = sgl_pixel_layout_init(format, type, &l);
     if (err == GL_INVALID_ENUM) {
-        sgl_error(ctx, err);
+        sgl_error_why(ctx, err, "format or type is not accepted");
         return;
     }
     if (width < 0 || height < 0) {
-        sgl_error(ctx, GL_INVALID_VALUE);
+        sgl_error_why(ctx, GL_INVALID_VALUE, "width or height is negative");
         return;
     }
     if (err != GL_NO_ERROR) {
-        sgl_error(ctx, err);
+        sgl_error_why(ctx, err, "type does not go with format");
         return;
     }
     sgl_framebuffer *fb = ctx->draw_fb;
     if (fb && ((format == GL_DEPTH_COMPONENT && !fb->depth) || (format == GL_STENCIL_INDEX && !fb->stencil))) {
-        sgl_error(ctx, GL_INVALID_OPERATION);
+        sgl_error_why(ctx, GL_INVALID_OPERATION, "the framebuffer has no depth or stencil buffer to draw to");
         return;
     }
     /* Feedback/selection (spec 5.2-5.3): a token instead of pixels. */
@@ -318,7 +318,7 @@ SGL_API(glDrawPixels)(GLsizei width, GLsizei height, GLenum format, GLenum type,
     float *val = malloc(sizeof(float) * (size_t)width);
     uint32_t *idx = malloc(sizeof(uint32_t) * (size_t)width);
     if (!rgba || !val || !idx) {
-        sgl_error(ctx, GL_OUT_OF_MEMORY);
+        sgl_error_why(ctx, GL_OUT_OF_MEMORY, "no memory for a row of pixels");
         goto out;
     }
     frag_sink s;
@@ -357,21 +357,21 @@ SGL_API(glCopyPixels)(GLint x, GLint y, GLsizei width, GLsizei height, GLenum ty
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if (type != GL_COLOR && type != GL_DEPTH && type != GL_STENCIL) {
-        sgl_error(ctx, GL_INVALID_ENUM);
+        sgl_error_why(ctx, GL_INVALID_ENUM, "type is not GL_COLOR, GL_DEPTH or GL_STENCIL");
         return;
     }
     if (width < 0 || height < 0) {
-        sgl_error(ctx, GL_INVALID_VALUE);
+        sgl_error_why(ctx, GL_INVALID_VALUE, "width or height is negative");
         return;
     }
     sgl_framebuffer *rfb = ctx->read_fb, *dfb = ctx->draw_fb;
     if ((type == GL_DEPTH && (!rfb || !rfb->depth || !dfb || !dfb->depth)) ||
         (type == GL_STENCIL && (!rfb || !rfb->stencil || !dfb || !dfb->stencil))) {
-        sgl_error(ctx, GL_INVALID_OPERATION);
+        sgl_error_why(ctx, GL_INVALID_OPERATION, "the framebuffers have no depth or stencil buffer to copy");
         return;
     }
     if (type == GL_COLOR && rfb && rfb->read_index < 0) {
-        sgl_error(ctx, GL_INVALID_OPERATION);
+        sgl_error_why(ctx, GL_INVALID_OPERATION, "the read buffer is GL_NONE");
         return;
     }
     /* Feedback/selection (spec 5.2-5.3): a token instead of pixels. */
@@ -387,7 +387,7 @@ SGL_API(glCopyPixels)(GLint x, GLint y, GLsizei width, GLsizei height, GLenum ty
     float *val = type == GL_DEPTH ? malloc(sizeof(float) * n) : NULL;
     uint32_t *idx = type == GL_STENCIL ? malloc(sizeof(uint32_t) * n) : NULL;
     if (!rgba && !val && !idx) {
-        sgl_error(ctx, GL_OUT_OF_MEMORY);
+        sgl_error_why(ctx, GL_OUT_OF_MEMORY, "no memory for a row of pixels");
         return;
     }
     double depth_max = rfb->depth_bits >= 32 ? 4294967295.0 : (double)((1ull << rfb->depth_bits) - 1);
@@ -433,7 +433,7 @@ SGL_API(glCopyPixels)(GLint x, GLint y, GLsizei width, GLsizei height, GLenum ty
 static int map_index(sgl_context *ctx, GLenum map)
 {
     if (map < GL_PIXEL_MAP_I_TO_I || map > GL_PIXEL_MAP_A_TO_A) {
-        sgl_error(ctx, GL_INVALID_ENUM);
+        sgl_error_why(ctx, GL_INVALID_ENUM, "map is not a pixel map");
         return -1;
     }
     return (int)(map - GL_PIXEL_MAP_I_TO_I);

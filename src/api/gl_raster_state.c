@@ -11,7 +11,7 @@ SGL_API(glPointSize)(GLfloat size)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if (!(size > 0.0f)) {
-        sgl_error(ctx, GL_INVALID_VALUE);
+        sgl_error_why(ctx, GL_INVALID_VALUE, "size is not positive");
         return;
     }
     ctx->raster.point_size = size;
@@ -21,7 +21,7 @@ SGL_API(glLineWidth)(GLfloat width)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if (!(width > 0.0f)) {
-        sgl_error(ctx, GL_INVALID_VALUE);
+        sgl_error_why(ctx, GL_INVALID_VALUE, "width is not positive");
         return;
     }
     ctx->raster.line_width = width;
@@ -39,7 +39,7 @@ SGL_API(glCullFace)(GLenum mode)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if (mode != GL_FRONT && mode != GL_BACK && mode != GL_FRONT_AND_BACK) {
-        sgl_error(ctx, GL_INVALID_ENUM);
+        sgl_error_why(ctx, GL_INVALID_ENUM, "mode is not GL_FRONT, GL_BACK or GL_FRONT_AND_BACK");
         return;
     }
     ctx->raster.cull_face_mode = mode;
@@ -49,7 +49,7 @@ SGL_API(glFrontFace)(GLenum mode)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if (mode != GL_CW && mode != GL_CCW) {
-        sgl_error(ctx, GL_INVALID_ENUM);
+        sgl_error_why(ctx, GL_INVALID_ENUM, "mode is not GL_CW or GL_CCW");
         return;
     }
     ctx->raster.front_face = mode;
@@ -60,7 +60,7 @@ SGL_API(glPolygonMode)(GLenum face, GLenum mode)
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if ((face != GL_FRONT && face != GL_BACK && face != GL_FRONT_AND_BACK) ||
         (mode != GL_POINT && mode != GL_LINE && mode != GL_FILL)) {
-        sgl_error(ctx, GL_INVALID_ENUM);
+        sgl_error_why(ctx, GL_INVALID_ENUM, "face or mode is not accepted");
         return;
     }
     if (face != GL_BACK) ctx->raster.polygon_mode[0] = mode;
@@ -112,7 +112,7 @@ SGL_API(glShadeModel)(GLenum mode)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if (mode != GL_FLAT && mode != GL_SMOOTH) {
-        sgl_error(ctx, GL_INVALID_ENUM);
+        sgl_error_why(ctx, GL_INVALID_ENUM, "mode is not GL_FLAT or GL_SMOOTH");
         return;
     }
     ctx->raster.shade_model = mode;

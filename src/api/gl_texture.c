@@ -29,7 +29,7 @@ SGL_API(glGenTextures)(GLsizei n, GLuint *textures)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if (n < 0) {
-        sgl_error(ctx, GL_INVALID_VALUE);
+        sgl_error_why(ctx, GL_INVALID_VALUE, "n is negative");
         return;
     }
     sgl_texture_state *ts = ctx->tex;
@@ -39,7 +39,7 @@ SGL_API(glGenTextures)(GLsizei n, GLuint *textures)
         /* The name is marked used; the object gets its target (and
          * becomes a texture for glIsTexture) when first bound. */
         if (!sgl_tex_create(ts, name)) {
-            sgl_error(ctx, GL_OUT_OF_MEMORY);
+            sgl_error_why(ctx, GL_OUT_OF_MEMORY, "no memory for a texture object");
             return;
         }
         textures[i] = name;
@@ -50,7 +50,7 @@ SGL_API(glDeleteTextures)(GLsizei n, const GLuint *textures)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if (n < 0) {
-        sgl_error(ctx, GL_INVALID_VALUE);
+        sgl_error_why(ctx, GL_INVALID_VALUE, "n is negative");
         return;
     }
     sgl_texture_state *ts = ctx->tex;
@@ -79,7 +79,7 @@ SGL_API(glBindTexture)(GLenum target, GLuint texture)
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     int t = sgl_tex_target_index(target);
     if (t < 0) {
-        sgl_error(ctx, GL_INVALID_ENUM);
+        sgl_error_why(ctx, GL_INVALID_ENUM, "target is not a texture target");
         return;
     }
     sgl_texture_state *ts = ctx->tex;
@@ -90,12 +90,12 @@ SGL_API(glBindTexture)(GLenum target, GLuint texture)
         o = sgl_tex_lookup(ts, texture);
         if (o && o->target != 0 && o->target != target) {
             /* 3.8.12: binding an object to a target other than its own. */
-            sgl_error(ctx, GL_INVALID_OPERATION);
+            sgl_error_why(ctx, GL_INVALID_OPERATION, "the texture was first bound to another target");
             return;
         }
         if (!o) o = sgl_tex_create(ts, texture);
         if (!o) {
-            sgl_error(ctx, GL_OUT_OF_MEMORY);
+            sgl_error_why(ctx, GL_OUT_OF_MEMORY, "no memory for a texture object");
             return;
         }
         if (o->target == 0) {
@@ -122,13 +122,13 @@ SGL_API(glAreTexturesResident)(GLsizei n, const GLuint *textures, GLboolean *res
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END_RET(ctx, GL_FALSE);
     (void)residences;
     if (n < 0) {
-        sgl_error(ctx, GL_INVALID_VALUE);
+        sgl_error_why(ctx, GL_INVALID_VALUE, "n is negative");
         return GL_FALSE;
     }
     for (GLsizei i = 0; i < n; i++) {
         const sgl_tex_object *o = textures[i] ? sgl_tex_lookup(ctx->tex, textures[i]) : NULL;
         if (!o || o->target == 0) {
-            sgl_error(ctx, GL_INVALID_VALUE);
+            sgl_error_why(ctx, GL_INVALID_VALUE, "a name is not a texture");
             return GL_FALSE;
         }
     }
@@ -141,7 +141,7 @@ SGL_API(glPrioritizeTextures)(GLsizei n, const GLuint *textures, const GLclampf 
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if (n < 0) {
-        sgl_error(ctx, GL_INVALID_VALUE);
+        sgl_error_why(ctx, GL_INVALID_VALUE, "n is negative");
         return;
     }
     for (GLsizei i = 0; i < n; i++) {
@@ -165,7 +165,7 @@ static sgl_tex_object *image_target(sgl_context *ctx, GLenum target, int dims, b
         *proxy = true;
         return ctx->tex->proxy[dims - 1];
     }
-    sgl_error(ctx, GL_INVALID_ENUM);
+    sgl_error_why(ctx, GL_INVALID_ENUM, "target is not a texture target of this dimension");
     return NULL;
 }
 
@@ -191,20 +191,22 @@ static bool check_image(sgl_context *ctx, int dims, GLint level, GLint internalf
                         GLsizei depth, GLint border)
 {
     if (level < 0 || level >= max_levels(dims)) {
-        sgl_error(ctx, GL_INVALID_VALUE);
+        sgl_error_why(ctx, GL_INVALID_VALUE, "level is negative or above log2 of the largest size");
         return false;
     }
     if (sgl_tex_base_format(internalformat) == 0) {
-        sgl_error(ctx, GL_INVALID_VALUE);
+        sgl_error_why(ctx, GL_INVALID_VALUE, "internalformat is not a texture format");
         return false;
     }
     if (border != 0 && border != 1) {
-        sgl_error(ctx, GL_INVALID_VALUE);
+        sgl_error_why(ctx, GL_INVALID_VALUE, "border is not 0 or 1");
         return false;
     }
     if (!size_valid(width, border) || (dims >= 2 && !size_valid(height, border)) ||
         (dims >= 3 && !size_valid(depth, border))) {
-        sgl_error(ctx, GL_INVALID_VALUE);
+        sgl_error_why(ctx, GL_INVALID_VALUE,
+                      SGL_TEX_NPOT ? "a size is negative or less than 2*border"
+                                   : "a size is negative or not a power of two plus 2*border");
         return false;
     }
     return true;
@@ -225,7 +227,7 @@ static void unpack_into(sgl_context *ctx, const sgl_pixel_layout *l, const void 
     sgl_pixel_addr a = sgl_pixel_address(ps, l, w, h);
     float (*row)[4] = malloc(sizeof(float[4]) * (size_t)w);
     if (!row) {
-        sgl_error(ctx, GL_OUT_OF_MEMORY);
+        sgl_error_why(ctx, GL_OUT_OF_MEMORY, "no memory to unpack the image");
         return;
     }
     const uint8_t *base = (const uint8_t *)pixels + a.skip_bytes;
@@ -256,12 +258,12 @@ static void tex_image(int dims, GLenum target, GLint level, GLint internalformat
     sgl_pixel_layout l;
     GLenum err = sgl_pixel_color_layout(format, type, &l);
     if (err == GL_INVALID_ENUM) {
-        sgl_error(ctx, err);
+        sgl_error_why(ctx, err, "format or type is not accepted");
         return;
     }
     if (!check_image(ctx, dims, level, internalformat, width, height, depth, border)) return;
     if (err != GL_NO_ERROR) {
-        sgl_error(ctx, err);
+        sgl_error_why(ctx, err, "type does not go with format");
         return;
     }
     int w = width - 2 * border, h = dims >= 2 ? height - 2 * border : 1, d = dims >= 3 ? depth - 2 * border : 1;
@@ -271,11 +273,11 @@ static void tex_image(int dims, GLenum target, GLint level, GLint internalformat
             sgl_tex_image_free(img); /* 3.8.11: the proxy's state becomes zero */
             return;
         }
-        sgl_error(ctx, GL_INVALID_VALUE);
+        sgl_error_why(ctx, GL_INVALID_VALUE, "the image is larger than the largest texture");
         return;
     }
     if (!sgl_tex_image_alloc(img, dims, w, h, d, border, (GLenum)internalformat, proxy)) {
-        sgl_error(ctx, GL_OUT_OF_MEMORY);
+        sgl_error_why(ctx, GL_OUT_OF_MEMORY, "no memory for the texture image");
         return;
     }
     if (proxy) return;
@@ -309,17 +311,17 @@ static sgl_tex_image *check_sub(sgl_context *ctx, sgl_tex_object *o, int dims, G
                                 GLsizei w, GLsizei h, GLsizei d)
 {
     if (level < 0 || level >= max_levels(dims)) {
-        sgl_error(ctx, GL_INVALID_VALUE);
+        sgl_error_why(ctx, GL_INVALID_VALUE, "level is negative or above log2 of the largest size");
         return NULL;
     }
     sgl_tex_image *img = &o->image[level];
     if (!img->data) {
-        sgl_error(ctx, GL_INVALID_OPERATION);
+        sgl_error_why(ctx, GL_INVALID_OPERATION, "the level has no image to update");
         return NULL;
     }
     if (w < 0 || h < 0 || d < 0 || x < -img->bx || x + w > img->width + img->bx || y < -img->by ||
         y + h > img->height + img->by || z < -img->bz || z + d > img->depth + img->bz) {
-        sgl_error(ctx, GL_INVALID_VALUE);
+        sgl_error_why(ctx, GL_INVALID_VALUE, "the region is not inside the image");
         return NULL;
     }
     return img;
@@ -335,13 +337,13 @@ static void tex_sub_image(int dims, GLenum target, GLint level, GLint x, GLint y
     sgl_pixel_layout l;
     GLenum err = sgl_pixel_color_layout(format, type, &l);
     if (err == GL_INVALID_ENUM) {
-        sgl_error(ctx, err);
+        sgl_error_why(ctx, err, "format or type is not accepted");
         return;
     }
     sgl_tex_image *img = check_sub(ctx, o, dims, level, x, y, z, w, h, d);
     if (!img) return;
     if (err != GL_NO_ERROR) {
-        sgl_error(ctx, err);
+        sgl_error_why(ctx, err, "type does not go with format");
         return;
     }
     unpack_into(ctx, &l, pixels, img, x, y, z, w, h, d);
@@ -394,12 +396,12 @@ static void copy_tex_image(int dims, GLenum target, GLint level, GLenum internal
     if (!check_image(ctx, dims, level, (GLint)internalformat, width, height, 1, border)) return;
     int w = width - 2 * border, h = dims >= 2 ? height - 2 * border : 1;
     if (too_large(dims, level, w, h, 1)) {
-        sgl_error(ctx, GL_INVALID_VALUE);
+        sgl_error_why(ctx, GL_INVALID_VALUE, "the image is larger than the largest texture");
         return;
     }
     sgl_tex_image *img = &o->image[level];
     if (!sgl_tex_image_alloc(img, dims, w, h, 1, border, internalformat, false)) {
-        sgl_error(ctx, GL_OUT_OF_MEMORY);
+        sgl_error_why(ctx, GL_OUT_OF_MEMORY, "no memory for the texture image");
         return;
     }
     if (img->data) copy_into(ctx, img, -img->bx, -img->by, 0, x, y, width, dims >= 2 ? height : 1);
@@ -454,21 +456,21 @@ SGL_API(glGetTexImage)(GLenum target, GLint level, GLenum format, GLenum type, G
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     int t = sgl_tex_target_index(target);
     if (t < 0) {
-        sgl_error(ctx, GL_INVALID_ENUM);
+        sgl_error_why(ctx, GL_INVALID_ENUM, "target is not a texture target");
         return;
     }
     sgl_pixel_layout l;
     GLenum err = sgl_pixel_color_layout(format, type, &l);
     if (err == GL_INVALID_ENUM) {
-        sgl_error(ctx, err);
+        sgl_error_why(ctx, err, "format or type is not accepted");
         return;
     }
     if (level < 0 || level >= max_levels(t + 1)) {
-        sgl_error(ctx, GL_INVALID_VALUE);
+        sgl_error_why(ctx, GL_INVALID_VALUE, "level is negative or above log2 of the largest size");
         return;
     }
     if (err != GL_NO_ERROR) {
-        sgl_error(ctx, err);
+        sgl_error_why(ctx, err, "type does not go with format");
         return;
     }
     const sgl_tex_image *img = &bound_object(ctx, t)->image[level];
@@ -479,7 +481,7 @@ SGL_API(glGetTexImage)(GLenum target, GLint level, GLenum format, GLenum type, G
     sgl_pixel_addr a = sgl_pixel_address(ps, &l, w, h);
     float (*row)[4] = malloc(sizeof(float[4]) * (size_t)w);
     if (!row) {
-        sgl_error(ctx, GL_OUT_OF_MEMORY);
+        sgl_error_why(ctx, GL_OUT_OF_MEMORY, "no memory to pack the image");
         return;
     }
     uint8_t *base = (uint8_t *)pixels + a.skip_bytes;

@@ -19,7 +19,7 @@ static sgl_tex_object *param_object(sgl_context *ctx, GLenum target)
 {
     int t = sgl_tex_target_index(target);
     if (t < 0) {
-        sgl_error(ctx, GL_INVALID_ENUM);
+        sgl_error_why(ctx, GL_INVALID_ENUM, "target is not a texture target");
         return NULL;
     }
     return ctx->tex->unit[ctx->active_texture].bound[t];
@@ -70,7 +70,7 @@ static void tex_parameter(GLenum target, GLenum pname, const float *v, int count
         /* Integer state: rounded; negative values are an error (3.8.4). */
         int iv = (int)lroundf(v[0]);
         if (iv < 0) {
-            sgl_error(ctx, GL_INVALID_VALUE);
+            sgl_error_why(ctx, GL_INVALID_VALUE, "the level is negative");
             return;
         }
         if (pname == GL_TEXTURE_BASE_LEVEL) o->base_level = iv;
@@ -84,7 +84,7 @@ static void tex_parameter(GLenum target, GLenum pname, const float *v, int count
         return;
     default: break;
     }
-    sgl_error(ctx, GL_INVALID_ENUM);
+    sgl_error_why(ctx, GL_INVALID_ENUM, "pname or its value is not accepted");
 }
 
 SGL_API(glTexParameterf)(GLenum target, GLenum pname, GLfloat param)
@@ -147,7 +147,7 @@ static bool get_tex_parameter(sgl_context *ctx, GLenum target, GLenum pname, sgl
     case GL_TEXTURE_PRIORITY: out->kind = SGL_GET_KIND_FLOAT; out->v[0] = o->priority; break;
     case GL_TEXTURE_RESIDENT: out->kind = SGL_GET_KIND_BOOL; out->v[0] = 1; break;
     case GL_GENERATE_MIPMAP: out->kind = SGL_GET_KIND_BOOL; out->v[0] = o->generate_mipmap; break;
-    default: sgl_error(ctx, GL_INVALID_ENUM); return false;
+    default: sgl_error_why(ctx, GL_INVALID_ENUM, "pname is not a texture parameter"); return false;
     }
     return true;
 }
@@ -180,11 +180,11 @@ static bool get_level_parameter(sgl_context *ctx, GLenum target, GLint level, GL
     case GL_PROXY_TEXTURE_1D: o = ctx->tex->proxy[0]; dims = 1; break;
     case GL_PROXY_TEXTURE_2D: o = ctx->tex->proxy[1]; dims = 2; break;
     case GL_PROXY_TEXTURE_3D: o = ctx->tex->proxy[2]; dims = 3; break;
-    default: sgl_error(ctx, GL_INVALID_ENUM); return false;
+    default: sgl_error_why(ctx, GL_INVALID_ENUM, "target is not a texture or proxy target"); return false;
     }
     int maxl = dims == 3 ? SGL_MAX_3D_TEXTURE_LEVELS : SGL_MAX_TEXTURE_LEVELS;
     if (level < 0 || level >= maxl) {
-        sgl_error(ctx, GL_INVALID_VALUE);
+        sgl_error_why(ctx, GL_INVALID_VALUE, "level is negative or above the largest level");
         return false;
     }
     const sgl_tex_image *img = &o->image[level];
@@ -206,7 +206,7 @@ static bool get_level_parameter(sgl_context *ctx, GLenum target, GLint level, GL
     case GL_TEXTURE_LUMINANCE_SIZE: *out = there && (base == GL_LUMINANCE || base == GL_LUMINANCE_ALPHA) ? 8 : 0; break;
     case GL_TEXTURE_INTENSITY_SIZE: *out = there && base == GL_INTENSITY ? 8 : 0; break;
     case GL_TEXTURE_COMPRESSED: *out = 0; break;
-    default: sgl_error(ctx, GL_INVALID_ENUM); return false;
+    default: sgl_error_why(ctx, GL_INVALID_ENUM, "pname is not a texture level parameter"); return false;
     }
     return true;
 }
@@ -239,14 +239,14 @@ static void tex_env(GLenum target, GLenum pname, const float *v, int count)
     sgl_tex_unit *tu = &ctx->tex->unit[ctx->active_texture];
     if (target == GL_TEXTURE_FILTER_CONTROL) {
         if (pname != GL_TEXTURE_LOD_BIAS) {
-            sgl_error(ctx, GL_INVALID_ENUM);
+            sgl_error_why(ctx, GL_INVALID_ENUM, "pname is not GL_TEXTURE_LOD_BIAS");
             return;
         }
         tu->lod_bias = v[0];
         return;
     }
     if (target != GL_TEXTURE_ENV) {
-        sgl_error(ctx, GL_INVALID_ENUM);
+        sgl_error_why(ctx, GL_INVALID_ENUM, "target is not GL_TEXTURE_ENV or GL_TEXTURE_FILTER_CONTROL");
         return;
     }
     GLenum e = (GLenum)(GLint)v[0];
@@ -290,7 +290,7 @@ static void tex_env(GLenum target, GLenum pname, const float *v, int count)
         return;
     case GL_RGB_SCALE: case GL_ALPHA_SCALE:
         if (v[0] != 1.0f && v[0] != 2.0f && v[0] != 4.0f) {
-            sgl_error(ctx, GL_INVALID_VALUE);
+            sgl_error_why(ctx, GL_INVALID_VALUE, "the scale is not 1, 2 or 4");
             return;
         }
         if (pname == GL_RGB_SCALE) tu->rgb_scale = v[0];
@@ -298,7 +298,7 @@ static void tex_env(GLenum target, GLenum pname, const float *v, int count)
         return;
     default: break;
     }
-    sgl_error(ctx, GL_INVALID_ENUM);
+    sgl_error_why(ctx, GL_INVALID_ENUM, "pname or its value is not accepted");
 }
 
 SGL_API(glTexEnvf)(GLenum target, GLenum pname, GLfloat param)
@@ -346,7 +346,7 @@ static bool get_tex_env(sgl_context *ctx, GLenum target, GLenum pname, sgl_get_v
         return true;
     }
     if (target != GL_TEXTURE_ENV) {
-        sgl_error(ctx, GL_INVALID_ENUM);
+        sgl_error_why(ctx, GL_INVALID_ENUM, "target is not GL_TEXTURE_ENV or GL_TEXTURE_FILTER_CONTROL");
         return false;
     }
     switch (pname) {
@@ -370,7 +370,7 @@ static bool get_tex_env(sgl_context *ctx, GLenum target, GLenum pname, sgl_get_v
         break;
     case GL_RGB_SCALE: out->kind = SGL_GET_KIND_FLOAT; out->v[0] = tu->rgb_scale; break;
     case GL_ALPHA_SCALE: out->kind = SGL_GET_KIND_FLOAT; out->v[0] = tu->alpha_scale; break;
-    default: sgl_error(ctx, GL_INVALID_ENUM); return false;
+    default: sgl_error_why(ctx, GL_INVALID_ENUM, "pname is not a texture environment parameter"); return false;
     }
     return true;
 }
@@ -397,7 +397,7 @@ static void tex_gen(GLenum coord, GLenum pname, const double *v, int count)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if (coord < GL_S || coord > GL_Q) {
-        sgl_error(ctx, GL_INVALID_ENUM);
+        sgl_error_why(ctx, GL_INVALID_ENUM, "coord is not GL_S, GL_T, GL_R or GL_Q");
         return;
     }
     int c = (int)(coord - GL_S);
@@ -431,7 +431,7 @@ static void tex_gen(GLenum coord, GLenum pname, const double *v, int count)
     }
     default: break;
     }
-    sgl_error(ctx, GL_INVALID_ENUM);
+    sgl_error_why(ctx, GL_INVALID_ENUM, "pname or its value is not accepted");
 }
 
 SGL_API(glTexGeni)(GLenum coord, GLenum pname, GLint param)
@@ -467,7 +467,7 @@ TEXGEN_V(d, GLdouble)
 static bool get_tex_gen(sgl_context *ctx, GLenum coord, GLenum pname, sgl_get_values *out)
 {
     if (coord < GL_S || coord > GL_Q) {
-        sgl_error(ctx, GL_INVALID_ENUM);
+        sgl_error_why(ctx, GL_INVALID_ENUM, "coord is not GL_S, GL_T, GL_R or GL_Q");
         return false;
     }
     const sgl_texgen *g = &ctx->tex->unit[ctx->active_texture].gen[coord - GL_S];
@@ -478,7 +478,7 @@ static bool get_tex_gen(sgl_context *ctx, GLenum coord, GLenum pname, sgl_get_va
         out->count = 4;
         for (int k = 0; k < 4; k++) out->v[k] = pname == GL_OBJECT_PLANE ? g->object_plane[k] : g->eye_plane[k];
         return true;
-    default: sgl_error(ctx, GL_INVALID_ENUM); return false;
+    default: sgl_error_why(ctx, GL_INVALID_ENUM, "pname is not a texture coordinate generation parameter"); return false;
     }
 }
 

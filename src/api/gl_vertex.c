@@ -20,7 +20,7 @@ SGL_API(glBegin)(GLenum mode)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if (mode > GL_POLYGON) {
-        sgl_error(ctx, GL_INVALID_ENUM);
+        sgl_error_why(ctx, GL_INVALID_ENUM, "mode is not a primitive type");
         return;
     }
     sgl_geom_begin(ctx, mode);
@@ -30,7 +30,7 @@ SGL_API(glEnd)(void)
 {
     SGL_GET_CONTEXT(ctx);
     if (!ctx->assembly.inside) {
-        sgl_error(ctx, GL_INVALID_OPERATION);
+        sgl_error_why(ctx, GL_INVALID_OPERATION, "glEnd without glBegin");
         return;
     }
     sgl_geom_end(ctx);

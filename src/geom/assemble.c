@@ -30,7 +30,7 @@ static bool hold_vertex(sgl_context *ctx, const float obj[4])
         unsigned cap = as->held_cap ? as->held_cap * 2 : 64;
         sgl_vertex *nb = realloc(as->held, (size_t)cap * sizeof(*nb));
         if (!nb) {
-            sgl_error(ctx, GL_OUT_OF_MEMORY);
+            sgl_error_why(ctx, GL_OUT_OF_MEMORY, "no memory to hold the primitive's vertices");
             as->count--;
             return false;
         }
