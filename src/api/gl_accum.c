@@ -22,12 +22,12 @@ SGL_API(glAccum)(GLenum op, GLfloat value)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if (op != GL_ACCUM && op != GL_LOAD && op != GL_RETURN && op != GL_MULT && op != GL_ADD) {
-        sgl_error(ctx, GL_INVALID_ENUM);
+        sgl_error_why(ctx, GL_INVALID_ENUM, "op is not an accumulation operation");
         return;
     }
     sgl_framebuffer *fb = ctx->draw_fb;
     if (!fb || !fb->accum) {
-        sgl_error(ctx, GL_INVALID_OPERATION);
+        sgl_error_why(ctx, GL_INVALID_OPERATION, "the framebuffer has no accumulation buffer");
         return;
     }
     sgl_rect r = sgl_fragment_bounds(ctx);

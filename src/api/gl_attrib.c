@@ -223,7 +223,7 @@ SGL_API(glPushAttrib)(GLbitfield mask)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if (ctx->attrib_depth >= SGL_MAX_ATTRIB_STACK) {
-        sgl_error(ctx, GL_STACK_OVERFLOW);
+        sgl_error_why(ctx, GL_STACK_OVERFLOW, "the attribute stack is full");
         return;
     }
     /* Bits naming no group are ignored (spec 6.1.14 defines no error). */
@@ -236,7 +236,7 @@ SGL_API(glPopAttrib)(void)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if (ctx->attrib_depth == 0) {
-        sgl_error(ctx, GL_STACK_UNDERFLOW);
+        sgl_error_why(ctx, GL_STACK_UNDERFLOW, "the attribute stack is empty");
         return;
     }
     ctx->attrib_depth--;
@@ -249,7 +249,7 @@ SGL_EXPORT void GLAPIENTRY glPushClientAttrib(GLbitfield mask)
     /* Not among the commands allowed between glBegin and glEnd (spec 2.6.3). */
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if (ctx->client_attrib_depth >= SGL_MAX_CLIENT_ATTRIB_STACK) {
-        sgl_error(ctx, GL_STACK_OVERFLOW);
+        sgl_error_why(ctx, GL_STACK_OVERFLOW, "the client attribute stack is full");
         return;
     }
     struct sgl_client_attrib_frame *f = &ctx->client_attrib_stack[ctx->client_attrib_depth++];
@@ -263,7 +263,7 @@ SGL_EXPORT void GLAPIENTRY glPopClientAttrib(void)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if (ctx->client_attrib_depth == 0) {
-        sgl_error(ctx, GL_STACK_UNDERFLOW);
+        sgl_error_why(ctx, GL_STACK_UNDERFLOW, "the client attribute stack is empty");
         return;
     }
     const struct sgl_client_attrib_frame *f = &ctx->client_attrib_stack[--ctx->client_attrib_depth];

@@ -46,7 +46,7 @@ SGL_API(glClipPlane)(GLenum plane, const GLdouble *equation)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if (plane < GL_CLIP_PLANE0 || plane >= GL_CLIP_PLANE0 + SGL_MAX_CLIP_PLANES) {
-        sgl_error(ctx, GL_INVALID_ENUM);
+        sgl_error_why(ctx, GL_INVALID_ENUM, "plane is not GL_CLIP_PLANEi for a plane softgl has");
         return;
     }
     if (!equation) return;
@@ -72,7 +72,7 @@ SGL_EXPORT void GLAPIENTRY glGetClipPlane(GLenum plane, GLdouble *equation)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if (plane < GL_CLIP_PLANE0 || plane >= GL_CLIP_PLANE0 + SGL_MAX_CLIP_PLANES) {
-        sgl_error(ctx, GL_INVALID_ENUM);
+        sgl_error_why(ctx, GL_INVALID_ENUM, "plane is not GL_CLIP_PLANEi for a plane softgl has");
         return;
     }
     if (!equation) return;

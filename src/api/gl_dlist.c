@@ -31,7 +31,7 @@ sgl_dlist_word *sgl_dlist_append(sgl_context *ctx, unsigned op, size_t words)
         while (cap < l->len + words) cap *= 2;
         sgl_dlist_word *w = realloc(l->words, cap * sizeof(*w));
         if (!w) {
-            sgl_error(ctx, GL_OUT_OF_MEMORY);
+            sgl_error_why(ctx, GL_OUT_OF_MEMORY, "no memory to grow the display list");
             return NULL;
         }
         l->words = w;
@@ -167,11 +167,11 @@ SGL_API(glCallLists)(GLsizei n, GLenum type, const GLvoid *lists)
     SGL_GET_CONTEXT(ctx);
     int size = list_name_size(type);
     if (n < 0) {
-        sgl_error(ctx, GL_INVALID_VALUE);
+        sgl_error_why(ctx, GL_INVALID_VALUE, "n is negative");
         return;
     }
     if (size == 0) {
-        sgl_error(ctx, GL_INVALID_ENUM);
+        sgl_error_why(ctx, GL_INVALID_ENUM, "type is not a list name type");
         return;
     }
     if (!lists) return;
@@ -207,20 +207,20 @@ SGL_EXPORT void GLAPIENTRY glNewList(GLuint list, GLenum mode)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if (list == 0) {
-        sgl_error(ctx, GL_INVALID_VALUE);
+        sgl_error_why(ctx, GL_INVALID_VALUE, "list is 0");
         return;
     }
     if (mode != GL_COMPILE && mode != GL_COMPILE_AND_EXECUTE) {
-        sgl_error(ctx, GL_INVALID_ENUM);
+        sgl_error_why(ctx, GL_INVALID_ENUM, "mode is not GL_COMPILE or GL_COMPILE_AND_EXECUTE");
         return;
     }
     if (ctx->dlist.compiling) {
-        sgl_error(ctx, GL_INVALID_OPERATION);
+        sgl_error_why(ctx, GL_INVALID_OPERATION, "a display list is already being compiled");
         return;
     }
     sgl_display_list *l = calloc(1, sizeof(*l));
     if (!l) {
-        sgl_error(ctx, GL_OUT_OF_MEMORY);
+        sgl_error_why(ctx, GL_OUT_OF_MEMORY, "no memory for a display list");
         return;
     }
     ctx->dlist.building = l;
@@ -235,7 +235,7 @@ SGL_EXPORT void GLAPIENTRY glEndList(void)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if (!ctx->dlist.compiling) {
-        sgl_error(ctx, GL_INVALID_OPERATION);
+        sgl_error_why(ctx, GL_INVALID_OPERATION, "glEndList without glNewList");
         return;
     }
     sgl_display_list *l = ctx->dlist.building;
@@ -244,7 +244,7 @@ SGL_EXPORT void GLAPIENTRY glEndList(void)
     void *old = sgl_name_map_set(&ctx->shared->lists, ctx->dlist.index, l);
     pthread_mutex_unlock(&ctx->shared->lock);
     if (old == (void *)-1) {
-        sgl_error(ctx, GL_OUT_OF_MEMORY);
+        sgl_error_why(ctx, GL_OUT_OF_MEMORY, "no memory to store the display list");
         sgl_dlist_free(l);
     } else {
         sgl_dlist_free(old);
@@ -260,7 +260,7 @@ SGL_EXPORT GLuint GLAPIENTRY glGenLists(GLsizei range)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END_RET(ctx, 0);
     if (range < 0) {
-        sgl_error(ctx, GL_INVALID_VALUE);
+        sgl_error_why(ctx, GL_INVALID_VALUE, "range is negative");
         return 0;
     }
     if (range == 0) return 0;
@@ -278,7 +278,7 @@ SGL_EXPORT GLuint GLAPIENTRY glGenLists(GLsizei range)
         }
     }
     pthread_mutex_unlock(&ctx->shared->lock);
-    if (!first) sgl_error(ctx, GL_OUT_OF_MEMORY);
+    if (!first) sgl_error_why(ctx, GL_OUT_OF_MEMORY, "no range of free list names, or no memory");
     return first;
 }
 
@@ -286,7 +286,7 @@ SGL_EXPORT void GLAPIENTRY glDeleteLists(GLuint list, GLsizei range)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if (range < 0) {
-        sgl_error(ctx, GL_INVALID_VALUE);
+        sgl_error_why(ctx, GL_INVALID_VALUE, "range is negative");
         return;
     }
     pthread_mutex_lock(&ctx->shared->lock);

@@ -75,11 +75,11 @@ SGL_API(glDrawBuffer)(GLenum mode)
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     bool front, back;
     if (!buffer_targets(mode, &front, &back)) {
-        sgl_error(ctx, GL_INVALID_ENUM);
+        sgl_error_why(ctx, GL_INVALID_ENUM, "mode is not a colour buffer name");
         return;
     }
     if (!buffer_exists(ctx->draw_fb, mode)) {
-        sgl_error(ctx, GL_INVALID_OPERATION);
+        sgl_error_why(ctx, GL_INVALID_OPERATION, "the framebuffer has none of the buffers named");
         return;
     }
     ctx->fragment.draw_buffer = mode;
@@ -93,11 +93,11 @@ SGL_API(glReadBuffer)(GLenum mode)
     /* GL 2.1 §4.3.2: the read buffer is one buffer: NONE, FRONT_AND_BACK
      * and LEFT/RIGHT-pairs are not accepted (NONE became legal in 3.0). */
     if (!buffer_targets(mode, &front, &back) || mode == GL_NONE || mode == GL_FRONT_AND_BACK) {
-        sgl_error(ctx, GL_INVALID_ENUM);
+        sgl_error_why(ctx, GL_INVALID_ENUM, "mode is not one colour buffer");
         return;
     }
     if (!buffer_exists(ctx->read_fb, mode)) {
-        sgl_error(ctx, GL_INVALID_OPERATION);
+        sgl_error_why(ctx, GL_INVALID_OPERATION, "the framebuffer has no such buffer");
         return;
     }
     ctx->fragment.read_buffer = mode;

@@ -25,17 +25,17 @@ SGL_API(glRenderMode)(GLenum mode)
      * call has no effect (spec 2.5). */
     case GL_SELECT:
         if (ctx->select.size == 0 || !ctx->select.buffer) {
-            sgl_error(ctx, GL_INVALID_OPERATION);
+            sgl_error_why(ctx, GL_INVALID_OPERATION, "GL_SELECT without a selection buffer (glSelectBuffer)");
             return 0;
         }
         break;
     case GL_FEEDBACK:
         if (ctx->feedback.size == 0 || !ctx->feedback.buffer) {
-            sgl_error(ctx, GL_INVALID_OPERATION);
+            sgl_error_why(ctx, GL_INVALID_OPERATION, "GL_FEEDBACK without a feedback buffer (glFeedbackBuffer)");
             return 0;
         }
         break;
-    default: sgl_error(ctx, GL_INVALID_ENUM); return 0;
+    default: sgl_error_why(ctx, GL_INVALID_ENUM, "mode is not GL_RENDER, GL_SELECT or GL_FEEDBACK"); return 0;
     }
 
     /* The value returned describes the mode being left (spec 5.2, 5.3):
@@ -60,16 +60,16 @@ SGL_API(glFeedbackBuffer)(GLsizei size, GLenum type, GLfloat *buffer)
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     /* Errors in Mesa's order (tests/eval measures them). */
     if (ctx->render_mode == GL_FEEDBACK) {
-        sgl_error(ctx, GL_INVALID_OPERATION);
+        sgl_error_why(ctx, GL_INVALID_OPERATION, "the render mode is GL_FEEDBACK");
         return;
     }
     if (size < 0 || (!buffer && size > 0)) {
-        sgl_error(ctx, GL_INVALID_VALUE);
+        sgl_error_why(ctx, GL_INVALID_VALUE, "size is negative, or buffer is NULL with a positive size");
         return;
     }
     switch (type) {
     case GL_2D: case GL_3D: case GL_3D_COLOR: case GL_3D_COLOR_TEXTURE: case GL_4D_COLOR_TEXTURE: break;
-    default: sgl_error(ctx, GL_INVALID_ENUM); return;
+    default: sgl_error_why(ctx, GL_INVALID_ENUM, "type is not a feedback type"); return;
     }
     ctx->feedback.type = type;
     ctx->feedback.buffer = buffer;
@@ -93,11 +93,11 @@ SGL_API(glSelectBuffer)(GLsizei size, GLuint *buffer)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if (ctx->render_mode == GL_SELECT) {
-        sgl_error(ctx, GL_INVALID_OPERATION);
+        sgl_error_why(ctx, GL_INVALID_OPERATION, "the render mode is GL_SELECT");
         return;
     }
     if (size < 0 || (!buffer && size > 0)) {
-        sgl_error(ctx, GL_INVALID_VALUE);
+        sgl_error_why(ctx, GL_INVALID_VALUE, "size is negative, or buffer is NULL with a positive size");
         return;
     }
     ctx->select.buffer = buffer;
@@ -121,7 +121,7 @@ SGL_API(glLoadName)(GLuint name)
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if (ctx->render_mode != GL_SELECT) return;
     if (ctx->select.depth == 0) {
-        sgl_error(ctx, GL_INVALID_OPERATION);
+        sgl_error_why(ctx, GL_INVALID_OPERATION, "the name stack is empty");
         return;
     }
     sgl_select_flush_hit(ctx);
@@ -134,7 +134,7 @@ SGL_API(glPushName)(GLuint name)
     if (ctx->render_mode != GL_SELECT) return;
     sgl_select_flush_hit(ctx);
     if (ctx->select.depth >= SGL_MAX_NAME_STACK) {
-        sgl_error(ctx, GL_STACK_OVERFLOW);
+        sgl_error_why(ctx, GL_STACK_OVERFLOW, "the name stack is full");
         return;
     }
     ctx->select.names[ctx->select.depth++] = name;
@@ -146,7 +146,7 @@ SGL_API(glPopName)(void)
     if (ctx->render_mode != GL_SELECT) return;
     sgl_select_flush_hit(ctx);
     if (ctx->select.depth == 0) {
-        sgl_error(ctx, GL_STACK_UNDERFLOW);
+        sgl_error_why(ctx, GL_STACK_UNDERFLOW, "the name stack is empty");
         return;
     }
     ctx->select.depth--;

@@ -25,7 +25,7 @@ static void fog_param(sgl_context *ctx, GLenum pname, const float *v)
     }
     case GL_FOG_DENSITY:
         if (!(v[0] >= 0.0f)) {
-            sgl_error(ctx, GL_INVALID_VALUE);
+            sgl_error_why(ctx, GL_INVALID_VALUE, "the density is negative");
             return;
         }
         fog->density = v[0];
@@ -46,7 +46,7 @@ static void fog_param(sgl_context *ctx, GLenum pname, const float *v)
         return;
     default: break;
     }
-    sgl_error(ctx, GL_INVALID_ENUM);
+    sgl_error_why(ctx, GL_INVALID_ENUM, "pname or its value is not accepted");
 }
 
 SGL_API(glFogf)(GLenum pname, GLfloat param)

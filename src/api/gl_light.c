@@ -73,14 +73,14 @@ static int light_pname_size(GLenum pname)
 static void light_param(sgl_context *ctx, GLenum light, GLenum pname, const float *v)
 {
     if (light < GL_LIGHT0 || light >= GL_LIGHT0 + SGL_MAX_LIGHTS) {
-        sgl_error(ctx, GL_INVALID_ENUM);
+        sgl_error_why(ctx, GL_INVALID_ENUM, "light is not GL_LIGHTi for a light softgl has");
         return;
     }
     /* glLight{if} are meant for the single-valued parameters (2.14.2); like
      * Mesa, the reference, a vector parameter given through them is taken as
      * (param, 0, 0, 0) instead of raising an error (docs/LIGHTING.md). */
     if (light_pname_size(pname) == 0) {
-        sgl_error(ctx, GL_INVALID_ENUM);
+        sgl_error_why(ctx, GL_INVALID_ENUM, "pname is not a light parameter");
         return;
     }
     sgl_light *l = &ctx->lighting.light[light - GL_LIGHT0];
@@ -107,14 +107,14 @@ static void light_param(sgl_context *ctx, GLenum light, GLenum pname, const floa
     }
     case GL_SPOT_EXPONENT:
         if (!(v[0] >= 0.0f && v[0] <= 128.0f)) {
-            sgl_error(ctx, GL_INVALID_VALUE);
+            sgl_error_why(ctx, GL_INVALID_VALUE, "the spot exponent is not in [0, 128]");
             return;
         }
         l->spot_exponent = v[0];
         break;
     case GL_SPOT_CUTOFF:
         if (!((v[0] >= 0.0f && v[0] <= 90.0f) || v[0] == 180.0f)) {
-            sgl_error(ctx, GL_INVALID_VALUE);
+            sgl_error_why(ctx, GL_INVALID_VALUE, "the spot cutoff is not in [0, 90] or 180");
             return;
         }
         l->spot_cutoff = v[0];
@@ -123,7 +123,7 @@ static void light_param(sgl_context *ctx, GLenum light, GLenum pname, const floa
     case GL_LINEAR_ATTENUATION:
     case GL_QUADRATIC_ATTENUATION:
         if (!(v[0] >= 0.0f)) {
-            sgl_error(ctx, GL_INVALID_VALUE);
+            sgl_error_why(ctx, GL_INVALID_VALUE, "an attenuation factor is negative");
             return;
         }
         if (pname == GL_CONSTANT_ATTENUATION) l->constant_attenuation = v[0];
@@ -199,7 +199,7 @@ static void light_model(sgl_context *ctx, GLenum pname, const float *v)
     }
     default: break;
     }
-    sgl_error(ctx, GL_INVALID_ENUM);
+    sgl_error_why(ctx, GL_INVALID_ENUM, "pname or its value is not accepted");
 }
 
 SGL_API(glLightModelf)(GLenum pname, GLfloat param)
@@ -255,17 +255,17 @@ static int material_pname_size(GLenum pname)
 static void material(sgl_context *ctx, GLenum face, GLenum pname, const float *v)
 {
     if (face != GL_FRONT && face != GL_BACK && face != GL_FRONT_AND_BACK) {
-        sgl_error(ctx, GL_INVALID_ENUM);
+        sgl_error_why(ctx, GL_INVALID_ENUM, "face is not GL_FRONT, GL_BACK or GL_FRONT_AND_BACK");
         return;
     }
     /* A vector parameter through glMaterial{if} is taken as
      * (param, 0, 0, 0): Mesa raises no error there either. */
     if (material_pname_size(pname) == 0) {
-        sgl_error(ctx, GL_INVALID_ENUM);
+        sgl_error_why(ctx, GL_INVALID_ENUM, "pname is not a material parameter");
         return;
     }
     if (pname == GL_SHININESS && !(v[0] >= 0.0f && v[0] <= 128.0f)) {
-        sgl_error(ctx, GL_INVALID_VALUE);
+        sgl_error_why(ctx, GL_INVALID_VALUE, "the shininess is not in [0, 128]");
         return;
     }
     for (int f = 0; f < 2; f++) {
@@ -338,7 +338,7 @@ SGL_API(glColorMaterial)(GLenum face, GLenum mode)
     if ((face != GL_FRONT && face != GL_BACK && face != GL_FRONT_AND_BACK) ||
         (mode != GL_EMISSION && mode != GL_AMBIENT && mode != GL_DIFFUSE && mode != GL_SPECULAR &&
          mode != GL_AMBIENT_AND_DIFFUSE)) {
-        sgl_error(ctx, GL_INVALID_ENUM);
+        sgl_error_why(ctx, GL_INVALID_ENUM, "face or mode is not accepted");
         return;
     }
     ctx->lighting.color_material_face = face;
@@ -354,7 +354,7 @@ SGL_EXPORT void GLAPIENTRY glGetLightfv(GLenum light, GLenum pname, GLfloat *par
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if (light < GL_LIGHT0 || light >= GL_LIGHT0 + SGL_MAX_LIGHTS || light_pname_size(pname) == 0) {
-        sgl_error(ctx, GL_INVALID_ENUM);
+        sgl_error_why(ctx, GL_INVALID_ENUM, "light or pname is not accepted");
         return;
     }
     if (!params) return;
@@ -380,7 +380,7 @@ SGL_EXPORT void GLAPIENTRY glGetLightiv(GLenum light, GLenum pname, GLint *param
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if (light < GL_LIGHT0 || light >= GL_LIGHT0 + SGL_MAX_LIGHTS || light_pname_size(pname) == 0) {
-        sgl_error(ctx, GL_INVALID_ENUM);
+        sgl_error_why(ctx, GL_INVALID_ENUM, "light or pname is not accepted");
         return;
     }
     if (!params) return;
@@ -400,7 +400,7 @@ SGL_EXPORT void GLAPIENTRY glGetMaterialfv(GLenum face, GLenum pname, GLfloat *p
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     /* Queries name exactly one face (spec 6.1.8). */
     if ((face != GL_FRONT && face != GL_BACK) || get_material_size(pname) == 0) {
-        sgl_error(ctx, GL_INVALID_ENUM);
+        sgl_error_why(ctx, GL_INVALID_ENUM, "face is not GL_FRONT or GL_BACK, or pname is not a material parameter");
         return;
     }
     if (!params) return;
@@ -421,7 +421,7 @@ SGL_EXPORT void GLAPIENTRY glGetMaterialiv(GLenum face, GLenum pname, GLint *par
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if ((face != GL_FRONT && face != GL_BACK) || get_material_size(pname) == 0) {
-        sgl_error(ctx, GL_INVALID_ENUM);
+        sgl_error_why(ctx, GL_INVALID_ENUM, "face is not GL_FRONT or GL_BACK, or pname is not a material parameter");
         return;
     }
     if (!params) return;

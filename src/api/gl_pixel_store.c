@@ -16,7 +16,7 @@ static void pixel_store(GLenum pname, double value)
         ps = &ctx->unpack;
         break;
     default:
-        sgl_error(ctx, GL_INVALID_ENUM);
+        sgl_error_why(ctx, GL_INVALID_ENUM, "pname is not a pixel storage parameter");
         return;
     }
     /* Integer parameters are rounded to nearest (spec 3.6.1). */
@@ -26,7 +26,7 @@ static void pixel_store(GLenum pname, double value)
     case GL_PACK_LSB_FIRST: case GL_UNPACK_LSB_FIRST: ps->lsb_first = value != 0.0; return;
     case GL_PACK_ALIGNMENT: case GL_UNPACK_ALIGNMENT:
         if (iv != 1 && iv != 2 && iv != 4 && iv != 8) {
-            sgl_error(ctx, GL_INVALID_VALUE);
+            sgl_error_why(ctx, GL_INVALID_VALUE, "the alignment is not 1, 2, 4 or 8");
             return;
         }
         ps->alignment = iv;
@@ -35,7 +35,7 @@ static void pixel_store(GLenum pname, double value)
         break;
     }
     if (iv < 0) {
-        sgl_error(ctx, GL_INVALID_VALUE);
+        sgl_error_why(ctx, GL_INVALID_VALUE, "the value is negative");
         return;
     }
     switch (pname) {

@@ -29,26 +29,26 @@ SGL_EXPORT void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei
     sgl_pixel_layout l;
     GLenum err = sgl_pixel_layout_init(format, type, &l);
     if (err == GL_INVALID_ENUM) {
-        sgl_error(ctx, GL_INVALID_ENUM);
+        sgl_error_why(ctx, GL_INVALID_ENUM, "format or type is not accepted");
         return;
     }
     if (width < 0 || height < 0) {
-        sgl_error(ctx, GL_INVALID_VALUE);
+        sgl_error_why(ctx, GL_INVALID_VALUE, "width or height is negative");
         return;
     }
     if (err != GL_NO_ERROR || l.bitmap || format == GL_COLOR_INDEX) {
         /* packed type with the wrong format; GL_BITMAP; colour index in RGBA mode */
-        sgl_error(ctx, GL_INVALID_OPERATION);
+        sgl_error_why(ctx, GL_INVALID_OPERATION, "type does not go with format, GL_BITMAP, or GL_COLOR_INDEX in RGBA mode");
         return;
     }
     sgl_framebuffer *fb = ctx->read_fb;
     if (!fb) return;
     if ((format == GL_DEPTH_COMPONENT && !fb->depth) || (format == GL_STENCIL_INDEX && !fb->stencil)) {
-        sgl_error(ctx, GL_INVALID_OPERATION);
+        sgl_error_why(ctx, GL_INVALID_OPERATION, "the framebuffer has no depth or stencil buffer to read");
         return;
     }
     if (fb->read_index < 0) {
-        sgl_error(ctx, GL_INVALID_OPERATION);
+        sgl_error_why(ctx, GL_INVALID_OPERATION, "the read buffer is GL_NONE");
         return;
     }
     if (width == 0 || height == 0 || !pixels) return;
@@ -66,7 +66,7 @@ SGL_EXPORT void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei
     if (format != GL_DEPTH_COMPONENT && format != GL_STENCIL_INDEX) {
         rgba = malloc(sizeof(float[4]) * (size_t)(i1 - i0));
         if (!rgba) {
-            sgl_error(ctx, GL_OUT_OF_MEMORY);
+            sgl_error_why(ctx, GL_OUT_OF_MEMORY, "no memory for a row of pixels");
             return;
         }
     }

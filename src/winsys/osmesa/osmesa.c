@@ -180,7 +180,7 @@ SGL_EXPORT void GLAPIENTRY OSMesaPixelStore(GLint pname, GLint value)
     switch (pname) {
     case OSMESA_ROW_LENGTH:
         if (value < 0) {
-            sgl_error(c->gl, GL_INVALID_VALUE);
+            sgl_error_why(c->gl, GL_INVALID_VALUE, "OSMESA_ROW_LENGTH is negative");
             return;
         }
         c->row_length = value;
@@ -189,7 +189,7 @@ SGL_EXPORT void GLAPIENTRY OSMesaPixelStore(GLint pname, GLint value)
         c->y_up = value != 0;
         break;
     default:
-        sgl_error(c->gl, GL_INVALID_ENUM);
+        sgl_error_why(c->gl, GL_INVALID_ENUM, "pname is not OSMESA_ROW_LENGTH or OSMESA_Y_UP");
         return;
     }
     if (c->buffer) map_color_buffer(c);
@@ -208,7 +208,7 @@ SGL_EXPORT void GLAPIENTRY OSMesaGetIntegerv(GLint pname, GLint *value)
     case OSMESA_MAX_WIDTH: *value = OSMESA_MAX_SIZE; return;
     case OSMESA_MAX_HEIGHT: *value = OSMESA_MAX_SIZE; return;
     default:
-        if (c) sgl_error(c->gl, GL_INVALID_ENUM);
+        if (c) sgl_error_why(c->gl, GL_INVALID_ENUM, "pname is not an OSMesa integer");
         return;
     }
 }
