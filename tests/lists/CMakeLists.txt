@@ -33,7 +33,13 @@ foreach(variant right wrong)
   if(variant STREQUAL "wrong")
     target_compile_definitions(lists_impl_${variant} PRIVATE SGL_WRONG_PROTOTYPE)
   endif()
-  add_test(NAME lists.impl_prototype_${variant}
-    COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target lists_impl_${variant})
 endforeach()
-set_tests_properties(lists.impl_prototype_wrong PROPERTIES WILL_FAIL TRUE)
+add_test(NAME lists.impl_prototype_right
+  COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target lists_impl_right)
+# Not WILL_FAIL, which any build error would satisfy: the compiler must
+# reject the definition for the one reason under test, its prototype
+# conflicting with the declaration of sgl_impl_glVertex3f (C11 6.7p4).
+add_test(NAME lists.impl_prototype_wrong
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DTARGET=lists_impl_wrong
+          "-DEXPECT=error: conflicting types for [^A-Za-z0-9_]*sgl_impl_glVertex3f[^A-Za-z0-9_]"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_build_error.cmake)
