@@ -73,10 +73,18 @@ TEST(TextureVsMesa, ScenesAndState)
         if (!mip) {
             EXPECT_GE(f1, 0.999) << name;
         } else if (!mip_linear) {
-            // Level choice differs on ~2% of pixels along level transitions.
+            // Measured bound, an open item (docs/TESTING.md, "Mipmapped
+            // textures with measured differences"): 98.05% within +-1.
+            // llvmpipe computes one lambda per 2x2 quad with an approximate
+            // log2 (GL 2.1 3.8.8 lets rho be approximated), softgl an exact
+            // one per pixel, so along level transitions they pick different
+            // levels of tex_probe's distinctly coloured mipmap.
             EXPECT_GE(f1, 0.975) << name;
         } else {
-            // Same levels, different blend fraction: measured max 35/255.
+            // Measured bound, an open item (same section): max 35/255, 54%
+            // within +-1. The same lambda difference changes the blend
+            // fraction between the two levels (3.8.8), whose flat colours
+            // differ strongly, so a small difference in lambda is up to 35/255.
             EXPECT_GE(fraction_within(mesa.scenes[i].second, sgl.scenes[i].second, 40), 0.999) << name;
         }
     }
