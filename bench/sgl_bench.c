@@ -174,10 +174,14 @@ static void mapped_lib(char *out, size_t n)
             continue;
         p[strcspn(p, "\n")] = 0;
         const char *b = strrchr(p, '/') + 1;
-        if (!strncmp(b, "libOSMesa", 9) || !strncmp(b, "libsoftgl", 9)) {
+        /* softgl's libOSMesa.so.8 is a filter on libsoftgl.so.0, where the
+         * code is: a mapped libsoftgl wins over any libOSMesa. */
+        if (!strncmp(b, "libsoftgl", 9)) {
             snprintf(out, n, "%s", p);
             break;
         }
+        if (!strncmp(b, "libOSMesa", 9))
+            snprintf(out, n, "%s", p);
     }
     if (f)
         fclose(f);

@@ -12,12 +12,14 @@ set_target_properties(softgl_glu PROPERTIES
   BUILD_WITH_INSTALL_RPATH ON
   INSTALL_RPATH "$ORIGIN")
 target_include_directories(softgl_glu
-  PUBLIC ${PROJECT_SOURCE_DIR}/include
+  PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_options(softgl_glu PRIVATE -Wl,--enable-new-dtags)
 
-if(TARGET softgl)
-  target_link_libraries(softgl_glu PRIVATE softgl)
+if(TARGET softgl_dropin_GL)
+  # Through the libGL.so.1 filter, so libGLU.so.1 records NEEDED libGL.so.1
+  # and runs on any libGL, softgl's or Mesa's, as a real GLU does.
+  target_link_libraries(softgl_glu PRIVATE softgl_dropin_GL)
 else()
   # softgl is not built in this tree (yet): fall back to the system libGL.
   find_library(SOFTGL_GLU_SYSTEM_GL NAMES GL OpenGL REQUIRED)

@@ -1,8 +1,11 @@
-# libsoftgl.so: the whole pipeline plus every window-system front end
-# (OSMesa, GLX). One file on disk, many names: a process that loads
-# libOSMesa.so.8, libGL.so.1 and libOpenGL.so.0 (PyOpenGL does; Debian's
-# libGLU needs libOpenGL.so.0) gets one copy of the GL state, because the
-# dynamic loader recognises the same file behind each symlink.
+# libsoftgl.so.0: the whole pipeline plus every window-system front end
+# (OSMesa, GLX), and the course's Part II API (softgl_*). The drop-in names
+# (libGL.so.1, libOSMesa.so.8, libGLX.so.0, libOpenGL.so.0) are small ELF
+# filter libraries on it (see cmake/gen_filter_stubs.cmake): each carries its
+# standard SONAME, so programs linked against softgl record libGL.so.1 /
+# libOSMesa.so.8 and run on Mesa too, and every symbol they export resolves
+# in the one libsoftgl.so.0, so a process that loads several of them
+# (PyOpenGL does; Debian's libGLU needs libOpenGL.so.0) has one GL state.
 find_package(X11 REQUIRED)
 
 file(GLOB_RECURSE SOFTGL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c)
@@ -20,7 +23,7 @@ target_compile_options(softgl_objects PRIVATE -fvisibility=hidden -fno-math-errn
 
 set(SOFTGL_LINK_LIBS m ${X11_LIBRARIES} ${X11_Xext_LIB} pthread)
 add_library(softgl SHARED $<TARGET_OBJECTS:softgl_objects>)
-target_include_directories(softgl PUBLIC ${CMAKE_SOURCE_DIR}/include)
+target_include_directories(softgl PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include>)
 target_link_libraries(softgl PRIVATE ${SOFTGL_LINK_LIBS})
 
 # For unit tests only: the internals (sgl_* functions) without the export filter.
@@ -30,11 +33,45 @@ target_link_libraries(softgl_internal PUBLIC ${SOFTGL_LINK_LIBS})
 set_target_properties(softgl PROPERTIES OUTPUT_NAME softgl)
 target_link_options(softgl PRIVATE -Wl,--no-undefined -Wl,-Bsymbolic-functions)
 
-set(SOFTGL_DROPIN_NAMES
-    libOSMesa.so.8 libOSMesa.so libGL.so.1 libGL.so libOpenGL.so.0 libOpenGL.so
-    libGLX.so.0 libGLX.so)
-foreach(name ${SOFTGL_DROPIN_NAMES})
-  add_custom_command(TARGET softgl POST_BUILD
-    COMMAND ${CMAKE_COMMAND} -E create_symlink libsoftgl.so ${SOFTGL_LIB_DIR}/${name}
+set_target_properties(softgl PROPERTIES
+  VERSION ${PROJECT_VERSION}
+  SOVERSION ${PROJECT_VERSION_MAJOR})
+
+# The drop-ins: name, SONAME version, and the symbol families each exports
+# (as Mesa's libraries do: libGL has GL and GLX, libOSMesa GL and OSMesa,
+# glvnd's libOpenGL GL only, libGLX GLX only).
+set(SOFTGL_DROPINS "GL:1:gl,glX" "OSMesa:8:gl,OSMesa" "OpenGL:0:gl" "GLX:0:glX")
+set(SOFTGL_DROPIN_TARGETS "")
+foreach(spec ${SOFTGL_DROPINS})
+  string(REPLACE ":" ";" parts ${spec})
+  list(GET parts 0 base)
+  list(GET parts 1 sover)
+  list(GET parts 2 families)
+  string(REPLACE "," ";" families "${families}")
+  set(stub ${CMAKE_CURRENT_BINARY_DIR}/filter_${base}.c)
+  add_custom_command(OUTPUT ${stub}
+    COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DLIB=$<TARGET_FILE:softgl>
+            -DOUT=${stub} -DNAME=lib${base}.so.${sover} "-DPREFIXES=${families}"
+            -P ${PROJECT_SOURCE_DIR}/cmake/gen_filter_stubs.cmake
+    DEPENDS softgl ${PROJECT_SOURCE_DIR}/cmake/gen_filter_stubs.cmake
+    COMMENT "Filter stubs for lib${base}.so.${sover}"
     VERBATIM)
+  set(target softgl_dropin_${base})
+  add_library(${target} SHARED ${stub})
+  # The SONAME is lib<base>.so.<sover> and the file has that name too (no
+  # longer version suffix), so it cannot be mistaken for Mesa's
+  # libGL.so.1.7.0 / libOSMesa.so.8.0.0 in a /proc/PID/maps check.
+  set_target_properties(${target} PROPERTIES
+    OUTPUT_NAME ${base} VERSION ${sover} SOVERSION ${sover}
+    C_VISIBILITY_PRESET hidden
+    # The filtee is looked for with the filter's own search path: beside it.
+    BUILD_WITH_INSTALL_RPATH ON INSTALL_RPATH "$ORIGIN")
+  target_compile_options(${target} PRIVATE -Wno-missing-attributes)
+  target_link_options(${target} PRIVATE
+    -Wl,--filter=$<TARGET_SONAME_FILE_NAME:softgl> -Wl,--no-undefined -Wl,--enable-new-dtags)
+  add_dependencies(${target} softgl)
+  list(APPEND SOFTGL_DROPIN_TARGETS ${target})
 endforeach()
+set(SOFTGL_DROPIN_TARGETS ${SOFTGL_DROPIN_TARGETS} CACHE INTERNAL "drop-in filter libraries")
+add_library(softgl::GL ALIAS softgl_dropin_GL)
+add_library(softgl::OSMesa ALIAS softgl_dropin_OSMesa)

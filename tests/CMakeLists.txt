@@ -3,6 +3,44 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Mesa, the reference: its libraries where the dynamic loader finds them
+# (ldconfig's cache, then CMake's system library directories), never
+# softgl's build tree. Every test area uses these instead of a path of its
+# own; a missing one is a failing test, not a silently smaller suite.
+function(softgl_find_system_lib var soname)
+  set(found "")
+  find_program(SOFTGL_LDCONFIG ldconfig PATHS /sbin /usr/sbin)
+  if(SOFTGL_LDCONFIG)
+    execute_process(COMMAND ${SOFTGL_LDCONFIG} -p OUTPUT_VARIABLE cache ERROR_QUIET)
+    string(REGEX MATCH "[\t ]${soname} \\([^)]*x86-64[^)]*\\) => ([^\n]+)" m "${cache}")
+    if(NOT m)
+      string(REGEX MATCH "[\t ]${soname} \\([^)]*\\) => ([^\n]+)" m "${cache}")
+    endif()
+    if(m)
+      set(found ${CMAKE_MATCH_1})
+    endif()
+  endif()
+  if(NOT found)
+    find_library(${var}_FIND NAMES ${soname} NO_CMAKE_PATH NO_CMAKE_ENVIRONMENT_PATH)
+    if(${var}_FIND)
+      set(found ${${var}_FIND})
+    endif()
+  endif()
+  if(found)
+    get_filename_component(found ${found} REALPATH)
+    set(${var} ${found} PARENT_SCOPE)
+  else()
+    set(${var} "" PARENT_SCOPE)
+    message(WARNING "Mesa's ${soname} not found: the tests that compare with it will fail "
+                    "(tools/setup-deps.sh test installs it)")
+    add_test(NAME mesa_reference.${soname} COMMAND sh -c "echo 'Mesa ${soname} was not found when configuring; run tools/setup-deps.sh test'; exit 1")
+  endif()
+endfunction()
+softgl_find_system_lib(SOFTGL_MESA_OSMESA libOSMesa.so.8)
+softgl_find_system_lib(SOFTGL_MESA_GL libGL.so.1)
+softgl_find_system_lib(SOFTGL_MESA_GLU libGLU.so.1)
+message(STATUS "Mesa reference: ${SOFTGL_MESA_OSMESA} ${SOFTGL_MESA_GL} ${SOFTGL_MESA_GLU}")
+
 # In the sanitizer build (SOFTGL_SANITIZE=ON) only the areas whose tests
 # run softgl inside their own instrumented process are built: a test that
 # starts an uninstrumented program (Mesa reference runs, X clients, Python)

@@ -3,7 +3,7 @@
 
     osmesa_client.py render OUT.bin      render the scene, write the pixels,
                                          print the mapped GL libraries
-    osmesa_client.py compare LIBDIR OUTDIR
+    osmesa_client.py compare LIBDIR OUTDIR [MESA_LIBOSMESA]
                                          run "render" with LD_LIBRARY_PATH=LIBDIR
                                          (softgl) and with LD_LIBRARY_PATH unset
                                          (Mesa) in separate processes; check that
@@ -21,7 +21,19 @@ import sys
 
 W = H = 128
 SKIP = 77
-MESA = "/usr/lib/x86_64-linux-gnu/libOSMesa.so.8"
+# Mesa's libOSMesa.so.8 as the build found it (tests/CMakeLists.txt, from
+# the loader's cache); the default is where the loader would take it from.
+MESA = None
+
+
+def loader_path(soname):
+    """The file the dynamic loader maps for soname without LD_LIBRARY_PATH."""
+    out = subprocess.run(["/sbin/ldconfig", "-p"], capture_output=True, text=True).stdout
+    for line in out.splitlines():
+        parts = line.strip().split(" => ")
+        if len(parts) == 2 and parts[0].split(" ")[0] == soname:
+            return parts[1]
+    return None
 
 
 def mapped_gl_libs():
@@ -102,6 +114,11 @@ def run_side(libdir, out):
 
 
 def compare(libdir, outdir):
+    global MESA
+    MESA = MESA or loader_path("libOSMesa.so.8")
+    if not MESA:
+        print("FAIL: Mesa's libOSMesa.so.8 is not known to the loader (tools/setup-deps.sh test installs it)")
+        return 1
     os.makedirs(outdir, exist_ok=True)
     libdir = os.path.realpath(libdir)
     a_out, b_out = os.path.join(outdir, "client_softgl.bin"), os.path.join(outdir, "client_mesa.bin")
@@ -150,7 +167,10 @@ def compare(libdir, outdir):
 def main(argv):
     if len(argv) == 3 and argv[1] == "render":
         return render(argv[2])
-    if len(argv) == 4 and argv[1] == "compare":
+    if len(argv) in (4, 5) and argv[1] == "compare":
+        global MESA
+        if len(argv) == 5:
+            MESA = argv[4]
         return compare(argv[2], argv[3])
     print(__doc__)
     return 2

@@ -82,8 +82,13 @@ TEST(EvalVsMesa, RightLibraries)
 {
     ASSERT_TRUE(mesa().ok) << "Mesa probe failed";
     ASSERT_TRUE(ours().ok) << "softgl probe failed";
-    EXPECT_NE(mesa().lib.find("/usr/lib/x86_64-linux-gnu/libOSMesa"), std::string::npos) << mesa().lib;
-    EXPECT_NE(ours().lib.find("softgl"), std::string::npos) << ours().lib;
+    // The probe names the implementation's library file (tests/ref/sgl_maps.c
+    // decides by file name, not by the folders, which may contain "softgl").
+    char *ours_lib = realpath(EVAL_LIB_DIR "/libsoftgl.so", nullptr);
+    ASSERT_NE(ours_lib, nullptr);
+    EXPECT_EQ(mesa().lib, "osmesa: " EVAL_MESA_OSMESA " (1 implementation)\n");
+    EXPECT_EQ(ours().lib, std::string("osmesa: ") + ours_lib + " (1 implementation)\n");
+    free(ours_lib);
     EXPECT_EQ(mesa().order, ours().order);
     EXPECT_GE(mesa().order.size(), 20u);
 }

@@ -21,6 +21,7 @@
  * spec 5.3 says). With `sorted` the primitives of a scene are sorted too
  * (the order of a polygon's edges in GL_LINE mode). */
 #define GL_GLEXT_PROTOTYPES
+#include "sgl_maps.h"
 #include <GL/gl.h>
 #include <GL/glu.h>
 #include <GL/osmesa.h>
@@ -595,13 +596,13 @@ static void scenes(void)
 
 
 /* A real client of the evaluators: Debian's libGLU, opened by its full
- * path (so build/lib's own libGLU cannot stand in) with RTLD_NOW, which
+ * path (SYSTEM_LIBGLU, found by the build where the loader finds it) (so build/lib's own libGLU cannot stand in) with RTLD_NOW, which
  * fails if the GL library lacks any symbol it imports. Its NURBS renderer
  * draws through glMap2f/glMapGrid2f/glEvalMesh2 inside
  * glPushAttrib(GL_EVAL_BIT). */
 static void glu_nurbs(void)
 {
-    void *glu = dlopen("/usr/lib/x86_64-linux-gnu/libGLU.so.1", RTLD_NOW | RTLD_GLOBAL);
+    void *glu = dlopen(SYSTEM_LIBGLU, RTLD_NOW | RTLD_GLOBAL);
     printf("S glu_dlopen\nV %s\n", glu ? "ok" : "failed");
     if (!glu) {
         fprintf(stderr, "dlopen: %s\n", dlerror());
@@ -656,22 +657,13 @@ static void glu_nurbs(void)
     }
 }
 
-/* The library really mapped for OSMesa: the system's, or softgl's. */
+/* The library really mapped for OSMesa: the system's, or softgl's
+ * (tests/ref/sgl_maps.c decides by file names). */
 static void which_osmesa(void)
 {
-    FILE *f = fopen("/proc/self/maps", "r");
-    char line[1024], *lib = NULL;
-    while (f && fgets(line, sizeof(line), f)) {
-        char *p = strchr(line, '/');
-        if (p && (strstr(p, "OSMesa") || strstr(p, "softgl"))) {
-            p[strcspn(p, "\n")] = 0;
-            lib = strdup(p);
-            break;
-        }
-    }
-    if (f) fclose(f);
-    fprintf(stderr, "osmesa: %s\n", lib ? lib : "?");
-    free(lib);
+    char lib[1024];
+    int n = sgl_mapped_osmesa(lib, sizeof lib);
+    fprintf(stderr, "osmesa: %s (%d implementation%s)\n", n ? lib : "?", n, n == 1 ? "" : "s");
 }
 
 int main(void)

@@ -14,7 +14,7 @@
 #                      against the system's /usr/include/GL/glu.h.
 
 set(GLU_TEST_LIBDIR ${CMAKE_BINARY_DIR}/lib)
-set(GLU_SYSTEM_LIBGLU /usr/lib/x86_64-linux-gnu/libGLU.so.1)
+set(GLU_SYSTEM_LIBGLU "${SOFTGL_MESA_GLU}")  # found in tests/CMakeLists.txt
 
 # --- compile-time ABI check against the system header --------------------------
 set(GLU_ABI_SRC ${CMAKE_CURRENT_BINARY_DIR}/glu_abi_check.c)

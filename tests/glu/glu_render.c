@@ -5,7 +5,7 @@
  *
  * The issue's same-renderer comparison: Debian's libGLU.so.1 calls GL through
  * libOpenGL.so.0, and with build/lib first on the library path that is
- * softgl (every libGL/libOpenGL/libOSMesa name there is libsoftgl.so), so the
+ * softgl (every libGL/libOpenGL/libOSMesa name there is a filter on libsoftgl.so.0), so the
  * system GLU and softgl's GLU, dlopened by path, draw into the same kind of
  * softgl OSMesa context.  test_quadric.cpp runs this twice and compares.
  *

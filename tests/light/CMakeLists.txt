@@ -8,12 +8,12 @@ gtest_discover_tests(light_tests)
 # Per-vertex lighting against Mesa's feedback mode on random states: one
 # probe source built as a plain system-Mesa OSMesa client and as a softgl
 # internal-API program (see feedback_probe.c).
-find_library(LIGHT_SYSTEM_OSMESA NAMES libOSMesa.so.8 OSMesa
-             PATHS /usr/lib/x86_64-linux-gnu NO_DEFAULT_PATH)
-if(LIGHT_SYSTEM_OSMESA)
-  add_executable(light_fb_mesa feedback_probe.c)
+# Mesa's libOSMesa.so.8 is found in tests/CMakeLists.txt.
+if(SOFTGL_MESA_OSMESA)
+  add_executable(light_fb_mesa feedback_probe.c ${CMAKE_SOURCE_DIR}/tests/ref/sgl_maps.c)
+  target_include_directories(light_fb_mesa PRIVATE ${CMAKE_SOURCE_DIR}/tests/ref)
   target_compile_definitions(light_fb_mesa PRIVATE USE_MESA)
-  target_link_libraries(light_fb_mesa PRIVATE ${LIGHT_SYSTEM_OSMESA} m)
+  target_link_libraries(light_fb_mesa PRIVATE ${SOFTGL_MESA_OSMESA} m)
   add_executable(light_fb_sgl feedback_probe.c)
   target_link_libraries(light_fb_sgl PRIVATE softgl_internal m)
   add_executable(light_feedback_test light_feedback_test.cpp)

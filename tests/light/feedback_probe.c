@@ -41,21 +41,13 @@ static int ri(int n) { return (int)(rnext() % (uint64_t)n); }
 #define NV 400
 
 #ifdef USE_MESA
-/* The library really mapped for OSMesa must be the system's. */
+/* The library really mapped for OSMesa must be the system's (decided by
+ * file names, tests/ref/sgl_maps.c). */
+#include "sgl_maps.h"
 static int system_osmesa_loaded(void)
 {
-    FILE *f = fopen("/proc/self/maps", "r");
-    if (!f) return 0;
-    char line[1024];
-    int ok = 0, other = 0;
-    while (fgets(line, sizeof(line), f)) {
-        const char *p = strchr(line, '/');
-        if (!p || !strstr(p, "libOSMesa")) continue;
-        if (strncmp(p, "/usr/lib", 8) == 0 || strncmp(p, "/lib", 4) == 0) ok = 1;
-        else other = 1;
-    }
-    fclose(f);
-    return ok && !other;
+    char lib[1024];
+    return sgl_mapped_osmesa(lib, sizeof lib) == 1 && !strstr(strrchr(lib, '/'), "libsoftgl");
 }
 #endif
 

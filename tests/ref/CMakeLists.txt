@@ -27,8 +27,7 @@ find_package(PNG REQUIRED)
 set_property(DIRECTORY PROPERTY INCLUDE_DIRECTORIES "")
 set_property(DIRECTORY PROPERTY LINK_DIRECTORIES "")
 
-set(SGL_SYSTEM_OSMESA /usr/lib/x86_64-linux-gnu/libOSMesa.so.8 CACHE FILEPATH
-    "Mesa's libOSMesa.so.8, the reference implementation")
+set(SGL_SYSTEM_OSMESA "${SOFTGL_MESA_OSMESA}")  # found in tests/CMakeLists.txt
 
 function(sgl_osmesa_client target)
   set_target_properties(${target} PROPERTIES

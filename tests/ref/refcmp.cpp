@@ -341,7 +341,7 @@ void write_diff_pngs(const std::string &dir, const Blob &a, const Blob &b)
     if (!read_result(out, res, why))
         return ::testing::AssertionFailure() << why << "\n" << r.err;
     // Which library really ran (from the child's /proc/self/maps)?
-    std::string want = (side == 'A' && !side_a_is_system()) ? real_path(lib_dir() + "/libOSMesa.so.8")
+    std::string want = (side == 'A' && !side_a_is_system()) ? real_path(lib_dir() + "/libsoftgl.so")
                                                             : real_path(SGL_SYSTEM_OSMESA);
     if (res.lib != want)
         return ::testing::AssertionFailure() << "side " << (side == 'A' ? "softgl" : "mesa") << " mapped '"
@@ -535,7 +535,7 @@ TEST_P(FuzzApi, SameErrorsAsMesa)
                                << " crashed or failed; last log lines:\n"
                                << logs[s].substr(logs[s].size() > 600 ? logs[s].size() - 600 : 0) << "\nstderr:\n"
                                << r.err;
-        std::string want = (side == 'A' && !side_a_is_system()) ? real_path(lib_dir() + "/libOSMesa.so.8")
+        std::string want = (side == 'A' && !side_a_is_system()) ? real_path(lib_dir() + "/libsoftgl.so")
                                                                 : real_path(SGL_SYSTEM_OSMESA);
         EXPECT_NE(r.err.find("libOSMesa mapped: " + want + " (1 implementation)"), std::string::npos)
             << "side " << side << " did not run " << want << ":\n" << r.err;

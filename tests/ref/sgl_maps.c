@@ -2,11 +2,13 @@
 #include <stdio.h>
 #include <string.h>
 
+static int starts(const char *s, const char *prefix) { return strncmp(s, prefix, strlen(prefix)) == 0; }
+
 int sgl_mapped_osmesa(char *out, size_t n)
 {
     FILE *f = fopen("/proc/self/maps", "r");
-    char line[4096], seen[4][1024];
-    int count = 0;
+    char line[4096], softgl[1024] = "", mesa[1024] = "";
+    int mesa_rank = 0; /* 3 libOSMesa, 2 libGLX_mesa, 1 libglapi: the most telling name wins */
     if (n)
         out[0] = '\0';
     if (!f)
@@ -17,20 +19,19 @@ int sgl_mapped_osmesa(char *out, size_t n)
             continue;
         path[strcspn(path, "\n")] = '\0';
         const char *base = strrchr(path, '/') + 1;
-        if (strncmp(base, "libOSMesa", 9) != 0 && strncmp(base, "libsoftgl", 9) != 0)
+        if (starts(base, "libsoftgl.so")) {
+            snprintf(softgl, sizeof softgl, "%s", path);
             continue;
-        int dup = 0;
-        for (int i = 0; i < count && i < 4; i++)
-            if (strcmp(seen[i], path) == 0)
-                dup = 1;
-        if (dup)
-            continue;
-        if (count < 4)
-            snprintf(seen[count], sizeof seen[count], "%s", path);
-        if (count == 0 && n)
-            snprintf(out, n, "%s", path);
-        count++;
+        }
+        int rank = starts(base, "libOSMesa.so.8.") ? 3 : starts(base, "libGLX_mesa.so") ? 2
+                 : starts(base, "libglapi.so") ? 1 : 0;
+        if (rank > mesa_rank) {
+            mesa_rank = rank;
+            snprintf(mesa, sizeof mesa, "%s", path);
+        }
     }
     fclose(f);
-    return count;
+    if (n)
+        snprintf(out, n, "%s", softgl[0] ? softgl : mesa);
+    return (softgl[0] != '\0') + (mesa_rank > 0);
 }

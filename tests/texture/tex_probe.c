@@ -4,6 +4,7 @@
  * llvmpipe). argv[1] = output file: for every scene a line
  * "scene <name>\n" followed by W*H*4 bytes of RGBA, then "state" lines of
  * queried values. tex_ref_test compares the two outputs. */
+#include "sgl_maps.h"
 #include <GL/gl.h>
 #include <GL/glext.h>
 #include <GL/osmesa.h>
@@ -152,6 +153,10 @@ int main(int argc, char **argv)
     if (!out) return 2;
     OSMesaContext om = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
     if (!om || !OSMesaMakeCurrent(om, buf, GL_UNSIGNED_BYTE, W, H)) return 3;
+    /* Which implementation really runs: the runner checks it per side. */
+    char lib[1024];
+    int nlib = sgl_mapped_osmesa(lib, sizeof lib);
+    fprintf(out, "lib %d %s\n", nlib, lib);
     glEnable(GL_DEPTH_TEST);
     char name[128];
 

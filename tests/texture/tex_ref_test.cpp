@@ -19,6 +19,7 @@ const int W = 96, H = 96;
 struct Output {
     std::vector<std::pair<std::string, std::vector<unsigned char>>> scenes;
     std::map<std::string, std::string> state;
+    std::string lib; // "<count> <path>" of the implementation mapped (tests/ref/sgl_maps.c)
 };
 
 Output run(bool softgl)
@@ -38,6 +39,8 @@ Output run(bool softgl)
             std::vector<unsigned char> px(W * H * 4);
             if (std::fread(px.data(), 1, px.size(), f) != px.size()) break;
             o.scenes.emplace_back(line + 6, px);
+        } else if (!std::strncmp(line, "lib ", 4)) {
+            o.lib = line + 4;
         } else if (!std::strncmp(line, "state ", 6)) {
             char k[128], v[64];
             if (std::sscanf(line + 6, "%127s %63s", k, v) == 2) o.state[k] = v;
@@ -62,6 +65,12 @@ double fraction_within(const std::vector<unsigned char> &a, const std::vector<un
 TEST(TextureVsMesa, ScenesAndState)
 {
     Output mesa = run(false), sgl = run(true);
+    // Each side really ran the implementation it is named after.
+    char *softgl_lib = realpath(SOFTGL_LIB_DIR "/libsoftgl.so", nullptr);
+    ASSERT_NE(softgl_lib, nullptr);
+    EXPECT_EQ(sgl.lib, std::string("1 ") + softgl_lib);
+    EXPECT_EQ(mesa.lib, "1 " TEX_MESA_OSMESA);
+    free(softgl_lib);
     ASSERT_GT(mesa.scenes.size(), 60u);
     ASSERT_EQ(mesa.scenes.size(), sgl.scenes.size());
     for (size_t i = 0; i < mesa.scenes.size(); i++) {
