@@ -1,0 +1,90 @@
+# Install rules, pkg-config and CMake package files, the softgl-run launcher
+# and the Debian package (cpack -G DEB). GNUInstallDirs paths throughout.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+# ---- libraries -------------------------------------------------------------
+set_target_properties(softgl PROPERTIES EXPORT_NAME softgl)
+set_target_properties(softgl_dropin_GL PROPERTIES EXPORT_NAME GL)
+set_target_properties(softgl_dropin_OSMesa PROPERTIES EXPORT_NAME OSMesa)
+set_target_properties(softgl_dropin_OpenGL PROPERTIES EXPORT_NAME OpenGL)
+set_target_properties(softgl_dropin_GLX PROPERTIES EXPORT_NAME GLX)
+set(SOFTGL_INSTALL_TARGETS softgl ${SOFTGL_DROPIN_TARGETS})
+if(TARGET softgl_glu)
+  set_target_properties(softgl_glu PROPERTIES EXPORT_NAME GLU)
+  list(APPEND SOFTGL_INSTALL_TARGETS softgl_glu)
+endif()
+foreach(t ${SOFTGL_INSTALL_TARGETS})
+  target_include_directories(${t} INTERFACE $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+endforeach()
+install(TARGETS ${SOFTGL_INSTALL_TARGETS} EXPORT softglTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT runtime NAMELINK_COMPONENT runtime)
+
+# ---- headers ---------------------------------------------------------------
+install(FILES ${PROJECT_SOURCE_DIR}/include/GL/gl.h ${PROJECT_SOURCE_DIR}/include/GL/glext.h
+              ${PROJECT_SOURCE_DIR}/include/GL/glx.h ${PROJECT_SOURCE_DIR}/include/GL/osmesa.h
+              ${PROJECT_SOURCE_DIR}/include/GL/glu.h
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/GL COMPONENT runtime)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/softgl/
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/softgl COMPONENT runtime FILES_MATCHING PATTERN "*.h")
+
+# ---- pkg-config ------------------------------------------------------------
+# prefix=${pcfiledir}/<this>: the .pc files work under any --prefix.
+file(RELATIVE_PATH SOFTGL_PC_TO_PREFIX /softgl-prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig /softgl-prefix)
+string(REGEX REPLACE "/$" "" SOFTGL_PC_TO_PREFIX "${SOFTGL_PC_TO_PREFIX}")
+if(NOT SOFTGL_GL_VERSION)
+  file(STRINGS ${PROJECT_SOURCE_DIR}/src/api/version.h _vmaj REGEX "define SGL_GL_VERSION_MAJOR")
+  file(STRINGS ${PROJECT_SOURCE_DIR}/src/api/version.h _vmin REGEX "define SGL_GL_VERSION_MINOR")
+  string(REGEX MATCH "[0-9]+$" _vmaj "${_vmaj}")
+  string(REGEX MATCH "[0-9]+$" _vmin "${_vmin}")
+  set(SOFTGL_GL_VERSION "${_vmaj}.${_vmin}")
+endif()
+foreach(pc gl glx osmesa glu softgl)
+  configure_file(${PROJECT_SOURCE_DIR}/cmake/pkgconfig/${pc}.pc.in
+                 ${PROJECT_BINARY_DIR}/pkgconfig/${pc}.pc @ONLY)
+  install(FILES ${PROJECT_BINARY_DIR}/pkgconfig/${pc}.pc
+          DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig COMPONENT runtime)
+endforeach()
+
+# ---- CMake package: find_package(softgl) -> softgl::GL, softgl::OSMesa,
+#      softgl::OpenGL, softgl::GLX, softgl::GLU, softgl::softgl
+set(SOFTGL_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/softgl)
+install(EXPORT softglTargets NAMESPACE softgl:: DESTINATION ${SOFTGL_CMAKE_DIR} COMPONENT runtime)
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/softglConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/softglConfig.cmake INSTALL_DESTINATION ${SOFTGL_CMAKE_DIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/softglConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/softglConfig.cmake ${PROJECT_BINARY_DIR}/softglConfigVersion.cmake
+        DESTINATION ${SOFTGL_CMAKE_DIR} COMPONENT runtime)
+
+# ---- softgl-run ------------------------------------------------------------
+# The build tree's copy finds build/lib; the installed one finds the
+# installed libdir, by the same relative step from its own folder.
+set(SOFTGL_RUN_LIBDIR ../lib)
+configure_file(${PROJECT_SOURCE_DIR}/tools/softgl-run.in ${CMAKE_BINARY_DIR}/bin/softgl-run @ONLY
+               FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE
+                                WORLD_READ WORLD_EXECUTE)
+file(RELATIVE_PATH SOFTGL_RUN_LIBDIR /softgl-prefix/${CMAKE_INSTALL_BINDIR} /softgl-prefix/${CMAKE_INSTALL_LIBDIR})
+configure_file(${PROJECT_SOURCE_DIR}/tools/softgl-run.in ${PROJECT_BINARY_DIR}/install/softgl-run @ONLY)
+install(PROGRAMS ${PROJECT_BINARY_DIR}/install/softgl-run DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
+
+# ---- Debian package --------------------------------------------------------
+# Everything under /opt/softgl: nothing in the loader's default path, no file
+# that Mesa's packages own (libgl1, libosmesa6, libglu1-mesa, mesa-common-dev
+# ship libGL.so.1, libOSMesa.so.8, GL/gl.h ...), so it installs beside Mesa
+# and changes no other program. Programs choose softgl with
+# /opt/softgl/bin/softgl-run (or LD_LIBRARY_PATH=/opt/softgl/lib). An
+# alternatives-based package would switch every GL program on the machine
+# at once, which is not what a user installing it beside Mesa asks for.
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME softgl)
+set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
+set(CPACK_PACKAGE_CONTACT "softgl developers <softgl@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "OpenGL in software: drop-in libGL/libOSMesa/libGLU, installed under /opt/softgl")
+set(CPACK_PACKAGING_INSTALL_PREFIX /opt/softgl)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS OFF)
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "libc6, libx11-6, libxext6")
+set(CPACK_DEBIAN_PACKAGE_SECTION libs)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_INSTALL_CMAKE_PROJECTS "${PROJECT_BINARY_DIR};${PROJECT_NAME};runtime;/")
+include(CPack)
