@@ -1,12 +1,25 @@
-# Thin wrapper over CMake: the two commands of the README.
+# Thin wrapper over CMake: the two commands of the README, plus install,
+# bench and package.
 BUILD ?= build
 JOBS ?= 2
+PREFIX ?= /usr/local
 
-.PHONY: course test build clean
+# One configure line for every target and for the README's plain
+# `cmake -S . -B build`: no generator is forced. A new build tree gets Ninja
+# when it is installed (CMAKE_GENERATOR only applies to a tree that has no
+# cache yet); an existing tree keeps whatever generator made it.
+ifeq ($(origin CMAKE_GENERATOR),undefined)
+  ifneq ($(shell command -v ninja 2>/dev/null),)
+    export CMAKE_GENERATOR := Ninja
+  endif
+endif
+CONFIGURE = cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo
+
+.PHONY: course test build bench install package clean
 
 build:
 	tools/setup-deps.sh build
-	cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo
+	$(CONFIGURE)
 	cmake --build $(BUILD) -j $(JOBS)
 
 # The main job: render the course's examples to out/ (Part I listings on
@@ -21,16 +34,31 @@ course: build
 ASAN_BUILD ?= build-asan
 test:
 	tools/setup-deps.sh test
-	cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSOFTGL_WERROR=ON
+	$(CONFIGURE) -DSOFTGL_WERROR=ON
 	cmake --build $(BUILD) -j $(JOBS)
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
-	cmake -S . -B $(ASAN_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Debug -DSOFTGL_SANITIZE=ON
+	cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=Debug -DSOFTGL_SANITIZE=ON
 	cmake --build $(ASAN_BUILD) -j $(JOBS)
 	cd $(ASAN_BUILD) && ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  ctest --output-on-failure -j $(JOBS)
 	# The random API sequences and the huge/NaN-coordinate scenes against
 	# the sanitized library (the clients get the ASan runtime preloaded).
 	tests/ref/run_sanitized.sh $(ASAN_BUILD)/lib $(BUILD) --gtest_filter='*Fuzz*:*clip_huge*:*clip_near*'
+
+# Speed against Mesa llvmpipe and softpipe (bench/run.sh; not a test).
+bench:
+	tools/setup-deps.sh bench
+	$(CONFIGURE)
+	cmake --build $(BUILD) -j $(JOBS)
+	bench/run.sh $(BUILD)
+
+# Libraries, headers, pkg-config and CMake package files, softgl-run.
+install: build
+	cmake --install $(BUILD) --prefix $(PREFIX)
+
+# A .deb that installs beside Mesa (under /opt/softgl; docs/INSTALL.md).
+package: build
+	cd $(BUILD) && cpack -G DEB
 
 clean:
 	rm -rf $(BUILD) $(ASAN_BUILD) out

@@ -1,6 +1,16 @@
 # Benchmark (not a test): bench/run.sh runs sgl_bench on softgl and Mesa.
 # Linked by soname without rpath, like tests/ref, so LD_LIBRARY_PATH alone
 # chooses the implementation; system headers only.
+# It needs Mesa's OSMesa header and library (tools/setup-deps.sh bench or
+# test installs them); without them it is left out, so the main job builds
+# on a machine that has only the build dependencies.
+find_file(SGL_BENCH_SYSTEM_OSMESA_H GL/osmesa.h PATHS /usr/include NO_DEFAULT_PATH)
+find_library(SGL_BENCH_SYSTEM_OSMESA NAMES libOSMesa.so.8 NO_CMAKE_PATH NO_CMAKE_ENVIRONMENT_PATH)
+if(NOT SGL_BENCH_SYSTEM_OSMESA_H OR NOT SGL_BENCH_SYSTEM_OSMESA)
+  message(STATUS "bench/: Mesa's OSMesa (libosmesa6-dev) not installed; sgl_bench not built "
+                 "(tools/setup-deps.sh bench installs it)")
+  return()
+endif()
 set_property(DIRECTORY PROPERTY INCLUDE_DIRECTORIES "")
 set_property(DIRECTORY PROPERTY LINK_DIRECTORIES "")
 add_executable(sgl_bench sgl_bench.c)

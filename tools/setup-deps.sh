@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# Install what building softgl (argument "build") or also testing it
-# (argument "test") needs on Debian: the packages below plus every
-# tests/*/DEPENDENCIES list, and PyOpenGL from PyPI. As root it installs;
-# otherwise it prints the exact commands and installs nothing.
+# Install what building softgl (argument "build"), benchmarking it against
+# Mesa ("bench") or testing it ("test") needs on Debian: the packages below,
+# for "test" also every tests/*/DEPENDENCIES list and PyOpenGL from PyPI.
+# As root it installs; otherwise it prints the exact commands and installs
+# nothing.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 what=${1:-build}
@@ -10,9 +11,11 @@ what=${1:-build}
 build_pkgs=(cmake ninja-build gcc g++ make pkg-config python3 libpng-dev libx11-dev libxext-dev)
 test_pkgs=(googletest libgtest-dev libosmesa6 libosmesa6-dev mesa-common-dev libgl1-mesa-dri
            libglu1-mesa libglu1-mesa-dev python3-pip valgrind)
+bench_pkgs=(libosmesa6 libosmesa6-dev mesa-common-dev libgl1-mesa-dri)
 pkgs=("${build_pkgs[@]}")
+if [ "$what" = bench ]; then pkgs+=("${bench_pkgs[@]}"); fi
 if [ "$what" = test ]; then
-  pkgs+=("${test_pkgs[@]}")
+  pkgs+=("${test_pkgs[@]}" "${bench_pkgs[@]}")
   for f in tests/*/DEPENDENCIES; do
     [ -f "$f" ] || continue
     while read -r p; do
