@@ -101,8 +101,7 @@ TEST(SoftglDebug, NamesTheCommandAndTheError)
     ClientRun r = RunClient(SGL_DEBUG_CLIENT, "begin", "1");
     ExpectLinesMatch(r);
     ASSERT_EQ(r.err.size(), 1u);
-    EXPECT_EQ(r.err[0].rfind("softgl: GL_INVALID_ENUM in glBegin: ", 0), 0u) << r.err[0];
-    EXPECT_NE(r.err[0].find("(first error kept: yes)"), std::string::npos) << r.err[0];
+    EXPECT_EQ(r.err[0], "softgl: GL_INVALID_ENUM in glBegin: mode is not a primitive type (first error kept: yes)");
 }
 
 TEST(SoftglDebug, NothingIsPrintedWhenUnsetOrOff)
