@@ -45,7 +45,7 @@ set(RED_SHOT "-t 15 -e 255,0,0,8,5000 -a 340,230,255,0,0,8 -a 100,100,0,0,0,8")
 # place — unmodified binaries, as the issue asks.
 find_library(GLX_GLUT_LIB glut)
 find_library(GLX_GLU_LIB GLU)
-find_library(GLX_SYSTEM_GL_LIB GL PATHS /usr/lib/x86_64-linux-gnu /usr/lib NO_DEFAULT_PATH)
+set(GLX_SYSTEM_GL_LIB "${SOFTGL_MESA_GL}")  # Mesa's libGL.so.1, found in tests/CMakeLists.txt
 if(GLX_GLUT_LIB AND GLX_GLU_LIB)
   add_executable(glx_red_triangle_glut red_triangle_glut.c)
   target_link_libraries(glx_red_triangle_glut PRIVATE ${GLX_GLUT_LIB} ${GLX_GLU_LIB} ${GLX_SYSTEM_GL_LIB})

@@ -5,7 +5,8 @@ add_executable(lists_tests lists_test.cpp)
 target_link_libraries(lists_tests PRIVATE softgl_internal GTest::gtest_main)
 gtest_discover_tests(lists_tests)
 
-find_library(LISTS_SYSTEM_OSMESA NAMES libOSMesa.so.8 PATHS /usr/lib/x86_64-linux-gnu NO_DEFAULT_PATH)
+# Mesa's libOSMesa.so.8 is found in tests/CMakeLists.txt.
+set(LISTS_SYSTEM_OSMESA "${SOFTGL_MESA_OSMESA}")
 if(LISTS_SYSTEM_OSMESA)
   # Linked against the system libOSMesa.so.8 by soname; which library runs
   # is chosen with LD_LIBRARY_PATH (build/lib holds softgl's libOSMesa.so.8).
