@@ -15,16 +15,21 @@ ifeq ($(origin CMAKE_GENERATOR),undefined)
 endif
 CONFIGURE = cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo
 
-.PHONY: course test build bench install package clean
+.PHONY: course test build configure bench install package clean
 
-build:
+configure:
 	tools/setup-deps.sh build
 	$(CONFIGURE)
+
+# Everything: libraries, examples, and the tests when GoogleTest is there.
+build: configure
 	cmake --build $(BUILD) -j $(JOBS)
 
 # The main job: render the course's examples to out/ (Part I listings on
-# softgl's GL) and out/part2/ (the Part II raster algorithms).
-course: build
+# softgl's GL) and out/part2/ (the Part II raster algorithms). Builds the
+# libraries and the two programs only, not the test suite.
+course: configure
+	cmake --build $(BUILD) -j $(JOBS) --target softgl_runtime softgl_course softgl_course_part2
 	$(BUILD)/bin/softgl_course out
 	mkdir -p out/part2
 	$(BUILD)/bin/softgl_course_part2 out/part2

@@ -17,6 +17,9 @@ endif()
 foreach(t ${SOFTGL_INSTALL_TARGETS})
   target_include_directories(${t} INTERFACE $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 endforeach()
+# What a user runs programs with (make course builds this, not the tests).
+add_custom_target(softgl_runtime)
+add_dependencies(softgl_runtime ${SOFTGL_INSTALL_TARGETS})
 install(TARGETS ${SOFTGL_INSTALL_TARGETS} EXPORT softglTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT runtime NAMELINK_COMPONENT runtime)
 

@@ -1,6 +1,14 @@
 # Each test area lives in its own folder with its own CMakeLists.txt; a folder
 # is picked up as soon as it exists, so areas can be worked on independently.
-find_package(GTest REQUIRED)
+# GoogleTest comes with the test set-up (tools/setup-deps.sh test); without
+# it the library and the main job still configure and build, and the suite
+# is one failing test that says what is missing.
+find_package(GTest)
+if(NOT GTest_FOUND)
+  message(WARNING "GoogleTest not found: the test suite is not built (tools/setup-deps.sh test installs it)")
+  add_test(NAME googletest_missing COMMAND sh -c "echo 'GoogleTest was not found when configuring; run tools/setup-deps.sh test'; exit 1")
+  return()
+endif()
 include(GoogleTest)
 
 # Mesa, the reference: its libraries where the dynamic loader finds them
