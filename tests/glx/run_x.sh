@@ -111,15 +111,22 @@ if [ "$mode" = softgl ]; then
 fi
 for e in "${envs[@]+"${envs[@]}"}"; do export "$e"; done
 
+# Which GL libraries a process maps, decided by file name only (the folders
+# above may be called anything, "softgl" included): one path per line.
+gl_files() { awk '$6 ~ /^\// {print $6}' "$1" | sort -u | while read -r p; do
+  case "${p##*/}" in lib*GL*|libOSMesa*|libsoftgl*|libglapi*) echo "$p" ;; esac; done; }
+
 check_maps() {
-  local maps="$work/maps"
+  local maps="$work/maps" files mesa
   cp "/proc/$1/maps" "$maps" 2>/dev/null || { echo "FAIL: client $1 gone before the maps check"; return 1; }
-  if ! grep -q 'libsoftgl\.so' "$maps"; then echo "FAIL: libsoftgl.so not mapped"; return 1; fi
-  if grep -E 'libGLX_mesa|libGLdispatch|libGL\.so\.1\.[0-9]|libOpenGL\.so\.0\.0|libglapi' "$maps" >/dev/null; then
-    echo "FAIL: Mesa's GL libraries are mapped too:"; grep -E 'libGLX_mesa|libGLdispatch|libGL\.so|libOpenGL|libglapi' "$maps" | awk '{print $6}' | sort -u
+  files=$(gl_files "$maps")
+  if ! echo "$files" | grep -q '/libsoftgl\.so[^/]*$'; then echo "FAIL: libsoftgl.so not mapped"; return 1; fi
+  mesa=$(echo "$files" | grep -E '/(libGLX_mesa[^/]*|libGLdispatch[^/]*|libGL\.so\.1\.[0-9][^/]*|libOpenGL\.so\.0\.0[^/]*|libglapi[^/]*)$' || true)
+  if [ -n "$mesa" ]; then
+    echo "FAIL: Mesa's GL libraries are mapped too:"; echo "$mesa"
     return 1
   fi
-  echo "maps: $(grep -o '/[^ ]*libsoftgl\.so' "$maps" | sort -u) loaded, no Mesa GL"
+  echo "maps: $(echo "$files" | grep '/libsoftgl\.so[^/]*$') loaded, no Mesa GL"
 }
 
 status=0
@@ -129,7 +136,7 @@ if [ $wait = 1 ]; then
     # loader initialises (by the path it opened, e.g. $libdir/libGL.so.1).
     LD_DEBUG=files LD_DEBUG_OUTPUT="$work/ld" "$@" >"$work/out" 2>&1; rc=$?
     cat "$work/out"
-    inits=$(cat "$work/ld".* 2>/dev/null | grep -oE 'calling init: [^ ]*' | awk '{print $3}' | grep -E 'lib(GL|GLX|OpenGL|OSMesa|softgl|GLdispatch|glapi)' | sort -u)
+    inits=$(cat "$work/ld".* 2>/dev/null | grep -oE 'calling init: [^ ]*' | awk '{print $3}' | grep -E '/lib(GL|GLX|OpenGL|OSMesa|softgl|GLdispatch|glapi)[^/]*$' | sort -u)
     if [ -z "$inits" ]; then echo "FAIL: no GL library loaded"; status=1
     elif echo "$inits" | grep -v "^$libdir/" | grep -q .; then
       echo "FAIL: GL libraries from outside $libdir were loaded:"; echo "$inits" | grep -v "^$libdir/"; status=1
