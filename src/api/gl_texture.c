@@ -98,10 +98,7 @@ SGL_API(glBindTexture)(GLenum target, GLuint texture)
             sgl_error_why(ctx, GL_OUT_OF_MEMORY, "no memory for a texture object");
             return;
         }
-        if (o->target == 0) {
-            o->target = target;
-            o->dims = t + 1;
-        }
+        if (o->target == 0) sgl_tex_set_target(o, target);
     }
     sgl_tex_unit *tu = &ts->unit[ctx->active_texture];
     o->refcount++;
@@ -153,24 +150,55 @@ SGL_API(glPrioritizeTextures)(GLsizei n, const GLuint *textures, const GLclampf 
 
 /* ---- images ---- */
 
-/* Target of a TexImage command with dims dimensions: the object to change
- * and whether it is the proxy; NULL (error raised) for a bad target. */
-static sgl_tex_object *image_target(sgl_context *ctx, GLenum target, int dims, bool allow_proxy, bool *proxy)
+/* Where a TexImage-like command stores: the object, the face (cube maps,
+ * else 0) and whether it is a proxy. */
+typedef struct tex_dest {
+    sgl_tex_object *o;
+    int face;
+    bool proxy;
+    bool cube;                 /* a cube map face or GL_PROXY_TEXTURE_CUBE_MAP */
+} tex_dest;
+
+/* Target of a TexImage command with dims dimensions; false (error raised)
+ * for a bad target. The six cube map face targets are two-dimensional
+ * targets (3.8.1, 3.8.6). */
+static bool image_target(sgl_context *ctx, GLenum target, int dims, bool allow_proxy, tex_dest *d)
 {
     static const GLenum tex[3] = {GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_3D};
     static const GLenum prx[3] = {GL_PROXY_TEXTURE_1D, GL_PROXY_TEXTURE_2D, GL_PROXY_TEXTURE_3D};
-    *proxy = false;
-    if (target == tex[dims - 1]) return bound_object(ctx, dims - 1);
+    d->face = 0;
+    d->proxy = false;
+    d->cube = false;
+    if (target == tex[dims - 1]) {
+        d->o = bound_object(ctx, dims - 1);
+        return true;
+    }
     if (allow_proxy && target == prx[dims - 1]) {
-        *proxy = true;
-        return ctx->tex->proxy[dims - 1];
+        d->proxy = true;
+        d->o = ctx->tex->proxy[dims - 1];
+        return true;
+    }
+    if (dims == 2 && sgl_tex_cube_face(target) >= 0) {
+        d->cube = true;
+        d->face = sgl_tex_cube_face(target);
+        d->o = bound_object(ctx, SGL_TEX_CUBE);
+        return true;
+    }
+    if (dims == 2 && allow_proxy && target == GL_PROXY_TEXTURE_CUBE_MAP) {
+        d->cube = true;
+        d->proxy = true;
+        d->o = ctx->tex->proxy[SGL_TEX_CUBE];
+        return true;
     }
     sgl_error_why(ctx, GL_INVALID_ENUM, "target is not a texture target of this dimension");
-    return NULL;
+    return false;
 }
 
 static int max_levels(int dims) { return dims == 3 ? SGL_MAX_3D_TEXTURE_LEVELS : SGL_MAX_TEXTURE_LEVELS; }
-static int max_size(int dims) { return dims == 3 ? SGL_MAX_3D_TEXTURE_SIZE : SGL_MAX_TEXTURE_SIZE; }
+static int max_size(int dims, bool cube)
+{
+    return dims == 3 ? SGL_MAX_3D_TEXTURE_SIZE : cube ? SGL_MAX_CUBE_TEXTURE_SIZE : SGL_MAX_TEXTURE_SIZE;
+}
 
 static bool is_pot(int v) { return v > 0 && (v & (v - 1)) == 0; }
 
@@ -185,16 +213,16 @@ static bool size_valid(int size, int border)
     return true;
 }
 
-/* Common validation of glTexImage* and glCopyTexImage*; the image size
- * (without border) in w, h, d. */
-static bool check_image(sgl_context *ctx, int dims, GLint level, GLint internalformat, GLsizei width, GLsizei height,
-                        GLsizei depth, GLint border)
+/* Common validation of glTexImage* and glCopyTexImage*. */
+static bool check_image(sgl_context *ctx, const tex_dest *dst, int dims, GLint level, GLint internalformat,
+                        GLsizei width, GLsizei height, GLsizei depth, GLint border)
 {
     if (level < 0 || level >= max_levels(dims)) {
         sgl_error_why(ctx, GL_INVALID_VALUE, "level is negative or above log2 of the largest size");
         return false;
     }
-    if (sgl_tex_base_format(internalformat) == 0) {
+    GLenum base = sgl_tex_base_format(internalformat);
+    if (base == 0) {
         sgl_error_why(ctx, GL_INVALID_VALUE, "internalformat is not a texture format");
         return false;
     }
@@ -209,13 +237,37 @@ static bool check_image(sgl_context *ctx, int dims, GLint level, GLint internalf
                                    : "a size is negative or not a power of two plus 2*border");
         return false;
     }
+    if (dst->cube && width != height) {
+        /* 3.8.6: the images of a cube map face are square. */
+        sgl_error_why(ctx, GL_INVALID_VALUE, "a cube map face is not square");
+        return false;
+    }
+    if (base == GL_DEPTH_COMPONENT && (dims == 3 || dst->cube)) {
+        /* 3.8.1: DEPTH_COMPONENT only with the 1D and 2D (proxy) targets. */
+        sgl_error_why(ctx, GL_INVALID_OPERATION, "depth textures are 1D or 2D only");
+        return false;
+    }
     return true;
 }
 
-static bool too_large(int dims, int level, int w, int h, int d)
+static bool too_large(int dims, bool cube, int level, int w, int h, int d)
 {
-    int m = max_size(dims) >> level;
+    int m = max_size(dims, cube) >> level;
     return w > m || h > m || d > m;
+}
+
+/* The client format of a TexImage/TexSubImage: colour formats, and
+ * DEPTH_COMPONENT (ARB_depth_texture), which goes with a depth texture only
+ * (3.8.1: either mismatch is INVALID_OPERATION). Returns the error of the
+ * format/type pair (GL_INVALID_ENUM first); *depth says depth data. */
+static GLenum client_layout(GLenum format, GLenum type, sgl_pixel_layout *l, bool *depth)
+{
+    *depth = format == GL_DEPTH_COMPONENT;
+    if (*depth) {
+        if (type == GL_BITMAP) return GL_INVALID_ENUM;
+        return sgl_pixel_layout_init(format, type, l);
+    }
+    return sgl_pixel_color_layout(format, type, l);
 }
 
 /* Unpack a w x h x d block of client pixels into img at (x0, y0, z0). */
@@ -225,6 +277,7 @@ static void unpack_into(sgl_context *ctx, const sgl_pixel_layout *l, const void 
     if (!pixels || w <= 0 || h <= 0 || d <= 0) return;
     const sgl_pixel_store *ps = &ctx->unpack;
     sgl_pixel_addr a = sgl_pixel_address(ps, l, w, h);
+    const bool depth = img->base_format == GL_DEPTH_COMPONENT;
     float (*row)[4] = malloc(sizeof(float[4]) * (size_t)w);
     if (!row) {
         sgl_error_why(ctx, GL_OUT_OF_MEMORY, "no memory to unpack the image");
@@ -233,42 +286,56 @@ static void unpack_into(sgl_context *ctx, const sgl_pixel_layout *l, const void 
     const uint8_t *base = (const uint8_t *)pixels + a.skip_bytes;
     for (int k = 0; k < d; k++)
         for (int j = 0; j < h; j++) {
-            sgl_pixel_unpack_rgba(l, ps->swap_bytes, base + (size_t)k * a.image_bytes + (size_t)j * a.row_bytes, w, row);
+            const uint8_t *src = base + (size_t)k * a.image_bytes + (size_t)j * a.row_bytes;
             uint8_t *dst = sgl_tex_texel(img, x0, y0 + j, z0 + k);
+            if (depth) {
+                /* Depth values, normalised as table 3.6 says (row as scratch). */
+                float *z = &row[0][0];
+                sgl_pixel_unpack_values(l, ps->swap_bytes, false, 0, src, w, z, NULL);
+                for (int i = 0; i < w; i++) sgl_tex_store_depth(img, dst + 4 * i, z[i]);
+                continue;
+            }
+            sgl_pixel_unpack_rgba(l, ps->swap_bytes, src, w, row);
             for (int i = 0; i < w; i++) sgl_tex_store_texel(img, dst + 4 * i, row[i]);
         }
     free(row);
 }
 
-static void image_changed(sgl_tex_object *o, int level)
+static void image_changed(sgl_tex_object *o, int face, int level)
 {
     o->dirty = true;
     /* GL_GENERATE_MIPMAP (3.8.8): a change of the base level rebuilds the
-     * levels above it. */
-    if (o->generate_mipmap && level == o->base_level) sgl_tex_generate_mipmap(o);
+     * levels above it (of that face, for a cube map). */
+    if (o->generate_mipmap && level == o->base_level) sgl_tex_generate_mipmap(o, face);
 }
 
 static void tex_image(int dims, GLenum target, GLint level, GLint internalformat, GLsizei width, GLsizei height,
                       GLsizei depth, GLint border, GLenum format, GLenum type, const GLvoid *pixels)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
-    bool proxy;
-    sgl_tex_object *o = image_target(ctx, target, dims, true, &proxy);
-    if (!o) return;
+    tex_dest dst;
+    if (!image_target(ctx, target, dims, true, &dst)) return;
+    sgl_tex_object *o = dst.o;
+    bool proxy = dst.proxy;
     sgl_pixel_layout l;
-    GLenum err = sgl_pixel_color_layout(format, type, &l);
+    bool depth_data;
+    GLenum err = client_layout(format, type, &l, &depth_data);
     if (err == GL_INVALID_ENUM) {
         sgl_error_why(ctx, err, "format or type is not accepted");
         return;
     }
-    if (!check_image(ctx, dims, level, internalformat, width, height, depth, border)) return;
+    if (!check_image(ctx, &dst, dims, level, internalformat, width, height, depth, border)) return;
     if (err != GL_NO_ERROR) {
         sgl_error_why(ctx, err, "type does not go with format");
         return;
     }
+    if (depth_data != (sgl_tex_base_format(internalformat) == GL_DEPTH_COMPONENT)) {
+        sgl_error_why(ctx, GL_INVALID_OPERATION, "DEPTH_COMPONENT data and a depth internal format go together");
+        return;
+    }
     int w = width - 2 * border, h = dims >= 2 ? height - 2 * border : 1, d = dims >= 3 ? depth - 2 * border : 1;
-    sgl_tex_image *img = &o->image[level];
-    if (too_large(dims, level, w, h, d)) {
+    sgl_tex_image *img = &o->image[dst.face][level];
+    if (too_large(dims, dst.cube, level, w, h, d)) {
         if (proxy) {
             sgl_tex_image_free(img); /* 3.8.11: the proxy's state becomes zero */
             return;
@@ -283,7 +350,7 @@ static void tex_image(int dims, GLenum target, GLint level, GLint internalformat
     if (proxy) return;
     if (img->data) unpack_into(ctx, &l, pixels, img, -img->bx, -img->by, -img->bz, width, dims >= 2 ? height : 1,
                                dims >= 3 ? depth : 1);
-    image_changed(o, level);
+    image_changed(o, dst.face, level);
 }
 
 SGL_API(glTexImage1D)(GLenum target, GLint level, GLint internalformat, GLsizei width, GLint border,
@@ -307,14 +374,14 @@ SGL_API(glTexImage3D)(GLenum target, GLint level, GLint internalformat, GLsizei 
 
 /* Sub-image region checks (3.8.2): the region must lie within the level's
  * image, border included. */
-static sgl_tex_image *check_sub(sgl_context *ctx, sgl_tex_object *o, int dims, GLint level, GLint x, GLint y, GLint z,
-                                GLsizei w, GLsizei h, GLsizei d)
+static sgl_tex_image *check_sub(sgl_context *ctx, const tex_dest *dst, int dims, GLint level, GLint x, GLint y,
+                                GLint z, GLsizei w, GLsizei h, GLsizei d)
 {
     if (level < 0 || level >= max_levels(dims)) {
         sgl_error_why(ctx, GL_INVALID_VALUE, "level is negative or above log2 of the largest size");
         return NULL;
     }
-    sgl_tex_image *img = &o->image[level];
+    sgl_tex_image *img = &dst->o->image[dst->face][level];
     if (!img->data) {
         sgl_error_why(ctx, GL_INVALID_OPERATION, "the level has no image to update");
         return NULL;
@@ -331,23 +398,27 @@ static void tex_sub_image(int dims, GLenum target, GLint level, GLint x, GLint y
                           GLsizei d, GLenum format, GLenum type, const GLvoid *pixels)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
-    bool proxy;
-    sgl_tex_object *o = image_target(ctx, target, dims, false, &proxy);
-    if (!o) return;
+    tex_dest dst;
+    if (!image_target(ctx, target, dims, false, &dst)) return;
     sgl_pixel_layout l;
-    GLenum err = sgl_pixel_color_layout(format, type, &l);
+    bool depth_data;
+    GLenum err = client_layout(format, type, &l, &depth_data);
     if (err == GL_INVALID_ENUM) {
         sgl_error_why(ctx, err, "format or type is not accepted");
         return;
     }
-    sgl_tex_image *img = check_sub(ctx, o, dims, level, x, y, z, w, h, d);
+    sgl_tex_image *img = check_sub(ctx, &dst, dims, level, x, y, z, w, h, d);
     if (!img) return;
     if (err != GL_NO_ERROR) {
         sgl_error_why(ctx, err, "type does not go with format");
         return;
     }
+    if (depth_data != (img->base_format == GL_DEPTH_COMPONENT)) {
+        sgl_error_why(ctx, GL_INVALID_OPERATION, "DEPTH_COMPONENT data and a depth texture go together");
+        return;
+    }
     unpack_into(ctx, &l, pixels, img, x, y, z, w, h, d);
-    image_changed(o, level);
+    image_changed(dst.o, dst.face, level);
 }
 
 SGL_API(glTexSubImage1D)(GLenum target, GLint level, GLint xoffset, GLsizei width, GLenum format,
@@ -369,13 +440,40 @@ SGL_API(glTexSubImage3D)(GLenum target, GLint level, GLint xoffset, GLint yoffse
     tex_sub_image(3, target, level, xoffset, yoffset, zoffset, width, height, depth, format, type, pixels);
 }
 
+/* Whether the read framebuffer has what a copy into img needs: a depth
+ * buffer for a depth texture (3.8.2: else INVALID_OPERATION). */
+static bool copy_source_ok(sgl_context *ctx, GLenum base)
+{
+    const sgl_framebuffer *fb = ctx->read_fb;
+    if (base == GL_DEPTH_COMPONENT && (!fb || !fb->depth)) {
+        sgl_error_why(ctx, GL_INVALID_OPERATION, "a depth texture is copied from a depth buffer, and there is none");
+        return false;
+    }
+    return true;
+}
+
 /* Copy w x h pixels of the read buffer at (x, y) into img at (x0, y0, z0)
- * (3.8.2, "Alternate texture image specification commands"). Pixels
- * outside the framebuffer are undefined; they read as zero here. */
+ * (3.8.2, "Alternate texture image specification commands"): colours, or
+ * the depth buffer's values for a depth texture. Pixels outside the
+ * framebuffer are undefined; they read as zero here. */
 static void copy_into(sgl_context *ctx, sgl_tex_image *img, int x0, int y0, int z0, int x, int y, int w, int h)
 {
     const sgl_framebuffer *fb = ctx->read_fb;
-    if (!fb || fb->read_index < 0) return;
+    if (!fb) return;
+    if (img->base_format == GL_DEPTH_COMPONENT) {
+        if (!fb->depth) return;
+        double zmax = fb->depth_bits >= 32 ? 4294967295.0 : (double)((1ull << fb->depth_bits) - 1);
+        for (int j = 0; j < h; j++)
+            for (int i = 0; i < w; i++) {
+                int sx = x + i, sy = y + j;
+                float z = 0.0f;
+                if (sx >= 0 && sy >= 0 && sx < fb->width && sy < fb->height)
+                    z = (float)(fb->depth[(size_t)sy * (size_t)fb->width + (size_t)sx] / zmax);
+                sgl_tex_store_depth(img, sgl_tex_texel(img, x0 + i, y0 + j, z0), z);
+            }
+        return;
+    }
+    if (fb->read_index < 0) return;
     const sgl_colorbuf *cb = &fb->color[fb->read_index];
     for (int j = 0; j < h; j++)
         for (int i = 0; i < w; i++) {
@@ -390,22 +488,23 @@ static void copy_tex_image(int dims, GLenum target, GLint level, GLenum internal
                            GLsizei width, GLsizei height, GLint border)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
-    bool proxy;
-    sgl_tex_object *o = image_target(ctx, target, dims, false, &proxy);
-    if (!o) return;
-    if (!check_image(ctx, dims, level, (GLint)internalformat, width, height, 1, border)) return;
+    tex_dest dst;
+    if (!image_target(ctx, target, dims, false, &dst)) return;
+    sgl_tex_object *o = dst.o;
+    if (!check_image(ctx, &dst, dims, level, (GLint)internalformat, width, height, 1, border)) return;
+    if (!copy_source_ok(ctx, sgl_tex_base_format((GLint)internalformat))) return;
     int w = width - 2 * border, h = dims >= 2 ? height - 2 * border : 1;
-    if (too_large(dims, level, w, h, 1)) {
+    if (too_large(dims, dst.cube, level, w, h, 1)) {
         sgl_error_why(ctx, GL_INVALID_VALUE, "the image is larger than the largest texture");
         return;
     }
-    sgl_tex_image *img = &o->image[level];
+    sgl_tex_image *img = &o->image[dst.face][level];
     if (!sgl_tex_image_alloc(img, dims, w, h, 1, border, internalformat, false)) {
         sgl_error_why(ctx, GL_OUT_OF_MEMORY, "no memory for the texture image");
         return;
     }
     if (img->data) copy_into(ctx, img, -img->bx, -img->by, 0, x, y, width, dims >= 2 ? height : 1);
-    image_changed(o, level);
+    image_changed(o, dst.face, level);
 }
 
 SGL_API(glCopyTexImage1D)(GLenum target, GLint level, GLenum internalformat, GLint x, GLint y,
@@ -424,13 +523,13 @@ static void copy_tex_sub_image(int dims, GLenum target, GLint level, GLint xo, G
                                GLsizei w, GLsizei h)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
-    bool proxy;
-    sgl_tex_object *o = image_target(ctx, target, dims, false, &proxy);
-    if (!o) return;
-    sgl_tex_image *img = check_sub(ctx, o, dims, level, xo, yo, zo, w, h, 1);
+    tex_dest dst;
+    if (!image_target(ctx, target, dims, false, &dst)) return;
+    sgl_tex_image *img = check_sub(ctx, &dst, dims, level, xo, yo, zo, w, h, 1);
     if (!img) return;
+    if (!copy_source_ok(ctx, img->base_format)) return;
     copy_into(ctx, img, xo, yo, zo, x, y, w, h);
-    image_changed(o, level);
+    image_changed(dst.o, dst.face, level);
 }
 
 SGL_API(glCopyTexSubImage1D)(GLenum target, GLint level, GLint xoffset, GLint x, GLint y,
@@ -454,18 +553,28 @@ SGL_API(glCopyTexSubImage3D)(GLenum target, GLint level, GLint xoffset, GLint yo
 SGL_API(glGetTexImage)(GLenum target, GLint level, GLenum format, GLenum type, GLvoid *pixels)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
-    int t = sgl_tex_target_index(target);
+    /* 6.1.4: the 1D, 2D, 3D targets and the six cube map faces (not
+     * GL_TEXTURE_CUBE_MAP itself). */
+    int t = sgl_tex_target_index(target), face = 0;
+    if (sgl_tex_cube_face(target) >= 0) {
+        t = SGL_TEX_CUBE;
+        face = sgl_tex_cube_face(target);
+    } else if (t == SGL_TEX_CUBE) {
+        t = -1;
+    }
     if (t < 0) {
         sgl_error_why(ctx, GL_INVALID_ENUM, "target is not a texture target");
         return;
     }
     sgl_pixel_layout l;
-    GLenum err = sgl_pixel_color_layout(format, type, &l);
+    bool depth_data;
+    GLenum err = client_layout(format, type, &l, &depth_data);
     if (err == GL_INVALID_ENUM) {
         sgl_error_why(ctx, err, "format or type is not accepted");
         return;
     }
-    if (level < 0 || level >= max_levels(t + 1)) {
+    int dims = t == SGL_TEX_CUBE ? 2 : t + 1;
+    if (level < 0 || level >= max_levels(dims)) {
         sgl_error_why(ctx, GL_INVALID_VALUE, "level is negative or above log2 of the largest size");
         return;
     }
@@ -473,7 +582,13 @@ SGL_API(glGetTexImage)(GLenum target, GLint level, GLenum format, GLenum type, G
         sgl_error_why(ctx, err, "type does not go with format");
         return;
     }
-    const sgl_tex_image *img = &bound_object(ctx, t)->image[level];
+    const sgl_tex_image *img = &bound_object(ctx, t)->image[face][level];
+    if (img->width > 0 && depth_data != (img->base_format == GL_DEPTH_COMPONENT)) {
+        /* 6.1.4: DEPTH_COMPONENT for depth textures only, and they only as
+         * DEPTH_COMPONENT. */
+        sgl_error_why(ctx, GL_INVALID_OPERATION, "DEPTH_COMPONENT is the format of depth textures only");
+        return;
+    }
     if (!img->data || !pixels) return;
     /* The whole image, border included (6.1.4). */
     int w = img->width + 2 * img->bx, h = img->height + 2 * img->by, d = img->depth + 2 * img->bz;
@@ -488,9 +603,17 @@ SGL_API(glGetTexImage)(GLenum target, GLint level, GLenum format, GLenum type, G
     for (int k = 0; k < d; k++)
         for (int j = 0; j < h; j++) {
             const uint8_t *src = sgl_tex_texel(img, -img->bx, j - img->by, k - img->bz);
+            uint8_t *out = base + (size_t)k * a.image_bytes + (size_t)j * a.row_bytes;
+            if (depth_data) {
+                for (int i = 0; i < w; i++) {
+                    uint8_t *p = out + (size_t)i * l.group_bytes;
+                    sgl_pixel_store_value(p, type, sgl_tex_depth_texel(src + 4 * i), false, 0);
+                    if (ps->swap_bytes) sgl_pixel_swap_bytes(p, l.elem_size);
+                }
+                continue;
+            }
             for (int i = 0; i < w; i++) sgl_tex_fetch_rgba(img, src + 4 * i, row[i]);
-            sgl_pixel_pack_rgba(&l, ps->swap_bytes, false, (const float (*)[4])row, w,
-                                base + (size_t)k * a.image_bytes + (size_t)j * a.row_bytes);
+            sgl_pixel_pack_rgba(&l, ps->swap_bytes, false, (const float (*)[4])row, w, out);
         }
     free(row);
 }

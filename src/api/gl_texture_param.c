@@ -82,6 +82,19 @@ static void tex_parameter(GLenum target, GLenum pname, const float *v, int count
     case GL_GENERATE_MIPMAP:
         o->generate_mipmap = v[0] != 0.0f;
         return;
+    /* ARB_depth_texture, ARB_shadow, EXT_shadow_funcs (3.8.4, table 3.18). */
+    case GL_DEPTH_TEXTURE_MODE:
+        if (!is_enum || (e != GL_LUMINANCE && e != GL_INTENSITY && e != GL_ALPHA)) break;
+        o->depth_mode = e;
+        return;
+    case GL_TEXTURE_COMPARE_MODE:
+        if (!is_enum || (e != GL_NONE && e != GL_COMPARE_R_TO_TEXTURE)) break;
+        o->compare_mode = e;
+        return;
+    case GL_TEXTURE_COMPARE_FUNC:
+        if (!is_enum || e < GL_NEVER || e > GL_ALWAYS) break;
+        o->compare_func = e;
+        return;
     default: break;
     }
     sgl_error_why(ctx, GL_INVALID_ENUM, "pname or its value is not accepted");
@@ -147,6 +160,9 @@ static bool get_tex_parameter(sgl_context *ctx, GLenum target, GLenum pname, sgl
     case GL_TEXTURE_PRIORITY: out->kind = SGL_GET_KIND_FLOAT; out->v[0] = o->priority; break;
     case GL_TEXTURE_RESIDENT: out->kind = SGL_GET_KIND_BOOL; out->v[0] = 1; break;
     case GL_GENERATE_MIPMAP: out->kind = SGL_GET_KIND_BOOL; out->v[0] = o->generate_mipmap; break;
+    case GL_DEPTH_TEXTURE_MODE: out->v[0] = o->depth_mode; break;
+    case GL_TEXTURE_COMPARE_MODE: out->v[0] = o->compare_mode; break;
+    case GL_TEXTURE_COMPARE_FUNC: out->v[0] = o->compare_func; break;
     default: sgl_error_why(ctx, GL_INVALID_ENUM, "pname is not a texture parameter"); return false;
     }
     return true;
@@ -171,15 +187,25 @@ SGL_API(glGetTexParameteriv)(GLenum target, GLenum pname, GLint *params)
 static bool get_level_parameter(sgl_context *ctx, GLenum target, GLint level, GLenum pname, double *out)
 {
     const sgl_tex_object *o;
-    int dims;
+    int dims, face = 0;
     switch (target) {
     case GL_TEXTURE_1D: case GL_TEXTURE_2D: case GL_TEXTURE_3D:
         dims = sgl_tex_target_index(target) + 1;
         o = ctx->tex->unit[ctx->active_texture].bound[dims - 1];
         break;
+    /* 6.1.3: a cube map's levels are asked per face (not with
+     * GL_TEXTURE_CUBE_MAP), its proxy with GL_PROXY_TEXTURE_CUBE_MAP. */
+    case GL_TEXTURE_CUBE_MAP_POSITIVE_X: case GL_TEXTURE_CUBE_MAP_NEGATIVE_X:
+    case GL_TEXTURE_CUBE_MAP_POSITIVE_Y: case GL_TEXTURE_CUBE_MAP_NEGATIVE_Y:
+    case GL_TEXTURE_CUBE_MAP_POSITIVE_Z: case GL_TEXTURE_CUBE_MAP_NEGATIVE_Z:
+        face = sgl_tex_cube_face(target);
+        o = ctx->tex->unit[ctx->active_texture].bound[SGL_TEX_CUBE];
+        dims = 2;
+        break;
     case GL_PROXY_TEXTURE_1D: o = ctx->tex->proxy[0]; dims = 1; break;
     case GL_PROXY_TEXTURE_2D: o = ctx->tex->proxy[1]; dims = 2; break;
     case GL_PROXY_TEXTURE_3D: o = ctx->tex->proxy[2]; dims = 3; break;
+    case GL_PROXY_TEXTURE_CUBE_MAP: o = ctx->tex->proxy[SGL_TEX_CUBE]; dims = 2; break;
     default: sgl_error_why(ctx, GL_INVALID_ENUM, "target is not a texture or proxy target"); return false;
     }
     int maxl = dims == 3 ? SGL_MAX_3D_TEXTURE_LEVELS : SGL_MAX_TEXTURE_LEVELS;
@@ -187,7 +213,7 @@ static bool get_level_parameter(sgl_context *ctx, GLenum target, GLint level, GL
         sgl_error_why(ctx, GL_INVALID_VALUE, "level is negative or above the largest level");
         return false;
     }
-    const sgl_tex_image *img = &o->image[level];
+    const sgl_tex_image *img = &o->image[face][level];
     bool there = img->width > 0;
     GLenum base = img->base_format;
     switch (pname) {
@@ -205,6 +231,7 @@ static bool get_level_parameter(sgl_context *ctx, GLenum target, GLint level, GL
         break;
     case GL_TEXTURE_LUMINANCE_SIZE: *out = there && (base == GL_LUMINANCE || base == GL_LUMINANCE_ALPHA) ? 8 : 0; break;
     case GL_TEXTURE_INTENSITY_SIZE: *out = there && base == GL_INTENSITY ? 8 : 0; break;
+    case GL_TEXTURE_DEPTH_SIZE: *out = there ? img->depth_bits : 0; break;
     case GL_TEXTURE_COMPRESSED: *out = 0; break;
     default: sgl_error_why(ctx, GL_INVALID_ENUM, "pname is not a texture level parameter"); return false;
     }
@@ -505,6 +532,8 @@ bool sgl_texture_get_lookup(sgl_context *ctx, GLenum pname, sgl_get_values *out)
     case GL_TEXTURE_BINDING_1D: out->v[0] = tu->bound[SGL_TEX_1D]->name; return true;
     case GL_TEXTURE_BINDING_2D: out->v[0] = tu->bound[SGL_TEX_2D]->name; return true;
     case GL_TEXTURE_BINDING_3D: out->v[0] = tu->bound[SGL_TEX_3D]->name; return true;
+    case GL_TEXTURE_BINDING_CUBE_MAP: out->v[0] = tu->bound[SGL_TEX_CUBE]->name; return true;
+    case GL_MAX_CUBE_MAP_TEXTURE_SIZE: out->v[0] = SGL_MAX_CUBE_TEXTURE_SIZE; return true;
     case GL_MAX_TEXTURE_SIZE: out->v[0] = SGL_MAX_TEXTURE_SIZE; return true;
     case GL_MAX_3D_TEXTURE_SIZE: out->v[0] = SGL_MAX_3D_TEXTURE_SIZE; return true;
     case GL_MAX_TEXTURE_LOD_BIAS: out->kind = SGL_GET_KIND_FLOAT; out->v[0] = 1000.0; return true;

@@ -108,17 +108,73 @@ static inline const uint8_t *texel_or_border(const sgl_tex_object *o, const sgl_
 
 static const float inv255 = 1.0f / 255.0f;
 
+/* ---- depth textures (ARB_depth_texture, ARB_shadow; GL 2.1 3.8.14) ---- */
+
+static inline bool depth_compare(GLenum func, float r, float z)
+{
+    switch (func) {
+    case GL_LEQUAL: return r <= z;
+    case GL_GEQUAL: return r >= z;
+    case GL_LESS: return r < z;
+    case GL_GREATER: return r > z;
+    case GL_EQUAL: return r == z;
+    case GL_NOTEQUAL: return r != z;
+    case GL_ALWAYS: return true;
+    default: return false; /* GL_NEVER */
+    }
+}
+
+/* Texel (i, j) of a depth image as the value filtering works on: its
+ * depth, or with GL_COMPARE_R_TO_TEXTURE the comparison's 0 or 1 (3.8.14:
+ * with LINEAR filters the results of the comparisons are what is
+ * filtered, as llvmpipe does too). r is already clamped to [0, 1]. */
+static inline float depth_texel(const sgl_tex_object *o, const sgl_tex_image *img, int i, int j, float r)
+{
+    float z;
+    if (i < -img->bx || i >= img->width + img->bx || j < -img->by || j >= img->height + img->by)
+        z = o->border_depth;
+    else
+        z = sgl_tex_depth_texel(sgl_tex_texel(img, i, j, 0));
+    if (o->compare_mode != GL_COMPARE_R_TO_TEXTURE) return z;
+    return depth_compare(o->compare_func, r, z) ? 1.0f : 0.0f;
+}
+
 static void sample_nearest(const sgl_tex_object *o, const sgl_tex_image *img, const float c[3], float out[4])
 {
     int i = wrap_nearest(o->wrap_s, c[0], img->width);
     int j = o->dims >= 2 ? wrap_nearest(o->wrap_t, c[1], img->height) : 0;
+    if (img->base_format == GL_DEPTH_COMPONENT) {
+        /* Depth textures are 1D or 2D only (3.8.1). */
+        out[0] = depth_texel(o, img, i, j, sgl_clampf(c[2], 0.0f, 1.0f));
+        return;
+    }
     int k = o->dims >= 3 ? wrap_nearest(o->wrap_r, c[2], img->depth) : 0;
     const uint8_t *t = texel_or_border(o, img, i, j, k);
     for (int ch = 0; ch < 4; ch++) out[ch] = (float)t[ch] * inv255;
 }
 
+static void sample_linear_depth(const sgl_tex_object *o, const sgl_tex_image *img, const float c[3], float out[4])
+{
+    int i0, i1, j0 = 0, j1 = 0;
+    float a, b = 0.0f;
+    wrap_linear(o->wrap_s, c[0], img->width, &i0, &i1, &a);
+    if (o->dims >= 2) wrap_linear(o->wrap_t, c[1], img->height, &j0, &j1, &b);
+    float r = sgl_clampf(c[2], 0.0f, 1.0f);
+    float v0 = (1.0f - a) * depth_texel(o, img, i0, j0, r) + a * depth_texel(o, img, i1, j0, r);
+    if (o->dims < 2) {
+        out[0] = v0;
+        return;
+    }
+    float v1 = (1.0f - a) * depth_texel(o, img, i0, j1, r) + a * depth_texel(o, img, i1, j1, r);
+    out[0] = (1.0f - b) * v0 + b * v1;
+}
+
 static void sample_linear(const sgl_tex_object *o, const sgl_tex_image *img, const float c[3], float out[4])
 {
+    if (img->base_format == GL_DEPTH_COMPONENT) {
+        sample_linear_depth(o, img, c, out);
+        return;
+    }
     int i0, i1, j0 = 0, j1 = 0, k0 = 0, k1 = 0;
     float a, b = 0.0f, g = 0.0f;
     wrap_linear(o->wrap_s, c[0], img->width, &i0, &i1, &a);
@@ -139,10 +195,11 @@ static void sample_linear(const sgl_tex_object *o, const sgl_tex_image *img, con
     for (int ch = 0; ch < 4; ch++) out[ch] = acc[ch] * inv255;
 }
 
-static inline void sample_level(const sgl_tex_object *o, int level, bool linear, const float c[3], float out[4])
+static inline void sample_level(const sgl_tex_object *o, const sgl_tex_image *levels, int level, bool linear,
+                                const float c[3], float out[4])
 {
-    if (linear) sample_linear(o, &o->image[level], c, out);
-    else sample_nearest(o, &o->image[level], c, out);
+    if (linear) sample_linear(o, &levels[level], c, out);
+    else sample_nearest(o, &levels[level], c, out);
 }
 
 /* Level of detail lambda (3.8.8, equations 3.17-3.19): rho is the larger
@@ -161,32 +218,33 @@ static float compute_lambda(const sgl_tex_object *o, const sgl_tex_image *base, 
     return sgl_clampf(lambda, o->min_lod, o->max_lod);
 }
 
-static void sample(const sgl_tex_object *o, const float c[3], const float d[8], float bias, float out[4])
+static void sample_filtered(const sgl_tex_object *o, const sgl_tex_image *levels, const float c[3], const float d[8],
+                            float bias, float out[4])
 {
     const int base = o->base_level;
     GLenum minf = o->min_filter, magf = o->mag_filter;
     if (minf == magf && (minf == GL_NEAREST || minf == GL_LINEAR)) {
         /* Magnification and minification filter alike: no LOD needed. */
-        sample_level(o, base, minf == GL_LINEAR, c, out);
+        sample_level(o, levels, base, minf == GL_LINEAR, c, out);
         return;
     }
-    float lambda = compute_lambda(o, &o->image[base], d, bias);
+    float lambda = compute_lambda(o, &levels[base], d, bias);
     /* The switch-over point c (3.8.9): 0.5 when magnifying with LINEAR and
      * minifying with a NEAREST-level mipmap filter, else 0. */
     float cth = (magf == GL_LINEAR && (minf == GL_NEAREST_MIPMAP_NEAREST || minf == GL_LINEAR_MIPMAP_NEAREST)) ? 0.5f
                                                                                                             : 0.0f;
     if (lambda <= cth) {
-        sample_level(o, base, magf == GL_LINEAR, c, out);
+        sample_level(o, levels, base, magf == GL_LINEAR, c, out);
         return;
     }
     const int q = o->last_level;
     switch (minf) {
-    case GL_NEAREST: case GL_LINEAR: sample_level(o, base, minf == GL_LINEAR, c, out); return;
+    case GL_NEAREST: case GL_LINEAR: sample_level(o, levels, base, minf == GL_LINEAR, c, out); return;
     case GL_NEAREST_MIPMAP_NEAREST: case GL_LINEAR_MIPMAP_NEAREST: {
         /* d = b if lambda <= 1/2, else b + ceil(lambda + 1/2) - 1, clamped to q. */
         int lv = lambda <= 0.5f ? base : base + (int)ceilf(lambda + 0.5f) - 1;
         if (lv > q) lv = q;
-        sample_level(o, lv, minf == GL_LINEAR_MIPMAP_NEAREST, c, out);
+        sample_level(o, levels, lv, minf == GL_LINEAR_MIPMAP_NEAREST, c, out);
         return;
     }
     default: { /* GL_NEAREST_MIPMAP_LINEAR, GL_LINEAR_MIPMAP_LINEAR */
@@ -194,17 +252,89 @@ static void sample(const sgl_tex_object *o, const float c[3], const float d[8], 
         float fl = floorf(lambda);
         int d1 = base + (int)fl;
         if (d1 >= q) {
-            sample_level(o, q, lin, c, out);
+            sample_level(o, levels, q, lin, c, out);
             return;
         }
         float f = lambda - fl;
         float t1[4], t2[4];
-        sample_level(o, d1, lin, c, t1);
-        sample_level(o, d1 + 1, lin, c, t2);
+        sample_level(o, levels, d1, lin, c, t1);
+        sample_level(o, levels, d1 + 1, lin, c, t2);
         for (int ch = 0; ch < 4; ch++) out[ch] = (1.0f - f) * t1[ch] + f * t2[ch];
         return;
     }
     }
+}
+
+/* The base format a unit's environment sees: a depth texture's is its
+ * GL_DEPTH_TEXTURE_MODE (3.8.14: LUMINANCE, INTENSITY or ALPHA). */
+static inline GLenum env_base_format(const sgl_tex_object *o)
+{
+    GLenum base = o->image[0][o->base_level].base_format;
+    return base == GL_DEPTH_COMPONENT ? o->depth_mode : base;
+}
+
+static void sample(const sgl_tex_object *o, const sgl_tex_image *levels, const float c[3], const float d[8],
+                   float bias, float out[4])
+{
+    sample_filtered(o, levels, c, d, bias, out);
+    if (levels[o->base_level].base_format != GL_DEPTH_COMPONENT) return;
+    /* The filtered depth (or comparison result) v becomes a texel of the
+     * depth texture mode's base format (3.8.14, table 3.21). */
+    float v = out[0];
+    switch (o->depth_mode) {
+    case GL_INTENSITY: out[0] = out[1] = out[2] = out[3] = v; break;
+    case GL_ALPHA: out[0] = out[1] = out[2] = 0.0f; out[3] = v; break;
+    default: out[0] = out[1] = out[2] = v; out[3] = 1.0f; break; /* GL_LUMINANCE */
+    }
+}
+
+/* Cube map face selection (3.8.6, table 3.19): the major axis of the
+ * direction (rx, ry, rz) picks the face, whose (sc, tc) / |ma| give
+ * s = (sc/|ma| + 1) / 2, t = (tc/|ma| + 1) / 2. The derivatives follow by
+ * the quotient rule, so the level of detail is that of the face's (s, t).
+ * Ties go to X, then Y, as in llvmpipe. */
+static int cube_coords(const float r[3], const float dr[8], float c[3], float d[8])
+{
+    float ax = fabsf(r[0]), ay = fabsf(r[1]), az = fabsf(r[2]);
+    int face, is, it, im;   /* face; axis of sc, tc, ma */
+    float ss, st;           /* signs of sc, tc */
+    if (ax >= ay && ax >= az) {
+        face = r[0] >= 0.0f ? 0 : 1;
+        is = 2; it = 1; im = 0;
+        ss = r[0] >= 0.0f ? -1.0f : 1.0f;
+        st = -1.0f;
+    } else if (ay >= az) {
+        face = r[1] >= 0.0f ? 2 : 3;
+        is = 0; it = 2; im = 1;
+        ss = 1.0f;
+        st = r[1] >= 0.0f ? 1.0f : -1.0f;
+    } else {
+        face = r[2] >= 0.0f ? 4 : 5;
+        is = 0; it = 1; im = 2;
+        ss = r[2] >= 0.0f ? 1.0f : -1.0f;
+        st = -1.0f;
+    }
+    float ma = fabsf(r[im]);
+    float sgn = r[im] >= 0.0f ? 1.0f : -1.0f; /* d|ma| = sgn * d(r[im]) */
+    float sc = ss * r[is], tc = st * r[it];
+    if (ma == 0.0f) {
+        c[0] = c[1] = 0.5f;
+        c[2] = 0.0f;
+        memset(d, 0, sizeof(float[8]));
+        return face;
+    }
+    float inv = 1.0f / ma;
+    c[0] = 0.5f * (sc * inv + 1.0f);
+    c[1] = 0.5f * (tc * inv + 1.0f);
+    c[2] = 0.0f;
+    for (int k = 0; k < 2; k++) {
+        const float *dd = dr + 4 * k;
+        float dma = sgn * dd[im];
+        d[4 * k + 0] = 0.5f * (ss * dd[is] * ma - sc * dma) * inv * inv;
+        d[4 * k + 1] = 0.5f * (st * dd[it] * ma - tc * dma) * inv * inv;
+        d[4 * k + 2] = d[4 * k + 3] = 0.0f;
+    }
+    return face;
 }
 
 /* ---- texture environments (3.8.13, tables 3.22-3.24) ---- */
@@ -339,6 +469,13 @@ void sgl_texture_shade(sgl_context *ctx, sgl_frag_batch *b, unsigned units)
             float q = tc[3];
             float c[3], d[8];
             const float *dv = b->tex_deriv[u][i];
+            if (obj[u]->faces == SGL_TEX_FACES) {
+                /* Cube maps: (s, t, r) is a direction (3.8.6); q does not
+                 * enter. */
+                int face = cube_coords(tc, dv, c, d);
+                sample(obj[u], obj[u]->image[face], c, d, bias[u], texc[u]);
+                continue;
+            }
             if (q == 1.0f) {
                 c[0] = tc[0];
                 c[1] = tc[1];
@@ -355,7 +492,7 @@ void sgl_texture_shade(sgl_context *ctx, sgl_frag_batch *b, unsigned units)
                 }
                 d[3] = d[7] = 0.0f;
             }
-            sample(obj[u], c, d, bias[u], texc[u]);
+            sample(obj[u], obj[u]->image[0], c, d, bias[u], texc[u]);
         }
         float *col = b->color[i];
         float prim[4] = {col[0], col[1], col[2], col[3]};
@@ -363,7 +500,7 @@ void sgl_texture_shade(sgl_context *ctx, sgl_frag_batch *b, unsigned units)
             if (!obj[u]) continue;
             const sgl_tex_unit *tu = &ts->unit[u];
             if (tu->env_mode == GL_COMBINE) combine(tu, texc[u], (const float (*)[4])texc, prim, col);
-            else apply_env(tu, obj[u]->image[obj[u]->base_level].base_format, texc[u], col);
+            else apply_env(tu, env_base_format(obj[u]), texc[u], col);
         }
     }
 }

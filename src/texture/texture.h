@@ -3,6 +3,8 @@
 #ifndef SGL_TEXTURE_H
 #define SGL_TEXTURE_H
 
+#include <string.h>
+
 #include "fragment/fragment_batch.h"
 #include "state/context.h"
 #include "texture/texture_state.h"
@@ -18,8 +20,17 @@ SGL_HIDDEN void sgl_texture_shade(sgl_context *ctx, sgl_frag_batch *b, unsigned 
 /* ---- state and objects (texture_obj.c) ---- */
 SGL_HIDDEN sgl_texture_state *sgl_texture_state_create(void);
 SGL_HIDDEN void sgl_texture_state_destroy(sgl_texture_state *ts);
-/* SGL_TEX_1D/2D/3D for GL_TEXTURE_1D/2D/3D, else -1. */
+/* SGL_TEX_1D/2D/3D/CUBE for GL_TEXTURE_1D/2D/3D/CUBE_MAP, else -1. */
 SGL_HIDDEN int sgl_tex_target_index(GLenum target);
+/* Give an object its target (first bind): dims and faces follow. */
+SGL_HIDDEN void sgl_tex_set_target(sgl_tex_object *o, GLenum target);
+/* The face index 0..5 of a cube map face target, else -1. */
+static inline int sgl_tex_cube_face(GLenum target)
+{
+    return target >= GL_TEXTURE_CUBE_MAP_POSITIVE_X && target <= GL_TEXTURE_CUBE_MAP_NEGATIVE_Z
+               ? (int)(target - GL_TEXTURE_CUBE_MAP_POSITIVE_X)
+               : -1;
+}
 SGL_HIDDEN sgl_tex_object *sgl_tex_lookup(const sgl_texture_state *ts, GLuint name);
 /* A new object called name (> 0) in the name table; NULL on out of memory. */
 SGL_HIDDEN sgl_tex_object *sgl_tex_create(sgl_texture_state *ts, GLuint name);
@@ -30,10 +41,12 @@ static inline sgl_tex_object *sgl_tex_bound(const sgl_context *ctx, int unit, in
 {
     return ctx->tex->unit[unit].bound[t];
 }
-/* The highest-priority enabled target of unit u (3D > 2D > 1D, 3.8.15), or -1. */
+/* The highest-priority enabled target of unit u (cube > 3D > 2D > 1D, 3.8.15), or -1. */
 SGL_HIDDEN int sgl_tex_unit_target(const sgl_context *ctx, int unit);
 /* Completeness (3.8.10), cached in the object. */
 SGL_HIDDEN bool sgl_tex_complete(sgl_tex_object *o);
+/* "Cube complete" (3.8.10): six square base images alike. */
+SGL_HIDDEN bool sgl_tex_cube_complete(const sgl_tex_object *o);
 /* (Re)allocate level's storage; false on out of memory (image cleared). */
 SGL_HIDDEN bool sgl_tex_image_alloc(sgl_tex_image *img, int dims, int w, int h, int d, int border,
                                     GLenum internal_format, bool proxy);
@@ -44,9 +57,19 @@ static inline uint8_t *sgl_tex_texel(const sgl_tex_image *img, int i, int j, int
     return img->data + 4 * ((size_t)(k + img->bz) * (size_t)img->image_texels +
                             (size_t)(j + img->by) * (size_t)img->row_texels + (size_t)(i + img->bx));
 }
+/* The depth a DEPTH_COMPONENT texel holds. */
+static inline float sgl_tex_depth_texel(const uint8_t *t)
+{
+    float z;
+    memcpy(&z, t, sizeof z);
+    return z;
+}
+/* Store depth z (clamped, quantised to img's depth_bits) as texel t. */
+SGL_HIDDEN void sgl_tex_store_depth(const sgl_tex_image *img, uint8_t *t, float z);
 /* GL_GENERATE_MIPMAP (3.8.8, "Automatic mipmap generation"): rebuild
- * levels base+1 .. q from the base level with a box filter. */
-SGL_HIDDEN void sgl_tex_generate_mipmap(sgl_tex_object *o);
+ * levels base+1 .. q of one face (0 unless a cube map) from the base level
+ * with a box filter. */
+SGL_HIDDEN void sgl_tex_generate_mipmap(sgl_tex_object *o, int face);
 /* Base internal format of an internal format (table 3.16/3.17), or 0. */
 SGL_HIDDEN GLenum sgl_tex_base_format(GLint internal_format);
 /* Store one RGBA float texel in img's format (quantised to its sized

@@ -12,18 +12,26 @@ int sgl_tex_target_index(GLenum target)
     case GL_TEXTURE_1D: return SGL_TEX_1D;
     case GL_TEXTURE_2D: return SGL_TEX_2D;
     case GL_TEXTURE_3D: return SGL_TEX_3D;
+    case GL_TEXTURE_CUBE_MAP: return SGL_TEX_CUBE;
     default: return -1;
     }
 }
 
-static const GLenum target_enums[SGL_TEX_TARGETS] = {GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_3D};
+static const GLenum target_enums[SGL_TEX_TARGETS] = {GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_3D,
+                                                     GL_TEXTURE_CUBE_MAP};
+
+void sgl_tex_set_target(sgl_tex_object *o, GLenum target)
+{
+    o->target = target;
+    o->dims = target == GL_TEXTURE_1D ? 1 : target == GL_TEXTURE_3D ? 3 : 2;
+    o->faces = target == GL_TEXTURE_CUBE_MAP ? SGL_TEX_FACES : 1;
+}
 
 void sgl_tex_object_init(sgl_tex_object *o, GLuint name, GLenum target)
 {
     memset(o, 0, sizeof(*o));
     o->name = name;
-    o->target = target;
-    o->dims = target == GL_TEXTURE_1D ? 1 : target == GL_TEXTURE_3D ? 3 : 2;
+    sgl_tex_set_target(o, target);
     /* Table 6.17 initial values. */
     o->min_filter = GL_NEAREST_MIPMAP_LINEAR;
     o->mag_filter = GL_LINEAR;
@@ -33,6 +41,9 @@ void sgl_tex_object_init(sgl_tex_object *o, GLuint name, GLenum target)
     o->base_level = 0;
     o->max_level = 1000;
     o->priority = 1.0f;
+    o->depth_mode = GL_LUMINANCE;
+    o->compare_mode = GL_NONE;
+    o->compare_func = GL_LEQUAL;
     o->dirty = true;
     o->refcount = 1;
 }
@@ -46,7 +57,8 @@ static sgl_tex_object *new_object(GLuint name, GLenum target)
 
 static void free_object(sgl_tex_object *o)
 {
-    for (int l = 0; l < SGL_MAX_TEXTURE_LEVELS; l++) sgl_tex_image_free(&o->image[l]);
+    for (int f = 0; f < SGL_TEX_FACES; f++)
+        for (int l = 0; l < SGL_MAX_TEXTURE_LEVELS; l++) sgl_tex_image_free(&o->image[f][l]);
     free(o);
 }
 
@@ -126,6 +138,7 @@ sgl_tex_object *sgl_tex_create(sgl_texture_state *ts, GLuint name)
     sgl_tex_object *o = new_object(name, 0);
     if (!o) return NULL;
     o->dims = 0;
+    o->faces = 1;
     o->next = ts->hash[name % SGL_TEX_HASH];
     ts->hash[name % SGL_TEX_HASH] = o;
     if (name >= ts->next_name) ts->next_name = name + 1;
@@ -134,9 +147,10 @@ sgl_tex_object *sgl_tex_create(sgl_texture_state *ts, GLuint name)
 
 int sgl_tex_unit_target(const sgl_context *ctx, int unit)
 {
-    /* 3.8.15: "If more than one of the ... targets is enabled, the one with
-     * the highest dimensionality is used" (3D, then 2D, then 1D). */
+    /* 3.8.15: cube map texturing takes precedence over the others; then
+     * "the one with the highest dimensionality is used" (3D, 2D, 1D). */
     const bool *en = ctx->texture_enabled[unit];
+    if (en[3]) return SGL_TEX_CUBE;
     if (en[2]) return SGL_TEX_3D;
     if (en[1]) return SGL_TEX_2D;
     if (en[0]) return SGL_TEX_1D;
@@ -162,6 +176,8 @@ GLenum sgl_tex_base_format(GLint f)
     case 4: case GL_RGBA: case GL_RGBA2: case GL_RGBA4: case GL_RGB5_A1: case GL_RGBA8: case GL_RGB10_A2:
     case GL_RGBA12: case GL_RGBA16:
         return GL_RGBA;
+    case GL_DEPTH_COMPONENT: case GL_DEPTH_COMPONENT16: case GL_DEPTH_COMPONENT24: case GL_DEPTH_COMPONENT32:
+        return GL_DEPTH_COMPONENT;
     default: return 0;
     }
 }
@@ -185,6 +201,7 @@ static void format_bits(GLenum internal, GLenum base, unsigned char bits[4])
     case GL_LUMINANCE: case GL_INTENSITY: g = b = 0; a = base == GL_INTENSITY ? 0 : 0; break;
     case GL_LUMINANCE_ALPHA: g = b = 0; break;
     case GL_RGB: a = 0; break;
+    case GL_DEPTH_COMPONENT: r = g = b = a = 0; break;
     default: break;
     }
     bits[0] = r;
@@ -202,10 +219,28 @@ static uint8_t quant(float c, int bits)
     return (uint8_t)((q * 255 * 2 + m) / (2 * m));
 }
 
+/* A depth value as a DEPTH_COMPONENT image stores it: clamped to [0, 1]
+ * and rounded to the format's resolution (an unsigned normalised depth,
+ * 2.14.9), kept as a float. */
+static float quant_depth(float z, int bits)
+{
+    double d = sgl_clampf(z, 0.0f, 1.0f);
+    if (bits >= 32) return (float)d;
+    double m = (double)((1u << bits) - 1u);
+    return (float)(floor(d * m + 0.5) / m);
+}
+
+void sgl_tex_store_depth(const sgl_tex_image *img, uint8_t *t, float z)
+{
+    float q = quant_depth(z, img->depth_bits);
+    memcpy(t, &q, sizeof q);
+}
+
 void sgl_tex_store_texel(const sgl_tex_image *img, uint8_t *t, const float c[4])
 {
     const unsigned char *bits = img->bits;
     switch (img->base_format) {
+    case GL_DEPTH_COMPONENT: sgl_tex_store_depth(img, t, c[0]); break;
     case GL_ALPHA: t[0] = t[1] = t[2] = 0; t[3] = quant(c[3], 8); break;
     case GL_LUMINANCE: t[0] = t[1] = t[2] = quant(c[0], 8); t[3] = 255; break;
     case GL_LUMINANCE_ALPHA: t[0] = t[1] = t[2] = quant(c[0], 8); t[3] = quant(c[3], 8); break;
@@ -227,6 +262,7 @@ void sgl_tex_fetch_rgba(const sgl_tex_image *img, const uint8_t *t, float c[4])
     c[2] = t[2] * s;
     c[3] = t[3] * s;
     switch (img->base_format) {
+    case GL_DEPTH_COMPONENT: c[0] = sgl_tex_depth_texel(t); c[1] = c[2] = 0.0f; c[3] = 1.0f; break;
     case GL_LUMINANCE: case GL_LUMINANCE_ALPHA: c[1] = c[2] = 0.0f; break;
     case GL_INTENSITY: c[1] = c[2] = 0.0f; c[3] = 1.0f; break;
     default: break;
@@ -254,6 +290,11 @@ bool sgl_tex_image_alloc(sgl_tex_image *img, int dims, int w, int h, int d, int 
     img->internal_format = internal_format;
     img->base_format = sgl_tex_base_format((GLint)internal_format);
     format_bits(internal_format, img->base_format, img->bits);
+    if (img->base_format == GL_DEPTH_COMPONENT)
+        /* The resolution llvmpipe picks as well: 16 bits for DEPTH_COMPONENT16,
+         * 32 for DEPTH_COMPONENT32, 24 for the others. */
+        img->depth_bits = internal_format == GL_DEPTH_COMPONENT16 ? 16
+                          : internal_format == GL_DEPTH_COMPONENT32 ? 32 : 24;
     img->row_texels = w + 2 * img->bx;
     img->image_texels = img->row_texels * (h + 2 * img->by);
     if (proxy) return true;
@@ -278,6 +319,39 @@ static int floor_log2(int v)
     return l;
 }
 
+/* Whether face f's levels base+1 .. q match the base level (the mipmap
+ * completeness conditions of 3.8.10). */
+static bool face_mipmap_complete(const sgl_tex_object *o, int f, int q)
+{
+    const sgl_tex_image *b = &o->image[f][o->base_level];
+    for (int l = o->base_level + 1; l <= q; l++) {
+        const sgl_tex_image *im = &o->image[f][l];
+        int k = l - o->base_level;
+        int w = SGL_MAX(1, b->width >> k);
+        int h = o->dims >= 2 ? SGL_MAX(1, b->height >> k) : 1;
+        int d = o->dims >= 3 ? SGL_MAX(1, b->depth >> k) : 1;
+        if (!im->data || im->width != w || im->height != h || im->depth != d) return false;
+        if (im->internal_format != b->internal_format || im->border != b->border) return false;
+    }
+    return true;
+}
+
+bool sgl_tex_cube_complete(const sgl_tex_object *o)
+{
+    /* 3.8.10 "cube complete": the six base images have the same positive,
+     * square size, and the same internal format and border. */
+    if (o->base_level >= SGL_MAX_TEXTURE_LEVELS) return false;
+    const sgl_tex_image *b = &o->image[0][o->base_level];
+    if (b->width == 0 || !b->data || b->width != b->height) return false;
+    for (int f = 1; f < SGL_TEX_FACES; f++) {
+        const sgl_tex_image *im = &o->image[f][o->base_level];
+        if (!im->data || im->width != b->width || im->height != b->height ||
+            im->internal_format != b->internal_format || im->border != b->border)
+            return false;
+    }
+    return true;
+}
+
 bool sgl_tex_complete(sgl_tex_object *o)
 {
     if (!o->dirty) return o->complete;
@@ -285,11 +359,18 @@ bool sgl_tex_complete(sgl_tex_object *o)
     o->complete = false;
     o->last_level = o->base_level;
     if (o->base_level >= SGL_MAX_TEXTURE_LEVELS || o->base_level > o->max_level) return false;
-    const sgl_tex_image *b = &o->image[o->base_level];
+    const sgl_tex_image *b = &o->image[0][o->base_level];
     if (b->width == 0 || !b->data) return false;
+    if (o->faces == SGL_TEX_FACES && !sgl_tex_cube_complete(o)) return false;
     /* Border colour as the base format shows it (3.8.9: the border colour
-     * is treated as a texel of the base internal format). */
-    sgl_tex_store_texel(b, o->border_ub, o->border_color);
+     * is treated as a texel of the base internal format); a depth
+     * texture's is the red component as a depth (3.8.8). */
+    if (b->base_format == GL_DEPTH_COMPONENT) {
+        o->border_depth = sgl_clampf(o->border_color[0], 0.0f, 1.0f);
+        memset(o->border_ub, 0, sizeof o->border_ub);
+    } else {
+        sgl_tex_store_texel(b, o->border_ub, o->border_color);
+    }
     if (o->min_filter == GL_NEAREST || o->min_filter == GL_LINEAR) {
         o->complete = true;
         return true;
@@ -298,15 +379,10 @@ bool sgl_tex_complete(sgl_tex_object *o)
     int p = floor_log2(size) + o->base_level;
     int q = SGL_MIN(p, o->max_level);
     if (q >= SGL_MAX_TEXTURE_LEVELS) q = SGL_MAX_TEXTURE_LEVELS - 1;
-    for (int l = o->base_level + 1; l <= q; l++) {
-        const sgl_tex_image *im = &o->image[l];
-        int k = l - o->base_level;
-        int w = SGL_MAX(1, b->width >> k);
-        int h = o->dims >= 2 ? SGL_MAX(1, b->height >> k) : 1;
-        int d = o->dims >= 3 ? SGL_MAX(1, b->depth >> k) : 1;
-        if (!im->data || im->width != w || im->height != h || im->depth != d) return false;
-        if (im->internal_format != b->internal_format || im->border != b->border) return false;
-    }
+    /* Cube maps: "cube mipmap complete", each face mipmap complete (and the
+     * faces cube complete, checked above). */
+    for (int f = 0; f < o->faces; f++)
+        if (!face_mipmap_complete(o, f, q)) return false;
     o->last_level = q;
     o->complete = true;
     return true;
@@ -314,18 +390,20 @@ bool sgl_tex_complete(sgl_tex_object *o)
 
 /* ---- automatic mipmap generation ---- */
 
-void sgl_tex_generate_mipmap(sgl_tex_object *o)
+void sgl_tex_generate_mipmap(sgl_tex_object *o, int face)
 {
     int base = o->base_level;
     if (base >= SGL_MAX_TEXTURE_LEVELS) return;
-    const sgl_tex_image *b = &o->image[base];
+    sgl_tex_image *lv = o->image[face];
+    const sgl_tex_image *b = &lv[base];
     if (!b->data) return;
     int size = SGL_MAX(b->width, SGL_MAX(b->height, b->depth));
     int q = SGL_MIN(floor_log2(size) + base, o->max_level);
     if (q >= SGL_MAX_TEXTURE_LEVELS) q = SGL_MAX_TEXTURE_LEVELS - 1;
+    const bool depth = b->base_format == GL_DEPTH_COMPONENT;
     for (int l = base + 1; l <= q; l++) {
-        const sgl_tex_image *s = &o->image[l - 1];
-        sgl_tex_image *d = &o->image[l];
+        const sgl_tex_image *s = &lv[l - 1];
+        sgl_tex_image *d = &lv[l];
         int w = SGL_MAX(1, s->width / 2), h = SGL_MAX(1, s->height / 2), dp = SGL_MAX(1, s->depth / 2);
         /* "derived arrays ... have the same border width as the base" but
          * the border texels are not filtered: GL 2.1 leaves them as the
@@ -338,14 +416,19 @@ void sgl_tex_generate_mipmap(sgl_tex_object *o)
             for (int j = 0; j < h; j++)
                 for (int i = 0; i < w; i++) {
                     int acc[4] = {0, 0, 0, 0};
+                    double zacc = 0.0;
                     for (int c = 0; c < fz; c++)
                         for (int bb = 0; bb < fy; bb++)
                             for (int a = 0; a < fx; a++) {
                                 const uint8_t *t = sgl_tex_texel(s, i * fx + a, j * fy + bb, k * fz + c);
-                                for (int ch = 0; ch < 4; ch++) acc[ch] += t[ch];
+                                if (depth) zacc += sgl_tex_depth_texel(t);
+                                else
+                                    for (int ch = 0; ch < 4; ch++) acc[ch] += t[ch];
                             }
                     uint8_t *out = sgl_tex_texel(d, i, j, k);
-                    for (int ch = 0; ch < 4; ch++) out[ch] = (uint8_t)((acc[ch] + nsum / 2) / nsum);
+                    if (depth) sgl_tex_store_depth(d, out, (float)(zacc / nsum));
+                    else
+                        for (int ch = 0; ch < 4; ch++) out[ch] = (uint8_t)((acc[ch] + nsum / 2) / nsum);
                 }
     }
     o->dirty = true;

@@ -15,20 +15,27 @@
 #define SGL_MAX_3D_TEXTURE_LEVELS 9        /* 256 = 2^8 */
 #define SGL_MAX_3D_TEXTURE_SIZE 256
 #define SGL_MAX_TEX_UNITS 4                /* = SGL_MAX_TEXTURE_UNITS */
+#define SGL_MAX_CUBE_TEXTURE_SIZE SGL_MAX_TEXTURE_SIZE
+#define SGL_TEX_FACES 6                    /* cube maps: +X, -X, +Y, -Y, +Z, -Z (GL_TEXTURE_CUBE_MAP_POSITIVE_X + f) */
 
-enum { SGL_TEX_1D, SGL_TEX_2D, SGL_TEX_3D, SGL_TEX_TARGETS };
+enum { SGL_TEX_1D, SGL_TEX_2D, SGL_TEX_3D, SGL_TEX_CUBE, SGL_TEX_TARGETS };
 
 /* One mipmap level: texels stored as RGBA8 (the base format's components
  * expanded as in table 3.21: ALPHA -> (0,0,0,A), LUMINANCE -> (L,L,L,1),
  * INTENSITY -> (I,I,I,I), RGB -> (R,G,B,1)), border texels included:
- * (width + 2b) x (height + 2b) x (depth + 2b). */
+ * (width + 2b) x (height + 2b) x (depth + 2b). A DEPTH_COMPONENT image
+ * (ARB_depth_texture, GL 1.4) keeps each texel's depth as one float in the
+ * same 4 bytes, quantised to depth_bits, since 8 bits would be too coarse
+ * for shadow comparisons (3.8.14). */
 typedef struct sgl_tex_image {
     int width, height, depth;  /* without the border; 0 = no image */
     int border;
     int bx, by, bz;            /* border texels per dimension (0 in the unused dimensions) */
     GLenum internal_format;    /* as the application gave it (GL_TEXTURE_INTERNAL_FORMAT) */
-    GLenum base_format;        /* GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_INTENSITY, GL_RGB, GL_RGBA */
+    GLenum base_format;        /* GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_INTENSITY, GL_RGB, GL_RGBA,
+                                  GL_DEPTH_COMPONENT */
     unsigned char bits[4];     /* stored resolution of R, G, B, A (the sized format's, at most 8) */
+    unsigned char depth_bits;  /* DEPTH_COMPONENT images: 16, 24 or 32; else 0 */
     int row_texels;            /* width + 2 bx */
     int image_texels;          /* (width + 2 bx) * (height + 2 by) */
     uint8_t *data;             /* NULL for proxies */
@@ -37,8 +44,10 @@ typedef struct sgl_tex_image {
 typedef struct sgl_tex_object {
     GLuint name;
     GLenum target;             /* 0 until first bound */
-    int dims;                  /* 1, 2, 3 */
-    sgl_tex_image image[SGL_MAX_TEXTURE_LEVELS];
+    int dims;                  /* 1, 2, 3 (2 for cube maps: each face is a 2D image) */
+    int faces;                 /* 6 for cube maps, else 1 */
+    /* image[face][level]; only face 0 is used except by cube maps. */
+    sgl_tex_image image[SGL_TEX_FACES][SGL_MAX_TEXTURE_LEVELS];
     GLenum min_filter, mag_filter;
     GLenum wrap_s, wrap_t, wrap_r;
     float border_color[4];
@@ -47,6 +56,11 @@ typedef struct sgl_tex_object {
     int base_level, max_level;
     float priority;
     bool generate_mipmap;
+    /* Depth textures (ARB_depth_texture, ARB_shadow; GL 2.1 3.8.4, 3.8.14). */
+    GLenum depth_mode;         /* GL_DEPTH_TEXTURE_MODE: LUMINANCE, INTENSITY, ALPHA */
+    GLenum compare_mode;       /* GL_NONE or GL_COMPARE_R_TO_TEXTURE */
+    GLenum compare_func;       /* GL_LEQUAL initially; any of the eight depth functions */
+    float border_depth;        /* border colour's red, as a depth value (3.8.8) */
     /* Completeness (3.8.10), recomputed when images or parameters change. */
     bool dirty;
     bool complete;
