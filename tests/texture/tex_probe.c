@@ -9,6 +9,7 @@
 #include <GL/glext.h>
 #include <GL/osmesa.h>
 #include <math.h>
+#include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -135,8 +136,10 @@ static void reset(void)
         glDisable(GL_TEXTURE_1D);
         glDisable(GL_TEXTURE_2D);
         glDisable(GL_TEXTURE_3D);
+        glDisable(GL_TEXTURE_CUBE_MAP);
         glDisable(GL_TEXTURE_GEN_S);
         glDisable(GL_TEXTURE_GEN_T);
+        glDisable(GL_TEXTURE_GEN_R);
         glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
         glMatrixMode(GL_TEXTURE);
         glLoadIdentity();
@@ -144,6 +147,97 @@ static void reset(void)
     }
     glDisable(GL_LIGHTING);
     glDisable(GL_BLEND);
+}
+
+/* ---- cube maps (GL 1.3) and depth textures (GL 1.4) ---- */
+
+static const GLenum cube_faces[6] = {GL_TEXTURE_CUBE_MAP_POSITIVE_X, GL_TEXTURE_CUBE_MAP_NEGATIVE_X,
+                                     GL_TEXTURE_CUBE_MAP_POSITIVE_Y, GL_TEXTURE_CUBE_MAP_NEGATIVE_Y,
+                                     GL_TEXTURE_CUBE_MAP_POSITIVE_Z, GL_TEXTURE_CUBE_MAP_NEGATIVE_Z};
+
+/* A cube map of n x n faces, each its own base colour with a gradient
+ * and a marked corner, so both the face and the (s, t) orientation show. */
+static GLuint upload_cube(int n, bool mipmaps)
+{
+    static const unsigned char base[6][3] = {{230, 40, 40},  {40, 230, 40},  {40, 40, 230},
+                                             {230, 230, 40}, {230, 40, 230}, {40, 230, 230}};
+    GLuint t;
+    glGenTextures(1, &t);
+    glBindTexture(GL_TEXTURE_CUBE_MAP, t);
+    if (mipmaps) glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_GENERATE_MIPMAP, GL_TRUE);
+    unsigned char *px = malloc((size_t)n * n * 4);
+    for (int f = 0; f < 6; f++) {
+        for (int y = 0; y < n; y++)
+            for (int x = 0; x < n; x++) {
+                unsigned char *p = px + 4 * (y * n + x);
+                int band = ((x * 4) / n + (y * 4) / n) & 1;
+                p[0] = (unsigned char)(base[f][0] * (band ? 3 : 4) / 4);
+                p[1] = (unsigned char)(base[f][1] * (n + x) / (2 * n));
+                p[2] = (unsigned char)(base[f][2] * (n + y) / (2 * n));
+                p[3] = 255;
+                if (x < n / 4 && y < n / 4) p[0] = p[1] = p[2] = 250; /* the (0, 0) corner */
+            }
+        glTexImage2D(cube_faces[f], 0, GL_RGBA8, n, n, 0, GL_RGBA, GL_UNSIGNED_BYTE, px);
+    }
+    free(px);
+    glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    return t;
+}
+
+/* A sphere-like mesh (a tessellated ball of radius rad around the eye's
+ * view axis) with per-vertex normals. */
+static void ball(float rad, int slices, int stacks)
+{
+    glPushMatrix();
+    glTranslatef(0, 0, -3.2f);
+    glRotatef(25, 1, 0, 0);
+    glRotatef(-30, 0, 1, 0);
+    for (int j = 0; j < stacks; j++) {
+        glBegin(GL_TRIANGLE_STRIP);
+        for (int i = 0; i <= slices; i++)
+            for (int k = 0; k < 2; k++) {
+                float th = 3.14159265f * (float)(j + k) / (float)stacks;
+                float ph = 2.0f * 3.14159265f * (float)i / (float)slices;
+                float nx = sinf(th) * cosf(ph), ny = cosf(th), nz = sinf(th) * sinf(ph);
+                glNormal3f(nx, ny, nz);
+                glVertex3f(rad * nx, rad * ny, rad * nz);
+            }
+        glEnd();
+    }
+    glPopMatrix();
+}
+
+/* A depth texture of n x n: a tilted plane of depths with a raised block,
+ * the shape a shadow map has. */
+static void upload_depth(int n, GLint internal)
+{
+    float *z = malloc(sizeof(float) * (size_t)n * n);
+    for (int y = 0; y < n; y++)
+        for (int x = 0; x < n; x++) {
+            float v = 0.3f + 0.4f * (float)(x + y) / (float)(2 * n - 2);
+            if (x >= n / 4 && x < n / 2 && y >= n / 3 && y < (3 * n) / 4) v = 0.15f;
+            z[y * n + x] = v;
+        }
+    glTexImage2D(GL_TEXTURE_2D, 0, internal, n, n, 0, GL_DEPTH_COMPONENT, GL_FLOAT, z);
+    free(z);
+}
+
+/* A quad with r rising across it (0.1 .. 0.9 from one corner to the other). */
+static void quad_r(void)
+{
+    glPushMatrix();
+    glTranslatef(0, -0.2f, -3.0f);
+    glRotatef(-50, 1, 0, 0);
+    glRotatef(11, 0, 0, 1);
+    glBegin(GL_QUADS);
+    glColor4f(1, 0.8f, 0.6f, 0.75f);
+    glTexCoord3f(-0.1f, -0.1f, 0.1f); glVertex3f(-2.2f, -2.2f, 0);
+    glTexCoord3f(1.1f, -0.1f, 0.5f); glVertex3f(2.2f, -2.2f, 0);
+    glTexCoord3f(1.1f, 1.1f, 0.9f); glVertex3f(2.2f, 2.2f, 0);
+    glTexCoord3f(-0.1f, 1.1f, 0.5f); glVertex3f(-2.2f, 2.2f, 0);
+    glEnd();
+    glPopMatrix();
 }
 
 int main(int argc, char **argv)
@@ -438,6 +532,133 @@ int main(int argc, char **argv)
         emit(name);
     }
 
+
+    /* Cube maps: reflection-map and normal-map texgen on a ball, nearest
+     * and linear, and explicit direction coordinates on a quad. */
+    GLuint tcube = upload_cube(16, false);
+    static const GLenum cube_gen[] = {GL_REFLECTION_MAP, GL_NORMAL_MAP};
+    static const char *cube_genn[] = {"reflection", "normal"};
+    for (int g = 0; g < 2; g++)
+        for (int f = 0; f < 2; f++) {
+            reset();
+            setup_view();
+            glBindTexture(GL_TEXTURE_CUBE_MAP, tcube);
+            glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, (GLint)filters[f]);
+            glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, (GLint)filters[f]);
+            glEnable(GL_TEXTURE_CUBE_MAP);
+            glEnable(GL_TEXTURE_2D); /* the cube map takes precedence (3.8.15) */
+            glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, (GLint)cube_gen[g]);
+            glTexGeni(GL_T, GL_TEXTURE_GEN_MODE, (GLint)cube_gen[g]);
+            glTexGeni(GL_R, GL_TEXTURE_GEN_MODE, (GLint)cube_gen[g]);
+            glEnable(GL_TEXTURE_GEN_S);
+            glEnable(GL_TEXTURE_GEN_T);
+            glEnable(GL_TEXTURE_GEN_R);
+            glColor4f(1, 1, 1, 1);
+            ball(1.6f, 24, 16);
+            snprintf(name, sizeof name, "cube_%s_%s", cube_genn[g], f ? "linear" : "nearest");
+            emit(name);
+        }
+    /* Mipmapped (GL_GENERATE_MIPMAP per face): the level of detail of the
+     * face's (s, t), which llvmpipe approximates per 2x2 quad like 2D ones. */
+    GLuint tcubem = upload_cube(32, true);
+    for (int m = 0; m < 4; m += 2) {
+        reset();
+        setup_view();
+        glBindTexture(GL_TEXTURE_CUBE_MAP, tcubem);
+        glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, (GLint)minf[m]);
+        glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        glEnable(GL_TEXTURE_CUBE_MAP);
+        glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_REFLECTION_MAP);
+        glTexGeni(GL_T, GL_TEXTURE_GEN_MODE, GL_REFLECTION_MAP);
+        glTexGeni(GL_R, GL_TEXTURE_GEN_MODE, GL_REFLECTION_MAP);
+        glEnable(GL_TEXTURE_GEN_S);
+        glEnable(GL_TEXTURE_GEN_T);
+        glEnable(GL_TEXTURE_GEN_R);
+        glColor4f(1, 1, 1, 1);
+        ball(1.6f, 24, 16);
+        snprintf(name, sizeof name, "mip_cube_%s", minn[m]);
+        emit(name);
+    }
+    reset();
+    setup_view();
+    glBindTexture(GL_TEXTURE_CUBE_MAP, tcube);
+    /* LINEAR: with NEAREST, the few pixels whose interpolated direction
+     * lies within rounding of a texel edge pick the neighbour texel on one
+     * side or the other (measured: 10 of 9216 pixels). */
+    glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glEnable(GL_TEXTURE_CUBE_MAP);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+    glPushMatrix();
+    glTranslatef(0, 0, -3.0f);
+    glBegin(GL_QUADS);
+    glTexCoord3f(-0.6f, -0.8f, 1.0f); glVertex3f(-2.0f, -2.0f, 0);
+    glTexCoord3f(1.0f, -0.7f, 0.5f); glVertex3f(2.0f, -2.0f, 0);
+    glTexCoord3f(0.8f, 0.9f, -1.0f); glVertex3f(2.0f, 2.0f, 0);
+    glTexCoord3f(-0.9f, 1.0f, -0.4f); glVertex3f(-2.0f, 2.0f, 0);
+    glEnd();
+    glPopMatrix();
+    emit("cube_explicit_coords");
+
+    /* Depth textures: the depth as luminance/intensity/alpha, and
+     * ARB_shadow comparisons with nearest and linear filters. */
+    GLuint tdep = tex_obj();
+    upload_depth(16, GL_DEPTH_COMPONENT24);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    static const GLenum dmodes[] = {GL_LUMINANCE, GL_INTENSITY, GL_ALPHA};
+    static const char *dmoden[] = {"luminance", "intensity", "alpha"};
+    for (int m = 0; m < 3; m++) {
+        reset();
+        setup_view();
+        glBindTexture(GL_TEXTURE_2D, tdep);
+        filt(GL_NEAREST, GL_NEAREST);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_NONE);
+        glTexParameteri(GL_TEXTURE_2D, GL_DEPTH_TEXTURE_MODE, (GLint)dmodes[m]);
+        glEnable(GL_TEXTURE_2D);
+        quad_r();
+        snprintf(name, sizeof name, "depth_mode_%s", dmoden[m]);
+        emit(name);
+    }
+    static const GLenum sfuncs[] = {GL_LEQUAL, GL_GEQUAL, GL_LESS, GL_GREATER, GL_ALWAYS, GL_NEVER};
+    static const char *sfuncn[] = {"lequal", "gequal", "less", "greater", "always", "never"};
+    for (int fn = 0; fn < 6; fn++)
+        for (int f = 0; f < 2; f++) {
+            reset();
+            setup_view();
+            glBindTexture(GL_TEXTURE_2D, tdep);
+            filt(filters[f], filters[f]);
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_R_TO_TEXTURE);
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, (GLint)sfuncs[fn]);
+            glTexParameteri(GL_TEXTURE_2D, GL_DEPTH_TEXTURE_MODE, fn == 1 ? GL_INTENSITY : GL_LUMINANCE);
+            glEnable(GL_TEXTURE_2D);
+            quad_r();
+            snprintf(name, sizeof name, "shadow_%s_%s", sfuncn[fn], f ? "linear" : "nearest");
+            emit(name);
+        }
+    /* A shadow map made by glCopyTexImage2D from the depth buffer, then
+     * compared with eye-linear r on the scene drawn again. */
+    reset();
+    setup_view();
+    glColor4f(1, 1, 1, 1);
+    ball(1.2f, 16, 12);
+    GLuint tsh = tex_obj();
+    glCopyTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT, 0, 0, 64, 64, 0);
+    state_i("copy_depth_error", (GLint)glGetError());
+    filt(GL_LINEAR, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_R_TO_TEXTURE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_GEQUAL);
+    setup_view();
+    glEnable(GL_TEXTURE_2D);
+    quad_r();
+    emit("shadow_copied_depth");
+    float *zback = calloc(64 * 64, sizeof(float));
+    glGetTexImage(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT, GL_FLOAT, zback);
+    state_i("copied_depth_corner_x1e4", (GLint)(zback[0] * 10000.0f + 0.5f));
+    state_i("copied_depth_ball_x1e3", (GLint)(zback[60 * 64 + 60] * 1000.0f + 0.5f));
+    free(zback);
+    (void)tsh;
+
     /* State. */
     GLint v;
     glBindTexture(GL_TEXTURE_2D, t);
@@ -475,6 +696,43 @@ int main(int argc, char **argv)
     state_i("bind_wrong_target", (GLint)glGetError());
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_REPEAT);
     state_i("bad_filter", (GLint)glGetError());
+    /* Cube map and depth texture state. */
+    glBindTexture(GL_TEXTURE_CUBE_MAP, tcube);
+    glGetIntegerv(GL_TEXTURE_BINDING_CUBE_MAP, &v); state_i("binding_cube_is_tcube", v == (GLint)tcube);
+    glGetTexLevelParameteriv(GL_TEXTURE_CUBE_MAP_NEGATIVE_Z, 0, GL_TEXTURE_WIDTH, &v); state_i("cube_negz_width", v);
+    glGetTexLevelParameteriv(GL_TEXTURE_CUBE_MAP_POSITIVE_Y, 0, GL_TEXTURE_INTERNAL_FORMAT, &v);
+    state_i("cube_posy_internal", v);
+    glGetTexLevelParameteriv(GL_TEXTURE_CUBE_MAP, 0, GL_TEXTURE_WIDTH, &v); state_i("cube_level_query_error", (GLint)glGetError());
+    glTexImage2D(GL_TEXTURE_CUBE_MAP, 0, GL_RGBA, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, NULL);
+    state_i("cube_target_image_error", (GLint)glGetError());
+    glTexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X, 0, GL_RGBA, 8, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, NULL);
+    state_i("cube_nonsquare_error", (GLint)glGetError());
+    glTexImage2D(GL_PROXY_TEXTURE_CUBE_MAP, 0, GL_RGBA, 128, 128, 0, GL_RGBA, GL_UNSIGNED_BYTE, NULL);
+    glGetTexLevelParameteriv(GL_PROXY_TEXTURE_CUBE_MAP, 0, GL_TEXTURE_WIDTH, &v); state_i("cube_proxy_128", v);
+    glTexImage2D(GL_PROXY_TEXTURE_CUBE_MAP, 0, GL_RGBA, 1 << 16, 1 << 16, 0, GL_RGBA, GL_UNSIGNED_BYTE, NULL);
+    glGetTexLevelParameteriv(GL_PROXY_TEXTURE_CUBE_MAP, 0, GL_TEXTURE_WIDTH, &v); state_i("cube_proxy_huge", v);
+    unsigned char cback[16 * 16 * 4];
+    glGetTexImage(GL_TEXTURE_CUBE_MAP_NEGATIVE_X, 0, GL_RGBA, GL_UNSIGNED_BYTE, cback);
+    state_i("cube_negx_texel_g", cback[4 * 37 + 1]);
+    glGetTexImage(GL_TEXTURE_CUBE_MAP, 0, GL_RGBA, GL_UNSIGNED_BYTE, cback);
+    state_i("cube_get_image_error", (GLint)glGetError());
+    glBindTexture(GL_TEXTURE_2D, tdep);
+    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_DEPTH_SIZE, &v); state_i("depth24_size", v);
+    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_INTERNAL_FORMAT, &v); state_i("depth24_internal", v);
+    glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, &v); state_i("depth_compare_mode", v);
+    float dback[16 * 16];
+    glGetTexImage(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT, GL_FLOAT, dback);
+    state_i("depth_texel_37_x1e5", (GLint)(dback[37] * 100000.0f + 0.5f));
+    glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, cback);
+    state_i("depth_get_rgba_error", (GLint)glGetError());
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT, 4, 4, 0, GL_RGBA, GL_FLOAT, NULL);
+    state_i("depth_colour_data_error", (GLint)glGetError());
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT16, 4, 4, 0, GL_DEPTH_COMPONENT, GL_FLOAT, NULL);
+    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_DEPTH_SIZE, &v); state_i("depth16_size", v);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_COMPARE_R_TO_TEXTURE);
+    state_i("bad_compare_func", (GLint)glGetError());
+    glTexParameteri(GL_TEXTURE_2D, GL_DEPTH_TEXTURE_MODE, GL_RGB);
+    state_i("bad_depth_mode", (GLint)glGetError());
     fclose(out);
     OSMesaDestroyContext(om);
     return 0;

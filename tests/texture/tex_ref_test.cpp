@@ -4,6 +4,10 @@
 // channel on all pixels; mipmapped scenes differ where llvmpipe picks a
 // different level (it computes one LOD per 2x2 quad with an approximate
 // log2) and, for *_MIPMAP_LINEAR, in the blend fraction between levels.
+// Cube maps (reflection/normal-map texgen on a ball, explicit directions)
+// and depth textures (depth modes, ARB_shadow compare functions with
+// NEAREST and LINEAR, a shadow map copied from the depth buffer) match
+// exactly; the mipmapped cube maps (mip_cube_*) differ like the 2D ones.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -71,7 +75,7 @@ TEST(TextureVsMesa, ScenesAndState)
     EXPECT_EQ(sgl.lib, std::string("1 ") + softgl_lib);
     EXPECT_EQ(mesa.lib, "1 " TEX_MESA_OSMESA);
     free(softgl_lib);
-    ASSERT_GT(mesa.scenes.size(), 60u);
+    ASSERT_GT(mesa.scenes.size(), 85u);
     ASSERT_EQ(mesa.scenes.size(), sgl.scenes.size());
     for (size_t i = 0; i < mesa.scenes.size(); i++) {
         const std::string &name = mesa.scenes[i].first;
