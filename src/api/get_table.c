@@ -10,6 +10,7 @@
 #include <math.h>
 #include <stddef.h>
 
+#include "api/buffer.h"
 #include "api/enable.h"
 #include "api/impl_limits.h"
 #include "api/texture_get.h"
@@ -201,6 +202,17 @@ static const entry table[] = {
     TEXARRAY(GL_TEXTURE_COORD_ARRAY_STRIDE, ST_INT, SGL_GET_KIND_INT, stride),
     ARRAY_ENABLE(GL_EDGE_FLAG_ARRAY, edgeflag),
     ARRAY_STRIDE(GL_EDGE_FLAG_ARRAY_STRIDE, edgeflag),
+    /* Buffer object bindings (table 6.8; api/gl_buffer.c). */
+    FN(GL_ARRAY_BUFFER_BINDING, SGL_GET_KIND_INT, 1, sgl_buffer_get_binding),
+    FN(GL_ELEMENT_ARRAY_BUFFER_BINDING, SGL_GET_KIND_INT, 1, sgl_buffer_get_binding),
+    FN(GL_VERTEX_ARRAY_BUFFER_BINDING, SGL_GET_KIND_INT, 1, sgl_buffer_get_binding),
+    FN(GL_NORMAL_ARRAY_BUFFER_BINDING, SGL_GET_KIND_INT, 1, sgl_buffer_get_binding),
+    FN(GL_COLOR_ARRAY_BUFFER_BINDING, SGL_GET_KIND_INT, 1, sgl_buffer_get_binding),
+    FN(GL_INDEX_ARRAY_BUFFER_BINDING, SGL_GET_KIND_INT, 1, sgl_buffer_get_binding),
+    FN(GL_TEXTURE_COORD_ARRAY_BUFFER_BINDING, SGL_GET_KIND_INT, 1, sgl_buffer_get_binding),
+    FN(GL_EDGE_FLAG_ARRAY_BUFFER_BINDING, SGL_GET_KIND_INT, 1, sgl_buffer_get_binding),
+    FN(GL_SECONDARY_COLOR_ARRAY_BUFFER_BINDING, SGL_GET_KIND_INT, 1, sgl_buffer_get_binding),
+    FN(GL_FOG_COORD_ARRAY_BUFFER_BINDING, SGL_GET_KIND_INT, 1, sgl_buffer_get_binding),
 
     /* Table 6.9: transformation state. */
     FN(GL_MODELVIEW_MATRIX, SGL_GET_KIND_FLOAT, 16, get_matrix),

@@ -1,9 +1,27 @@
 /* Vertex arrays (GL 2.1 spec 2.8): pointers, client state, glArrayElement,
  * glDrawArrays/Elements/RangeElements, glMultiDraw*, glInterleavedArrays.
  * An array element is transferred exactly as the corresponding immediate-
- * mode calls would be (spec 2.8), through the same vertex_attrib functions. */
+ * mode calls would be (spec 2.8), through the same vertex_attrib functions.
+ *
+ * Arrays and indices in buffer objects (spec 2.9.1, 2.9.2): the pointer of
+ * an array recorded while a buffer was bound to GL_ARRAY_BUFFER is an
+ * offset into that buffer, and so is the indices argument while one is
+ * bound to GL_ELEMENT_ARRAY_BUFFER. Nothing past the end of a store is ever
+ * read; what happens instead is what Mesa 22.3 llvmpipe does (measured,
+ * tests/api/buffer_test.cpp and the vbo_* scenes of tests/ref):
+ *  - an array element that does not lie wholly in its buffer reads as zero
+ *    (the components the array has are 0, the others keep their defaults,
+ *    so a 2-component vertex is (0,0,0,1)); the draw goes on, no error;
+ *  - indices past the end of the element buffer read as 0; an offset at
+ *    or past its end, or not a multiple of the index size, skips the
+ *    draw; no error either way;
+ *  - an enabled array, or the element buffer, that is mapped makes the draw
+ *    GL_INVALID_OPERATION (spec 2.9: sourcing data from a mapped buffer).
+ *    Mesa raises it for glDrawArrays only and skips silently or draws for
+ *    the element commands; softgl follows the spec for all of them. */
 #include "api/vertex_attrib.h"
 #include "api/dlist_wrap.h"
+#include "api/buffer.h"
 #include "geom/geom.h"
 
 #include <string.h>
@@ -19,14 +37,28 @@ static int type_bytes(GLenum type)
     }
 }
 
-/* Read component k of element i as float; normalised when asked (colours,
- * normals: spec table 2.9), plain conversion otherwise. */
-static float fetch(const sgl_array *a, GLint i, int k, bool normalized)
+/* The address of element i of an array, elem_bytes long; NULL (read as
+ * zeros) when the array is in a buffer and the element does not lie wholly
+ * in its store. */
+static const uint8_t *element_address(const sgl_array *a, GLint i, size_t elem_bytes)
 {
-    int tb = type_bytes(a->type);
-    size_t stride = a->stride ? (size_t)a->stride : (size_t)tb * (size_t)a->size;
-    const uint8_t *p = (const uint8_t *)a->pointer + (size_t)i * stride + (size_t)k * (size_t)tb;
-    switch (a->type) {
+    size_t stride = a->stride ? (size_t)a->stride : elem_bytes;
+    /* A client array at NULL is left behind by deleting the buffer an
+     * array was in (its binding reverts to zero, spec 2.9, and the offset
+     * becomes a client pointer): read zeros, as Mesa draws nothing there. */
+    if (!a->buffer) return a->pointer ? (const uint8_t *)a->pointer + (size_t)i * stride : NULL;
+    uint64_t size = (uint64_t)a->buffer->size, off = (uintptr_t)a->pointer;
+    if (i < 0 || off > size) return NULL;
+    uint64_t at = off + (uint64_t)i * stride; /* < 2^63: i, stride < 2^31 */
+    if (at > size || elem_bytes > size - at) return NULL;
+    return a->buffer->data + at;
+}
+
+/* Read one component at p as float; normalised when asked (colours,
+ * normals: spec table 2.9), plain conversion otherwise. */
+static float fetch(GLenum type, const uint8_t *p, bool normalized)
+{
+    switch (type) {
     case GL_BYTE: { int8_t v; memcpy(&v, p, 1); return normalized ? (2.0f * v + 1.0f) / 255.0f : (float)v; }
     case GL_UNSIGNED_BYTE: return normalized ? *p / 255.0f : (float)*p;
     case GL_SHORT: { int16_t v; memcpy(&v, p, 2); return normalized ? (2.0f * v + 1.0f) / 65535.0f : (float)v; }
@@ -41,7 +73,10 @@ static float fetch(const sgl_array *a, GLint i, int k, bool normalized)
 
 static void fetch_vec(const sgl_array *a, GLint i, bool normalized, float out[4], const float defaults[4])
 {
-    for (int k = 0; k < 4; k++) out[k] = k < a->size ? fetch(a, i, k, normalized) : defaults[k];
+    size_t tb = (size_t)type_bytes(a->type);
+    const uint8_t *p = element_address(a, i, tb * (size_t)a->size);
+    for (int k = 0; k < 4; k++)
+        out[k] = k >= a->size ? defaults[k] : p ? fetch(a->type, p + (size_t)k * tb, normalized) : 0.0f;
 }
 
 /* Where the attributes of array elements go: into the current state and
@@ -100,9 +135,8 @@ static void array_element(sgl_context *ctx, const element_sink *sink, GLint i)
     static const float d0001[4] = {0, 0, 0, 1};
     float v[4];
     if (as->edgeflag.enabled) {
-        const uint8_t *p = (const uint8_t *)as->edgeflag.pointer +
-                           (size_t)i * (as->edgeflag.stride ? (size_t)as->edgeflag.stride : 1);
-        sink->edge(ctx, *p != 0);
+        const uint8_t *p = element_address(&as->edgeflag, i, 1);
+        sink->edge(ctx, p && *p != 0);
     }
     for (int u = 0; u < SGL_MAX_TEXTURE_UNITS; u++) {
         if (!as->texcoord[u].enabled) continue;
@@ -122,8 +156,14 @@ static void array_element(sgl_context *ctx, const element_sink *sink, GLint i)
         fetch_vec(&as->normal, i, true, v, d0001);
         sink->normal(ctx, v);
     }
-    if (as->fogcoord.enabled) sink->fogcoord(ctx, fetch(&as->fogcoord, i, 0, false));
-    if (as->index.enabled) sink->index(ctx, fetch(&as->index, i, 0, false));
+    if (as->fogcoord.enabled) {
+        fetch_vec(&as->fogcoord, i, false, v, d0001);
+        sink->fogcoord(ctx, v[0]);
+    }
+    if (as->index.enabled) {
+        fetch_vec(&as->index, i, false, v, d0001);
+        sink->index(ctx, v[0]);
+    }
     if (as->vertex.enabled) {
         fetch_vec(&as->vertex, i, false, v, d0001);
         sink->vertex(ctx, v);
@@ -132,12 +172,15 @@ static void array_element(sgl_context *ctx, const element_sink *sink, GLint i)
 
 /* ---- pointers ---- */
 
-static void set_pointer(sgl_array *a, GLint size, GLenum type, GLsizei stride, const void *ptr)
+/* The array also records the buffer bound to GL_ARRAY_BUFFER now (spec
+ * 2.9.1: GL_*_ARRAY_BUFFER_BINDING), which makes ptr an offset into it. */
+static void set_pointer(sgl_context *ctx, sgl_array *a, GLint size, GLenum type, GLsizei stride, const void *ptr)
 {
     a->size = size;
     a->type = type;
     a->stride = stride;
     a->pointer = ptr;
+    sgl_buffer_set(ctx, &a->buffer, ctx->arrays.array_buffer);
 }
 
 static bool check_pointer(sgl_context *ctx, bool size_ok, bool type_ok, GLsizei stride)
@@ -158,7 +201,7 @@ SGL_EXPORT void GLAPIENTRY glVertexPointer(GLint size, GLenum type, GLsizei stri
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     bool tok = type == GL_SHORT || type == GL_INT || type == GL_FLOAT || type == GL_DOUBLE;
     if (!check_pointer(ctx, size >= 2 && size <= 4, tok, stride)) return;
-    set_pointer(&ctx->arrays.vertex, size, type, stride, ptr);
+    set_pointer(ctx, &ctx->arrays.vertex, size, type, stride, ptr);
 }
 
 SGL_EXPORT void GLAPIENTRY glNormalPointer(GLenum type, GLsizei stride, const GLvoid *ptr)
@@ -166,7 +209,7 @@ SGL_EXPORT void GLAPIENTRY glNormalPointer(GLenum type, GLsizei stride, const GL
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     bool tok = type == GL_BYTE || type == GL_SHORT || type == GL_INT || type == GL_FLOAT || type == GL_DOUBLE;
     if (!check_pointer(ctx, true, tok, stride)) return;
-    set_pointer(&ctx->arrays.normal, 3, type, stride, ptr);
+    set_pointer(ctx, &ctx->arrays.normal, 3, type, stride, ptr);
 }
 
 SGL_EXPORT void GLAPIENTRY glColorPointer(GLint size, GLenum type, GLsizei stride, const GLvoid *ptr)
@@ -174,7 +217,7 @@ SGL_EXPORT void GLAPIENTRY glColorPointer(GLint size, GLenum type, GLsizei strid
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     bool tok = type_bytes(type) != 0;
     if (!check_pointer(ctx, size == 3 || size == 4, tok, stride)) return;
-    set_pointer(&ctx->arrays.color, size, type, stride, ptr);
+    set_pointer(ctx, &ctx->arrays.color, size, type, stride, ptr);
 }
 
 SGL_EXPORT void GLAPIENTRY glSecondaryColorPointer(GLint size, GLenum type, GLsizei stride, const GLvoid *ptr)
@@ -182,7 +225,7 @@ SGL_EXPORT void GLAPIENTRY glSecondaryColorPointer(GLint size, GLenum type, GLsi
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     bool tok = type_bytes(type) != 0;
     if (!check_pointer(ctx, size == 3, tok, stride)) return;
-    set_pointer(&ctx->arrays.secondary, size, type, stride, ptr);
+    set_pointer(ctx, &ctx->arrays.secondary, size, type, stride, ptr);
 }
 
 SGL_EXPORT void GLAPIENTRY glTexCoordPointer(GLint size, GLenum type, GLsizei stride, const GLvoid *ptr)
@@ -190,14 +233,14 @@ SGL_EXPORT void GLAPIENTRY glTexCoordPointer(GLint size, GLenum type, GLsizei st
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     bool tok = type == GL_SHORT || type == GL_INT || type == GL_FLOAT || type == GL_DOUBLE;
     if (!check_pointer(ctx, size >= 1 && size <= 4, tok, stride)) return;
-    set_pointer(&ctx->arrays.texcoord[ctx->arrays.client_active_texture], size, type, stride, ptr);
+    set_pointer(ctx, &ctx->arrays.texcoord[ctx->arrays.client_active_texture], size, type, stride, ptr);
 }
 
 SGL_EXPORT void GLAPIENTRY glFogCoordPointer(GLenum type, GLsizei stride, const GLvoid *ptr)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if (!check_pointer(ctx, true, type == GL_FLOAT || type == GL_DOUBLE, stride)) return;
-    set_pointer(&ctx->arrays.fogcoord, 1, type, stride, ptr);
+    set_pointer(ctx, &ctx->arrays.fogcoord, 1, type, stride, ptr);
 }
 
 SGL_EXPORT void GLAPIENTRY glIndexPointer(GLenum type, GLsizei stride, const GLvoid *ptr)
@@ -206,14 +249,14 @@ SGL_EXPORT void GLAPIENTRY glIndexPointer(GLenum type, GLsizei stride, const GLv
     bool tok = type == GL_UNSIGNED_BYTE || type == GL_SHORT || type == GL_INT || type == GL_FLOAT ||
                type == GL_DOUBLE;
     if (!check_pointer(ctx, true, tok, stride)) return;
-    set_pointer(&ctx->arrays.index, 1, type, stride, ptr);
+    set_pointer(ctx, &ctx->arrays.index, 1, type, stride, ptr);
 }
 
 SGL_EXPORT void GLAPIENTRY glEdgeFlagPointer(GLsizei stride, const GLvoid *ptr)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if (!check_pointer(ctx, true, true, stride)) return;
-    set_pointer(&ctx->arrays.edgeflag, 1, GL_BOOL, stride, ptr);
+    set_pointer(ctx, &ctx->arrays.edgeflag, 1, GL_BOOL, stride, ptr);
 }
 
 /* ---- client state ---- */
@@ -272,6 +315,22 @@ SGL_API(glActiveTexture)(GLenum texture)
 
 /* ---- drawing ---- */
 
+/* Spec 2.9: sourcing vertex data (or indices, when `elements`) from a
+ * mapped buffer is GL_INVALID_OPERATION. Only enabled arrays source data. */
+static bool sources_mapped(const sgl_context *ctx, bool elements)
+{
+    const sgl_array_state *as = &ctx->arrays;
+    const sgl_array *arrays[] = {&as->vertex, &as->normal, &as->color, &as->secondary,
+                                 &as->fogcoord, &as->index, &as->edgeflag};
+    for (size_t i = 0; i < SGL_ARRAY_SIZE(arrays); i++)
+        if (arrays[i]->enabled && arrays[i]->buffer && arrays[i]->buffer->mapped) return true;
+    for (int u = 0; u < SGL_MAX_TEXTURE_UNITS; u++)
+        if (as->texcoord[u].enabled && as->texcoord[u].buffer && as->texcoord[u].buffer->mapped) return true;
+    return elements && as->element_buffer && as->element_buffer->mapped;
+}
+
+#define SGL_WHY_MAPPED "an enabled array or the element array buffer is mapped (spec 2.9)"
+
 SGL_API(glArrayElement)(GLint i)
 {
     SGL_GET_CONTEXT(ctx);
@@ -279,10 +338,14 @@ SGL_API(glArrayElement)(GLint i)
         sgl_error_why(ctx, GL_INVALID_VALUE, "i is negative");
         return;
     }
+    if (sources_mapped(ctx, false)) {
+        sgl_error_why(ctx, GL_INVALID_OPERATION, SGL_WHY_MAPPED);
+        return;
+    }
     array_element(ctx, &draw_sink, i);
 }
 
-static bool check_draw(sgl_context *ctx, GLenum mode, GLsizei count)
+static bool check_draw(sgl_context *ctx, GLenum mode, GLsizei count, bool elements)
 {
     if (ctx->assembly.inside) {
         sgl_error_why(ctx, GL_INVALID_OPERATION, "not allowed between glBegin and glEnd (spec 2.6.3)");
@@ -294,6 +357,10 @@ static bool check_draw(sgl_context *ctx, GLenum mode, GLsizei count)
     }
     if (count < 0) {
         sgl_error_why(ctx, GL_INVALID_VALUE, "count is negative");
+        return false;
+    }
+    if (sources_mapped(ctx, elements)) {
+        sgl_error_why(ctx, GL_INVALID_OPERATION, SGL_WHY_MAPPED);
         return false;
     }
     return true;
@@ -310,7 +377,7 @@ static void draw_arrays(sgl_context *ctx, const element_sink *sink, GLenum mode,
 SGL_API(glDrawArrays)(GLenum mode, GLint first, GLsizei count)
 {
     SGL_GET_CONTEXT(ctx);
-    if (!check_draw(ctx, mode, count)) return;
+    if (!check_draw(ctx, mode, count, false)) return;
     if (first < 0) {
         sgl_error_why(ctx, GL_INVALID_VALUE, "first is negative");
         return;
@@ -332,19 +399,41 @@ static GLint index_at(GLenum type, const void *indices, GLsizei i)
     }
 }
 
+/* The index data of an element draw: client memory, or with a buffer
+ * bound to GL_ELEMENT_ARRAY_BUFFER, at offset `indices` in it. *avail is
+ * how many indices can be read; the rest read as index 0, and an offset
+ * past the end of the buffer or not a multiple of the index size skips the
+ * draw (NULL), as Mesa llvmpipe does (see the top of this file). */
+static const void *index_data(const sgl_context *ctx, GLsizei count, GLenum type, const void *indices,
+                              GLsizei *avail)
+{
+    const sgl_buffer *b = ctx->arrays.element_buffer;
+    *avail = count;
+    if (!b) return indices;
+    uint64_t size = (uint64_t)b->size, off = (uintptr_t)indices;
+    uint64_t tsize = type == GL_UNSIGNED_BYTE ? 1 : type == GL_UNSIGNED_SHORT ? 2 : 4;
+    if (off >= size || off % tsize) return NULL;
+    uint64_t n = (size - off) / tsize;
+    if (n < (uint64_t)count) *avail = (GLsizei)n;
+    return b->data + off;
+}
+
 static void draw_elements(sgl_context *ctx, const element_sink *sink, GLenum mode, GLsizei count, GLenum type,
                           const void *indices)
 {
-    if (count == 0 || !ctx->arrays.vertex.enabled || !indices) return;
+    if (count == 0 || !ctx->arrays.vertex.enabled) return;
+    GLsizei avail;
+    indices = index_data(ctx, count, type, indices, &avail);
+    if (!indices) return;
     sink->begin(ctx, mode);
-    for (GLsizei i = 0; i < count; i++) array_element(ctx, sink, index_at(type, indices, i));
+    for (GLsizei i = 0; i < count; i++) array_element(ctx, sink, i < avail ? index_at(type, indices, i) : 0);
     sink->end(ctx);
 }
 
 SGL_API(glDrawElements)(GLenum mode, GLsizei count, GLenum type, const GLvoid *indices)
 {
     SGL_GET_CONTEXT(ctx);
-    if (!check_draw(ctx, mode, count)) return;
+    if (!check_draw(ctx, mode, count, true)) return;
     if (!index_type_ok(type)) {
         sgl_error_why(ctx, GL_INVALID_ENUM, "type is not GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT or GL_UNSIGNED_INT");
         return;
@@ -356,7 +445,7 @@ SGL_API(glDrawRangeElements)(GLenum mode, GLuint start, GLuint end, GLsizei coun
                                                const GLvoid *indices)
 {
     SGL_GET_CONTEXT(ctx);
-    if (!check_draw(ctx, mode, count)) return;
+    if (!check_draw(ctx, mode, count, true)) return;
     if (end < start) {
         sgl_error_why(ctx, GL_INVALID_VALUE, "end is less than start");
         return;
@@ -374,7 +463,7 @@ SGL_API(glMultiDrawArrays)(GLenum mode, const GLint *first, const GLsizei *count
                                              GLsizei primcount)
 {
     SGL_GET_CONTEXT(ctx);
-    if (!check_draw(ctx, mode, primcount)) return;
+    if (!check_draw(ctx, mode, primcount, false)) return;
     for (GLsizei i = 0; i < primcount; i++)
         if (count[i] < 0 || first[i] < 0) {
             sgl_error_why(ctx, GL_INVALID_VALUE, "a count or first is negative");
@@ -387,7 +476,7 @@ SGL_API(glMultiDrawElements)(GLenum mode, const GLsizei *count, GLenum type,
                                                const GLvoid *const *indices, GLsizei primcount)
 {
     SGL_GET_CONTEXT(ctx);
-    if (!check_draw(ctx, mode, primcount)) return;
+    if (!check_draw(ctx, mode, primcount, true)) return;
     if (!index_type_ok(type)) {
         sgl_error_why(ctx, GL_INVALID_ENUM, "type is not GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT or GL_UNSIGNED_INT");
         return;
@@ -424,26 +513,37 @@ static bool rec_ok(sgl_context *ctx, bool enum_ok, bool value_ok)
     return false;
 }
 
+/* Compiling dereferences the arrays (and element buffer) now, so a mapped
+ * source is the same error as when drawing; nothing is recorded. */
+static bool rec_unmapped(sgl_context *ctx, bool elements)
+{
+    if (!sources_mapped(ctx, elements)) return true;
+    if (!ctx->dlist.execute) sgl_error_why(ctx, GL_INVALID_OPERATION, SGL_WHY_MAPPED);
+    return false;
+}
+
 void sgl_rec_glArrayElement(sgl_context *ctx, GLint i)
 {
-    if (rec_ok(ctx, true, i >= 0)) array_element(ctx, &record_sink, i);
+    if (rec_ok(ctx, true, i >= 0) && rec_unmapped(ctx, false)) array_element(ctx, &record_sink, i);
 }
 
 void sgl_rec_glDrawArrays(sgl_context *ctx, GLenum mode, GLint first, GLsizei count)
 {
-    if (rec_ok(ctx, mode <= GL_POLYGON, count >= 0 && first >= 0)) draw_arrays(ctx, &record_sink, mode, first, count);
+    if (rec_ok(ctx, mode <= GL_POLYGON, count >= 0 && first >= 0) && rec_unmapped(ctx, false))
+        draw_arrays(ctx, &record_sink, mode, first, count);
 }
 
 void sgl_rec_glDrawElements(sgl_context *ctx, GLenum mode, GLsizei count, GLenum type, const GLvoid *indices)
 {
-    if (rec_ok(ctx, mode <= GL_POLYGON && index_type_ok(type), count >= 0))
+    if (rec_ok(ctx, mode <= GL_POLYGON && index_type_ok(type), count >= 0) && rec_unmapped(ctx, true))
         draw_elements(ctx, &record_sink, mode, count, type, indices);
 }
 
 void sgl_rec_glDrawRangeElements(sgl_context *ctx, GLenum mode, GLuint start, GLuint end, GLsizei count, GLenum type,
                                  const GLvoid *indices)
 {
-    if (rec_ok(ctx, mode <= GL_POLYGON && index_type_ok(type), count >= 0 && end >= start))
+    if (rec_ok(ctx, mode <= GL_POLYGON && index_type_ok(type), count >= 0 && end >= start) &&
+        rec_unmapped(ctx, true))
         draw_elements(ctx, &record_sink, mode, count, type, indices);
 }
 
@@ -452,7 +552,7 @@ void sgl_rec_glMultiDrawArrays(sgl_context *ctx, GLenum mode, const GLint *first
 {
     bool ok = primcount >= 0;
     for (GLsizei i = 0; ok && i < primcount; i++) ok = count[i] >= 0 && first[i] >= 0;
-    if (!rec_ok(ctx, mode <= GL_POLYGON, ok)) return;
+    if (!rec_ok(ctx, mode <= GL_POLYGON, ok) || !rec_unmapped(ctx, false)) return;
     for (GLsizei i = 0; i < primcount; i++) draw_arrays(ctx, &record_sink, mode, first[i], count[i]);
 }
 
@@ -461,7 +561,7 @@ void sgl_rec_glMultiDrawElements(sgl_context *ctx, GLenum mode, const GLsizei *c
 {
     bool ok = primcount >= 0;
     for (GLsizei i = 0; ok && i < primcount; i++) ok = count[i] >= 0;
-    if (!rec_ok(ctx, mode <= GL_POLYGON && index_type_ok(type), ok)) return;
+    if (!rec_ok(ctx, mode <= GL_POLYGON && index_type_ok(type), ok) || !rec_unmapped(ctx, true)) return;
     for (GLsizei i = 0; i < primcount; i++) draw_elements(ctx, &record_sink, mode, count[i], type, indices[i]);
 }
 
@@ -510,7 +610,8 @@ SGL_EXPORT void GLAPIENTRY glInterleavedArrays(GLenum format, GLsizei stride, co
         return;
     }
     GLsizei str = stride ? stride : r->s;
-    const uint8_t *p = pointer;
+    /* With a buffer bound, pointer is an offset: add in integers. */
+    uintptr_t p = (uintptr_t)pointer;
     sgl_array_state *as = &ctx->arrays;
     as->edgeflag.enabled = false;
     as->index.enabled = false;
@@ -518,11 +619,11 @@ SGL_EXPORT void GLAPIENTRY glInterleavedArrays(GLenum format, GLsizei stride, co
     as->fogcoord.enabled = false;
     sgl_array *tc = &as->texcoord[as->client_active_texture];
     tc->enabled = r->et;
-    if (r->et) set_pointer(tc, r->st, GL_FLOAT, str, p);
+    if (r->et) set_pointer(ctx, tc, r->st, GL_FLOAT, str, (const void *)p);
     as->color.enabled = r->ec;
-    if (r->ec) set_pointer(&as->color, r->sc, r->tc, str, p + r->pc);
+    if (r->ec) set_pointer(ctx, &as->color, r->sc, r->tc, str, (const void *)(p + (uintptr_t)r->pc));
     as->normal.enabled = r->en;
-    if (r->en) set_pointer(&as->normal, 3, GL_FLOAT, str, p + r->pn);
+    if (r->en) set_pointer(ctx, &as->normal, 3, GL_FLOAT, str, (const void *)(p + (uintptr_t)r->pn));
     as->vertex.enabled = true;
-    set_pointer(&as->vertex, r->sv, GL_FLOAT, str, p + r->pv);
+    set_pointer(ctx, &as->vertex, r->sv, GL_FLOAT, str, (const void *)(p + (uintptr_t)r->pv));
 }

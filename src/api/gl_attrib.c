@@ -7,6 +7,7 @@
 #include <string.h>
 #include "api/dlist_wrap.h"
 
+#include "api/buffer.h"
 #include "api/draw_buffer.h"
 #include "api/enable.h"
 #include "api/eval.h"
@@ -257,6 +258,9 @@ SGL_EXPORT void GLAPIENTRY glPushClientAttrib(GLbitfield mask)
     f->pack = ctx->pack;
     f->unpack = ctx->unpack;
     f->arrays = ctx->arrays;
+    /* The frame's array state holds its own buffer references (a buffer
+     * deleted meanwhile stays alive for the pop, spec 2.9). */
+    sgl_buffer_ref_arrays(ctx, &f->arrays);
 }
 
 SGL_EXPORT void GLAPIENTRY glPopClientAttrib(void)
@@ -272,5 +276,10 @@ SGL_EXPORT void GLAPIENTRY glPopClientAttrib(void)
         ctx->unpack = f->unpack;
     }
     /* Table 6.6: the client active texture unit is vertex-array state too. */
-    if (f->mask & GL_CLIENT_VERTEX_ARRAY_BIT) ctx->arrays = f->arrays;
+    if (f->mask & GL_CLIENT_VERTEX_ARRAY_BIT) {
+        sgl_buffer_unref_arrays(ctx, &ctx->arrays); /* the frame's references move in */
+        ctx->arrays = f->arrays;
+    } else {
+        sgl_buffer_unref_arrays(ctx, &f->arrays);
+    }
 }

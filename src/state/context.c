@@ -2,6 +2,7 @@
  * state tables (chapter 6.2), the current-context pointer and errors. */
 #include "state/context.h"
 #include "state/shared.h"
+#include "api/buffer.h"
 #include "api/eval.h"
 #include "api/raster_pos.h"
 #include "texture/texture.h"
@@ -118,15 +119,15 @@ sgl_context *sgl_context_create(void)
     t->depth_range[0] = 0.0;
     t->depth_range[1] = 1.0;
 
-    ctx->arrays.vertex = (sgl_array){false, 4, GL_FLOAT, 0, NULL};
-    ctx->arrays.normal = (sgl_array){false, 3, GL_FLOAT, 0, NULL};
-    ctx->arrays.color = (sgl_array){false, 4, GL_FLOAT, 0, NULL};
-    ctx->arrays.secondary = (sgl_array){false, 3, GL_FLOAT, 0, NULL};
-    ctx->arrays.fogcoord = (sgl_array){false, 1, GL_FLOAT, 0, NULL};
-    ctx->arrays.index = (sgl_array){false, 1, GL_FLOAT, 0, NULL};
-    ctx->arrays.edgeflag = (sgl_array){false, 1, GL_BOOL, 0, NULL};
+    ctx->arrays.vertex = (sgl_array){false, 4, GL_FLOAT, 0, NULL, NULL};
+    ctx->arrays.normal = (sgl_array){false, 3, GL_FLOAT, 0, NULL, NULL};
+    ctx->arrays.color = (sgl_array){false, 4, GL_FLOAT, 0, NULL, NULL};
+    ctx->arrays.secondary = (sgl_array){false, 3, GL_FLOAT, 0, NULL, NULL};
+    ctx->arrays.fogcoord = (sgl_array){false, 1, GL_FLOAT, 0, NULL, NULL};
+    ctx->arrays.index = (sgl_array){false, 1, GL_FLOAT, 0, NULL, NULL};
+    ctx->arrays.edgeflag = (sgl_array){false, 1, GL_BOOL, 0, NULL, NULL};
     for (int u = 0; u < SGL_MAX_TEXTURE_UNITS; u++)
-        ctx->arrays.texcoord[u] = (sgl_array){false, 4, GL_FLOAT, 0, NULL};
+        ctx->arrays.texcoord[u] = (sgl_array){false, 4, GL_FLOAT, 0, NULL, NULL};
 
     sgl_raster_state *r = &ctx->raster;
     r->point_size = 1.0f;
@@ -190,6 +191,7 @@ void sgl_context_destroy(sgl_context *ctx)
     if (current_context == ctx) current_context = NULL;
     sgl_dlist_free(ctx->dlist.building);
     sgl_eval_context_free(ctx);
+    sgl_buffer_release_context(ctx); /* before the share group may go */
     sgl_shared_unref(ctx->shared);
     sgl_texture_state_destroy(ctx->tex);
     free(ctx->assembly.held);

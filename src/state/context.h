@@ -73,13 +73,18 @@ typedef struct sgl_array {
     GLint size;
     GLenum type;
     GLsizei stride;            /* as specified (0 = tightly packed) */
-    const void *pointer;
+    const void *pointer;       /* an offset into *buffer when buffer is not NULL */
+    struct sgl_buffer *buffer; /* GL_*_ARRAY_BUFFER_BINDING (spec 2.9.1); holds a reference */
 } sgl_array;
 
 typedef struct sgl_array_state {
     sgl_array vertex, normal, color, secondary, fogcoord, index, edgeflag;
     sgl_array texcoord[SGL_MAX_TEXTURE_UNITS];
     int client_active_texture; /* 0-based */
+    /* GL_ARRAY_BUFFER_BINDING, GL_ELEMENT_ARRAY_BUFFER_BINDING (spec 2.9,
+     * table 6.8: vertex-array client state); each holds a reference
+     * (api/buffer.h). NULL is buffer object zero. */
+    struct sgl_buffer *array_buffer, *element_buffer;
 } sgl_array_state;
 
 /* ---- rasterization state (spec 3.3–3.5) ---- */

@@ -29,8 +29,35 @@ void sgl_shared_unref(sgl_shared *s)
     if (left > 0) return;
     for (size_t i = 0; i < s->lists.count; i++) sgl_dlist_free(s->lists.e[i].obj);
     free(s->lists.e);
+    /* Every context has released its bindings by now (api/buffer.h,
+     * sgl_buffer_release_context), so only the map's references remain. */
+    for (size_t i = 0; i < s->buffers.count; i++) {
+        sgl_buffer *b = s->buffers.e[i].obj;
+        free(b->data);
+        free(b);
+    }
+    free(s->buffers.e);
     pthread_mutex_destroy(&s->lock);
     free(s);
+}
+
+void sgl_buffer_ref(sgl_shared *s, sgl_buffer *b)
+{
+    if (!b) return;
+    pthread_mutex_lock(&s->lock);
+    b->refcount++;
+    pthread_mutex_unlock(&s->lock);
+}
+
+void sgl_buffer_unref(sgl_shared *s, sgl_buffer *b)
+{
+    if (!b) return;
+    pthread_mutex_lock(&s->lock);
+    int left = --b->refcount;
+    pthread_mutex_unlock(&s->lock);
+    if (left > 0) return;
+    free(b->data);
+    free(b);
 }
 
 /* Index of the first entry with e[i].name >= name. */

@@ -25,8 +25,30 @@ typedef struct sgl_shared {
     int refcount;
     pthread_mutex_t lock;     /* guards the maps (contexts may be current in several threads) */
     sgl_name_map lists;       /* display lists: struct sgl_display_list * */
+    sgl_name_map buffers;     /* buffer objects (GL 2.1 spec 2.9): sgl_buffer * */
     /* texture objects go here */
 } sgl_shared;
+
+/* A buffer object (GL 2.1 spec 2.9, table 2.6). It is referenced by its
+ * name-map entry (until glDeleteBuffers) and by every binding to it: the
+ * context bindings, each vertex array's binding and the client attribute
+ * stack frames. A deleted buffer lives on, nameless, while a binding (in
+ * another context, or a pushed frame) still refers to it (spec 2.9: "the
+ * name ... is freed", the object is what bindings see). */
+typedef struct sgl_buffer {
+    GLuint name;
+    int refcount;             /* guarded by sgl_shared.lock */
+    bool created;             /* bound once: glIsBuffer is true (a glGenBuffers name alone is not) */
+    uint8_t *data;            /* the data store; NULL when size is 0 */
+    GLsizeiptr size;          /* GL_BUFFER_SIZE */
+    GLenum usage;             /* GL_BUFFER_USAGE */
+    GLenum access;            /* GL_BUFFER_ACCESS */
+    bool mapped;              /* GL_BUFFER_MAPPED */
+} sgl_buffer;
+
+/* Reference counting of buffer objects (take the shared lock). */
+SGL_HIDDEN void sgl_buffer_ref(sgl_shared *s, sgl_buffer *b);
+SGL_HIDDEN void sgl_buffer_unref(sgl_shared *s, sgl_buffer *b);
 
 SGL_HIDDEN sgl_shared *sgl_shared_create(void);
 SGL_HIDDEN void sgl_shared_ref(sgl_shared *s);
