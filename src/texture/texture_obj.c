@@ -177,6 +177,7 @@ GLenum sgl_tex_base_format(GLint f)
     case GL_RGBA12: case GL_RGBA16:
         return GL_RGBA;
     case GL_DEPTH_COMPONENT: case GL_DEPTH_COMPONENT16: case GL_DEPTH_COMPONENT24: case GL_DEPTH_COMPONENT32:
+    case GL_DEPTH24_STENCIL8: /* EXT_packed_depth_stencil's, as a depth texture (its stencil is not kept) */
         return GL_DEPTH_COMPONENT;
     default: return 0;
     }
