@@ -115,6 +115,20 @@ static void get_texture_unit(sgl_context *ctx, GLenum pname, sgl_get_values *out
     out->v[0] = GL_TEXTURE0 + unit;
 }
 
+/* Spec 4.1.5: the reference value is clamped to [0, 2^s - 1], s the
+ * stencil bits of the framebuffer; it is stored as given and clamped here,
+ * so a later framebuffer with other bits sees the value again (llvmpipe
+ * answers the same way). With no framebuffer there is no s: unclamped. */
+static void get_stencil_ref(sgl_context *ctx, GLenum pname, sgl_get_values *out)
+{
+    GLint ref = ctx->fragment.stencil_ref[pname == GL_STENCIL_BACK_REF ? 1 : 0];
+    if (ctx->draw_fb) {
+        int bits = ctx->draw_fb->stencil ? ctx->draw_fb->stencil_bits : 0;
+        ref = SGL_CLAMP(ref, 0, (1 << bits) - 1);
+    }
+    out->v[0] = ref;
+}
+
 static const entry table[] = {
     /* Table 6.5: current values. */
     NORMV(GL_CURRENT_COLOR, 4, current.color),
@@ -246,6 +260,11 @@ static const entry table[] = {
 
     /* Tables 6.13-6.15: rasterization. */
     FLOATV(GL_POINT_SIZE, 1, raster.point_size),
+    /* Table 6.12: GL 1.4 point parameters. */
+    FLOATV(GL_POINT_SIZE_MIN, 1, raster.point_size_min),
+    FLOATV(GL_POINT_SIZE_MAX, 1, raster.point_size_max),
+    FLOATV(GL_POINT_FADE_THRESHOLD_SIZE, 1, raster.point_fade_threshold),
+    FLOATV(GL_POINT_DISTANCE_ATTENUATION, 3, raster.point_atten),
     FLOATV(GL_LINE_WIDTH, 1, raster.line_width),
     CTX_FIELD(GL_LINE_STIPPLE_PATTERN, ST_USHORT, SGL_GET_KIND_INT, 1, raster.line_stipple_pattern),
     INTV(GL_LINE_STIPPLE_REPEAT, 1, raster.line_stipple_factor),
@@ -266,13 +285,13 @@ static const entry table[] = {
     NORMV(GL_ALPHA_TEST_REF, 1, fragment.alpha_ref),
     ENUMV(GL_STENCIL_FUNC, 1, fragment.stencil_func[0]),
     UINTV(GL_STENCIL_VALUE_MASK, fragment.stencil_value_mask[0]),
-    INTV(GL_STENCIL_REF, 1, fragment.stencil_ref[0]),
+    FN(GL_STENCIL_REF, SGL_GET_KIND_INT, 1, get_stencil_ref),
     ENUMV(GL_STENCIL_FAIL, 1, fragment.stencil_fail[0]),
     ENUMV(GL_STENCIL_PASS_DEPTH_FAIL, 1, fragment.stencil_zfail[0]),
     ENUMV(GL_STENCIL_PASS_DEPTH_PASS, 1, fragment.stencil_zpass[0]),
     ENUMV(GL_STENCIL_BACK_FUNC, 1, fragment.stencil_func[1]),
     UINTV(GL_STENCIL_BACK_VALUE_MASK, fragment.stencil_value_mask[1]),
-    INTV(GL_STENCIL_BACK_REF, 1, fragment.stencil_ref[1]),
+    FN(GL_STENCIL_BACK_REF, SGL_GET_KIND_INT, 1, get_stencil_ref),
     ENUMV(GL_STENCIL_BACK_FAIL, 1, fragment.stencil_fail[1]),
     ENUMV(GL_STENCIL_BACK_PASS_DEPTH_FAIL, 1, fragment.stencil_zfail[1]),
     ENUMV(GL_STENCIL_BACK_PASS_DEPTH_PASS, 1, fragment.stencil_zpass[1]),
@@ -459,9 +478,10 @@ GLint sgl_get_to_integer(sgl_get_kind kind, double v)
     case SGL_GET_KIND_INT:
         return (GLint)v;
     case SGL_GET_KIND_UINT:
-        /* Masks are unsigned state; GetIntegerv hands back the same 32 bits
-         * (0xffffffff reads as -1), the only lossless choice. */
-        return (GLint)(GLuint)v;
+        /* Masks are unsigned state; a value above INT_MAX cannot be
+         * represented and saturates (~0 reads as 2147483647), as llvmpipe
+         * answers (measured). */
+        return v >= (double)INT_MAX ? INT_MAX : (GLint)v;
     case SGL_GET_KIND_FLOAT:
         /* "A floating-point value is rounded to the nearest integer"
          * (6.1.2); out-of-range values saturate, NaN gives 0. */

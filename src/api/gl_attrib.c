@@ -115,6 +115,11 @@ static void restore(sgl_context *ctx, const struct sgl_attrib_frame *f)
     if (m & GL_POINT_BIT) {
         r->point_size = fr->point_size;
         r->point_smooth = fr->point_smooth;
+        /* Table 6.12: the point parameters are GL_POINT_BIT state. */
+        r->point_size_min = fr->point_size_min;
+        r->point_size_max = fr->point_size_max;
+        r->point_fade_threshold = fr->point_fade_threshold;
+        memcpy(r->point_atten, fr->point_atten, sizeof(r->point_atten));
     }
     if (m & GL_LINE_BIT) {
         r->line_width = fr->line_width;

@@ -53,11 +53,14 @@ void sgl_apply_draw_read_buffers(sgl_context *ctx)
         buffer_targets(ctx->fragment.draw_buffer, &front, &back);
         bool has_back = fb->double_buffered && fb->color[SGL_FB_BACK].base;
         if (!has_back) back = false;
-        /* GL_NONE: draw_index keeps pointing somewhere valid; the lead's
-         * fragment stage checks draw_buffer == GL_NONE to discard writes. */
         fb->draw_both = front && back;
         fb->draw_index = back && !front ? SGL_FB_BACK : SGL_FB_FRONT;
         if (!front && !back && has_back) fb->draw_index = SGL_FB_BACK;
+        /* GL_NONE: "no color buffers are written" (GL 2.1 §4.2.1); a
+         * negative index is what every colour writer (fragment/, glClear,
+         * the accumulation return) already skips. Depth and stencil are
+         * still written. */
+        if (ctx->fragment.draw_buffer == GL_NONE) fb->draw_index = -1;
     }
     sgl_framebuffer *rf = ctx->read_fb;
     if (rf) {

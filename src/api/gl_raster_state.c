@@ -10,17 +10,83 @@
 SGL_API(glPointSize)(GLfloat size)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
-    if (!(size > 0.0f)) {
+    /* Spec 3.3: the error is for size <= 0 only; a NaN is no error (it
+     * compares false) and rasterizes as the smallest size (point.c). */
+    if (size <= 0.0f) {
         sgl_error_why(ctx, GL_INVALID_VALUE, "size is not positive");
         return;
     }
     ctx->raster.point_size = size;
 }
 
+/* glPointParameter* (GL 1.4, spec 3.3). Every form takes every name: the
+ * scalar forms with POINT_DISTANCE_ATTENUATION set (param, 0, 0), as
+ * llvmpipe does. Sizes and the threshold must not be negative (a NaN is
+ * not negative); the attenuation coefficients are not checked, and
+ * POINT_SIZE_MIN > POINT_SIZE_MAX is allowed. */
+static void point_parameter(GLenum pname, const float *v)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    sgl_raster_state *r = &ctx->raster;
+    switch (pname) {
+    case GL_POINT_SIZE_MIN:
+    case GL_POINT_SIZE_MAX:
+    case GL_POINT_FADE_THRESHOLD_SIZE:
+        if (v[0] < 0.0f) {
+            sgl_error_why(ctx, GL_INVALID_VALUE, "a point size or the fade threshold is negative");
+            return;
+        }
+        if (pname == GL_POINT_SIZE_MIN) r->point_size_min = v[0];
+        else if (pname == GL_POINT_SIZE_MAX) r->point_size_max = v[0];
+        else r->point_fade_threshold = v[0];
+        return;
+    case GL_POINT_DISTANCE_ATTENUATION:
+        r->point_atten[0] = v[0];
+        r->point_atten[1] = v[1];
+        r->point_atten[2] = v[2];
+        sgl_invalidate(ctx); /* need_eye depends on it */
+        return;
+    default:
+        sgl_error_why(ctx, GL_INVALID_ENUM, "pname is not a point parameter");
+        return;
+    }
+}
+
+SGL_API(glPointParameterf)(GLenum pname, GLfloat param)
+{
+    const float v[3] = {param, 0.0f, 0.0f};
+    point_parameter(pname, v);
+}
+
+SGL_API(glPointParameteri)(GLenum pname, GLint param)
+{
+    const float v[3] = {(float)param, 0.0f, 0.0f};
+    point_parameter(pname, v);
+}
+
+static int point_parameter_count(GLenum pname) { return pname == GL_POINT_DISTANCE_ATTENUATION ? 3 : 1; }
+
+SGL_API(glPointParameterfv)(GLenum pname, const GLfloat *params)
+{
+    float v[3] = {0.0f, 0.0f, 0.0f};
+    if (!params) return; /* nothing to read; llvmpipe would crash */
+    for (int i = 0; i < point_parameter_count(pname); i++) v[i] = params[i];
+    point_parameter(pname, v);
+}
+
+SGL_API(glPointParameteriv)(GLenum pname, const GLint *params)
+{
+    float v[3] = {0.0f, 0.0f, 0.0f};
+    if (!params) return; /* nothing to read; llvmpipe would crash */
+    for (int i = 0; i < point_parameter_count(pname); i++) v[i] = (float)params[i];
+    point_parameter(pname, v);
+}
+
 SGL_API(glLineWidth)(GLfloat width)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
-    if (!(width > 0.0f)) {
+    /* As glPointSize: a NaN width is no error (spec 3.4). */
+    if (width <= 0.0f) {
         sgl_error_why(ctx, GL_INVALID_VALUE, "width is not positive");
         return;
     }

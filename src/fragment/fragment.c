@@ -105,14 +105,17 @@ static float blend_factor(GLenum f, const float src[4], const float dst[4], cons
 
 static void blend(const sgl_fragment_state *fs, float c[4], const float d[4])
 {
-    /* Spec 4.1.8. */
-    float out[4];
+    /* Spec 4.1.8. The constant colour is used at the colour buffer's
+     * precision (8 bits), as llvmpipe's blend does (measured: tests/ref
+     * blend_constant_color). */
+    float out[4], cc[4];
+    for (int i = 0; i < 4; i++) cc[i] = (float)sgl_float_to_unorm8(fs->blend_color[i]) * (1.0f / 255.0f);
     for (int i = 0; i < 4; i++) {
         GLenum sf = i < 3 ? fs->blend_src_rgb : fs->blend_src_alpha;
         GLenum df = i < 3 ? fs->blend_dst_rgb : fs->blend_dst_alpha;
         GLenum eq = i < 3 ? fs->blend_eq_rgb : fs->blend_eq_alpha;
-        float s = c[i] * blend_factor(sf, c, d, fs->blend_color, i);
-        float t = d[i] * blend_factor(df, c, d, fs->blend_color, i);
+        float s = c[i] * blend_factor(sf, c, d, cc, i);
+        float t = d[i] * blend_factor(df, c, d, cc, i);
         switch (eq) {
         case GL_FUNC_SUBTRACT: out[i] = s - t; break;
         case GL_FUNC_REVERSE_SUBTRACT: out[i] = t - s; break;

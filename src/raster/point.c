@@ -5,6 +5,33 @@
 
 #include <math.h>
 
+/* The derived size of spec 3.3 (GL 1.4 point parameters): the point size
+ * times 1/sqrt(a + b d + c d^2), clamped to [POINT_SIZE_MIN,
+ * POINT_SIZE_MAX]. The eye coordinates are valid whenever the attenuation
+ * is not (1, 0, 0): that makes ctx->need_eye true (sgl_update_derived). The
+ * fade threshold only applies with multisampling, which softgl does not
+ * have, so the derived size goes to rasterization as it is. */
+static bool attenuated(const sgl_context *ctx)
+{
+    const float *a = ctx->raster.point_atten;
+    return a[0] != 1.0f || a[1] != 0.0f || a[2] != 0.0f;
+}
+
+static float derived_point_size(const sgl_context *ctx, const sgl_vertex *v)
+{
+    const sgl_raster_state *r = &ctx->raster;
+    float size = v->point_size;
+    const float *a = r->point_atten;
+    if (attenuated(ctx)) {
+        float d = fabsf(v->eye[2]);
+        size *= 1.0f / sqrtf(a[0] + a[1] * d + a[2] * d * d);
+    }
+    /* min before max: with min > max the result is max, as llvmpipe does. */
+    if (size < r->point_size_min) size = r->point_size_min;
+    if (size > r->point_size_max) size = r->point_size_max;
+    return size;
+}
+
 void sgl_raster_point(sgl_context *ctx, const sgl_raster_prim *p)
 {
     const sgl_vertex *v = p->v[0];
@@ -15,7 +42,7 @@ void sgl_raster_point(sgl_context *ctx, const sgl_raster_prim *p)
      * corner for even w. llvmpipe drops the fraction of a non-integer size
      * (4.5 draws as 4; measured by tests/ref points_subpixel) where the
      * spec would round it; softgl follows llvmpipe. */
-    float size = sgl_clampf(v->point_size, SGL_POINT_SIZE_MIN, SGL_POINT_SIZE_MAX);
+    float size = sgl_clampf(derived_point_size(ctx, v), SGL_POINT_SIZE_MIN, SGL_POINT_SIZE_MAX);
     int w = (int)size;
     long x0, y0;
     if (w & 1) {
@@ -26,6 +53,17 @@ void sgl_raster_point(sgl_context *ctx, const sgl_raster_prim *p)
         y0 = (long)floorf(y + 0.5f) - w / 2;
     }
     long x1 = x0 + w, y1 = y0 + w;
+    if (attenuated(ctx)) {
+        /* A size from distance attenuation is a per-vertex size: llvmpipe
+         * draws it as a square of the exact side around the exact point,
+         * covering the pixels whose centres are inside (lower/left edges
+         * included), not snapped as above (measured: tests/ref point_params). */
+        float h = size * 0.5f;
+        x0 = (long)ceilf(x - h - 0.5f);
+        y0 = (long)ceilf(y - h - 0.5f);
+        x1 = (long)ceilf(x + h - 0.5f);
+        y1 = (long)ceilf(y + h - 0.5f);
+    }
     sgl_rect r = p->bounds;
     long xs = SGL_MAX(x0, (long)r.x0), xe = SGL_MIN(x1, (long)r.x1);
     long ys = SGL_MAX(y0, (long)r.y0), ye = SGL_MIN(y1, (long)r.y1);

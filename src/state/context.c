@@ -4,6 +4,7 @@
 #include "state/shared.h"
 #include "api/buffer.h"
 #include "api/eval.h"
+#include "api/impl_limits.h"
 #include "api/raster_pos.h"
 #include "texture/texture.h"
 #include "common/gl_debug.h"
@@ -131,6 +132,11 @@ sgl_context *sgl_context_create(void)
 
     sgl_raster_state *r = &ctx->raster;
     r->point_size = 1.0f;
+    /* Table 6.12; POINT_SIZE_MAX starts at the largest supported size. */
+    r->point_size_min = 0.0f;
+    r->point_size_max = (float)SGL_POINT_SIZE_MAX;
+    r->point_fade_threshold = 1.0f;
+    r->point_atten[0] = 1.0f;
     r->line_width = 1.0f;
     r->line_stipple_factor = 1;
     r->line_stipple_pattern = 0xffff;
@@ -144,8 +150,10 @@ sgl_context *sgl_context_create(void)
     f->alpha_func = GL_ALWAYS;
     for (int i = 0; i < 2; i++) {
         f->stencil_func[i] = GL_ALWAYS;
-        f->stencil_value_mask[i] = ~0u;
-        f->stencil_writemask[i] = ~0u;
+        /* Table 6.21: "1's" -- the s bits of softgl's 8-bit stencil
+         * buffer, so the masks read back 255 as llvmpipe's do. */
+        f->stencil_value_mask[i] = 0xffu;
+        f->stencil_writemask[i] = 0xffu;
         f->stencil_fail[i] = f->stencil_zfail[i] = f->stencil_zpass[i] = GL_KEEP;
     }
     f->depth_func = GL_LESS;
@@ -252,6 +260,10 @@ void sgl_update_derived(sgl_context *ctx)
     bool clip_planes = false;
     for (int i = 0; i < SGL_MAX_CLIP_PLANES; i++) clip_planes |= ctx->transform.clip_plane_enabled[i];
     /* Texture coordinate generation reads eye coordinates too (2.11.4). */
-    ctx->need_eye = ctx->lighting.enabled || ctx->fog.enabled || clip_planes || sgl_texgen_needs_eye(ctx);
+    /* Point size attenuation reads the eye distance (spec 3.3). */
+    const float *pa = ctx->raster.point_atten;
+    bool point_atten = pa[0] != 1.0f || pa[1] != 0.0f || pa[2] != 0.0f;
+    ctx->need_eye = ctx->lighting.enabled || ctx->fog.enabled || clip_planes || sgl_texgen_needs_eye(ctx) ||
+                    point_atten;
     ctx->derived_dirty = false;
 }

@@ -91,6 +91,12 @@ typedef struct sgl_array_state {
 typedef struct sgl_raster_state {
     float point_size;
     bool point_smooth;
+    /* Point parameters (GL 1.4, spec 3.3): the derived size is clamped to
+     * [point_size_min, point_size_max]; below point_fade_threshold (with
+     * multisampling) alpha fades instead; point_atten is a, b, c of
+     * 1/sqrt(a + b d + c d^2). GL_POINT_BIT state (table 6.12). */
+    float point_size_min, point_size_max, point_fade_threshold;
+    float point_atten[3];
     float line_width;
     bool line_smooth;
     bool line_stipple;
@@ -220,7 +226,6 @@ typedef struct sgl_context {
         GLuint index;                         /* GL_LIST_INDEX */
         struct sgl_display_list *building;    /* the list being compiled */
         size_t cap;                           /* its allocated words */
-        bool out_of_memory;                   /* it could not grow: it stops growing */
         GLuint base;                          /* GL_LIST_BASE */
         int nesting;                          /* glCallList depth (GL_MAX_LIST_NESTING) */
     } dlist;

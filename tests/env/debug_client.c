@@ -92,7 +92,6 @@ int main(int argc, char **argv)
         EXPECT("glDrawBuffer", GL_INVALID_ENUM, glDrawBuffer(GL_FOG));
         EXPECT("glBlendFunc", GL_INVALID_ENUM, glBlendFunc(GL_FOG, GL_ONE));
         EXPECT("glClear", GL_INVALID_VALUE, glClear(0x80000000u));
-        EXPECT("OSMesaPixelStore", GL_INVALID_ENUM, OSMesaPixelStore(GL_FOG, 0));
         /* Inside glBegin/glEnd: the common prologue's error. */
         printf("expect glMatrixMode GL_INVALID_OPERATION\n");
         fflush(stdout);

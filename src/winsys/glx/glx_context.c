@@ -467,6 +467,10 @@ SGL_EXPORT void glXCopyContext(Display *dpy, GLXContext src, GLXContext dst, uns
     if (mask & GL_POINT_BIT) {
         br->point_size = ar->point_size;
         br->point_smooth = ar->point_smooth;
+        br->point_size_min = ar->point_size_min; /* GL 1.4 point parameters, table 6.12 */
+        br->point_size_max = ar->point_size_max;
+        br->point_fade_threshold = ar->point_fade_threshold;
+        memcpy(br->point_atten, ar->point_atten, sizeof(br->point_atten));
     }
     if (mask & GL_LINE_BIT) {
         br->line_width = ar->line_width;

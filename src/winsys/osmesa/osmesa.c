@@ -4,10 +4,12 @@
  * returns — in particular after glFinish/glFlush. */
 #include <GL/osmesa.h>
 
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "api/proc_table.h"
+#include "common/gl_debug.h"
 #include "state/context.h"
 
 #define OSMESA_MAX_SIZE SGL_MAX_VIEWPORT
@@ -27,6 +29,9 @@ struct osmesa_context {
 
 static OSMesaContext create(GLenum format, GLint depth_bits, GLint stencil_bits, GLint accum_bits)
 {
+    /* A negative buffer size is no request that can be met: NULL, as
+     * Mesa's OSMesaCreateContextExt answers (measured). */
+    if (depth_bits < 0 || stencil_bits < 0 || accum_bits < 0) return NULL;
     switch (format) {
     case OSMESA_RGBA: case OSMESA_BGRA: case OSMESA_ARGB: case OSMESA_RGB: case OSMESA_BGR:
     case OSMESA_RGB_565: break;
@@ -173,6 +178,11 @@ static OSMesaContext current_osmesa(void)
     return gl ? (OSMesaContext)gl->winsys : NULL;
 }
 
+static void unknown_pname(const char *func, GLint pname)
+{
+    if (sgl_gl_debug_on()) fprintf(stderr, "softgl: %s: pname 0x%x is not accepted (ignored)\n", func, (unsigned)pname);
+}
+
 SGL_EXPORT void GLAPIENTRY OSMesaPixelStore(GLint pname, GLint value)
 {
     OSMesaContext c = current_osmesa();
@@ -189,7 +199,10 @@ SGL_EXPORT void GLAPIENTRY OSMesaPixelStore(GLint pname, GLint value)
         c->y_up = value != 0;
         break;
     default:
-        sgl_error_why(c->gl, GL_INVALID_ENUM, "pname is not OSMESA_ROW_LENGTH or OSMESA_Y_UP");
+        /* OSMesa calls are not GL commands: an unknown name raises no GL
+         * error (llvmpipe's OSMesa only prints a warning), so glGetError
+         * after it answers as with Mesa. SOFTGL_DEBUG says it. */
+        unknown_pname("OSMesaPixelStore", pname);
         return;
     }
     if (c->buffer) map_color_buffer(c);
@@ -208,7 +221,8 @@ SGL_EXPORT void GLAPIENTRY OSMesaGetIntegerv(GLint pname, GLint *value)
     case OSMESA_MAX_WIDTH: *value = OSMESA_MAX_SIZE; return;
     case OSMESA_MAX_HEIGHT: *value = OSMESA_MAX_SIZE; return;
     default:
-        if (c) sgl_error_why(c->gl, GL_INVALID_ENUM, "pname is not an OSMesa integer");
+        /* As OSMesaPixelStore: no GL error, *value untouched (as Mesa). */
+        unknown_pname("OSMesaGetIntegerv", pname);
         return;
     }
 }

@@ -1,0 +1,8 @@
+# GL 1.4 fragment-side state (issue 11): point parameters, blend equations,
+# separate blend factors, blend colour, stencil wrap and the stencil query
+# rules, glDrawBuffer(GL_NONE), render-mode and OSMesa edge cases. Through
+# the public API on an OSMesa context of the static library (no Mesa
+# involved; the vs-Mesa images are scenes in tests/ref/scenes.def).
+add_executable(fragment14_tests gl14_fragment_test.cpp)
+target_link_libraries(fragment14_tests PRIVATE softgl_internal GTest::gtest_main)
+gtest_discover_tests(fragment14_tests DISCOVERY_TIMEOUT 60)
