@@ -16,9 +16,10 @@
  *    or past its end, or not a multiple of the index size, skips the
  *    draw; no error either way;
  *  - an enabled array, or the element buffer, that is mapped makes the draw
- *    GL_INVALID_OPERATION (spec 2.9: sourcing data from a mapped buffer).
- *    Mesa raises it for glDrawArrays only and skips silently or draws for
- *    the element commands; softgl follows the spec for all of them. */
+ *    GL_INVALID_OPERATION (spec 2.9.1: sourcing data from a mapped buffer
+ *    is detected by "most" commands; softgl detects it in every draw).
+ *    Here softgl differs from Mesa 22.3 llvmpipe on purpose: Mesa lets the
+ *    draw read the mapped store, without an error. */
 #include "api/vertex_attrib.h"
 #include "api/dlist_wrap.h"
 #include "api/buffer.h"

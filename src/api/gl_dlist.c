@@ -7,6 +7,7 @@
 #include "api/pixel_format.h"
 #include "state/shared.h"
 
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -22,16 +23,40 @@ void sgl_dlist_free(void *list)
 
 /* ---- storage used by the recorders ---- */
 
+static void dlist_out_of_memory(sgl_context *ctx, const char *why)
+{
+    sgl_display_list *l = ctx->dlist.building;
+    free(l->words);
+    l->words = NULL;
+    l->len = 0;
+    ctx->dlist.cap = 0;
+    ctx->dlist.out_of_memory = true;
+    sgl_error_why(ctx, GL_OUT_OF_MEMORY, why);
+}
+
 sgl_dlist_word *sgl_dlist_append(sgl_context *ctx, unsigned op, size_t words)
 {
     sgl_display_list *l = ctx->dlist.building;
-    if (!l || words > 0xffffffffu) return NULL;
+    /* Once the list could not grow it records nothing more until glEndList:
+     * the error is raised once (spec 2.5: the command that ran out of memory
+     * is the one in error), and no later command retries an allocation that
+     * is bound to fail -- each retry of a large realloc under an
+     * address-space limit costs as much as the first, so a long list took
+     * minutes to finish failing. What was compiled is dropped and its
+     * memory returned at once: a truncated list (a glBegin without its
+     * glEnd, say) would do arbitrary things when called, and the
+     * application needs the memory back. glEndList stores an empty list. */
+    if (!l || ctx->dlist.out_of_memory) return NULL;
+    if (words > 0xffffffffu || l->len + words > SIZE_MAX / sizeof(sgl_dlist_word) / 2) {
+        dlist_out_of_memory(ctx, "display list node too large");
+        return NULL;
+    }
     if (l->len + words > ctx->dlist.cap) {
         size_t cap = ctx->dlist.cap ? ctx->dlist.cap : 256;
         while (cap < l->len + words) cap *= 2;
         sgl_dlist_word *w = realloc(l->words, cap * sizeof(*w));
         if (!w) {
-            sgl_error_why(ctx, GL_OUT_OF_MEMORY, "no memory to grow the display list");
+            dlist_out_of_memory(ctx, "no memory to grow the display list; what it holds is dropped");
             return NULL;
         }
         l->words = w;
@@ -225,6 +250,7 @@ SGL_EXPORT void GLAPIENTRY glNewList(GLuint list, GLenum mode)
     }
     ctx->dlist.building = l;
     ctx->dlist.cap = 0;
+    ctx->dlist.out_of_memory = false;
     ctx->dlist.compiling = true;
     ctx->dlist.execute = mode == GL_COMPILE_AND_EXECUTE;
     ctx->dlist.index = list;

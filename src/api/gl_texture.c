@@ -256,18 +256,57 @@ static bool too_large(int dims, bool cube, int level, int w, int h, int d)
     return w > m || h > m || d > m;
 }
 
-/* The client format of a TexImage/TexSubImage: colour formats, and
- * DEPTH_COMPONENT (ARB_depth_texture), which goes with a depth texture only
- * (3.8.1: either mismatch is INVALID_OPERATION). Returns the error of the
- * format/type pair (GL_INVALID_ENUM first); *depth says depth data. */
-static GLenum client_layout(GLenum format, GLenum type, sgl_pixel_layout *l, bool *depth)
+enum { DATA_COLOR, DATA_DEPTH, DATA_STENCIL };
+
+/* The client format of a TexImage/TexSubImage/GetTexImage: colour formats,
+ * and DEPTH_COMPONENT (ARB_depth_texture), which goes with a depth texture
+ * only (3.8.1: either mismatch is INVALID_OPERATION). Depth data may also
+ * come as GL_DEPTH_STENCIL / GL_UNSIGNED_INT_24_8 (the texture part of
+ * EXT_packed_depth_stencil, not advertised: its depth is used). Returns the
+ * error of the format/type pair (GL_INVALID_ENUM first); *kind says what
+ * the data is (STENCIL_INDEX: only to tell a depth texture's mismatch). */
+static GLenum client_layout(GLenum format, GLenum type, sgl_pixel_layout *l, int *kind)
 {
-    *depth = format == GL_DEPTH_COMPONENT;
-    if (*depth) {
+    *kind = format == GL_DEPTH_COMPONENT || format == GL_DEPTH_STENCIL ? DATA_DEPTH
+            : format == GL_STENCIL_INDEX                              ? DATA_STENCIL
+                                                                      : DATA_COLOR;
+    if (format == GL_DEPTH_STENCIL) {
+        bool packed;
+        if (type != GL_UNSIGNED_INT_24_8)
+            return type == GL_BITMAP || sgl_pixel_type_size(type, GL_RGBA, &packed) == 0 ? GL_INVALID_ENUM
+                                                                                       : GL_INVALID_OPERATION;
+        memset(l, 0, sizeof(*l));
+        l->format = format;
+        l->type = type;
+        l->components = 1;
+        l->elem_size = 4;
+        l->packed = true;
+        l->group_bytes = 4;
+        return GL_NO_ERROR;
+    }
+    if (*kind != DATA_COLOR) {
         if (type == GL_BITMAP) return GL_INVALID_ENUM;
         return sgl_pixel_layout_init(format, type, l);
     }
     return sgl_pixel_color_layout(format, type, l);
+}
+
+/* A row of w depth values from client memory (table 3.6 normalisation;
+ * GL_UNSIGNED_INT_24_8 keeps its depth in the upper 24 bits). */
+static void unpack_depth_row(const sgl_pixel_layout *l, bool swap, const uint8_t *src, int w, float *z)
+{
+    if (l->format != GL_DEPTH_STENCIL) {
+        sgl_pixel_unpack_values(l, swap, false, 0, src, w, z, NULL);
+        return;
+    }
+    for (int i = 0; i < w; i++) {
+        uint8_t b[4];
+        memcpy(b, src + 4 * (size_t)i, 4);
+        if (swap) sgl_pixel_swap_bytes(b, 4);
+        uint32_t v;
+        memcpy(&v, b, 4);
+        z[i] = (float)((double)(v >> 8) / 16777215.0);
+    }
 }
 
 /* Unpack a w x h x d block of client pixels into img at (x0, y0, z0). */
@@ -291,7 +330,7 @@ static void unpack_into(sgl_context *ctx, const sgl_pixel_layout *l, const void 
             if (depth) {
                 /* Depth values, normalised as table 3.6 says (row as scratch). */
                 float *z = &row[0][0];
-                sgl_pixel_unpack_values(l, ps->swap_bytes, false, 0, src, w, z, NULL);
+                unpack_depth_row(l, ps->swap_bytes, src, w, z);
                 for (int i = 0; i < w; i++) sgl_tex_store_depth(img, dst + 4 * i, z[i]);
                 continue;
             }
@@ -318,10 +357,11 @@ static void tex_image(int dims, GLenum target, GLint level, GLint internalformat
     sgl_tex_object *o = dst.o;
     bool proxy = dst.proxy;
     sgl_pixel_layout l;
-    bool depth_data;
-    GLenum err = client_layout(format, type, &l, &depth_data);
-    if (err == GL_INVALID_ENUM) {
-        sgl_error_why(ctx, err, "format or type is not accepted");
+    int kind;
+    GLenum err = client_layout(format, type, &l, &kind);
+    const bool depth_internal = sgl_tex_base_format(internalformat) == GL_DEPTH_COMPONENT;
+    if (err == GL_INVALID_ENUM || (kind == DATA_STENCIL && !depth_internal)) {
+        sgl_error_why(ctx, GL_INVALID_ENUM, "format or type is not accepted");
         return;
     }
     if (!check_image(ctx, &dst, dims, level, internalformat, width, height, depth, border)) return;
@@ -329,7 +369,7 @@ static void tex_image(int dims, GLenum target, GLint level, GLint internalformat
         sgl_error_why(ctx, err, "type does not go with format");
         return;
     }
-    if (depth_data != (sgl_tex_base_format(internalformat) == GL_DEPTH_COMPONENT)) {
+    if ((kind == DATA_DEPTH) != depth_internal || kind == DATA_STENCIL) {
         sgl_error_why(ctx, GL_INVALID_OPERATION, "DEPTH_COMPONENT data and a depth internal format go together");
         return;
     }
@@ -401,19 +441,24 @@ static void tex_sub_image(int dims, GLenum target, GLint level, GLint x, GLint y
     tex_dest dst;
     if (!image_target(ctx, target, dims, false, &dst)) return;
     sgl_pixel_layout l;
-    bool depth_data;
-    GLenum err = client_layout(format, type, &l, &depth_data);
+    int kind;
+    GLenum err = client_layout(format, type, &l, &kind);
     if (err == GL_INVALID_ENUM) {
         sgl_error_why(ctx, err, "format or type is not accepted");
         return;
     }
     sgl_tex_image *img = check_sub(ctx, &dst, dims, level, x, y, z, w, h, d);
     if (!img) return;
+    const bool depth_internal = img->base_format == GL_DEPTH_COMPONENT;
+    if (kind == DATA_STENCIL && !depth_internal) {
+        sgl_error_why(ctx, GL_INVALID_ENUM, "format is not accepted");
+        return;
+    }
     if (err != GL_NO_ERROR) {
         sgl_error_why(ctx, err, "type does not go with format");
         return;
     }
-    if (depth_data != (img->base_format == GL_DEPTH_COMPONENT)) {
+    if ((kind == DATA_DEPTH) != depth_internal || kind == DATA_STENCIL) {
         sgl_error_why(ctx, GL_INVALID_OPERATION, "DEPTH_COMPONENT data and a depth texture go together");
         return;
     }
@@ -491,6 +536,12 @@ static void copy_tex_image(int dims, GLenum target, GLint level, GLenum internal
     tex_dest dst;
     if (!image_target(ctx, target, dims, false, &dst)) return;
     sgl_tex_object *o = dst.o;
+    if (internalformat >= 1 && internalformat <= 4) {
+        /* 3.8.2: CopyTexImage's internalformat "may not be specified as 1,
+         * 2, 3, or 4"; an enum that is not accepted, as Mesa treats it. */
+        sgl_error_why(ctx, GL_INVALID_ENUM, "internalformat 1, 2, 3, 4 are not accepted by glCopyTexImage");
+        return;
+    }
     if (!check_image(ctx, &dst, dims, level, (GLint)internalformat, width, height, 1, border)) return;
     if (!copy_source_ok(ctx, sgl_tex_base_format((GLint)internalformat))) return;
     int w = width - 2 * border, h = dims >= 2 ? height - 2 * border : 1;
@@ -567,9 +618,11 @@ SGL_API(glGetTexImage)(GLenum target, GLint level, GLenum format, GLenum type, G
         return;
     }
     sgl_pixel_layout l;
-    bool depth_data;
-    GLenum err = client_layout(format, type, &l, &depth_data);
-    if (err == GL_INVALID_ENUM) {
+    int kind;
+    GLenum err = client_layout(format, type, &l, &kind);
+    const bool depth_data = kind == DATA_DEPTH;
+    if (err == GL_INVALID_ENUM || kind == DATA_STENCIL) {
+        err = GL_INVALID_ENUM;
         sgl_error_why(ctx, err, "format or type is not accepted");
         return;
     }
@@ -607,7 +660,14 @@ SGL_API(glGetTexImage)(GLenum target, GLint level, GLenum format, GLenum type, G
             if (depth_data) {
                 for (int i = 0; i < w; i++) {
                     uint8_t *p = out + (size_t)i * l.group_bytes;
-                    sgl_pixel_store_value(p, type, sgl_tex_depth_texel(src + 4 * i), false, 0);
+                    float z = sgl_tex_depth_texel(src + 4 * i);
+                    if (format == GL_DEPTH_STENCIL) {
+                        /* Depth in the upper 24 bits, stencil (none) 0. */
+                        uint32_t v = (uint32_t)((double)z * 16777215.0 + 0.5) << 8;
+                        memcpy(p, &v, 4);
+                    } else {
+                        sgl_pixel_store_value(p, type, z, false, 0);
+                    }
                     if (ps->swap_bytes) sgl_pixel_swap_bytes(p, l.elem_size);
                 }
                 continue;

@@ -33,6 +33,11 @@
  *   GL_EXT_separate_specular_color   GL_LIGHT_MODEL_COLOR_CONTROL
  *   GL_EXT_multi_draw_arrays         glMultiDrawArraysEXT, glMultiDrawElementsEXT
  *   GL_EXT_fog_coord                 glFogCoord*EXT, glFogCoordPointerEXT, GL_FOG_COORDINATE_SOURCE_EXT
+ *   GL_ARB/EXT_texture_cube_map      GL_TEXTURE_CUBE_MAP and its face/proxy targets, NORMAL_MAP and
+ *                                    REFLECTION_MAP texgen (texture/, tests/texture)
+ *   GL_ARB_depth_texture             DEPTH_COMPONENT{16,24,32} textures, GL_DEPTH_TEXTURE_MODE,
+ *                                    GL_TEXTURE_DEPTH_SIZE, copies from the depth buffer
+ *   GL_ARB_shadow, GL_EXT_shadow_funcs  GL_TEXTURE_COMPARE_MODE/FUNC (all eight functions)
  * Not listed yet, although asked for at the start: GL_EXT_abgr (glReadPixels
  * does not take GL_ABGR_EXT) and GL_EXT_fog_coord (no glFogCoordPointerEXT
  * entry point). Add each back when what it needs exists. */
@@ -57,7 +62,12 @@
     X("GL_ARB_texture_mirrored_repeat")   \
     X("GL_SGIS_generate_mipmap")          \
     X("GL_EXT_texture_lod_bias")          \
-    X("GL_SGIS_texture_lod")
+    X("GL_SGIS_texture_lod")              \
+    X("GL_ARB_texture_cube_map")          \
+    X("GL_EXT_texture_cube_map")          \
+    X("GL_ARB_depth_texture")             \
+    X("GL_ARB_shadow")                    \
+    X("GL_EXT_shadow_funcs")
 
 /* The GL_EXTENSIONS string: the names separated by single spaces (spec
  * 6.1.11), built from the one table at compile time. */

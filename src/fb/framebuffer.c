@@ -49,21 +49,32 @@ void sgl_framebuffer_free_ancillary(sgl_framebuffer *fb)
 bool sgl_framebuffer_alloc_ancillary(sgl_framebuffer *fb, int width, int height,
                                      int depth_bits, int stencil_bits, int accum_bits)
 {
-    sgl_framebuffer_free_ancillary(fb);
     size_t n = (size_t)(width > 0 ? width : 0) * (size_t)(height > 0 ? height : 0);
     if (n == 0) n = 1;
+    /* All new storage first: on failure the framebuffer keeps its old size
+     * and buffers, so nothing drawn before is lost and the caller (a
+     * resize) can report failure with the old state intact. */
+    uint32_t *depth = NULL;
+    uint8_t *stencil = NULL;
+    float *accum = NULL;
+    if ((depth_bits > 0 && !(depth = calloc(n, sizeof(uint32_t)))) ||
+        (stencil_bits > 0 && !(stencil = calloc(n, 1))) ||
+        (accum_bits > 0 && !(accum = calloc(n * 4, sizeof(float))))) {
+        free(depth);
+        free(stencil);
+        free(accum);
+        return false;
+    }
+    sgl_framebuffer_free_ancillary(fb);
     fb->width = width;
     fb->height = height;
     fb->depth_bits = depth_bits;
     fb->stencil_bits = stencil_bits;
     fb->accum_bits = accum_bits;
-    if (depth_bits > 0 && !(fb->depth = calloc(n, sizeof(uint32_t)))) goto oom;
-    if (stencil_bits > 0 && !(fb->stencil = calloc(n, 1))) goto oom;
-    if (accum_bits > 0 && !(fb->accum = calloc(n * 4, sizeof(float)))) goto oom;
+    fb->depth = depth;
+    fb->stencil = stencil;
+    fb->accum = accum;
     return true;
-oom:
-    sgl_framebuffer_free_ancillary(fb);
-    return false;
 }
 
 static inline uint8_t float_to_ub(float c) { return sgl_float_to_unorm8(c); }

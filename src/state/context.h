@@ -226,6 +226,7 @@ typedef struct sgl_context {
         GLuint index;                         /* GL_LIST_INDEX */
         struct sgl_display_list *building;    /* the list being compiled */
         size_t cap;                           /* its allocated words */
+        bool out_of_memory;                   /* it could not grow: it stops growing */
         GLuint base;                          /* GL_LIST_BASE */
         int nesting;                          /* glCallList depth (GL_MAX_LIST_NESTING) */
     } dlist;

@@ -9,6 +9,19 @@
 #include "state/context.h"
 #include "texture/texture_state.h"
 
+/* EXT_packed_depth_stencil (GL 3.0) values, registry numbers, for the
+ * depth-stencil data a depth texture accepts (api/gl_texture.c) until the
+ * generated glext.h carries them. */
+#ifndef GL_DEPTH_STENCIL
+#define GL_DEPTH_STENCIL 0x84F9
+#endif
+#ifndef GL_UNSIGNED_INT_24_8
+#define GL_UNSIGNED_INT_24_8 0x84FA
+#endif
+#ifndef GL_DEPTH24_STENCIL8
+#define GL_DEPTH24_STENCIL8 0x88F0
+#endif
+
 /* Bit u is set when texture unit u is enabled with a complete texture, so
  * raster/ must interpolate its coordinates (spec 3.8.10: an incomplete or
  * disabled unit passes the colour through). */

@@ -177,6 +177,7 @@ GLenum sgl_tex_base_format(GLint f)
     case GL_RGBA12: case GL_RGBA16:
         return GL_RGBA;
     case GL_DEPTH_COMPONENT: case GL_DEPTH_COMPONENT16: case GL_DEPTH_COMPONENT24: case GL_DEPTH_COMPONENT32:
+    case GL_DEPTH24_STENCIL8: /* EXT_packed_depth_stencil's, as a depth texture (its stencil is not kept) */
         return GL_DEPTH_COMPONENT;
     default: return 0;
     }
@@ -278,6 +279,14 @@ void sgl_tex_image_free(sgl_tex_image *img)
 bool sgl_tex_image_alloc(sgl_tex_image *img, int dims, int w, int h, int d, int border, GLenum internal_format,
                          bool proxy)
 {
+    /* The new storage first: when it cannot be had the level keeps its
+     * image and state (spec 2.5, GL_OUT_OF_MEMORY changes nothing). */
+    void *data = NULL;
+    if (!proxy && w != 0 && h != 0 && d != 0) {
+        size_t b = (size_t)border;
+        size_t n = ((size_t)w + 2 * b) * ((size_t)h + (dims >= 2 ? 2 * b : 0)) * ((size_t)d + (dims >= 3 ? 2 * b : 0));
+        if (!(data = calloc(n, 4))) return false;
+    }
     sgl_tex_image_free(img);
     if (w == 0 || h == 0 || d == 0) return true; /* a zero-sized image: the level is "not there" */
     img->width = w;
@@ -298,12 +307,7 @@ bool sgl_tex_image_alloc(sgl_tex_image *img, int dims, int w, int h, int d, int 
     img->row_texels = w + 2 * img->bx;
     img->image_texels = img->row_texels * (h + 2 * img->by);
     if (proxy) return true;
-    size_t n = (size_t)img->image_texels * (size_t)(d + 2 * img->bz);
-    img->data = calloc(n, 4);
-    if (!img->data) {
-        memset(img, 0, sizeof(*img));
-        return false;
-    }
+    img->data = data;
     return true;
 }
 

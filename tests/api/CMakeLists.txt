@@ -10,3 +10,8 @@ add_executable(api_state_tests
   stack_query_test.cpp)
 target_link_libraries(api_state_tests PRIVATE softgl_internal GTest::gtest_main)
 gtest_discover_tests(api_state_tests DISCOVERY_MODE PRE_TEST)
+
+# Buffer objects (GL 1.5, GL_ARB_vertex_buffer_object) on OSMesa contexts.
+add_executable(api_buffer_tests buffer_test.cpp)
+target_link_libraries(api_buffer_tests PRIVATE softgl_internal GTest::gtest_main)
+gtest_discover_tests(api_buffer_tests DISCOVERY_MODE PRE_TEST)

@@ -568,3 +568,58 @@ TEST_F(TexCD, DepthMipmapGeneration)
     glGetTexImage(GL_TEXTURE_2D, 1, GL_DEPTH_COMPONENT, GL_FLOAT, &back);
     EXPECT_NEAR(back, 0.4f, 1e-6); // the mean of the four depths
 }
+
+TEST_F(TexCD, CopyTexImageRejectsComponentCounts)
+{
+    // 3.8.2: glCopyTexImage's internalformat may not be 1, 2, 3 or 4 (Mesa:
+    // INVALID_ENUM), also for cube map faces; nothing changes.
+    for (GLint f = 1; f <= 4; f++) {
+        glCopyTexImage2D(GL_TEXTURE_2D, 0, (GLenum)f, 0, 0, 4, 4, 0);
+        EXPECT_EQ(err(), (GLenum)GL_INVALID_ENUM) << f;
+        glCopyTexImage1D(GL_TEXTURE_1D, 0, (GLenum)f, 0, 0, 4, 0);
+        EXPECT_EQ(err(), (GLenum)GL_INVALID_ENUM) << f;
+        glCopyTexImage2D(GL_TEXTURE_CUBE_MAP_NEGATIVE_Z, 0, (GLenum)f, 0, 0, 4, 4, 0);
+        EXPECT_EQ(err(), (GLenum)GL_INVALID_ENUM) << f;
+    }
+    GLint v;
+    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, &v);
+    EXPECT_EQ(v, 0);
+}
+
+TEST_F(TexCD, PackedDepthStencilDataForDepthTextures)
+{
+    // GL_DEPTH_STENCIL / GL_UNSIGNED_INT_24_8 data: the depth in the upper
+    // 24 bits is what a depth texture keeps (EXT_packed_depth_stencil's
+    // texture part; its stencil is dropped).
+    const GLuint px[2] = {(0x400000u << 8) | 0x7f, (0xffffffu << 8)};
+    GLuint t;
+    glGenTextures(1, &t);
+    glBindTexture(GL_TEXTURE_2D, t);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, 2, 1, 0, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, px);
+    EXPECT_EQ(err(), (GLenum)GL_NO_ERROR);
+    float z[2] = {-1, -1};
+    glGetTexImage(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT, GL_FLOAT, z);
+    EXPECT_NEAR(z[0], 0.25f, 1e-6);
+    EXPECT_NEAR(z[1], 1.0f, 1e-6);
+    GLuint back[2] = {0, 0};
+    glGetTexImage(GL_TEXTURE_2D, 0, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, back);
+    EXPECT_EQ(back[0], 0x400000u << 8);
+    EXPECT_EQ(back[1], 0xffffffu << 8);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH24_STENCIL8, 2, 1, 0, GL_DEPTH_COMPONENT, GL_FLOAT, z);
+    EXPECT_EQ(err(), (GLenum)GL_NO_ERROR);
+    GLint v;
+    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_DEPTH_SIZE, &v);
+    EXPECT_EQ(v, 24);
+    // DEPTH_STENCIL takes only UNSIGNED_INT_24_8; a colour texture takes no
+    // depth(-stencil) data; STENCIL_INDEX data does not fill a depth texture.
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT, 2, 1, 0, GL_DEPTH_STENCIL, GL_UNSIGNED_BYTE, px);
+    EXPECT_EQ(err(), (GLenum)GL_INVALID_OPERATION);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 2, 1, 0, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, px);
+    EXPECT_EQ(err(), (GLenum)GL_INVALID_OPERATION);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT16, 2, 1, 0, GL_STENCIL_INDEX, GL_INT, px);
+    EXPECT_EQ(err(), (GLenum)GL_INVALID_OPERATION);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 2, 1, 0, GL_STENCIL_INDEX, GL_INT, px);
+    EXPECT_EQ(err(), (GLenum)GL_INVALID_ENUM);
+    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_INTERNAL_FORMAT, &v);
+    EXPECT_EQ(v, GL_DEPTH24_STENCIL8); // unchanged by the failed calls
+}
