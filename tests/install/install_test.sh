@@ -9,6 +9,8 @@
 #   install_test.sh deb      BUILD WORK     cpack -G DEB: every file under /opt/softgl and
 #                                           none owned by an installed package (Mesa's)
 set -euo pipefail
+# No "producer | grep -q" below: with pipefail, grep -q closing the pipe
+# early kills the producer with SIGPIPE and fails the check at random.
 here=$(cd "$(dirname "$0")" && pwd)
 fail() { echo "FAIL: $*"; exit 1; }
 
@@ -25,15 +27,15 @@ run_both() {
   local client=$1 prefix=$2 out
   out=$("$prefix/bin/softgl-run" "$client") || fail "client failed on softgl: $out"
   echo "$out"
-  echo "$out" | grep -q '^renderer: softgl' || fail "softgl-run did not run softgl"
+  grep -q '^renderer: softgl' <<<"$out" || fail "softgl-run did not run softgl"
   local want
   want=$(readlink -f "$prefix/lib/libsoftgl.so.0")
-  echo "$out" | grep -qx "mapped: $want" || fail "libsoftgl not mapped from $prefix/lib ($want)"
-  echo "$out" | grep -q 'glXGetProcAddress(glClear): found' || fail "GLX entry point missing"
+  grep -qx "mapped: $want" <<<"$out" || fail "libsoftgl not mapped from $prefix/lib ($want)"
+  grep -q 'glXGetProcAddress(glClear): found' <<<"$out" || fail "GLX entry point missing"
   out=$(env -u LD_LIBRARY_PATH "$client") || fail "client failed on Mesa: $out"
   echo "on Mesa: $out"
-  echo "$out" | grep -q '^renderer: softgl' && fail "the client ran softgl without softgl-run"
-  echo "$out" | grep -q '^mapped:' && fail "libsoftgl mapped without softgl-run"
+  grep -q '^renderer: softgl' <<<"$out" && fail "the client ran softgl without softgl-run"
+  grep -q '^mapped:' <<<"$out" && fail "libsoftgl mapped without softgl-run"
   return 0
 }
 
@@ -53,15 +55,15 @@ case "${1:-}" in
     # Real library versioned; drop-ins with their standard SONAME, filters on it.
     ls "$prefix"/lib/libsoftgl.so.0.* >/dev/null 2>&1 || fail "libsoftgl.so.0.N missing"
     for l in libGL.so.1 libOSMesa.so.8 libGLX.so.0 libOpenGL.so.0 libGLU.so.1; do
-      readelf -d "$prefix/lib/$l" | grep -q "(SONAME).*\[$l\]" || fail "$l has another SONAME"
+      grep -q "(SONAME).*\[$l\]" <<<"$(readelf -d "$prefix/lib/$l")" || fail "$l has another SONAME"
     done
     for l in libGL.so.1 libOSMesa.so.8 libGLX.so.0 libOpenGL.so.0; do
-      readelf -d "$prefix/lib/$l" | grep -q '(FILTER).*\[libsoftgl.so.0\]' || fail "$l is not a filter on libsoftgl.so.0"
+      grep -q '(FILTER).*\[libsoftgl.so.0\]' <<<"$(readelf -d "$prefix/lib/$l")" || fail "$l is not a filter on libsoftgl.so.0"
       # Only GL/GLX/OSMesa entry points are exported from the drop-ins.
       other=$(nm -D --defined-only "$prefix/lib/$l" | awk '$2 == "T" {print $3}' | grep -Ev '^(gl|glX|OSMesa)[A-Z]' || true)
       [ -z "$other" ] || fail "$l exports more than entry points: $other"
     done
-    nm -D --defined-only "$prefix/lib/libsoftgl.so.0" | grep -q ' softgl_line_dda' || fail "course API not in libsoftgl"
+    grep -q ' softgl_line_dda' <<<"$(nm -D --defined-only "$prefix/lib/libsoftgl.so.0")" || fail "course API not in libsoftgl"
     echo "installed layout OK under $prefix"
     ;;
   pkgconfig)
@@ -75,7 +77,7 @@ case "${1:-}" in
     check_needed "$work/client" "libGL.so.1 libOSMesa.so.8 "
     run_both "$work/client" "$prefix"
     # GLU through its .pc (Requires: gl).
-    pkg-config --libs glu | grep -q -- '-lGLU' || fail "glu.pc"
+    grep -q -- '-lGLU' <<<"$(pkg-config --libs glu)" || fail "glu.pc"
     pkg-config --cflags softgl >/dev/null || fail "softgl.pc"
     ;;
   cmake)

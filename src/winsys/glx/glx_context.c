@@ -243,9 +243,10 @@ SGL_EXPORT GLXContext glXCreateContextAttribsARB(Display *dpy, GLXFBConfig confi
     return create_common(dpy, c, share_context, render_type, op);
 }
 
-static void unbind(sgl_glx_context *c)
+static void unbind(sgl_glx_context *c, bool rebinding)
 {
-    /* Called with c current to this thread. */
+    /* Called with c current to this thread. rebinding: c is made current
+     * again right away, so a destroy that waits for it stays pending. */
     sgl_glx_drawable *dr = c->draw, *rd = c->read;
     c->draw = c->read = NULL;
     c->draw_xid = c->read_xid = None;
@@ -253,7 +254,7 @@ static void unbind(sgl_glx_context *c)
     sgl_context_bind_framebuffer(c->gl, NULL, NULL);
     sgl_glx_drawable_release(dr);
     sgl_glx_drawable_release(rd);
-    if (c->destroy_pending) {
+    if (c->destroy_pending && !rebinding) {
         live_remove(c);
         context_free(c);
     }
@@ -330,14 +331,16 @@ static Bool make_current(Display *dpy, GLXDrawable draw, GLXDrawable read, GLXCo
         if (old) {
             if (glFlush) glFlush();
             else sgl_glx_flush_current(old->gl);
-            unbind(old);
+            unbind(old, false);
         }
         current = NULL;
         current_dpy = NULL;
         sgl_set_current_context(NULL);
         return True;
     }
-    if (!live_has(c) || c->destroy_pending) {
+    /* A destroyed context lives on while it is current (GLX 1.4 §3.3.7),
+     * so this thread may make it current again; no other thread can. */
+    if (!live_has(c) || (c->destroy_pending && c != old)) {
         sgl_glx_error(dpy, SGL_GLX_ERROR_BASE + GLXBadContext, 0, op);
         return False;
     }
@@ -370,7 +373,7 @@ static Bool make_current(Display *dpy, GLXDrawable draw, GLXDrawable read, GLXCo
     }
     dr->refcount++;
     rd->refcount++;
-    if (old) unbind(old);
+    if (old) unbind(old, old == c);
     sgl_glx_drawable_update_size(dr);
     if (rd != dr) sgl_glx_drawable_update_size(rd);
     pthread_mutex_lock(&ctx_lock);

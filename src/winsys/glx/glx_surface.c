@@ -18,7 +18,23 @@ static void destroy_drawable(Display *dpy, GLXDrawable xid, sgl_glx_drawable_kin
     /* The XID stops naming a GLX drawable now; a context that has it
      * current keeps rendering into it until released (§3.3.5). */
     sgl_glx_drawable_unlink(dr);
+    /* A GLXWindow dies with its X window (windows are not reference
+     * counted): if the X window is already gone, so was the GLXWindow, and
+     * destroying it is GLXBadWindow. softgl's GLX lives in the client, so
+     * it asks the server now rather than being told. */
+    bool window_gone = false;
+    if (kind == SGL_GLX_WINDOW && !dr->dead) {
+        XWindowAttributes wa;
+        sgl_glx_trap_begin(dpy);
+        Status ok = XGetWindowAttributes(dpy, dr->x_drawable, &wa);
+        int err = sgl_glx_trap_end(dpy);
+        window_gone = !ok || err != 0;
+        if (window_gone) dr->dead = true;
+    } else if (kind == SGL_GLX_WINDOW) {
+        window_gone = true;
+    }
     sgl_glx_drawable_release(dr);
+    if (window_gone) sgl_glx_error(dpy, SGL_GLX_ERROR_BASE + error, xid, op);
 }
 
 SGL_EXPORT GLXWindow glXCreateWindow(Display *dpy, GLXFBConfig config, Window win, const int *attrib_list)
