@@ -80,3 +80,29 @@ target_link_libraries(glu_context_tests PRIVATE -l:libOSMesa.so.8 softgl_glu GTe
 gtest_discover_tests(glu_context_tests
   DISCOVERY_MODE PRE_TEST
   PROPERTIES ENVIRONMENT "LD_LIBRARY_PATH=${GLU_TEST_LIBDIR}")
+
+# --- NURBS (docs/GLU.md "NURBS") ------------------------------------------------------
+#   glu_nurbs_render   helper process: NURBS scenes (the molehill demo, a trimmed
+#                      patch, a curve) drawn on softgl with a given libGLU, raw RGBA out.
+#   glu_nurbs_tests    properties, errors, tessellator-mode callbacks in a softgl
+#                      OSMesa context, and the image comparison with the system GLU.
+if(TARGET softgl)
+  add_executable(glu_nurbs_render nurbs_render.c)
+  target_include_directories(glu_nurbs_render PRIVATE ${PROJECT_SOURCE_DIR}/include)
+  target_link_libraries(glu_nurbs_render PRIVATE softgl ${CMAKE_DL_LIBS})
+  # exports its glMapGrid2f tracer ahead of softgl's
+  set_target_properties(glu_nurbs_render PROPERTIES ENABLE_EXPORTS ON)
+endif()
+add_executable(glu_nurbs_tests test_nurbs.cpp)
+target_link_libraries(glu_nurbs_tests PRIVATE -l:libOSMesa.so.8 softgl_glu GTest::gtest GTest::gtest_main m)
+target_compile_definitions(glu_nurbs_tests PRIVATE
+  GLU_PROBE="$<TARGET_FILE:glu_probe>"
+  OUR_LIBGLU="$<TARGET_FILE:softgl_glu>"
+  SYSTEM_LIBGLU="${GLU_SYSTEM_LIBGLU}"
+  NURBS_RENDER="$<IF:$<TARGET_EXISTS:glu_nurbs_render>,$<TARGET_FILE_DIR:glu_probe>/glu_nurbs_render,/bin/false>")
+if(TARGET glu_nurbs_render)
+  add_dependencies(glu_nurbs_tests glu_nurbs_render)
+endif()
+gtest_discover_tests(glu_nurbs_tests
+  DISCOVERY_MODE PRE_TEST
+  PROPERTIES ENVIRONMENT "LD_LIBRARY_PATH=${GLU_TEST_LIBDIR}")

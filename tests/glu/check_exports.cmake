@@ -1,5 +1,5 @@
-# The GLU library exports exactly glu* functions (no helpers, no gluNurbs*
-# until NURBS are real), with SONAME libGLU.so.1.
+# The GLU library exports exactly glu* functions (no helpers), NURBS included,
+# with SONAME libGLU.so.1.
 execute_process(COMMAND nm -D --defined-only ${LIB} OUTPUT_VARIABLE out RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "nm failed on ${LIB}")
@@ -16,10 +16,13 @@ foreach(l IN LISTS lines)
     if(NOT sym MATCHES "^glu[A-Z]")
       message(FATAL_ERROR "non-GLU symbol exported: ${sym}")
     endif()
-    if(sym MATCHES "^glu(Nurbs|NewNurbs|DeleteNurbs|BeginCurve|EndCurve|BeginSurface|EndSurface|BeginTrim|EndTrim|PwlCurve|LoadSampling|GetNurbs)")
-      message(FATAL_ERROR "NURBS entry point exported before NURBS exist: ${sym}")
-    endif()
     math(EXPR count "${count} + 1")
+  endif()
+endforeach()
+foreach(need gluNewNurbsRenderer gluNurbsSurface gluNurbsCurve gluPwlCurve gluBeginTrim
+             gluLoadSamplingMatrices gluGetNurbsProperty gluNurbsCallbackDataEXT)
+  if(NOT out MATCHES " T ${need}\n")
+    message(FATAL_ERROR "NURBS entry point not exported: ${need}")
   endif()
 endforeach()
 if(count LESS 10)

@@ -1,0 +1,881 @@
+// GLU 1.3 NURBS (chapter 7): properties, errors through GLU_NURBS_ERROR,
+// tessellator-mode callbacks checked against an independent evaluation of the
+// surface (Bernstein polynomials here, Cox-de Boor in the library), trimmed
+// regions by their area, and the same-renderer image comparison with the
+// system GLU (Mesa's) on softgl.
+//
+// Runs in an OSMesa context (under ctest softgl's libOSMesa.so.8): with
+// GLU_AUTO_LOAD_MATRIX the library reads the GL matrices and viewport.
+#include "probe_util.h"
+
+#include <GL/glu.h>
+#include <GL/osmesa.h>
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace {
+
+struct Prim {
+    GLenum mode;
+    std::vector<std::array<float, 3>> v, n;
+};
+
+struct Rec {
+    std::vector<Prim> prims;
+    std::vector<GLenum> errors;
+    int begins = 0, ends = 0, normals = 0, colors = 0, texcoords = 0;
+    std::array<float, 3> cur_n{ { 0, 0, 0 } };
+    bool open = false, nested = false;
+};
+Rec *rec;
+
+void GLAPIENTRY on_error(GLenum e) { rec->errors.push_back(e); }
+void GLAPIENTRY on_begin(GLenum m)
+{
+    if (rec->open) rec->nested = true;
+    rec->open = true;
+    rec->begins++;
+    rec->prims.push_back({ m, {}, {} });
+}
+void GLAPIENTRY on_vertex(GLfloat *v)
+{
+    if (!rec->prims.empty()) {
+        rec->prims.back().v.push_back({ { v[0], v[1], v[2] } });
+        rec->prims.back().n.push_back(rec->cur_n);
+    }
+}
+void GLAPIENTRY on_normal(GLfloat *n)
+{
+    rec->normals++;
+    rec->cur_n = { { n[0], n[1], n[2] } };
+}
+void GLAPIENTRY on_color(GLfloat *) { rec->colors++; }
+void GLAPIENTRY on_tex(GLfloat *) { rec->texcoords++; }
+void GLAPIENTRY on_end()
+{
+    rec->open = false;
+    rec->ends++;
+}
+void *seen_data;
+void GLAPIENTRY on_begin_d(GLenum m, void *d)
+{
+    seen_data = d;
+    on_begin(m);
+}
+void GLAPIENTRY on_vertex_d(GLfloat *v, void *d)
+{
+    seen_data = d;
+    on_vertex(v);
+}
+void GLAPIENTRY on_end_d(void *d)
+{
+    seen_data = d;
+    on_end();
+}
+
+GLfloat BEZ_KNOTS[8] = { 0, 0, 0, 0, 1, 1, 1, 1 };
+
+// The molehill demo's red hill (4x4 control points).
+void red_hill(GLfloat p[4][4][3])
+{
+    for (int u = 0; u < 4; u++)
+        for (int v = 0; v < 4; v++) {
+            p[u][v][0] = 2.0f * u;
+            p[u][v][1] = 2.0f * v;
+            p[u][v][2] = ((u == 1 || u == 2) && (v == 1 || v == 2)) ? 6.0f : 0.0f;
+        }
+    p[3][3][2] = 6.0f;
+    p[0][0][2] = 1.0f;
+}
+
+double bern(int i, double t)
+{
+    static const double c[4] = { 1, 3, 3, 1 };
+    return c[i] * std::pow(t, i) * std::pow(1 - t, 3 - i);
+}
+double dbern(int i, double t)
+{
+    // derivative of the cubic Bernstein polynomial
+    static const double c[4] = { 1, 3, 3, 1 };
+    double a = i > 0 ? i * std::pow(t, i - 1) * std::pow(1 - t, 3 - i) : 0.0;
+    double b = i < 3 ? (3 - i) * std::pow(t, i) * std::pow(1 - t, 2 - i) : 0.0;
+    return c[i] * (a - b);
+}
+void bezier(const GLfloat p[4][4][3], double u, double v, double out[3], double du[3], double dv[3])
+{
+    for (int c = 0; c < 3; c++) {
+        out[c] = du[c] = dv[c] = 0;
+        for (int i = 0; i < 4; i++)
+            for (int j = 0; j < 4; j++) {
+                out[c] += bern(i, u) * bern(j, v) * p[i][j][c];
+                du[c] += dbern(i, u) * bern(j, v) * p[i][j][c];
+                dv[c] += bern(i, u) * dbern(j, v) * p[i][j][c];
+            }
+    }
+}
+
+// Distance from a point to the surface sampled densely (Newton refinement
+// from the nearest sample), for "the vertex lies on the surface".
+double dist_to_bezier(const GLfloat p[4][4][3], const std::array<float, 3> &x, double *uo = nullptr,
+                      double *vo = nullptr)
+{
+    double best = 1e300, bu = 0, bv = 0;
+    for (int i = 0; i <= 16; i++)
+        for (int j = 0; j <= 16; j++) {
+            double s[3], a[3], b[3];
+            bezier(p, i / 16.0, j / 16.0, s, a, b);
+            double d = std::hypot(std::hypot(s[0] - x[0], s[1] - x[1]), s[2] - x[2]);
+            if (d < best) { best = d; bu = i / 64.0; bv = j / 64.0; }
+        }
+    for (int it = 0; it < 30; it++) {
+        double s[3], a[3], b[3];
+        bezier(p, bu, bv, s, a, b);
+        double r[3] = { s[0] - x[0], s[1] - x[1], s[2] - x[2] };
+        // Gauss-Newton on |S(u,v) - x|^2
+        double aa = a[0] * a[0] + a[1] * a[1] + a[2] * a[2], bb = b[0] * b[0] + b[1] * b[1] + b[2] * b[2];
+        double ab = a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+        double ra = r[0] * a[0] + r[1] * a[1] + r[2] * a[2], rb = r[0] * b[0] + r[1] * b[1] + r[2] * b[2];
+        double det = aa * bb - ab * ab;
+        if (std::fabs(det) < 1e-18) break;
+        bu = std::min(1.0, std::max(0.0, bu - (bb * ra - ab * rb) / det));
+        bv = std::min(1.0, std::max(0.0, bv - (aa * rb - ab * ra) / det));
+    }
+    double s[3], a[3], b[3];
+    bezier(p, bu, bv, s, a, b);
+    if (uo) *uo = bu;
+    if (vo) *vo = bv;
+    return std::hypot(std::hypot(s[0] - x[0], s[1] - x[1]), s[2] - x[2]);
+}
+
+class Nurbs : public ::testing::Test {
+protected:
+    OSMesaContext ctx = nullptr;
+    std::vector<unsigned char> buf = std::vector<unsigned char>(100 * 100 * 4);
+    GLUnurbs *n = nullptr;
+    Rec r;
+    void SetUp() override
+    {
+        ctx = OSMesaCreateContextExt(OSMESA_RGBA, 16, 0, 0, nullptr);
+        ASSERT_NE(ctx, nullptr);
+        ASSERT_TRUE(OSMesaMakeCurrent(ctx, buf.data(), GL_UNSIGNED_BYTE, 100, 100));
+        rec = &r;
+        n = gluNewNurbsRenderer();
+        ASSERT_NE(n, nullptr);
+        gluNurbsCallback(n, GLU_NURBS_ERROR, (_GLUfuncptr)on_error);
+    }
+    void TearDown() override
+    {
+        if (n) gluDeleteNurbsRenderer(n);
+        if (ctx) OSMesaDestroyContext(ctx);
+    }
+    void tessellator()
+    {
+        gluNurbsProperty(n, GLU_NURBS_MODE, GLU_NURBS_TESSELLATOR);
+        gluNurbsCallback(n, GLU_NURBS_BEGIN, (_GLUfuncptr)on_begin);
+        gluNurbsCallback(n, GLU_NURBS_VERTEX, (_GLUfuncptr)on_vertex);
+        gluNurbsCallback(n, GLU_NURBS_NORMAL, (_GLUfuncptr)on_normal);
+        gluNurbsCallback(n, GLU_NURBS_COLOR, (_GLUfuncptr)on_color);
+        gluNurbsCallback(n, GLU_NURBS_TEXTURE_COORD, (_GLUfuncptr)on_tex);
+        gluNurbsCallback(n, GLU_NURBS_END, (_GLUfuncptr)on_end);
+    }
+    // A view where the red hill (0..6 x 0..6) fills most of the 100x100 viewport.
+    void view()
+    {
+        glViewport(0, 0, 100, 100);
+        glMatrixMode(GL_PROJECTION);
+        glLoadIdentity();
+        glOrtho(-1, 7, -1, 7, -20, 20);
+        glMatrixMode(GL_MODELVIEW);
+        glLoadIdentity();
+    }
+    void surface(GLfloat p[4][4][3])
+    {
+        gluBeginSurface(n);
+        gluNurbsSurface(n, 8, BEZ_KNOTS, 8, BEZ_KNOTS, 12, 3, &p[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+        gluEndSurface(n);
+    }
+    size_t vertex_count() const
+    {
+        size_t c = 0;
+        for (auto &p : r.prims) c += p.v.size();
+        return c;
+    }
+    // Area covered in the z = 0 plane (x, y) by the emitted quad strips / triangles.
+    double area() const
+    {
+        double a = 0;
+        auto tri = [](const std::array<float, 3> &p, const std::array<float, 3> &q, const std::array<float, 3> &s) {
+            return 0.5 * std::fabs((double)(q[0] - p[0]) * (s[1] - p[1]) - (double)(s[0] - p[0]) * (q[1] - p[1]));
+        };
+        for (auto &p : r.prims) {
+            if (p.mode == GL_QUAD_STRIP)
+                for (size_t k = 0; k + 3 < p.v.size(); k += 2)
+                    a += tri(p.v[k], p.v[k + 1], p.v[k + 3]) + tri(p.v[k], p.v[k + 3], p.v[k + 2]);
+            else if (p.mode == GL_TRIANGLES)
+                for (size_t k = 0; k + 2 < p.v.size(); k += 3) a += tri(p.v[k], p.v[k + 1], p.v[k + 2]);
+            else
+                ADD_FAILURE() << "unexpected primitive " << p.mode;
+        }
+        return a;
+    }
+};
+
+// ---- properties -------------------------------------------------------------
+
+TEST_F(Nurbs, PropertyDefaults)
+{
+    // Defaults of the gluNurbsProperty reference page.
+    struct { GLenum p; float v; } d[] = {
+        { GLU_SAMPLING_METHOD, (float)GLU_PATH_LENGTH }, { GLU_SAMPLING_TOLERANCE, 50.0f },
+        { GLU_PARAMETRIC_TOLERANCE, 0.5f }, { GLU_U_STEP, 100.0f }, { GLU_V_STEP, 100.0f },
+        { GLU_DISPLAY_MODE, (float)GLU_FILL }, { GLU_CULLING, 0.0f }, { GLU_AUTO_LOAD_MATRIX, 1.0f },
+        { GLU_NURBS_MODE, (float)GLU_NURBS_RENDERER },
+    };
+    for (auto &e : d) {
+        GLfloat v = -7;
+        gluGetNurbsProperty(n, e.p, &v);
+        EXPECT_EQ(v, e.v) << e.p;
+    }
+    EXPECT_TRUE(r.errors.empty());
+}
+
+TEST_F(Nurbs, PropertiesSetAndGet)
+{
+    struct { GLenum p; float v; } d[] = {
+        { GLU_SAMPLING_METHOD, (float)GLU_PARAMETRIC_ERROR }, { GLU_SAMPLING_METHOD, (float)GLU_DOMAIN_DISTANCE },
+        { GLU_SAMPLING_METHOD, (float)GLU_OBJECT_PATH_LENGTH },
+        { GLU_SAMPLING_METHOD, (float)GLU_OBJECT_PARAMETRIC_ERROR }, { GLU_SAMPLING_TOLERANCE, 12.5f },
+        { GLU_PARAMETRIC_TOLERANCE, 0.25f }, { GLU_U_STEP, 7.0f }, { GLU_V_STEP, 3.0f },
+        { GLU_DISPLAY_MODE, (float)GLU_OUTLINE_POLYGON }, { GLU_DISPLAY_MODE, (float)GLU_OUTLINE_PATCH },
+        { GLU_CULLING, 1.0f }, { GLU_AUTO_LOAD_MATRIX, 0.0f }, { GLU_NURBS_MODE, (float)GLU_NURBS_TESSELLATOR },
+    };
+    for (auto &e : d) {
+        gluNurbsProperty(n, e.p, e.v);
+        GLfloat v = -7;
+        gluGetNurbsProperty(n, e.p, &v);
+        EXPECT_EQ(v, e.v) << e.p;
+    }
+    EXPECT_TRUE(r.errors.empty());
+}
+
+TEST_F(Nurbs, InvalidPropertyIsError26AndChangesNothing)
+{
+    gluNurbsProperty(n, GLU_TESS_WINDING_RULE, 1.0f);
+    gluNurbsProperty(n, GLU_DISPLAY_MODE, (float)GL_TRIANGLES);
+    gluNurbsProperty(n, GLU_SAMPLING_TOLERANCE, -1.0f);
+    gluNurbsProperty(n, GLU_NURBS_MODE, 3.0f);
+    GLfloat v = -7;
+    gluGetNurbsProperty(n, GLU_TESS_WINDING_RULE, &v);
+    ASSERT_EQ(r.errors.size(), 5u);
+    for (GLenum e : r.errors) EXPECT_EQ(e, (GLenum)GLU_NURBS_ERROR26);
+    EXPECT_EQ(v, -7.0f);
+    gluGetNurbsProperty(n, GLU_DISPLAY_MODE, &v);
+    EXPECT_EQ(v, (float)GLU_FILL);
+    gluGetNurbsProperty(n, GLU_SAMPLING_TOLERANCE, &v);
+    EXPECT_EQ(v, 50.0f);
+    EXPECT_NE(std::string((const char *)gluErrorString(GLU_NURBS_ERROR26)), "");
+}
+
+// ---- errors -------------------------------------------------------------------
+
+TEST_F(Nurbs, KnotErrors)
+{
+    tessellator();
+    GLfloat ctl[8 * 3] = {};
+    struct { std::vector<GLfloat> k; int order; GLenum err; } cases[] = {
+        { { 0, 0, 0, 0, 1, 1, 1, 1 }, 0, GLU_NURBS_ERROR1 },
+        { { 0, 0, 0, 0, 1, 1, 1, 1 }, 30, GLU_NURBS_ERROR1 },
+        { { 0, 0, 0, 1, 1, 1 }, 4, GLU_NURBS_ERROR2 },
+        { { 0, 0, 0, 0, 0, 0, 0, 0 }, 4, GLU_NURBS_ERROR5 },
+        { { 0, 0, 0, 0, 1, 0.5f, 1, 1 }, 4, GLU_NURBS_ERROR4 },
+        { { 0, 0, 0, 0, 0, 1, 1, 1, 1 }, 4, GLU_NURBS_ERROR5 },
+        { { 0, 0, 0, 1, 1, 2, 2, 2 }, 4, GLU_NURBS_ERROR3 },
+    };
+    for (auto &c : cases) {
+        r.errors.clear();
+        gluBeginCurve(n);
+        gluNurbsCurve(n, (GLint)c.k.size(), c.k.data(), 3, ctl, c.order, GL_MAP1_VERTEX_3);
+        gluEndCurve(n);
+        ASSERT_FALSE(r.errors.empty()) << c.err;
+        EXPECT_EQ(r.errors[0], c.err);
+        EXPECT_EQ(r.begins, 0) << "a rejected curve must not be drawn";
+    }
+}
+
+TEST_F(Nurbs, DataErrors)
+{
+    tessellator();
+    GLfloat ctl[4 * 3] = {};
+    gluBeginCurve(n);
+    gluNurbsCurve(n, 8, BEZ_KNOTS, -3, ctl, 4, GL_MAP1_VERTEX_3);
+    gluEndCurve(n);
+    gluBeginCurve(n);
+    gluNurbsCurve(n, 8, BEZ_KNOTS, 3, nullptr, 4, GL_MAP1_VERTEX_3);
+    gluEndCurve(n);
+    gluBeginCurve(n);
+    gluNurbsCurve(n, 8, BEZ_KNOTS, 3, ctl, 4, GL_TRIANGLES);
+    gluEndCurve(n);
+    std::vector<GLenum> want = { GLU_NURBS_ERROR34, GLU_NURBS_ERROR36, GLU_NURBS_ERROR35 };
+    EXPECT_EQ(r.errors, want);
+    EXPECT_EQ(r.begins, 0);
+}
+
+TEST_F(Nurbs, SequenceErrors)
+{
+    tessellator();
+    auto expect_one = [&](GLenum e, const char *what) {
+        ASSERT_EQ(r.errors.size(), 1u) << what;
+        EXPECT_EQ(r.errors[0], e) << what;
+        r.errors.clear();
+    };
+    gluEndCurve(n);
+    expect_one(GLU_NURBS_ERROR7, "gluEndCurve without begin");
+    gluBeginCurve(n);
+    gluBeginCurve(n);
+    expect_one(GLU_NURBS_ERROR6, "gluBeginCurve twice");
+    gluEndCurve(n);
+    r.errors.clear();
+    gluEndSurface(n);
+    expect_one(GLU_NURBS_ERROR13, "gluEndSurface without begin");
+    gluBeginTrim(n);
+    expect_one(GLU_NURBS_ERROR15, "gluBeginTrim outside a surface");
+    gluEndTrim(n);
+    expect_one(GLU_NURBS_ERROR17, "gluEndTrim without begin");
+    GLfloat pts[4] = { 0, 0, 1, 1 };
+    gluPwlCurve(n, 2, pts, 2, GLU_MAP1_TRIM_2);
+    expect_one(GLU_NURBS_ERROR19, "gluPwlCurve outside a trim");
+    gluBeginSurface(n);
+    gluBeginSurface(n);
+    expect_one(GLU_NURBS_ERROR27, "gluBeginSurface twice");
+    gluBeginTrim(n);
+    gluBeginTrim(n);
+    expect_one(GLU_NURBS_ERROR16, "gluBeginTrim twice");
+    GLfloat ctl[4 * 3] = {};
+    gluNurbsCurve(n, 8, BEZ_KNOTS, 3, ctl, 4, GL_MAP1_VERTEX_3);
+    expect_one(GLU_NURBS_ERROR14, "non-trim curve in a trim");
+    gluEndSurface(n);   // 12, then the surface has no geometry: 8
+    ASSERT_GE(r.errors.size(), 1u);
+    EXPECT_EQ(r.errors[0], (GLenum)GLU_NURBS_ERROR12);
+    r.errors.clear();
+    GLfloat tk[4] = { 0, 0, 1, 1 }, tc[4] = { 0, 0, 1, 1 };
+    gluNurbsCurve(n, 4, tk, 2, tc, 2, GLU_MAP1_TRIM_2);
+    expect_one(GLU_NURBS_ERROR22, "trim curve outside a trim");
+    EXPECT_EQ(r.begins, 0);
+}
+
+TEST_F(Nurbs, TrimErrors)
+{
+    tessellator();
+    view();
+    GLfloat p[4][4][3];
+    red_hill(p);
+    auto run = [&](std::vector<std::vector<GLfloat>> loops) {
+        r.errors.clear();
+        r.begins = 0;
+        gluBeginSurface(n);
+        gluNurbsSurface(n, 8, BEZ_KNOTS, 8, BEZ_KNOTS, 12, 3, &p[0][0][0], 4, 4, GL_MAP2_VERTEX_3);
+        for (auto &l : loops) {
+            gluBeginTrim(n);
+            gluPwlCurve(n, (GLint)l.size() / 2, l.data(), 2, GLU_MAP1_TRIM_2);
+            gluEndTrim(n);
+        }
+        gluEndSurface(n);
+    };
+    // duplicate consecutive point
+    run({ { 0, 0, 1, 0, 1, 0, 1, 1, 0, 0 } });
+    ASSERT_FALSE(r.errors.empty());
+    EXPECT_EQ(r.errors[0], (GLenum)GLU_NURBS_ERROR37);
+    EXPECT_EQ(r.begins, 0);
+    // not closed
+    run({ { 0, 0, 1, 0, 1, 1, 0, 1 } });
+    ASSERT_FALSE(r.errors.empty());
+    EXPECT_EQ(r.errors[0], (GLenum)GLU_NURBS_ERROR31);
+    EXPECT_EQ(r.begins, 0);
+    // outer loop clockwise
+    run({ { 0, 0, 0, 1, 1, 1, 1, 0, 0, 0 } });
+    ASSERT_FALSE(r.errors.empty());
+    EXPECT_EQ(r.errors[0], (GLenum)GLU_NURBS_ERROR28);
+    // hole counter-clockwise inside a counter-clockwise outer loop
+    run({ { 0, 0, 1, 0, 1, 1, 0, 1, 0, 0 }, { .3f, .3f, .6f, .3f, .6f, .6f, .3f, .6f, .3f, .3f } });
+    ASSERT_FALSE(r.errors.empty());
+    EXPECT_EQ(r.errors[0], (GLenum)GLU_NURBS_ERROR28);
+    EXPECT_EQ(r.begins, 0);
+    // the valid version draws and reports nothing
+    run({ { 0, 0, 1, 0, 1, 1, 0, 1, 0, 0 }, { .3f, .3f, .3f, .6f, .6f, .6f, .6f, .3f, .3f, .3f } });
+    EXPECT_TRUE(r.errors.empty());
+    EXPECT_GT(r.begins, 0);
+    // a negative count
+    gluBeginSurface(n);
+    gluBeginTrim(n);
+    GLfloat q[4] = { 0, 0, 1, 1 };
+    r.errors.clear();
+    gluPwlCurve(n, -1, q, 2, GLU_MAP1_TRIM_2);
+    ASSERT_FALSE(r.errors.empty());
+    EXPECT_EQ(r.errors[0], (GLenum)GLU_NURBS_ERROR33);
+    gluEndTrim(n);
+    gluEndSurface(n);
+}
+
+// ---- tessellator mode ------------------------------------------------------------
+
+TEST_F(Nurbs, TessellatorSurfaceVerticesAndNormalsLieOnTheSurface)
+{
+    tessellator();
+    view();
+    GLfloat p[4][4][3];
+    red_hill(p);
+    gluNurbsProperty(n, GLU_SAMPLING_TOLERANCE, 10.0f);
+    surface(p);
+    EXPECT_TRUE(r.errors.empty());
+    EXPECT_FALSE(r.nested);
+    EXPECT_EQ(r.begins, r.ends);
+    ASSERT_GT(r.begins, 2);
+    ASSERT_GT(vertex_count(), 40u);
+    EXPECT_EQ((size_t)r.normals, vertex_count()) << "one normal per vertex";
+    double worst = 0, worst_n = 0;
+    size_t stride = std::max<size_t>(1, vertex_count() / 400), seen = 0;
+    for (auto &pr : r.prims) {
+        EXPECT_EQ(pr.mode, (GLenum)GL_QUAD_STRIP);
+        for (size_t k = 0; k < pr.v.size(); k++) {
+            if (seen++ % stride) continue;
+            double u, v;
+            worst = std::max(worst, dist_to_bezier(p, pr.v[k], &u, &v));
+            double s[3], a[3], b[3];
+            bezier(p, u, v, s, a, b);
+            double nn[3] = { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] };
+            double l = std::sqrt(nn[0] * nn[0] + nn[1] * nn[1] + nn[2] * nn[2]);
+            if (l < 1e-6) continue;
+            double dot = (nn[0] * pr.n[k][0] + nn[1] * pr.n[k][1] + nn[2] * pr.n[k][2]) / l;
+            worst_n = std::max(worst_n, 1.0 - dot);
+        }
+    }
+    EXPECT_LT(worst, 1e-4) << "vertices are on the surface (float output)";
+    EXPECT_LT(worst_n, 1e-4) << "normals are the unit dS/du x dS/dv";
+}
+
+TEST_F(Nurbs, PathLengthToleranceBoundsEdgesOnScreen)
+{
+    tessellator();
+    view();   // 100 px for 8 object units: 12.5 px per unit
+    GLfloat p[4][4][3];
+    red_hill(p);
+    for (float tol : { 50.0f, 10.0f, 3.0f }) {
+        r.prims.clear();
+        gluNurbsProperty(n, GLU_SAMPLING_TOLERANCE, tol);
+        surface(p);
+        double longest = 0;
+        for (auto &pr : r.prims)
+            for (size_t k = 0; k + 2 < pr.v.size(); k++) {
+                // edges of the strip: consecutive pairs along the rows and the rungs
+                auto &a = pr.v[k], &b = pr.v[k + 2];
+                longest = std::max(longest, 12.5 * std::hypot(a[0] - b[0], a[1] - b[1]));
+            }
+        EXPECT_LE(longest, tol * 1.0001) << "tolerance " << tol;
+        EXPECT_GT(longest, tol * 0.3) << "not needlessly fine, tolerance " << tol;
+    }
+}
+
+TEST_F(Nurbs, DomainDistanceGivesExactGrid)
+{
+    tessellator();
+    GLfloat p[4][4][3];
+    red_hill(p);
+    gluNurbsProperty(n, GLU_SAMPLING_METHOD, GLU_DOMAIN_DISTANCE);
+    gluNurbsProperty(n, GLU_U_STEP, 4);
+    gluNurbsProperty(n, GLU_V_STEP, 3);
+    surface(p);
+    // 4 x 3 cells: 3 strips (one per v row) of 5 columns x 2 vertices
+    ASSERT_EQ(r.begins, 3);
+    EXPECT_EQ(vertex_count(), 30u);
+    for (auto &pr : r.prims) EXPECT_EQ(pr.v.size(), 10u);
+    // the corners are the corner control points (a Bezier patch interpolates
+    // them); rows run from v = 1 down, each row (u_i, v_j+1), (u_i, v_j)
+    auto expect_at = [&](const std::array<float, 3> &v, int i, int j) {
+        for (int c = 0; c < 3; c++) EXPECT_NEAR(v[c], p[i][j][c], 1e-6) << i << "," << j;
+    };
+    expect_at(r.prims[0].v[0], 0, 3);
+    expect_at(r.prims[0].v[8], 3, 3);
+    expect_at(r.prims[2].v[1], 0, 0);
+    expect_at(r.prims[2].v[9], 3, 0);
+}
+
+TEST_F(Nurbs, ObjectSpaceMethodsIgnoreTheView)
+{
+    tessellator();
+    GLfloat p[4][4][3];
+    red_hill(p);
+    gluNurbsProperty(n, GLU_SAMPLING_METHOD, GLU_OBJECT_PATH_LENGTH);
+    gluNurbsProperty(n, GLU_SAMPLING_TOLERANCE, 1.0f);
+    view();
+    surface(p);
+    size_t a = vertex_count();
+    r.prims.clear();
+    glMatrixMode(GL_MODELVIEW);
+    glScalef(10, 10, 10);
+    surface(p);
+    EXPECT_EQ(vertex_count(), a);
+    // the same in window space does change with the view
+    gluNurbsProperty(n, GLU_SAMPLING_METHOD, GLU_PATH_LENGTH);
+    gluNurbsProperty(n, GLU_SAMPLING_TOLERANCE, 10.0f);
+    r.prims.clear();
+    surface(p);
+    size_t big = vertex_count();
+    r.prims.clear();
+    view();
+    surface(p);
+    EXPECT_GT(big, vertex_count());
+    // a smaller parametric tolerance gives more samples
+    gluNurbsProperty(n, GLU_SAMPLING_METHOD, GLU_OBJECT_PARAMETRIC_ERROR);
+    gluNurbsProperty(n, GLU_PARAMETRIC_TOLERANCE, 0.5f);
+    r.prims.clear();
+    surface(p);
+    size_t coarse = vertex_count();
+    gluNurbsProperty(n, GLU_PARAMETRIC_TOLERANCE, 0.01f);
+    r.prims.clear();
+    surface(p);
+    EXPECT_GT(vertex_count(), coarse);
+}
+
+TEST_F(Nurbs, SamplingMatricesWhenNotAutoLoaded)
+{
+    tessellator();
+    GLfloat p[4][4][3];
+    red_hill(p);
+    gluNurbsProperty(n, GLU_AUTO_LOAD_MATRIX, 0.0f);
+    // identity model, projection mapping 0..6 to the 100 px viewport
+    GLfloat I[16] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 };
+    GLfloat P[16] = { 2.0f / 8, 0, 0, 0, 0, 2.0f / 8, 0, 0, 0, 0, -0.05f, 0, -0.75f, -0.75f, 0, 1 };
+    GLint vp[4] = { 0, 0, 100, 100 };
+    gluLoadSamplingMatrices(n, I, P, vp);
+    surface(p);
+    size_t a = vertex_count();
+    // the GL's own matrices are now irrelevant
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glScalef(50, 50, 50);
+    r.prims.clear();
+    surface(p);
+    EXPECT_EQ(vertex_count(), a);
+    // and they equal the auto-loaded result for the same view
+    gluNurbsProperty(n, GLU_AUTO_LOAD_MATRIX, 1.0f);
+    view();
+    r.prims.clear();
+    surface(p);
+    EXPECT_EQ(vertex_count(), a);
+}
+
+TEST_F(Nurbs, DataCallbacksReceiveUserData)
+{
+    gluNurbsProperty(n, GLU_NURBS_MODE, GLU_NURBS_TESSELLATOR);
+    gluNurbsCallback(n, GLU_NURBS_BEGIN_DATA, (_GLUfuncptr)on_begin_d);
+    gluNurbsCallback(n, GLU_NURBS_VERTEX_DATA, (_GLUfuncptr)on_vertex_d);
+    gluNurbsCallback(n, GLU_NURBS_END_DATA, (_GLUfuncptr)on_end_d);
+    int token = 0;
+    gluNurbsCallbackData(n, &token);
+    view();
+    GLfloat p[4][4][3];
+    red_hill(p);
+    surface(p);
+    EXPECT_EQ(seen_data, &token);
+    EXPECT_GT(r.begins, 0);
+    EXPECT_EQ(r.begins, r.ends);
+    int other = 0;
+    gluNurbsCallbackDataEXT(n, &other);
+    surface(p);
+    EXPECT_EQ(seen_data, &other);
+}
+
+TEST_F(Nurbs, TessellatorCurveWithColors)
+{
+    tessellator();
+    view();
+    GLfloat knots[11] = { 0, 0, 0, 0, 1, 2, 3, 4, 4, 4, 4 };
+    GLfloat ctl[7][3] = { { 0, 0, 0 }, { 1, 3, 0 }, { 2, 0, 0 }, { 3, 3, 0 }, { 4, 0, 0 }, { 5, 3, 0 }, { 6, 0, 0 } };
+    GLfloat col[7][4] = {};
+    gluBeginCurve(n);
+    gluNurbsCurve(n, 11, knots, 3, &ctl[0][0], 4, GL_MAP1_VERTEX_3);
+    gluNurbsCurve(n, 11, knots, 4, &col[0][0], 4, GL_MAP1_COLOR_4);
+    gluEndCurve(n);
+    EXPECT_TRUE(r.errors.empty());
+    ASSERT_EQ(r.begins, 1);
+    EXPECT_EQ(r.prims[0].mode, (GLenum)GL_LINE_STRIP);
+    size_t nv = r.prims[0].v.size();
+    EXPECT_GT(nv, 8u);
+    EXPECT_EQ((size_t)r.colors, nv);
+    EXPECT_EQ(r.normals, 0) << "a curve has normals only from a GL_MAP1_NORMAL";
+    // clamped ends interpolate the end control points
+    EXPECT_NEAR(r.prims[0].v[0][0], 0.0f, 1e-6);
+    EXPECT_NEAR(r.prims[0].v[nv - 1][0], 6.0f, 1e-6);
+    // symmetry of the control polygon: the midpoint (t = 2) is x = 3, y = 1.5 + ...
+    // (the cubic uniform B-spline value at a knot: (P1 + 4 P2 + P3) / 6)
+    bool found = false;
+    for (auto &v : r.prims[0].v)
+        if (std::fabs(v[0] - 3.0f) < 1e-5) {
+            EXPECT_NEAR(v[1], (0 + 4 * 3 + 0) / 6.0, 1e-5);
+            found = true;
+        }
+    EXPECT_TRUE(found) << "a sample at the knot t = 2";
+}
+
+// A flat bilinear patch (x, y) = (u, v) on [0, 1]^2, so the emitted area in
+// the plane is the trimmed region's area.
+void flat_surface(GLUnurbs *n)
+{
+    static GLfloat k[4] = { 0, 0, 1, 1 };
+    static GLfloat c[2][2][3] = { { { 0, 0, 0 }, { 0, 1, 0 } }, { { 1, 0, 0 }, { 1, 1, 0 } } };
+    gluNurbsSurface(n, 4, k, 4, k, 6, 3, &c[0][0][0], 2, 2, GL_MAP2_VERTEX_3);
+}
+
+TEST_F(Nurbs, TrimmedRegionExcludesTheHole)
+{
+    tessellator();
+    gluNurbsProperty(n, GLU_SAMPLING_METHOD, GLU_DOMAIN_DISTANCE);
+    gluNurbsProperty(n, GLU_U_STEP, 10);
+    gluNurbsProperty(n, GLU_V_STEP, 10);
+    GLfloat outer[5][2] = { { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 }, { 0, 0 } };
+    GLfloat hole[5][2] = { { .25f, .25f }, { .25f, .75f }, { .75f, .75f }, { .75f, .25f }, { .25f, .25f } };
+    GLfloat island[5][2] = { { .4f, .4f }, { .6f, .4f }, { .6f, .6f }, { .4f, .6f }, { .4f, .4f } };
+    for (int nest = 0; nest < 2; nest++) {
+        r.prims.clear();
+        gluBeginSurface(n);
+        flat_surface(n);
+        gluBeginTrim(n);
+        gluPwlCurve(n, 5, &outer[0][0], 2, GLU_MAP1_TRIM_2);
+        gluEndTrim(n);
+        gluBeginTrim(n);
+        gluPwlCurve(n, 5, &hole[0][0], 2, GLU_MAP1_TRIM_2);
+        gluEndTrim(n);
+        if (nest) {
+            gluBeginTrim(n);
+            gluPwlCurve(n, 5, &island[0][0], 2, GLU_MAP1_TRIM_2);
+            gluEndTrim(n);
+        }
+        gluEndSurface(n);
+        EXPECT_TRUE(r.errors.empty());
+        double want = 1.0 - 0.25 + (nest ? 0.04 : 0.0);
+        EXPECT_NEAR(area(), want, 1e-5) << "nest " << nest;
+        // no triangle's centroid in the hole (outside the island)
+        for (auto &p : r.prims) {
+            size_t step = p.mode == GL_TRIANGLES ? 3 : 2;
+            for (size_t k = 0; k + 2 < p.v.size(); k += step) {
+                double tri_area = (p.v[k + 1][0] - p.v[k][0]) * (p.v[k + 2][1] - p.v[k][1]) -
+                                  (p.v[k + 2][0] - p.v[k][0]) * (p.v[k + 1][1] - p.v[k][1]);
+                if (std::fabs(tri_area) < 1e-9) continue;   // slivers along an edge cover nothing
+                double cx = (p.v[k][0] + p.v[k + 1][0] + p.v[k + 2][0]) / 3;
+                double cy = (p.v[k][1] + p.v[k + 1][1] + p.v[k + 2][1]) / 3;
+                bool in_hole = cx > .25 + 1e-6 && cx < .75 - 1e-6 && cy > .25 + 1e-6 && cy < .75 - 1e-6;
+                bool in_island = nest && cx > .4 - 1e-6 && cx < .6 + 1e-6 && cy > .4 - 1e-6 && cy < .6 + 1e-6;
+                EXPECT_FALSE(in_hole && !in_island) << cx << "," << cy;
+            }
+        }
+    }
+}
+
+TEST_F(Nurbs, NurbsTrimCurveCircleHole)
+{
+    tessellator();
+    gluNurbsProperty(n, GLU_SAMPLING_METHOD, GLU_DOMAIN_DISTANCE);
+    gluNurbsProperty(n, GLU_U_STEP, 20);
+    gluNurbsProperty(n, GLU_V_STEP, 20);
+    // an exact circle of radius 0.3 at (0.5, 0.5): rational quadratic, 9
+    // control points (weights 1, sqrt(2)/2 alternating), clockwise
+    const float s = std::sqrt(0.5f), R = 0.3f;
+    float pts[9][2] = { { 1, 0 }, { 1, -1 }, { 0, -1 }, { -1, -1 }, { -1, 0 }, { -1, 1 }, { 0, 1 }, { 1, 1 }, { 1, 0 } };
+    GLfloat ctl[9][3];
+    for (int i = 0; i < 9; i++) {
+        float w = (i & 1) ? s : 1.0f;
+        ctl[i][0] = (0.5f + R * pts[i][0]) * w;
+        ctl[i][1] = (0.5f + R * pts[i][1]) * w;
+        ctl[i][2] = w;
+    }
+    GLfloat knots[12] = { 0, 0, 0, .25f, .25f, .5f, .5f, .75f, .75f, 1, 1, 1 };
+    GLfloat outer[5][2] = { { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 }, { 0, 0 } };
+    gluBeginSurface(n);
+    flat_surface(n);
+    gluBeginTrim(n);
+    gluPwlCurve(n, 5, &outer[0][0], 2, GLU_MAP1_TRIM_2);
+    gluEndTrim(n);
+    gluBeginTrim(n);
+    gluNurbsCurve(n, 12, knots, 3, &ctl[0][0], 3, GLU_MAP1_TRIM_3);
+    gluEndTrim(n);
+    gluEndSurface(n);
+    EXPECT_TRUE(r.errors.empty());
+    // the polygonal hole is inscribed in the circle: area between
+    // 1 - pi R^2 and a little more
+    double a = area();
+    EXPECT_GT(a, 1.0 - M_PI * R * R);
+    EXPECT_LT(a, 1.0 - M_PI * R * R + 0.005);
+    for (auto &p : r.prims)
+        for (auto &v : p.v)
+            EXPECT_GE(std::hypot(v[0] - 0.5, v[1] - 0.5), R * 0.99) << v[0] << "," << v[1];
+}
+
+TEST_F(Nurbs, OutlineModesEmitLines)
+{
+    tessellator();
+    view();
+    GLfloat p[4][4][3];
+    red_hill(p);
+    gluNurbsProperty(n, GLU_DISPLAY_MODE, GLU_OUTLINE_PATCH);
+    surface(p);
+    // one Bezier patch: its four boundary curves
+    ASSERT_EQ(r.begins, 4);
+    for (auto &pr : r.prims) EXPECT_EQ(pr.mode, (GLenum)GL_LINE_STRIP);
+    r.prims.clear();
+    r.begins = 0;
+    gluNurbsProperty(n, GLU_DISPLAY_MODE, GLU_OUTLINE_POLYGON);
+    surface(p);
+    EXPECT_GT(r.begins, 4);
+    for (auto &pr : r.prims) EXPECT_EQ(pr.mode, (GLenum)GL_LINE_STRIP);
+}
+
+TEST_F(Nurbs, CullingDiscardsSurfacesOutsideTheView)
+{
+    tessellator();
+    view();
+    GLfloat p[4][4][3];
+    red_hill(p);
+    gluNurbsProperty(n, GLU_CULLING, GL_TRUE);
+    surface(p);
+    EXPECT_GT(r.begins, 0);
+    r.begins = 0;
+    glTranslatef(100, 0, 0);
+    surface(p);
+    EXPECT_EQ(r.begins, 0);
+    gluNurbsProperty(n, GLU_CULLING, GL_FALSE);
+    surface(p);
+    EXPECT_GT(r.begins, 0);
+}
+
+TEST_F(Nurbs, RendererModeDrawsIntoTheContext)
+{
+    view();
+    glClearColor(0, 0, 0, 0);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glColor3f(1, 1, 1);
+    GLfloat p[4][4][3];
+    red_hill(p);
+    surface(p);
+    glFinish();
+    int lit = 0;
+    for (size_t i = 0; i < buf.size(); i += 4) lit += buf[i] == 255;
+    // the hill covers x, y in [0, 6] of [-1, 7]: 56% of the viewport
+    EXPECT_NEAR(lit / 10000.0, 0.5625, 0.03);
+    EXPECT_EQ(glGetError(), (GLenum)GL_NO_ERROR);
+    EXPECT_TRUE(r.errors.empty());
+}
+
+// ---- the same-renderer comparison ----------------------------------------------------
+
+struct Image { int w = 0, h = 0; unsigned err = 0; std::vector<unsigned char> px; };
+
+std::map<std::string, Image> render(const char *lib, bool *ok)
+{
+    std::string cmd = std::string(NURBS_RENDER) + " " + lib;
+    FILE *p = popen(cmd.c_str(), "r");
+    std::map<std::string, Image> m;
+    *ok = false;
+    if (!p) return m;
+    char name[128];
+    Image im;
+    while (fscanf(p, "%127s %d %d %u", name, &im.w, &im.h, &im.err) == 4) {
+        fgetc(p);
+        im.px.resize((size_t)im.w * im.h * 4);
+        if (fread(im.px.data(), 1, im.px.size(), p) != im.px.size()) break;
+        m[name] = im;
+    }
+    *ok = pclose(p) == 0;
+    return m;
+}
+
+bool covered_at(const Image &im, int x, int y)
+{
+    if (x < 0 || y < 0 || x >= im.w || y >= im.h) return false;
+    const unsigned char *p = &im.px[((size_t)y * im.w + x) * 4];
+    return p[0] != im.px[0] || p[1] != im.px[1] || p[2] != im.px[2];
+}
+
+// Share of a's covered pixels with no covered pixel of b within one pixel.
+double unmatched(const Image &a, const Image &b)
+{
+    size_t cov = 0, miss = 0;
+    for (int y = 0; y < a.h; y++)
+        for (int x = 0; x < a.w; x++) {
+            if (!covered_at(a, x, y)) continue;
+            cov++;
+            bool near = false;
+            for (int dy = -1; dy <= 1 && !near; dy++)
+                for (int dx = -1; dx <= 1 && !near; dx++) near = covered_at(b, x + dx, y + dy);
+            miss += !near;
+        }
+    return cov ? (double)miss / cov : 1.0;
+}
+
+TEST(NurbsReference, ImagesMatchTheSystemGluOnSoftgl)
+{
+    REQUIRE_SYSTEM_GLU();
+    bool ok1, ok2;
+    auto mesa = render(SYSTEM_LIBGLU, &ok1);
+    auto ours = render(OUR_LIBGLU, &ok2);
+    ASSERT_TRUE(ok1 && ok2);
+    // Filled scenes: share of the covered pixels whose colour differs by more
+    // than 8 in a channel, and the mean difference.  Line scenes: share of
+    // either image's line pixels with no line pixel of the other within one
+    // pixel.  The two GLUs sample and split the surfaces differently (the
+    // reference draws each patch's outer ring of cells as fans and splits
+    // some patches), so the images are close, not equal; the limits are the
+    // measured values (docs/GLU.md) with a little room.
+    struct Limit { bool lines; double share, mean; };
+    std::map<std::string, Limit> limit = {
+        // measured: 0.067 / 3.46, 0.030 / 3.70, 0.032 and 0.036, 0 and 0
+        { "molehill", { false, 0.09, 4.5 } },
+        { "trimmed", { false, 0.045, 4.5 } },
+        { "molehill_outline", { true, 0.06, 0 } },
+        { "curve", { true, 0.01, 0 } },
+    };
+    ASSERT_EQ(mesa.size(), limit.size());
+    for (auto &kv : limit) {
+        const Image &a = mesa[kv.first], &b = ours[kv.first];
+        ASSERT_EQ(a.px.size(), b.px.size()) << kv.first;
+        ASSERT_GT(a.w, 0) << kv.first;
+        EXPECT_EQ(a.err, 0u) << kv.first;
+        EXPECT_EQ(b.err, 0u) << kv.first;
+        size_t covered = 0, differ = 0, cov_a = 0, cov_b = 0;
+        double sum = 0;
+        for (int y = 0; y < a.h; y++)
+            for (int x = 0; x < a.w; x++) {
+                bool ca = covered_at(a, x, y), cb = covered_at(b, x, y);
+                cov_a += ca;
+                cov_b += cb;
+                if (!ca && !cb) continue;
+                covered++;
+                const unsigned char *pa = &a.px[((size_t)y * a.w + x) * 4], *pb = &b.px[((size_t)y * a.w + x) * 4];
+                int d = 0;
+                for (int c = 0; c < 3; c++) d = std::max(d, std::abs(pa[c] - pb[c]));
+                differ += d > 8;
+                sum += d;
+            }
+        EXPECT_GT(cov_a, 200u) << kv.first << ": blank reference image";
+        EXPECT_GT(cov_b, 200u) << kv.first << ": blank image";
+        if (kv.second.lines) {
+            double u1 = unmatched(a, b), u2 = unmatched(b, a);
+            std::printf("%s: %zu / %zu line pixels, unmatched %.4f / %.4f\n", kv.first.c_str(), cov_a, cov_b, u1, u2);
+            EXPECT_LE(u1, kv.second.share) << kv.first;
+            EXPECT_LE(u2, kv.second.share) << kv.first;
+        } else {
+            double share = (double)differ / covered, mean = sum / covered;
+            std::printf("%s: %zu covered pixels, %zu differ by > 8 (%.4f), mean difference %.3f\n",
+                        kv.first.c_str(), covered, differ, share, mean);
+            EXPECT_LE(share, kv.second.share) << kv.first;
+            EXPECT_LE(mean, kv.second.mean) << kv.first;
+        }
+    }
+}
+
+}  // namespace
