@@ -71,6 +71,15 @@ IMMEDIATE = {
     "glBindAttribLocation", "glCompileShader", "glShaderSource", "glLinkProgram",
     "glValidateProgram", "glBeginQuery", "glEndQuery",
 }
+# GL 3.0 spec 5.4 ("Framebuffer and renderbuffer objects"), the same for
+# EXT_framebuffer_object's and ARB_framebuffer_object's commands; Gen*,
+# Delete*, Get* and Is* are covered by the prefixes. glBlitFramebuffer is
+# not in the list: it is compiled.
+for _n in ("glBindFramebuffer", "glCheckFramebufferStatus", "glBindRenderbuffer",
+           "glRenderbufferStorage", "glRenderbufferStorageMultisample",
+           "glFramebufferTexture1D", "glFramebufferTexture2D", "glFramebufferTexture3D",
+           "glFramebufferTextureLayer", "glFramebufferRenderbuffer", "glGenerateMipmap"):
+    IMMEDIATE.update((_n, _n + "EXT"))
 IMMEDIATE_PREFIXES = ("glGet", "glIs", "glGen", "glDelete", "glAre")
 
 # Spec 5.4: these are executed immediately, not compiled, when called with

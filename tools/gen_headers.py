@@ -53,6 +53,7 @@ GL_PFN_FEATURES = GL_FEATURES[2:]
 
 # Extensions advertised by softgl -> glext.h (and the proc table).
 GL_EXTENSIONS = [
+    "GL_ARB_framebuffer_object",
     "GL_ARB_imaging",
     "GL_ARB_multitexture",
     "GL_ARB_transpose_matrix",
@@ -62,7 +63,10 @@ GL_EXTENSIONS = [
     "GL_EXT_blend_color",
     "GL_EXT_blend_minmax",
     "GL_EXT_fog_coord",
+    "GL_EXT_framebuffer_blit",
+    "GL_EXT_framebuffer_object",
     "GL_EXT_multi_draw_arrays",
+    "GL_EXT_packed_depth_stencil",
     "GL_EXT_packed_pixels",
     "GL_EXT_rescale_normal",
     "GL_EXT_secondary_color",

@@ -37,6 +37,8 @@ enum {
     SGL_OP_BlendEquationSeparate,
     SGL_OP_BlendFunc,
     SGL_OP_BlendFuncSeparate,
+    SGL_OP_BlitFramebuffer,
+    SGL_OP_BlitFramebufferEXT,
     SGL_OP_CallList,
     SGL_OP_CallLists,
     SGL_OP_Clear,
@@ -565,6 +567,36 @@ void sgl_rec_glBlendFuncSeparate(struct sgl_context *ctx, GLenum sfactorRGB, GLe
     sgl_w_[2].u = dfactorRGB;
     sgl_w_[3].u = sfactorAlpha;
     sgl_w_[4].u = dfactorAlpha;
+}
+void sgl_rec_glBlitFramebuffer(struct sgl_context *ctx, GLint srcX0, GLint srcY0, GLint srcX1, GLint srcY1, GLint dstX0, GLint dstY0, GLint dstX1, GLint dstY1, GLbitfield mask, GLenum filter)
+{
+    sgl_dlist_word *sgl_w_ = sgl_dlist_append(ctx, SGL_OP_BlitFramebuffer, 11);
+    if (!sgl_w_) return;
+    sgl_w_[1].i = srcX0;
+    sgl_w_[2].i = srcY0;
+    sgl_w_[3].i = srcX1;
+    sgl_w_[4].i = srcY1;
+    sgl_w_[5].i = dstX0;
+    sgl_w_[6].i = dstY0;
+    sgl_w_[7].i = dstX1;
+    sgl_w_[8].i = dstY1;
+    sgl_w_[9].u = mask;
+    sgl_w_[10].u = filter;
+}
+void sgl_rec_glBlitFramebufferEXT(struct sgl_context *ctx, GLint srcX0, GLint srcY0, GLint srcX1, GLint srcY1, GLint dstX0, GLint dstY0, GLint dstX1, GLint dstY1, GLbitfield mask, GLenum filter)
+{
+    sgl_dlist_word *sgl_w_ = sgl_dlist_append(ctx, SGL_OP_BlitFramebufferEXT, 11);
+    if (!sgl_w_) return;
+    sgl_w_[1].i = srcX0;
+    sgl_w_[2].i = srcY0;
+    sgl_w_[3].i = srcX1;
+    sgl_w_[4].i = srcY1;
+    sgl_w_[5].i = dstX0;
+    sgl_w_[6].i = dstY0;
+    sgl_w_[7].i = dstX1;
+    sgl_w_[8].i = dstY1;
+    sgl_w_[9].u = mask;
+    sgl_w_[10].u = filter;
 }
 void sgl_rec_glCallList(struct sgl_context *ctx, GLuint list)
 {
@@ -4595,6 +4627,12 @@ void sgl_dlist_replay_node(struct sgl_context *ctx, const sgl_dlist_word *w)
         break;
     case SGL_OP_BlendFuncSeparate:
         if (sgl_impl_glBlendFuncSeparate) sgl_impl_glBlendFuncSeparate((GLenum)w[1].u, (GLenum)w[2].u, (GLenum)w[3].u, (GLenum)w[4].u);
+        break;
+    case SGL_OP_BlitFramebuffer:
+        if (sgl_impl_glBlitFramebuffer) sgl_impl_glBlitFramebuffer((GLint)w[1].i, (GLint)w[2].i, (GLint)w[3].i, (GLint)w[4].i, (GLint)w[5].i, (GLint)w[6].i, (GLint)w[7].i, (GLint)w[8].i, (GLbitfield)w[9].u, (GLenum)w[10].u);
+        break;
+    case SGL_OP_BlitFramebufferEXT:
+        if (sgl_impl_glBlitFramebufferEXT) sgl_impl_glBlitFramebufferEXT((GLint)w[1].i, (GLint)w[2].i, (GLint)w[3].i, (GLint)w[4].i, (GLint)w[5].i, (GLint)w[6].i, (GLint)w[7].i, (GLint)w[8].i, (GLbitfield)w[9].u, (GLenum)w[10].u);
         break;
     case SGL_OP_CallList:
         if (sgl_impl_glCallList) sgl_impl_glCallList((GLuint)w[1].u);

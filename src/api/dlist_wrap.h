@@ -48,6 +48,10 @@ SGL_HIDDEN void sgl_rec_glBegin(struct sgl_context *ctx, GLenum mode);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glBeginQuery(GLenum target, GLuint id);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glBindAttribLocation(GLuint program, GLuint index, const GLchar *name);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glBindBuffer(GLenum target, GLuint buffer);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glBindFramebuffer(GLenum target, GLuint framebuffer);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glBindFramebufferEXT(GLenum target, GLuint framebuffer);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glBindRenderbuffer(GLenum target, GLuint renderbuffer);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glBindRenderbufferEXT(GLenum target, GLuint renderbuffer);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glBindTexture(GLenum target, GLuint texture);
 SGL_HIDDEN void sgl_rec_glBindTexture(struct sgl_context *ctx, GLenum target, GLuint texture);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glBitmap(GLsizei width, GLsizei height, GLfloat xorig, GLfloat yorig, GLfloat xmove, GLfloat ymove, const GLubyte *bitmap);
@@ -64,12 +68,18 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glBlendFunc(GLenum sfactor, GLenum dfacto
 SGL_HIDDEN void sgl_rec_glBlendFunc(struct sgl_context *ctx, GLenum sfactor, GLenum dfactor);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glBlendFuncSeparate(GLenum sfactorRGB, GLenum dfactorRGB, GLenum sfactorAlpha, GLenum dfactorAlpha);
 SGL_HIDDEN void sgl_rec_glBlendFuncSeparate(struct sgl_context *ctx, GLenum sfactorRGB, GLenum dfactorRGB, GLenum sfactorAlpha, GLenum dfactorAlpha);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glBlitFramebuffer(GLint srcX0, GLint srcY0, GLint srcX1, GLint srcY1, GLint dstX0, GLint dstY0, GLint dstX1, GLint dstY1, GLbitfield mask, GLenum filter);
+SGL_HIDDEN void sgl_rec_glBlitFramebuffer(struct sgl_context *ctx, GLint srcX0, GLint srcY0, GLint srcX1, GLint srcY1, GLint dstX0, GLint dstY0, GLint dstX1, GLint dstY1, GLbitfield mask, GLenum filter);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glBlitFramebufferEXT(GLint srcX0, GLint srcY0, GLint srcX1, GLint srcY1, GLint dstX0, GLint dstY0, GLint dstX1, GLint dstY1, GLbitfield mask, GLenum filter);
+SGL_HIDDEN void sgl_rec_glBlitFramebufferEXT(struct sgl_context *ctx, GLint srcX0, GLint srcY0, GLint srcX1, GLint srcY1, GLint dstX0, GLint dstY0, GLint dstX1, GLint dstY1, GLbitfield mask, GLenum filter);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glBufferData(GLenum target, GLsizeiptr size, const void *data, GLenum usage);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glBufferSubData(GLenum target, GLintptr offset, GLsizeiptr size, const void *data);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glCallList(GLuint list);
 SGL_HIDDEN void sgl_rec_glCallList(struct sgl_context *ctx, GLuint list);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glCallLists(GLsizei n, GLenum type, const void *lists);
 SGL_HIDDEN void sgl_rec_glCallLists(struct sgl_context *ctx, GLsizei n, GLenum type, const void *lists);
+SGL_IMPL_ATTR GLenum GLAPIENTRY sgl_impl_glCheckFramebufferStatus(GLenum target);
+SGL_IMPL_ATTR GLenum GLAPIENTRY sgl_impl_glCheckFramebufferStatusEXT(GLenum target);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glClear(GLbitfield mask);
 SGL_HIDDEN void sgl_rec_glClear(struct sgl_context *ctx, GLbitfield mask);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glClearAccum(GLfloat red, GLfloat green, GLfloat blue, GLfloat alpha);
@@ -213,9 +223,13 @@ SGL_IMPL_ATTR GLuint GLAPIENTRY sgl_impl_glCreateShader(GLenum type);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glCullFace(GLenum mode);
 SGL_HIDDEN void sgl_rec_glCullFace(struct sgl_context *ctx, GLenum mode);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glDeleteBuffers(GLsizei n, const GLuint *buffers);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glDeleteFramebuffers(GLsizei n, const GLuint *framebuffers);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glDeleteFramebuffersEXT(GLsizei n, const GLuint *framebuffers);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glDeleteLists(GLuint list, GLsizei range);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glDeleteProgram(GLuint program);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glDeleteQueries(GLsizei n, const GLuint *ids);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glDeleteRenderbuffers(GLsizei n, const GLuint *renderbuffers);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glDeleteRenderbuffersEXT(GLsizei n, const GLuint *renderbuffers);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glDeleteShader(GLuint shader);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glDeleteTextures(GLsizei n, const GLuint *textures);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glDepthFunc(GLenum func);
@@ -303,14 +317,29 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glFogi(GLenum pname, GLint param);
 SGL_HIDDEN void sgl_rec_glFogi(struct sgl_context *ctx, GLenum pname, GLint param);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glFogiv(GLenum pname, const GLint *params);
 SGL_HIDDEN void sgl_rec_glFogiv(struct sgl_context *ctx, GLenum pname, const GLint *params);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glFramebufferRenderbuffer(GLenum target, GLenum attachment, GLenum renderbuffertarget, GLuint renderbuffer);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glFramebufferRenderbufferEXT(GLenum target, GLenum attachment, GLenum renderbuffertarget, GLuint renderbuffer);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glFramebufferTexture1D(GLenum target, GLenum attachment, GLenum textarget, GLuint texture, GLint level);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glFramebufferTexture1DEXT(GLenum target, GLenum attachment, GLenum textarget, GLuint texture, GLint level);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glFramebufferTexture2D(GLenum target, GLenum attachment, GLenum textarget, GLuint texture, GLint level);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glFramebufferTexture2DEXT(GLenum target, GLenum attachment, GLenum textarget, GLuint texture, GLint level);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glFramebufferTexture3D(GLenum target, GLenum attachment, GLenum textarget, GLuint texture, GLint level, GLint zoffset);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glFramebufferTexture3DEXT(GLenum target, GLenum attachment, GLenum textarget, GLuint texture, GLint level, GLint zoffset);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glFramebufferTextureLayer(GLenum target, GLenum attachment, GLuint texture, GLint level, GLint layer);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glFrontFace(GLenum mode);
 SGL_HIDDEN void sgl_rec_glFrontFace(struct sgl_context *ctx, GLenum mode);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glFrustum(GLdouble left, GLdouble right, GLdouble bottom, GLdouble top, GLdouble zNear, GLdouble zFar);
 SGL_HIDDEN void sgl_rec_glFrustum(struct sgl_context *ctx, GLdouble left, GLdouble right, GLdouble bottom, GLdouble top, GLdouble zNear, GLdouble zFar);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGenBuffers(GLsizei n, GLuint *buffers);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGenFramebuffers(GLsizei n, GLuint *framebuffers);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGenFramebuffersEXT(GLsizei n, GLuint *framebuffers);
 SGL_IMPL_ATTR GLuint GLAPIENTRY sgl_impl_glGenLists(GLsizei range);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGenQueries(GLsizei n, GLuint *ids);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGenRenderbuffers(GLsizei n, GLuint *renderbuffers);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGenRenderbuffersEXT(GLsizei n, GLuint *renderbuffers);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGenTextures(GLsizei n, GLuint *textures);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGenerateMipmap(GLenum target);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGenerateMipmapEXT(GLenum target);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGetActiveAttrib(GLuint program, GLuint index, GLsizei bufSize, GLsizei *length, GLint *size, GLenum *type, GLchar *name);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGetActiveUniform(GLuint program, GLuint index, GLsizei bufSize, GLsizei *length, GLint *size, GLenum *type, GLchar *name);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGetAttachedShaders(GLuint program, GLsizei maxCount, GLsizei *count, GLuint *shaders);
@@ -330,6 +359,8 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGetConvolutionParameteriv(GLenum target
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGetDoublev(GLenum pname, GLdouble *data);
 SGL_IMPL_ATTR GLenum GLAPIENTRY sgl_impl_glGetError(void);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGetFloatv(GLenum pname, GLfloat *data);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGetFramebufferAttachmentParameteriv(GLenum target, GLenum attachment, GLenum pname, GLint *params);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGetFramebufferAttachmentParameterivEXT(GLenum target, GLenum attachment, GLenum pname, GLint *params);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGetHistogram(GLenum target, GLboolean reset, GLenum format, GLenum type, void *values);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGetHistogramParameterfv(GLenum target, GLenum pname, GLfloat *params);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGetHistogramParameteriv(GLenum target, GLenum pname, GLint *params);
@@ -354,6 +385,8 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGetProgramiv(GLuint program, GLenum pna
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGetQueryObjectiv(GLuint id, GLenum pname, GLint *params);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGetQueryObjectuiv(GLuint id, GLenum pname, GLuint *params);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGetQueryiv(GLenum target, GLenum pname, GLint *params);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGetRenderbufferParameteriv(GLenum target, GLenum pname, GLint *params);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGetRenderbufferParameterivEXT(GLenum target, GLenum pname, GLint *params);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGetSeparableFilter(GLenum target, GLenum format, GLenum type, void *row, void *column, void *span);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGetShaderInfoLog(GLuint shader, GLsizei bufSize, GLsizei *length, GLchar *infoLog);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGetShaderSource(GLuint shader, GLsizei bufSize, GLsizei *length, GLchar *source);
@@ -408,9 +441,13 @@ SGL_HIDDEN void sgl_rec_glInitNames(struct sgl_context *ctx);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glInterleavedArrays(GLenum format, GLsizei stride, const void *pointer);
 SGL_IMPL_ATTR GLboolean GLAPIENTRY sgl_impl_glIsBuffer(GLuint buffer);
 SGL_IMPL_ATTR GLboolean GLAPIENTRY sgl_impl_glIsEnabled(GLenum cap);
+SGL_IMPL_ATTR GLboolean GLAPIENTRY sgl_impl_glIsFramebuffer(GLuint framebuffer);
+SGL_IMPL_ATTR GLboolean GLAPIENTRY sgl_impl_glIsFramebufferEXT(GLuint framebuffer);
 SGL_IMPL_ATTR GLboolean GLAPIENTRY sgl_impl_glIsList(GLuint list);
 SGL_IMPL_ATTR GLboolean GLAPIENTRY sgl_impl_glIsProgram(GLuint program);
 SGL_IMPL_ATTR GLboolean GLAPIENTRY sgl_impl_glIsQuery(GLuint id);
+SGL_IMPL_ATTR GLboolean GLAPIENTRY sgl_impl_glIsRenderbuffer(GLuint renderbuffer);
+SGL_IMPL_ATTR GLboolean GLAPIENTRY sgl_impl_glIsRenderbufferEXT(GLuint renderbuffer);
 SGL_IMPL_ATTR GLboolean GLAPIENTRY sgl_impl_glIsShader(GLuint shader);
 SGL_IMPL_ATTR GLboolean GLAPIENTRY sgl_impl_glIsTexture(GLuint texture);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glLightModelf(GLenum pname, GLfloat param);
@@ -733,6 +770,9 @@ SGL_HIDDEN void sgl_rec_glRects(struct sgl_context *ctx, GLshort x1, GLshort y1,
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glRectsv(const GLshort *v1, const GLshort *v2);
 SGL_HIDDEN void sgl_rec_glRectsv(struct sgl_context *ctx, const GLshort *v1, const GLshort *v2);
 SGL_IMPL_ATTR GLint GLAPIENTRY sgl_impl_glRenderMode(GLenum mode);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glRenderbufferStorage(GLenum target, GLenum internalformat, GLsizei width, GLsizei height);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glRenderbufferStorageEXT(GLenum target, GLenum internalformat, GLsizei width, GLsizei height);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glRenderbufferStorageMultisample(GLenum target, GLsizei samples, GLenum internalformat, GLsizei width, GLsizei height);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glResetHistogram(GLenum target);
 SGL_HIDDEN void sgl_rec_glResetHistogram(struct sgl_context *ctx, GLenum target);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glResetMinmax(GLenum target);
@@ -1221,6 +1261,22 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glWindowPos3svARB(const GLshort *v);
     SGL_EXPORT void GLAPIENTRY glBindBuffer(GLenum target, GLuint buffer) { \
     sgl_impl_glBindBuffer(target, buffer); } \
     SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glBindFramebuffer \
+    SGL_EXPORT void GLAPIENTRY glBindFramebuffer(GLenum target, GLuint framebuffer) { \
+    sgl_impl_glBindFramebuffer(target, framebuffer); } \
+    SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glBindFramebufferEXT \
+    SGL_EXPORT void GLAPIENTRY glBindFramebufferEXT(GLenum target, GLuint framebuffer) { \
+    sgl_impl_glBindFramebufferEXT(target, framebuffer); } \
+    SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glBindRenderbuffer \
+    SGL_EXPORT void GLAPIENTRY glBindRenderbuffer(GLenum target, GLuint renderbuffer) { \
+    sgl_impl_glBindRenderbuffer(target, renderbuffer); } \
+    SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glBindRenderbufferEXT \
+    SGL_EXPORT void GLAPIENTRY glBindRenderbufferEXT(GLenum target, GLuint renderbuffer) { \
+    sgl_impl_glBindRenderbufferEXT(target, renderbuffer); } \
+    SGL_HIDDEN void GLAPIENTRY
 #define SGL_WRAP_glBindTexture \
     SGL_EXPORT void GLAPIENTRY glBindTexture(GLenum target, GLuint texture) { \
     struct sgl_context *sgl_c_ = sgl_current_context(); \
@@ -1293,6 +1349,22 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glWindowPos3svARB(const GLshort *v);
     if (!sgl_c_->dlist.execute) return; } \
     sgl_impl_glBlendFuncSeparate(sfactorRGB, dfactorRGB, sfactorAlpha, dfactorAlpha); } \
     SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glBlitFramebuffer \
+    SGL_EXPORT void GLAPIENTRY glBlitFramebuffer(GLint srcX0, GLint srcY0, GLint srcX1, GLint srcY1, GLint dstX0, GLint dstY0, GLint dstX1, GLint dstY1, GLbitfield mask, GLenum filter) { \
+    struct sgl_context *sgl_c_ = sgl_current_context(); \
+    if (sgl_c_ && sgl_c_->dlist.compiling) { \
+    sgl_rec_glBlitFramebuffer(sgl_c_, srcX0, srcY0, srcX1, srcY1, dstX0, dstY0, dstX1, dstY1, mask, filter); \
+    if (!sgl_c_->dlist.execute) return; } \
+    sgl_impl_glBlitFramebuffer(srcX0, srcY0, srcX1, srcY1, dstX0, dstY0, dstX1, dstY1, mask, filter); } \
+    SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glBlitFramebufferEXT \
+    SGL_EXPORT void GLAPIENTRY glBlitFramebufferEXT(GLint srcX0, GLint srcY0, GLint srcX1, GLint srcY1, GLint dstX0, GLint dstY0, GLint dstX1, GLint dstY1, GLbitfield mask, GLenum filter) { \
+    struct sgl_context *sgl_c_ = sgl_current_context(); \
+    if (sgl_c_ && sgl_c_->dlist.compiling) { \
+    sgl_rec_glBlitFramebufferEXT(sgl_c_, srcX0, srcY0, srcX1, srcY1, dstX0, dstY0, dstX1, dstY1, mask, filter); \
+    if (!sgl_c_->dlist.execute) return; } \
+    sgl_impl_glBlitFramebufferEXT(srcX0, srcY0, srcX1, srcY1, dstX0, dstY0, dstX1, dstY1, mask, filter); } \
+    SGL_HIDDEN void GLAPIENTRY
 #define SGL_WRAP_glBufferData \
     SGL_EXPORT void GLAPIENTRY glBufferData(GLenum target, GLsizeiptr size, const void *data, GLenum usage) { \
     sgl_impl_glBufferData(target, size, data, usage); } \
@@ -1317,6 +1389,14 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glWindowPos3svARB(const GLshort *v);
     if (!sgl_c_->dlist.execute) return; } \
     sgl_impl_glCallLists(n, type, lists); } \
     SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glCheckFramebufferStatus \
+    SGL_EXPORT GLenum GLAPIENTRY glCheckFramebufferStatus(GLenum target) { \
+    return sgl_impl_glCheckFramebufferStatus(target); } \
+    SGL_HIDDEN GLenum GLAPIENTRY
+#define SGL_WRAP_glCheckFramebufferStatusEXT \
+    SGL_EXPORT GLenum GLAPIENTRY glCheckFramebufferStatusEXT(GLenum target) { \
+    return sgl_impl_glCheckFramebufferStatusEXT(target); } \
+    SGL_HIDDEN GLenum GLAPIENTRY
 #define SGL_WRAP_glClear \
     SGL_EXPORT void GLAPIENTRY glClear(GLbitfield mask) { \
     struct sgl_context *sgl_c_ = sgl_current_context(); \
@@ -1893,6 +1973,14 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glWindowPos3svARB(const GLshort *v);
     SGL_EXPORT void GLAPIENTRY glDeleteBuffers(GLsizei n, const GLuint *buffers) { \
     sgl_impl_glDeleteBuffers(n, buffers); } \
     SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glDeleteFramebuffers \
+    SGL_EXPORT void GLAPIENTRY glDeleteFramebuffers(GLsizei n, const GLuint *framebuffers) { \
+    sgl_impl_glDeleteFramebuffers(n, framebuffers); } \
+    SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glDeleteFramebuffersEXT \
+    SGL_EXPORT void GLAPIENTRY glDeleteFramebuffersEXT(GLsizei n, const GLuint *framebuffers) { \
+    sgl_impl_glDeleteFramebuffersEXT(n, framebuffers); } \
+    SGL_HIDDEN void GLAPIENTRY
 #define SGL_WRAP_glDeleteLists \
     SGL_EXPORT void GLAPIENTRY glDeleteLists(GLuint list, GLsizei range) { \
     sgl_impl_glDeleteLists(list, range); } \
@@ -1904,6 +1992,14 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glWindowPos3svARB(const GLshort *v);
 #define SGL_WRAP_glDeleteQueries \
     SGL_EXPORT void GLAPIENTRY glDeleteQueries(GLsizei n, const GLuint *ids) { \
     sgl_impl_glDeleteQueries(n, ids); } \
+    SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glDeleteRenderbuffers \
+    SGL_EXPORT void GLAPIENTRY glDeleteRenderbuffers(GLsizei n, const GLuint *renderbuffers) { \
+    sgl_impl_glDeleteRenderbuffers(n, renderbuffers); } \
+    SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glDeleteRenderbuffersEXT \
+    SGL_EXPORT void GLAPIENTRY glDeleteRenderbuffersEXT(GLsizei n, const GLuint *renderbuffers) { \
+    sgl_impl_glDeleteRenderbuffersEXT(n, renderbuffers); } \
     SGL_HIDDEN void GLAPIENTRY
 #define SGL_WRAP_glDeleteShader \
     SGL_EXPORT void GLAPIENTRY glDeleteShader(GLuint shader) { \
@@ -2273,6 +2369,42 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glWindowPos3svARB(const GLshort *v);
     if (!sgl_c_->dlist.execute) return; } \
     sgl_impl_glFogiv(pname, params); } \
     SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glFramebufferRenderbuffer \
+    SGL_EXPORT void GLAPIENTRY glFramebufferRenderbuffer(GLenum target, GLenum attachment, GLenum renderbuffertarget, GLuint renderbuffer) { \
+    sgl_impl_glFramebufferRenderbuffer(target, attachment, renderbuffertarget, renderbuffer); } \
+    SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glFramebufferRenderbufferEXT \
+    SGL_EXPORT void GLAPIENTRY glFramebufferRenderbufferEXT(GLenum target, GLenum attachment, GLenum renderbuffertarget, GLuint renderbuffer) { \
+    sgl_impl_glFramebufferRenderbufferEXT(target, attachment, renderbuffertarget, renderbuffer); } \
+    SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glFramebufferTexture1D \
+    SGL_EXPORT void GLAPIENTRY glFramebufferTexture1D(GLenum target, GLenum attachment, GLenum textarget, GLuint texture, GLint level) { \
+    sgl_impl_glFramebufferTexture1D(target, attachment, textarget, texture, level); } \
+    SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glFramebufferTexture1DEXT \
+    SGL_EXPORT void GLAPIENTRY glFramebufferTexture1DEXT(GLenum target, GLenum attachment, GLenum textarget, GLuint texture, GLint level) { \
+    sgl_impl_glFramebufferTexture1DEXT(target, attachment, textarget, texture, level); } \
+    SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glFramebufferTexture2D \
+    SGL_EXPORT void GLAPIENTRY glFramebufferTexture2D(GLenum target, GLenum attachment, GLenum textarget, GLuint texture, GLint level) { \
+    sgl_impl_glFramebufferTexture2D(target, attachment, textarget, texture, level); } \
+    SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glFramebufferTexture2DEXT \
+    SGL_EXPORT void GLAPIENTRY glFramebufferTexture2DEXT(GLenum target, GLenum attachment, GLenum textarget, GLuint texture, GLint level) { \
+    sgl_impl_glFramebufferTexture2DEXT(target, attachment, textarget, texture, level); } \
+    SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glFramebufferTexture3D \
+    SGL_EXPORT void GLAPIENTRY glFramebufferTexture3D(GLenum target, GLenum attachment, GLenum textarget, GLuint texture, GLint level, GLint zoffset) { \
+    sgl_impl_glFramebufferTexture3D(target, attachment, textarget, texture, level, zoffset); } \
+    SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glFramebufferTexture3DEXT \
+    SGL_EXPORT void GLAPIENTRY glFramebufferTexture3DEXT(GLenum target, GLenum attachment, GLenum textarget, GLuint texture, GLint level, GLint zoffset) { \
+    sgl_impl_glFramebufferTexture3DEXT(target, attachment, textarget, texture, level, zoffset); } \
+    SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glFramebufferTextureLayer \
+    SGL_EXPORT void GLAPIENTRY glFramebufferTextureLayer(GLenum target, GLenum attachment, GLuint texture, GLint level, GLint layer) { \
+    sgl_impl_glFramebufferTextureLayer(target, attachment, texture, level, layer); } \
+    SGL_HIDDEN void GLAPIENTRY
 #define SGL_WRAP_glFrontFace \
     SGL_EXPORT void GLAPIENTRY glFrontFace(GLenum mode) { \
     struct sgl_context *sgl_c_ = sgl_current_context(); \
@@ -2293,6 +2425,14 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glWindowPos3svARB(const GLshort *v);
     SGL_EXPORT void GLAPIENTRY glGenBuffers(GLsizei n, GLuint *buffers) { \
     sgl_impl_glGenBuffers(n, buffers); } \
     SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glGenFramebuffers \
+    SGL_EXPORT void GLAPIENTRY glGenFramebuffers(GLsizei n, GLuint *framebuffers) { \
+    sgl_impl_glGenFramebuffers(n, framebuffers); } \
+    SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glGenFramebuffersEXT \
+    SGL_EXPORT void GLAPIENTRY glGenFramebuffersEXT(GLsizei n, GLuint *framebuffers) { \
+    sgl_impl_glGenFramebuffersEXT(n, framebuffers); } \
+    SGL_HIDDEN void GLAPIENTRY
 #define SGL_WRAP_glGenLists \
     SGL_EXPORT GLuint GLAPIENTRY glGenLists(GLsizei range) { \
     return sgl_impl_glGenLists(range); } \
@@ -2301,9 +2441,25 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glWindowPos3svARB(const GLshort *v);
     SGL_EXPORT void GLAPIENTRY glGenQueries(GLsizei n, GLuint *ids) { \
     sgl_impl_glGenQueries(n, ids); } \
     SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glGenRenderbuffers \
+    SGL_EXPORT void GLAPIENTRY glGenRenderbuffers(GLsizei n, GLuint *renderbuffers) { \
+    sgl_impl_glGenRenderbuffers(n, renderbuffers); } \
+    SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glGenRenderbuffersEXT \
+    SGL_EXPORT void GLAPIENTRY glGenRenderbuffersEXT(GLsizei n, GLuint *renderbuffers) { \
+    sgl_impl_glGenRenderbuffersEXT(n, renderbuffers); } \
+    SGL_HIDDEN void GLAPIENTRY
 #define SGL_WRAP_glGenTextures \
     SGL_EXPORT void GLAPIENTRY glGenTextures(GLsizei n, GLuint *textures) { \
     sgl_impl_glGenTextures(n, textures); } \
+    SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glGenerateMipmap \
+    SGL_EXPORT void GLAPIENTRY glGenerateMipmap(GLenum target) { \
+    sgl_impl_glGenerateMipmap(target); } \
+    SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glGenerateMipmapEXT \
+    SGL_EXPORT void GLAPIENTRY glGenerateMipmapEXT(GLenum target) { \
+    sgl_impl_glGenerateMipmapEXT(target); } \
     SGL_HIDDEN void GLAPIENTRY
 #define SGL_WRAP_glGetActiveAttrib \
     SGL_EXPORT void GLAPIENTRY glGetActiveAttrib(GLuint program, GLuint index, GLsizei bufSize, GLsizei *length, GLint *size, GLenum *type, GLchar *name) { \
@@ -2380,6 +2536,14 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glWindowPos3svARB(const GLshort *v);
 #define SGL_WRAP_glGetFloatv \
     SGL_EXPORT void GLAPIENTRY glGetFloatv(GLenum pname, GLfloat *data) { \
     sgl_impl_glGetFloatv(pname, data); } \
+    SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glGetFramebufferAttachmentParameteriv \
+    SGL_EXPORT void GLAPIENTRY glGetFramebufferAttachmentParameteriv(GLenum target, GLenum attachment, GLenum pname, GLint *params) { \
+    sgl_impl_glGetFramebufferAttachmentParameteriv(target, attachment, pname, params); } \
+    SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glGetFramebufferAttachmentParameterivEXT \
+    SGL_EXPORT void GLAPIENTRY glGetFramebufferAttachmentParameterivEXT(GLenum target, GLenum attachment, GLenum pname, GLint *params) { \
+    sgl_impl_glGetFramebufferAttachmentParameterivEXT(target, attachment, pname, params); } \
     SGL_HIDDEN void GLAPIENTRY
 #define SGL_WRAP_glGetHistogram \
     SGL_EXPORT void GLAPIENTRY glGetHistogram(GLenum target, GLboolean reset, GLenum format, GLenum type, void *values) { \
@@ -2476,6 +2640,14 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glWindowPos3svARB(const GLshort *v);
 #define SGL_WRAP_glGetQueryiv \
     SGL_EXPORT void GLAPIENTRY glGetQueryiv(GLenum target, GLenum pname, GLint *params) { \
     sgl_impl_glGetQueryiv(target, pname, params); } \
+    SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glGetRenderbufferParameteriv \
+    SGL_EXPORT void GLAPIENTRY glGetRenderbufferParameteriv(GLenum target, GLenum pname, GLint *params) { \
+    sgl_impl_glGetRenderbufferParameteriv(target, pname, params); } \
+    SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glGetRenderbufferParameterivEXT \
+    SGL_EXPORT void GLAPIENTRY glGetRenderbufferParameterivEXT(GLenum target, GLenum pname, GLint *params) { \
+    sgl_impl_glGetRenderbufferParameterivEXT(target, pname, params); } \
     SGL_HIDDEN void GLAPIENTRY
 #define SGL_WRAP_glGetSeparableFilter \
     SGL_EXPORT void GLAPIENTRY glGetSeparableFilter(GLenum target, GLenum format, GLenum type, void *row, void *column, void *span) { \
@@ -2693,6 +2865,14 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glWindowPos3svARB(const GLshort *v);
     SGL_EXPORT GLboolean GLAPIENTRY glIsEnabled(GLenum cap) { \
     return sgl_impl_glIsEnabled(cap); } \
     SGL_HIDDEN GLboolean GLAPIENTRY
+#define SGL_WRAP_glIsFramebuffer \
+    SGL_EXPORT GLboolean GLAPIENTRY glIsFramebuffer(GLuint framebuffer) { \
+    return sgl_impl_glIsFramebuffer(framebuffer); } \
+    SGL_HIDDEN GLboolean GLAPIENTRY
+#define SGL_WRAP_glIsFramebufferEXT \
+    SGL_EXPORT GLboolean GLAPIENTRY glIsFramebufferEXT(GLuint framebuffer) { \
+    return sgl_impl_glIsFramebufferEXT(framebuffer); } \
+    SGL_HIDDEN GLboolean GLAPIENTRY
 #define SGL_WRAP_glIsList \
     SGL_EXPORT GLboolean GLAPIENTRY glIsList(GLuint list) { \
     return sgl_impl_glIsList(list); } \
@@ -2704,6 +2884,14 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glWindowPos3svARB(const GLshort *v);
 #define SGL_WRAP_glIsQuery \
     SGL_EXPORT GLboolean GLAPIENTRY glIsQuery(GLuint id) { \
     return sgl_impl_glIsQuery(id); } \
+    SGL_HIDDEN GLboolean GLAPIENTRY
+#define SGL_WRAP_glIsRenderbuffer \
+    SGL_EXPORT GLboolean GLAPIENTRY glIsRenderbuffer(GLuint renderbuffer) { \
+    return sgl_impl_glIsRenderbuffer(renderbuffer); } \
+    SGL_HIDDEN GLboolean GLAPIENTRY
+#define SGL_WRAP_glIsRenderbufferEXT \
+    SGL_EXPORT GLboolean GLAPIENTRY glIsRenderbufferEXT(GLuint renderbuffer) { \
+    return sgl_impl_glIsRenderbufferEXT(renderbuffer); } \
     SGL_HIDDEN GLboolean GLAPIENTRY
 #define SGL_WRAP_glIsShader \
     SGL_EXPORT GLboolean GLAPIENTRY glIsShader(GLuint shader) { \
@@ -4145,6 +4333,18 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glWindowPos3svARB(const GLshort *v);
     SGL_EXPORT GLint GLAPIENTRY glRenderMode(GLenum mode) { \
     return sgl_impl_glRenderMode(mode); } \
     SGL_HIDDEN GLint GLAPIENTRY
+#define SGL_WRAP_glRenderbufferStorage \
+    SGL_EXPORT void GLAPIENTRY glRenderbufferStorage(GLenum target, GLenum internalformat, GLsizei width, GLsizei height) { \
+    sgl_impl_glRenderbufferStorage(target, internalformat, width, height); } \
+    SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glRenderbufferStorageEXT \
+    SGL_EXPORT void GLAPIENTRY glRenderbufferStorageEXT(GLenum target, GLenum internalformat, GLsizei width, GLsizei height) { \
+    sgl_impl_glRenderbufferStorageEXT(target, internalformat, width, height); } \
+    SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glRenderbufferStorageMultisample \
+    SGL_EXPORT void GLAPIENTRY glRenderbufferStorageMultisample(GLenum target, GLsizei samples, GLenum internalformat, GLsizei width, GLsizei height) { \
+    sgl_impl_glRenderbufferStorageMultisample(target, samples, internalformat, width, height); } \
+    SGL_HIDDEN void GLAPIENTRY
 #define SGL_WRAP_glResetHistogram \
     SGL_EXPORT void GLAPIENTRY glResetHistogram(GLenum target) { \
     struct sgl_context *sgl_c_ = sgl_current_context(); \

@@ -12,6 +12,7 @@
 
 #include "api/buffer.h"
 #include "api/enable.h"
+#include "api/framebuffer_object.h"
 #include "api/impl_limits.h"
 #include "api/texture_get.h"
 
@@ -385,6 +386,13 @@ static const entry table[] = {
     FB_INT(GL_ACCUM_BLUE_BITS, accum_bits),
     FB_INT(GL_ACCUM_ALPHA_BITS, accum_bits),
     FB_BOOL(GL_DOUBLEBUFFER, double_buffered),
+    /* Framebuffer objects (EXT_framebuffer_object table 6.31-6.33;
+     * api/gl_framebuffer.c). GL_FRAMEBUFFER_BINDING is the draw binding. */
+    FN(GL_DRAW_FRAMEBUFFER_BINDING, SGL_GET_KIND_INT, 1, sgl_fbo_get),
+    FN(GL_READ_FRAMEBUFFER_BINDING, SGL_GET_KIND_INT, 1, sgl_fbo_get),
+    FN(GL_RENDERBUFFER_BINDING, SGL_GET_KIND_INT, 1, sgl_fbo_get),
+    FN(GL_MAX_COLOR_ATTACHMENTS, SGL_GET_KIND_INT, 1, sgl_fbo_get),
+    FN(GL_MAX_RENDERBUFFER_SIZE, SGL_GET_KIND_INT, 1, sgl_fbo_get),
 
     /* Table 6.40-6.41: attribute stacks. */
     INTV(GL_ATTRIB_STACK_DEPTH, 1, attrib_depth),

@@ -3,6 +3,7 @@
  * depth mask and stencil write mask. */
 #include "fragment/fragment.h"
 #include "api/dlist_wrap.h"
+#include "api/framebuffer_object.h"
 
 #include <string.h>
 
@@ -36,6 +37,7 @@ SGL_API(glClear)(GLbitfield mask)
         sgl_error_why(ctx, GL_INVALID_VALUE, "mask has bits other than the four buffer bits");
         return;
     }
+    if (!sgl_fbo_check_draw(ctx)) return; /* EXT_framebuffer_object 4.4.4.4 */
     sgl_framebuffer *fb = ctx->draw_fb;
     if (!fb) return;
     sgl_rect r = sgl_fragment_bounds(ctx);

@@ -4,6 +4,7 @@
  * stereo (right) buffers and no auxiliary buffers. */
 #include "api/draw_buffer.h"
 #include "api/dlist_wrap.h"
+#include "api/framebuffer_object.h"
 
 /* Which of front/back a buffer name reaches. Returns false for names that
  * are not buffer names at all (GL_INVALID_ENUM). */
@@ -47,7 +48,9 @@ static bool buffer_exists(const sgl_framebuffer *fb, GLenum mode)
 
 void sgl_apply_draw_read_buffers(sgl_context *ctx)
 {
-    sgl_framebuffer *fb = ctx->draw_fb;
+    /* A bound framebuffer object selects its colour attachment itself. */
+    if (sgl_fbo_draw_bound(ctx) || sgl_fbo_read_bound(ctx)) sgl_fbo_apply_buffers(ctx);
+    sgl_framebuffer *fb = sgl_fbo_draw_bound(ctx) ? NULL : ctx->draw_fb;
     if (fb) {
         bool front, back;
         buffer_targets(ctx->fragment.draw_buffer, &front, &back);
@@ -62,7 +65,7 @@ void sgl_apply_draw_read_buffers(sgl_context *ctx)
          * still written. */
         if (ctx->fragment.draw_buffer == GL_NONE) fb->draw_index = -1;
     }
-    sgl_framebuffer *rf = ctx->read_fb;
+    sgl_framebuffer *rf = sgl_fbo_read_bound(ctx) ? NULL : ctx->read_fb;
     if (rf) {
         bool front, back;
         buffer_targets(ctx->fragment.read_buffer, &front, &back);
@@ -77,10 +80,14 @@ SGL_API(glDrawBuffer)(GLenum mode)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     bool front, back;
-    if (!buffer_targets(mode, &front, &back)) {
+    /* EXT_framebuffer_object 4.2.1: COLOR_ATTACHMENTi and the framebuffer
+     * object rules (api/gl_framebuffer.c). */
+    bool is_att = mode >= GL_COLOR_ATTACHMENT0 && mode <= GL_COLOR_ATTACHMENT15;
+    if (!buffer_targets(mode, &front, &back) && !is_att) {
         sgl_error_why(ctx, GL_INVALID_ENUM, "mode is not a colour buffer name");
         return;
     }
+    if (sgl_fbo_draw_buffer(ctx, mode)) return;
     if (!buffer_exists(ctx->draw_fb, mode)) {
         sgl_error_why(ctx, GL_INVALID_OPERATION, "the framebuffer has none of the buffers named");
         return;
@@ -93,6 +100,8 @@ SGL_API(glReadBuffer)(GLenum mode)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     bool front, back;
+    bool is_att = mode >= GL_COLOR_ATTACHMENT0 && mode <= GL_COLOR_ATTACHMENT15;
+    if ((buffer_targets(mode, &front, &back) || is_att) && sgl_fbo_read_buffer(ctx, mode)) return;
     /* GL 2.1 §4.3.2: the read buffer is one buffer: NONE, FRONT_AND_BACK
      * and LEFT/RIGHT-pairs are not accepted (NONE became legal in 3.0). */
     if (!buffer_targets(mode, &front, &back) || mode == GL_NONE || mode == GL_FRONT_AND_BACK) {

@@ -5,6 +5,7 @@
  * length, skip pixels and rows, swap bytes). The format/type tables and
  * conversions are api/pixel_format.c's, shared with the unpack side. */
 #include "api/pixel_format.h"
+#include "api/framebuffer_object.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -41,13 +42,14 @@ SGL_EXPORT void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei
         sgl_error_why(ctx, GL_INVALID_OPERATION, "type does not go with format, GL_BITMAP, or GL_COLOR_INDEX in RGBA mode");
         return;
     }
+    if (!sgl_fbo_check_read(ctx)) return; /* EXT_framebuffer_object 4.4.4.4 */
     sgl_framebuffer *fb = ctx->read_fb;
     if (!fb) return;
     if ((format == GL_DEPTH_COMPONENT && !fb->depth) || (format == GL_STENCIL_INDEX && !fb->stencil)) {
         sgl_error_why(ctx, GL_INVALID_OPERATION, "the framebuffer has no depth or stencil buffer to read");
         return;
     }
-    if (fb->read_index < 0) {
+    if (fb->read_index < 0 && format != GL_DEPTH_COMPONENT && format != GL_STENCIL_INDEX) {
         sgl_error_why(ctx, GL_INVALID_OPERATION, "the read buffer is GL_NONE");
         return;
     }

@@ -65,6 +65,10 @@ extern void glBegin(void) SGL_WEAK_REF;
 extern void glBeginQuery(void) SGL_WEAK_REF;
 extern void glBindAttribLocation(void) SGL_WEAK_REF;
 extern void glBindBuffer(void) SGL_WEAK_REF;
+extern void glBindFramebuffer(void) SGL_WEAK_REF;
+extern void glBindFramebufferEXT(void) SGL_WEAK_REF;
+extern void glBindRenderbuffer(void) SGL_WEAK_REF;
+extern void glBindRenderbufferEXT(void) SGL_WEAK_REF;
 extern void glBindTexture(void) SGL_WEAK_REF;
 extern void glBitmap(void) SGL_WEAK_REF;
 extern void glBlendColor(void) SGL_WEAK_REF;
@@ -74,10 +78,14 @@ extern void glBlendEquationEXT(void) SGL_WEAK_REF;
 extern void glBlendEquationSeparate(void) SGL_WEAK_REF;
 extern void glBlendFunc(void) SGL_WEAK_REF;
 extern void glBlendFuncSeparate(void) SGL_WEAK_REF;
+extern void glBlitFramebuffer(void) SGL_WEAK_REF;
+extern void glBlitFramebufferEXT(void) SGL_WEAK_REF;
 extern void glBufferData(void) SGL_WEAK_REF;
 extern void glBufferSubData(void) SGL_WEAK_REF;
 extern void glCallList(void) SGL_WEAK_REF;
 extern void glCallLists(void) SGL_WEAK_REF;
+extern void glCheckFramebufferStatus(void) SGL_WEAK_REF;
+extern void glCheckFramebufferStatusEXT(void) SGL_WEAK_REF;
 extern void glClear(void) SGL_WEAK_REF;
 extern void glClearAccum(void) SGL_WEAK_REF;
 extern void glClearColor(void) SGL_WEAK_REF;
@@ -153,9 +161,13 @@ extern void glCreateProgram(void) SGL_WEAK_REF;
 extern void glCreateShader(void) SGL_WEAK_REF;
 extern void glCullFace(void) SGL_WEAK_REF;
 extern void glDeleteBuffers(void) SGL_WEAK_REF;
+extern void glDeleteFramebuffers(void) SGL_WEAK_REF;
+extern void glDeleteFramebuffersEXT(void) SGL_WEAK_REF;
 extern void glDeleteLists(void) SGL_WEAK_REF;
 extern void glDeleteProgram(void) SGL_WEAK_REF;
 extern void glDeleteQueries(void) SGL_WEAK_REF;
+extern void glDeleteRenderbuffers(void) SGL_WEAK_REF;
+extern void glDeleteRenderbuffersEXT(void) SGL_WEAK_REF;
 extern void glDeleteShader(void) SGL_WEAK_REF;
 extern void glDeleteTextures(void) SGL_WEAK_REF;
 extern void glDepthFunc(void) SGL_WEAK_REF;
@@ -209,12 +221,27 @@ extern void glFogf(void) SGL_WEAK_REF;
 extern void glFogfv(void) SGL_WEAK_REF;
 extern void glFogi(void) SGL_WEAK_REF;
 extern void glFogiv(void) SGL_WEAK_REF;
+extern void glFramebufferRenderbuffer(void) SGL_WEAK_REF;
+extern void glFramebufferRenderbufferEXT(void) SGL_WEAK_REF;
+extern void glFramebufferTexture1D(void) SGL_WEAK_REF;
+extern void glFramebufferTexture1DEXT(void) SGL_WEAK_REF;
+extern void glFramebufferTexture2D(void) SGL_WEAK_REF;
+extern void glFramebufferTexture2DEXT(void) SGL_WEAK_REF;
+extern void glFramebufferTexture3D(void) SGL_WEAK_REF;
+extern void glFramebufferTexture3DEXT(void) SGL_WEAK_REF;
+extern void glFramebufferTextureLayer(void) SGL_WEAK_REF;
 extern void glFrontFace(void) SGL_WEAK_REF;
 extern void glFrustum(void) SGL_WEAK_REF;
 extern void glGenBuffers(void) SGL_WEAK_REF;
+extern void glGenFramebuffers(void) SGL_WEAK_REF;
+extern void glGenFramebuffersEXT(void) SGL_WEAK_REF;
 extern void glGenLists(void) SGL_WEAK_REF;
 extern void glGenQueries(void) SGL_WEAK_REF;
+extern void glGenRenderbuffers(void) SGL_WEAK_REF;
+extern void glGenRenderbuffersEXT(void) SGL_WEAK_REF;
 extern void glGenTextures(void) SGL_WEAK_REF;
+extern void glGenerateMipmap(void) SGL_WEAK_REF;
+extern void glGenerateMipmapEXT(void) SGL_WEAK_REF;
 extern void glGetActiveAttrib(void) SGL_WEAK_REF;
 extern void glGetActiveUniform(void) SGL_WEAK_REF;
 extern void glGetAttachedShaders(void) SGL_WEAK_REF;
@@ -234,6 +261,8 @@ extern void glGetConvolutionParameteriv(void) SGL_WEAK_REF;
 extern void glGetDoublev(void) SGL_WEAK_REF;
 extern void glGetError(void) SGL_WEAK_REF;
 extern void glGetFloatv(void) SGL_WEAK_REF;
+extern void glGetFramebufferAttachmentParameteriv(void) SGL_WEAK_REF;
+extern void glGetFramebufferAttachmentParameterivEXT(void) SGL_WEAK_REF;
 extern void glGetHistogram(void) SGL_WEAK_REF;
 extern void glGetHistogramParameterfv(void) SGL_WEAK_REF;
 extern void glGetHistogramParameteriv(void) SGL_WEAK_REF;
@@ -258,6 +287,8 @@ extern void glGetProgramiv(void) SGL_WEAK_REF;
 extern void glGetQueryObjectiv(void) SGL_WEAK_REF;
 extern void glGetQueryObjectuiv(void) SGL_WEAK_REF;
 extern void glGetQueryiv(void) SGL_WEAK_REF;
+extern void glGetRenderbufferParameteriv(void) SGL_WEAK_REF;
+extern void glGetRenderbufferParameterivEXT(void) SGL_WEAK_REF;
 extern void glGetSeparableFilter(void) SGL_WEAK_REF;
 extern void glGetShaderInfoLog(void) SGL_WEAK_REF;
 extern void glGetShaderSource(void) SGL_WEAK_REF;
@@ -298,9 +329,13 @@ extern void glInitNames(void) SGL_WEAK_REF;
 extern void glInterleavedArrays(void) SGL_WEAK_REF;
 extern void glIsBuffer(void) SGL_WEAK_REF;
 extern void glIsEnabled(void) SGL_WEAK_REF;
+extern void glIsFramebuffer(void) SGL_WEAK_REF;
+extern void glIsFramebufferEXT(void) SGL_WEAK_REF;
 extern void glIsList(void) SGL_WEAK_REF;
 extern void glIsProgram(void) SGL_WEAK_REF;
 extern void glIsQuery(void) SGL_WEAK_REF;
+extern void glIsRenderbuffer(void) SGL_WEAK_REF;
+extern void glIsRenderbufferEXT(void) SGL_WEAK_REF;
 extern void glIsShader(void) SGL_WEAK_REF;
 extern void glIsTexture(void) SGL_WEAK_REF;
 extern void glLightModelf(void) SGL_WEAK_REF;
@@ -487,6 +522,9 @@ extern void glRectiv(void) SGL_WEAK_REF;
 extern void glRects(void) SGL_WEAK_REF;
 extern void glRectsv(void) SGL_WEAK_REF;
 extern void glRenderMode(void) SGL_WEAK_REF;
+extern void glRenderbufferStorage(void) SGL_WEAK_REF;
+extern void glRenderbufferStorageEXT(void) SGL_WEAK_REF;
+extern void glRenderbufferStorageMultisample(void) SGL_WEAK_REF;
 extern void glResetHistogram(void) SGL_WEAK_REF;
 extern void glResetMinmax(void) SGL_WEAK_REF;
 extern void glRotated(void) SGL_WEAK_REF;
@@ -797,6 +835,10 @@ static const struct sgl_proc sgl_procs[] = {
     {"glBeginQuery", glBeginQuery, NULL},
     {"glBindAttribLocation", glBindAttribLocation, NULL},
     {"glBindBuffer", glBindBuffer, NULL},
+    {"glBindFramebuffer", glBindFramebuffer, NULL},
+    {"glBindFramebufferEXT", glBindFramebufferEXT, NULL},
+    {"glBindRenderbuffer", glBindRenderbuffer, NULL},
+    {"glBindRenderbufferEXT", glBindRenderbufferEXT, NULL},
     {"glBindTexture", glBindTexture, NULL},
     {"glBitmap", glBitmap, NULL},
     {"glBlendColor", glBlendColor, NULL},
@@ -806,10 +848,14 @@ static const struct sgl_proc sgl_procs[] = {
     {"glBlendEquationSeparate", glBlendEquationSeparate, NULL},
     {"glBlendFunc", glBlendFunc, NULL},
     {"glBlendFuncSeparate", glBlendFuncSeparate, NULL},
+    {"glBlitFramebuffer", glBlitFramebuffer, NULL},
+    {"glBlitFramebufferEXT", glBlitFramebufferEXT, NULL},
     {"glBufferData", glBufferData, NULL},
     {"glBufferSubData", glBufferSubData, NULL},
     {"glCallList", glCallList, NULL},
     {"glCallLists", glCallLists, NULL},
+    {"glCheckFramebufferStatus", glCheckFramebufferStatus, NULL},
+    {"glCheckFramebufferStatusEXT", glCheckFramebufferStatusEXT, NULL},
     {"glClear", glClear, NULL},
     {"glClearAccum", glClearAccum, NULL},
     {"glClearColor", glClearColor, NULL},
@@ -885,9 +931,13 @@ static const struct sgl_proc sgl_procs[] = {
     {"glCreateShader", glCreateShader, NULL},
     {"glCullFace", glCullFace, NULL},
     {"glDeleteBuffers", glDeleteBuffers, NULL},
+    {"glDeleteFramebuffers", glDeleteFramebuffers, NULL},
+    {"glDeleteFramebuffersEXT", glDeleteFramebuffersEXT, NULL},
     {"glDeleteLists", glDeleteLists, NULL},
     {"glDeleteProgram", glDeleteProgram, NULL},
     {"glDeleteQueries", glDeleteQueries, NULL},
+    {"glDeleteRenderbuffers", glDeleteRenderbuffers, NULL},
+    {"glDeleteRenderbuffersEXT", glDeleteRenderbuffersEXT, NULL},
     {"glDeleteShader", glDeleteShader, NULL},
     {"glDeleteTextures", glDeleteTextures, NULL},
     {"glDepthFunc", glDepthFunc, NULL},
@@ -941,12 +991,27 @@ static const struct sgl_proc sgl_procs[] = {
     {"glFogfv", glFogfv, NULL},
     {"glFogi", glFogi, NULL},
     {"glFogiv", glFogiv, NULL},
+    {"glFramebufferRenderbuffer", glFramebufferRenderbuffer, NULL},
+    {"glFramebufferRenderbufferEXT", glFramebufferRenderbufferEXT, NULL},
+    {"glFramebufferTexture1D", glFramebufferTexture1D, NULL},
+    {"glFramebufferTexture1DEXT", glFramebufferTexture1DEXT, NULL},
+    {"glFramebufferTexture2D", glFramebufferTexture2D, NULL},
+    {"glFramebufferTexture2DEXT", glFramebufferTexture2DEXT, NULL},
+    {"glFramebufferTexture3D", glFramebufferTexture3D, NULL},
+    {"glFramebufferTexture3DEXT", glFramebufferTexture3DEXT, NULL},
+    {"glFramebufferTextureLayer", glFramebufferTextureLayer, NULL},
     {"glFrontFace", glFrontFace, NULL},
     {"glFrustum", glFrustum, NULL},
     {"glGenBuffers", glGenBuffers, NULL},
+    {"glGenFramebuffers", glGenFramebuffers, NULL},
+    {"glGenFramebuffersEXT", glGenFramebuffersEXT, NULL},
     {"glGenLists", glGenLists, NULL},
     {"glGenQueries", glGenQueries, NULL},
+    {"glGenRenderbuffers", glGenRenderbuffers, NULL},
+    {"glGenRenderbuffersEXT", glGenRenderbuffersEXT, NULL},
     {"glGenTextures", glGenTextures, NULL},
+    {"glGenerateMipmap", glGenerateMipmap, NULL},
+    {"glGenerateMipmapEXT", glGenerateMipmapEXT, NULL},
     {"glGetActiveAttrib", glGetActiveAttrib, NULL},
     {"glGetActiveUniform", glGetActiveUniform, NULL},
     {"glGetAttachedShaders", glGetAttachedShaders, NULL},
@@ -966,6 +1031,8 @@ static const struct sgl_proc sgl_procs[] = {
     {"glGetDoublev", glGetDoublev, NULL},
     {"glGetError", glGetError, NULL},
     {"glGetFloatv", glGetFloatv, NULL},
+    {"glGetFramebufferAttachmentParameteriv", glGetFramebufferAttachmentParameteriv, NULL},
+    {"glGetFramebufferAttachmentParameterivEXT", glGetFramebufferAttachmentParameterivEXT, NULL},
     {"glGetHistogram", glGetHistogram, NULL},
     {"glGetHistogramParameterfv", glGetHistogramParameterfv, NULL},
     {"glGetHistogramParameteriv", glGetHistogramParameteriv, NULL},
@@ -990,6 +1057,8 @@ static const struct sgl_proc sgl_procs[] = {
     {"glGetQueryObjectiv", glGetQueryObjectiv, NULL},
     {"glGetQueryObjectuiv", glGetQueryObjectuiv, NULL},
     {"glGetQueryiv", glGetQueryiv, NULL},
+    {"glGetRenderbufferParameteriv", glGetRenderbufferParameteriv, NULL},
+    {"glGetRenderbufferParameterivEXT", glGetRenderbufferParameterivEXT, NULL},
     {"glGetSeparableFilter", glGetSeparableFilter, NULL},
     {"glGetShaderInfoLog", glGetShaderInfoLog, NULL},
     {"glGetShaderSource", glGetShaderSource, NULL},
@@ -1030,9 +1099,13 @@ static const struct sgl_proc sgl_procs[] = {
     {"glInterleavedArrays", glInterleavedArrays, NULL},
     {"glIsBuffer", glIsBuffer, NULL},
     {"glIsEnabled", glIsEnabled, NULL},
+    {"glIsFramebuffer", glIsFramebuffer, NULL},
+    {"glIsFramebufferEXT", glIsFramebufferEXT, NULL},
     {"glIsList", glIsList, NULL},
     {"glIsProgram", glIsProgram, NULL},
     {"glIsQuery", glIsQuery, NULL},
+    {"glIsRenderbuffer", glIsRenderbuffer, NULL},
+    {"glIsRenderbufferEXT", glIsRenderbufferEXT, NULL},
     {"glIsShader", glIsShader, NULL},
     {"glIsTexture", glIsTexture, NULL},
     {"glLightModelf", glLightModelf, NULL},
@@ -1219,6 +1292,9 @@ static const struct sgl_proc sgl_procs[] = {
     {"glRects", glRects, NULL},
     {"glRectsv", glRectsv, NULL},
     {"glRenderMode", glRenderMode, NULL},
+    {"glRenderbufferStorage", glRenderbufferStorage, NULL},
+    {"glRenderbufferStorageEXT", glRenderbufferStorageEXT, NULL},
+    {"glRenderbufferStorageMultisample", glRenderbufferStorageMultisample, NULL},
     {"glResetHistogram", glResetHistogram, NULL},
     {"glResetMinmax", glResetMinmax, NULL},
     {"glRotated", glRotated, NULL},

@@ -11,7 +11,8 @@ int sgl_pixel_format_bytes(sgl_pixel_format format)
     switch (format) {
     case SGL_FMT_RGBA8:
     case SGL_FMT_BGRA8:
-    case SGL_FMT_ARGB8: return 4;
+    case SGL_FMT_ARGB8:
+    case SGL_FMT_RGBX8: return 4;
     case SGL_FMT_RGB8:
     case SGL_FMT_BGR8: return 3;
     case SGL_FMT_RGB565: return 2;
@@ -124,6 +125,10 @@ void sgl_colorbuf_read(const sgl_colorbuf *cb, int x, int y, float rgba[4])
     case SGL_FMT_RGBA_FLOAT:
         memcpy(rgba, p, 16);
         break;
+    case SGL_FMT_RGBX8:
+        for (int i = 0; i < 3; i++) rgba[i] = ub_to_float(p[i]);
+        rgba[3] = 1.0f;
+        break;
     }
 }
 
@@ -138,6 +143,11 @@ void sgl_colorbuf_write_ub(const sgl_colorbuf *cb, int x, int y, const uint8_t c
     case SGL_FMT_BGRA8: order = order_bgra; break;
     case SGL_FMT_ARGB8: order = order_argb; break;
     case SGL_FMT_RGB8: order = order_rgba; break;
+    case SGL_FMT_RGBX8:
+        for (int i = 0; i < 3; i++)
+            if (mask[i]) p[i] = c[i];
+        p[3] = 255; /* texture/ keeps RGB texels' alpha at 255 (table 3.21 expansion) */
+        return;
     case SGL_FMT_BGR8: order = order_bgra; break;
     case SGL_FMT_RGB565: {
         uint16_t v;

@@ -17,6 +17,8 @@ typedef enum sgl_pixel_format {
     SGL_FMT_BGR8,         /* bytes B,G,R */
     SGL_FMT_RGB565,       /* native uint16: r in bits 15..11, g 10..5, b 4..0 */
     SGL_FMT_RGBA_FLOAT,   /* 4 floats */
+    SGL_FMT_RGBX8,        /* bytes R,G,B,255: an RGB image stored in 4 bytes (RGB texture
+                             images, texture/texture_state.h); alpha reads as 1 */
 } sgl_pixel_format;
 
 typedef struct sgl_colorbuf {

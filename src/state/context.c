@@ -4,6 +4,7 @@
 #include "state/shared.h"
 #include "api/buffer.h"
 #include "api/eval.h"
+#include "api/framebuffer_object.h"
 #include "api/impl_limits.h"
 #include "api/raster_pos.h"
 #include "texture/texture.h"
@@ -100,6 +101,11 @@ sgl_context *sgl_context_create(void)
         return NULL;
     }
     ctx->error = GL_NO_ERROR;
+    if (!sgl_fbo_context_init(ctx)) {
+        sgl_shared_unref(ctx->shared);
+        free(ctx);
+        return NULL;
+    }
 
     sgl_current *cur = &ctx->current;
     set4(cur->color, 1, 1, 1, 1);
@@ -199,6 +205,8 @@ void sgl_context_destroy(sgl_context *ctx)
     if (current_context == ctx) current_context = NULL;
     sgl_dlist_free(ctx->dlist.building);
     sgl_eval_context_free(ctx);
+    /* Before the texture objects: attachments hold references to them. */
+    sgl_fbo_context_free(ctx);
     sgl_buffer_release_context(ctx); /* before the share group may go */
     sgl_shared_unref(ctx->shared);
     sgl_texture_state_destroy(ctx->tex);
@@ -216,9 +224,10 @@ void sgl_context_share(sgl_context *ctx, sgl_context *share)
 
 void sgl_context_bind_framebuffer(sgl_context *ctx, sgl_framebuffer *draw, sgl_framebuffer *read)
 {
-    bool first = ctx->draw_fb == NULL && !ctx->viewport_initialised;
-    ctx->draw_fb = draw;
-    ctx->read_fb = read;
+    bool first = !ctx->viewport_initialised;
+    /* With a framebuffer object bound, draw_fb/read_fb stay on it and the
+     * window system's framebuffers are kept for framebuffer 0. */
+    sgl_fbo_winsys_bound(ctx, draw, read);
     if (draw && first) {
         /* GLX 1.4 section 3.3.7 / OSMesaMakeCurrent: the first time a context
          * is bound, viewport and scissor become the drawable's size. */

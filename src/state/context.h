@@ -208,6 +208,10 @@ typedef struct sgl_context {
     bool viewport_initialised; /* set at the first framebuffer binding */
     sgl_framebuffer *draw_fb;  /* bound by the window system (OSMesa/GLX); NULL if none */
     sgl_framebuffer *read_fb;
+    /* Framebuffer objects and renderbuffers (api/framebuffer_object.h):
+     * while one is bound, draw_fb/read_fb point at its view and the window
+     * system's framebuffers wait in *fbo. */
+    struct sgl_fbo_state *fbo;
 
     void *winsys;              /* the window system's object that owns this context */
     /* Called by glFlush/glFinish after rendering is complete, so the window

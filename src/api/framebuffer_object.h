@@ -1,0 +1,94 @@
+/* Framebuffer and renderbuffer objects (EXT_framebuffer_object,
+ * ARB_framebuffer_object, EXT_packed_depth_stencil, EXT_framebuffer_blit;
+ * the GL 3.0 spec section 4.4 describes the same objects in core terms).
+ *
+ * An application framebuffer object looks to the rest of softgl like any
+ * window-system framebuffer: it owns an sgl_framebuffer whose colour
+ * buffers, depth and stencil pointers are views of the attached images
+ * (renderbuffer storage, or a texture level's texels), rebuilt whenever an
+ * attachment or its storage changes. ctx->draw_fb / ctx->read_fb point at
+ * that view while the object is bound and complete, so fragment/, fb/ and
+ * the pixel paths need no change. Objects are per context (as texture
+ * objects still are, texture/texture_state.h), renderbuffers included. */
+#ifndef SGL_API_FRAMEBUFFER_OBJECT_H
+#define SGL_API_FRAMEBUFFER_OBJECT_H
+
+#include "state/context.h"
+#include "api/get_table.h"
+#include "state/shared.h"
+
+#define SGL_MAX_COLOR_ATTACHMENTS 8      /* GL_MAX_COLOR_ATTACHMENTS, as Mesa */
+#define SGL_MAX_RENDERBUFFER_SIZE 4096   /* = SGL_MAX_TEXTURE_SIZE */
+
+struct sgl_tex_object;
+struct sgl_tex_image;
+
+typedef struct sgl_renderbuffer {
+    GLuint name;
+    int refcount;              /* the name (until deleted) + every attachment */
+    bool created;              /* bound once: glIsRenderbuffer is true */
+    GLenum internal_format;    /* GL_RENDERBUFFER_INTERNAL_FORMAT (GL_RGBA initially) */
+    int width, height;
+    int bits[6];               /* R, G, B, A, depth, stencil as stored */
+    sgl_colorbuf color;        /* colour formats: base == NULL otherwise */
+    void *color_mem;
+    uint32_t *depth;           /* depth formats (and DEPTH24_STENCIL8) */
+    uint8_t *stencil;          /* stencil formats (and DEPTH24_STENCIL8) */
+} sgl_renderbuffer;
+
+typedef struct sgl_fbo_attachment {
+    GLenum type;               /* GL_NONE, GL_RENDERBUFFER or GL_TEXTURE */
+    sgl_renderbuffer *rb;
+    struct sgl_tex_object *tex;
+    GLenum textarget;          /* GL_TEXTURE_1D/2D/3D or a cube map face */
+    int level, zoffset;
+} sgl_fbo_attachment;
+
+enum { SGL_ATT_DEPTH = SGL_MAX_COLOR_ATTACHMENTS, SGL_ATT_STENCIL, SGL_ATT_COUNT };
+
+typedef struct sgl_fbo {
+    GLuint name;
+    bool created;
+    sgl_fbo_attachment att[SGL_ATT_COUNT];
+    GLenum draw_buffer, read_buffer;   /* GL_COLOR_ATTACHMENT0 initially */
+    GLenum status;                     /* ARB completeness, recomputed by validation */
+    sgl_framebuffer fb;                /* the view the pipeline draws into */
+} sgl_fbo;
+
+/* ctx->fbo: the context's objects and bindings. */
+typedef struct sgl_fbo_state {
+    sgl_name_map fbos;                 /* sgl_fbo * (glGenFramebuffers names too) */
+    sgl_name_map rbs;                  /* sgl_renderbuffer * */
+    sgl_fbo *draw, *read;              /* bound objects; NULL: the window system's */
+    sgl_renderbuffer *rb;              /* GL_RENDERBUFFER binding */
+    sgl_framebuffer *winsys_draw, *winsys_read;
+    GLenum winsys_draw_buffer, winsys_read_buffer; /* framebuffer 0's, while an FBO is bound */
+} sgl_fbo_state;
+
+/* Context life cycle (state/context.c). */
+SGL_HIDDEN bool sgl_fbo_context_init(sgl_context *ctx);
+SGL_HIDDEN void sgl_fbo_context_free(sgl_context *ctx);
+/* The window system bound (or rebound) its framebuffers: keep them for
+ * framebuffer 0 and re-point ctx->draw_fb/read_fb. */
+SGL_HIDDEN void sgl_fbo_winsys_bound(sgl_context *ctx, sgl_framebuffer *draw, sgl_framebuffer *read);
+/* A texture image's storage was (re)allocated or freed (texture/): views
+ * of it in the current context's bound framebuffer objects are rebuilt. */
+SGL_HIDDEN void sgl_fbo_texture_storage_changed(const struct sgl_tex_image *img);
+/* Is an application framebuffer object bound for drawing / reading? */
+SGL_HIDDEN bool sgl_fbo_draw_bound(const sgl_context *ctx);
+SGL_HIDDEN bool sgl_fbo_read_bound(const sgl_context *ctx);
+/* glDrawBuffer/glReadBuffer with an FBO bound (api/gl_draw_buffer.c):
+ * validate mode (raising the error) and store it; true when handled. */
+SGL_HIDDEN bool sgl_fbo_draw_buffer(sgl_context *ctx, GLenum mode);
+SGL_HIDDEN bool sgl_fbo_read_buffer(sgl_context *ctx, GLenum mode);
+/* Re-derive the bound FBO views' colour buffer selection from
+ * ctx->fragment.draw_buffer/read_buffer. */
+SGL_HIDDEN void sgl_fbo_apply_buffers(sgl_context *ctx);
+/* Raise GL_INVALID_FRAMEBUFFER_OPERATION and return false when the bound
+ * draw (or read) framebuffer object is not complete (EXT_fbo 4.4.4.4). */
+SGL_HIDDEN bool sgl_fbo_check_draw(sgl_context *ctx);
+SGL_HIDDEN bool sgl_fbo_check_read(sgl_context *ctx);
+/* glGet of the FBO state variables (api/get_table.c). */
+SGL_HIDDEN void sgl_fbo_get(sgl_context *ctx, GLenum pname, sgl_get_values *out);
+
+#endif
