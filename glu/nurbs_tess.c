@@ -481,25 +481,39 @@ static int setup_output(GLUnurbs *n, out_ctx *o, sampler *s)
 
 /* ------------------------------------------------------------ curves */
 
+/* Renderer mode leaves the current normal, colour and texture coordinates
+ * as they were, as drawing through the evaluators would (GL 2.1 §5.1:
+ * evaluated values do not become current). */
+static void save_current(const out_ctx *o)
+{
+    if (!o->tess) glPushAttrib(GL_CURRENT_BIT);
+}
+static void restore_current(const out_ctx *o)
+{
+    if (!o->tess) glPopAttrib();
+}
+
 void glu_nurbs_draw_curve(GLUnurbs *n)
 {
     out_ctx o;
     sampler s;
     if (!setup_output(n, &o, &s))
         return;
+    save_current(&o);
     const glu_nurbs_map *m = o.vert;
     int *nseg = calloc((size_t)m->nu, sizeof *nseg);
     double *t = NULL;
-    if (!nseg) return;
+    if (!nseg) { restore_current(&o); return; }
     direction_segments(&s, m, 0, nseg);
     int cnt = build_samples(m->uknots, m->nu, m->uorder, nseg, &t);
     free(nseg);
-    if (!cnt) return;
+    if (!cnt) { restore_current(&o); return; }
     o_begin(&o, GL_LINE_STRIP);
     for (int i = 0; i < cnt; i++)
         o_vertex(&o, t[i], 0.0);
     o_end(&o);
     free(t);
+    restore_current(&o);
 }
 
 /* ------------------------------------------------------------ trimming */
@@ -775,6 +789,7 @@ void glu_nurbs_draw_surface(GLUnurbs *n)
         return;
     const glu_nurbs_map *m = o.vert;
     if (m->nv == 0) return;
+    save_current(&o);
     int *su = calloc((size_t)m->nu, sizeof *su), *sv = calloc((size_t)m->nv, sizeof *sv);
     double *us = NULL, *vs = NULL;
     tpoly *loops = NULL;
@@ -957,6 +972,7 @@ trim_done:
     }
     free(sink.tri);
 done:
+    restore_current(&o);
     for (int l = 0; l < nl; l++) free(loops[l].p);
     free(loops);
     free(su);

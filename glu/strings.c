@@ -95,13 +95,14 @@ GLUAPI const GLubyte *GLAPIENTRY gluErrorString(GLenum error)
     return (const GLubyte *)s;
 }
 
-/* GLU 1.3 §2: GLU_VERSION is "1.3".  No GLU extension is implemented (both
- * registered GLU extensions concern NURBS), so the list is empty. */
+/* GLU 1.3 §2: GLU_VERSION is "1.3".  The two registered GLU extensions are
+ * both NURBS ones and both are implemented (glu/nurbs*.c): the tessellator
+ * mode with its callbacks, and the object-space sampling methods. */
 GLUAPI const GLubyte *GLAPIENTRY gluGetString(GLenum name)
 {
     switch (name) {
     case GLU_VERSION:    return (const GLubyte *)"1.3";
-    case GLU_EXTENSIONS: return (const GLubyte *)"";
+    case GLU_EXTENSIONS: return (const GLubyte *)"GLU_EXT_nurbs_tessellator GLU_EXT_object_space_tess";
     default:             return NULL;
     }
 }

@@ -5,9 +5,8 @@
  * and prototypes are facts of that specification).  tests/glu/ checks every
  * value and prototype here against the system's glu.h at compile time.
  *
- * NURBS (gluNurbs*, gluBeginCurve ...) are declared because they belong to the
- * standard interface, but softgl's libGLU does not implement them yet
- * (docs/GLU.md); a program calling them will not link against it.
+ * NURBS (gluNurbs*, gluBeginCurve ...) are implemented by softgl's libGLU
+ * (glu/nurbs*.c, docs/GLU.md).
  */
 #ifndef __glu_h__
 #define __glu_h__

@@ -769,6 +769,16 @@ TEST_F(Nurbs, RendererModeDrawsIntoTheContext)
     EXPECT_NEAR(lit / 10000.0, 0.5625, 0.03);
     EXPECT_EQ(glGetError(), (GLenum)GL_NO_ERROR);
     EXPECT_TRUE(r.errors.empty());
+    // with GL_AUTO_NORMAL normals are emitted, yet the current normal stays
+    // (as with the evaluators, whose values do not become current)
+    glEnable(GL_AUTO_NORMAL);
+    glNormal3f(0.25f, 0.5f, 0.75f);
+    surface(p);
+    GLfloat cur[4] = {};
+    glGetFloatv(GL_CURRENT_NORMAL, cur);
+    EXPECT_FLOAT_EQ(cur[0], 0.25f);
+    EXPECT_FLOAT_EQ(cur[1], 0.5f);
+    EXPECT_FLOAT_EQ(cur[2], 0.75f);
 }
 
 // ---- the same-renderer comparison ----------------------------------------------------

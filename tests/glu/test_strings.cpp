@@ -52,8 +52,11 @@ TEST(GluStrings, GetString)
     ASSERT_NE(gluGetString(GLU_VERSION), nullptr);
     EXPECT_STREQ((const char *)gluGetString(GLU_VERSION), "1.3");
     ASSERT_NE(gluGetString(GLU_EXTENSIONS), nullptr);
-    // NURBS (and so both NURBS extensions) are not implemented.
-    EXPECT_STREQ((const char *)gluGetString(GLU_EXTENSIONS), "");
+    // Both registered GLU extensions (NURBS tessellator mode, object-space
+    // sampling) are implemented.
+    const GLubyte *ext = gluGetString(GLU_EXTENSIONS);
+    EXPECT_TRUE(gluCheckExtension((const GLubyte *)"GLU_EXT_nurbs_tessellator", ext));
+    EXPECT_TRUE(gluCheckExtension((const GLubyte *)"GLU_EXT_object_space_tess", ext));
     EXPECT_EQ(gluGetString(GL_VERSION), nullptr);
     EXPECT_EQ(gluGetString(0), nullptr);
 }
