@@ -367,12 +367,41 @@ static bool check_draw(sgl_context *ctx, GLenum mode, GLsizei count, bool elemen
     return true;
 }
 
+/* After glDrawArrays/glDrawElements the current values of the attributes
+ * whose arrays are enabled are indeterminate (spec 2.8); Mesa leaves them
+ * as they were before the draw (and so does the material that
+ * GL_COLOR_MATERIAL would have made track the colours), and programs
+ * (piglit's draw-vertices) rely on it, so the draw commands put them back.
+ * glArrayElement does change them, as the immediate-mode calls it stands
+ * for do. A display list replays the attribute commands it recorded, so a
+ * compiled draw does change them when the list is called (Mesa's does not:
+ * an open difference, it needs a list opcode). */
+typedef struct saved_current {
+    sgl_current current;
+    sgl_material material[2];
+} saved_current;
+
+static void save_current(const sgl_context *ctx, saved_current *s)
+{
+    s->current = ctx->current;
+    memcpy(s->material, ctx->lighting.material, sizeof s->material);
+}
+
+static void restore_current(sgl_context *ctx, const saved_current *s)
+{
+    ctx->current = s->current;
+    memcpy(ctx->lighting.material, s->material, sizeof s->material);
+}
+
 static void draw_arrays(sgl_context *ctx, const element_sink *sink, GLenum mode, GLint first, GLsizei count)
 {
     if (count == 0 || !ctx->arrays.vertex.enabled) return;
+    saved_current saved;
+    if (sink == &draw_sink) save_current(ctx, &saved);
     sink->begin(ctx, mode);
     for (GLsizei i = 0; i < count; i++) array_element(ctx, sink, first + i);
     sink->end(ctx);
+    if (sink == &draw_sink) restore_current(ctx, &saved);
 }
 
 SGL_API(glDrawArrays)(GLenum mode, GLint first, GLsizei count)
@@ -426,9 +455,12 @@ static void draw_elements(sgl_context *ctx, const element_sink *sink, GLenum mod
     GLsizei avail;
     indices = index_data(ctx, count, type, indices, &avail);
     if (!indices) return;
+    saved_current saved;
+    if (sink == &draw_sink) save_current(ctx, &saved);
     sink->begin(ctx, mode);
     for (GLsizei i = 0; i < count; i++) array_element(ctx, sink, i < avail ? index_at(type, indices, i) : 0);
     sink->end(ctx);
+    if (sink == &draw_sink) restore_current(ctx, &saved);
 }
 
 SGL_API(glDrawElements)(GLenum mode, GLsizei count, GLenum type, const GLvoid *indices)

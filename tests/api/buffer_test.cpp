@@ -620,4 +620,44 @@ TEST_F(Buffers, SharedBetweenContexts)
     OSMesaDestroyContext(other);
 }
 
+// As Mesa: glDrawArrays/glDrawElements leave the current attributes (and a
+// GL_COLOR_MATERIAL-tracked material) as they were, glArrayElement sets them
+// (spec 2.8 leaves them indeterminate; piglit's draw-vertices relies on it).
+TEST_F(Buffers, DrawsLeaveCurrentValuesArrayElementSetsThem)
+{
+    const GLfloat v[3][2] = {{0, 0}, {1, 0}, {0, 1}};
+    const GLfloat col[3][4] = {{1, 0, 0, 1}, {0, 1, 0, 1}, {0, 0, 1, 0.5f}};
+    const GLfloat nrm[3][3] = {{1, 0, 0}, {0, 1, 0}, {0.5f, 0.5f, 0}};
+    glVertexPointer(2, GL_FLOAT, 0, v);
+    glColorPointer(4, GL_FLOAT, 0, col);
+    glNormalPointer(GL_FLOAT, 0, nrm);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_COLOR_ARRAY);
+    glEnableClientState(GL_NORMAL_ARRAY);
+    glEnable(GL_COLOR_MATERIAL);
+    GLfloat c[4], n[3], m[4];
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    const GLubyte idx[3] = {2, 1, 0};
+    glDrawElements(GL_TRIANGLES, 3, GL_UNSIGNED_BYTE, idx);
+    glGetFloatv(GL_CURRENT_COLOR, c);
+    glGetFloatv(GL_CURRENT_NORMAL, n);
+    glGetMaterialfv(GL_FRONT, GL_DIFFUSE, m);
+    EXPECT_EQ(c[0], 1.0f);
+    EXPECT_EQ(c[1], 1.0f);
+    EXPECT_EQ(c[2], 1.0f);
+    EXPECT_EQ(n[2], 1.0f);
+    EXPECT_EQ(m[1], 1.0f); // tracked the (white) current colour, not the array's
+    glBegin(GL_TRIANGLES);
+    glArrayElement(1);
+    glArrayElement(2);
+    glArrayElement(1);
+    glEnd();
+    glGetFloatv(GL_CURRENT_COLOR, c);
+    glGetFloatv(GL_CURRENT_NORMAL, n);
+    EXPECT_EQ(c[0], 0.0f);
+    EXPECT_EQ(c[1], 1.0f);
+    EXPECT_EQ(n[1], 1.0f);
+    EXPECT_ERR(GL_NO_ERROR);
+}
+
 } // namespace
