@@ -103,6 +103,14 @@ target_compile_definitions(glu_nurbs_tests PRIVATE
 if(TARGET glu_nurbs_render)
   add_dependencies(glu_nurbs_tests glu_nurbs_render)
 endif()
+# At run time build/lib must hold softgl's libOSMesa.so.8 (the tests' context)
+# and libOpenGL.so.0 (how the system GLU reaches softgl), or both silently
+# fall back to Mesa's.
+foreach(dropin softgl_dropin_OSMesa softgl_dropin_OpenGL softgl_dropin_GLX)
+  if(TARGET ${dropin})
+    add_dependencies(glu_nurbs_tests ${dropin})
+  endif()
+endforeach()
 gtest_discover_tests(glu_nurbs_tests
   DISCOVERY_MODE PRE_TEST
   PROPERTIES ENVIRONMENT "LD_LIBRARY_PATH=${GLU_TEST_LIBDIR}")
