@@ -13,8 +13,13 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <vector>
+
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 // softgl's glext.h lists the extensions it advertises; until it lists this
 // one, declare the ARB names (exported by libsoftgl) here.
@@ -658,6 +663,48 @@ TEST_F(Buffers, DrawsLeaveCurrentValuesArrayElementSetsThem)
     EXPECT_EQ(c[1], 1.0f);
     EXPECT_EQ(n[1], 1.0f);
     EXPECT_ERR(GL_NO_ERROR);
+}
+
+// glBufferData under a real address-space limit (setrlimit(RLIMIT_AS) in a
+// forked child, as tests/oom does for lists and textures): a store larger
+// than the limit is GL_OUT_OF_MEMORY at once, the old store is still there
+// and drawn from, and a later small store works.
+TEST_F(Buffers, OutOfMemoryUnderAddressSpaceLimit)
+{
+#if defined(__SANITIZE_ADDRESS__)
+    GTEST_SKIP() << "ASan reserves more address space than the limit";
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+    GTEST_SKIP() << "ASan reserves more address space than the limit";
+#endif
+#endif
+    make(GL_ARRAY_BUFFER, kQuad, sizeof kQuad);
+    glVertexPointer(2, GL_FLOAT, sizeof(Quad), (void *)offsetof(Quad, xy));
+    glEnableClientState(GL_VERTEX_ARRAY);
+    fflush(nullptr);
+    pid_t pid = fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+        const rlim_t limit = 512ull << 20;
+        struct rlimit rl = {limit, limit};
+        if (setrlimit(RLIMIT_AS, &rl) != 0) _exit(90);
+        int bad = 0;
+        glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)(768ull << 20), nullptr, GL_STATIC_DRAW);
+        bad |= glGetError() != GL_OUT_OF_MEMORY;
+        bad |= (param(GL_ARRAY_BUFFER, GL_BUFFER_SIZE) != (GLint)sizeof kQuad) << 1;
+        clear();
+        glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+        glFinish();
+        bad |= (covered() != W * H) << 2;
+        glBufferData(GL_ARRAY_BUFFER, 4096, nullptr, GL_STATIC_DRAW);
+        bad |= (glGetError() != GL_NO_ERROR || param(GL_ARRAY_BUFFER, GL_BUFFER_SIZE) != 4096) << 3;
+        if (bad) fprintf(stderr, "child checks failed: mask %d\n", bad);
+        _exit(bad);
+    }
+    int status = 0;
+    ASSERT_EQ(waitpid(pid, &status, 0), pid);
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 0);
 }
 
 } // namespace
