@@ -55,8 +55,17 @@ void GLAPIENTRY on_normal(GLfloat *n)
     rec->normals++;
     rec->cur_n = { { n[0], n[1], n[2] } };
 }
-void GLAPIENTRY on_color(GLfloat *) { rec->colors++; }
-void GLAPIENTRY on_tex(GLfloat *) { rec->texcoords++; }
+std::vector<std::array<float, 4>> colors, texcoords;   // in call order
+void GLAPIENTRY on_color(GLfloat *c)
+{
+    rec->colors++;
+    colors.push_back({ { c[0], c[1], c[2], c[3] } });
+}
+void GLAPIENTRY on_tex(GLfloat *t)
+{
+    rec->texcoords++;
+    texcoords.push_back({ { t[0], t[1], 0, 0 } });
+}
 void GLAPIENTRY on_end()
 {
     rec->open = false;
@@ -779,6 +788,119 @@ TEST_F(Nurbs, RendererModeDrawsIntoTheContext)
     EXPECT_FLOAT_EQ(cur[0], 0.25f);
     EXPECT_FLOAT_EQ(cur[1], 0.5f);
     EXPECT_FLOAT_EQ(cur[2], 0.75f);
+}
+
+
+TEST_F(Nurbs, AttributeMapsFollowTheVertices)
+{
+    // A bilinear patch (x, y) = (u, v) with a texture map (s, t) = (u, v) of
+    // its own knots and a colour map that is linear in u: each vertex's
+    // attributes are the maps evaluated at its parameters.
+    tessellator();
+    colors.clear();
+    texcoords.clear();
+    gluNurbsProperty(n, GLU_SAMPLING_METHOD, GLU_DOMAIN_DISTANCE);
+    gluNurbsProperty(n, GLU_U_STEP, 5);
+    gluNurbsProperty(n, GLU_V_STEP, 4);
+    GLfloat k[4] = { 0, 0, 1, 1 };
+    GLfloat tk[6] = { 0, 0, 0, 1, 1, 1 };   // quadratic, still (s, t) = (u, v)
+    GLfloat tc[3][3][2];
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++) { tc[i][j][0] = i * 0.5f; tc[i][j][1] = j * 0.5f; }
+    GLfloat col[2][2][4] = { { { 1, 0, 0, 1 }, { 1, 0, 0, 1 } }, { { 0, 0, 1, 1 }, { 0, 0, 1, 1 } } };
+    gluBeginSurface(n);
+    flat_surface(n);
+    gluNurbsSurface(n, 6, tk, 6, tk, 6, 2, &tc[0][0][0], 3, 3, GL_MAP2_TEXTURE_COORD_2);
+    gluNurbsSurface(n, 4, k, 4, k, 8, 4, &col[0][0][0], 2, 2, GL_MAP2_COLOR_4);
+    gluEndSurface(n);
+    EXPECT_TRUE(r.errors.empty());
+    ASSERT_EQ(vertex_count(), 4u * 6 * 2);
+    ASSERT_EQ(texcoords.size(), vertex_count());
+    ASSERT_EQ(colors.size(), vertex_count());
+    size_t i = 0;
+    for (auto &p : r.prims)
+        for (auto &v : p.v) {
+            EXPECT_NEAR(texcoords[i][0], v[0], 1e-6);
+            EXPECT_NEAR(texcoords[i][1], v[1], 1e-6);
+            EXPECT_NEAR(colors[i][0], 1.0f - v[0], 1e-6);
+            EXPECT_NEAR(colors[i][2], v[0], 1e-6);
+            i++;
+        }
+}
+
+TEST_F(Nurbs, MultiSpanBSplineReproducesItsPlane)
+{
+    // 6 x 5 control points on the plane z = 0.5 x + 0.25 y with non-uniform
+    // knots and an interior double knot: by affine invariance the whole
+    // surface lies in that plane, so does every vertex, and every normal is
+    // the plane's.
+    tessellator();
+    view();
+    gluNurbsProperty(n, GLU_SAMPLING_TOLERANCE, 8.0f);
+    GLfloat uk[10] = { 0, 0, 0, 0, 0.3f, 0.3f, 1, 1, 1, 1 };      // 6 points, order 4
+    GLfloat vk[8] = { 0, 0, 0, 0.2f, 0.7f, 1.5f, 1.5f, 1.5f };    // 5 points, order 3
+    GLfloat c[6][5][3];
+    for (int i = 0; i < 6; i++)
+        for (int j = 0; j < 5; j++) {
+            c[i][j][0] = 1.2f * i + 0.1f * j * j;
+            c[i][j][1] = 1.5f * j - 0.2f * i;
+            c[i][j][2] = 0.5f * c[i][j][0] + 0.25f * c[i][j][1];
+        }
+    gluBeginSurface(n);
+    gluNurbsSurface(n, 10, uk, 8, vk, 15, 3, &c[0][0][0], 4, 3, GL_MAP2_VERTEX_3);
+    gluEndSurface(n);
+    EXPECT_TRUE(r.errors.empty());
+    ASSERT_GT(vertex_count(), 50u);
+    double nl = std::sqrt(0.25 + 0.0625 + 1);
+    double want[3] = { -0.5 / nl, -0.25 / nl, 1 / nl };
+    float xmin = 1e9f, xmax = -1e9f;
+    for (auto &p : r.prims)
+        for (size_t k2 = 0; k2 < p.v.size(); k2++) {
+            auto &v = p.v[k2];
+            EXPECT_NEAR(v[2], 0.5 * v[0] + 0.25 * v[1], 1e-5);
+            double dot = want[0] * p.n[k2][0] + want[1] * p.n[k2][1] + want[2] * p.n[k2][2];
+            EXPECT_NEAR(std::fabs(dot), 1.0, 1e-5);
+            xmin = std::min(xmin, v[0]);
+            xmax = std::max(xmax, v[0]);
+        }
+    // clamped knots: the surface spans the first to the last control column
+    EXPECT_NEAR(xmin, 0.0f, 1e-5);
+    EXPECT_NEAR(xmax, 6.0f + 0.1f * 16, 1e-5);
+}
+
+TEST_F(Nurbs, RationalSurfaceIsAnExactCylinder)
+{
+    // GL_MAP2_VERTEX_4: a quarter circle of radius 2 (rational quadratic,
+    // weights 1, sqrt(2)/2, 1) swept along z: every vertex at distance 2
+    // from the z axis, every normal radial.
+    tessellator();
+    view();
+    gluNurbsProperty(n, GLU_SAMPLING_TOLERANCE, 5.0f);
+    const float w = std::sqrt(0.5f);
+    GLfloat uk[6] = { 0, 0, 0, 1, 1, 1 }, vk[4] = { 0, 0, 1, 1 };
+    GLfloat c[3][2][4];
+    float arc[3][3] = { { 2, 0, 1 }, { 2, 2, w }, { 0, 2, 1 } };
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 2; j++) {
+            float wt = arc[i][2];
+            c[i][j][0] = arc[i][0] * wt;
+            c[i][j][1] = arc[i][1] * wt;
+            c[i][j][2] = 3.0f * j * wt;
+            c[i][j][3] = wt;
+        }
+    gluBeginSurface(n);
+    gluNurbsSurface(n, 6, uk, 4, vk, 8, 4, &c[0][0][0], 3, 2, GL_MAP2_VERTEX_4);
+    gluEndSurface(n);
+    EXPECT_TRUE(r.errors.empty());
+    ASSERT_GT(vertex_count(), 10u);
+    for (auto &p : r.prims)
+        for (size_t k2 = 0; k2 < p.v.size(); k2++) {
+            auto &v = p.v[k2];
+            double rr = std::hypot(v[0], v[1]);
+            EXPECT_NEAR(rr, 2.0, 1e-5);
+            EXPECT_NEAR(std::fabs(p.n[k2][0] * v[0] / rr + p.n[k2][1] * v[1] / rr), 1.0, 1e-5);
+            EXPECT_NEAR(p.n[k2][2], 0.0, 1e-5);
+        }
 }
 
 // ---- the same-renderer comparison ----------------------------------------------------
