@@ -285,8 +285,12 @@ static int build_samples(const double *kn, int ncp, int order, const int *nseg, 
     return c;
 }
 
+#define MAX_TOTAL_SEG 1024   /* per direction of a whole curve / surface */
+
 /* Segments per span along u (dir 0) or v (dir 1) of a vertex map: the
- * largest need over all rows of control points of the other direction. */
+ * largest need over all rows of control points of the other direction.
+ * The total is kept to MAX_TOTAL_SEG (many spans, or a control point behind
+ * the eye, could otherwise ask for millions of samples). */
 static void direction_segments(const sampler *s, const glu_nurbs_map *m, int dir, int *nseg)
 {
     int ncp = dir ? m->nv : m->nu, order = dir ? m->vorder : m->uorder;
@@ -315,6 +319,14 @@ static void direction_segments(const sampler *s, const glu_nurbs_map *m, int dir
             if (sg > nseg[k]) nseg[k] = sg;
         }
     }
+    long total = 0;
+    for (int k = d; k < ncp; k++) total += nseg[k];
+    if (total > MAX_TOTAL_SEG)
+        for (int k = d; k < ncp; k++)
+            if (nseg[k]) {
+                nseg[k] = (int)((long)nseg[k] * MAX_TOTAL_SEG / total);
+                if (nseg[k] < 1) nseg[k] = 1;
+            }
 }
 
 /* GLU_CULLING: every control point outside one clip plane (§7.6). */

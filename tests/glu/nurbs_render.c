@@ -10,6 +10,7 @@
  *                     patches (knots {0,0,0,0,1,1,1,1}, 4x4 control points),
  *                     lit, GL_AUTO_NORMAL, GLU_SAMPLING_TOLERANCE 25, GLU_FILL
  *   molehill_outline  the same in GLU_OUTLINE_POLYGON
+ *   molehill_patch    the same in GLU_OUTLINE_PATCH
  *   trimmed           a lit bicubic patch with a square outer trim and a
  *                     clockwise hole made of a piecewise-linear and a NURBS piece
  *   curve             a cubic B-spline curve of 7 control points (GL_MAP1_VERTEX_3)
@@ -251,6 +252,8 @@ int main(int argc, char **argv)
     emit("molehill");
     molehill(GLU_OUTLINE_POLYGON);
     emit("molehill_outline");
+    molehill(GLU_OUTLINE_PATCH);
+    emit("molehill_patch");
     trimmed();
     emit("trimmed");
     curve();

@@ -965,10 +965,12 @@ TEST(NurbsReference, ImagesMatchTheSystemGluOnSoftgl)
     // measured values (docs/GLU.md) with a little room.
     struct Limit { bool lines; double share, mean; };
     std::map<std::string, Limit> limit = {
-        // measured: 0.067 / 3.46, 0.030 / 3.70, 0.032 and 0.036, 0 and 0
+        // measured: 0.067 / 3.46, 0.030 / 3.70, 0.032 and 0.036, 0 and 0 (patch
+        // outlines and the curve)
         { "molehill", { false, 0.09, 4.5 } },
         { "trimmed", { false, 0.045, 4.5 } },
         { "molehill_outline", { true, 0.06, 0 } },
+        { "molehill_patch", { true, 0.01, 0 } },
         { "curve", { true, 0.01, 0 } },
     };
     ASSERT_EQ(mesa.size(), limit.size());
