@@ -348,6 +348,7 @@ static const entry table[] = {
     ENUMV(GL_POLYGON_SMOOTH_HINT, 1, hints.polygon_smooth),
     ENUMV(GL_FOG_HINT, 1, hints.fog),
     ENUMV(GL_GENERATE_MIPMAP_HINT, 1, hints.generate_mipmap),
+    ENUMV(GL_TEXTURE_COMPRESSION_HINT, 1, hints.texture_compression),
 
     /* Tables 6.34-6.38: implementation-dependent values. */
     CONST1(GL_MAX_LIGHTS, SGL_GET_KIND_INT, SGL_MAX_LIGHTS),

@@ -22,6 +22,7 @@ SGL_API(glHint)(GLenum target, GLenum mode)
     case GL_POLYGON_SMOOTH_HINT: slot = &h->polygon_smooth; break;
     case GL_FOG_HINT: slot = &h->fog; break;
     case GL_GENERATE_MIPMAP_HINT: slot = &h->generate_mipmap; break;
+    case GL_TEXTURE_COMPRESSION_HINT: slot = &h->texture_compression; break; /* accepted, no effect */
     default: sgl_error_why(ctx, GL_INVALID_ENUM, "target is not a hint"); return;
     }
     *slot = mode;

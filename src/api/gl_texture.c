@@ -247,6 +247,50 @@ static bool check_image(sgl_context *ctx, const tex_dest *dst, int dims, GLint l
         sgl_error_why(ctx, GL_INVALID_OPERATION, "depth textures are 1D or 2D only");
         return false;
     }
+    if (sgl_tex_is_s3tc((GLenum)internalformat)) {
+        /* EXT_texture_compression_s3tc: two-dimensional images (2D and cube
+         * map faces) without a border only. */
+        if (dims != 2) {
+            sgl_error_why(ctx, GL_INVALID_OPERATION, "S3TC formats are for two-dimensional images only");
+            return false;
+        }
+        if (border != 0) {
+            sgl_error_why(ctx, GL_INVALID_OPERATION, "an S3TC image has no border");
+            return false;
+        }
+    }
+    return true;
+}
+
+/* The internal format an image is stored in (3.8.1: a generic compressed
+ * format is mapped to a specific compressed format if the GL can, else to
+ * an uncompressed one, which GL_TEXTURE_INTERNAL_FORMAT then reports). As
+ * llvmpipe: GL_COMPRESSED_RGB becomes DXT1 and GL_COMPRESSED_RGBA DXT5 for
+ * borderless two-dimensional images; the other generic formats, and those
+ * two elsewhere, become their base format. */
+static GLenum stored_format(int dims, GLint border, GLenum internalformat)
+{
+    if (dims == 2 && border == 0) {
+        if (internalformat == GL_COMPRESSED_RGB) return GL_COMPRESSED_RGB_S3TC_DXT1_EXT;
+        if (internalformat == GL_COMPRESSED_RGBA) return GL_COMPRESSED_RGBA_S3TC_DXT5_EXT;
+    }
+    switch (internalformat) {
+    case GL_COMPRESSED_ALPHA: case GL_COMPRESSED_LUMINANCE: case GL_COMPRESSED_LUMINANCE_ALPHA:
+    case GL_COMPRESSED_INTENSITY: case GL_COMPRESSED_RGB: case GL_COMPRESSED_RGBA:
+        return sgl_tex_base_format((GLint)internalformat);
+    default: return internalformat;
+    }
+}
+
+/* EXT_texture_compression_s3tc: a sub-image of an S3TC image starts on a
+ * block and covers whole blocks, except where it reaches the image's edge. */
+static bool s3tc_region_ok(sgl_context *ctx, const sgl_tex_image *img, int x, int y, int w, int h)
+{
+    if (!img->blocks) return true;
+    if ((x & 3) || (y & 3) || ((w & 3) && x + w != img->width) || ((h & 3) && y + h != img->height)) {
+        sgl_error_why(ctx, GL_INVALID_OPERATION, "the region of an S3TC image is not made of whole 4x4 blocks");
+        return false;
+    }
     return true;
 }
 
@@ -383,13 +427,14 @@ static void tex_image(int dims, GLenum target, GLint level, GLint internalformat
         sgl_error_why(ctx, GL_INVALID_VALUE, "the image is larger than the largest texture");
         return;
     }
-    if (!sgl_tex_image_alloc(img, dims, w, h, d, border, (GLenum)internalformat, proxy)) {
+    if (!sgl_tex_image_alloc(img, dims, w, h, d, border, stored_format(dims, border, (GLenum)internalformat), proxy)) {
         sgl_error_why(ctx, GL_OUT_OF_MEMORY, "no memory for the texture image");
         return;
     }
     if (proxy) return;
     if (img->data) unpack_into(ctx, &l, pixels, img, -img->bx, -img->by, -img->bz, width, dims >= 2 ? height : 1,
                                dims >= 3 ? depth : 1);
+    if (img->blocks) sgl_tex_s3tc_encode(img, 0, 0, img->width, img->height);
     image_changed(o, dst.face, level);
 }
 
@@ -462,7 +507,9 @@ static void tex_sub_image(int dims, GLenum target, GLint level, GLint x, GLint y
         sgl_error_why(ctx, GL_INVALID_OPERATION, "DEPTH_COMPONENT data and a depth texture go together");
         return;
     }
+    if (!s3tc_region_ok(ctx, img, x, y, w, h)) return;
     unpack_into(ctx, &l, pixels, img, x, y, z, w, h, d);
+    if (img->blocks) sgl_tex_s3tc_encode(img, x, y, w, h);
     image_changed(dst.o, dst.face, level);
 }
 
@@ -550,11 +597,12 @@ static void copy_tex_image(int dims, GLenum target, GLint level, GLenum internal
         return;
     }
     sgl_tex_image *img = &o->image[dst.face][level];
-    if (!sgl_tex_image_alloc(img, dims, w, h, 1, border, internalformat, false)) {
+    if (!sgl_tex_image_alloc(img, dims, w, h, 1, border, stored_format(dims, border, internalformat), false)) {
         sgl_error_why(ctx, GL_OUT_OF_MEMORY, "no memory for the texture image");
         return;
     }
     if (img->data) copy_into(ctx, img, -img->bx, -img->by, 0, x, y, width, dims >= 2 ? height : 1);
+    if (img->blocks) sgl_tex_s3tc_encode(img, 0, 0, img->width, img->height);
     image_changed(o, dst.face, level);
 }
 
@@ -579,7 +627,9 @@ static void copy_tex_sub_image(int dims, GLenum target, GLint level, GLint xo, G
     sgl_tex_image *img = check_sub(ctx, &dst, dims, level, xo, yo, zo, w, h, 1);
     if (!img) return;
     if (!copy_source_ok(ctx, img->base_format)) return;
+    if (!s3tc_region_ok(ctx, img, xo, yo, w, h)) return;
     copy_into(ctx, img, xo, yo, zo, x, y, w, h);
+    if (img->blocks) sgl_tex_s3tc_encode(img, xo, yo, w, h);
     image_changed(dst.o, dst.face, level);
 }
 
@@ -676,4 +726,147 @@ SGL_API(glGetTexImage)(GLenum target, GLint level, GLenum format, GLenum type, G
             sgl_pixel_pack_rgba(&l, ps->swap_bytes, false, (const float (*)[4])row, w, out);
         }
     free(row);
+}
+
+/* ---- compressed images (GL 1.3 ARB_texture_compression, 3.8.3;
+ *      EXT_texture_compression_s3tc) ---- */
+
+/* The specific compressed formats softgl knows: the four S3TC ones, for
+ * two-dimensional images. The generic COMPRESSED_* formats are stored
+ * uncompressed and so are not accepted here (3.8.3: INVALID_ENUM). */
+static void compressed_tex_image(int dims, GLenum target, GLint level, GLenum internalformat, GLsizei width,
+                                 GLsizei height, GLsizei depth, GLint border, GLsizei image_size, const GLvoid *data)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    tex_dest dst;
+    if (!image_target(ctx, target, dims, true, &dst)) return;
+    if (dims != 2 || !sgl_tex_is_s3tc(internalformat)) {
+        sgl_error_why(ctx, GL_INVALID_ENUM, "internalformat is not a specific compressed format of this target");
+        return;
+    }
+    if (!check_image(ctx, &dst, dims, level, (GLint)internalformat, width, height, depth, border)) return;
+    if (image_size < 0 || (size_t)image_size != sgl_s3tc_image_size(internalformat, width, height)) {
+        sgl_error_why(ctx, GL_INVALID_VALUE, "imageSize is not the size of the blocks of the image");
+        return;
+    }
+    sgl_tex_object *o = dst.o;
+    sgl_tex_image *img = &o->image[dst.face][level];
+    if (too_large(dims, dst.cube, level, width, height, 1)) {
+        if (dst.proxy) {
+            sgl_tex_image_free(img); /* 3.8.11 */
+            return;
+        }
+        sgl_error_why(ctx, GL_INVALID_VALUE, "the image is larger than the largest texture");
+        return;
+    }
+    if (!sgl_tex_image_alloc(img, dims, width, height, 1, 0, internalformat, dst.proxy)) {
+        sgl_error_why(ctx, GL_OUT_OF_MEMORY, "no memory for the texture image");
+        return;
+    }
+    if (dst.proxy) return;
+    if (img->blocks && data) {
+        memcpy(img->blocks, data, img->blocks_size);
+        sgl_tex_s3tc_decode(img, 0, 0, img->width, img->height);
+    }
+    image_changed(o, dst.face, level);
+}
+
+SGL_API(glCompressedTexImage1D)(GLenum target, GLint level, GLenum internalformat, GLsizei width, GLint border,
+                                GLsizei imageSize, const void *data)
+{
+    compressed_tex_image(1, target, level, internalformat, width, 1, 1, border, imageSize, data);
+}
+
+SGL_API(glCompressedTexImage2D)(GLenum target, GLint level, GLenum internalformat, GLsizei width, GLsizei height,
+                                GLint border, GLsizei imageSize, const void *data)
+{
+    compressed_tex_image(2, target, level, internalformat, width, height, 1, border, imageSize, data);
+}
+
+SGL_API(glCompressedTexImage3D)(GLenum target, GLint level, GLenum internalformat, GLsizei width, GLsizei height,
+                                GLsizei depth, GLint border, GLsizei imageSize, const void *data)
+{
+    compressed_tex_image(3, target, level, internalformat, width, height, depth, border, imageSize, data);
+}
+
+static void compressed_tex_sub_image(int dims, GLenum target, GLint level, GLint x, GLint y, GLint z, GLsizei w,
+                                     GLsizei h, GLsizei d, GLenum format, GLsizei image_size, const GLvoid *data)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    tex_dest dst;
+    if (!image_target(ctx, target, dims, false, &dst)) return;
+    if (!sgl_tex_is_s3tc(format)) {
+        sgl_error_why(ctx, GL_INVALID_ENUM, "format is not a specific compressed format");
+        return;
+    }
+    sgl_tex_image *img = check_sub(ctx, &dst, dims, level, x, y, z, w, h, d);
+    if (!img) return;
+    if (!img->blocks || img->internal_format != format) {
+        /* 3.8.3: the image must have been given in this compressed format. */
+        sgl_error_why(ctx, GL_INVALID_OPERATION, "the image is not stored in this compressed format");
+        return;
+    }
+    if (image_size < 0 || (size_t)image_size != sgl_s3tc_image_size(format, w, h)) {
+        sgl_error_why(ctx, GL_INVALID_VALUE, "imageSize is not the size of the blocks of the region");
+        return;
+    }
+    if (!s3tc_region_ok(ctx, img, x, y, w, h)) return;
+    if (data && w > 0 && h > 0) {
+        const int bb = sgl_s3tc_block_bytes(format);
+        const size_t row_in = (size_t)((w + 3) / 4) * (size_t)bb, row_img = (size_t)((img->width + 3) / 4) * (size_t)bb;
+        for (int by = 0; by < (h + 3) / 4; by++)
+            memcpy(img->blocks + (size_t)(y / 4 + by) * row_img + (size_t)(x / 4) * (size_t)bb,
+                   (const uint8_t *)data + (size_t)by * row_in, row_in);
+        sgl_tex_s3tc_decode(img, x, y, w, h);
+    }
+    image_changed(dst.o, dst.face, level);
+}
+
+SGL_API(glCompressedTexSubImage1D)(GLenum target, GLint level, GLint xoffset, GLsizei width, GLenum format,
+                                   GLsizei imageSize, const void *data)
+{
+    compressed_tex_sub_image(1, target, level, xoffset, 0, 0, width, 1, 1, format, imageSize, data);
+}
+
+SGL_API(glCompressedTexSubImage2D)(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLsizei width,
+                                   GLsizei height, GLenum format, GLsizei imageSize, const void *data)
+{
+    compressed_tex_sub_image(2, target, level, xoffset, yoffset, 0, width, height, 1, format, imageSize, data);
+}
+
+SGL_API(glCompressedTexSubImage3D)(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint zoffset,
+                                   GLsizei width, GLsizei height, GLsizei depth, GLenum format, GLsizei imageSize,
+                                   const void *data)
+{
+    compressed_tex_sub_image(3, target, level, xoffset, yoffset, zoffset, width, height, depth, format, imageSize,
+                             data);
+}
+
+SGL_API(glGetCompressedTexImage)(GLenum target, GLint level, void *img)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    /* 6.1.4: the targets of glGetTexImage. */
+    int t = sgl_tex_target_index(target), face = 0;
+    if (sgl_tex_cube_face(target) >= 0) {
+        t = SGL_TEX_CUBE;
+        face = sgl_tex_cube_face(target);
+    } else if (t == SGL_TEX_CUBE) {
+        t = -1;
+    }
+    if (t < 0) {
+        sgl_error_why(ctx, GL_INVALID_ENUM, "target is not a texture target");
+        return;
+    }
+    int dims = t == SGL_TEX_CUBE ? 2 : t + 1;
+    if (level < 0 || level >= max_levels(dims)) {
+        sgl_error_why(ctx, GL_INVALID_VALUE, "level is negative or above log2 of the largest size");
+        return;
+    }
+    const sgl_tex_image *im = &bound_object(ctx, t)->image[face][level];
+    if (!im->blocks) {
+        sgl_error_why(ctx, GL_INVALID_OPERATION, "the image is not stored compressed");
+        return;
+    }
+    /* The blocks as stored; the pixel pack state does not apply (6.1.4). */
+    if (img) memcpy(img, im->blocks, im->blocks_size);
 }

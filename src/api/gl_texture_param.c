@@ -188,6 +188,7 @@ static bool get_level_parameter(sgl_context *ctx, GLenum target, GLint level, GL
 {
     const sgl_tex_object *o;
     int dims, face = 0;
+    bool proxy = false;
     switch (target) {
     case GL_TEXTURE_1D: case GL_TEXTURE_2D: case GL_TEXTURE_3D:
         dims = sgl_tex_target_index(target) + 1;
@@ -202,10 +203,10 @@ static bool get_level_parameter(sgl_context *ctx, GLenum target, GLint level, GL
         o = ctx->tex->unit[ctx->active_texture].bound[SGL_TEX_CUBE];
         dims = 2;
         break;
-    case GL_PROXY_TEXTURE_1D: o = ctx->tex->proxy[0]; dims = 1; break;
-    case GL_PROXY_TEXTURE_2D: o = ctx->tex->proxy[1]; dims = 2; break;
-    case GL_PROXY_TEXTURE_3D: o = ctx->tex->proxy[2]; dims = 3; break;
-    case GL_PROXY_TEXTURE_CUBE_MAP: o = ctx->tex->proxy[SGL_TEX_CUBE]; dims = 2; break;
+    case GL_PROXY_TEXTURE_1D: o = ctx->tex->proxy[0]; dims = 1; proxy = true; break;
+    case GL_PROXY_TEXTURE_2D: o = ctx->tex->proxy[1]; dims = 2; proxy = true; break;
+    case GL_PROXY_TEXTURE_3D: o = ctx->tex->proxy[2]; dims = 3; proxy = true; break;
+    case GL_PROXY_TEXTURE_CUBE_MAP: o = ctx->tex->proxy[SGL_TEX_CUBE]; dims = 2; proxy = true; break;
     default: sgl_error_why(ctx, GL_INVALID_ENUM, "target is not a texture or proxy target"); return false;
     }
     int maxl = dims == 3 ? SGL_MAX_3D_TEXTURE_LEVELS : SGL_MAX_TEXTURE_LEVELS;
@@ -232,7 +233,17 @@ static bool get_level_parameter(sgl_context *ctx, GLenum target, GLint level, GL
     case GL_TEXTURE_LUMINANCE_SIZE: *out = there && (base == GL_LUMINANCE || base == GL_LUMINANCE_ALPHA) ? 8 : 0; break;
     case GL_TEXTURE_INTENSITY_SIZE: *out = there && base == GL_INTENSITY ? 8 : 0; break;
     case GL_TEXTURE_DEPTH_SIZE: *out = there ? img->depth_bits : 0; break;
-    case GL_TEXTURE_COMPRESSED: *out = 0; break;
+    /* Only S3TC images are stored compressed (the generic COMPRESSED_*
+     * formats are kept uncompressed, 3.8.1). */
+    case GL_TEXTURE_COMPRESSED: *out = there && sgl_tex_is_s3tc(img->internal_format); break;
+    case GL_TEXTURE_COMPRESSED_IMAGE_SIZE:
+        /* 6.1.3: not for uncompressed images nor proxies. */
+        if (proxy || !img->blocks) {
+            sgl_error_why(ctx, GL_INVALID_OPERATION, "the image is not compressed, or a proxy");
+            return false;
+        }
+        *out = (double)img->blocks_size;
+        break;
     default: sgl_error_why(ctx, GL_INVALID_ENUM, "pname is not a texture level parameter"); return false;
     }
     return true;
@@ -534,6 +545,16 @@ bool sgl_texture_get_lookup(sgl_context *ctx, GLenum pname, sgl_get_values *out)
     case GL_TEXTURE_BINDING_3D: out->v[0] = tu->bound[SGL_TEX_3D]->name; return true;
     case GL_TEXTURE_BINDING_CUBE_MAP: out->v[0] = tu->bound[SGL_TEX_CUBE]->name; return true;
     case GL_MAX_CUBE_MAP_TEXTURE_SIZE: out->v[0] = SGL_MAX_CUBE_TEXTURE_SIZE; return true;
+    /* 6.1.3 / table 6.36: the specific compressed formats "suitable for
+     * general-purpose usage" (ARB_texture_compression): S3TC without DXT1
+     * RGBA, whose 1-bit alpha is not (Mesa leaves it out too). */
+    case GL_NUM_COMPRESSED_TEXTURE_FORMATS: out->v[0] = 3; return true;
+    case GL_COMPRESSED_TEXTURE_FORMATS:
+        out->count = 3;
+        out->v[0] = GL_COMPRESSED_RGB_S3TC_DXT1_EXT;
+        out->v[1] = GL_COMPRESSED_RGBA_S3TC_DXT3_EXT;
+        out->v[2] = GL_COMPRESSED_RGBA_S3TC_DXT5_EXT;
+        return true;
     case GL_MAX_TEXTURE_SIZE: out->v[0] = SGL_MAX_TEXTURE_SIZE; return true;
     case GL_MAX_3D_TEXTURE_SIZE: out->v[0] = SGL_MAX_3D_TEXTURE_SIZE; return true;
     case GL_MAX_TEXTURE_LOD_BIAS: out->kind = SGL_GET_KIND_FLOAT; out->v[0] = 1000.0; return true;

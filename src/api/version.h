@@ -38,6 +38,10 @@
  *   GL_ARB_depth_texture             DEPTH_COMPONENT{16,24,32} textures, GL_DEPTH_TEXTURE_MODE,
  *                                    GL_TEXTURE_DEPTH_SIZE, copies from the depth buffer
  *   GL_ARB_shadow, GL_EXT_shadow_funcs  GL_TEXTURE_COMPARE_MODE/FUNC (all eight functions)
+ * Implemented, not listed until the proc table has the ARB names
+ * (glCompressedTex{Sub}Image{1,2,3}DARB, glGetCompressedTexImageARB; tools/
+ * gen_headers.py GL_EXTENSIONS): GL_ARB_texture_compression (generic formats,
+ * S3TC as the specific ones) and GL_EXT_texture_compression_s3tc, which needs it.
  * Not listed yet, although asked for at the start: GL_EXT_abgr (glReadPixels
  * does not take GL_ABGR_EXT) and GL_EXT_fog_coord (no glFogCoordPointerEXT
  * entry point). Add each back when what it needs exists. */

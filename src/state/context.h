@@ -175,6 +175,7 @@ typedef struct sgl_assembly {
 typedef struct sgl_hints {
     GLenum perspective_correction, point_smooth, line_smooth, polygon_smooth, fog;
     GLenum generate_mipmap;
+    GLenum texture_compression; /* GL_TEXTURE_COMPRESSION_HINT (GL 1.3) */
 } sgl_hints;
 
 typedef struct sgl_context {

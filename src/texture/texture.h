@@ -21,6 +21,13 @@
 #ifndef GL_DEPTH24_STENCIL8
 #define GL_DEPTH24_STENCIL8 0x88F0
 #endif
+/* EXT_texture_compression_s3tc's formats (registry values). */
+#ifndef GL_COMPRESSED_RGB_S3TC_DXT1_EXT
+#define GL_COMPRESSED_RGB_S3TC_DXT1_EXT 0x83F0
+#define GL_COMPRESSED_RGBA_S3TC_DXT1_EXT 0x83F1
+#define GL_COMPRESSED_RGBA_S3TC_DXT3_EXT 0x83F2
+#define GL_COMPRESSED_RGBA_S3TC_DXT5_EXT 0x83F3
+#endif
 
 /* Bit u is set when texture unit u is enabled with a complete texture, so
  * raster/ must interpolate its coordinates (spec 3.8.10: an incomplete or
@@ -79,6 +86,24 @@ static inline float sgl_tex_depth_texel(const uint8_t *t)
 }
 /* Store depth z (clamped, quantised to img's depth_bits) as texel t. */
 SGL_HIDDEN void sgl_tex_store_depth(const sgl_tex_image *img, uint8_t *t, float z);
+/* ---- S3TC (texture/s3tc.c, EXT_texture_compression_s3tc) ---- */
+static inline bool sgl_tex_is_s3tc(GLenum f)
+{
+    return f == GL_COMPRESSED_RGB_S3TC_DXT1_EXT || f == GL_COMPRESSED_RGBA_S3TC_DXT1_EXT ||
+           f == GL_COMPRESSED_RGBA_S3TC_DXT3_EXT || f == GL_COMPRESSED_RGBA_S3TC_DXT5_EXT;
+}
+/* Bytes of one 4x4 block (8 for DXT1, 16 for DXT3/5), of a w x h image. */
+SGL_HIDDEN int sgl_s3tc_block_bytes(GLenum f);
+SGL_HIDDEN size_t sgl_s3tc_image_size(GLenum f, int w, int h);
+/* One block <-> 16 RGBA8 texels (row by row); valid marks the texels
+ * inside the image (a partial block at an edge). */
+SGL_HIDDEN void sgl_s3tc_decode_block(GLenum f, const uint8_t *blk, uint8_t out[16][4]);
+SGL_HIDDEN void sgl_s3tc_encode_block(GLenum f, const uint8_t in[16][4], unsigned valid, uint8_t *blk);
+/* Decode img's blocks covering the texel rectangle into its texels; encode
+ * them from its texels (which then hold what the blocks decode to). */
+SGL_HIDDEN void sgl_tex_s3tc_decode(sgl_tex_image *img, int x0, int y0, int w, int h);
+SGL_HIDDEN void sgl_tex_s3tc_encode(sgl_tex_image *img, int x0, int y0, int w, int h);
+
 /* GL_GENERATE_MIPMAP (3.8.8, "Automatic mipmap generation"): rebuild
  * levels base+1 .. q of one face (0 unless a cube map) from the base level
  * with a box filter. */

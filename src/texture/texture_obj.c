@@ -1,7 +1,6 @@
 /* Texture objects, their images and completeness (GL 2.1 spec 3.8.1,
  * 3.8.10, 3.8.12), automatic mipmap generation (3.8.8). */
 #include "texture/texture.h"
-#include "api/framebuffer_object.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -180,6 +179,16 @@ GLenum sgl_tex_base_format(GLint f)
     case GL_DEPTH_COMPONENT: case GL_DEPTH_COMPONENT16: case GL_DEPTH_COMPONENT24: case GL_DEPTH_COMPONENT32:
     case GL_DEPTH24_STENCIL8: /* EXT_packed_depth_stencil's, as a depth texture (its stencil is not kept) */
         return GL_DEPTH_COMPONENT;
+    /* Generic compressed formats (GL 1.3, 3.8.1, table 3.17): softgl keeps
+     * them uncompressed, as the spec allows. */
+    case GL_COMPRESSED_ALPHA: return GL_ALPHA;
+    case GL_COMPRESSED_LUMINANCE: return GL_LUMINANCE;
+    case GL_COMPRESSED_LUMINANCE_ALPHA: return GL_LUMINANCE_ALPHA;
+    case GL_COMPRESSED_INTENSITY: return GL_INTENSITY;
+    case GL_COMPRESSED_RGB: case GL_COMPRESSED_RGB_S3TC_DXT1_EXT: return GL_RGB;
+    case GL_COMPRESSED_RGBA: case GL_COMPRESSED_RGBA_S3TC_DXT1_EXT: case GL_COMPRESSED_RGBA_S3TC_DXT3_EXT:
+    case GL_COMPRESSED_RGBA_S3TC_DXT5_EXT:
+        return GL_RGBA;
     default: return 0;
     }
 }
@@ -273,9 +282,9 @@ void sgl_tex_fetch_rgba(const sgl_tex_image *img, const uint8_t *t, float c[4])
 
 void sgl_tex_image_free(sgl_tex_image *img)
 {
+    free(img->blocks);
     free(img->data);
     memset(img, 0, sizeof(*img));
-    sgl_fbo_texture_storage_changed(img); /* a framebuffer object may view it */
 }
 
 bool sgl_tex_image_alloc(sgl_tex_image *img, int dims, int w, int h, int d, int border, GLenum internal_format,
@@ -288,6 +297,13 @@ bool sgl_tex_image_alloc(sgl_tex_image *img, int dims, int w, int h, int d, int 
         size_t b = (size_t)border;
         size_t n = ((size_t)w + 2 * b) * ((size_t)h + (dims >= 2 ? 2 * b : 0)) * ((size_t)d + (dims >= 3 ? 2 * b : 0));
         if (!(data = calloc(n, 4))) return false;
+    }
+    /* An S3TC image also keeps its blocks (texture/s3tc.c). */
+    void *blocks = NULL;
+    size_t blocks_size = sgl_tex_is_s3tc(internal_format) ? sgl_s3tc_image_size(internal_format, w, h) : 0;
+    if (data && blocks_size && !(blocks = calloc(blocks_size, 1))) {
+        free(data);
+        return false;
     }
     sgl_tex_image_free(img);
     if (w == 0 || h == 0 || d == 0) return true; /* a zero-sized image: the level is "not there" */
@@ -310,7 +326,8 @@ bool sgl_tex_image_alloc(sgl_tex_image *img, int dims, int w, int h, int d, int 
     img->image_texels = img->row_texels * (h + 2 * img->by);
     if (proxy) return true;
     img->data = data;
-    sgl_fbo_texture_storage_changed(img);
+    img->blocks = blocks;
+    img->blocks_size = blocks ? blocks_size : 0;
     return true;
 }
 
@@ -437,6 +454,8 @@ void sgl_tex_generate_mipmap(sgl_tex_object *o, int face)
                     else
                         for (int ch = 0; ch < 4; ch++) out[ch] = (uint8_t)((acc[ch] + nsum / 2) / nsum);
                 }
+        /* An S3TC level is compressed from the filtered texels. */
+        if (d->blocks) sgl_tex_s3tc_encode(d, 0, 0, w, h);
     }
     o->dirty = true;
 }

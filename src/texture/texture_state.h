@@ -39,6 +39,10 @@ typedef struct sgl_tex_image {
     int row_texels;            /* width + 2 bx */
     int image_texels;          /* (width + 2 bx) * (height + 2 by) */
     uint8_t *data;             /* NULL for proxies */
+    /* S3TC images (EXT_texture_compression_s3tc): the compressed blocks as
+     * given or made (texture/s3tc.c); data holds them decoded. NULL else. */
+    uint8_t *blocks;
+    size_t blocks_size;
 } sgl_tex_image;
 
 typedef struct sgl_tex_object {

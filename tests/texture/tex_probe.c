@@ -240,6 +240,18 @@ static void quad_r(void)
     glPopMatrix();
 }
 
+/* 16x16 of S3TC blocks from a fixed pseudo-random sequence, with both
+ * endpoint orders (DXT1 four- and three-colour blocks) and both DXT5 alpha
+ * ramps. */
+static void make_blocks(GLenum fmt, unsigned char *b, size_t n)
+{
+    unsigned v = 12345u + (unsigned)fmt;
+    for (size_t i = 0; i < n; i++) {
+        v = v * 1103515245u + 12345u;
+        b[i] = (unsigned char)(v >> 16);
+    }
+}
+
 int main(int argc, char **argv)
 {
     if (argc < 2) return 2;
@@ -659,6 +671,32 @@ int main(int argc, char **argv)
     free(zback);
     (void)tsh;
 
+
+    /* S3TC blocks given with glCompressedTexImage2D, drawn NEAREST and
+     * LINEAR (the decoding must match llvmpipe's exactly). */
+    static const GLenum s3tc[] = {GL_COMPRESSED_RGB_S3TC_DXT1_EXT, GL_COMPRESSED_RGBA_S3TC_DXT1_EXT,
+                                  GL_COMPRESSED_RGBA_S3TC_DXT3_EXT, GL_COMPRESSED_RGBA_S3TC_DXT5_EXT};
+    static const char *s3tcn[] = {"dxt1_rgb", "dxt1_rgba", "dxt3", "dxt5"};
+    GLuint ts3[4];
+    unsigned char blocks[16 * 16];
+    for (int i = 0; i < 4; i++) {
+        ts3[i] = tex_obj();
+        int size = (i < 2 ? 8 : 16) * 16;
+        make_blocks(s3tc[i], blocks, (size_t)size);
+        glCompressedTexImage2D(GL_TEXTURE_2D, 0, s3tc[i], 16, 16, 0, size, blocks);
+        for (int f = 0; f < 2; f++) {
+            reset();
+            setup_view();
+            glBindTexture(GL_TEXTURE_2D, ts3[i]);
+            filt(filters[f], filters[f]);
+            glEnable(GL_TEXTURE_2D);
+            glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+            quad(0, 1, 0, 1);
+            snprintf(name, sizeof name, "s3tc_%s_%s", s3tcn[i], f ? "linear" : "nearest");
+            emit(name);
+        }
+    }
+
     /* State. */
     GLint v;
     glBindTexture(GL_TEXTURE_2D, t);
@@ -733,6 +771,65 @@ int main(int argc, char **argv)
     state_i("bad_compare_func", (GLint)glGetError());
     glTexParameteri(GL_TEXTURE_2D, GL_DEPTH_TEXTURE_MODE, GL_RGB);
     state_i("bad_depth_mode", (GLint)glGetError());
+    /* Compressed texture state. */
+    glBindTexture(GL_TEXTURE_2D, ts3[3]);
+    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_COMPRESSED, &v); state_i("dxt5_compressed", v);
+    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_COMPRESSED_IMAGE_SIZE, &v); state_i("dxt5_image_size", v);
+    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_INTERNAL_FORMAT, &v); state_i("dxt5_internal", v);
+    unsigned char bback[16 * 16];
+    glGetCompressedTexImage(GL_TEXTURE_2D, 0, bback);
+    make_blocks(s3tc[3], blocks, sizeof blocks);
+    state_i("dxt5_blocks_roundtrip", memcmp(bback, blocks, sizeof blocks) == 0);
+    /* glGetTexImage of it is not compared: Mesa's CPU decoder (used there)
+     * rounds some interpolated texels 1 lower than llvmpipe's sampler,
+     * which the s3tc_* scenes match exactly. */
+    unsigned char dxt_texels[16 * 16 * 4];
+    glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, dxt_texels);
+    glCompressedTexImage2D(GL_TEXTURE_2D, 0, GL_COMPRESSED_RGB_S3TC_DXT1_EXT, 16, 16, 0, 100, blocks);
+    state_i("dxt1_bad_size_error", (GLint)glGetError());
+    glCompressedTexSubImage2D(GL_TEXTURE_2D, 0, 2, 0, 4, 4, GL_COMPRESSED_RGBA_S3TC_DXT5_EXT, 16, blocks);
+    state_i("dxt5_unaligned_sub_error", (GLint)glGetError());
+    glCompressedTexSubImage2D(GL_TEXTURE_2D, 0, 4, 8, 4, 4, GL_COMPRESSED_RGBA_S3TC_DXT5_EXT, 16, blocks);
+    state_i("dxt5_sub_error", (GLint)glGetError());
+    glGetCompressedTexImage(GL_TEXTURE_2D, 0, bback);
+    state_i("dxt5_sub_block", memcmp(bback + 16 * (2 * 4 + 1), blocks, 16) == 0);
+    glCompressedTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 4, 4, GL_COMPRESSED_RGBA_S3TC_DXT3_EXT, 16, blocks);
+    state_i("dxt5_sub_other_format_error", (GLint)glGetError());
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_COMPRESSED_RGBA_S3TC_DXT5_EXT, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, dxt_texels);
+    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_COMPRESSED, &v); state_i("teximage_dxt5_compressed", v);
+    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_COMPRESSED_IMAGE_SIZE, &v);
+    state_i("teximage_dxt5_image_size", v);
+    GLint nfmt = 0, fmts[64];
+    glGetIntegerv(GL_NUM_COMPRESSED_TEXTURE_FORMATS, &nfmt);
+    glGetIntegerv(GL_COMPRESSED_TEXTURE_FORMATS, fmts);
+    int listed = 0;
+    for (int i = 0; i < nfmt && nfmt <= 64; i++)
+        listed += (fmts[i] == GL_COMPRESSED_RGB_S3TC_DXT1_EXT) + 2 * (fmts[i] == GL_COMPRESSED_RGBA_S3TC_DXT1_EXT) +
+                  4 * (fmts[i] == GL_COMPRESSED_RGBA_S3TC_DXT3_EXT) + 8 * (fmts[i] == GL_COMPRESSED_RGBA_S3TC_DXT5_EXT);
+    state_i("s3tc_formats_listed_mask", listed);
+    static const GLenum generic[] = {GL_COMPRESSED_ALPHA, GL_COMPRESSED_INTENSITY, GL_COMPRESSED_RGB};
+    for (int i = 0; i < 3; i++) {
+        char key[64];
+        glTexImage2D(GL_TEXTURE_2D, 0, (GLint)generic[i], 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, dxt_texels);
+        glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_INTERNAL_FORMAT, &v);
+        snprintf(key, sizeof key, "generic_%x_internal", generic[i]);
+        state_i(key, v);
+        glTexImage1D(GL_TEXTURE_1D, 0, (GLint)generic[i], 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, dxt_texels);
+        glGetTexLevelParameteriv(GL_TEXTURE_1D, 0, GL_TEXTURE_INTERNAL_FORMAT, &v);
+        snprintf(key, sizeof key, "generic_%x_1d_internal", generic[i]);
+        state_i(key, v);
+    }
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_COMPRESSED_RGBA, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, dxt_texels);
+    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_COMPRESSED, &v); state_i("generic_rgba_compressed", v);
+    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_INTERNAL_FORMAT, &v); state_i("generic_rgba_internal", v);
+    glGetCompressedTexImage(GL_TEXTURE_2D, 0, bback);
+    state_i("generic_get_compressed_error", (GLint)glGetError());
+    glCompressedTexImage2D(GL_TEXTURE_2D, 0, GL_COMPRESSED_RGBA, 4, 4, 0, 16, blocks);
+    state_i("generic_compressed_teximage_error", (GLint)glGetError());
+    glCompressedTexImage2D(GL_PROXY_TEXTURE_2D, 0, GL_COMPRESSED_RGBA_S3TC_DXT3_EXT, 32, 32, 0, 1024, NULL);
+    glGetTexLevelParameteriv(GL_PROXY_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, &v); state_i("dxt3_proxy_width", v);
+    glGetTexLevelParameteriv(GL_PROXY_TEXTURE_2D, 0, GL_TEXTURE_COMPRESSED, &v); state_i("dxt3_proxy_compressed", v);
+    state_i("compress_error", (GLint)glGetError());
     fclose(out);
     OSMesaDestroyContext(om);
     return 0;

@@ -8,6 +8,8 @@
 // and depth textures (depth modes, ARB_shadow compare functions with
 // NEAREST and LINEAR, a shadow map copied from the depth buffer) match
 // exactly; the mipmapped cube maps (mip_cube_*) differ like the 2D ones.
+// S3TC blocks (glCompressedTexImage2D) decode exactly as llvmpipe samples
+// them (s3tc_*_nearest); LINEAR on them is within 2/255.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -83,7 +85,13 @@ TEST(TextureVsMesa, ScenesAndState)
         double f1 = fraction_within(mesa.scenes[i].second, sgl.scenes[i].second, 1);
         bool mip = name.rfind("mip_", 0) == 0 || name == "generate_mipmap";
         bool mip_linear = name.find("_nml_") != std::string::npos || name.find("_lml_") != std::string::npos;
-        if (!mip) {
+        if (name.rfind("s3tc_", 0) == 0 && name.find("_linear") != std::string::npos) {
+            // Measured: max 2/255 on 0.4% of the pixels. The blocks are random,
+            // so neighbouring texels differ a lot and llvmpipe's 8-bit
+            // filter weights round LINEAR differently from softgl's floats;
+            // the NEAREST scenes (the decoding itself) match exactly.
+            EXPECT_GE(fraction_within(mesa.scenes[i].second, sgl.scenes[i].second, 2), 0.9999) << name;
+        } else if (!mip) {
             EXPECT_GE(f1, 0.999) << name;
         } else if (!mip_linear) {
             // Measured bound, an open item (docs/TESTING.md, "Mipmapped
