@@ -903,6 +903,38 @@ TEST_F(Nurbs, RationalSurfaceIsAnExactCylinder)
         }
 }
 
+
+TEST_F(Nurbs, RendererModeCompilesIntoDisplayLists)
+{
+    // The C molehill demo compiles its surfaces into a display list: the
+    // list must draw what immediate mode draws.
+    view();
+    glEnable(GL_DEPTH_TEST);
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glEnable(GL_AUTO_NORMAL);
+    glEnable(GL_NORMALIZE);
+    GLfloat p[4][4][3];
+    red_hill(p);
+    gluNurbsProperty(n, GLU_SAMPLING_TOLERANCE, 10.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    surface(p);
+    glFinish();
+    std::vector<unsigned char> immediate = buf;
+    GLuint list = glGenLists(1);
+    glNewList(list, GL_COMPILE);
+    surface(p);
+    glEndList();
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glFinish();
+    ASSERT_NE(buf, immediate) << "compiling must not draw";
+    glCallList(list);
+    glFinish();
+    EXPECT_EQ(buf, immediate);
+    EXPECT_EQ(glGetError(), (GLenum)GL_NO_ERROR);
+    glDeleteLists(list, 1);
+}
+
 // ---- the same-renderer comparison ----------------------------------------------------
 
 struct Image { int w = 0, h = 0; unsigned err = 0; std::vector<unsigned char> px; };
