@@ -53,6 +53,14 @@ typedef struct sgl_fbo {
     GLenum draw_buffer, read_buffer;   /* GL_COLOR_ATTACHMENT0 initially */
     GLenum status;                     /* ARB completeness, recomputed by validation */
     sgl_framebuffer fb;                /* the view the pipeline draws into */
+    /* A depth texture at DEPTH_ATTACHMENT: texture/ keeps its texels as
+     * floats, fragment/ tests integer depths, so the view draws into this
+     * integer copy, loaded from the texture when the object is bound (or
+     * the image changes) and stored back when it stops being the draw
+     * framebuffer or the attachment changes. */
+    uint32_t *tex_depth;
+    size_t tex_depth_cap;              /* values allocated */
+    const void *tex_depth_src;         /* the texel memory tex_depth was loaded from (NULL: reload) */
 } sgl_fbo;
 
 /* ctx->fbo: the context's objects and bindings. */

@@ -201,9 +201,10 @@ static GLenum fbo_status(const sgl_fbo *f)
              * sampled anyway). */
             if (a->level > a->tex->base_level && !mipmap_complete(a))
                 return GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT;
-            /* Depth textures keep float texels (texture/texture_state.h),
-             * not the integer depth buffer fragment/ tests against. */
-            if (kind == K_DEPTH) unsupported = true;
+            /* Depth textures are drawn through an integer copy (see
+             * sgl_fbo.tex_depth) of one 2D image: 3D depth textures do
+             * not exist (3.8.1). */
+            if (kind == K_DEPTH && img->depth > 1) unsupported = true;
         }
         int w = att_width(a), h = att_height(a);
         if (w <= 0 || h <= 0) return GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT;
@@ -246,6 +247,50 @@ static GLenum fbo_status(const sgl_fbo *f)
     return GL_FRAMEBUFFER_COMPLETE;
 }
 
+/* The depth texture image at f's depth attachment point, or NULL. */
+static sgl_tex_image *depth_tex_image(const sgl_fbo *f)
+{
+    sgl_tex_image *img = att_image(&f->att[SGL_ATT_DEPTH]);
+    return img && img->data && img->base_format == GL_DEPTH_COMPONENT ? img : NULL;
+}
+
+static double depth_max(int bits) { return bits >= 32 ? 4294967295.0 : (double)((1ull << bits) - 1); }
+
+/* Copy the depth texture into f->tex_depth (integer depths, as fragment/
+ * keeps them, of the image's depth_bits). */
+static void load_tex_depth(sgl_fbo *f, const sgl_tex_image *img)
+{
+    size_t n = (size_t)img->width * (size_t)img->height;
+    if (n > f->tex_depth_cap) {
+        uint32_t *p = realloc(f->tex_depth, n * sizeof(uint32_t));
+        if (!p) return;
+        f->tex_depth = p;
+        f->tex_depth_cap = n;
+    }
+    const double max = depth_max(img->depth_bits);
+    for (int j = 0; j < img->height; j++)
+        for (int i = 0; i < img->width; i++) {
+            double z = sgl_tex_depth_texel(sgl_tex_texel(img, i, j, 0));
+            z = z < 0.0 ? 0.0 : z > 1.0 ? 1.0 : z;
+            f->tex_depth[(size_t)j * (size_t)img->width + (size_t)i] = (uint32_t)(z * max + 0.5);
+        }
+    f->tex_depth_src = img->data;
+}
+
+/* Store what was drawn into f->tex_depth back into the depth texture. */
+static void store_tex_depth(sgl_fbo *f)
+{
+    sgl_tex_image *img = depth_tex_image(f);
+    if (img && f->tex_depth && f->tex_depth_src == img->data) {
+        const double max = depth_max(img->depth_bits);
+        for (int j = 0; j < img->height; j++)
+            for (int i = 0; i < img->width; i++)
+                sgl_tex_store_depth(img, sgl_tex_texel(img, i, j, 0),
+                                    (float)(f->tex_depth[(size_t)j * (size_t)img->width + (size_t)i] / max));
+    }
+    f->tex_depth_src = NULL; /* reload at the next binding */
+}
+
 /* Rebuild f's status and its framebuffer view. */
 static void validate(sgl_fbo *f)
 {
@@ -282,6 +327,13 @@ static void validate(sgl_fbo *f)
     if (da->type == GL_RENDERBUFFER && da->rb->depth) {
         fb->depth = da->rb->depth;
         fb->depth_bits = da->rb->bits[4];
+    } else if (depth_tex_image(f)) {
+        const sgl_tex_image *img = depth_tex_image(f);
+        if (f->tex_depth_src != img->data) load_tex_depth(f, img);
+        if (f->tex_depth_src == img->data) {
+            fb->depth = f->tex_depth;
+            fb->depth_bits = img->depth_bits;
+        }
     }
     if (sa->type == GL_RENDERBUFFER && sa->rb->stencil) {
         fb->stencil = sa->rb->stencil;
@@ -316,6 +368,7 @@ static void fbo_free(sgl_fbo *f)
 {
     if (!f) return;
     for (int i = 0; i < SGL_ATT_COUNT; i++) att_clear(&f->att[i]);
+    free(f->tex_depth);
     free(f);
 }
 
@@ -362,7 +415,13 @@ void sgl_fbo_texture_storage_changed(const sgl_tex_image *img)
 {
     sgl_context *ctx = sgl_current_context();
     if (!ctx || !ctx->fbo) return;
-    if (uses_image(ctx->fbo->draw, img) || uses_image(ctx->fbo->read, img)) refresh(ctx);
+    sgl_fbo_state *s = ctx->fbo;
+    bool d = uses_image(s->draw, img), r = uses_image(s->read, img);
+    /* A new image: the integer depth copy must be loaded from it again
+     * (its memory may even sit where the old one was). */
+    if (d) s->draw->tex_depth_src = NULL;
+    if (r) s->read->tex_depth_src = NULL;
+    if (d || r) refresh(ctx);
 }
 
 bool sgl_fbo_draw_bound(const sgl_context *ctx) { return ctx->fbo && ctx->fbo->draw; }
@@ -513,12 +572,19 @@ static void bind_fbo(sgl_context *ctx, bool draw, bool read, sgl_fbo *f)
 {
     sgl_fbo_state *s = st(ctx);
     if (draw && s->draw != f) {
-        if (s->draw) s->draw->draw_buffer = ctx->fragment.draw_buffer;
-        else s->winsys_draw_buffer = ctx->fragment.draw_buffer;
+        if (s->draw) {
+            s->draw->draw_buffer = ctx->fragment.draw_buffer;
+            store_tex_depth(s->draw); /* what was drawn becomes the texture's */
+        } else {
+            s->winsys_draw_buffer = ctx->fragment.draw_buffer;
+        }
+        /* The texture may have changed while f was not bound. */
+        if (f && f != s->read) f->tex_depth_src = NULL;
         s->draw = f;
         ctx->fragment.draw_buffer = f ? f->draw_buffer : s->winsys_draw_buffer;
     }
     if (read && s->read != f) {
+        if (f && f != s->draw) f->tex_depth_src = NULL;
         if (s->read) s->read->read_buffer = ctx->fragment.read_buffer;
         else s->winsys_read_buffer = ctx->fragment.read_buffer;
         s->read = f;
@@ -711,6 +777,7 @@ static void framebuffer_texture(GLenum target, GLenum attachment, GLenum textarg
             return;
         }
     }
+    if ((p == SGL_ATT_DEPTH || q == SGL_ATT_DEPTH) && f == st(ctx)->draw) store_tex_depth(f);
     for (int k = 0; k < 2; k++) {
         int i = k ? q : p;
         if (i < 0) continue;
@@ -778,6 +845,7 @@ static void framebuffer_renderbuffer(GLenum target, GLenum attachment, GLenum rb
             return;
         }
     }
+    if ((p == SGL_ATT_DEPTH || q == SGL_ATT_DEPTH) && f == st(ctx)->draw) store_tex_depth(f);
     for (int k = 0; k < 2; k++) {
         int i = k ? q : p;
         if (i < 0) continue;
@@ -964,7 +1032,8 @@ static int rb_format(GLenum f, sgl_pixel_format *fmt, int *depth_bits)
     case GL_DEPTH_COMPONENT:
     case GL_DEPTH_COMPONENT24: *depth_bits = 24; return K_DEPTH;
     case GL_DEPTH_COMPONENT32: *depth_bits = 32; return K_DEPTH;
-    case GL_STENCIL_INDEX1: case GL_STENCIL_INDEX4: case GL_STENCIL_INDEX8: case GL_STENCIL_INDEX16:
+    case GL_STENCIL_INDEX: case GL_STENCIL_INDEX1: case GL_STENCIL_INDEX4: case GL_STENCIL_INDEX8:
+    case GL_STENCIL_INDEX16:
         return K_STENCIL;
     case GL_DEPTH_STENCIL:
     case GL_DEPTH24_STENCIL8: *depth_bits = 24; return K_DS;

@@ -52,6 +52,9 @@
     X("GL_EXT_rescale_normal")            \
     X("GL_EXT_separate_specular_color")   \
     X("GL_EXT_multi_draw_arrays")         \
+    /* Framebuffer objects (api/gl_framebuffer.c; tests/fbo, vs Mesa): */ \
+    X("GL_EXT_framebuffer_object")        \
+    X("GL_EXT_framebuffer_blit")          \
     /* Texturing (texture/, api/gl_texture*.c; tests/texture vs Mesa): */ \
     X("GL_ARB_multitexture")              \
     X("GL_ARB_texture_env_add")           \

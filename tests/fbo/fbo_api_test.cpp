@@ -578,4 +578,64 @@ TEST_F(FboTest, GenerateMipmapAfterRendering)
     EXPECT_EQ(px[0], 0);
 }
 
+TEST_F(FboTest, DepthTextureAttachment)
+{
+    GLuint f = make_fbo();
+    GLuint c = make_rb(GL_RGBA8, 8, 8);
+    glFramebufferRenderbufferEXT(GL_FRAMEBUFFER_EXT, GL_COLOR_ATTACHMENT0_EXT, GL_RENDERBUFFER_EXT, c);
+    GLuint t;
+    glGenTextures(1, &t);
+    glBindTexture(GL_TEXTURE_2D, t);
+    std::vector<float> init(8 * 8, 0.5f);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, 8, 8, 0, GL_DEPTH_COMPONENT, GL_FLOAT, init.data());
+    glFramebufferTexture2DEXT(GL_FRAMEBUFFER_EXT, GL_DEPTH_ATTACHMENT_EXT, GL_TEXTURE_2D, t, 0);
+    ASSERT_EQ(status(), (GLenum)GL_FRAMEBUFFER_COMPLETE_EXT);
+    EXPECT_EQ(geti(GL_DEPTH_BITS), 24);
+    // The texture's depths are what the depth test sees.
+    GLuint z = 0;
+    glReadPixels(2, 2, 1, 1, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, &z);
+    EXPECT_NEAR(z / 4294967295.0, 0.5, 1e-6);
+    glViewport(0, 0, 8, 8);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glColor4f(1, 0, 0, 1);
+    glBegin(GL_QUADS); // left half at z = -0.5 (window 0.25): passes and writes
+    glVertex3f(-1, -1, -0.5f);
+    glVertex3f(0, -1, -0.5f);
+    glVertex3f(0, 1, -0.5f);
+    glVertex3f(-1, 1, -0.5f);
+    glEnd();
+    glColor4f(0, 1, 0, 1);
+    glBegin(GL_QUADS); // everything at z = 0.5 (window 0.75): fails everywhere
+    glVertex3f(-1, -1, 0.5f);
+    glVertex3f(1, -1, 0.5f);
+    glVertex3f(1, 1, 0.5f);
+    glVertex3f(-1, 1, 0.5f);
+    glEnd();
+    glDisable(GL_DEPTH_TEST);
+    uint8_t px[8 * 8 * 4];
+    glReadPixels(0, 0, 8, 8, GL_RGBA, GL_UNSIGNED_BYTE, px);
+    EXPECT_EQ(px[(4 * 8 + 1) * 4 + 0], 255);
+    EXPECT_EQ(px[(4 * 8 + 6) * 4 + 1], 0);
+    // Unbinding stores the drawn depths into the texture.
+    glBindFramebufferEXT(GL_FRAMEBUFFER_EXT, 0);
+    std::vector<float> back(8 * 8, -1.0f);
+    glBindTexture(GL_TEXTURE_2D, t);
+    glGetTexImage(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT, GL_FLOAT, back.data());
+    EXPECT_NEAR(back[4 * 8 + 1], 0.25f, 1e-5);
+    EXPECT_NEAR(back[4 * 8 + 6], 0.5f, 1e-5);
+    // A texture changed while unbound is seen at the next binding.
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 8, 8, GL_DEPTH_COMPONENT, GL_FLOAT, init.data());
+    glBindFramebufferEXT(GL_FRAMEBUFFER_EXT, f);
+    glReadPixels(1, 4, 1, 1, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, &z);
+    EXPECT_NEAR(z / 4294967295.0, 0.5, 1e-6);
+    // Deleting the framebuffer keeps what it drew in the texture.
+    glClearDepth(0.125);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glDeleteFramebuffersEXT(1, &f);
+    glGetTexImage(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT, GL_FLOAT, back.data());
+    EXPECT_NEAR(back[0], 0.125f, 1e-5);
+    EXPECT_EQ(glGetError(), (GLenum)GL_NO_ERROR);
+}
+
 } // namespace

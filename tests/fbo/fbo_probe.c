@@ -406,7 +406,42 @@ int main(int argc, char **argv)
     glReadPixels(0, 0, 32, 32, GL_RGBA, GL_UNSIGNED_BYTE, px);
     emit_pixels("tex3d_slice2_readpixels", px);
 
-    /* 11. Completeness and errors. */
+    /* 11. Depth into a depth texture (a shadow map's first pass), then
+     * the texture shown as luminance. */
+    GLuint td;
+    glGenTextures(1, &td);
+    glBindTexture(GL_TEXTURE_2D, td);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, 64, 64, 0, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, NULL);
+    glTexParameteri(GL_TEXTURE_2D, GL_DEPTH_TEXTURE_MODE, GL_LUMINANCE);
+    GLuint fd = new_fbo();
+    FramebufferTexture2D(GL_FRAMEBUFFER_EXT, GL_DEPTH_ATTACHMENT_EXT, GL_TEXTURE_2D, td, 0);
+    glDrawBuffer(GL_NONE);
+    glReadBuffer(GL_NONE);
+    state_i("depth_tex_status", (GLint)CheckFramebufferStatus(GL_FRAMEBUFFER_EXT));
+    ortho(64, 64);
+    glClearDepth(1.0);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    triangles();
+    glDisable(GL_DEPTH_TEST);
+    show_texture(td, GL_NEAREST);
+    emit("depth_texture_luminance");
+    /* Depth read back from the framebuffer object, as bytes. */
+    BindFramebuffer(GL_FRAMEBUFFER_EXT, fd);
+    {
+        static GLuint z[64 * 64];
+        glReadPixels(0, 0, 64, 64, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, z);
+        memset(px, 0, sizeof px);
+        for (int i = 0; i < 64 * 64; i++) {
+            px[4 * i] = px[4 * i + 1] = px[4 * i + 2] = (unsigned char)(z[i] >> 24);
+            px[4 * i + 3] = 255;
+        }
+        emit_pixels("depth_texture_readpixels", px);
+    }
+    BindFramebuffer(GL_FRAMEBUFFER_EXT, 0);
+
+    /* 12. Completeness and errors. */
     GLuint fe = new_fbo();
     state_i("empty_status", (GLint)CheckFramebufferStatus(GL_FRAMEBUFFER_EXT));
     GLuint tnone;
