@@ -216,6 +216,19 @@ static double dist3(const double *a, const double *b)
     return sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
 }
 
+/* Segments for a span of width h from bounds m1 >= |C'|, m2 >= |C''|. */
+static int seg_from_bounds(const GLUnurbs *n, double h, double m1, double m2)
+{
+    double seg;
+    if (n->sampling_method == GLU_PARAMETRIC_ERROR || n->sampling_method == GLU_OBJECT_PARAMETRIC_ERROR)
+        seg = h * sqrt(m2 / (8.0 * n->parametric_tolerance));
+    else
+        seg = 2.0 * h * m1 / n->sampling_tolerance;
+    if (!(seg < MAX_SEG)) return MAX_SEG;
+    int r = (int)ceil(seg - 1e-9);
+    return r < 1 ? 1 : r;
+}
+
 /*
  * Segments for span k of a row of control points Q (in the metric):
  * D_i = d (Q_{i+1} - Q_i) / (t_{i+d+1} - t_{i+1}) are the control points of
@@ -228,15 +241,8 @@ static int span_segments(const sampler *s, const double *kn, int d, int k, const
 {
     GLUnurbs *n = s->n;
     double h = kn[k + 1] - kn[k];
-    double seg;
-    switch (n->sampling_method) {
-    case GLU_DOMAIN_DISTANCE:
-        return -1;   /* handled by the caller: steps per parameter unit */
-    default:
-        break;
-    }
     if (!ok)
-        return MAX_SEG;
+        return -1;   /* a control point behind the eye: the caller samples the span */
     if (d == 0)
         return 1;
     double D[MAXO][3], m1 = 0.0, m2 = 0.0;
@@ -256,13 +262,7 @@ static int span_segments(const sampler *s, const double *kn, int d, int k, const
         double l = sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
         if (l > m2) m2 = l;
     }
-    if (n->sampling_method == GLU_PARAMETRIC_ERROR || n->sampling_method == GLU_OBJECT_PARAMETRIC_ERROR)
-        seg = h * sqrt(m2 / (8.0 * n->parametric_tolerance));
-    else
-        seg = 2.0 * h * m1 / n->sampling_tolerance;
-    if (!(seg < MAX_SEG)) return MAX_SEG;
-    int r = (int)ceil(seg - 1e-9);
-    return r < 1 ? 1 : r;
+    return seg_from_bounds(n, h, m1, m2);
 }
 
 /* Sample parameters of one direction: for each non-empty span, nseg[span]
@@ -283,6 +283,55 @@ static int build_samples(const double *kn, int ncp, int order, const int *nseg, 
     }
     *out = t;
     return c;
+}
+
+/*
+ * Window-space sampling of span k when some of its control points lie
+ * behind the eye (their projections say nothing about the visible surface),
+ * and a check of the control points' estimate otherwise:
+ * the surface itself is evaluated at 17 parameters across the span on 9
+ * iso-lines of the other direction, and first / second differences of the
+ * projected points in front of the eye stand in for |C'| and |C''|.
+ */
+static int sampled_segments(const sampler *s, const glu_nurbs_map *m, int dir, int k)
+{
+    enum { STEPS = 16 };
+    const double *kn = dir ? m->vknots : m->uknots;
+    double o0 = 0.0, o1 = 0.0;
+    if (m->nv) {
+        const double *okn = dir ? m->uknots : m->vknots;
+        o0 = okn[(dir ? m->uorder : m->vorder) - 1];
+        o1 = okn[dir ? m->nu : m->nv];
+    }
+    int lines = m->nv ? 9 : 1;
+    double h = kn[k + 1] - kn[k], dt = h / STEPS, m1 = 0.0, m2 = 0.0;
+    for (int l = 0; l < lines; l++) {
+        double ov = lines > 1 ? o0 + (o1 - o0) * l / (lines - 1) : 0.0;
+        double w[STEPS + 1][2];
+        int front[STEPS + 1];
+        for (int i = 0; i <= STEPS; i++) {
+            double t = kn[k] + dt * i, p[3], c[4];
+            eval_point(m, dir ? ov : t, dir ? t : ov, p, NULL, NULL);
+            double hp[4] = { p[0], p[1], p[2], 1.0 };
+            clip_coords(s->M, hp, c);
+            front[i] = c[3] > 0.0;
+            if (front[i]) {
+                w[i][0] = s->view[2] * 0.5 * (c[0] / c[3] + 1.0);
+                w[i][1] = s->view[3] * 0.5 * (c[1] / c[3] + 1.0);
+            }
+        }
+        for (int i = 0; i < STEPS; i++)
+            if (front[i] && front[i + 1]) {
+                double d = hypot(w[i + 1][0] - w[i][0], w[i + 1][1] - w[i][1]) / dt;
+                if (d > m1) m1 = d;
+                if (i + 2 <= STEPS && front[i + 2]) {
+                    double e = hypot(w[i + 2][0] - 2 * w[i + 1][0] + w[i][0],
+                                     w[i + 2][1] - 2 * w[i + 1][1] + w[i][1]) / (dt * dt);
+                    if (e > m2) m2 = e;
+                }
+            }
+    }
+    return seg_from_bounds(s->n, h, m1, m2);
 }
 
 #define MAX_TOTAL_SEG 1024   /* per direction of a whole curve / surface */
@@ -307,7 +356,8 @@ static void direction_segments(const sampler *s, const glu_nurbs_map *m, int dir
             if (nseg[k] < 1) nseg[k] = 1;
             continue;
         }
-        for (int r = 0; r < rows; r++) {
+        int behind = 0;
+        for (int r = 0; r < rows && !behind; r++) {
             double Q[MAXO][3];
             int ok = 1;
             for (int a = 0; a <= d; a++) {
@@ -316,7 +366,19 @@ static void direction_segments(const sampler *s, const glu_nurbs_map *m, int dir
                 ok &= metric_point(s, m, m->ctl + idx * m->dim, Q[a]);
             }
             int sg = span_segments(s, kn, d, k, (const double (*)[3])Q, ok);
-            if (sg > nseg[k]) nseg[k] = sg;
+            if (sg < 0) behind = 1;
+            else if (sg > nseg[k]) nseg[k] = sg;
+        }
+        if (behind) {
+            nseg[k] = sampled_segments(s, m, dir, k);
+        } else if (s->screen && nseg[k] >= MAX_SEG) {
+            /* Under perspective the control points' bound is not a strict
+             * bound, and a control point just in front of the eye plane
+             * (the molehill's green peak, 0.01 from it) inflates it without
+             * limit while the surface stays far away: then take twice what
+             * the surface itself shows. */
+            int est = 2 * sampled_segments(s, m, dir, k);
+            if (est < nseg[k]) nseg[k] = est;
         }
     }
     long total = 0;

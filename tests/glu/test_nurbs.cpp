@@ -997,7 +997,7 @@ TEST(NurbsReference, ImagesMatchTheSystemGluOnSoftgl)
     // measured values (docs/GLU.md) with a little room.
     struct Limit { bool lines; double share, mean; };
     std::map<std::string, Limit> limit = {
-        // measured: 0.067 / 3.46, 0.030 / 3.70, 0.032 and 0.036, 0 and 0 (patch
+        // measured: 0.069 / 3.37, 0.030 / 3.70, 0.044 and 0.035, 0 and 0 (patch
         // outlines and the curve)
         { "molehill", { false, 0.09, 4.5 } },
         { "trimmed", { false, 0.045, 4.5 } },
