@@ -935,6 +935,45 @@ TEST_F(Nurbs, RendererModeCompilesIntoDisplayLists)
     glDeleteLists(list, 1);
 }
 
+
+TEST_F(Nurbs, ControlPointAtTheEyeDoesNotExplodeTheSampling)
+{
+    // The molehill's green hill: its peak control point lies 0.01 in front
+    // of the eye plane, so its projection is far off screen although the
+    // surface is not.  The span is then measured on the surface: a grid of
+    // a few dozen samples, not the 128 x 128 maximum; likewise with the
+    // control point behind the eye.
+    tessellator();
+    glViewport(0, 0, 200, 200);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    gluPerspective(55.0, 1.0, 2.0, 24.0);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glTranslatef(0.0f, 0.0f, -15.0f);
+    glRotatef(330.0f, 1.0f, 0.0f, 0.0f);
+    gluNurbsProperty(n, GLU_SAMPLING_TOLERANCE, 25.0f);
+    for (float peak : { 15.0f, 25.0f }) {
+        GLfloat p[4][4][3];
+        for (int u = 0; u < 4; u++)
+            for (int v = 0; v < 4; v++) {
+                bool mid = (u == 1 || u == 2) && (v == 1 || v == 2);
+                p[u][v][0] = 2.0f * (u - 3.0f);
+                p[u][v][1] = 2.0f * (v - 3.0f);
+                p[u][v][2] = mid ? (u == 1 && v == 1 ? peak : -2.0f) : 0.0f;
+            }
+        r.prims.clear();
+        r.begins = 0;
+        surface(p);
+        EXPECT_TRUE(r.errors.empty());
+        size_t rows = r.prims.size(), cols = rows ? r.prims[0].v.size() / 2 - 1 : 0;
+        EXPECT_GE(rows, 10u) << peak;
+        EXPECT_GE(cols, 10u) << peak;
+        EXPECT_LE(rows, 60u) << peak;
+        EXPECT_LE(cols, 60u) << peak;
+    }
+}
+
 // ---- the same-renderer comparison ----------------------------------------------------
 
 struct Image { int w = 0, h = 0; unsigned err = 0; std::vector<unsigned char> px; };
