@@ -32,9 +32,10 @@ typedef struct sgl_shared {
 /* A buffer object (GL 2.1 spec 2.9, table 2.6). It is referenced by its
  * name-map entry (until glDeleteBuffers) and by every binding to it: the
  * context bindings, each vertex array's binding and the client attribute
- * stack frames. A deleted buffer lives on, nameless, while a binding (in
- * another context, or a pushed frame) still refers to it (spec 2.9: "the
- * name ... is freed", the object is what bindings see). */
+ * stack frames. A deleted buffer lives on while a binding (in another
+ * context, or a pushed frame) still refers to it: its name is free again
+ * (glIsBuffer is false, glGenBuffers may hand it out), the bindings keep
+ * the object and report its old name, as Mesa does (spec 2.9). */
 typedef struct sgl_buffer {
     GLuint name;
     int refcount;             /* guarded by sgl_shared.lock */
