@@ -65,7 +65,7 @@ TEST_F(TexComp, GenericRgbAndRgbaBecomeS3tc)
 {
     // As llvmpipe: 2D (and cube face) images without a border of the two
     // generic colour formats are stored as DXT1 / DXT5 (3.8.1 allows either).
-    std::vector<unsigned char> px(8 * 8 * 4, 200);
+    std::vector<unsigned char> px(10 * 10 * 4, 200); // room for the 10x10 bordered image below
     glTexImage2D(GL_TEXTURE_2D, 0, GL_COMPRESSED_RGB, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
     EXPECT_EQ(level_param(GL_TEXTURE_COMPRESSED), GL_TRUE);
     EXPECT_EQ(level_param(GL_TEXTURE_INTERNAL_FORMAT), GL_COMPRESSED_RGB_S3TC_DXT1_EXT);
