@@ -22,6 +22,7 @@
 
 struct sgl_tex_object;
 struct sgl_tex_image;
+struct sgl_pixel_layout;
 
 typedef struct sgl_renderbuffer {
     GLuint name;
@@ -96,6 +97,10 @@ SGL_HIDDEN void sgl_fbo_apply_buffers(sgl_context *ctx);
  * draw (or read) framebuffer object is not complete (EXT_fbo 4.4.4.4). */
 SGL_HIDDEN bool sgl_fbo_check_draw(sgl_context *ctx);
 SGL_HIDDEN bool sgl_fbo_check_read(sgl_context *ctx);
+/* sgl_pixel_layout_init for glReadPixels and glDrawPixels with
+ * EXT_packed_depth_stencil's DEPTH_STENCIL format (type UNSIGNED_INT_24_8
+ * only: 24 bits of depth above 8 of stencil in one word) and that type. */
+SGL_HIDDEN GLenum sgl_fbo_pixel_layout(GLenum format, GLenum type, struct sgl_pixel_layout *l);
 /* glGet of the FBO state variables (api/get_table.c). */
 SGL_HIDDEN void sgl_fbo_get(sgl_context *ctx, GLenum pname, sgl_get_values *out);
 

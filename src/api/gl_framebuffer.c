@@ -12,6 +12,7 @@
 #include "api/framebuffer_object.h"
 #include "api/dlist_wrap.h"
 #include "api/draw_buffer.h"
+#include "api/pixel_format.h"
 #include "fragment/fragment.h"
 #include "texture/texture.h"
 
@@ -514,6 +515,28 @@ void sgl_fbo_get(sgl_context *ctx, GLenum pname, sgl_get_values *out)
     case GL_MAX_RENDERBUFFER_SIZE: out->v[0] = SGL_MAX_RENDERBUFFER_SIZE; break;
     default: out->v[0] = 0; break;
     }
+}
+
+GLenum sgl_fbo_pixel_layout(GLenum format, GLenum type, sgl_pixel_layout *l)
+{
+    if (format != GL_DEPTH_STENCIL) {
+        if (type != GL_UNSIGNED_INT_24_8) return sgl_pixel_layout_init(format, type, l);
+        /* The packed type with another format (as Mesa: INVALID_OPERATION
+         * once the format is a format at all). */
+        return sgl_pixel_layout_init(format, GL_UNSIGNED_BYTE, l) == GL_INVALID_ENUM ? GL_INVALID_ENUM
+                                                                                     : GL_INVALID_OPERATION;
+    }
+    /* EXT_packed_depth_stencil: DEPTH_STENCIL takes UNSIGNED_INT_24_8 only;
+     * any other type is INVALID_ENUM (as Mesa answers). */
+    if (type != GL_UNSIGNED_INT_24_8) return GL_INVALID_ENUM;
+    memset(l, 0, sizeof(*l));
+    l->format = GL_DEPTH_STENCIL;
+    l->type = type;
+    l->components = 1;
+    l->elem_size = 4;
+    l->packed = true;
+    l->group_bytes = 4;
+    return GL_NO_ERROR;
 }
 
 /* ---- names ---- */

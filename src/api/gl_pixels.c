@@ -7,6 +7,7 @@
  * operations (fragment/). Stencil indices are written to the stencil
  * buffer directly, through the stencil writemask (4.3.1). */
 #include "api/dlist_wrap.h"
+#include "api/framebuffer_object.h"
 #include "api/pixel_format.h"
 #include "fragment/fragment.h"
 #include "geom/feedback.h"
@@ -240,6 +241,27 @@ static void stencil_row(sgl_context *ctx, int j, int w, const uint32_t *idx)
     }
 }
 
+/* DEPTH_STENCIL rows (EXT_packed_depth_stencil) write their depths
+ * straight into the depth buffer like stencil_row does the stencil values
+ * (no fragments, no colour): what llvmpipe does, measured in tests/fbo
+ * (ds_draw_copy). Pixel ownership, scissor and the depth mask apply. */
+static void depth_row(sgl_context *ctx, int j, int w, const float *z)
+{
+    sgl_framebuffer *fb = ctx->draw_fb;
+    if (!fb || !fb->depth || !ctx->fragment.depth_mask) return;
+    sgl_rect r = sgl_fragment_bounds(ctx);
+    int y0, y1;
+    zoom_span(ctx->rasterpos.win[1], ctx->pixel.zoom_y, j, &y0, &y1);
+    for (int i = 0; i < w; i++) {
+        int x0, x1;
+        zoom_span(ctx->rasterpos.win[0], ctx->pixel.zoom_x, i, &x0, &x1);
+        uint32_t v = sgl_depth_from_float(sgl_clampf(z[i], 0.0f, 1.0f), fb->depth_bits);
+        for (int y = SGL_MAX(y0, r.y0); y < SGL_MIN(y1, r.y1); y++)
+            for (int x = SGL_MAX(x0, r.x0); x < SGL_MIN(x1, r.x1); x++)
+                fb->depth[(size_t)y * (size_t)fb->width + (size_t)x] = v;
+    }
+}
+
 /* ---- glBitmap (3.7) ---- */
 
 SGL_API(glBitmap)(GLsizei width, GLsizei height, GLfloat xorig, GLfloat yorig, GLfloat xmove, GLfloat ymove,
@@ -287,7 +309,8 @@ SGL_API(glDrawPixels)(GLsizei width, GLsizei height, GLenum format, GLenum type,
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     sgl_pixel_layout l;
-    GLenum err = sgl_pixel_layout_init(format, type, &l);
+    /* GL_DEPTH_STENCIL: EXT_packed_depth_stencil (api/gl_framebuffer.c). */
+    GLenum err = sgl_fbo_pixel_layout(format, type, &l);
     if (err == GL_INVALID_ENUM) {
         sgl_error_why(ctx, err, "format or type is not accepted");
         return;
@@ -301,7 +324,8 @@ SGL_API(glDrawPixels)(GLsizei width, GLsizei height, GLenum format, GLenum type,
         return;
     }
     sgl_framebuffer *fb = ctx->draw_fb;
-    if (fb && ((format == GL_DEPTH_COMPONENT && !fb->depth) || (format == GL_STENCIL_INDEX && !fb->stencil))) {
+    if (fb && ((format == GL_DEPTH_COMPONENT && !fb->depth) || (format == GL_STENCIL_INDEX && !fb->stencil) ||
+               (format == GL_DEPTH_STENCIL && (!fb->depth || !fb->stencil)))) {
         sgl_error_why(ctx, GL_INVALID_OPERATION, "the framebuffer has no depth or stencil buffer to draw to");
         return;
     }
@@ -326,6 +350,22 @@ SGL_API(glDrawPixels)(GLsizei width, GLsizei height, GLenum format, GLenum type,
     bool index_format = format == GL_COLOR_INDEX || format == GL_STENCIL_INDEX;
     for (int j = 0; j < height; j++) {
         const uint8_t *row = (const uint8_t *)pixels + a.skip_bytes + (size_t)j * a.row_bytes;
+        if (format == GL_DEPTH_STENCIL) {
+            /* Each word: depth in the upper 24 bits, stencil in the low 8;
+             * both are written straight into their buffers (depth_row). */
+            for (int i = 0; i < width; i++) {
+                uint8_t b[4];
+                memcpy(b, row + 4 * (size_t)i, 4);
+                if (ps->swap_bytes) sgl_pixel_swap_bytes(b, 4);
+                uint32_t v;
+                memcpy(&v, b, 4);
+                idx[i] = v & 0xffu;
+                val[i] = (float)((double)(v >> 8) / 16777215.0) * ctx->pixel.depth_scale + ctx->pixel.depth_bias;
+            }
+            stencil_row(ctx, j, width, idx);
+            depth_row(ctx, j, width, val);
+            continue;
+        }
         if (index_format || format == GL_DEPTH_COMPONENT) {
             sgl_pixel_unpack_values(&l, ps->swap_bytes, ps->lsb_first, a.skip_bits, row, width, val, idx);
             if (format == GL_STENCIL_INDEX) {
@@ -356,8 +396,8 @@ out:
 SGL_API(glCopyPixels)(GLint x, GLint y, GLsizei width, GLsizei height, GLenum type)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
-    if (type != GL_COLOR && type != GL_DEPTH && type != GL_STENCIL) {
-        sgl_error_why(ctx, GL_INVALID_ENUM, "type is not GL_COLOR, GL_DEPTH or GL_STENCIL");
+    if (type != GL_COLOR && type != GL_DEPTH && type != GL_STENCIL && type != GL_DEPTH_STENCIL) {
+        sgl_error_why(ctx, GL_INVALID_ENUM, "type is not GL_COLOR, GL_DEPTH, GL_STENCIL or GL_DEPTH_STENCIL");
         return;
     }
     if (width < 0 || height < 0) {
@@ -365,8 +405,11 @@ SGL_API(glCopyPixels)(GLint x, GLint y, GLsizei width, GLsizei height, GLenum ty
         return;
     }
     sgl_framebuffer *rfb = ctx->read_fb, *dfb = ctx->draw_fb;
-    if ((type == GL_DEPTH && (!rfb || !rfb->depth || !dfb || !dfb->depth)) ||
-        (type == GL_STENCIL && (!rfb || !rfb->stencil || !dfb || !dfb->stencil))) {
+    /* GL_DEPTH_STENCIL (EXT_packed_depth_stencil) copies both. */
+    bool cp_depth = type == GL_DEPTH || type == GL_DEPTH_STENCIL;
+    bool cp_stencil = type == GL_STENCIL || type == GL_DEPTH_STENCIL;
+    if ((cp_depth && (!rfb || !rfb->depth || !dfb || !dfb->depth)) ||
+        (cp_stencil && (!rfb || !rfb->stencil || !dfb || !dfb->stencil))) {
         sgl_error_why(ctx, GL_INVALID_OPERATION, "the framebuffers have no depth or stencil buffer to copy");
         return;
     }
@@ -384,8 +427,8 @@ SGL_API(glCopyPixels)(GLint x, GLint y, GLsizei width, GLsizei height, GLenum ty
     /* Read the whole source first: source and destination may overlap. */
     size_t n = (size_t)width * (size_t)height;
     float (*rgba)[4] = type == GL_COLOR ? malloc(sizeof(float[4]) * n) : NULL;
-    float *val = type == GL_DEPTH ? malloc(sizeof(float) * n) : NULL;
-    uint32_t *idx = type == GL_STENCIL ? malloc(sizeof(uint32_t) * n) : NULL;
+    float *val = cp_depth ? malloc(sizeof(float) * n) : NULL;
+    uint32_t *idx = cp_stencil ? malloc(sizeof(uint32_t) * n) : NULL;
     if (!rgba && !val && !idx) {
         sgl_error_why(ctx, GL_OUT_OF_MEMORY, "no memory for a row of pixels");
         return;
@@ -404,23 +447,24 @@ SGL_API(glCopyPixels)(GLint x, GLint y, GLsizei width, GLsizei height, GLenum ty
                 else
                     rgba[k][0] = rgba[k][1] = rgba[k][2] = rgba[k][3] = 0.0f;
                 transfer_rgba(ctx, rgba[k]);
-            } else if (val) {
+            }
+            if (val) {
                 val[k] = in ? (float)(rfb->depth[p] / depth_max) : 0.0f;
                 val[k] = val[k] * ctx->pixel.depth_scale + ctx->pixel.depth_bias;
-            } else {
-                idx[k] = in ? rfb->stencil[p] : 0;
             }
+            if (idx) idx[k] = in ? rfb->stencil[p] : 0;
         }
     frag_sink s;
     sink_init(&s, ctx);
     for (int j = 0; j < height; j++) {
         size_t k = (size_t)j * (size_t)width;
+        if (idx) stencil_row(ctx, j, width, &idx[k]);
         if (rgba)
             emit_row(&s, j, width, (const float (*)[4])&rgba[k], NULL);
+        else if (val && type == GL_DEPTH_STENCIL)
+            depth_row(ctx, j, width, &val[k]);
         else if (val)
             emit_row(&s, j, width, NULL, &val[k]);
-        else
-            stencil_row(ctx, j, width, &idx[k]);
     }
     sink_done(&s);
     free(rgba);

@@ -23,12 +23,28 @@ static uint32_t widen_depth(uint32_t v, int bits)
     return w;
 }
 
+/* Pixel transfer of a stencil index read back (GL 2.1 4.3.2 / 3.6.5
+ * "Arithmetic on components" and "Stencil index lookup"): shift, offset,
+ * then GL_PIXEL_MAP_S_TO_S (context.h: map 1) when GL_MAP_STENCIL. */
+static uint32_t transfer_stencil(const sgl_context *ctx, uint32_t v)
+{
+    int sh = ctx->pixel.index_shift;
+    int64_t w = (int64_t)v;
+    w = sh >= 0 ? w << (sh > 31 ? 31 : sh) : w >> (-sh > 31 ? 31 : -sh);
+    v = (uint32_t)(w + ctx->pixel.index_offset);
+    if (ctx->pixel.map_stencil) {
+        int size = ctx->pixel.map_size[1];
+        v = (uint32_t)ctx->pixel.map[1][v & (uint32_t)(size - 1)];
+    }
+    return v;
+}
+
 SGL_EXPORT void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum format,
                                         GLenum type, GLvoid *pixels)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     sgl_pixel_layout l;
-    GLenum err = sgl_pixel_layout_init(format, type, &l);
+    GLenum err = sgl_fbo_pixel_layout(format, type, &l);
     if (err == GL_INVALID_ENUM) {
         sgl_error_why(ctx, GL_INVALID_ENUM, "format or type is not accepted");
         return;
@@ -45,11 +61,13 @@ SGL_EXPORT void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei
     if (!sgl_fbo_check_read(ctx)) return; /* EXT_framebuffer_object 4.4.4.4 */
     sgl_framebuffer *fb = ctx->read_fb;
     if (!fb) return;
-    if ((format == GL_DEPTH_COMPONENT && !fb->depth) || (format == GL_STENCIL_INDEX && !fb->stencil)) {
+    if ((format == GL_DEPTH_COMPONENT && !fb->depth) || (format == GL_STENCIL_INDEX && !fb->stencil) ||
+        (format == GL_DEPTH_STENCIL && (!fb->depth || !fb->stencil))) {
         sgl_error_why(ctx, GL_INVALID_OPERATION, "the framebuffer has no depth or stencil buffer to read");
         return;
     }
-    if (fb->read_index < 0 && format != GL_DEPTH_COMPONENT && format != GL_STENCIL_INDEX) {
+    bool nocolor = format == GL_DEPTH_COMPONENT || format == GL_STENCIL_INDEX || format == GL_DEPTH_STENCIL;
+    if (fb->read_index < 0 && !nocolor) {
         sgl_error_why(ctx, GL_INVALID_OPERATION, "the read buffer is GL_NONE");
         return;
     }
@@ -65,7 +83,7 @@ SGL_EXPORT void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei
     int i0 = SGL_MAX(0, -x), i1 = SGL_MIN(width, fb->width - x);
     if (i1 <= i0) return;
     float (*rgba)[4] = NULL;
-    if (format != GL_DEPTH_COMPONENT && format != GL_STENCIL_INDEX) {
+    if (!nocolor) {
         rgba = malloc(sizeof(float[4]) * (size_t)(i1 - i0));
         if (!rgba) {
             sgl_error_why(ctx, GL_OUT_OF_MEMORY, "no memory for a row of pixels");
@@ -87,7 +105,19 @@ SGL_EXPORT void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei
         for (int i = i0; i < i1; i++) {
             uint8_t *dst = row + (size_t)i * l.group_bytes;
             size_t idx = (size_t)sy * (size_t)fb->width + (size_t)(x + i);
-            if (format == GL_STENCIL_INDEX) {
+            if (format == GL_DEPTH_STENCIL) {
+                /* EXT_packed_depth_stencil: depth in the upper 24 bits,
+                 * each part through its pixel transfer (depth scale and
+                 * bias, stencil shift/offset/map). */
+                uint32_t d = fb->depth[idx];
+                if (fb->depth_bits != 24 || ctx->pixel.depth_scale != 1.0f || ctx->pixel.depth_bias != 0.0f) {
+                    double z = fb->depth[idx] / depth_max * ctx->pixel.depth_scale + ctx->pixel.depth_bias;
+                    z = z < 0.0 ? 0.0 : z > 1.0 ? 1.0 : z;
+                    d = (uint32_t)(z * 16777215.0 + 0.5);
+                }
+                uint32_t w = d << 8 | (transfer_stencil(ctx, fb->stencil[idx]) & 0xffu);
+                memcpy(dst, &w, 4);
+            } else if (format == GL_STENCIL_INDEX) {
                 sgl_pixel_store_value(dst, type, 0.0f, true, fb->stencil[idx]);
             } else if (type == GL_UNSIGNED_INT && fb->depth_bits < 32) {
                 uint32_t w = widen_depth(fb->depth[idx], fb->depth_bits);

@@ -638,4 +638,51 @@ TEST_F(FboTest, DepthTextureAttachment)
     EXPECT_EQ(glGetError(), (GLenum)GL_NO_ERROR);
 }
 
+TEST_F(FboTest, DepthStencilPixelsRoundTripAndTransfer)
+{
+    make_fbo();
+    GLuint c = make_rb(GL_RGBA8, 4, 4);
+    glFramebufferRenderbufferEXT(GL_FRAMEBUFFER_EXT, GL_COLOR_ATTACHMENT0_EXT, GL_RENDERBUFFER_EXT, c);
+    GLuint ds = make_rb(GL_DEPTH24_STENCIL8_EXT, 4, 4);
+    glFramebufferRenderbufferEXT(GL_FRAMEBUFFER_EXT, GL_DEPTH_ATTACHMENT_EXT, GL_RENDERBUFFER_EXT, ds);
+    glFramebufferRenderbufferEXT(GL_FRAMEBUFFER_EXT, GL_STENCIL_ATTACHMENT_EXT, GL_RENDERBUFFER_EXT, ds);
+    ASSERT_EQ(status(), (GLenum)GL_FRAMEBUFFER_COMPLETE_EXT);
+    glViewport(0, 0, 4, 4);
+    static const GLuint img[4] = {0x00000000u, 0x000000ffu, 0xffffff00u, 0x12345678u};
+    glRasterPos2f(-1, -1);
+    glDrawPixels(2, 2, GL_DEPTH_STENCIL_EXT, GL_UNSIGNED_INT_24_8_EXT, img);
+    EXPECT_EQ(glGetError(), (GLenum)GL_NO_ERROR);
+    GLuint back[4] = {};
+    glReadPixels(0, 0, 2, 2, GL_DEPTH_STENCIL_EXT, GL_UNSIGNED_INT_24_8_EXT, back);
+    for (int i = 0; i < 4; i++) EXPECT_EQ(back[i], img[i]) << i;
+    // Depth scale/bias and the stencil map apply when reading.
+    GLuint map[2] = {9, 9};
+    glPixelTransferf(GL_DEPTH_SCALE, 0.0f);
+    glPixelTransferf(GL_DEPTH_BIAS, 1.0f);
+    glPixelMapuiv(GL_PIXEL_MAP_S_TO_S, 2, map);
+    glPixelTransferi(GL_MAP_STENCIL, 1);
+    glReadPixels(0, 0, 2, 2, GL_DEPTH_STENCIL_EXT, GL_UNSIGNED_INT_24_8_EXT, back);
+    for (int i = 0; i < 4; i++) EXPECT_EQ(back[i], 0xffffff09u) << i;
+    glPixelTransferi(GL_MAP_STENCIL, 0);
+    glPixelTransferf(GL_DEPTH_SCALE, 1.0f);
+    glPixelTransferf(GL_DEPTH_BIAS, 0.0f);
+    // glCopyPixels(GL_DEPTH_STENCIL) copies both.
+    glRasterPos2f(0, 0);
+    glCopyPixels(0, 0, 2, 2, GL_DEPTH_STENCIL_EXT);
+    glReadPixels(2, 2, 2, 2, GL_DEPTH_STENCIL_EXT, GL_UNSIGNED_INT_24_8_EXT, back);
+    for (int i = 0; i < 4; i++) EXPECT_EQ(back[i], img[i]) << i;
+    EXPECT_EQ(glGetError(), (GLenum)GL_NO_ERROR);
+    // Errors (as Mesa): another type with DEPTH_STENCIL, the packed type
+    // with another format, no stencil buffer.
+    glReadPixels(0, 0, 1, 1, GL_DEPTH_STENCIL_EXT, GL_FLOAT, back);
+    EXPECT_EQ(glGetError(), (GLenum)GL_INVALID_ENUM);
+    glReadPixels(0, 0, 1, 1, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT_24_8_EXT, back);
+    EXPECT_EQ(glGetError(), (GLenum)GL_INVALID_OPERATION);
+    glFramebufferRenderbufferEXT(GL_FRAMEBUFFER_EXT, GL_STENCIL_ATTACHMENT_EXT, GL_RENDERBUFFER_EXT, 0);
+    glReadPixels(0, 0, 1, 1, GL_DEPTH_STENCIL_EXT, GL_UNSIGNED_INT_24_8_EXT, back);
+    EXPECT_EQ(glGetError(), (GLenum)GL_INVALID_OPERATION);
+    glCopyPixels(0, 0, 1, 1, GL_DEPTH_STENCIL_EXT);
+    EXPECT_EQ(glGetError(), (GLenum)GL_INVALID_OPERATION);
+}
+
 } // namespace

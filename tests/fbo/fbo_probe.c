@@ -441,7 +441,60 @@ int main(int argc, char **argv)
     }
     BindFramebuffer(GL_FRAMEBUFFER_EXT, 0);
 
-    /* 12. Completeness and errors. */
+    /* 12. EXT_packed_depth_stencil pixel paths on the 24/8 framebuffer of
+     * scene 6: read DEPTH_STENCIL words, draw them shifted, copy them. */
+    BindFramebuffer(GL_FRAMEBUFFER_EXT, f6);
+    {
+        static GLuint ds[W * H];
+        glReadPixels(0, 0, W, H, GL_DEPTH_STENCIL_EXT, GL_UNSIGNED_INT_24_8_EXT, ds);
+        state_i("ds_read_error", (GLint)glGetError());
+        for (int i = 0; i < W * H; i++) {
+            px[4 * i] = (unsigned char)(ds[i] >> 24);
+            px[4 * i + 1] = (unsigned char)(ds[i] >> 16);
+            px[4 * i + 2] = (unsigned char)((ds[i] & 0xff) * 100);
+            px[4 * i + 3] = 255;
+        }
+        emit_pixels("ds_readpixels", px);
+        /* Draw the words back shifted, then read depth and stencil. */
+        ortho(W, H);
+        glClearDepth(1.0);
+        glClearStencil(7);
+        glClear(GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+        glDisable(GL_DEPTH_TEST);
+        glRasterPos2f(-0.5f, -0.25f);
+        glDrawPixels(W / 2, H / 2, GL_DEPTH_STENCIL_EXT, GL_UNSIGNED_INT_24_8_EXT, ds);
+        state_i("ds_draw_error", (GLint)glGetError());
+        glRasterPos2f(-1.0f, 0.5f);
+        glCopyPixels(W / 4, H / 4, W / 3, H / 3, GL_DEPTH_STENCIL_EXT);
+        state_i("ds_copy_error", (GLint)glGetError());
+        memset(ds, 0, sizeof ds);
+        glReadPixels(0, 0, W, H, GL_DEPTH_STENCIL_EXT, GL_UNSIGNED_INT_24_8_EXT, ds);
+        for (int i = 0; i < W * H; i++) {
+            px[4 * i] = (unsigned char)(ds[i] >> 24);
+            px[4 * i + 1] = (unsigned char)(ds[i] >> 16);
+            px[4 * i + 2] = (unsigned char)((ds[i] & 0xff) * 30);
+            px[4 * i + 3] = 255;
+        }
+        emit_pixels("ds_draw_copy", px);
+        glReadPixels(0, 0, 1, 1, GL_DEPTH_STENCIL_EXT, GL_FLOAT, ds);
+        state_i("ds_read_float_error", (GLint)glGetError());
+        glReadPixels(0, 0, 1, 1, GL_DEPTH_STENCIL_EXT, GL_BITMAP, ds);
+        state_i("ds_read_bitmap_error", (GLint)glGetError());
+        glReadPixels(0, 0, 1, 1, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT_24_8_EXT, ds);
+        state_i("depth_read_24_8_error", (GLint)glGetError());
+        glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_INT_24_8_EXT, ds);
+        state_i("rgba_read_24_8_error", (GLint)glGetError());
+        BindFramebuffer(GL_FRAMEBUFFER_EXT, f1); /* colour + depth, no stencil */
+        glReadPixels(0, 0, 1, 1, GL_DEPTH_STENCIL_EXT, GL_UNSIGNED_INT_24_8_EXT, ds);
+        state_i("ds_read_no_stencil_error", (GLint)glGetError());
+        glDrawPixels(1, 1, GL_DEPTH_STENCIL_EXT, GL_UNSIGNED_INT_24_8_EXT, ds);
+        state_i("ds_draw_no_stencil_error", (GLint)glGetError());
+        glCopyPixels(0, 0, 1, 1, GL_DEPTH_STENCIL_EXT);
+        state_i("ds_copy_no_stencil_error", (GLint)glGetError());
+        BindFramebuffer(GL_FRAMEBUFFER_EXT, 0);
+    }
+
+    /* 13. Completeness and errors. */
     GLuint fe = new_fbo();
     state_i("empty_status", (GLint)CheckFramebufferStatus(GL_FRAMEBUFFER_EXT));
     GLuint tnone;
