@@ -101,7 +101,7 @@ SGL_API(glStencilMaskSeparate)(GLenum face, GLuint mask)
     for (int f = f0; f <= f1; f++) ctx->fragment.stencil_writemask[f] = mask;
 }
 
-SGL_API(glStencilMask)(GLuint mask) { glStencilMaskSeparate(GL_FRONT_AND_BACK, mask); }
+SGL_API(glStencilMask)(GLuint mask) { sgl_impl_glStencilMaskSeparate(GL_FRONT_AND_BACK, mask); }
 
 SGL_API(glDepthFunc)(GLenum func)
 {
@@ -168,7 +168,11 @@ SGL_API(glBlendEquationSeparate)(GLenum rgb, GLenum alpha)
     ctx->fragment.blend_eq_alpha = alpha;
 }
 
-SGL_API(glBlendEquation)(GLenum mode) { glBlendEquationSeparate(mode, mode); }
+SGL_API(glBlendEquation)(GLenum mode) { sgl_impl_glBlendEquationSeparate(mode, mode); }
+
+/* EXT_blend_minmax / EXT_blend_subtract and EXT_blend_color name the same
+ * commands with an EXT suffix (the same state, errors and list opcode). */
+SGL_API(glBlendEquationEXT)(GLenum mode) { sgl_impl_glBlendEquationSeparate(mode, mode); }
 
 SGL_API(glBlendColor)(GLclampf r, GLclampf g, GLclampf b, GLclampf a)
 {
@@ -179,6 +183,8 @@ SGL_API(glBlendColor)(GLclampf r, GLclampf g, GLclampf b, GLclampf a)
     c[2] = sgl_clampf(b, 0, 1);
     c[3] = sgl_clampf(a, 0, 1);
 }
+
+SGL_API(glBlendColorEXT)(GLclampf r, GLclampf g, GLclampf b, GLclampf a) { sgl_impl_glBlendColor(r, g, b, a); }
 
 SGL_API(glLogicOp)(GLenum op)
 {

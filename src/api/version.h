@@ -38,6 +38,18 @@
  *   GL_ARB_depth_texture             DEPTH_COMPONENT{16,24,32} textures, GL_DEPTH_TEXTURE_MODE,
  *                                    GL_TEXTURE_DEPTH_SIZE, copies from the depth buffer
  *   GL_ARB_shadow, GL_EXT_shadow_funcs  GL_TEXTURE_COMPARE_MODE/FUNC (all eight functions)
+ *   GL_EXT_blend_color               glBlendColor{,EXT}, the four CONSTANT factors, GL_BLEND_COLOR
+ *   GL_EXT_stencil_wrap              GL_INCR_WRAP/GL_DECR_WRAP (fragment/, tests/fragment, scene stencil_wrap)
+ *   GL_ARB_window_pos                glWindowPos{2,3}{s,i,f,d}{,v}{,ARB}
+ * Implemented but not listed until the generated proc table has their
+ * suffixed names (tools/gen_headers.py GL_EXTENSIONS): GL_EXT_blend_minmax and
+ * GL_EXT_blend_subtract (glBlendEquation{,EXT}; complete, but piglit's
+ * gl-1.0-blend-func on a GL < 2.0 context then tests separate alpha
+ * equations through glBlendEquation unless GL_EXT_blend_equation_separate
+ * is there too, so the three go in together), GL_EXT_blend_func_separate
+ * (glBlendFuncSeparateEXT), GL_EXT_blend_equation_separate
+ * (glBlendEquationSeparateEXT), GL_ARB/EXT_point_parameters
+ * (glPointParameterf{,v}{ARB,EXT}), GL_MESA_window_pos (glWindowPos*MESA).
  * Implemented, not listed until the proc table has the ARB names
  * (glCompressedTex{Sub}Image{1,2,3}DARB, glGetCompressedTexImageARB; tools/
  * gen_headers.py GL_EXTENSIONS): GL_ARB_texture_compression (generic formats,
@@ -52,6 +64,10 @@
     X("GL_EXT_rescale_normal")            \
     X("GL_EXT_separate_specular_color")   \
     X("GL_EXT_multi_draw_arrays")         \
+    /* Per-fragment operations and raster position (fragment/, tests/fragment): */ \
+    X("GL_EXT_blend_color")               \
+    X("GL_EXT_stencil_wrap")              \
+    X("GL_ARB_window_pos")                \
     /* Framebuffer objects (api/gl_framebuffer.c; tests/fbo, vs Mesa): */ \
     X("GL_EXT_framebuffer_object")        \
     X("GL_EXT_framebuffer_blit")          \

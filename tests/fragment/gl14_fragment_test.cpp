@@ -11,6 +11,7 @@
 
 #include <climits>
 #include <cmath>
+#include <string>
 #include <vector>
 
 extern "C" {
@@ -329,6 +330,41 @@ TEST_F(Frag14, BlendFuncSeparateAndConstantColour)
     EXPECT_NEAR(p[1], 255 * (0.4 + 0.5 * 0.2), 1);
     EXPECT_NEAR(p[2], 255 * (0.6 + 0.5 * 0.2), 1);
     EXPECT_NEAR(p[3], 255 * 0.8, 1);
+}
+
+// The EXT names (EXT_blend_color, EXT_blend_minmax) are the same commands:
+// same state, same errors, compiled into lists as the core ones.
+TEST_F(Frag14, BlendExtAliases)
+{
+    glBlendColorEXT(0.5f, 0.25f, 2.0f, -1.0f);
+    EXPECT_EQ(getf(GL_BLEND_COLOR, 4), V({0.5f, 0.25f, 1.0f, 0.0f}));
+    glBlendEquationEXT(GL_MIN);
+    EXPECT_EQ(geti(GL_BLEND_EQUATION_RGB), GL_MIN);
+    EXPECT_EQ(geti(GL_BLEND_EQUATION_ALPHA), GL_MIN);
+    glBlendEquationEXT(GL_ZERO);
+    EXPECT_EQ(glGetError(), (GLenum)GL_INVALID_ENUM);
+    EXPECT_EQ(geti(GL_BLEND_EQUATION_RGB), GL_MIN);
+    GLuint l = glGenLists(1);
+    glNewList(l, GL_COMPILE);
+    glBlendEquationEXT(GL_FUNC_SUBTRACT);
+    glBlendColorEXT(0, 0, 0, 1);
+    glEndList();
+    EXPECT_EQ(geti(GL_BLEND_EQUATION_RGB), GL_MIN);
+    glCallList(l);
+    EXPECT_EQ(geti(GL_BLEND_EQUATION_RGB), GL_FUNC_SUBTRACT);
+    EXPECT_EQ(getf(GL_BLEND_COLOR, 4), V({0.0f, 0.0f, 0.0f, 1.0f}));
+    glDeleteLists(l, 1);
+    // Found by name as well.
+    EXPECT_NE(OSMesaGetProcAddress("glBlendColorEXT"), nullptr);
+    EXPECT_NE(OSMesaGetProcAddress("glBlendEquationEXT"), nullptr);
+    EXPECT_NE(OSMesaGetProcAddress("glPointParameterfv"), nullptr);
+}
+
+TEST_F(Frag14, ExtensionsAdvertised)
+{
+    const std::string ext = reinterpret_cast<const char *>(glGetString(GL_EXTENSIONS));
+    for (const char *name : {"GL_EXT_blend_color ", "GL_EXT_stencil_wrap ", "GL_ARB_window_pos "})
+        EXPECT_NE(ext.find(name), std::string::npos) << name;
 }
 
 // ---- stencil (spec 4.1.5) ----
