@@ -481,6 +481,28 @@ TEST_F(Frag14, RenderModeSelectWithoutBufferIsAnErrorAndKeepsTheMode)
     glRenderMode(GL_RENDER);
 }
 
+// glRasterPos with a NaN coordinate: spec 2.13 makes the position valid
+// only when the point lies in the clip volume, and a NaN lies in none, so
+// softgl marks it invalid (llvmpipe keeps it valid with NaN coordinates: a
+// deliberate difference, so glBitmap/glDrawPixels never see a NaN position).
+// glWindowPos takes no clip test: valid, the NaN kept, as llvmpipe.
+TEST_F(Frag14, RasterPosWithNaNIsInvalid)
+{
+    glRasterPos4f(NAN, 0.0f, 0.0f, 1.0f);
+    EXPECT_EQ(glGetError(), (GLenum)GL_NO_ERROR);
+    EXPECT_EQ(geti(GL_CURRENT_RASTER_POSITION_VALID), GL_FALSE);
+    glRasterPos2f(1.0f, 1.0f);
+    EXPECT_EQ(geti(GL_CURRENT_RASTER_POSITION_VALID), GL_TRUE);
+    glRasterPos4f(0.0f, 0.0f, 0.0f, NAN);
+    EXPECT_EQ(geti(GL_CURRENT_RASTER_POSITION_VALID), GL_FALSE);
+    glWindowPos3f(NAN, 3.0f, 0.5f);
+    EXPECT_EQ(geti(GL_CURRENT_RASTER_POSITION_VALID), GL_TRUE);
+    V p = getf(GL_CURRENT_RASTER_POSITION, 4);
+    EXPECT_TRUE(std::isnan(p[0]));
+    EXPECT_EQ(p[1], 3.0f);
+    EXPECT_EQ(glGetError(), (GLenum)GL_NO_ERROR);
+}
+
 // ---- OSMesa edge cases (as Mesa's OSMesa answers) ----
 
 TEST_F(Frag14, OSMesaUnknownNamesRaiseNoGLError)
