@@ -37,13 +37,14 @@ void sgl_raster_point(sgl_context *ctx, const sgl_raster_prim *p)
     const sgl_vertex *v = p->v[0];
     float x = v->win[0], y = v->win[1];
     if (!isfinite(x) || !isfinite(y)) return;
-    /* Spec 3.3: a square of side w, the size as an integer, centred on the
-     * pixel centre nearest the point for odd w and on the nearest pixel
-     * corner for even w. llvmpipe drops the fraction of a non-integer size
-     * (4.5 draws as 4; measured by tests/ref points_subpixel) where the
-     * spec would round it; softgl follows llvmpipe. */
+    /* Spec 3.3: a square of side w, the size rounded to an integer, centred
+     * on the pixel centre nearest the point for odd w and on the nearest
+     * pixel corner for even w. llvmpipe rounds halves down (4.5 draws as 4,
+     * 4.51 as 5; measured by tests/ref points_subpixel, points_rounding and
+     * point_params), for glPointSize and attenuated sizes alike; softgl
+     * rounds the same way. */
     float size = sgl_clampf(derived_point_size(ctx, v), SGL_POINT_SIZE_MIN, SGL_POINT_SIZE_MAX);
-    int w = (int)size;
+    int w = (int)ceilf(size - 0.5f);
     long x0, y0;
     if (w & 1) {
         x0 = (long)floorf(x) - (w - 1) / 2;
@@ -53,17 +54,6 @@ void sgl_raster_point(sgl_context *ctx, const sgl_raster_prim *p)
         y0 = (long)floorf(y + 0.5f) - w / 2;
     }
     long x1 = x0 + w, y1 = y0 + w;
-    if (attenuated(ctx)) {
-        /* A size from distance attenuation is a per-vertex size: llvmpipe
-         * draws it as a square of the exact side around the exact point,
-         * covering the pixels whose centres are inside (lower/left edges
-         * included), not snapped as above (measured: tests/ref point_params). */
-        float h = size * 0.5f;
-        x0 = (long)ceilf(x - h - 0.5f);
-        y0 = (long)ceilf(y - h - 0.5f);
-        x1 = (long)ceilf(x + h - 0.5f);
-        y1 = (long)ceilf(y + h - 0.5f);
-    }
     sgl_rect r = p->bounds;
     long xs = SGL_MAX(x0, (long)r.x0), xe = SGL_MIN(x1, (long)r.x1);
     long ys = SGL_MAX(y0, (long)r.y0), ye = SGL_MIN(y1, (long)r.y1);

@@ -188,6 +188,23 @@ TEST_F(Frag14, PointSizeClampedToMinAndMax)
     EXPECT_EQ(lit_in_row(16), 3);
 }
 
+// A non-integer size rounds to the nearest integer, halves down (as
+// llvmpipe; tests/ref points_rounding compares the images).
+TEST_F(Frag14, PointSizeRoundsHalvesDown)
+{
+    glColor3f(1, 1, 1);
+    const struct {
+        float size;
+        int width;
+    } cases[] = {{0.3f, 1}, {1.5f, 1}, {1.6f, 2}, {2.5f, 2}, {2.51f, 3}, {4.7f, 5}, {5.2f, 5}};
+    for (const auto &c : cases) {
+        glClear(GL_COLOR_BUFFER_BIT);
+        glPointSize(c.size);
+        point_at(16.3f, 16.3f);
+        EXPECT_EQ(lit_in_row(16), c.width) << c.size;
+    }
+}
+
 TEST_F(Frag14, PointSizeAttenuatesWithEyeDistance)
 {
     glColor3f(1, 1, 1);

@@ -239,3 +239,25 @@ void scene_point_params(sgl_env *e)
     sgl_blob(e, "point_params", SGL_ELEM_F32, 6, 1, 1, 1e-6, v, sizeof(v));
     sgl_check_error(e, "point_params_error");
 }
+
+/* Non-integer point sizes: llvmpipe rounds the size to the nearest integer
+ * with halves going down (2.5 -> 2, 2.51 -> 3), from glPointSize and from
+ * attenuation alike. Sizes on both sides of each half, at random
+ * positions on the 1/256 grid. */
+void scene_points_rounding(sgl_env *e)
+{
+    static const float sizes[] = {0.4f, 1.49f, 1.5f, 1.6f, 2.49f, 2.5f, 2.51f, 3.7f, 4.5f, 4.51f, 6.2f, 7.5f, 7.6f};
+    sgl_window_ortho(e);
+    sgl_clear_black();
+    for (unsigned k = 0; k < sizeof(sizes) / sizeof(sizes[0]); k++) {
+        glPointSize(sizes[k]);
+        glBegin(GL_POINTS);
+        for (int i = 0; i < 20; i++) {
+            GLubyte c[4];
+            sgl_rand_color_ub(e, c);
+            glColor4ubv(c);
+            glVertex2f(sgl_grid(e, 6, (float)e->w - 6), sgl_grid(e, 6, (float)e->h - 6));
+        }
+        glEnd();
+    }
+}
