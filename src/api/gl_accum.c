@@ -5,6 +5,7 @@
  * accumulation buffer holds. */
 #include "fragment/fragment.h"
 #include "api/dlist_wrap.h"
+#include "api/framebuffer_object.h"
 
 static void write_return(sgl_context *ctx, const sgl_colorbuf *cb, sgl_rect r, float value)
 {
@@ -25,6 +26,7 @@ SGL_API(glAccum)(GLenum op, GLfloat value)
         sgl_error_why(ctx, GL_INVALID_ENUM, "op is not an accumulation operation");
         return;
     }
+    if (!sgl_fbo_check_draw(ctx)) return; /* EXT_framebuffer_object 4.4.4.4 */
     sgl_framebuffer *fb = ctx->draw_fb;
     if (!fb || !fb->accum) {
         sgl_error_why(ctx, GL_INVALID_OPERATION, "the framebuffer has no accumulation buffer");

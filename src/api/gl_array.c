@@ -23,6 +23,7 @@
 #include "api/vertex_attrib.h"
 #include "api/dlist_wrap.h"
 #include "api/buffer.h"
+#include "api/framebuffer_object.h"
 #include "geom/geom.h"
 
 #include <string.h>
@@ -360,6 +361,7 @@ static bool check_draw(sgl_context *ctx, GLenum mode, GLsizei count, bool elemen
         sgl_error_why(ctx, GL_INVALID_VALUE, "count is negative");
         return false;
     }
+    if (!sgl_fbo_check_draw(ctx)) return false; /* EXT_framebuffer_object 4.4.4.4 */
     if (sources_mapped(ctx, elements)) {
         sgl_error_why(ctx, GL_INVALID_OPERATION, SGL_WHY_MAPPED);
         return false;

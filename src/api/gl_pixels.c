@@ -272,6 +272,7 @@ SGL_API(glBitmap)(GLsizei width, GLsizei height, GLfloat xorig, GLfloat yorig, G
         sgl_error_why(ctx, GL_INVALID_VALUE, "width or height is negative");
         return;
     }
+    if (!sgl_fbo_check_draw(ctx)) return; /* EXT_framebuffer_object 4.4.4.4 */
     /* An invalid raster position: the bitmap is ignored, the position
      * does not move (3.7). */
     if (!ctx->rasterpos.valid) return;
@@ -323,6 +324,7 @@ SGL_API(glDrawPixels)(GLsizei width, GLsizei height, GLenum format, GLenum type,
         sgl_error_why(ctx, err, "type does not go with format");
         return;
     }
+    if (!sgl_fbo_check_draw(ctx)) return; /* EXT_framebuffer_object 4.4.4.4 */
     sgl_framebuffer *fb = ctx->draw_fb;
     if (fb && ((format == GL_DEPTH_COMPONENT && !fb->depth) || (format == GL_STENCIL_INDEX && !fb->stencil) ||
                (format == GL_DEPTH_STENCIL && (!fb->depth || !fb->stencil)))) {
@@ -404,6 +406,7 @@ SGL_API(glCopyPixels)(GLint x, GLint y, GLsizei width, GLsizei height, GLenum ty
         sgl_error_why(ctx, GL_INVALID_VALUE, "width or height is negative");
         return;
     }
+    if (!sgl_fbo_check_draw(ctx) || !sgl_fbo_check_read(ctx)) return; /* EXT_framebuffer_object 4.4.4.4 */
     sgl_framebuffer *rfb = ctx->read_fb, *dfb = ctx->draw_fb;
     /* GL_DEPTH_STENCIL (EXT_packed_depth_stencil) copies both. */
     bool cp_depth = type == GL_DEPTH || type == GL_DEPTH_STENCIL;

@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "api/pixel_format.h"
+#include "api/framebuffer_object.h"
 #include "api/version.h"
 #include "api/dlist_wrap.h"
 #include "state/context.h"
@@ -582,6 +583,7 @@ static void copy_tex_image(int dims, GLenum target, GLint level, GLenum internal
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     tex_dest dst;
     if (!image_target(ctx, target, dims, false, &dst)) return;
+    if (!sgl_fbo_check_read(ctx)) return; /* EXT_framebuffer_object 4.4.4.4 */
     sgl_tex_object *o = dst.o;
     if (internalformat >= 1 && internalformat <= 4) {
         /* 3.8.2: CopyTexImage's internalformat "may not be specified as 1,
@@ -624,6 +626,7 @@ static void copy_tex_sub_image(int dims, GLenum target, GLint level, GLint xo, G
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     tex_dest dst;
     if (!image_target(ctx, target, dims, false, &dst)) return;
+    if (!sgl_fbo_check_read(ctx)) return; /* EXT_framebuffer_object 4.4.4.4 */
     sgl_tex_image *img = check_sub(ctx, &dst, dims, level, xo, yo, zo, w, h, 1);
     if (!img) return;
     if (!copy_source_ok(ctx, img->base_format)) return;

@@ -3,6 +3,7 @@
  * Integer colour components convert as spec table 2.9 says: unsigned c ->
  * c / (2^b - 1), signed c -> (2c + 1) / (2^b - 1). */
 #include "api/vertex_attrib.h"
+#include "api/framebuffer_object.h"
 #include "api/dlist_wrap.h"
 #include "geom/geom.h"
 #include "geom/light.h"
@@ -23,6 +24,7 @@ SGL_API(glBegin)(GLenum mode)
         sgl_error_why(ctx, GL_INVALID_ENUM, "mode is not a primitive type");
         return;
     }
+    if (!sgl_fbo_check_draw(ctx)) return; /* EXT_framebuffer_object 4.4.4.4 */
     sgl_geom_begin(ctx, mode);
 }
 

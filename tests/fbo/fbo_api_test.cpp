@@ -413,12 +413,39 @@ TEST_F(FboTest, IncompleteFramebufferOperations)
     EXPECT_EQ(glGetError(), (GLenum)GL_INVALID_FRAMEBUFFER_OPERATION_EXT);
     glBlitFramebufferEXT(0, 0, 1, 1, 0, 0, 1, 1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
     EXPECT_EQ(glGetError(), (GLenum)GL_INVALID_FRAMEBUFFER_OPERATION_EXT);
-    // Drawing into an incomplete framebuffer draws nothing (and must not crash).
+    // Every rendering and reading command (fbo 4.4.4.4).
     glBegin(GL_TRIANGLES);
     glVertex2f(-1, -1);
     glVertex2f(1, -1);
     glVertex2f(0, 1);
     glEnd();
+    EXPECT_EQ(glGetError(), (GLenum)GL_INVALID_FRAMEBUFFER_OPERATION_EXT);
+    EXPECT_FALSE(ctx->assembly.inside); // the glBegin was ignored
+    GLfloat v[6] = {-1, -1, 1, -1, 0, 1};
+    glVertexPointer(2, GL_FLOAT, 0, v);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    EXPECT_EQ(glGetError(), (GLenum)GL_INVALID_FRAMEBUFFER_OPERATION_EXT);
+    GLubyte idx[3] = {0, 1, 2};
+    glDrawElements(GL_TRIANGLES, 3, GL_UNSIGNED_BYTE, idx);
+    EXPECT_EQ(glGetError(), (GLenum)GL_INVALID_FRAMEBUFFER_OPERATION_EXT);
+    glDisableClientState(GL_VERTEX_ARRAY);
+    glDrawPixels(1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+    EXPECT_EQ(glGetError(), (GLenum)GL_INVALID_FRAMEBUFFER_OPERATION_EXT);
+    glCopyPixels(0, 0, 1, 1, GL_COLOR);
+    EXPECT_EQ(glGetError(), (GLenum)GL_INVALID_FRAMEBUFFER_OPERATION_EXT);
+    glBitmap(0, 0, 0, 0, 1, 0, nullptr);
+    EXPECT_EQ(glGetError(), (GLenum)GL_INVALID_FRAMEBUFFER_OPERATION_EXT);
+    glAccum(GL_LOAD, 1.0f);
+    EXPECT_EQ(glGetError(), (GLenum)GL_INVALID_FRAMEBUFFER_OPERATION_EXT);
+    GLuint t;
+    glGenTextures(1, &t);
+    glBindTexture(GL_TEXTURE_2D, t);
+    glCopyTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 0, 0, 4, 4, 0);
+    EXPECT_EQ(glGetError(), (GLenum)GL_INVALID_FRAMEBUFFER_OPERATION_EXT);
+    GLint w = -1;
+    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, &w);
+    EXPECT_EQ(w, 0); // nothing was specified
 }
 
 TEST_F(FboTest, RenderToTextureFollowsReallocation)
