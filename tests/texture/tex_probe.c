@@ -771,6 +771,36 @@ int main(int argc, char **argv)
     state_i("bad_compare_func", (GLint)glGetError());
     glTexParameteri(GL_TEXTURE_2D, GL_DEPTH_TEXTURE_MODE, GL_RGB);
     state_i("bad_depth_mode", (GLint)glGetError());
+    /* Uncompressed data for S3TC and generic compressed formats: 4x4 blocks
+     * of one 5:6:5-exact colour each (alpha 255 or 0 for DXT1 RGBA, any for
+     * DXT3/5 as 4-bit / two-valued), which any S3TC compressor keeps
+     * exactly, so softgl's encoder and llvmpipe's agree. */
+    static const GLenum upfmt[] = {GL_COMPRESSED_RGBA_S3TC_DXT1_EXT, GL_COMPRESSED_RGBA_S3TC_DXT3_EXT,
+                                   GL_COMPRESSED_RGBA_S3TC_DXT5_EXT, GL_COMPRESSED_RGB};
+    static const char *upfmtn[] = {"dxt1_rgba", "dxt3", "dxt5", "generic_rgb"};
+    unsigned char flat[16 * 16 * 4];
+    for (int y = 0; y < 16; y++)
+        for (int x = 0; x < 16; x++) {
+            int b = (y / 4) * 4 + x / 4;
+            unsigned char *p = flat + 4 * (y * 16 + x);
+            p[0] = (unsigned char)(((b * 5) & 31) * 255 / 31);
+            p[1] = (unsigned char)(((b * 11 + 7) & 63) * 255 / 63);
+            p[2] = (unsigned char)(((31 - b) & 31) * 255 / 31);
+            p[3] = (b % 3) ? 255 : 0;
+        }
+    for (int i = 0; i < 4; i++) {
+        reset();
+        setup_view();
+        tex_obj();
+        glTexImage2D(GL_TEXTURE_2D, 0, (GLint)upfmt[i], 16, 16, 0, GL_RGBA, GL_UNSIGNED_BYTE, flat);
+        filt(GL_NEAREST, GL_NEAREST);
+        glEnable(GL_TEXTURE_2D);
+        glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+        quad(0, 1, 0, 1);
+        snprintf(name, sizeof name, "s3tc_upload_%s", upfmtn[i]);
+        emit(name);
+    }
+
     /* Compressed texture state. */
     glBindTexture(GL_TEXTURE_2D, ts3[3]);
     glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_COMPRESSED, &v); state_i("dxt5_compressed", v);
