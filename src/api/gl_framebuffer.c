@@ -54,12 +54,7 @@ static sgl_tex_image *att_image(const sgl_fbo_attachment *a)
     int face = 0;
     if (a->textarget >= GL_TEXTURE_CUBE_MAP_POSITIVE_X && a->textarget <= GL_TEXTURE_CUBE_MAP_NEGATIVE_Z)
         face = (int)(a->textarget - GL_TEXTURE_CUBE_MAP_POSITIVE_X);
-#ifdef SGL_TEX_FACES
     return &a->tex->image[face][a->level];
-#else
-    if (face) return NULL;
-    return &a->tex->image[a->level];
-#endif
 }
 
 /* What an internal format can be attached as (fbo 4.4.4: colour-,
@@ -849,6 +844,15 @@ SGL_EXPORT void GLAPIENTRY glFramebufferTexture3D(GLenum target, GLenum attachme
     framebuffer_texture(target, attachment, textarget, texture, level, zoffset, 3);
 }
 
+/* ARB_framebuffer_object: a layer of a 3D texture (softgl has no array
+ * textures); other targets are INVALID_OPERATION as for a mismatched
+ * glFramebufferTexture3D. */
+SGL_EXPORT void GLAPIENTRY glFramebufferTextureLayer(GLenum target, GLenum attachment, GLuint texture, GLint level,
+                                                     GLint layer)
+{
+    framebuffer_texture(target, attachment, GL_TEXTURE_3D, texture, level, layer, 3);
+}
+
 static void framebuffer_renderbuffer(GLenum target, GLenum attachment, GLenum rbtarget, GLuint renderbuffer)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
@@ -1138,6 +1142,13 @@ SGL_EXPORT void GLAPIENTRY glRenderbufferStorage(GLenum target, GLenum internalf
 {
     renderbuffer_storage(target, 0, internalformat, width, height);
 }
+/* ARB_framebuffer_object; GL_MAX_SAMPLES is 0 (no multisampling), so only
+ * samples == 0 is accepted (GL 3.0 4.4.2.1: more is INVALID_VALUE). */
+SGL_EXPORT void GLAPIENTRY glRenderbufferStorageMultisample(GLenum target, GLsizei samples, GLenum internalformat,
+                                                            GLsizei width, GLsizei height)
+{
+    renderbuffer_storage(target, samples, internalformat, width, height);
+}
 
 static void get_renderbuffer_parameter(GLenum target, GLenum pname, GLint *params)
 {
@@ -1195,11 +1206,7 @@ static void generate_mipmap(GLenum target)
     }
     sgl_tex_object *o = sgl_tex_bound(ctx, ctx->active_texture, t);
     if (!o) return;
-#ifdef SGL_TEX_FACES
     for (int face = 0; face < o->faces; face++) sgl_tex_generate_mipmap(o, face);
-#else
-    sgl_tex_generate_mipmap(o);
-#endif
     o->dirty = true;
 }
 

@@ -712,4 +712,49 @@ TEST_F(FboTest, DepthStencilPixelsRoundTripAndTransfer)
     EXPECT_EQ(glGetError(), (GLenum)GL_INVALID_OPERATION);
 }
 
+TEST_F(FboTest, ArbEntryPointsLayerAndMultisample)
+{
+    // The unsuffixed ARB_framebuffer_object names are the same objects.
+    GLuint f;
+    glGenFramebuffers(1, &f);
+    glBindFramebuffer(GL_FRAMEBUFFER, f);
+    EXPECT_EQ(geti(GL_FRAMEBUFFER_BINDING_EXT), (GLint)f);
+    GLuint t;
+    glGenTextures(1, &t);
+    glBindTexture(GL_TEXTURE_3D, t);
+    glTexImage3D(GL_TEXTURE_3D, 0, GL_RGBA8, 4, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    glFramebufferTextureLayer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, t, 0, 3);
+    EXPECT_EQ(glGetError(), (GLenum)GL_NO_ERROR);
+    GLint v = -1;
+    glGetFramebufferAttachmentParameteriv(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0,
+                                          GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_LAYER, &v);
+    EXPECT_EQ(v, 3);
+    EXPECT_EQ(glCheckFramebufferStatus(GL_FRAMEBUFFER), (GLenum)GL_FRAMEBUFFER_COMPLETE);
+    glClearColor(0, 0, 1, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    std::vector<uint8_t> img(4 * 4 * 4 * 4, 0);
+    glGetTexImage(GL_TEXTURE_3D, 0, GL_RGBA, GL_UNSIGNED_BYTE, img.data());
+    EXPECT_EQ(img[(3 * 16 + 5) * 4 + 2], 255); // layer 3 cleared
+    EXPECT_EQ(img[(2 * 16 + 5) * 4 + 2], 0);   // layer 2 untouched
+    GLuint t2;
+    glGenTextures(1, &t2);
+    glBindTexture(GL_TEXTURE_2D, t2);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    glFramebufferTextureLayer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, t2, 0, 0);
+    EXPECT_EQ(glGetError(), (GLenum)GL_INVALID_OPERATION); // not a layered texture
+    glFramebufferTextureLayer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, t, 0, -1);
+    EXPECT_EQ(glGetError(), (GLenum)GL_INVALID_VALUE);
+    GLuint rb;
+    glGenRenderbuffers(1, &rb);
+    glBindRenderbuffer(GL_RENDERBUFFER, rb);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, 0, GL_RGBA8, 4, 4);
+    EXPECT_EQ(glGetError(), (GLenum)GL_NO_ERROR);
+    glGetRenderbufferParameteriv(GL_RENDERBUFFER, GL_RENDERBUFFER_WIDTH, &v);
+    EXPECT_EQ(v, 4);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, 4, GL_RGBA8, 8, 8);
+    EXPECT_EQ(glGetError(), (GLenum)GL_INVALID_VALUE); // above GL_MAX_SAMPLES (0)
+    glGetRenderbufferParameteriv(GL_RENDERBUFFER, GL_RENDERBUFFER_WIDTH, &v);
+    EXPECT_EQ(v, 4);
+}
+
 } // namespace
