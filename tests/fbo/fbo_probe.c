@@ -494,7 +494,56 @@ int main(int argc, char **argv)
         BindFramebuffer(GL_FRAMEBUFFER_EXT, 0);
     }
 
-    /* 13. Completeness and errors. */
+    /* 13. Render into two faces of a cube map, then draw with it: a quad
+     * whose texture coordinates point at +X on the left, -Z on the right. */
+    {
+        GLuint tcube;
+        glGenTextures(1, &tcube);
+        glBindTexture(GL_TEXTURE_CUBE_MAP, tcube);
+        for (int face = 0; face < 6; face++)
+            glTexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + face, 0, GL_RGBA8, 32, 32, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                         NULL);
+        glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        new_fbo();
+        static const GLenum faces[2] = {GL_TEXTURE_CUBE_MAP_POSITIVE_X, GL_TEXTURE_CUBE_MAP_NEGATIVE_Z};
+        for (int k = 0; k < 2; k++) {
+            FramebufferTexture2D(GL_FRAMEBUFFER_EXT, GL_COLOR_ATTACHMENT0_EXT, faces[k], tcube, 0);
+            state_i(k ? "cube_face_nz_status" : "cube_face_px_status",
+                    (GLint)CheckFramebufferStatus(GL_FRAMEBUFFER_EXT));
+            ortho(32, 32);
+            glClearColor(k ? 0.0f : 1.0f, 0.5f, k ? 1.0f : 0.0f, 1);
+            glClear(GL_COLOR_BUFFER_BIT);
+            glRotatef(k ? 30.0f : -20.0f, 0, 0, 1);
+            triangles();
+            glLoadIdentity();
+        }
+        GetFramebufferAttachmentParameteriv(GL_FRAMEBUFFER_EXT, GL_COLOR_ATTACHMENT0_EXT,
+                                            GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_CUBE_MAP_FACE_EXT, &v);
+        state_i("cube_face_query", v);
+        BindFramebuffer(GL_FRAMEBUFFER_EXT, 0);
+        ortho(W, H);
+        glClearColor(0, 0, 0, 1);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        glDisable(GL_DEPTH_TEST);
+        glEnable(GL_TEXTURE_CUBE_MAP);
+        glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+        glBegin(GL_QUADS);
+        /* +X: s = -z/|x|, t = -y/|x|; -Z: s = -x/|z|, t = -y/|z| */
+        glTexCoord3f(1, 0.9f, 0.9f); glVertex2f(-1, -1);
+        glTexCoord3f(1, 0.9f, -0.9f); glVertex2f(0, -1);
+        glTexCoord3f(1, -0.9f, -0.9f); glVertex2f(0, 1);
+        glTexCoord3f(1, -0.9f, 0.9f); glVertex2f(-1, 1);
+        glTexCoord3f(0.9f, 0.9f, -1); glVertex2f(0, -1);
+        glTexCoord3f(-0.9f, 0.9f, -1); glVertex2f(1, -1);
+        glTexCoord3f(-0.9f, -0.9f, -1); glVertex2f(1, 1);
+        glTexCoord3f(0.9f, -0.9f, -1); glVertex2f(0, 1);
+        glEnd();
+        glDisable(GL_TEXTURE_CUBE_MAP);
+        emit("cube_faces_rendered");
+    }
+
+    /* 14. Completeness and errors. */
     GLuint fe = new_fbo();
     state_i("empty_status", (GLint)CheckFramebufferStatus(GL_FRAMEBUFFER_EXT));
     GLuint tnone;
