@@ -1,6 +1,7 @@
 /* Texture objects, their images and completeness (GL 2.1 spec 3.8.1,
  * 3.8.10, 3.8.12), automatic mipmap generation (3.8.8). */
 #include "texture/texture.h"
+#include "api/framebuffer_object.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -285,6 +286,7 @@ void sgl_tex_image_free(sgl_tex_image *img)
     free(img->blocks);
     free(img->data);
     memset(img, 0, sizeof(*img));
+    sgl_fbo_texture_storage_changed(img); /* a framebuffer object may view it */
 }
 
 bool sgl_tex_image_alloc(sgl_tex_image *img, int dims, int w, int h, int d, int border, GLenum internal_format,
@@ -328,6 +330,7 @@ bool sgl_tex_image_alloc(sgl_tex_image *img, int dims, int w, int h, int d, int 
     img->data = data;
     img->blocks = blocks;
     img->blocks_size = blocks ? blocks_size : 0;
+    sgl_fbo_texture_storage_changed(img);
     return true;
 }
 
