@@ -33,6 +33,20 @@ target_link_libraries(softgl_internal PUBLIC ${SOFTGL_LINK_LIBS})
 set_target_properties(softgl PROPERTIES OUTPUT_NAME softgl)
 target_link_options(softgl PRIVATE -Wl,--no-undefined -Wl,-Bsymbolic-functions)
 
+# The registry's extension names of core commands (glActiveTextureARB,
+# glPointParameterfARB, ...) are exported as the core functions' own
+# addresses: cmake/gen_alias_defsyms.cmake writes --defsym options for the
+# pairs whose core function the objects define, before every link.
+set(SOFTGL_OBJECT_LIST ${CMAKE_CURRENT_BINARY_DIR}/softgl_objects.txt)
+file(GENERATE OUTPUT ${SOFTGL_OBJECT_LIST} CONTENT "$<JOIN:$<TARGET_OBJECTS:softgl_objects>,\n>\n")
+set(SOFTGL_ALIAS_RSP ${CMAKE_CURRENT_BINARY_DIR}/softgl_aliases.rsp)
+add_custom_command(TARGET softgl PRE_LINK
+  COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DPROC_TABLE=${CMAKE_CURRENT_SOURCE_DIR}/api/proc_table.c
+          -DOBJECT_LIST=${SOFTGL_OBJECT_LIST} -DOUT=${SOFTGL_ALIAS_RSP}
+          -P ${PROJECT_SOURCE_DIR}/cmake/gen_alias_defsyms.cmake
+  VERBATIM)
+target_link_options(softgl PRIVATE "-Wl,@${SOFTGL_ALIAS_RSP}")
+
 set_target_properties(softgl PROPERTIES
   VERSION ${PROJECT_VERSION}
   SOVERSION ${PROJECT_VERSION_MAJOR})
