@@ -88,6 +88,9 @@ PROXY = {
     "glTexImage1D": "target == GL_PROXY_TEXTURE_1D",
     "glTexImage2D": "target == GL_PROXY_TEXTURE_2D || target == GL_PROXY_TEXTURE_CUBE_MAP",
     "glTexImage3D": "target == GL_PROXY_TEXTURE_3D",
+    "glCompressedTexImage1D": "target == GL_PROXY_TEXTURE_1D",
+    "glCompressedTexImage2D": "target == GL_PROXY_TEXTURE_2D || target == GL_PROXY_TEXTURE_CUBE_MAP",
+    "glCompressedTexImage3D": "target == GL_PROXY_TEXTURE_3D",
     "glHistogram": "target == GL_PROXY_HISTOGRAM",
     "glColorTable": "target == GL_PROXY_COLOR_TABLE || target == GL_PROXY_POST_CONVOLUTION_COLOR_TABLE"
                     " || target == GL_PROXY_POST_COLOR_MATRIX_COLOR_TABLE",
@@ -231,7 +234,9 @@ def main(argv):
     wrap, decls, rec, ops, replay = [], [], [], [], []
     for n in names:
         ret, params, _ = cmds[n]
-        kind = classify(n)
+        # An extension's name of a core command (glMapBufferARB,
+        # glFogCoordPointerEXT) is classified as the core command is.
+        kind = classify(rec_target(n))
         plist = ", ".join(p.text for p in params) if params else "void"
         pnames = ", ".join(p.name for p in params)
         decls.append("SGL_IMPL_ATTR %s GLAPIENTRY sgl_impl_%s(%s);" % (ret, n, plist))

@@ -53,24 +53,43 @@ GL_PFN_FEATURES = GL_FEATURES[2:]
 
 # Extensions advertised by softgl -> glext.h (and the proc table).
 GL_EXTENSIONS = [
+    "GL_ARB_depth_texture",
     "GL_ARB_framebuffer_object",
     "GL_ARB_imaging",
     "GL_ARB_multitexture",
+    "GL_ARB_point_parameters",
+    "GL_ARB_shadow",
+    "GL_ARB_texture_compression",
+    "GL_ARB_texture_cube_map",
     "GL_ARB_transpose_matrix",
+    "GL_ARB_vertex_buffer_object",
     "GL_ARB_window_pos",
     "GL_EXT_abgr",
     "GL_EXT_bgra",
     "GL_EXT_blend_color",
+    "GL_EXT_blend_equation_separate",
+    "GL_EXT_blend_func_separate",
     "GL_EXT_blend_minmax",
+    "GL_EXT_blend_subtract",
+    "GL_EXT_copy_texture",
+    "GL_EXT_draw_range_elements",
     "GL_EXT_fog_coord",
     "GL_EXT_framebuffer_blit",
     "GL_EXT_framebuffer_object",
     "GL_EXT_multi_draw_arrays",
     "GL_EXT_packed_depth_stencil",
     "GL_EXT_packed_pixels",
+    "GL_EXT_point_parameters",
     "GL_EXT_rescale_normal",
     "GL_EXT_secondary_color",
     "GL_EXT_separate_specular_color",
+    "GL_EXT_shadow_funcs",
+    "GL_EXT_stencil_wrap",
+    "GL_EXT_subtexture",
+    "GL_EXT_texture3D",
+    "GL_EXT_texture_compression_s3tc",
+    "GL_EXT_texture_cube_map",
+    "GL_EXT_texture_object",
 ]
 
 GLX_FEATURES = [
@@ -121,6 +140,9 @@ GL_C_TYPES = [
     # GLintptr / GLsizeiptr: pointer-sized signed integers (GL 1.5).
     ("GLintptr", None),
     ("GLsizeiptr", None),
+    # GL_ARB_vertex_buffer_object's names for the same two types.
+    ("GLintptrARB", None),
+    ("GLsizeiptrARB", None),
 ]
 GL_PTRSIZED_TYPEDEFS = """\
 /* GLintptr and GLsizeiptr are pointer-sized signed integers. 'long' has that
@@ -139,6 +161,8 @@ typedef signed long int GLsizeiptr;
 typedef signed long int GLintptr;
 typedef signed long int GLsizeiptr;
 #endif
+typedef GLintptr GLintptrARB;
+typedef GLsizeiptr GLsizeiptrARB;
 """
 
 # Types glx.h may use without defining (they come from Xlib or gl.h).

@@ -80,6 +80,8 @@ typedef signed long int GLsizeiptr;
 typedef signed long int GLintptr;
 typedef signed long int GLsizeiptr;
 #endif
+typedef GLintptr GLintptrARB;
+typedef GLsizeiptr GLsizeiptrARB;
 
 #ifdef __cplusplus
 extern "C" {

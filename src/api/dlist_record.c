@@ -4605,6 +4605,7 @@ void sgl_dlist_replay_node(struct sgl_context *ctx, const sgl_dlist_word *w)
         break;
     case SGL_OP_BindTexture:
         if (sgl_impl_glBindTexture) sgl_impl_glBindTexture((GLenum)w[1].u, (GLuint)w[2].u);
+        else if (sgl_impl_glBindTextureEXT) sgl_impl_glBindTextureEXT((GLenum)w[1].u, (GLuint)w[2].u);
         break;
     case SGL_OP_Bitmap:
         sgl_dlist_unpack_default(ctx, &saved);
@@ -4621,12 +4622,14 @@ void sgl_dlist_replay_node(struct sgl_context *ctx, const sgl_dlist_word *w)
         break;
     case SGL_OP_BlendEquationSeparate:
         if (sgl_impl_glBlendEquationSeparate) sgl_impl_glBlendEquationSeparate((GLenum)w[1].u, (GLenum)w[2].u);
+        else if (sgl_impl_glBlendEquationSeparateEXT) sgl_impl_glBlendEquationSeparateEXT((GLenum)w[1].u, (GLenum)w[2].u);
         break;
     case SGL_OP_BlendFunc:
         if (sgl_impl_glBlendFunc) sgl_impl_glBlendFunc((GLenum)w[1].u, (GLenum)w[2].u);
         break;
     case SGL_OP_BlendFuncSeparate:
         if (sgl_impl_glBlendFuncSeparate) sgl_impl_glBlendFuncSeparate((GLenum)w[1].u, (GLenum)w[2].u, (GLenum)w[3].u, (GLenum)w[4].u);
+        else if (sgl_impl_glBlendFuncSeparateEXT) sgl_impl_glBlendFuncSeparateEXT((GLenum)w[1].u, (GLenum)w[2].u, (GLenum)w[3].u, (GLenum)w[4].u);
         break;
     case SGL_OP_BlitFramebuffer:
         if (sgl_impl_glBlitFramebuffer) sgl_impl_glBlitFramebuffer((GLint)w[1].i, (GLint)w[2].i, (GLint)w[3].i, (GLint)w[4].i, (GLint)w[5].i, (GLint)w[6].i, (GLint)w[7].i, (GLint)w[8].i, (GLbitfield)w[9].u, (GLenum)w[10].u);
@@ -4781,21 +4784,27 @@ void sgl_dlist_replay_node(struct sgl_context *ctx, const sgl_dlist_word *w)
         break;
     case SGL_OP_CompressedTexImage1D:
         if (sgl_impl_glCompressedTexImage1D) sgl_impl_glCompressedTexImage1D((GLenum)w[1].u, (GLint)w[2].i, (GLenum)w[3].u, (GLsizei)w[4].i, (GLint)w[5].i, (GLsizei)w[6].i, (const void *)(w[7].u ? (const void *)&w[w[7].u] : NULL));
+        else if (sgl_impl_glCompressedTexImage1DARB) sgl_impl_glCompressedTexImage1DARB((GLenum)w[1].u, (GLint)w[2].i, (GLenum)w[3].u, (GLsizei)w[4].i, (GLint)w[5].i, (GLsizei)w[6].i, (const void *)(w[7].u ? (const void *)&w[w[7].u] : NULL));
         break;
     case SGL_OP_CompressedTexImage2D:
         if (sgl_impl_glCompressedTexImage2D) sgl_impl_glCompressedTexImage2D((GLenum)w[1].u, (GLint)w[2].i, (GLenum)w[3].u, (GLsizei)w[4].i, (GLsizei)w[5].i, (GLint)w[6].i, (GLsizei)w[7].i, (const void *)(w[8].u ? (const void *)&w[w[8].u] : NULL));
+        else if (sgl_impl_glCompressedTexImage2DARB) sgl_impl_glCompressedTexImage2DARB((GLenum)w[1].u, (GLint)w[2].i, (GLenum)w[3].u, (GLsizei)w[4].i, (GLsizei)w[5].i, (GLint)w[6].i, (GLsizei)w[7].i, (const void *)(w[8].u ? (const void *)&w[w[8].u] : NULL));
         break;
     case SGL_OP_CompressedTexImage3D:
         if (sgl_impl_glCompressedTexImage3D) sgl_impl_glCompressedTexImage3D((GLenum)w[1].u, (GLint)w[2].i, (GLenum)w[3].u, (GLsizei)w[4].i, (GLsizei)w[5].i, (GLsizei)w[6].i, (GLint)w[7].i, (GLsizei)w[8].i, (const void *)(w[9].u ? (const void *)&w[w[9].u] : NULL));
+        else if (sgl_impl_glCompressedTexImage3DARB) sgl_impl_glCompressedTexImage3DARB((GLenum)w[1].u, (GLint)w[2].i, (GLenum)w[3].u, (GLsizei)w[4].i, (GLsizei)w[5].i, (GLsizei)w[6].i, (GLint)w[7].i, (GLsizei)w[8].i, (const void *)(w[9].u ? (const void *)&w[w[9].u] : NULL));
         break;
     case SGL_OP_CompressedTexSubImage1D:
         if (sgl_impl_glCompressedTexSubImage1D) sgl_impl_glCompressedTexSubImage1D((GLenum)w[1].u, (GLint)w[2].i, (GLint)w[3].i, (GLsizei)w[4].i, (GLenum)w[5].u, (GLsizei)w[6].i, (const void *)(w[7].u ? (const void *)&w[w[7].u] : NULL));
+        else if (sgl_impl_glCompressedTexSubImage1DARB) sgl_impl_glCompressedTexSubImage1DARB((GLenum)w[1].u, (GLint)w[2].i, (GLint)w[3].i, (GLsizei)w[4].i, (GLenum)w[5].u, (GLsizei)w[6].i, (const void *)(w[7].u ? (const void *)&w[w[7].u] : NULL));
         break;
     case SGL_OP_CompressedTexSubImage2D:
         if (sgl_impl_glCompressedTexSubImage2D) sgl_impl_glCompressedTexSubImage2D((GLenum)w[1].u, (GLint)w[2].i, (GLint)w[3].i, (GLint)w[4].i, (GLsizei)w[5].i, (GLsizei)w[6].i, (GLenum)w[7].u, (GLsizei)w[8].i, (const void *)(w[9].u ? (const void *)&w[w[9].u] : NULL));
+        else if (sgl_impl_glCompressedTexSubImage2DARB) sgl_impl_glCompressedTexSubImage2DARB((GLenum)w[1].u, (GLint)w[2].i, (GLint)w[3].i, (GLint)w[4].i, (GLsizei)w[5].i, (GLsizei)w[6].i, (GLenum)w[7].u, (GLsizei)w[8].i, (const void *)(w[9].u ? (const void *)&w[w[9].u] : NULL));
         break;
     case SGL_OP_CompressedTexSubImage3D:
         if (sgl_impl_glCompressedTexSubImage3D) sgl_impl_glCompressedTexSubImage3D((GLenum)w[1].u, (GLint)w[2].i, (GLint)w[3].i, (GLint)w[4].i, (GLint)w[5].i, (GLsizei)w[6].i, (GLsizei)w[7].i, (GLsizei)w[8].i, (GLenum)w[9].u, (GLsizei)w[10].i, (const void *)(w[11].u ? (const void *)&w[w[11].u] : NULL));
+        else if (sgl_impl_glCompressedTexSubImage3DARB) sgl_impl_glCompressedTexSubImage3DARB((GLenum)w[1].u, (GLint)w[2].i, (GLint)w[3].i, (GLint)w[4].i, (GLint)w[5].i, (GLsizei)w[6].i, (GLsizei)w[7].i, (GLsizei)w[8].i, (GLenum)w[9].u, (GLsizei)w[10].i, (const void *)(w[11].u ? (const void *)&w[w[11].u] : NULL));
         break;
     case SGL_OP_ConvolutionFilter1D:
         sgl_dlist_unpack_default(ctx, &saved);
@@ -4836,18 +4845,23 @@ void sgl_dlist_replay_node(struct sgl_context *ctx, const sgl_dlist_word *w)
         break;
     case SGL_OP_CopyTexImage1D:
         if (sgl_impl_glCopyTexImage1D) sgl_impl_glCopyTexImage1D((GLenum)w[1].u, (GLint)w[2].i, (GLenum)w[3].u, (GLint)w[4].i, (GLint)w[5].i, (GLsizei)w[6].i, (GLint)w[7].i);
+        else if (sgl_impl_glCopyTexImage1DEXT) sgl_impl_glCopyTexImage1DEXT((GLenum)w[1].u, (GLint)w[2].i, (GLenum)w[3].u, (GLint)w[4].i, (GLint)w[5].i, (GLsizei)w[6].i, (GLint)w[7].i);
         break;
     case SGL_OP_CopyTexImage2D:
         if (sgl_impl_glCopyTexImage2D) sgl_impl_glCopyTexImage2D((GLenum)w[1].u, (GLint)w[2].i, (GLenum)w[3].u, (GLint)w[4].i, (GLint)w[5].i, (GLsizei)w[6].i, (GLsizei)w[7].i, (GLint)w[8].i);
+        else if (sgl_impl_glCopyTexImage2DEXT) sgl_impl_glCopyTexImage2DEXT((GLenum)w[1].u, (GLint)w[2].i, (GLenum)w[3].u, (GLint)w[4].i, (GLint)w[5].i, (GLsizei)w[6].i, (GLsizei)w[7].i, (GLint)w[8].i);
         break;
     case SGL_OP_CopyTexSubImage1D:
         if (sgl_impl_glCopyTexSubImage1D) sgl_impl_glCopyTexSubImage1D((GLenum)w[1].u, (GLint)w[2].i, (GLint)w[3].i, (GLint)w[4].i, (GLint)w[5].i, (GLsizei)w[6].i);
+        else if (sgl_impl_glCopyTexSubImage1DEXT) sgl_impl_glCopyTexSubImage1DEXT((GLenum)w[1].u, (GLint)w[2].i, (GLint)w[3].i, (GLint)w[4].i, (GLint)w[5].i, (GLsizei)w[6].i);
         break;
     case SGL_OP_CopyTexSubImage2D:
         if (sgl_impl_glCopyTexSubImage2D) sgl_impl_glCopyTexSubImage2D((GLenum)w[1].u, (GLint)w[2].i, (GLint)w[3].i, (GLint)w[4].i, (GLint)w[5].i, (GLint)w[6].i, (GLsizei)w[7].i, (GLsizei)w[8].i);
+        else if (sgl_impl_glCopyTexSubImage2DEXT) sgl_impl_glCopyTexSubImage2DEXT((GLenum)w[1].u, (GLint)w[2].i, (GLint)w[3].i, (GLint)w[4].i, (GLint)w[5].i, (GLint)w[6].i, (GLsizei)w[7].i, (GLsizei)w[8].i);
         break;
     case SGL_OP_CopyTexSubImage3D:
         if (sgl_impl_glCopyTexSubImage3D) sgl_impl_glCopyTexSubImage3D((GLenum)w[1].u, (GLint)w[2].i, (GLint)w[3].i, (GLint)w[4].i, (GLint)w[5].i, (GLint)w[6].i, (GLint)w[7].i, (GLsizei)w[8].i, (GLsizei)w[9].i);
+        else if (sgl_impl_glCopyTexSubImage3DEXT) sgl_impl_glCopyTexSubImage3DEXT((GLenum)w[1].u, (GLint)w[2].i, (GLint)w[3].i, (GLint)w[4].i, (GLint)w[5].i, (GLint)w[6].i, (GLint)w[7].i, (GLsizei)w[8].i, (GLsizei)w[9].i);
         break;
     case SGL_OP_CullFace:
         if (sgl_impl_glCullFace) sgl_impl_glCullFace((GLenum)w[1].u);
@@ -5295,9 +5309,13 @@ void sgl_dlist_replay_node(struct sgl_context *ctx, const sgl_dlist_word *w)
         break;
     case SGL_OP_PointParameterf:
         if (sgl_impl_glPointParameterf) sgl_impl_glPointParameterf((GLenum)w[1].u, (GLfloat)w[2].f);
+        else if (sgl_impl_glPointParameterfARB) sgl_impl_glPointParameterfARB((GLenum)w[1].u, (GLfloat)w[2].f);
+        else if (sgl_impl_glPointParameterfEXT) sgl_impl_glPointParameterfEXT((GLenum)w[1].u, (GLfloat)w[2].f);
         break;
     case SGL_OP_PointParameterfv:
         if (sgl_impl_glPointParameterfv) sgl_impl_glPointParameterfv((GLenum)w[1].u, (const GLfloat *)(w[2].u ? (const void *)&w[w[2].u] : NULL));
+        else if (sgl_impl_glPointParameterfvARB) sgl_impl_glPointParameterfvARB((GLenum)w[1].u, (const GLfloat *)(w[2].u ? (const void *)&w[w[2].u] : NULL));
+        else if (sgl_impl_glPointParameterfvEXT) sgl_impl_glPointParameterfvEXT((GLenum)w[1].u, (const GLfloat *)(w[2].u ? (const void *)&w[w[2].u] : NULL));
         break;
     case SGL_OP_PointParameteri:
         if (sgl_impl_glPointParameteri) sgl_impl_glPointParameteri((GLenum)w[1].u, (GLint)w[2].i);
@@ -5330,6 +5348,7 @@ void sgl_dlist_replay_node(struct sgl_context *ctx, const sgl_dlist_word *w)
         break;
     case SGL_OP_PrioritizeTextures:
         if (sgl_impl_glPrioritizeTextures) sgl_impl_glPrioritizeTextures((GLsizei)w[1].i, (const GLuint *)(w[2].u ? (const void *)&w[w[2].u] : NULL), (const GLfloat *)(w[3].u ? (const void *)&w[w[3].u] : NULL));
+        else if (sgl_impl_glPrioritizeTexturesEXT) sgl_impl_glPrioritizeTexturesEXT((GLsizei)w[1].i, (const GLuint *)(w[2].u ? (const void *)&w[w[2].u] : NULL), (const GLfloat *)(w[3].u ? (const void *)&w[w[3].u] : NULL));
         break;
     case SGL_OP_PushAttrib:
         if (sgl_impl_glPushAttrib) sgl_impl_glPushAttrib((GLbitfield)w[1].u);
@@ -5692,6 +5711,7 @@ void sgl_dlist_replay_node(struct sgl_context *ctx, const sgl_dlist_word *w)
     case SGL_OP_TexImage3D:
         sgl_dlist_unpack_default(ctx, &saved);
         if (sgl_impl_glTexImage3D) sgl_impl_glTexImage3D((GLenum)w[1].u, (GLint)w[2].i, (GLint)w[3].i, (GLsizei)w[4].i, (GLsizei)w[5].i, (GLsizei)w[6].i, (GLint)w[7].i, (GLenum)w[8].u, (GLenum)w[9].u, (const void *)(w[10].u ? (const void *)&w[w[10].u] : NULL));
+        else if (sgl_impl_glTexImage3DEXT) sgl_impl_glTexImage3DEXT((GLenum)w[1].u, (GLint)w[2].i, (GLint)w[3].i, (GLsizei)w[4].i, (GLsizei)w[5].i, (GLsizei)w[6].i, (GLint)w[7].i, (GLenum)w[8].u, (GLenum)w[9].u, (const void *)(w[10].u ? (const void *)&w[w[10].u] : NULL));
         sgl_dlist_unpack_restore(ctx, &saved);
         break;
     case SGL_OP_TexParameterf:
@@ -5709,16 +5729,19 @@ void sgl_dlist_replay_node(struct sgl_context *ctx, const sgl_dlist_word *w)
     case SGL_OP_TexSubImage1D:
         sgl_dlist_unpack_default(ctx, &saved);
         if (sgl_impl_glTexSubImage1D) sgl_impl_glTexSubImage1D((GLenum)w[1].u, (GLint)w[2].i, (GLint)w[3].i, (GLsizei)w[4].i, (GLenum)w[5].u, (GLenum)w[6].u, (const void *)(w[7].u ? (const void *)&w[w[7].u] : NULL));
+        else if (sgl_impl_glTexSubImage1DEXT) sgl_impl_glTexSubImage1DEXT((GLenum)w[1].u, (GLint)w[2].i, (GLint)w[3].i, (GLsizei)w[4].i, (GLenum)w[5].u, (GLenum)w[6].u, (const void *)(w[7].u ? (const void *)&w[w[7].u] : NULL));
         sgl_dlist_unpack_restore(ctx, &saved);
         break;
     case SGL_OP_TexSubImage2D:
         sgl_dlist_unpack_default(ctx, &saved);
         if (sgl_impl_glTexSubImage2D) sgl_impl_glTexSubImage2D((GLenum)w[1].u, (GLint)w[2].i, (GLint)w[3].i, (GLint)w[4].i, (GLsizei)w[5].i, (GLsizei)w[6].i, (GLenum)w[7].u, (GLenum)w[8].u, (const void *)(w[9].u ? (const void *)&w[w[9].u] : NULL));
+        else if (sgl_impl_glTexSubImage2DEXT) sgl_impl_glTexSubImage2DEXT((GLenum)w[1].u, (GLint)w[2].i, (GLint)w[3].i, (GLint)w[4].i, (GLsizei)w[5].i, (GLsizei)w[6].i, (GLenum)w[7].u, (GLenum)w[8].u, (const void *)(w[9].u ? (const void *)&w[w[9].u] : NULL));
         sgl_dlist_unpack_restore(ctx, &saved);
         break;
     case SGL_OP_TexSubImage3D:
         sgl_dlist_unpack_default(ctx, &saved);
         if (sgl_impl_glTexSubImage3D) sgl_impl_glTexSubImage3D((GLenum)w[1].u, (GLint)w[2].i, (GLint)w[3].i, (GLint)w[4].i, (GLint)w[5].i, (GLsizei)w[6].i, (GLsizei)w[7].i, (GLsizei)w[8].i, (GLenum)w[9].u, (GLenum)w[10].u, (const void *)(w[11].u ? (const void *)&w[w[11].u] : NULL));
+        else if (sgl_impl_glTexSubImage3DEXT) sgl_impl_glTexSubImage3DEXT((GLenum)w[1].u, (GLint)w[2].i, (GLint)w[3].i, (GLint)w[4].i, (GLint)w[5].i, (GLsizei)w[6].i, (GLsizei)w[7].i, (GLsizei)w[8].i, (GLenum)w[9].u, (GLenum)w[10].u, (const void *)(w[11].u ? (const void *)&w[w[11].u] : NULL));
         sgl_dlist_unpack_restore(ctx, &saved);
         break;
     case SGL_OP_Translated:

@@ -40,6 +40,7 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glActiveTextureARB(GLenum texture);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glAlphaFunc(GLenum func, GLfloat ref);
 SGL_HIDDEN void sgl_rec_glAlphaFunc(struct sgl_context *ctx, GLenum func, GLfloat ref);
 SGL_IMPL_ATTR GLboolean GLAPIENTRY sgl_impl_glAreTexturesResident(GLsizei n, const GLuint *textures, GLboolean *residences);
+SGL_IMPL_ATTR GLboolean GLAPIENTRY sgl_impl_glAreTexturesResidentEXT(GLsizei n, const GLuint *textures, GLboolean *residences);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glArrayElement(GLint i);
 SGL_HIDDEN void sgl_rec_glArrayElement(struct sgl_context *ctx, GLint i);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glAttachShader(GLuint program, GLuint shader);
@@ -48,12 +49,14 @@ SGL_HIDDEN void sgl_rec_glBegin(struct sgl_context *ctx, GLenum mode);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glBeginQuery(GLenum target, GLuint id);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glBindAttribLocation(GLuint program, GLuint index, const GLchar *name);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glBindBuffer(GLenum target, GLuint buffer);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glBindBufferARB(GLenum target, GLuint buffer);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glBindFramebuffer(GLenum target, GLuint framebuffer);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glBindFramebufferEXT(GLenum target, GLuint framebuffer);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glBindRenderbuffer(GLenum target, GLuint renderbuffer);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glBindRenderbufferEXT(GLenum target, GLuint renderbuffer);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glBindTexture(GLenum target, GLuint texture);
 SGL_HIDDEN void sgl_rec_glBindTexture(struct sgl_context *ctx, GLenum target, GLuint texture);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glBindTextureEXT(GLenum target, GLuint texture);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glBitmap(GLsizei width, GLsizei height, GLfloat xorig, GLfloat yorig, GLfloat xmove, GLfloat ymove, const GLubyte *bitmap);
 SGL_HIDDEN void sgl_rec_glBitmap(struct sgl_context *ctx, GLsizei width, GLsizei height, GLfloat xorig, GLfloat yorig, GLfloat xmove, GLfloat ymove, const GLubyte *bitmap);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glBlendColor(GLfloat red, GLfloat green, GLfloat blue, GLfloat alpha);
@@ -64,16 +67,20 @@ SGL_HIDDEN void sgl_rec_glBlendEquation(struct sgl_context *ctx, GLenum mode);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glBlendEquationEXT(GLenum mode);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glBlendEquationSeparate(GLenum modeRGB, GLenum modeAlpha);
 SGL_HIDDEN void sgl_rec_glBlendEquationSeparate(struct sgl_context *ctx, GLenum modeRGB, GLenum modeAlpha);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glBlendEquationSeparateEXT(GLenum modeRGB, GLenum modeAlpha);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glBlendFunc(GLenum sfactor, GLenum dfactor);
 SGL_HIDDEN void sgl_rec_glBlendFunc(struct sgl_context *ctx, GLenum sfactor, GLenum dfactor);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glBlendFuncSeparate(GLenum sfactorRGB, GLenum dfactorRGB, GLenum sfactorAlpha, GLenum dfactorAlpha);
 SGL_HIDDEN void sgl_rec_glBlendFuncSeparate(struct sgl_context *ctx, GLenum sfactorRGB, GLenum dfactorRGB, GLenum sfactorAlpha, GLenum dfactorAlpha);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glBlendFuncSeparateEXT(GLenum sfactorRGB, GLenum dfactorRGB, GLenum sfactorAlpha, GLenum dfactorAlpha);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glBlitFramebuffer(GLint srcX0, GLint srcY0, GLint srcX1, GLint srcY1, GLint dstX0, GLint dstY0, GLint dstX1, GLint dstY1, GLbitfield mask, GLenum filter);
 SGL_HIDDEN void sgl_rec_glBlitFramebuffer(struct sgl_context *ctx, GLint srcX0, GLint srcY0, GLint srcX1, GLint srcY1, GLint dstX0, GLint dstY0, GLint dstX1, GLint dstY1, GLbitfield mask, GLenum filter);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glBlitFramebufferEXT(GLint srcX0, GLint srcY0, GLint srcX1, GLint srcY1, GLint dstX0, GLint dstY0, GLint dstX1, GLint dstY1, GLbitfield mask, GLenum filter);
 SGL_HIDDEN void sgl_rec_glBlitFramebufferEXT(struct sgl_context *ctx, GLint srcX0, GLint srcY0, GLint srcX1, GLint srcY1, GLint dstX0, GLint dstY0, GLint dstX1, GLint dstY1, GLbitfield mask, GLenum filter);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glBufferData(GLenum target, GLsizeiptr size, const void *data, GLenum usage);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glBufferDataARB(GLenum target, GLsizeiptrARB size, const void *data, GLenum usage);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glBufferSubData(GLenum target, GLintptr offset, GLsizeiptr size, const void *data);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glBufferSubDataARB(GLenum target, GLintptrARB offset, GLsizeiptrARB size, const void *data);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glCallList(GLuint list);
 SGL_HIDDEN void sgl_rec_glCallList(struct sgl_context *ctx, GLuint list);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glCallLists(GLsizei n, GLenum type, const void *lists);
@@ -176,16 +183,22 @@ SGL_HIDDEN void sgl_rec_glColorTableParameteriv(struct sgl_context *ctx, GLenum 
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glCompileShader(GLuint shader);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glCompressedTexImage1D(GLenum target, GLint level, GLenum internalformat, GLsizei width, GLint border, GLsizei imageSize, const void *data);
 SGL_HIDDEN void sgl_rec_glCompressedTexImage1D(struct sgl_context *ctx, GLenum target, GLint level, GLenum internalformat, GLsizei width, GLint border, GLsizei imageSize, const void *data);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glCompressedTexImage1DARB(GLenum target, GLint level, GLenum internalformat, GLsizei width, GLint border, GLsizei imageSize, const void *data);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glCompressedTexImage2D(GLenum target, GLint level, GLenum internalformat, GLsizei width, GLsizei height, GLint border, GLsizei imageSize, const void *data);
 SGL_HIDDEN void sgl_rec_glCompressedTexImage2D(struct sgl_context *ctx, GLenum target, GLint level, GLenum internalformat, GLsizei width, GLsizei height, GLint border, GLsizei imageSize, const void *data);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glCompressedTexImage2DARB(GLenum target, GLint level, GLenum internalformat, GLsizei width, GLsizei height, GLint border, GLsizei imageSize, const void *data);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glCompressedTexImage3D(GLenum target, GLint level, GLenum internalformat, GLsizei width, GLsizei height, GLsizei depth, GLint border, GLsizei imageSize, const void *data);
 SGL_HIDDEN void sgl_rec_glCompressedTexImage3D(struct sgl_context *ctx, GLenum target, GLint level, GLenum internalformat, GLsizei width, GLsizei height, GLsizei depth, GLint border, GLsizei imageSize, const void *data);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glCompressedTexImage3DARB(GLenum target, GLint level, GLenum internalformat, GLsizei width, GLsizei height, GLsizei depth, GLint border, GLsizei imageSize, const void *data);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glCompressedTexSubImage1D(GLenum target, GLint level, GLint xoffset, GLsizei width, GLenum format, GLsizei imageSize, const void *data);
 SGL_HIDDEN void sgl_rec_glCompressedTexSubImage1D(struct sgl_context *ctx, GLenum target, GLint level, GLint xoffset, GLsizei width, GLenum format, GLsizei imageSize, const void *data);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glCompressedTexSubImage1DARB(GLenum target, GLint level, GLint xoffset, GLsizei width, GLenum format, GLsizei imageSize, const void *data);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glCompressedTexSubImage2D(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLsizei width, GLsizei height, GLenum format, GLsizei imageSize, const void *data);
 SGL_HIDDEN void sgl_rec_glCompressedTexSubImage2D(struct sgl_context *ctx, GLenum target, GLint level, GLint xoffset, GLint yoffset, GLsizei width, GLsizei height, GLenum format, GLsizei imageSize, const void *data);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glCompressedTexSubImage2DARB(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLsizei width, GLsizei height, GLenum format, GLsizei imageSize, const void *data);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glCompressedTexSubImage3D(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint zoffset, GLsizei width, GLsizei height, GLsizei depth, GLenum format, GLsizei imageSize, const void *data);
 SGL_HIDDEN void sgl_rec_glCompressedTexSubImage3D(struct sgl_context *ctx, GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint zoffset, GLsizei width, GLsizei height, GLsizei depth, GLenum format, GLsizei imageSize, const void *data);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glCompressedTexSubImage3DARB(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint zoffset, GLsizei width, GLsizei height, GLsizei depth, GLenum format, GLsizei imageSize, const void *data);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glConvolutionFilter1D(GLenum target, GLenum internalformat, GLsizei width, GLenum format, GLenum type, const void *image);
 SGL_HIDDEN void sgl_rec_glConvolutionFilter1D(struct sgl_context *ctx, GLenum target, GLenum internalformat, GLsizei width, GLenum format, GLenum type, const void *image);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glConvolutionFilter2D(GLenum target, GLenum internalformat, GLsizei width, GLsizei height, GLenum format, GLenum type, const void *image);
@@ -210,19 +223,25 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glCopyPixels(GLint x, GLint y, GLsizei wi
 SGL_HIDDEN void sgl_rec_glCopyPixels(struct sgl_context *ctx, GLint x, GLint y, GLsizei width, GLsizei height, GLenum type);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glCopyTexImage1D(GLenum target, GLint level, GLenum internalformat, GLint x, GLint y, GLsizei width, GLint border);
 SGL_HIDDEN void sgl_rec_glCopyTexImage1D(struct sgl_context *ctx, GLenum target, GLint level, GLenum internalformat, GLint x, GLint y, GLsizei width, GLint border);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glCopyTexImage1DEXT(GLenum target, GLint level, GLenum internalformat, GLint x, GLint y, GLsizei width, GLint border);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glCopyTexImage2D(GLenum target, GLint level, GLenum internalformat, GLint x, GLint y, GLsizei width, GLsizei height, GLint border);
 SGL_HIDDEN void sgl_rec_glCopyTexImage2D(struct sgl_context *ctx, GLenum target, GLint level, GLenum internalformat, GLint x, GLint y, GLsizei width, GLsizei height, GLint border);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glCopyTexImage2DEXT(GLenum target, GLint level, GLenum internalformat, GLint x, GLint y, GLsizei width, GLsizei height, GLint border);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glCopyTexSubImage1D(GLenum target, GLint level, GLint xoffset, GLint x, GLint y, GLsizei width);
 SGL_HIDDEN void sgl_rec_glCopyTexSubImage1D(struct sgl_context *ctx, GLenum target, GLint level, GLint xoffset, GLint x, GLint y, GLsizei width);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glCopyTexSubImage1DEXT(GLenum target, GLint level, GLint xoffset, GLint x, GLint y, GLsizei width);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glCopyTexSubImage2D(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint x, GLint y, GLsizei width, GLsizei height);
 SGL_HIDDEN void sgl_rec_glCopyTexSubImage2D(struct sgl_context *ctx, GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint x, GLint y, GLsizei width, GLsizei height);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glCopyTexSubImage2DEXT(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint x, GLint y, GLsizei width, GLsizei height);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glCopyTexSubImage3D(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint zoffset, GLint x, GLint y, GLsizei width, GLsizei height);
 SGL_HIDDEN void sgl_rec_glCopyTexSubImage3D(struct sgl_context *ctx, GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint zoffset, GLint x, GLint y, GLsizei width, GLsizei height);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glCopyTexSubImage3DEXT(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint zoffset, GLint x, GLint y, GLsizei width, GLsizei height);
 SGL_IMPL_ATTR GLuint GLAPIENTRY sgl_impl_glCreateProgram(void);
 SGL_IMPL_ATTR GLuint GLAPIENTRY sgl_impl_glCreateShader(GLenum type);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glCullFace(GLenum mode);
 SGL_HIDDEN void sgl_rec_glCullFace(struct sgl_context *ctx, GLenum mode);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glDeleteBuffers(GLsizei n, const GLuint *buffers);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glDeleteBuffersARB(GLsizei n, const GLuint *buffers);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glDeleteFramebuffers(GLsizei n, const GLuint *framebuffers);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glDeleteFramebuffersEXT(GLsizei n, const GLuint *framebuffers);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glDeleteLists(GLuint list, GLsizei range);
@@ -232,6 +251,7 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glDeleteRenderbuffers(GLsizei n, const GL
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glDeleteRenderbuffersEXT(GLsizei n, const GLuint *renderbuffers);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glDeleteShader(GLuint shader);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glDeleteTextures(GLsizei n, const GLuint *textures);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glDeleteTexturesEXT(GLsizei n, const GLuint *textures);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glDepthFunc(GLenum func);
 SGL_HIDDEN void sgl_rec_glDepthFunc(struct sgl_context *ctx, GLenum func);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glDepthMask(GLboolean flag);
@@ -255,6 +275,7 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glDrawPixels(GLsizei width, GLsizei heigh
 SGL_HIDDEN void sgl_rec_glDrawPixels(struct sgl_context *ctx, GLsizei width, GLsizei height, GLenum format, GLenum type, const void *pixels);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glDrawRangeElements(GLenum mode, GLuint start, GLuint end, GLsizei count, GLenum type, const void *indices);
 SGL_HIDDEN void sgl_rec_glDrawRangeElements(struct sgl_context *ctx, GLenum mode, GLuint start, GLuint end, GLsizei count, GLenum type, const void *indices);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glDrawRangeElementsEXT(GLenum mode, GLuint start, GLuint end, GLsizei count, GLenum type, const void *indices);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glEdgeFlag(GLboolean flag);
 SGL_HIDDEN void sgl_rec_glEdgeFlag(struct sgl_context *ctx, GLboolean flag);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glEdgeFlagPointer(GLsizei stride, const void *pointer);
@@ -331,6 +352,7 @@ SGL_HIDDEN void sgl_rec_glFrontFace(struct sgl_context *ctx, GLenum mode);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glFrustum(GLdouble left, GLdouble right, GLdouble bottom, GLdouble top, GLdouble zNear, GLdouble zFar);
 SGL_HIDDEN void sgl_rec_glFrustum(struct sgl_context *ctx, GLdouble left, GLdouble right, GLdouble bottom, GLdouble top, GLdouble zNear, GLdouble zFar);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGenBuffers(GLsizei n, GLuint *buffers);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGenBuffersARB(GLsizei n, GLuint *buffers);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGenFramebuffers(GLsizei n, GLuint *framebuffers);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGenFramebuffersEXT(GLsizei n, GLuint *framebuffers);
 SGL_IMPL_ATTR GLuint GLAPIENTRY sgl_impl_glGenLists(GLsizei range);
@@ -338,6 +360,7 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGenQueries(GLsizei n, GLuint *ids);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGenRenderbuffers(GLsizei n, GLuint *renderbuffers);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGenRenderbuffersEXT(GLsizei n, GLuint *renderbuffers);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGenTextures(GLsizei n, GLuint *textures);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGenTexturesEXT(GLsizei n, GLuint *textures);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGenerateMipmap(GLenum target);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGenerateMipmapEXT(GLenum target);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGetActiveAttrib(GLuint program, GLuint index, GLsizei bufSize, GLsizei *length, GLint *size, GLenum *type, GLchar *name);
@@ -346,13 +369,17 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGetAttachedShaders(GLuint program, GLsi
 SGL_IMPL_ATTR GLint GLAPIENTRY sgl_impl_glGetAttribLocation(GLuint program, const GLchar *name);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGetBooleanv(GLenum pname, GLboolean *data);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGetBufferParameteriv(GLenum target, GLenum pname, GLint *params);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGetBufferParameterivARB(GLenum target, GLenum pname, GLint *params);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGetBufferPointerv(GLenum target, GLenum pname, void **params);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGetBufferPointervARB(GLenum target, GLenum pname, void **params);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGetBufferSubData(GLenum target, GLintptr offset, GLsizeiptr size, void *data);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGetBufferSubDataARB(GLenum target, GLintptrARB offset, GLsizeiptrARB size, void *data);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGetClipPlane(GLenum plane, GLdouble *equation);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGetColorTable(GLenum target, GLenum format, GLenum type, void *table);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGetColorTableParameterfv(GLenum target, GLenum pname, GLfloat *params);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGetColorTableParameteriv(GLenum target, GLenum pname, GLint *params);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGetCompressedTexImage(GLenum target, GLint level, void *img);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGetCompressedTexImageARB(GLenum target, GLint level, void *img);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGetConvolutionFilter(GLenum target, GLenum format, GLenum type, void *image);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGetConvolutionParameterfv(GLenum target, GLenum pname, GLfloat *params);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGetConvolutionParameteriv(GLenum target, GLenum pname, GLint *params);
@@ -440,6 +467,7 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glInitNames(void);
 SGL_HIDDEN void sgl_rec_glInitNames(struct sgl_context *ctx);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glInterleavedArrays(GLenum format, GLsizei stride, const void *pointer);
 SGL_IMPL_ATTR GLboolean GLAPIENTRY sgl_impl_glIsBuffer(GLuint buffer);
+SGL_IMPL_ATTR GLboolean GLAPIENTRY sgl_impl_glIsBufferARB(GLuint buffer);
 SGL_IMPL_ATTR GLboolean GLAPIENTRY sgl_impl_glIsEnabled(GLenum cap);
 SGL_IMPL_ATTR GLboolean GLAPIENTRY sgl_impl_glIsFramebuffer(GLuint framebuffer);
 SGL_IMPL_ATTR GLboolean GLAPIENTRY sgl_impl_glIsFramebufferEXT(GLuint framebuffer);
@@ -450,6 +478,7 @@ SGL_IMPL_ATTR GLboolean GLAPIENTRY sgl_impl_glIsRenderbuffer(GLuint renderbuffer
 SGL_IMPL_ATTR GLboolean GLAPIENTRY sgl_impl_glIsRenderbufferEXT(GLuint renderbuffer);
 SGL_IMPL_ATTR GLboolean GLAPIENTRY sgl_impl_glIsShader(GLuint shader);
 SGL_IMPL_ATTR GLboolean GLAPIENTRY sgl_impl_glIsTexture(GLuint texture);
+SGL_IMPL_ATTR GLboolean GLAPIENTRY sgl_impl_glIsTextureEXT(GLuint texture);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glLightModelf(GLenum pname, GLfloat param);
 SGL_HIDDEN void sgl_rec_glLightModelf(struct sgl_context *ctx, GLenum pname, GLfloat param);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glLightModelfv(GLenum pname, const GLfloat *params);
@@ -498,6 +527,7 @@ SGL_HIDDEN void sgl_rec_glMap2d(struct sgl_context *ctx, GLenum target, GLdouble
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glMap2f(GLenum target, GLfloat u1, GLfloat u2, GLint ustride, GLint uorder, GLfloat v1, GLfloat v2, GLint vstride, GLint vorder, const GLfloat *points);
 SGL_HIDDEN void sgl_rec_glMap2f(struct sgl_context *ctx, GLenum target, GLfloat u1, GLfloat u2, GLint ustride, GLint uorder, GLfloat v1, GLfloat v2, GLint vstride, GLint vorder, const GLfloat *points);
 SGL_IMPL_ATTR void * GLAPIENTRY sgl_impl_glMapBuffer(GLenum target, GLenum access);
+SGL_IMPL_ATTR void * GLAPIENTRY sgl_impl_glMapBufferARB(GLenum target, GLenum access);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glMapGrid1d(GLint un, GLdouble u1, GLdouble u2);
 SGL_HIDDEN void sgl_rec_glMapGrid1d(struct sgl_context *ctx, GLint un, GLdouble u1, GLdouble u2);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glMapGrid1f(GLint un, GLfloat u1, GLfloat u2);
@@ -672,8 +702,12 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glPixelZoom(GLfloat xfactor, GLfloat yfac
 SGL_HIDDEN void sgl_rec_glPixelZoom(struct sgl_context *ctx, GLfloat xfactor, GLfloat yfactor);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glPointParameterf(GLenum pname, GLfloat param);
 SGL_HIDDEN void sgl_rec_glPointParameterf(struct sgl_context *ctx, GLenum pname, GLfloat param);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glPointParameterfARB(GLenum pname, GLfloat param);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glPointParameterfEXT(GLenum pname, GLfloat param);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glPointParameterfv(GLenum pname, const GLfloat *params);
 SGL_HIDDEN void sgl_rec_glPointParameterfv(struct sgl_context *ctx, GLenum pname, const GLfloat *params);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glPointParameterfvARB(GLenum pname, const GLfloat *params);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glPointParameterfvEXT(GLenum pname, const GLfloat *params);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glPointParameteri(GLenum pname, GLint param);
 SGL_HIDDEN void sgl_rec_glPointParameteri(struct sgl_context *ctx, GLenum pname, GLint param);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glPointParameteriv(GLenum pname, const GLint *params);
@@ -695,6 +729,7 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glPopName(void);
 SGL_HIDDEN void sgl_rec_glPopName(struct sgl_context *ctx);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glPrioritizeTextures(GLsizei n, const GLuint *textures, const GLfloat *priorities);
 SGL_HIDDEN void sgl_rec_glPrioritizeTextures(struct sgl_context *ctx, GLsizei n, const GLuint *textures, const GLfloat *priorities);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glPrioritizeTexturesEXT(GLsizei n, const GLuint *textures, const GLclampf *priorities);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glPushAttrib(GLbitfield mask);
 SGL_HIDDEN void sgl_rec_glPushAttrib(struct sgl_context *ctx, GLbitfield mask);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glPushClientAttrib(GLbitfield mask);
@@ -948,6 +983,7 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glTexImage2D(GLenum target, GLint level, 
 SGL_HIDDEN void sgl_rec_glTexImage2D(struct sgl_context *ctx, GLenum target, GLint level, GLint internalformat, GLsizei width, GLsizei height, GLint border, GLenum format, GLenum type, const void *pixels);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glTexImage3D(GLenum target, GLint level, GLint internalformat, GLsizei width, GLsizei height, GLsizei depth, GLint border, GLenum format, GLenum type, const void *pixels);
 SGL_HIDDEN void sgl_rec_glTexImage3D(struct sgl_context *ctx, GLenum target, GLint level, GLint internalformat, GLsizei width, GLsizei height, GLsizei depth, GLint border, GLenum format, GLenum type, const void *pixels);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glTexImage3DEXT(GLenum target, GLint level, GLenum internalformat, GLsizei width, GLsizei height, GLsizei depth, GLint border, GLenum format, GLenum type, const void *pixels);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glTexParameterf(GLenum target, GLenum pname, GLfloat param);
 SGL_HIDDEN void sgl_rec_glTexParameterf(struct sgl_context *ctx, GLenum target, GLenum pname, GLfloat param);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glTexParameterfv(GLenum target, GLenum pname, const GLfloat *params);
@@ -958,10 +994,13 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glTexParameteriv(GLenum target, GLenum pn
 SGL_HIDDEN void sgl_rec_glTexParameteriv(struct sgl_context *ctx, GLenum target, GLenum pname, const GLint *params);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glTexSubImage1D(GLenum target, GLint level, GLint xoffset, GLsizei width, GLenum format, GLenum type, const void *pixels);
 SGL_HIDDEN void sgl_rec_glTexSubImage1D(struct sgl_context *ctx, GLenum target, GLint level, GLint xoffset, GLsizei width, GLenum format, GLenum type, const void *pixels);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glTexSubImage1DEXT(GLenum target, GLint level, GLint xoffset, GLsizei width, GLenum format, GLenum type, const void *pixels);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glTexSubImage2D(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLsizei width, GLsizei height, GLenum format, GLenum type, const void *pixels);
 SGL_HIDDEN void sgl_rec_glTexSubImage2D(struct sgl_context *ctx, GLenum target, GLint level, GLint xoffset, GLint yoffset, GLsizei width, GLsizei height, GLenum format, GLenum type, const void *pixels);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glTexSubImage2DEXT(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLsizei width, GLsizei height, GLenum format, GLenum type, const void *pixels);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glTexSubImage3D(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint zoffset, GLsizei width, GLsizei height, GLsizei depth, GLenum format, GLenum type, const void *pixels);
 SGL_HIDDEN void sgl_rec_glTexSubImage3D(struct sgl_context *ctx, GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint zoffset, GLsizei width, GLsizei height, GLsizei depth, GLenum format, GLenum type, const void *pixels);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glTexSubImage3DEXT(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint zoffset, GLsizei width, GLsizei height, GLsizei depth, GLenum format, GLenum type, const void *pixels);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glTranslated(GLdouble x, GLdouble y, GLdouble z);
 SGL_HIDDEN void sgl_rec_glTranslated(struct sgl_context *ctx, GLdouble x, GLdouble y, GLdouble z);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glTranslatef(GLfloat x, GLfloat y, GLfloat z);
@@ -1017,6 +1056,7 @@ SGL_HIDDEN void sgl_rec_glUniformMatrix4x2fv(struct sgl_context *ctx, GLint loca
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glUniformMatrix4x3fv(GLint location, GLsizei count, GLboolean transpose, const GLfloat *value);
 SGL_HIDDEN void sgl_rec_glUniformMatrix4x3fv(struct sgl_context *ctx, GLint location, GLsizei count, GLboolean transpose, const GLfloat *value);
 SGL_IMPL_ATTR GLboolean GLAPIENTRY sgl_impl_glUnmapBuffer(GLenum target);
+SGL_IMPL_ATTR GLboolean GLAPIENTRY sgl_impl_glUnmapBufferARB(GLenum target);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glUseProgram(GLuint program);
 SGL_HIDDEN void sgl_rec_glUseProgram(struct sgl_context *ctx, GLuint program);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glValidateProgram(GLuint program);
@@ -1229,6 +1269,10 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glWindowPos3svARB(const GLshort *v);
     SGL_EXPORT GLboolean GLAPIENTRY glAreTexturesResident(GLsizei n, const GLuint *textures, GLboolean *residences) { \
     return sgl_impl_glAreTexturesResident(n, textures, residences); } \
     SGL_HIDDEN GLboolean GLAPIENTRY
+#define SGL_WRAP_glAreTexturesResidentEXT \
+    SGL_EXPORT GLboolean GLAPIENTRY glAreTexturesResidentEXT(GLsizei n, const GLuint *textures, GLboolean *residences) { \
+    return sgl_impl_glAreTexturesResidentEXT(n, textures, residences); } \
+    SGL_HIDDEN GLboolean GLAPIENTRY
 #define SGL_WRAP_glArrayElement \
     SGL_EXPORT void GLAPIENTRY glArrayElement(GLint i) { \
     struct sgl_context *sgl_c_ = sgl_current_context(); \
@@ -1261,6 +1305,10 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glWindowPos3svARB(const GLshort *v);
     SGL_EXPORT void GLAPIENTRY glBindBuffer(GLenum target, GLuint buffer) { \
     sgl_impl_glBindBuffer(target, buffer); } \
     SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glBindBufferARB \
+    SGL_EXPORT void GLAPIENTRY glBindBufferARB(GLenum target, GLuint buffer) { \
+    sgl_impl_glBindBufferARB(target, buffer); } \
+    SGL_HIDDEN void GLAPIENTRY
 #define SGL_WRAP_glBindFramebuffer \
     SGL_EXPORT void GLAPIENTRY glBindFramebuffer(GLenum target, GLuint framebuffer) { \
     sgl_impl_glBindFramebuffer(target, framebuffer); } \
@@ -1284,6 +1332,14 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glWindowPos3svARB(const GLshort *v);
     sgl_rec_glBindTexture(sgl_c_, target, texture); \
     if (!sgl_c_->dlist.execute) return; } \
     sgl_impl_glBindTexture(target, texture); } \
+    SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glBindTextureEXT \
+    SGL_EXPORT void GLAPIENTRY glBindTextureEXT(GLenum target, GLuint texture) { \
+    struct sgl_context *sgl_c_ = sgl_current_context(); \
+    if (sgl_c_ && sgl_c_->dlist.compiling) { \
+    sgl_rec_glBindTexture(sgl_c_, target, texture); \
+    if (!sgl_c_->dlist.execute) return; } \
+    sgl_impl_glBindTextureEXT(target, texture); } \
     SGL_HIDDEN void GLAPIENTRY
 #define SGL_WRAP_glBitmap \
     SGL_EXPORT void GLAPIENTRY glBitmap(GLsizei width, GLsizei height, GLfloat xorig, GLfloat yorig, GLfloat xmove, GLfloat ymove, const GLubyte *bitmap) { \
@@ -1333,6 +1389,14 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glWindowPos3svARB(const GLshort *v);
     if (!sgl_c_->dlist.execute) return; } \
     sgl_impl_glBlendEquationSeparate(modeRGB, modeAlpha); } \
     SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glBlendEquationSeparateEXT \
+    SGL_EXPORT void GLAPIENTRY glBlendEquationSeparateEXT(GLenum modeRGB, GLenum modeAlpha) { \
+    struct sgl_context *sgl_c_ = sgl_current_context(); \
+    if (sgl_c_ && sgl_c_->dlist.compiling) { \
+    sgl_rec_glBlendEquationSeparate(sgl_c_, modeRGB, modeAlpha); \
+    if (!sgl_c_->dlist.execute) return; } \
+    sgl_impl_glBlendEquationSeparateEXT(modeRGB, modeAlpha); } \
+    SGL_HIDDEN void GLAPIENTRY
 #define SGL_WRAP_glBlendFunc \
     SGL_EXPORT void GLAPIENTRY glBlendFunc(GLenum sfactor, GLenum dfactor) { \
     struct sgl_context *sgl_c_ = sgl_current_context(); \
@@ -1348,6 +1412,14 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glWindowPos3svARB(const GLshort *v);
     sgl_rec_glBlendFuncSeparate(sgl_c_, sfactorRGB, dfactorRGB, sfactorAlpha, dfactorAlpha); \
     if (!sgl_c_->dlist.execute) return; } \
     sgl_impl_glBlendFuncSeparate(sfactorRGB, dfactorRGB, sfactorAlpha, dfactorAlpha); } \
+    SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glBlendFuncSeparateEXT \
+    SGL_EXPORT void GLAPIENTRY glBlendFuncSeparateEXT(GLenum sfactorRGB, GLenum dfactorRGB, GLenum sfactorAlpha, GLenum dfactorAlpha) { \
+    struct sgl_context *sgl_c_ = sgl_current_context(); \
+    if (sgl_c_ && sgl_c_->dlist.compiling) { \
+    sgl_rec_glBlendFuncSeparate(sgl_c_, sfactorRGB, dfactorRGB, sfactorAlpha, dfactorAlpha); \
+    if (!sgl_c_->dlist.execute) return; } \
+    sgl_impl_glBlendFuncSeparateEXT(sfactorRGB, dfactorRGB, sfactorAlpha, dfactorAlpha); } \
     SGL_HIDDEN void GLAPIENTRY
 #define SGL_WRAP_glBlitFramebuffer \
     SGL_EXPORT void GLAPIENTRY glBlitFramebuffer(GLint srcX0, GLint srcY0, GLint srcX1, GLint srcY1, GLint dstX0, GLint dstY0, GLint dstX1, GLint dstY1, GLbitfield mask, GLenum filter) { \
@@ -1369,9 +1441,17 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glWindowPos3svARB(const GLshort *v);
     SGL_EXPORT void GLAPIENTRY glBufferData(GLenum target, GLsizeiptr size, const void *data, GLenum usage) { \
     sgl_impl_glBufferData(target, size, data, usage); } \
     SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glBufferDataARB \
+    SGL_EXPORT void GLAPIENTRY glBufferDataARB(GLenum target, GLsizeiptrARB size, const void *data, GLenum usage) { \
+    sgl_impl_glBufferDataARB(target, size, data, usage); } \
+    SGL_HIDDEN void GLAPIENTRY
 #define SGL_WRAP_glBufferSubData \
     SGL_EXPORT void GLAPIENTRY glBufferSubData(GLenum target, GLintptr offset, GLsizeiptr size, const void *data) { \
     sgl_impl_glBufferSubData(target, offset, size, data); } \
+    SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glBufferSubDataARB \
+    SGL_EXPORT void GLAPIENTRY glBufferSubDataARB(GLenum target, GLintptrARB offset, GLsizeiptrARB size, const void *data) { \
+    sgl_impl_glBufferSubDataARB(target, offset, size, data); } \
     SGL_HIDDEN void GLAPIENTRY
 #define SGL_WRAP_glCallList \
     SGL_EXPORT void GLAPIENTRY glCallList(GLuint list) { \
@@ -1451,10 +1531,6 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glWindowPos3svARB(const GLshort *v);
     SGL_HIDDEN void GLAPIENTRY
 #define SGL_WRAP_glClientActiveTextureARB \
     SGL_EXPORT void GLAPIENTRY glClientActiveTextureARB(GLenum texture) { \
-    struct sgl_context *sgl_c_ = sgl_current_context(); \
-    if (sgl_c_ && sgl_c_->dlist.compiling) { \
-    sgl_rec_glClientActiveTexture(sgl_c_, texture); \
-    if (!sgl_c_->dlist.execute) return; } \
     sgl_impl_glClientActiveTextureARB(texture); } \
     SGL_HIDDEN void GLAPIENTRY
 #define SGL_WRAP_glClipPlane \
@@ -1780,26 +1856,50 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glWindowPos3svARB(const GLshort *v);
 #define SGL_WRAP_glCompressedTexImage1D \
     SGL_EXPORT void GLAPIENTRY glCompressedTexImage1D(GLenum target, GLint level, GLenum internalformat, GLsizei width, GLint border, GLsizei imageSize, const void *data) { \
     struct sgl_context *sgl_c_ = sgl_current_context(); \
-    if (sgl_c_ && sgl_c_->dlist.compiling) { \
+    if (sgl_c_ && sgl_c_->dlist.compiling && !(target == GL_PROXY_TEXTURE_1D)) { \
     sgl_rec_glCompressedTexImage1D(sgl_c_, target, level, internalformat, width, border, imageSize, data); \
     if (!sgl_c_->dlist.execute) return; } \
     sgl_impl_glCompressedTexImage1D(target, level, internalformat, width, border, imageSize, data); } \
     SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glCompressedTexImage1DARB \
+    SGL_EXPORT void GLAPIENTRY glCompressedTexImage1DARB(GLenum target, GLint level, GLenum internalformat, GLsizei width, GLint border, GLsizei imageSize, const void *data) { \
+    struct sgl_context *sgl_c_ = sgl_current_context(); \
+    if (sgl_c_ && sgl_c_->dlist.compiling && !(target == GL_PROXY_TEXTURE_1D)) { \
+    sgl_rec_glCompressedTexImage1D(sgl_c_, target, level, internalformat, width, border, imageSize, data); \
+    if (!sgl_c_->dlist.execute) return; } \
+    sgl_impl_glCompressedTexImage1DARB(target, level, internalformat, width, border, imageSize, data); } \
+    SGL_HIDDEN void GLAPIENTRY
 #define SGL_WRAP_glCompressedTexImage2D \
     SGL_EXPORT void GLAPIENTRY glCompressedTexImage2D(GLenum target, GLint level, GLenum internalformat, GLsizei width, GLsizei height, GLint border, GLsizei imageSize, const void *data) { \
     struct sgl_context *sgl_c_ = sgl_current_context(); \
-    if (sgl_c_ && sgl_c_->dlist.compiling) { \
+    if (sgl_c_ && sgl_c_->dlist.compiling && !(target == GL_PROXY_TEXTURE_2D || target == GL_PROXY_TEXTURE_CUBE_MAP)) { \
     sgl_rec_glCompressedTexImage2D(sgl_c_, target, level, internalformat, width, height, border, imageSize, data); \
     if (!sgl_c_->dlist.execute) return; } \
     sgl_impl_glCompressedTexImage2D(target, level, internalformat, width, height, border, imageSize, data); } \
     SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glCompressedTexImage2DARB \
+    SGL_EXPORT void GLAPIENTRY glCompressedTexImage2DARB(GLenum target, GLint level, GLenum internalformat, GLsizei width, GLsizei height, GLint border, GLsizei imageSize, const void *data) { \
+    struct sgl_context *sgl_c_ = sgl_current_context(); \
+    if (sgl_c_ && sgl_c_->dlist.compiling && !(target == GL_PROXY_TEXTURE_2D || target == GL_PROXY_TEXTURE_CUBE_MAP)) { \
+    sgl_rec_glCompressedTexImage2D(sgl_c_, target, level, internalformat, width, height, border, imageSize, data); \
+    if (!sgl_c_->dlist.execute) return; } \
+    sgl_impl_glCompressedTexImage2DARB(target, level, internalformat, width, height, border, imageSize, data); } \
+    SGL_HIDDEN void GLAPIENTRY
 #define SGL_WRAP_glCompressedTexImage3D \
     SGL_EXPORT void GLAPIENTRY glCompressedTexImage3D(GLenum target, GLint level, GLenum internalformat, GLsizei width, GLsizei height, GLsizei depth, GLint border, GLsizei imageSize, const void *data) { \
     struct sgl_context *sgl_c_ = sgl_current_context(); \
-    if (sgl_c_ && sgl_c_->dlist.compiling) { \
+    if (sgl_c_ && sgl_c_->dlist.compiling && !(target == GL_PROXY_TEXTURE_3D)) { \
     sgl_rec_glCompressedTexImage3D(sgl_c_, target, level, internalformat, width, height, depth, border, imageSize, data); \
     if (!sgl_c_->dlist.execute) return; } \
     sgl_impl_glCompressedTexImage3D(target, level, internalformat, width, height, depth, border, imageSize, data); } \
+    SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glCompressedTexImage3DARB \
+    SGL_EXPORT void GLAPIENTRY glCompressedTexImage3DARB(GLenum target, GLint level, GLenum internalformat, GLsizei width, GLsizei height, GLsizei depth, GLint border, GLsizei imageSize, const void *data) { \
+    struct sgl_context *sgl_c_ = sgl_current_context(); \
+    if (sgl_c_ && sgl_c_->dlist.compiling && !(target == GL_PROXY_TEXTURE_3D)) { \
+    sgl_rec_glCompressedTexImage3D(sgl_c_, target, level, internalformat, width, height, depth, border, imageSize, data); \
+    if (!sgl_c_->dlist.execute) return; } \
+    sgl_impl_glCompressedTexImage3DARB(target, level, internalformat, width, height, depth, border, imageSize, data); } \
     SGL_HIDDEN void GLAPIENTRY
 #define SGL_WRAP_glCompressedTexSubImage1D \
     SGL_EXPORT void GLAPIENTRY glCompressedTexSubImage1D(GLenum target, GLint level, GLint xoffset, GLsizei width, GLenum format, GLsizei imageSize, const void *data) { \
@@ -1809,6 +1909,14 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glWindowPos3svARB(const GLshort *v);
     if (!sgl_c_->dlist.execute) return; } \
     sgl_impl_glCompressedTexSubImage1D(target, level, xoffset, width, format, imageSize, data); } \
     SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glCompressedTexSubImage1DARB \
+    SGL_EXPORT void GLAPIENTRY glCompressedTexSubImage1DARB(GLenum target, GLint level, GLint xoffset, GLsizei width, GLenum format, GLsizei imageSize, const void *data) { \
+    struct sgl_context *sgl_c_ = sgl_current_context(); \
+    if (sgl_c_ && sgl_c_->dlist.compiling) { \
+    sgl_rec_glCompressedTexSubImage1D(sgl_c_, target, level, xoffset, width, format, imageSize, data); \
+    if (!sgl_c_->dlist.execute) return; } \
+    sgl_impl_glCompressedTexSubImage1DARB(target, level, xoffset, width, format, imageSize, data); } \
+    SGL_HIDDEN void GLAPIENTRY
 #define SGL_WRAP_glCompressedTexSubImage2D \
     SGL_EXPORT void GLAPIENTRY glCompressedTexSubImage2D(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLsizei width, GLsizei height, GLenum format, GLsizei imageSize, const void *data) { \
     struct sgl_context *sgl_c_ = sgl_current_context(); \
@@ -1817,6 +1925,14 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glWindowPos3svARB(const GLshort *v);
     if (!sgl_c_->dlist.execute) return; } \
     sgl_impl_glCompressedTexSubImage2D(target, level, xoffset, yoffset, width, height, format, imageSize, data); } \
     SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glCompressedTexSubImage2DARB \
+    SGL_EXPORT void GLAPIENTRY glCompressedTexSubImage2DARB(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLsizei width, GLsizei height, GLenum format, GLsizei imageSize, const void *data) { \
+    struct sgl_context *sgl_c_ = sgl_current_context(); \
+    if (sgl_c_ && sgl_c_->dlist.compiling) { \
+    sgl_rec_glCompressedTexSubImage2D(sgl_c_, target, level, xoffset, yoffset, width, height, format, imageSize, data); \
+    if (!sgl_c_->dlist.execute) return; } \
+    sgl_impl_glCompressedTexSubImage2DARB(target, level, xoffset, yoffset, width, height, format, imageSize, data); } \
+    SGL_HIDDEN void GLAPIENTRY
 #define SGL_WRAP_glCompressedTexSubImage3D \
     SGL_EXPORT void GLAPIENTRY glCompressedTexSubImage3D(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint zoffset, GLsizei width, GLsizei height, GLsizei depth, GLenum format, GLsizei imageSize, const void *data) { \
     struct sgl_context *sgl_c_ = sgl_current_context(); \
@@ -1824,6 +1940,14 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glWindowPos3svARB(const GLshort *v);
     sgl_rec_glCompressedTexSubImage3D(sgl_c_, target, level, xoffset, yoffset, zoffset, width, height, depth, format, imageSize, data); \
     if (!sgl_c_->dlist.execute) return; } \
     sgl_impl_glCompressedTexSubImage3D(target, level, xoffset, yoffset, zoffset, width, height, depth, format, imageSize, data); } \
+    SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glCompressedTexSubImage3DARB \
+    SGL_EXPORT void GLAPIENTRY glCompressedTexSubImage3DARB(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint zoffset, GLsizei width, GLsizei height, GLsizei depth, GLenum format, GLsizei imageSize, const void *data) { \
+    struct sgl_context *sgl_c_ = sgl_current_context(); \
+    if (sgl_c_ && sgl_c_->dlist.compiling) { \
+    sgl_rec_glCompressedTexSubImage3D(sgl_c_, target, level, xoffset, yoffset, zoffset, width, height, depth, format, imageSize, data); \
+    if (!sgl_c_->dlist.execute) return; } \
+    sgl_impl_glCompressedTexSubImage3DARB(target, level, xoffset, yoffset, zoffset, width, height, depth, format, imageSize, data); } \
     SGL_HIDDEN void GLAPIENTRY
 #define SGL_WRAP_glConvolutionFilter1D \
     SGL_EXPORT void GLAPIENTRY glConvolutionFilter1D(GLenum target, GLenum internalformat, GLsizei width, GLenum format, GLenum type, const void *image) { \
@@ -1921,6 +2045,14 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glWindowPos3svARB(const GLshort *v);
     if (!sgl_c_->dlist.execute) return; } \
     sgl_impl_glCopyTexImage1D(target, level, internalformat, x, y, width, border); } \
     SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glCopyTexImage1DEXT \
+    SGL_EXPORT void GLAPIENTRY glCopyTexImage1DEXT(GLenum target, GLint level, GLenum internalformat, GLint x, GLint y, GLsizei width, GLint border) { \
+    struct sgl_context *sgl_c_ = sgl_current_context(); \
+    if (sgl_c_ && sgl_c_->dlist.compiling) { \
+    sgl_rec_glCopyTexImage1D(sgl_c_, target, level, internalformat, x, y, width, border); \
+    if (!sgl_c_->dlist.execute) return; } \
+    sgl_impl_glCopyTexImage1DEXT(target, level, internalformat, x, y, width, border); } \
+    SGL_HIDDEN void GLAPIENTRY
 #define SGL_WRAP_glCopyTexImage2D \
     SGL_EXPORT void GLAPIENTRY glCopyTexImage2D(GLenum target, GLint level, GLenum internalformat, GLint x, GLint y, GLsizei width, GLsizei height, GLint border) { \
     struct sgl_context *sgl_c_ = sgl_current_context(); \
@@ -1928,6 +2060,14 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glWindowPos3svARB(const GLshort *v);
     sgl_rec_glCopyTexImage2D(sgl_c_, target, level, internalformat, x, y, width, height, border); \
     if (!sgl_c_->dlist.execute) return; } \
     sgl_impl_glCopyTexImage2D(target, level, internalformat, x, y, width, height, border); } \
+    SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glCopyTexImage2DEXT \
+    SGL_EXPORT void GLAPIENTRY glCopyTexImage2DEXT(GLenum target, GLint level, GLenum internalformat, GLint x, GLint y, GLsizei width, GLsizei height, GLint border) { \
+    struct sgl_context *sgl_c_ = sgl_current_context(); \
+    if (sgl_c_ && sgl_c_->dlist.compiling) { \
+    sgl_rec_glCopyTexImage2D(sgl_c_, target, level, internalformat, x, y, width, height, border); \
+    if (!sgl_c_->dlist.execute) return; } \
+    sgl_impl_glCopyTexImage2DEXT(target, level, internalformat, x, y, width, height, border); } \
     SGL_HIDDEN void GLAPIENTRY
 #define SGL_WRAP_glCopyTexSubImage1D \
     SGL_EXPORT void GLAPIENTRY glCopyTexSubImage1D(GLenum target, GLint level, GLint xoffset, GLint x, GLint y, GLsizei width) { \
@@ -1937,6 +2077,14 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glWindowPos3svARB(const GLshort *v);
     if (!sgl_c_->dlist.execute) return; } \
     sgl_impl_glCopyTexSubImage1D(target, level, xoffset, x, y, width); } \
     SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glCopyTexSubImage1DEXT \
+    SGL_EXPORT void GLAPIENTRY glCopyTexSubImage1DEXT(GLenum target, GLint level, GLint xoffset, GLint x, GLint y, GLsizei width) { \
+    struct sgl_context *sgl_c_ = sgl_current_context(); \
+    if (sgl_c_ && sgl_c_->dlist.compiling) { \
+    sgl_rec_glCopyTexSubImage1D(sgl_c_, target, level, xoffset, x, y, width); \
+    if (!sgl_c_->dlist.execute) return; } \
+    sgl_impl_glCopyTexSubImage1DEXT(target, level, xoffset, x, y, width); } \
+    SGL_HIDDEN void GLAPIENTRY
 #define SGL_WRAP_glCopyTexSubImage2D \
     SGL_EXPORT void GLAPIENTRY glCopyTexSubImage2D(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint x, GLint y, GLsizei width, GLsizei height) { \
     struct sgl_context *sgl_c_ = sgl_current_context(); \
@@ -1945,6 +2093,14 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glWindowPos3svARB(const GLshort *v);
     if (!sgl_c_->dlist.execute) return; } \
     sgl_impl_glCopyTexSubImage2D(target, level, xoffset, yoffset, x, y, width, height); } \
     SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glCopyTexSubImage2DEXT \
+    SGL_EXPORT void GLAPIENTRY glCopyTexSubImage2DEXT(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint x, GLint y, GLsizei width, GLsizei height) { \
+    struct sgl_context *sgl_c_ = sgl_current_context(); \
+    if (sgl_c_ && sgl_c_->dlist.compiling) { \
+    sgl_rec_glCopyTexSubImage2D(sgl_c_, target, level, xoffset, yoffset, x, y, width, height); \
+    if (!sgl_c_->dlist.execute) return; } \
+    sgl_impl_glCopyTexSubImage2DEXT(target, level, xoffset, yoffset, x, y, width, height); } \
+    SGL_HIDDEN void GLAPIENTRY
 #define SGL_WRAP_glCopyTexSubImage3D \
     SGL_EXPORT void GLAPIENTRY glCopyTexSubImage3D(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint zoffset, GLint x, GLint y, GLsizei width, GLsizei height) { \
     struct sgl_context *sgl_c_ = sgl_current_context(); \
@@ -1952,6 +2108,14 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glWindowPos3svARB(const GLshort *v);
     sgl_rec_glCopyTexSubImage3D(sgl_c_, target, level, xoffset, yoffset, zoffset, x, y, width, height); \
     if (!sgl_c_->dlist.execute) return; } \
     sgl_impl_glCopyTexSubImage3D(target, level, xoffset, yoffset, zoffset, x, y, width, height); } \
+    SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glCopyTexSubImage3DEXT \
+    SGL_EXPORT void GLAPIENTRY glCopyTexSubImage3DEXT(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint zoffset, GLint x, GLint y, GLsizei width, GLsizei height) { \
+    struct sgl_context *sgl_c_ = sgl_current_context(); \
+    if (sgl_c_ && sgl_c_->dlist.compiling) { \
+    sgl_rec_glCopyTexSubImage3D(sgl_c_, target, level, xoffset, yoffset, zoffset, x, y, width, height); \
+    if (!sgl_c_->dlist.execute) return; } \
+    sgl_impl_glCopyTexSubImage3DEXT(target, level, xoffset, yoffset, zoffset, x, y, width, height); } \
     SGL_HIDDEN void GLAPIENTRY
 #define SGL_WRAP_glCreateProgram \
     SGL_EXPORT GLuint GLAPIENTRY glCreateProgram(void) { \
@@ -1972,6 +2136,10 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glWindowPos3svARB(const GLshort *v);
 #define SGL_WRAP_glDeleteBuffers \
     SGL_EXPORT void GLAPIENTRY glDeleteBuffers(GLsizei n, const GLuint *buffers) { \
     sgl_impl_glDeleteBuffers(n, buffers); } \
+    SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glDeleteBuffersARB \
+    SGL_EXPORT void GLAPIENTRY glDeleteBuffersARB(GLsizei n, const GLuint *buffers) { \
+    sgl_impl_glDeleteBuffersARB(n, buffers); } \
     SGL_HIDDEN void GLAPIENTRY
 #define SGL_WRAP_glDeleteFramebuffers \
     SGL_EXPORT void GLAPIENTRY glDeleteFramebuffers(GLsizei n, const GLuint *framebuffers) { \
@@ -2008,6 +2176,10 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glWindowPos3svARB(const GLshort *v);
 #define SGL_WRAP_glDeleteTextures \
     SGL_EXPORT void GLAPIENTRY glDeleteTextures(GLsizei n, const GLuint *textures) { \
     sgl_impl_glDeleteTextures(n, textures); } \
+    SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glDeleteTexturesEXT \
+    SGL_EXPORT void GLAPIENTRY glDeleteTexturesEXT(GLsizei n, const GLuint *textures) { \
+    sgl_impl_glDeleteTexturesEXT(n, textures); } \
     SGL_HIDDEN void GLAPIENTRY
 #define SGL_WRAP_glDepthFunc \
     SGL_EXPORT void GLAPIENTRY glDepthFunc(GLenum func) { \
@@ -2100,6 +2272,14 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glWindowPos3svARB(const GLshort *v);
     sgl_rec_glDrawRangeElements(sgl_c_, mode, start, end, count, type, indices); \
     if (!sgl_c_->dlist.execute) return; } \
     sgl_impl_glDrawRangeElements(mode, start, end, count, type, indices); } \
+    SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glDrawRangeElementsEXT \
+    SGL_EXPORT void GLAPIENTRY glDrawRangeElementsEXT(GLenum mode, GLuint start, GLuint end, GLsizei count, GLenum type, const void *indices) { \
+    struct sgl_context *sgl_c_ = sgl_current_context(); \
+    if (sgl_c_ && sgl_c_->dlist.compiling) { \
+    sgl_rec_glDrawRangeElements(sgl_c_, mode, start, end, count, type, indices); \
+    if (!sgl_c_->dlist.execute) return; } \
+    sgl_impl_glDrawRangeElementsEXT(mode, start, end, count, type, indices); } \
     SGL_HIDDEN void GLAPIENTRY
 #define SGL_WRAP_glEdgeFlag \
     SGL_EXPORT void GLAPIENTRY glEdgeFlag(GLboolean flag) { \
@@ -2267,10 +2447,6 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glWindowPos3svARB(const GLshort *v);
     SGL_HIDDEN void GLAPIENTRY
 #define SGL_WRAP_glFogCoordPointerEXT \
     SGL_EXPORT void GLAPIENTRY glFogCoordPointerEXT(GLenum type, GLsizei stride, const void *pointer) { \
-    struct sgl_context *sgl_c_ = sgl_current_context(); \
-    if (sgl_c_ && sgl_c_->dlist.compiling) { \
-    sgl_rec_glFogCoordPointer(sgl_c_, type, stride, pointer); \
-    if (!sgl_c_->dlist.execute) return; } \
     sgl_impl_glFogCoordPointerEXT(type, stride, pointer); } \
     SGL_HIDDEN void GLAPIENTRY
 #define SGL_WRAP_glFogCoordd \
@@ -2425,6 +2601,10 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glWindowPos3svARB(const GLshort *v);
     SGL_EXPORT void GLAPIENTRY glGenBuffers(GLsizei n, GLuint *buffers) { \
     sgl_impl_glGenBuffers(n, buffers); } \
     SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glGenBuffersARB \
+    SGL_EXPORT void GLAPIENTRY glGenBuffersARB(GLsizei n, GLuint *buffers) { \
+    sgl_impl_glGenBuffersARB(n, buffers); } \
+    SGL_HIDDEN void GLAPIENTRY
 #define SGL_WRAP_glGenFramebuffers \
     SGL_EXPORT void GLAPIENTRY glGenFramebuffers(GLsizei n, GLuint *framebuffers) { \
     sgl_impl_glGenFramebuffers(n, framebuffers); } \
@@ -2452,6 +2632,10 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glWindowPos3svARB(const GLshort *v);
 #define SGL_WRAP_glGenTextures \
     SGL_EXPORT void GLAPIENTRY glGenTextures(GLsizei n, GLuint *textures) { \
     sgl_impl_glGenTextures(n, textures); } \
+    SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glGenTexturesEXT \
+    SGL_EXPORT void GLAPIENTRY glGenTexturesEXT(GLsizei n, GLuint *textures) { \
+    sgl_impl_glGenTexturesEXT(n, textures); } \
     SGL_HIDDEN void GLAPIENTRY
 #define SGL_WRAP_glGenerateMipmap \
     SGL_EXPORT void GLAPIENTRY glGenerateMipmap(GLenum target) { \
@@ -2485,13 +2669,25 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glWindowPos3svARB(const GLshort *v);
     SGL_EXPORT void GLAPIENTRY glGetBufferParameteriv(GLenum target, GLenum pname, GLint *params) { \
     sgl_impl_glGetBufferParameteriv(target, pname, params); } \
     SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glGetBufferParameterivARB \
+    SGL_EXPORT void GLAPIENTRY glGetBufferParameterivARB(GLenum target, GLenum pname, GLint *params) { \
+    sgl_impl_glGetBufferParameterivARB(target, pname, params); } \
+    SGL_HIDDEN void GLAPIENTRY
 #define SGL_WRAP_glGetBufferPointerv \
     SGL_EXPORT void GLAPIENTRY glGetBufferPointerv(GLenum target, GLenum pname, void **params) { \
     sgl_impl_glGetBufferPointerv(target, pname, params); } \
     SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glGetBufferPointervARB \
+    SGL_EXPORT void GLAPIENTRY glGetBufferPointervARB(GLenum target, GLenum pname, void **params) { \
+    sgl_impl_glGetBufferPointervARB(target, pname, params); } \
+    SGL_HIDDEN void GLAPIENTRY
 #define SGL_WRAP_glGetBufferSubData \
     SGL_EXPORT void GLAPIENTRY glGetBufferSubData(GLenum target, GLintptr offset, GLsizeiptr size, void *data) { \
     sgl_impl_glGetBufferSubData(target, offset, size, data); } \
+    SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glGetBufferSubDataARB \
+    SGL_EXPORT void GLAPIENTRY glGetBufferSubDataARB(GLenum target, GLintptrARB offset, GLsizeiptrARB size, void *data) { \
+    sgl_impl_glGetBufferSubDataARB(target, offset, size, data); } \
     SGL_HIDDEN void GLAPIENTRY
 #define SGL_WRAP_glGetClipPlane \
     SGL_EXPORT void GLAPIENTRY glGetClipPlane(GLenum plane, GLdouble *equation) { \
@@ -2512,6 +2708,10 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glWindowPos3svARB(const GLshort *v);
 #define SGL_WRAP_glGetCompressedTexImage \
     SGL_EXPORT void GLAPIENTRY glGetCompressedTexImage(GLenum target, GLint level, void *img) { \
     sgl_impl_glGetCompressedTexImage(target, level, img); } \
+    SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glGetCompressedTexImageARB \
+    SGL_EXPORT void GLAPIENTRY glGetCompressedTexImageARB(GLenum target, GLint level, void *img) { \
+    sgl_impl_glGetCompressedTexImageARB(target, level, img); } \
     SGL_HIDDEN void GLAPIENTRY
 #define SGL_WRAP_glGetConvolutionFilter \
     SGL_EXPORT void GLAPIENTRY glGetConvolutionFilter(GLenum target, GLenum format, GLenum type, void *image) { \
@@ -2861,6 +3061,10 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glWindowPos3svARB(const GLshort *v);
     SGL_EXPORT GLboolean GLAPIENTRY glIsBuffer(GLuint buffer) { \
     return sgl_impl_glIsBuffer(buffer); } \
     SGL_HIDDEN GLboolean GLAPIENTRY
+#define SGL_WRAP_glIsBufferARB \
+    SGL_EXPORT GLboolean GLAPIENTRY glIsBufferARB(GLuint buffer) { \
+    return sgl_impl_glIsBufferARB(buffer); } \
+    SGL_HIDDEN GLboolean GLAPIENTRY
 #define SGL_WRAP_glIsEnabled \
     SGL_EXPORT GLboolean GLAPIENTRY glIsEnabled(GLenum cap) { \
     return sgl_impl_glIsEnabled(cap); } \
@@ -2900,6 +3104,10 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glWindowPos3svARB(const GLshort *v);
 #define SGL_WRAP_glIsTexture \
     SGL_EXPORT GLboolean GLAPIENTRY glIsTexture(GLuint texture) { \
     return sgl_impl_glIsTexture(texture); } \
+    SGL_HIDDEN GLboolean GLAPIENTRY
+#define SGL_WRAP_glIsTextureEXT \
+    SGL_EXPORT GLboolean GLAPIENTRY glIsTextureEXT(GLuint texture) { \
+    return sgl_impl_glIsTextureEXT(texture); } \
     SGL_HIDDEN GLboolean GLAPIENTRY
 #define SGL_WRAP_glLightModelf \
     SGL_EXPORT void GLAPIENTRY glLightModelf(GLenum pname, GLfloat param) { \
@@ -3100,6 +3308,10 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glWindowPos3svARB(const GLshort *v);
 #define SGL_WRAP_glMapBuffer \
     SGL_EXPORT void * GLAPIENTRY glMapBuffer(GLenum target, GLenum access) { \
     return sgl_impl_glMapBuffer(target, access); } \
+    SGL_HIDDEN void * GLAPIENTRY
+#define SGL_WRAP_glMapBufferARB \
+    SGL_EXPORT void * GLAPIENTRY glMapBufferARB(GLenum target, GLenum access) { \
+    return sgl_impl_glMapBufferARB(target, access); } \
     SGL_HIDDEN void * GLAPIENTRY
 #define SGL_WRAP_glMapGrid1d \
     SGL_EXPORT void GLAPIENTRY glMapGrid1d(GLint un, GLdouble u1, GLdouble u2) { \
@@ -3941,6 +4153,22 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glWindowPos3svARB(const GLshort *v);
     if (!sgl_c_->dlist.execute) return; } \
     sgl_impl_glPointParameterf(pname, param); } \
     SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glPointParameterfARB \
+    SGL_EXPORT void GLAPIENTRY glPointParameterfARB(GLenum pname, GLfloat param) { \
+    struct sgl_context *sgl_c_ = sgl_current_context(); \
+    if (sgl_c_ && sgl_c_->dlist.compiling) { \
+    sgl_rec_glPointParameterf(sgl_c_, pname, param); \
+    if (!sgl_c_->dlist.execute) return; } \
+    sgl_impl_glPointParameterfARB(pname, param); } \
+    SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glPointParameterfEXT \
+    SGL_EXPORT void GLAPIENTRY glPointParameterfEXT(GLenum pname, GLfloat param) { \
+    struct sgl_context *sgl_c_ = sgl_current_context(); \
+    if (sgl_c_ && sgl_c_->dlist.compiling) { \
+    sgl_rec_glPointParameterf(sgl_c_, pname, param); \
+    if (!sgl_c_->dlist.execute) return; } \
+    sgl_impl_glPointParameterfEXT(pname, param); } \
+    SGL_HIDDEN void GLAPIENTRY
 #define SGL_WRAP_glPointParameterfv \
     SGL_EXPORT void GLAPIENTRY glPointParameterfv(GLenum pname, const GLfloat *params) { \
     struct sgl_context *sgl_c_ = sgl_current_context(); \
@@ -3948,6 +4176,22 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glWindowPos3svARB(const GLshort *v);
     sgl_rec_glPointParameterfv(sgl_c_, pname, params); \
     if (!sgl_c_->dlist.execute) return; } \
     sgl_impl_glPointParameterfv(pname, params); } \
+    SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glPointParameterfvARB \
+    SGL_EXPORT void GLAPIENTRY glPointParameterfvARB(GLenum pname, const GLfloat *params) { \
+    struct sgl_context *sgl_c_ = sgl_current_context(); \
+    if (sgl_c_ && sgl_c_->dlist.compiling) { \
+    sgl_rec_glPointParameterfv(sgl_c_, pname, params); \
+    if (!sgl_c_->dlist.execute) return; } \
+    sgl_impl_glPointParameterfvARB(pname, params); } \
+    SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glPointParameterfvEXT \
+    SGL_EXPORT void GLAPIENTRY glPointParameterfvEXT(GLenum pname, const GLfloat *params) { \
+    struct sgl_context *sgl_c_ = sgl_current_context(); \
+    if (sgl_c_ && sgl_c_->dlist.compiling) { \
+    sgl_rec_glPointParameterfv(sgl_c_, pname, params); \
+    if (!sgl_c_->dlist.execute) return; } \
+    sgl_impl_glPointParameterfvEXT(pname, params); } \
     SGL_HIDDEN void GLAPIENTRY
 #define SGL_WRAP_glPointParameteri \
     SGL_EXPORT void GLAPIENTRY glPointParameteri(GLenum pname, GLint param) { \
@@ -4032,6 +4276,14 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glWindowPos3svARB(const GLshort *v);
     sgl_rec_glPrioritizeTextures(sgl_c_, n, textures, priorities); \
     if (!sgl_c_->dlist.execute) return; } \
     sgl_impl_glPrioritizeTextures(n, textures, priorities); } \
+    SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glPrioritizeTexturesEXT \
+    SGL_EXPORT void GLAPIENTRY glPrioritizeTexturesEXT(GLsizei n, const GLuint *textures, const GLclampf *priorities) { \
+    struct sgl_context *sgl_c_ = sgl_current_context(); \
+    if (sgl_c_ && sgl_c_->dlist.compiling) { \
+    sgl_rec_glPrioritizeTextures(sgl_c_, n, textures, priorities); \
+    if (!sgl_c_->dlist.execute) return; } \
+    sgl_impl_glPrioritizeTexturesEXT(n, textures, priorities); } \
     SGL_HIDDEN void GLAPIENTRY
 #define SGL_WRAP_glPushAttrib \
     SGL_EXPORT void GLAPIENTRY glPushAttrib(GLbitfield mask) { \
@@ -4671,10 +4923,6 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glWindowPos3svARB(const GLshort *v);
     SGL_HIDDEN void GLAPIENTRY
 #define SGL_WRAP_glSecondaryColorPointerEXT \
     SGL_EXPORT void GLAPIENTRY glSecondaryColorPointerEXT(GLint size, GLenum type, GLsizei stride, const void *pointer) { \
-    struct sgl_context *sgl_c_ = sgl_current_context(); \
-    if (sgl_c_ && sgl_c_->dlist.compiling) { \
-    sgl_rec_glSecondaryColorPointer(sgl_c_, size, type, stride, pointer); \
-    if (!sgl_c_->dlist.execute) return; } \
     sgl_impl_glSecondaryColorPointerEXT(size, type, stride, pointer); } \
     SGL_HIDDEN void GLAPIENTRY
 #define SGL_WRAP_glSelectBuffer \
@@ -5113,6 +5361,14 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glWindowPos3svARB(const GLshort *v);
     if (!sgl_c_->dlist.execute) return; } \
     sgl_impl_glTexImage3D(target, level, internalformat, width, height, depth, border, format, type, pixels); } \
     SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glTexImage3DEXT \
+    SGL_EXPORT void GLAPIENTRY glTexImage3DEXT(GLenum target, GLint level, GLenum internalformat, GLsizei width, GLsizei height, GLsizei depth, GLint border, GLenum format, GLenum type, const void *pixels) { \
+    struct sgl_context *sgl_c_ = sgl_current_context(); \
+    if (sgl_c_ && sgl_c_->dlist.compiling && !(target == GL_PROXY_TEXTURE_3D)) { \
+    sgl_rec_glTexImage3D(sgl_c_, target, level, internalformat, width, height, depth, border, format, type, pixels); \
+    if (!sgl_c_->dlist.execute) return; } \
+    sgl_impl_glTexImage3DEXT(target, level, internalformat, width, height, depth, border, format, type, pixels); } \
+    SGL_HIDDEN void GLAPIENTRY
 #define SGL_WRAP_glTexParameterf \
     SGL_EXPORT void GLAPIENTRY glTexParameterf(GLenum target, GLenum pname, GLfloat param) { \
     struct sgl_context *sgl_c_ = sgl_current_context(); \
@@ -5153,6 +5409,14 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glWindowPos3svARB(const GLshort *v);
     if (!sgl_c_->dlist.execute) return; } \
     sgl_impl_glTexSubImage1D(target, level, xoffset, width, format, type, pixels); } \
     SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glTexSubImage1DEXT \
+    SGL_EXPORT void GLAPIENTRY glTexSubImage1DEXT(GLenum target, GLint level, GLint xoffset, GLsizei width, GLenum format, GLenum type, const void *pixels) { \
+    struct sgl_context *sgl_c_ = sgl_current_context(); \
+    if (sgl_c_ && sgl_c_->dlist.compiling) { \
+    sgl_rec_glTexSubImage1D(sgl_c_, target, level, xoffset, width, format, type, pixels); \
+    if (!sgl_c_->dlist.execute) return; } \
+    sgl_impl_glTexSubImage1DEXT(target, level, xoffset, width, format, type, pixels); } \
+    SGL_HIDDEN void GLAPIENTRY
 #define SGL_WRAP_glTexSubImage2D \
     SGL_EXPORT void GLAPIENTRY glTexSubImage2D(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLsizei width, GLsizei height, GLenum format, GLenum type, const void *pixels) { \
     struct sgl_context *sgl_c_ = sgl_current_context(); \
@@ -5161,6 +5425,14 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glWindowPos3svARB(const GLshort *v);
     if (!sgl_c_->dlist.execute) return; } \
     sgl_impl_glTexSubImage2D(target, level, xoffset, yoffset, width, height, format, type, pixels); } \
     SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glTexSubImage2DEXT \
+    SGL_EXPORT void GLAPIENTRY glTexSubImage2DEXT(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLsizei width, GLsizei height, GLenum format, GLenum type, const void *pixels) { \
+    struct sgl_context *sgl_c_ = sgl_current_context(); \
+    if (sgl_c_ && sgl_c_->dlist.compiling) { \
+    sgl_rec_glTexSubImage2D(sgl_c_, target, level, xoffset, yoffset, width, height, format, type, pixels); \
+    if (!sgl_c_->dlist.execute) return; } \
+    sgl_impl_glTexSubImage2DEXT(target, level, xoffset, yoffset, width, height, format, type, pixels); } \
+    SGL_HIDDEN void GLAPIENTRY
 #define SGL_WRAP_glTexSubImage3D \
     SGL_EXPORT void GLAPIENTRY glTexSubImage3D(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint zoffset, GLsizei width, GLsizei height, GLsizei depth, GLenum format, GLenum type, const void *pixels) { \
     struct sgl_context *sgl_c_ = sgl_current_context(); \
@@ -5168,6 +5440,14 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glWindowPos3svARB(const GLshort *v);
     sgl_rec_glTexSubImage3D(sgl_c_, target, level, xoffset, yoffset, zoffset, width, height, depth, format, type, pixels); \
     if (!sgl_c_->dlist.execute) return; } \
     sgl_impl_glTexSubImage3D(target, level, xoffset, yoffset, zoffset, width, height, depth, format, type, pixels); } \
+    SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glTexSubImage3DEXT \
+    SGL_EXPORT void GLAPIENTRY glTexSubImage3DEXT(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint zoffset, GLsizei width, GLsizei height, GLsizei depth, GLenum format, GLenum type, const void *pixels) { \
+    struct sgl_context *sgl_c_ = sgl_current_context(); \
+    if (sgl_c_ && sgl_c_->dlist.compiling) { \
+    sgl_rec_glTexSubImage3D(sgl_c_, target, level, xoffset, yoffset, zoffset, width, height, depth, format, type, pixels); \
+    if (!sgl_c_->dlist.execute) return; } \
+    sgl_impl_glTexSubImage3DEXT(target, level, xoffset, yoffset, zoffset, width, height, depth, format, type, pixels); } \
     SGL_HIDDEN void GLAPIENTRY
 #define SGL_WRAP_glTranslated \
     SGL_EXPORT void GLAPIENTRY glTranslated(GLdouble x, GLdouble y, GLdouble z) { \
@@ -5388,6 +5668,10 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glWindowPos3svARB(const GLshort *v);
 #define SGL_WRAP_glUnmapBuffer \
     SGL_EXPORT GLboolean GLAPIENTRY glUnmapBuffer(GLenum target) { \
     return sgl_impl_glUnmapBuffer(target); } \
+    SGL_HIDDEN GLboolean GLAPIENTRY
+#define SGL_WRAP_glUnmapBufferARB \
+    SGL_EXPORT GLboolean GLAPIENTRY glUnmapBufferARB(GLenum target) { \
+    return sgl_impl_glUnmapBufferARB(target); } \
     SGL_HIDDEN GLboolean GLAPIENTRY
 #define SGL_WRAP_glUseProgram \
     SGL_EXPORT void GLAPIENTRY glUseProgram(GLuint program) { \

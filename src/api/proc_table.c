@@ -59,29 +59,36 @@ extern void glActiveTexture(void) SGL_WEAK_REF;
 extern void glActiveTextureARB(void) SGL_WEAK_REF;
 extern void glAlphaFunc(void) SGL_WEAK_REF;
 extern void glAreTexturesResident(void) SGL_WEAK_REF;
+extern void glAreTexturesResidentEXT(void) SGL_WEAK_REF;
 extern void glArrayElement(void) SGL_WEAK_REF;
 extern void glAttachShader(void) SGL_WEAK_REF;
 extern void glBegin(void) SGL_WEAK_REF;
 extern void glBeginQuery(void) SGL_WEAK_REF;
 extern void glBindAttribLocation(void) SGL_WEAK_REF;
 extern void glBindBuffer(void) SGL_WEAK_REF;
+extern void glBindBufferARB(void) SGL_WEAK_REF;
 extern void glBindFramebuffer(void) SGL_WEAK_REF;
 extern void glBindFramebufferEXT(void) SGL_WEAK_REF;
 extern void glBindRenderbuffer(void) SGL_WEAK_REF;
 extern void glBindRenderbufferEXT(void) SGL_WEAK_REF;
 extern void glBindTexture(void) SGL_WEAK_REF;
+extern void glBindTextureEXT(void) SGL_WEAK_REF;
 extern void glBitmap(void) SGL_WEAK_REF;
 extern void glBlendColor(void) SGL_WEAK_REF;
 extern void glBlendColorEXT(void) SGL_WEAK_REF;
 extern void glBlendEquation(void) SGL_WEAK_REF;
 extern void glBlendEquationEXT(void) SGL_WEAK_REF;
 extern void glBlendEquationSeparate(void) SGL_WEAK_REF;
+extern void glBlendEquationSeparateEXT(void) SGL_WEAK_REF;
 extern void glBlendFunc(void) SGL_WEAK_REF;
 extern void glBlendFuncSeparate(void) SGL_WEAK_REF;
+extern void glBlendFuncSeparateEXT(void) SGL_WEAK_REF;
 extern void glBlitFramebuffer(void) SGL_WEAK_REF;
 extern void glBlitFramebufferEXT(void) SGL_WEAK_REF;
 extern void glBufferData(void) SGL_WEAK_REF;
+extern void glBufferDataARB(void) SGL_WEAK_REF;
 extern void glBufferSubData(void) SGL_WEAK_REF;
+extern void glBufferSubDataARB(void) SGL_WEAK_REF;
 extern void glCallList(void) SGL_WEAK_REF;
 extern void glCallLists(void) SGL_WEAK_REF;
 extern void glCheckFramebufferStatus(void) SGL_WEAK_REF;
@@ -136,11 +143,17 @@ extern void glColorTableParameterfv(void) SGL_WEAK_REF;
 extern void glColorTableParameteriv(void) SGL_WEAK_REF;
 extern void glCompileShader(void) SGL_WEAK_REF;
 extern void glCompressedTexImage1D(void) SGL_WEAK_REF;
+extern void glCompressedTexImage1DARB(void) SGL_WEAK_REF;
 extern void glCompressedTexImage2D(void) SGL_WEAK_REF;
+extern void glCompressedTexImage2DARB(void) SGL_WEAK_REF;
 extern void glCompressedTexImage3D(void) SGL_WEAK_REF;
+extern void glCompressedTexImage3DARB(void) SGL_WEAK_REF;
 extern void glCompressedTexSubImage1D(void) SGL_WEAK_REF;
+extern void glCompressedTexSubImage1DARB(void) SGL_WEAK_REF;
 extern void glCompressedTexSubImage2D(void) SGL_WEAK_REF;
+extern void glCompressedTexSubImage2DARB(void) SGL_WEAK_REF;
 extern void glCompressedTexSubImage3D(void) SGL_WEAK_REF;
+extern void glCompressedTexSubImage3DARB(void) SGL_WEAK_REF;
 extern void glConvolutionFilter1D(void) SGL_WEAK_REF;
 extern void glConvolutionFilter2D(void) SGL_WEAK_REF;
 extern void glConvolutionParameterf(void) SGL_WEAK_REF;
@@ -153,14 +166,20 @@ extern void glCopyConvolutionFilter1D(void) SGL_WEAK_REF;
 extern void glCopyConvolutionFilter2D(void) SGL_WEAK_REF;
 extern void glCopyPixels(void) SGL_WEAK_REF;
 extern void glCopyTexImage1D(void) SGL_WEAK_REF;
+extern void glCopyTexImage1DEXT(void) SGL_WEAK_REF;
 extern void glCopyTexImage2D(void) SGL_WEAK_REF;
+extern void glCopyTexImage2DEXT(void) SGL_WEAK_REF;
 extern void glCopyTexSubImage1D(void) SGL_WEAK_REF;
+extern void glCopyTexSubImage1DEXT(void) SGL_WEAK_REF;
 extern void glCopyTexSubImage2D(void) SGL_WEAK_REF;
+extern void glCopyTexSubImage2DEXT(void) SGL_WEAK_REF;
 extern void glCopyTexSubImage3D(void) SGL_WEAK_REF;
+extern void glCopyTexSubImage3DEXT(void) SGL_WEAK_REF;
 extern void glCreateProgram(void) SGL_WEAK_REF;
 extern void glCreateShader(void) SGL_WEAK_REF;
 extern void glCullFace(void) SGL_WEAK_REF;
 extern void glDeleteBuffers(void) SGL_WEAK_REF;
+extern void glDeleteBuffersARB(void) SGL_WEAK_REF;
 extern void glDeleteFramebuffers(void) SGL_WEAK_REF;
 extern void glDeleteFramebuffersEXT(void) SGL_WEAK_REF;
 extern void glDeleteLists(void) SGL_WEAK_REF;
@@ -170,6 +189,7 @@ extern void glDeleteRenderbuffers(void) SGL_WEAK_REF;
 extern void glDeleteRenderbuffersEXT(void) SGL_WEAK_REF;
 extern void glDeleteShader(void) SGL_WEAK_REF;
 extern void glDeleteTextures(void) SGL_WEAK_REF;
+extern void glDeleteTexturesEXT(void) SGL_WEAK_REF;
 extern void glDepthFunc(void) SGL_WEAK_REF;
 extern void glDepthMask(void) SGL_WEAK_REF;
 extern void glDepthRange(void) SGL_WEAK_REF;
@@ -183,6 +203,7 @@ extern void glDrawBuffers(void) SGL_WEAK_REF;
 extern void glDrawElements(void) SGL_WEAK_REF;
 extern void glDrawPixels(void) SGL_WEAK_REF;
 extern void glDrawRangeElements(void) SGL_WEAK_REF;
+extern void glDrawRangeElementsEXT(void) SGL_WEAK_REF;
 extern void glEdgeFlag(void) SGL_WEAK_REF;
 extern void glEdgeFlagPointer(void) SGL_WEAK_REF;
 extern void glEdgeFlagv(void) SGL_WEAK_REF;
@@ -233,6 +254,7 @@ extern void glFramebufferTextureLayer(void) SGL_WEAK_REF;
 extern void glFrontFace(void) SGL_WEAK_REF;
 extern void glFrustum(void) SGL_WEAK_REF;
 extern void glGenBuffers(void) SGL_WEAK_REF;
+extern void glGenBuffersARB(void) SGL_WEAK_REF;
 extern void glGenFramebuffers(void) SGL_WEAK_REF;
 extern void glGenFramebuffersEXT(void) SGL_WEAK_REF;
 extern void glGenLists(void) SGL_WEAK_REF;
@@ -240,6 +262,7 @@ extern void glGenQueries(void) SGL_WEAK_REF;
 extern void glGenRenderbuffers(void) SGL_WEAK_REF;
 extern void glGenRenderbuffersEXT(void) SGL_WEAK_REF;
 extern void glGenTextures(void) SGL_WEAK_REF;
+extern void glGenTexturesEXT(void) SGL_WEAK_REF;
 extern void glGenerateMipmap(void) SGL_WEAK_REF;
 extern void glGenerateMipmapEXT(void) SGL_WEAK_REF;
 extern void glGetActiveAttrib(void) SGL_WEAK_REF;
@@ -248,13 +271,17 @@ extern void glGetAttachedShaders(void) SGL_WEAK_REF;
 extern void glGetAttribLocation(void) SGL_WEAK_REF;
 extern void glGetBooleanv(void) SGL_WEAK_REF;
 extern void glGetBufferParameteriv(void) SGL_WEAK_REF;
+extern void glGetBufferParameterivARB(void) SGL_WEAK_REF;
 extern void glGetBufferPointerv(void) SGL_WEAK_REF;
+extern void glGetBufferPointervARB(void) SGL_WEAK_REF;
 extern void glGetBufferSubData(void) SGL_WEAK_REF;
+extern void glGetBufferSubDataARB(void) SGL_WEAK_REF;
 extern void glGetClipPlane(void) SGL_WEAK_REF;
 extern void glGetColorTable(void) SGL_WEAK_REF;
 extern void glGetColorTableParameterfv(void) SGL_WEAK_REF;
 extern void glGetColorTableParameteriv(void) SGL_WEAK_REF;
 extern void glGetCompressedTexImage(void) SGL_WEAK_REF;
+extern void glGetCompressedTexImageARB(void) SGL_WEAK_REF;
 extern void glGetConvolutionFilter(void) SGL_WEAK_REF;
 extern void glGetConvolutionParameterfv(void) SGL_WEAK_REF;
 extern void glGetConvolutionParameteriv(void) SGL_WEAK_REF;
@@ -328,6 +355,7 @@ extern void glIndexubv(void) SGL_WEAK_REF;
 extern void glInitNames(void) SGL_WEAK_REF;
 extern void glInterleavedArrays(void) SGL_WEAK_REF;
 extern void glIsBuffer(void) SGL_WEAK_REF;
+extern void glIsBufferARB(void) SGL_WEAK_REF;
 extern void glIsEnabled(void) SGL_WEAK_REF;
 extern void glIsFramebuffer(void) SGL_WEAK_REF;
 extern void glIsFramebufferEXT(void) SGL_WEAK_REF;
@@ -338,6 +366,7 @@ extern void glIsRenderbuffer(void) SGL_WEAK_REF;
 extern void glIsRenderbufferEXT(void) SGL_WEAK_REF;
 extern void glIsShader(void) SGL_WEAK_REF;
 extern void glIsTexture(void) SGL_WEAK_REF;
+extern void glIsTextureEXT(void) SGL_WEAK_REF;
 extern void glLightModelf(void) SGL_WEAK_REF;
 extern void glLightModelfv(void) SGL_WEAK_REF;
 extern void glLightModeli(void) SGL_WEAK_REF;
@@ -364,6 +393,7 @@ extern void glMap1f(void) SGL_WEAK_REF;
 extern void glMap2d(void) SGL_WEAK_REF;
 extern void glMap2f(void) SGL_WEAK_REF;
 extern void glMapBuffer(void) SGL_WEAK_REF;
+extern void glMapBufferARB(void) SGL_WEAK_REF;
 extern void glMapGrid1d(void) SGL_WEAK_REF;
 extern void glMapGrid1f(void) SGL_WEAK_REF;
 extern void glMapGrid2d(void) SGL_WEAK_REF;
@@ -471,7 +501,11 @@ extern void glPixelTransferf(void) SGL_WEAK_REF;
 extern void glPixelTransferi(void) SGL_WEAK_REF;
 extern void glPixelZoom(void) SGL_WEAK_REF;
 extern void glPointParameterf(void) SGL_WEAK_REF;
+extern void glPointParameterfARB(void) SGL_WEAK_REF;
+extern void glPointParameterfEXT(void) SGL_WEAK_REF;
 extern void glPointParameterfv(void) SGL_WEAK_REF;
+extern void glPointParameterfvARB(void) SGL_WEAK_REF;
+extern void glPointParameterfvEXT(void) SGL_WEAK_REF;
 extern void glPointParameteri(void) SGL_WEAK_REF;
 extern void glPointParameteriv(void) SGL_WEAK_REF;
 extern void glPointSize(void) SGL_WEAK_REF;
@@ -483,6 +517,7 @@ extern void glPopClientAttrib(void) SGL_WEAK_REF;
 extern void glPopMatrix(void) SGL_WEAK_REF;
 extern void glPopName(void) SGL_WEAK_REF;
 extern void glPrioritizeTextures(void) SGL_WEAK_REF;
+extern void glPrioritizeTexturesEXT(void) SGL_WEAK_REF;
 extern void glPushAttrib(void) SGL_WEAK_REF;
 extern void glPushClientAttrib(void) SGL_WEAK_REF;
 extern void glPushMatrix(void) SGL_WEAK_REF;
@@ -623,13 +658,17 @@ extern void glTexGeniv(void) SGL_WEAK_REF;
 extern void glTexImage1D(void) SGL_WEAK_REF;
 extern void glTexImage2D(void) SGL_WEAK_REF;
 extern void glTexImage3D(void) SGL_WEAK_REF;
+extern void glTexImage3DEXT(void) SGL_WEAK_REF;
 extern void glTexParameterf(void) SGL_WEAK_REF;
 extern void glTexParameterfv(void) SGL_WEAK_REF;
 extern void glTexParameteri(void) SGL_WEAK_REF;
 extern void glTexParameteriv(void) SGL_WEAK_REF;
 extern void glTexSubImage1D(void) SGL_WEAK_REF;
+extern void glTexSubImage1DEXT(void) SGL_WEAK_REF;
 extern void glTexSubImage2D(void) SGL_WEAK_REF;
+extern void glTexSubImage2DEXT(void) SGL_WEAK_REF;
 extern void glTexSubImage3D(void) SGL_WEAK_REF;
+extern void glTexSubImage3DEXT(void) SGL_WEAK_REF;
 extern void glTranslated(void) SGL_WEAK_REF;
 extern void glTranslatef(void) SGL_WEAK_REF;
 extern void glUniform1f(void) SGL_WEAK_REF;
@@ -658,6 +697,7 @@ extern void glUniformMatrix4fv(void) SGL_WEAK_REF;
 extern void glUniformMatrix4x2fv(void) SGL_WEAK_REF;
 extern void glUniformMatrix4x3fv(void) SGL_WEAK_REF;
 extern void glUnmapBuffer(void) SGL_WEAK_REF;
+extern void glUnmapBufferARB(void) SGL_WEAK_REF;
 extern void glUseProgram(void) SGL_WEAK_REF;
 extern void glValidateProgram(void) SGL_WEAK_REF;
 extern void glVertex2d(void) SGL_WEAK_REF;
@@ -829,29 +869,36 @@ static const struct sgl_proc sgl_procs[] = {
     {"glActiveTextureARB", glActiveTextureARB, glActiveTexture},
     {"glAlphaFunc", glAlphaFunc, NULL},
     {"glAreTexturesResident", glAreTexturesResident, NULL},
+    {"glAreTexturesResidentEXT", glAreTexturesResidentEXT, NULL},
     {"glArrayElement", glArrayElement, NULL},
     {"glAttachShader", glAttachShader, NULL},
     {"glBegin", glBegin, NULL},
     {"glBeginQuery", glBeginQuery, NULL},
     {"glBindAttribLocation", glBindAttribLocation, NULL},
     {"glBindBuffer", glBindBuffer, NULL},
+    {"glBindBufferARB", glBindBufferARB, glBindBuffer},
     {"glBindFramebuffer", glBindFramebuffer, NULL},
     {"glBindFramebufferEXT", glBindFramebufferEXT, NULL},
     {"glBindRenderbuffer", glBindRenderbuffer, NULL},
     {"glBindRenderbufferEXT", glBindRenderbufferEXT, NULL},
     {"glBindTexture", glBindTexture, NULL},
+    {"glBindTextureEXT", glBindTextureEXT, glBindTexture},
     {"glBitmap", glBitmap, NULL},
     {"glBlendColor", glBlendColor, NULL},
     {"glBlendColorEXT", glBlendColorEXT, glBlendColor},
     {"glBlendEquation", glBlendEquation, NULL},
     {"glBlendEquationEXT", glBlendEquationEXT, glBlendEquation},
     {"glBlendEquationSeparate", glBlendEquationSeparate, NULL},
+    {"glBlendEquationSeparateEXT", glBlendEquationSeparateEXT, glBlendEquationSeparate},
     {"glBlendFunc", glBlendFunc, NULL},
     {"glBlendFuncSeparate", glBlendFuncSeparate, NULL},
+    {"glBlendFuncSeparateEXT", glBlendFuncSeparateEXT, glBlendFuncSeparate},
     {"glBlitFramebuffer", glBlitFramebuffer, NULL},
     {"glBlitFramebufferEXT", glBlitFramebufferEXT, NULL},
     {"glBufferData", glBufferData, NULL},
+    {"glBufferDataARB", glBufferDataARB, glBufferData},
     {"glBufferSubData", glBufferSubData, NULL},
+    {"glBufferSubDataARB", glBufferSubDataARB, glBufferSubData},
     {"glCallList", glCallList, NULL},
     {"glCallLists", glCallLists, NULL},
     {"glCheckFramebufferStatus", glCheckFramebufferStatus, NULL},
@@ -906,11 +953,17 @@ static const struct sgl_proc sgl_procs[] = {
     {"glColorTableParameteriv", glColorTableParameteriv, NULL},
     {"glCompileShader", glCompileShader, NULL},
     {"glCompressedTexImage1D", glCompressedTexImage1D, NULL},
+    {"glCompressedTexImage1DARB", glCompressedTexImage1DARB, glCompressedTexImage1D},
     {"glCompressedTexImage2D", glCompressedTexImage2D, NULL},
+    {"glCompressedTexImage2DARB", glCompressedTexImage2DARB, glCompressedTexImage2D},
     {"glCompressedTexImage3D", glCompressedTexImage3D, NULL},
+    {"glCompressedTexImage3DARB", glCompressedTexImage3DARB, glCompressedTexImage3D},
     {"glCompressedTexSubImage1D", glCompressedTexSubImage1D, NULL},
+    {"glCompressedTexSubImage1DARB", glCompressedTexSubImage1DARB, glCompressedTexSubImage1D},
     {"glCompressedTexSubImage2D", glCompressedTexSubImage2D, NULL},
+    {"glCompressedTexSubImage2DARB", glCompressedTexSubImage2DARB, glCompressedTexSubImage2D},
     {"glCompressedTexSubImage3D", glCompressedTexSubImage3D, NULL},
+    {"glCompressedTexSubImage3DARB", glCompressedTexSubImage3DARB, glCompressedTexSubImage3D},
     {"glConvolutionFilter1D", glConvolutionFilter1D, NULL},
     {"glConvolutionFilter2D", glConvolutionFilter2D, NULL},
     {"glConvolutionParameterf", glConvolutionParameterf, NULL},
@@ -923,14 +976,20 @@ static const struct sgl_proc sgl_procs[] = {
     {"glCopyConvolutionFilter2D", glCopyConvolutionFilter2D, NULL},
     {"glCopyPixels", glCopyPixels, NULL},
     {"glCopyTexImage1D", glCopyTexImage1D, NULL},
+    {"glCopyTexImage1DEXT", glCopyTexImage1DEXT, glCopyTexImage1D},
     {"glCopyTexImage2D", glCopyTexImage2D, NULL},
+    {"glCopyTexImage2DEXT", glCopyTexImage2DEXT, glCopyTexImage2D},
     {"glCopyTexSubImage1D", glCopyTexSubImage1D, NULL},
+    {"glCopyTexSubImage1DEXT", glCopyTexSubImage1DEXT, glCopyTexSubImage1D},
     {"glCopyTexSubImage2D", glCopyTexSubImage2D, NULL},
+    {"glCopyTexSubImage2DEXT", glCopyTexSubImage2DEXT, glCopyTexSubImage2D},
     {"glCopyTexSubImage3D", glCopyTexSubImage3D, NULL},
+    {"glCopyTexSubImage3DEXT", glCopyTexSubImage3DEXT, glCopyTexSubImage3D},
     {"glCreateProgram", glCreateProgram, NULL},
     {"glCreateShader", glCreateShader, NULL},
     {"glCullFace", glCullFace, NULL},
     {"glDeleteBuffers", glDeleteBuffers, NULL},
+    {"glDeleteBuffersARB", glDeleteBuffersARB, glDeleteBuffers},
     {"glDeleteFramebuffers", glDeleteFramebuffers, NULL},
     {"glDeleteFramebuffersEXT", glDeleteFramebuffersEXT, NULL},
     {"glDeleteLists", glDeleteLists, NULL},
@@ -940,6 +999,7 @@ static const struct sgl_proc sgl_procs[] = {
     {"glDeleteRenderbuffersEXT", glDeleteRenderbuffersEXT, NULL},
     {"glDeleteShader", glDeleteShader, NULL},
     {"glDeleteTextures", glDeleteTextures, NULL},
+    {"glDeleteTexturesEXT", glDeleteTexturesEXT, NULL},
     {"glDepthFunc", glDepthFunc, NULL},
     {"glDepthMask", glDepthMask, NULL},
     {"glDepthRange", glDepthRange, NULL},
@@ -953,6 +1013,7 @@ static const struct sgl_proc sgl_procs[] = {
     {"glDrawElements", glDrawElements, NULL},
     {"glDrawPixels", glDrawPixels, NULL},
     {"glDrawRangeElements", glDrawRangeElements, NULL},
+    {"glDrawRangeElementsEXT", glDrawRangeElementsEXT, glDrawRangeElements},
     {"glEdgeFlag", glEdgeFlag, NULL},
     {"glEdgeFlagPointer", glEdgeFlagPointer, NULL},
     {"glEdgeFlagv", glEdgeFlagv, NULL},
@@ -1003,6 +1064,7 @@ static const struct sgl_proc sgl_procs[] = {
     {"glFrontFace", glFrontFace, NULL},
     {"glFrustum", glFrustum, NULL},
     {"glGenBuffers", glGenBuffers, NULL},
+    {"glGenBuffersARB", glGenBuffersARB, glGenBuffers},
     {"glGenFramebuffers", glGenFramebuffers, NULL},
     {"glGenFramebuffersEXT", glGenFramebuffersEXT, NULL},
     {"glGenLists", glGenLists, NULL},
@@ -1010,6 +1072,7 @@ static const struct sgl_proc sgl_procs[] = {
     {"glGenRenderbuffers", glGenRenderbuffers, NULL},
     {"glGenRenderbuffersEXT", glGenRenderbuffersEXT, NULL},
     {"glGenTextures", glGenTextures, NULL},
+    {"glGenTexturesEXT", glGenTexturesEXT, NULL},
     {"glGenerateMipmap", glGenerateMipmap, NULL},
     {"glGenerateMipmapEXT", glGenerateMipmapEXT, NULL},
     {"glGetActiveAttrib", glGetActiveAttrib, NULL},
@@ -1018,13 +1081,17 @@ static const struct sgl_proc sgl_procs[] = {
     {"glGetAttribLocation", glGetAttribLocation, NULL},
     {"glGetBooleanv", glGetBooleanv, NULL},
     {"glGetBufferParameteriv", glGetBufferParameteriv, NULL},
+    {"glGetBufferParameterivARB", glGetBufferParameterivARB, glGetBufferParameteriv},
     {"glGetBufferPointerv", glGetBufferPointerv, NULL},
+    {"glGetBufferPointervARB", glGetBufferPointervARB, glGetBufferPointerv},
     {"glGetBufferSubData", glGetBufferSubData, NULL},
+    {"glGetBufferSubDataARB", glGetBufferSubDataARB, glGetBufferSubData},
     {"glGetClipPlane", glGetClipPlane, NULL},
     {"glGetColorTable", glGetColorTable, NULL},
     {"glGetColorTableParameterfv", glGetColorTableParameterfv, NULL},
     {"glGetColorTableParameteriv", glGetColorTableParameteriv, NULL},
     {"glGetCompressedTexImage", glGetCompressedTexImage, NULL},
+    {"glGetCompressedTexImageARB", glGetCompressedTexImageARB, glGetCompressedTexImage},
     {"glGetConvolutionFilter", glGetConvolutionFilter, NULL},
     {"glGetConvolutionParameterfv", glGetConvolutionParameterfv, NULL},
     {"glGetConvolutionParameteriv", glGetConvolutionParameteriv, NULL},
@@ -1098,6 +1165,7 @@ static const struct sgl_proc sgl_procs[] = {
     {"glInitNames", glInitNames, NULL},
     {"glInterleavedArrays", glInterleavedArrays, NULL},
     {"glIsBuffer", glIsBuffer, NULL},
+    {"glIsBufferARB", glIsBufferARB, glIsBuffer},
     {"glIsEnabled", glIsEnabled, NULL},
     {"glIsFramebuffer", glIsFramebuffer, NULL},
     {"glIsFramebufferEXT", glIsFramebufferEXT, NULL},
@@ -1108,6 +1176,7 @@ static const struct sgl_proc sgl_procs[] = {
     {"glIsRenderbufferEXT", glIsRenderbufferEXT, NULL},
     {"glIsShader", glIsShader, NULL},
     {"glIsTexture", glIsTexture, NULL},
+    {"glIsTextureEXT", glIsTextureEXT, NULL},
     {"glLightModelf", glLightModelf, NULL},
     {"glLightModelfv", glLightModelfv, NULL},
     {"glLightModeli", glLightModeli, NULL},
@@ -1134,6 +1203,7 @@ static const struct sgl_proc sgl_procs[] = {
     {"glMap2d", glMap2d, NULL},
     {"glMap2f", glMap2f, NULL},
     {"glMapBuffer", glMapBuffer, NULL},
+    {"glMapBufferARB", glMapBufferARB, glMapBuffer},
     {"glMapGrid1d", glMapGrid1d, NULL},
     {"glMapGrid1f", glMapGrid1f, NULL},
     {"glMapGrid2d", glMapGrid2d, NULL},
@@ -1241,7 +1311,11 @@ static const struct sgl_proc sgl_procs[] = {
     {"glPixelTransferi", glPixelTransferi, NULL},
     {"glPixelZoom", glPixelZoom, NULL},
     {"glPointParameterf", glPointParameterf, NULL},
+    {"glPointParameterfARB", glPointParameterfARB, glPointParameterf},
+    {"glPointParameterfEXT", glPointParameterfEXT, glPointParameterf},
     {"glPointParameterfv", glPointParameterfv, NULL},
+    {"glPointParameterfvARB", glPointParameterfvARB, glPointParameterfv},
+    {"glPointParameterfvEXT", glPointParameterfvEXT, glPointParameterfv},
     {"glPointParameteri", glPointParameteri, NULL},
     {"glPointParameteriv", glPointParameteriv, NULL},
     {"glPointSize", glPointSize, NULL},
@@ -1253,6 +1327,7 @@ static const struct sgl_proc sgl_procs[] = {
     {"glPopMatrix", glPopMatrix, NULL},
     {"glPopName", glPopName, NULL},
     {"glPrioritizeTextures", glPrioritizeTextures, NULL},
+    {"glPrioritizeTexturesEXT", glPrioritizeTexturesEXT, glPrioritizeTextures},
     {"glPushAttrib", glPushAttrib, NULL},
     {"glPushClientAttrib", glPushClientAttrib, NULL},
     {"glPushMatrix", glPushMatrix, NULL},
@@ -1393,13 +1468,17 @@ static const struct sgl_proc sgl_procs[] = {
     {"glTexImage1D", glTexImage1D, NULL},
     {"glTexImage2D", glTexImage2D, NULL},
     {"glTexImage3D", glTexImage3D, NULL},
+    {"glTexImage3DEXT", glTexImage3DEXT, glTexImage3D},
     {"glTexParameterf", glTexParameterf, NULL},
     {"glTexParameterfv", glTexParameterfv, NULL},
     {"glTexParameteri", glTexParameteri, NULL},
     {"glTexParameteriv", glTexParameteriv, NULL},
     {"glTexSubImage1D", glTexSubImage1D, NULL},
+    {"glTexSubImage1DEXT", glTexSubImage1DEXT, glTexSubImage1D},
     {"glTexSubImage2D", glTexSubImage2D, NULL},
+    {"glTexSubImage2DEXT", glTexSubImage2DEXT, glTexSubImage2D},
     {"glTexSubImage3D", glTexSubImage3D, NULL},
+    {"glTexSubImage3DEXT", glTexSubImage3DEXT, glTexSubImage3D},
     {"glTranslated", glTranslated, NULL},
     {"glTranslatef", glTranslatef, NULL},
     {"glUniform1f", glUniform1f, NULL},
@@ -1428,6 +1507,7 @@ static const struct sgl_proc sgl_procs[] = {
     {"glUniformMatrix4x2fv", glUniformMatrix4x2fv, NULL},
     {"glUniformMatrix4x3fv", glUniformMatrix4x3fv, NULL},
     {"glUnmapBuffer", glUnmapBuffer, NULL},
+    {"glUnmapBufferARB", glUnmapBufferARB, glUnmapBuffer},
     {"glUseProgram", glUseProgram, NULL},
     {"glValidateProgram", glValidateProgram, NULL},
     {"glVertex2d", glVertex2d, NULL},

@@ -1,5 +1,5 @@
 /* The strings glGetString returns (GL 2.1 spec 6.1.11). They must be
- * honest (issue 2, "State queries and errors"): an application that reads
+ * honest: an application that reads
  * GL_VERSION or GL_EXTENSIONS decides what to call from them, so nothing is
  * advertised that softgl does not implement. */
 #ifndef SGL_API_VERSION_H
@@ -41,22 +41,26 @@
  *   GL_EXT_blend_color               glBlendColor{,EXT}, the four CONSTANT factors, GL_BLEND_COLOR
  *   GL_EXT_stencil_wrap              GL_INCR_WRAP/GL_DECR_WRAP (fragment/, tests/fragment, scene stencil_wrap)
  *   GL_ARB_window_pos                glWindowPos{2,3}{s,i,f,d}{,v}{,ARB}
- * Implemented but not listed until the generated proc table has their
- * suffixed names (tools/gen_headers.py GL_EXTENSIONS): GL_EXT_blend_minmax and
- * GL_EXT_blend_subtract (glBlendEquation{,EXT}; complete, but piglit's
- * gl-1.0-blend-func on a GL < 2.0 context then tests separate alpha
- * equations through glBlendEquation unless GL_EXT_blend_equation_separate
- * is there too, so the three go in together), GL_EXT_blend_func_separate
- * (glBlendFuncSeparateEXT), GL_EXT_blend_equation_separate
- * (glBlendEquationSeparateEXT), GL_ARB/EXT_point_parameters
- * (glPointParameterf{,v}{ARB,EXT}), GL_MESA_window_pos (glWindowPos*MESA).
- * Implemented, not listed until the proc table has the ARB names
- * (glCompressedTex{Sub}Image{1,2,3}DARB, glGetCompressedTexImageARB; tools/
- * gen_headers.py GL_EXTENSIONS): GL_ARB_texture_compression (generic formats,
- * S3TC as the specific ones) and GL_EXT_texture_compression_s3tc, which needs it.
- * Not listed yet, although asked for at the start: GL_EXT_abgr (glReadPixels
- * does not take GL_ABGR_EXT) and GL_EXT_fog_coord (no glFogCoordPointerEXT
- * entry point). Add each back when what it needs exists. */
+ *   GL_EXT_blend_func_separate, _equation_separate, _minmax, _subtract
+ *                                    glBlendFuncSeparate{,EXT}, glBlendEquation{,Separate}{,EXT}; the
+ *                                    three equation extensions go in together (piglit gl-1.0-blend-func
+ *                                    tests separate alpha equations when minmax is there on GL < 2.0)
+ *   GL_ARB/EXT_point_parameters      glPointParameterf{,v}{,ARB,EXT}: size clamp and distance
+ *                                    attenuation; the fade threshold only acts with multisampling
+ *   GL_ARB_vertex_buffer_object      glGenBuffers..glGetBufferPointerv{,ARB}, arrays and indices from
+ *                                    buffers (api/gl_buffer.c, gl_array.c; tests/api, vbo_* scenes)
+ *   GL_ARB_texture_compression       glCompressedTex{Sub}Image{1,2,3}D{,ARB}, glGetCompressedTexImage
+ *                                    {,ARB}, the generic formats; GL_EXT_texture_compression_s3tc: DXT1/3/5
+ *                                    (texture/s3tc.c)
+ *   GL_EXT_texture3D, _copy_texture, _subtexture, _draw_range_elements, _secondary_color
+ *                                    the GL 1.1-1.4 core commands under their EXT names
+ * The suffixed names of core commands are exported as the core functions
+ * themselves (cmake/gen_alias_defsyms.cmake), for every extension that
+ * tools/gen_headers.py lists. Not listed: GL_EXT_abgr (glReadPixels does
+ * not take GL_ABGR_EXT), GL_EXT_texture_object (its names are not aliases
+ * of the core ones in the registry), GL_MESA_window_pos (no glWindowPos4*),
+ * GL_EXT_packed_depth_stencil (depth-stencil textures keep no stencil yet),
+ * GL_ARB_framebuffer_object (docs/ARCHITECTURE.md). */
 #define SGL_EXTENSION_LIST(X)             \
     X("GL_ARB_transpose_matrix")          \
     X("GL_EXT_bgra")                      \
@@ -64,8 +68,21 @@
     X("GL_EXT_rescale_normal")            \
     X("GL_EXT_separate_specular_color")   \
     X("GL_EXT_multi_draw_arrays")         \
+    X("GL_EXT_draw_range_elements")       \
+    X("GL_EXT_secondary_color")           \
+    X("GL_EXT_fog_coord")                 \
+    X("GL_EXT_texture3D")                 \
+    X("GL_EXT_copy_texture")              \
+    X("GL_EXT_subtexture")                \
+    X("GL_ARB_vertex_buffer_object")      \
     /* Per-fragment operations and raster position (fragment/, tests/fragment): */ \
     X("GL_EXT_blend_color")               \
+    X("GL_EXT_blend_func_separate")       \
+    X("GL_EXT_blend_equation_separate")   \
+    X("GL_EXT_blend_minmax")              \
+    X("GL_EXT_blend_subtract")            \
+    X("GL_ARB_point_parameters")          \
+    X("GL_EXT_point_parameters")          \
     X("GL_EXT_stencil_wrap")              \
     X("GL_ARB_window_pos")                \
     /* Framebuffer objects (api/gl_framebuffer.c; tests/fbo, vs Mesa): */ \
@@ -90,7 +107,9 @@
     X("GL_EXT_texture_cube_map")          \
     X("GL_ARB_depth_texture")             \
     X("GL_ARB_shadow")                    \
-    X("GL_EXT_shadow_funcs")
+    X("GL_EXT_shadow_funcs")              \
+    X("GL_ARB_texture_compression")       \
+    X("GL_EXT_texture_compression_s3tc")
 
 /* The GL_EXTENSIONS string: the names separated by single spaces (spec
  * 6.1.11), built from the one table at compile time. */

@@ -144,7 +144,7 @@ TEST(ProcTable, UnknownNamesAreNull)
     EXPECT_EQ(lib.lookup("glClea"), nullptr);
     EXPECT_EQ(lib.lookup("glClearr"), nullptr);
     EXPECT_EQ(lib.lookup("glclear"), nullptr);
-    EXPECT_EQ(lib.lookup("glGenBuffersARB"), nullptr);  // not an extension of ours
+    EXPECT_EQ(lib.lookup("glBindProgramARB"), nullptr);  // ARB_vertex_program: not an extension of ours
     EXPECT_EQ(lib.lookup("glBindVertexArray"), nullptr);  // GL 3.0
     EXPECT_EQ(lib.lookup("sgl_proc_lookup"), nullptr);
     // First and last entries, the edges of the binary search.
