@@ -85,16 +85,15 @@ if [ -n "$need" ] && [ "$mode" = softgl ]; then
 fi
 
 command -v Xvfb >/dev/null || { echo "SKIP: no Xvfb"; exit 77; }
-# A free display number: no lock file and no socket.
-disp=""
-for n in $(seq 20 199); do
-  if [ ! -e /tmp/.X$n-lock ] && [ ! -e /tmp/.X11-unix/X$n ]; then disp=$n; break; fi
-done
-[ -n "$disp" ] || { echo "run_x.sh: no free display" >&2; exit 2; }
 xargs_glx=(-extension GLX)
 [ "$mode" = mesa ] && xargs_glx=(+extension GLX)
 work=$(mktemp -d)
-Xvfb ":$disp" -screen 0 "$size" -nolisten tcp -noreset "${xargs_glx[@]}" >"$work/xvfb.log" 2>&1 &
+# Xvfb picks a free display number itself and writes it to fd 3 once it
+# accepts connections (-displayfd): choosing the number here raced with
+# other tests starting their own Xvfb at the same moment (ctest -j), and
+# two clients then shared one screen.
+Xvfb -displayfd 3 -screen 0 "$size" -nolisten tcp -noreset "${xargs_glx[@]}" \
+  3>"$work/display" >"$work/xvfb.log" 2>&1 &
 xpid=$!
 cleanup() {
   [ -n "${cpid:-}" ] && kill "$cpid" 2>/dev/null && wait "$cpid" 2>/dev/null
@@ -102,7 +101,14 @@ cleanup() {
   rm -rf "$work"
 }
 trap cleanup EXIT
-for i in $(seq 100); do [ -e /tmp/.X11-unix/X$disp ] && break; sleep 0.05; done
+disp=""
+for i in $(seq 200); do
+  # The number is complete once its newline is there.
+  if [ "$(wc -l < "$work/display")" -ge 1 ]; then disp=$(tr -dc 0-9 < "$work/display"); break; fi
+  kill -0 "$xpid" 2>/dev/null || break
+  sleep 0.05
+done
+[ -n "$disp" ] || { echo "run_x.sh: Xvfb did not start:"; cat "$work/xvfb.log"; exit 2; }
 export DISPLAY=":$disp"
 if [ "$mode" = softgl ]; then
   export LD_LIBRARY_PATH="$libdir${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"

@@ -61,24 +61,20 @@ def select_tests(profile, prefixes):
     return [n for n in names if any(n.startswith(p) for p in prefixes)]
 
 
-def free_display():
-    for n in range(40, 200):
-        if not os.path.exists(f"/tmp/.X{n}-lock") and not os.path.exists(f"/tmp/.X11-unix/X{n}"):
-            return n
-    raise RuntimeError("no free X display")
-
-
 def start_xvfb(with_glx):
-    n = free_display()
-    args = ["Xvfb", f":{n}", "-screen", "0", "1024x768x24", "-nolisten", "tcp", "-noreset",
+    """A private Xvfb; it picks a free display itself (-displayfd), so two
+    runs starting at once cannot end up on one screen."""
+    rfd, wfd = os.pipe()
+    args = ["Xvfb", "-displayfd", str(wfd), "-screen", "0", "1024x768x24", "-nolisten", "tcp", "-noreset",
             "+extension" if with_glx else "-extension", "GLX"]
-    proc = subprocess.Popen(args, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    for _ in range(200):
-        if os.path.exists(f"/tmp/.X11-unix/X{n}"):
-            return proc, f":{n}"
-        time.sleep(0.05)
-    proc.kill()
-    raise RuntimeError("Xvfb did not start")
+    proc = subprocess.Popen(args, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, pass_fds=(wfd,))
+    os.close(wfd)
+    with os.fdopen(rfd) as r:
+        number = r.readline().strip()
+    if not number.isdigit():
+        proc.kill()
+        raise RuntimeError("Xvfb did not start")
+    return proc, f":{number}"
 
 
 def load_results(outdir):
