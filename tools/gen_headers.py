@@ -57,6 +57,7 @@ GL_EXTENSIONS = [
     "GL_ARB_framebuffer_object",
     "GL_ARB_imaging",
     "GL_ARB_multitexture",
+    "GL_ARB_occlusion_query",
     "GL_ARB_point_parameters",
     "GL_ARB_shadow",
     "GL_ARB_texture_compression",

@@ -47,6 +47,7 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glAttachShader(GLuint program, GLuint sha
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glBegin(GLenum mode);
 SGL_HIDDEN void sgl_rec_glBegin(struct sgl_context *ctx, GLenum mode);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glBeginQuery(GLenum target, GLuint id);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glBeginQueryARB(GLenum target, GLuint id);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glBindAttribLocation(GLuint program, GLuint index, const GLchar *name);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glBindBuffer(GLenum target, GLuint buffer);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glBindBufferARB(GLenum target, GLuint buffer);
@@ -247,6 +248,7 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glDeleteFramebuffersEXT(GLsizei n, const 
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glDeleteLists(GLuint list, GLsizei range);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glDeleteProgram(GLuint program);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glDeleteQueries(GLsizei n, const GLuint *ids);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glDeleteQueriesARB(GLsizei n, const GLuint *ids);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glDeleteRenderbuffers(GLsizei n, const GLuint *renderbuffers);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glDeleteRenderbuffersEXT(GLsizei n, const GLuint *renderbuffers);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glDeleteShader(GLuint shader);
@@ -289,6 +291,7 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glEnd(void);
 SGL_HIDDEN void sgl_rec_glEnd(struct sgl_context *ctx);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glEndList(void);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glEndQuery(GLenum target);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glEndQueryARB(GLenum target);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glEvalCoord1d(GLdouble u);
 SGL_HIDDEN void sgl_rec_glEvalCoord1d(struct sgl_context *ctx, GLdouble u);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glEvalCoord1dv(const GLdouble *u);
@@ -357,6 +360,7 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGenFramebuffers(GLsizei n, GLuint *fram
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGenFramebuffersEXT(GLsizei n, GLuint *framebuffers);
 SGL_IMPL_ATTR GLuint GLAPIENTRY sgl_impl_glGenLists(GLsizei range);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGenQueries(GLsizei n, GLuint *ids);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGenQueriesARB(GLsizei n, GLuint *ids);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGenRenderbuffers(GLsizei n, GLuint *renderbuffers);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGenRenderbuffersEXT(GLsizei n, GLuint *renderbuffers);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGenTextures(GLsizei n, GLuint *textures);
@@ -410,8 +414,11 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGetPolygonStipple(GLubyte *mask);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGetProgramInfoLog(GLuint program, GLsizei bufSize, GLsizei *length, GLchar *infoLog);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGetProgramiv(GLuint program, GLenum pname, GLint *params);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGetQueryObjectiv(GLuint id, GLenum pname, GLint *params);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGetQueryObjectivARB(GLuint id, GLenum pname, GLint *params);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGetQueryObjectuiv(GLuint id, GLenum pname, GLuint *params);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGetQueryObjectuivARB(GLuint id, GLenum pname, GLuint *params);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGetQueryiv(GLenum target, GLenum pname, GLint *params);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGetQueryivARB(GLenum target, GLenum pname, GLint *params);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGetRenderbufferParameteriv(GLenum target, GLenum pname, GLint *params);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGetRenderbufferParameterivEXT(GLenum target, GLenum pname, GLint *params);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glGetSeparableFilter(GLenum target, GLenum format, GLenum type, void *row, void *column, void *span);
@@ -474,6 +481,7 @@ SGL_IMPL_ATTR GLboolean GLAPIENTRY sgl_impl_glIsFramebufferEXT(GLuint framebuffe
 SGL_IMPL_ATTR GLboolean GLAPIENTRY sgl_impl_glIsList(GLuint list);
 SGL_IMPL_ATTR GLboolean GLAPIENTRY sgl_impl_glIsProgram(GLuint program);
 SGL_IMPL_ATTR GLboolean GLAPIENTRY sgl_impl_glIsQuery(GLuint id);
+SGL_IMPL_ATTR GLboolean GLAPIENTRY sgl_impl_glIsQueryARB(GLuint id);
 SGL_IMPL_ATTR GLboolean GLAPIENTRY sgl_impl_glIsRenderbuffer(GLuint renderbuffer);
 SGL_IMPL_ATTR GLboolean GLAPIENTRY sgl_impl_glIsRenderbufferEXT(GLuint renderbuffer);
 SGL_IMPL_ATTR GLboolean GLAPIENTRY sgl_impl_glIsShader(GLuint shader);
@@ -1296,6 +1304,10 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glWindowPos3svARB(const GLshort *v);
 #define SGL_WRAP_glBeginQuery \
     SGL_EXPORT void GLAPIENTRY glBeginQuery(GLenum target, GLuint id) { \
     sgl_impl_glBeginQuery(target, id); } \
+    SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glBeginQueryARB \
+    SGL_EXPORT void GLAPIENTRY glBeginQueryARB(GLenum target, GLuint id) { \
+    sgl_impl_glBeginQueryARB(target, id); } \
     SGL_HIDDEN void GLAPIENTRY
 #define SGL_WRAP_glBindAttribLocation \
     SGL_EXPORT void GLAPIENTRY glBindAttribLocation(GLuint program, GLuint index, const GLchar *name) { \
@@ -2161,6 +2173,10 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glWindowPos3svARB(const GLshort *v);
     SGL_EXPORT void GLAPIENTRY glDeleteQueries(GLsizei n, const GLuint *ids) { \
     sgl_impl_glDeleteQueries(n, ids); } \
     SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glDeleteQueriesARB \
+    SGL_EXPORT void GLAPIENTRY glDeleteQueriesARB(GLsizei n, const GLuint *ids) { \
+    sgl_impl_glDeleteQueriesARB(n, ids); } \
+    SGL_HIDDEN void GLAPIENTRY
 #define SGL_WRAP_glDeleteRenderbuffers \
     SGL_EXPORT void GLAPIENTRY glDeleteRenderbuffers(GLsizei n, const GLuint *renderbuffers) { \
     sgl_impl_glDeleteRenderbuffers(n, renderbuffers); } \
@@ -2332,6 +2348,10 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glWindowPos3svARB(const GLshort *v);
 #define SGL_WRAP_glEndQuery \
     SGL_EXPORT void GLAPIENTRY glEndQuery(GLenum target) { \
     sgl_impl_glEndQuery(target); } \
+    SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glEndQueryARB \
+    SGL_EXPORT void GLAPIENTRY glEndQueryARB(GLenum target) { \
+    sgl_impl_glEndQueryARB(target); } \
     SGL_HIDDEN void GLAPIENTRY
 #define SGL_WRAP_glEvalCoord1d \
     SGL_EXPORT void GLAPIENTRY glEvalCoord1d(GLdouble u) { \
@@ -2621,6 +2641,10 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glWindowPos3svARB(const GLshort *v);
     SGL_EXPORT void GLAPIENTRY glGenQueries(GLsizei n, GLuint *ids) { \
     sgl_impl_glGenQueries(n, ids); } \
     SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glGenQueriesARB \
+    SGL_EXPORT void GLAPIENTRY glGenQueriesARB(GLsizei n, GLuint *ids) { \
+    sgl_impl_glGenQueriesARB(n, ids); } \
+    SGL_HIDDEN void GLAPIENTRY
 #define SGL_WRAP_glGenRenderbuffers \
     SGL_EXPORT void GLAPIENTRY glGenRenderbuffers(GLsizei n, GLuint *renderbuffers) { \
     sgl_impl_glGenRenderbuffers(n, renderbuffers); } \
@@ -2833,13 +2857,25 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glWindowPos3svARB(const GLshort *v);
     SGL_EXPORT void GLAPIENTRY glGetQueryObjectiv(GLuint id, GLenum pname, GLint *params) { \
     sgl_impl_glGetQueryObjectiv(id, pname, params); } \
     SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glGetQueryObjectivARB \
+    SGL_EXPORT void GLAPIENTRY glGetQueryObjectivARB(GLuint id, GLenum pname, GLint *params) { \
+    sgl_impl_glGetQueryObjectivARB(id, pname, params); } \
+    SGL_HIDDEN void GLAPIENTRY
 #define SGL_WRAP_glGetQueryObjectuiv \
     SGL_EXPORT void GLAPIENTRY glGetQueryObjectuiv(GLuint id, GLenum pname, GLuint *params) { \
     sgl_impl_glGetQueryObjectuiv(id, pname, params); } \
     SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glGetQueryObjectuivARB \
+    SGL_EXPORT void GLAPIENTRY glGetQueryObjectuivARB(GLuint id, GLenum pname, GLuint *params) { \
+    sgl_impl_glGetQueryObjectuivARB(id, pname, params); } \
+    SGL_HIDDEN void GLAPIENTRY
 #define SGL_WRAP_glGetQueryiv \
     SGL_EXPORT void GLAPIENTRY glGetQueryiv(GLenum target, GLenum pname, GLint *params) { \
     sgl_impl_glGetQueryiv(target, pname, params); } \
+    SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glGetQueryivARB \
+    SGL_EXPORT void GLAPIENTRY glGetQueryivARB(GLenum target, GLenum pname, GLint *params) { \
+    sgl_impl_glGetQueryivARB(target, pname, params); } \
     SGL_HIDDEN void GLAPIENTRY
 #define SGL_WRAP_glGetRenderbufferParameteriv \
     SGL_EXPORT void GLAPIENTRY glGetRenderbufferParameteriv(GLenum target, GLenum pname, GLint *params) { \
@@ -3088,6 +3124,10 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glWindowPos3svARB(const GLshort *v);
 #define SGL_WRAP_glIsQuery \
     SGL_EXPORT GLboolean GLAPIENTRY glIsQuery(GLuint id) { \
     return sgl_impl_glIsQuery(id); } \
+    SGL_HIDDEN GLboolean GLAPIENTRY
+#define SGL_WRAP_glIsQueryARB \
+    SGL_EXPORT GLboolean GLAPIENTRY glIsQueryARB(GLuint id) { \
+    return sgl_impl_glIsQueryARB(id); } \
     SGL_HIDDEN GLboolean GLAPIENTRY
 #define SGL_WRAP_glIsRenderbuffer \
     SGL_EXPORT GLboolean GLAPIENTRY glIsRenderbuffer(GLuint renderbuffer) { \

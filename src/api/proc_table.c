@@ -64,6 +64,7 @@ extern void glArrayElement(void) SGL_WEAK_REF;
 extern void glAttachShader(void) SGL_WEAK_REF;
 extern void glBegin(void) SGL_WEAK_REF;
 extern void glBeginQuery(void) SGL_WEAK_REF;
+extern void glBeginQueryARB(void) SGL_WEAK_REF;
 extern void glBindAttribLocation(void) SGL_WEAK_REF;
 extern void glBindBuffer(void) SGL_WEAK_REF;
 extern void glBindBufferARB(void) SGL_WEAK_REF;
@@ -185,6 +186,7 @@ extern void glDeleteFramebuffersEXT(void) SGL_WEAK_REF;
 extern void glDeleteLists(void) SGL_WEAK_REF;
 extern void glDeleteProgram(void) SGL_WEAK_REF;
 extern void glDeleteQueries(void) SGL_WEAK_REF;
+extern void glDeleteQueriesARB(void) SGL_WEAK_REF;
 extern void glDeleteRenderbuffers(void) SGL_WEAK_REF;
 extern void glDeleteRenderbuffersEXT(void) SGL_WEAK_REF;
 extern void glDeleteShader(void) SGL_WEAK_REF;
@@ -213,6 +215,7 @@ extern void glEnableVertexAttribArray(void) SGL_WEAK_REF;
 extern void glEnd(void) SGL_WEAK_REF;
 extern void glEndList(void) SGL_WEAK_REF;
 extern void glEndQuery(void) SGL_WEAK_REF;
+extern void glEndQueryARB(void) SGL_WEAK_REF;
 extern void glEvalCoord1d(void) SGL_WEAK_REF;
 extern void glEvalCoord1dv(void) SGL_WEAK_REF;
 extern void glEvalCoord1f(void) SGL_WEAK_REF;
@@ -259,6 +262,7 @@ extern void glGenFramebuffers(void) SGL_WEAK_REF;
 extern void glGenFramebuffersEXT(void) SGL_WEAK_REF;
 extern void glGenLists(void) SGL_WEAK_REF;
 extern void glGenQueries(void) SGL_WEAK_REF;
+extern void glGenQueriesARB(void) SGL_WEAK_REF;
 extern void glGenRenderbuffers(void) SGL_WEAK_REF;
 extern void glGenRenderbuffersEXT(void) SGL_WEAK_REF;
 extern void glGenTextures(void) SGL_WEAK_REF;
@@ -312,8 +316,11 @@ extern void glGetPolygonStipple(void) SGL_WEAK_REF;
 extern void glGetProgramInfoLog(void) SGL_WEAK_REF;
 extern void glGetProgramiv(void) SGL_WEAK_REF;
 extern void glGetQueryObjectiv(void) SGL_WEAK_REF;
+extern void glGetQueryObjectivARB(void) SGL_WEAK_REF;
 extern void glGetQueryObjectuiv(void) SGL_WEAK_REF;
+extern void glGetQueryObjectuivARB(void) SGL_WEAK_REF;
 extern void glGetQueryiv(void) SGL_WEAK_REF;
+extern void glGetQueryivARB(void) SGL_WEAK_REF;
 extern void glGetRenderbufferParameteriv(void) SGL_WEAK_REF;
 extern void glGetRenderbufferParameterivEXT(void) SGL_WEAK_REF;
 extern void glGetSeparableFilter(void) SGL_WEAK_REF;
@@ -362,6 +369,7 @@ extern void glIsFramebufferEXT(void) SGL_WEAK_REF;
 extern void glIsList(void) SGL_WEAK_REF;
 extern void glIsProgram(void) SGL_WEAK_REF;
 extern void glIsQuery(void) SGL_WEAK_REF;
+extern void glIsQueryARB(void) SGL_WEAK_REF;
 extern void glIsRenderbuffer(void) SGL_WEAK_REF;
 extern void glIsRenderbufferEXT(void) SGL_WEAK_REF;
 extern void glIsShader(void) SGL_WEAK_REF;
@@ -874,6 +882,7 @@ static const struct sgl_proc sgl_procs[] = {
     {"glAttachShader", glAttachShader, NULL},
     {"glBegin", glBegin, NULL},
     {"glBeginQuery", glBeginQuery, NULL},
+    {"glBeginQueryARB", glBeginQueryARB, glBeginQuery},
     {"glBindAttribLocation", glBindAttribLocation, NULL},
     {"glBindBuffer", glBindBuffer, NULL},
     {"glBindBufferARB", glBindBufferARB, glBindBuffer},
@@ -995,6 +1004,7 @@ static const struct sgl_proc sgl_procs[] = {
     {"glDeleteLists", glDeleteLists, NULL},
     {"glDeleteProgram", glDeleteProgram, NULL},
     {"glDeleteQueries", glDeleteQueries, NULL},
+    {"glDeleteQueriesARB", glDeleteQueriesARB, glDeleteQueries},
     {"glDeleteRenderbuffers", glDeleteRenderbuffers, NULL},
     {"glDeleteRenderbuffersEXT", glDeleteRenderbuffersEXT, NULL},
     {"glDeleteShader", glDeleteShader, NULL},
@@ -1023,6 +1033,7 @@ static const struct sgl_proc sgl_procs[] = {
     {"glEnd", glEnd, NULL},
     {"glEndList", glEndList, NULL},
     {"glEndQuery", glEndQuery, NULL},
+    {"glEndQueryARB", glEndQueryARB, glEndQuery},
     {"glEvalCoord1d", glEvalCoord1d, NULL},
     {"glEvalCoord1dv", glEvalCoord1dv, NULL},
     {"glEvalCoord1f", glEvalCoord1f, NULL},
@@ -1069,6 +1080,7 @@ static const struct sgl_proc sgl_procs[] = {
     {"glGenFramebuffersEXT", glGenFramebuffersEXT, NULL},
     {"glGenLists", glGenLists, NULL},
     {"glGenQueries", glGenQueries, NULL},
+    {"glGenQueriesARB", glGenQueriesARB, glGenQueries},
     {"glGenRenderbuffers", glGenRenderbuffers, NULL},
     {"glGenRenderbuffersEXT", glGenRenderbuffersEXT, NULL},
     {"glGenTextures", glGenTextures, NULL},
@@ -1122,8 +1134,11 @@ static const struct sgl_proc sgl_procs[] = {
     {"glGetProgramInfoLog", glGetProgramInfoLog, NULL},
     {"glGetProgramiv", glGetProgramiv, NULL},
     {"glGetQueryObjectiv", glGetQueryObjectiv, NULL},
+    {"glGetQueryObjectivARB", glGetQueryObjectivARB, glGetQueryObjectiv},
     {"glGetQueryObjectuiv", glGetQueryObjectuiv, NULL},
+    {"glGetQueryObjectuivARB", glGetQueryObjectuivARB, glGetQueryObjectuiv},
     {"glGetQueryiv", glGetQueryiv, NULL},
+    {"glGetQueryivARB", glGetQueryivARB, glGetQueryiv},
     {"glGetRenderbufferParameteriv", glGetRenderbufferParameteriv, NULL},
     {"glGetRenderbufferParameterivEXT", glGetRenderbufferParameterivEXT, NULL},
     {"glGetSeparableFilter", glGetSeparableFilter, NULL},
@@ -1172,6 +1187,7 @@ static const struct sgl_proc sgl_procs[] = {
     {"glIsList", glIsList, NULL},
     {"glIsProgram", glIsProgram, NULL},
     {"glIsQuery", glIsQuery, NULL},
+    {"glIsQueryARB", glIsQueryARB, glIsQuery},
     {"glIsRenderbuffer", glIsRenderbuffer, NULL},
     {"glIsRenderbufferEXT", glIsRenderbufferEXT, NULL},
     {"glIsShader", glIsShader, NULL},

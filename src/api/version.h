@@ -52,6 +52,8 @@
  *   GL_ARB_texture_compression       glCompressedTex{Sub}Image{1,2,3}D{,ARB}, glGetCompressedTexImage
  *                                    {,ARB}, the generic formats; GL_EXT_texture_compression_s3tc: DXT1/3/5
  *                                    (texture/s3tc.c)
+ *   GL_ARB_occlusion_query           glGenQueries..glGetQueryObjectuiv{,ARB}: GL_SAMPLES_PASSED counted
+ *                                    by fragment/ (api/gl_query.c; tests/api/query_test.cpp)
  *   GL_EXT_texture3D, _copy_texture, _subtexture, _draw_range_elements, _secondary_color
  *                                    the GL 1.1-1.4 core commands under their EXT names
  * The suffixed names of core commands are exported as the core functions
@@ -75,6 +77,7 @@
     X("GL_EXT_copy_texture")              \
     X("GL_EXT_subtexture")                \
     X("GL_ARB_vertex_buffer_object")      \
+    X("GL_ARB_occlusion_query")           \
     /* Per-fragment operations and raster position (fragment/, tests/fragment): */ \
     X("GL_EXT_blend_color")               \
     X("GL_EXT_blend_func_separate")       \

@@ -5,6 +5,7 @@
  * convention that smaller window z is nearer and glDepthFunc choosing the
  * comparison. */
 #include "fragment/fragment.h"
+#include "api/query.h"
 #include "geom/light.h"
 #include "texture/texture.h"
 
@@ -204,7 +205,9 @@ static bool simple_state(const sgl_context *ctx, const sgl_frag_needs *needs)
 {
     const sgl_framebuffer *fb = ctx->draw_fb;
     const sgl_fragment_state *fs = &ctx->fragment;
-    if (!fb || needs->spec || needs->fog || needs->tex_units || fs->alpha_test || ctx->raster.polygon_stipple ||
+    /* An active occlusion query counts fragments in the general path. */
+    if (!fb || sgl_query_counting(ctx) || needs->spec || needs->fog || needs->tex_units || fs->alpha_test ||
+        ctx->raster.polygon_stipple ||
         (fs->stencil_test && fb->stencil) || fs->blend || fs->color_logic_op || !fs->color_mask[0] ||
         !fs->color_mask[1] || !fs->color_mask[2] || !fs->color_mask[3] || fb->draw_both || fb->draw_index < 0)
         return false;
@@ -331,6 +334,7 @@ void sgl_fragment_flush(sgl_context *ctx, sgl_frag_batch *b)
     const bool stencil_test = fs->stencil_test && fb->stencil;
     const int face = b->front_facing ? 0 : 1;
     const bool any_color_write = fs->color_mask[0] || fs->color_mask[1] || fs->color_mask[2] || fs->color_mask[3];
+    const bool counting = sgl_query_counting(ctx);
 
     for (int i = 0; i < n; i++) {
         int x = b->x[i], y = b->y[i];
@@ -372,6 +376,9 @@ void sgl_fragment_flush(sgl_context *ctx, sgl_frag_batch *b)
             if (!compare(fs->depth_func, z, fb->depth[idx])) continue;
             if (fs->depth_mask) fb->depth[idx] = z;
         }
+        /* Passed the depth test, or reached it with the test off (spec
+         * 4.1.7): one sample for an active occlusion query. */
+        if (counting) sgl_query_count(ctx);
         if (!any_color_write) continue;
         if (fb->draw_both && fb->double_buffered) {
             float c2[4] = {c[0], c[1], c[2], c[3]};

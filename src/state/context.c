@@ -6,6 +6,7 @@
 #include "api/eval.h"
 #include "api/framebuffer_object.h"
 #include "api/impl_limits.h"
+#include "api/query.h"
 #include "api/raster_pos.h"
 #include "texture/texture.h"
 #include "common/gl_debug.h"
@@ -208,6 +209,7 @@ void sgl_context_destroy(sgl_context *ctx)
     sgl_eval_context_free(ctx);
     /* Before the texture objects: attachments hold references to them. */
     sgl_fbo_context_free(ctx);
+    sgl_query_context_free(ctx);
     sgl_buffer_release_context(ctx); /* before the share group may go */
     sgl_shared_unref(ctx->shared);
     sgl_texture_state_destroy(ctx->tex);

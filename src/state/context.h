@@ -213,6 +213,14 @@ typedef struct sgl_context {
      * while one is bound, draw_fb/read_fb point at its view and the window
      * system's framebuffers wait in *fbo. */
     struct sgl_fbo_state *fbo;
+    /* Occlusion queries (GL 1.5 spec 4.1.7, api/gl_query.c): the query
+     * objects of this context and the one active GL_SAMPLES_PASSED query,
+     * whose counter fragment/ increments for each fragment that passes the
+     * depth test (or reaches it, when the test is off). */
+    struct {
+        struct sgl_name_map *objects;  /* GLuint -> struct sgl_query * */
+        struct sgl_query *active;      /* NULL when no query is active */
+    } query;
 
     void *winsys;              /* the window system's object that owns this context */
     /* Called by glFlush/glFinish after rendering is complete, so the window

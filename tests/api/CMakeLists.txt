@@ -15,3 +15,7 @@ gtest_discover_tests(api_state_tests DISCOVERY_MODE PRE_TEST)
 add_executable(api_buffer_tests buffer_test.cpp)
 target_link_libraries(api_buffer_tests PRIVATE softgl_internal GTest::gtest_main)
 gtest_discover_tests(api_buffer_tests DISCOVERY_MODE PRE_TEST)
+
+add_executable(api_query_tests query_test.cpp)
+target_link_libraries(api_query_tests PRIVATE softgl_internal GTest::gtest_main)
+gtest_discover_tests(api_query_tests DISCOVERY_MODE PRE_TEST)
