@@ -23,6 +23,6 @@ ubsan=$(${CC:-gcc} -print-file-name=libubsan.so)
 [ -e "$asan" ] || { echo "libasan.so not found via ${CC:-gcc} -print-file-name" >&2; exit 1; }
 SGL_REF_LIBDIR=$libdir \
 SGL_REF_PRELOAD="$asan${ubsan:+ $ubsan}" \
-SGL_REF_A_ENV="ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1" \
+SGL_REF_A_ENV="ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:allocator_may_return_null=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1" \
 SGL_REF_OUT=${SGL_REF_OUT:-$build/ref-out-sanitized} \
 exec "$runner" "$@"
