@@ -16,6 +16,7 @@ if(SOFTGL_MESA_OSMESA)
   target_compile_definitions(fbo_ref_test PRIVATE FBO_PROBE="$<TARGET_FILE:fbo_probe>"
                              SOFTGL_LIB_DIR="${SOFTGL_LIB_DIR}" FBO_MESA_OSMESA="${SOFTGL_MESA_OSMESA}" FBO_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
   target_link_libraries(fbo_ref_test PRIVATE GTest::gtest_main)
+  target_include_directories(fbo_ref_test PRIVATE ${CMAKE_SOURCE_DIR}/tests/common)
   add_dependencies(fbo_ref_test fbo_probe softgl softgl_dropin_OSMesa)
   add_test(NAME fbo_vs_mesa COMMAND fbo_ref_test)
 endif()

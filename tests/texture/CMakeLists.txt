@@ -17,6 +17,7 @@ if(SOFTGL_MESA_OSMESA)
   target_compile_definitions(tex_ref_test PRIVATE TEX_PROBE="$<TARGET_FILE:tex_probe>"
                              SOFTGL_LIB_DIR="${SOFTGL_LIB_DIR}" TEX_MESA_OSMESA="${SOFTGL_MESA_OSMESA}" TEX_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
   target_link_libraries(tex_ref_test PRIVATE GTest::gtest_main)
+  target_include_directories(tex_ref_test PRIVATE ${CMAKE_SOURCE_DIR}/tests/common)
   add_dependencies(tex_ref_test tex_probe softgl)
   add_test(NAME texture_vs_mesa COMMAND tex_ref_test)
 endif()

@@ -10,73 +10,23 @@
 // exactly; the mipmapped cube maps (mip_cube_*) differ like the 2D ones.
 // S3TC blocks (glCompressedTexImage2D) decode exactly as llvmpipe samples
 // them (s3tc_*_nearest); LINEAR on them is within 2/255.
-#include <gtest/gtest.h>
-
-#include <cstdio>
-#include <cstdlib>
-#include <cstring>
-#include <map>
-#include <string>
-#include <vector>
+#include "probe_output.h"
 
 namespace {
 const int W = 96, H = 96;
 
-struct Output {
-    std::vector<std::pair<std::string, std::vector<unsigned char>>> scenes;
-    std::map<std::string, std::string> state;
-    std::string lib; // "<count> <path>" of the implementation mapped (tests/ref/sgl_maps.c)
-};
-
-Output run(bool softgl)
+sgl_probe::Output run(bool softgl)
 {
-    std::string out = std::string(TEX_OUT_DIR) + (softgl ? "/tex_sgl.bin" : "/tex_mesa.bin");
-    std::string cmd = softgl ? std::string("env LD_LIBRARY_PATH=") + SOFTGL_LIB_DIR + " "
-                             : std::string("env -u LD_LIBRARY_PATH ");
-    cmd += std::string(TEX_PROBE) + " " + out;
-    Output o;
-    if (std::system(cmd.c_str()) != 0) return o;
-    FILE *f = std::fopen(out.c_str(), "rb");
-    if (!f) return o;
-    char line[256];
-    while (std::fgets(line, sizeof line, f)) {
-        line[std::strcspn(line, "\n")] = 0;
-        if (!std::strncmp(line, "scene ", 6)) {
-            std::vector<unsigned char> px(W * H * 4);
-            if (std::fread(px.data(), 1, px.size(), f) != px.size()) break;
-            o.scenes.emplace_back(line + 6, px);
-        } else if (!std::strncmp(line, "lib ", 4)) {
-            o.lib = line + 4;
-        } else if (!std::strncmp(line, "state ", 6)) {
-            char k[128], v[64];
-            if (std::sscanf(line + 6, "%127s %63s", k, v) == 2) o.state[k] = v;
-        }
-    }
-    std::fclose(f);
-    return o;
+    return sgl_probe::run(TEX_PROBE, std::string(TEX_OUT_DIR) + (softgl ? "/tex_sgl.bin" : "/tex_mesa.bin"),
+                          softgl ? SOFTGL_LIB_DIR : nullptr, W, H);
 }
-
-double fraction_within(const std::vector<unsigned char> &a, const std::vector<unsigned char> &b, int tol)
-{
-    int ok = 0;
-    for (int p = 0; p < W * H; p++) {
-        int d = 0;
-        for (int c = 0; c < 4; c++) d = std::max(d, std::abs(a[4 * p + c] - b[4 * p + c]));
-        ok += d <= tol;
-    }
-    return (double)ok / (W * H);
-}
+using sgl_probe::fraction_within;
 } // namespace
 
 TEST(TextureVsMesa, ScenesAndState)
 {
-    Output mesa = run(false), sgl = run(true);
-    // Each side really ran the implementation it is named after.
-    char *softgl_lib = realpath(SOFTGL_LIB_DIR "/libsoftgl.so", nullptr);
-    ASSERT_NE(softgl_lib, nullptr);
-    EXPECT_EQ(sgl.lib, std::string("1 ") + softgl_lib);
-    EXPECT_EQ(mesa.lib, "1 " TEX_MESA_OSMESA);
-    free(softgl_lib);
+    sgl_probe::Output mesa = run(false), sgl = run(true);
+    sgl_probe::expect_implementations(sgl, mesa, SOFTGL_LIB_DIR, TEX_MESA_OSMESA);
     ASSERT_GT(mesa.scenes.size(), 85u);
     ASSERT_EQ(mesa.scenes.size(), sgl.scenes.size());
     for (size_t i = 0; i < mesa.scenes.size(); i++) {
