@@ -6,7 +6,8 @@
 
 piglit (Debian package `piglit`) is the conformance suite Mesa is tested
 with. This runs the tests of its quick_gl profile whose names start with
-one of the prefixes in --groups (one per line, '#' comments), one test per
+one of the prefixes in --groups (one per line, '#' comments; "-NAME" leaves a
+test out), one test per
 process, on the GLX platform under a private Xvfb started with -noreset:
 
   * softgl (default): LD_LIBRARY_PATH=LIB and an Xvfb WITHOUT the GLX
@@ -55,10 +56,14 @@ def read_lines(path):
         return [l.split("#", 1)[0].rstrip("\n") for l in f if l.split("#", 1)[0].strip()]
 
 
-def select_tests(profile, prefixes):
+def select_tests(profile, lines):
+    """Names starting with one of the prefixes; a line "-NAME" leaves out
+    that one test (say why in the groups file)."""
+    prefixes = [l for l in lines if not l.startswith("-")]
+    excluded = {l[1:].strip() for l in lines if l.startswith("-")}
     with gzip.open(profile, "rt") as f:
         names = re.findall(r'<Test [^>]*name="([^"]*)"', f.read())
-    return [n for n in names if any(n.startswith(p) for p in prefixes)]
+    return [n for n in names if any(n.startswith(p) for p in prefixes) and n not in excluded]
 
 
 def start_xvfb(with_glx):
