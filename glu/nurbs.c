@@ -260,17 +260,23 @@ GLUAPI void GLAPIENTRY gluNurbsCallbackDataEXT(GLUnurbs *n, GLvoid *data)
 
 /* ------------------------------------------------------------ curves */
 
-GLUAPI void GLAPIENTRY gluBeginCurve(GLUnurbs *n)
+/* gluBeginCurve / gluBeginSurface: a new block, unless one is still open
+ * (error 6 when the open one is a curve, 27 when it is a surface). */
+static void begin_block(GLUnurbs *n, enum glu_nurbs_state state)
 {
     if (!n)
         return;
     if (n->state != NS_NONE) {
-        /* error 6: the previous gluBeginCurve (or a surface) is still open */
         glu_nurbs_error(n, n->state == NS_CURVE ? 6 : 27);
         return;
     }
     clear_block(n);
-    n->state = NS_CURVE;
+    n->state = state;
+}
+
+GLUAPI void GLAPIENTRY gluBeginCurve(GLUnurbs *n)
+{
+    begin_block(n, NS_CURVE);
 }
 
 GLUAPI void GLAPIENTRY gluEndCurve(GLUnurbs *n)
@@ -364,14 +370,7 @@ GLUAPI void GLAPIENTRY gluNurbsCurve(GLUnurbs *n, GLint nk, GLfloat *knots, GLin
 
 GLUAPI void GLAPIENTRY gluBeginSurface(GLUnurbs *n)
 {
-    if (!n)
-        return;
-    if (n->state != NS_NONE) {
-        glu_nurbs_error(n, n->state == NS_CURVE ? 6 : 27);
-        return;
-    }
-    clear_block(n);
-    n->state = NS_SURFACE;
+    begin_block(n, NS_SURFACE);
 }
 
 GLUAPI void GLAPIENTRY gluEndSurface(GLUnurbs *n)

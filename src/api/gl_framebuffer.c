@@ -431,12 +431,15 @@ void sgl_fbo_apply_buffers(sgl_context *ctx)
     refresh(ctx);
 }
 
-/* fbo 4.2.1 (modified DrawBuffer): with an FBO bound, the buffer is NONE
- * or COLOR_ATTACHMENTi; the window-system names are INVALID_OPERATION. */
-bool sgl_fbo_draw_buffer(sgl_context *ctx, GLenum mode)
+/* fbo 4.2.1 (modified DrawBuffer and ReadBuffer): with an FBO bound, the
+ * buffer is NONE or COLOR_ATTACHMENTi; the window-system names are
+ * INVALID_OPERATION, and so are attachment names on framebuffer 0. False
+ * when the window system's rules apply; otherwise the error is raised or
+ * *buffer set. */
+static bool fbo_set_buffer(sgl_context *ctx, GLenum mode, bool bound, GLenum *buffer)
 {
     bool is_att = mode >= GL_COLOR_ATTACHMENT0 && mode <= GL_COLOR_ATTACHMENT15;
-    if (!sgl_fbo_draw_bound(ctx)) {
+    if (!bound) {
         if (is_att) {
             sgl_error_why(ctx, GL_INVALID_OPERATION, "COLOR_ATTACHMENTi names no buffer of framebuffer 0");
             return true;
@@ -451,32 +454,19 @@ bool sgl_fbo_draw_buffer(sgl_context *ctx, GLenum mode)
         sgl_error_why(ctx, GL_INVALID_OPERATION, "COLOR_ATTACHMENTi beyond GL_MAX_COLOR_ATTACHMENTS");
         return true;
     }
-    ctx->fragment.draw_buffer = mode;
+    *buffer = mode;
     sgl_fbo_apply_buffers(ctx);
     return true;
 }
 
+bool sgl_fbo_draw_buffer(sgl_context *ctx, GLenum mode)
+{
+    return fbo_set_buffer(ctx, mode, sgl_fbo_draw_bound(ctx), &ctx->fragment.draw_buffer);
+}
+
 bool sgl_fbo_read_buffer(sgl_context *ctx, GLenum mode)
 {
-    bool is_att = mode >= GL_COLOR_ATTACHMENT0 && mode <= GL_COLOR_ATTACHMENT15;
-    if (!sgl_fbo_read_bound(ctx)) {
-        if (is_att) {
-            sgl_error_why(ctx, GL_INVALID_OPERATION, "COLOR_ATTACHMENTi names no buffer of framebuffer 0");
-            return true;
-        }
-        return false;
-    }
-    if (mode != GL_NONE && !is_att) {
-        sgl_error_why(ctx, GL_INVALID_OPERATION, "a framebuffer object has only NONE and COLOR_ATTACHMENTi");
-        return true;
-    }
-    if (is_att && color_index(mode) < 0) {
-        sgl_error_why(ctx, GL_INVALID_OPERATION, "COLOR_ATTACHMENTi beyond GL_MAX_COLOR_ATTACHMENTS");
-        return true;
-    }
-    ctx->fragment.read_buffer = mode;
-    sgl_fbo_apply_buffers(ctx);
-    return true;
+    return fbo_set_buffer(ctx, mode, sgl_fbo_read_bound(ctx), &ctx->fragment.read_buffer);
 }
 
 bool sgl_fbo_check_draw(sgl_context *ctx)
