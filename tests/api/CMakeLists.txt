@@ -18,4 +18,5 @@ gtest_discover_tests(api_buffer_tests DISCOVERY_MODE PRE_TEST)
 
 add_executable(api_query_tests query_test.cpp)
 target_link_libraries(api_query_tests PRIVATE softgl_internal GTest::gtest_main)
+target_include_directories(api_query_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/common)
 gtest_discover_tests(api_query_tests DISCOVERY_MODE PRE_TEST)

@@ -7,30 +7,18 @@
 #include <GL/glext.h>
 #include <GL/osmesa.h>
 
-#include <cstring>
-#include <vector>
+#include "offscreen.h"
 
 namespace {
 
 class Query : public ::testing::Test {
 protected:
-    std::vector<unsigned char> px = std::vector<unsigned char>(64 * 64 * 4);
-    OSMesaContext ctx = nullptr;
+    Offscreen canvas{64, 64};
     void SetUp() override
     {
-        ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
-        ASSERT_NE(ctx, nullptr);
-        ASSERT_TRUE(OSMesaMakeCurrent(ctx, px.data(), GL_UNSIGNED_BYTE, 64, 64));
-        glMatrixMode(GL_PROJECTION);
-        glLoadIdentity();
-        glOrtho(0, 64, 0, 64, -1, 1);
-        glMatrixMode(GL_MODELVIEW);
-        glLoadIdentity();
-        glClearDepth(1.0);
-        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        ASSERT_TRUE(canvas.ok());
         ASSERT_EQ(glGetError(), (GLenum)GL_NO_ERROR);
     }
-    void TearDown() override { OSMesaDestroyContext(ctx); }
 
     GLuint count(void (*draw)())
     {

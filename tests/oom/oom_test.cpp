@@ -9,6 +9,8 @@
 #include <GL/gl.h>
 #include <GL/osmesa.h>
 
+#include "offscreen.h"
+
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -48,17 +50,6 @@ template <class F> void under_limit(F body)
         }                                                                   \
     } while (0)
 
-struct Target {
-    std::vector<unsigned char> px = std::vector<unsigned char>(64 * 64 * 4);
-    OSMesaContext ctx = nullptr;
-    bool make()
-    {
-        ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
-        return ctx && OSMesaMakeCurrent(ctx, px.data(), GL_UNSIGNED_BYTE, 64, 64);
-    }
-    unsigned char red(int x, int y) const { return px[(y * 64 + x) * 4]; }
-};
-
 // A display list far larger than the limit: GL_OUT_OF_MEMORY once, then the
 // list stops growing (no later command retries the failed allocation: the
 // 40 million vertices finish in seconds), what it held is dropped, glEndList
@@ -66,14 +57,14 @@ struct Target {
 TEST(OutOfMemory, DisplayListStopsGrowing)
 {
     under_limit([] {
-        Target t;
-        CHILD_CHECK(t.make());
+        Offscreen t(64, 64);
+        CHILD_CHECK(t.ok());
         glClearColor(0, 0, 0, 1);
         glClear(GL_COLOR_BUFFER_BIT);
         glNewList(1, GL_COMPILE);
         // A red quad first: it must not be drawn by the failed list.
         glColor3f(1, 0, 0);
-        glRecti(-1, -1, 1, 1);
+        glRecti(0, 0, 64, 64); /* the whole canvas (window coordinates) */
         glBegin(GL_POINTS);
         int errors = 0, first_error_at = -1;
         const int n = 40 * 1000 * 1000; // 40 million vertices: > 512 MB of nodes
@@ -99,7 +90,7 @@ TEST(OutOfMemory, DisplayListStopsGrowing)
         glCallList(1);
         glFinish();
         CHILD_CHECK(glGetError() == GL_NO_ERROR);
-        CHILD_CHECK(t.red(32, 32) == 0);
+        CHILD_CHECK(t.at(32, 32)[0] == 0);
         // The memory is back: a 256 MB allocation succeeds.
         void *big = malloc(256u << 20);
         CHILD_CHECK(big != nullptr);
@@ -112,7 +103,7 @@ TEST(OutOfMemory, DisplayListStopsGrowing)
         glClear(GL_COLOR_BUFFER_BIT);
         glFinish();
         CHILD_CHECK(glGetError() == GL_NO_ERROR);
-        CHILD_CHECK(t.red(32, 32) == 0 && t.px[(32 * 64 + 32) * 4 + 2] == 255);
+        CHILD_CHECK(t.at(32, 32)[0] == 0 && t.at(32, 32)[2] == 255);
         return 0;
     });
 }
@@ -122,8 +113,8 @@ TEST(OutOfMemory, DisplayListStopsGrowing)
 TEST(OutOfMemory, TextureImageKeepsThePreviousOne)
 {
     under_limit([] {
-        Target t;
-        CHILD_CHECK(t.make());
+        Offscreen t(64, 64);
+        CHILD_CHECK(t.ok());
         GLuint tex = 0;
         glGenTextures(1, &tex);
         glBindTexture(GL_TEXTURE_2D, tex);
@@ -161,12 +152,12 @@ TEST(OutOfMemory, TextureImageKeepsThePreviousOne)
 TEST(OutOfMemory, OsmesaResizeFailsAndKeepsTheOldBuffer)
 {
     under_limit([] {
-        Target t;
-        CHILD_CHECK(t.make());
+        Offscreen t(64, 64);
+        CHILD_CHECK(t.ok());
         glClearColor(0, 1, 0, 1);
         glClear(GL_COLOR_BUFFER_BIT);
         glFinish();
-        CHILD_CHECK(t.px[(5 * 64 + 5) * 4 + 1] == 255);
+        CHILD_CHECK(t.at(5, 5)[1] == 255);
         // 16384 x 16384: the depth+stencil buffer alone is 1 GiB. The colour
         // buffer is the application's; one row is enough to hand over,
         // since softgl must fail before it writes anything.
@@ -175,11 +166,11 @@ TEST(OutOfMemory, OsmesaResizeFailsAndKeepsTheOldBuffer)
         CHILD_CHECK(!ok);
         // Still current with its old 64 x 64 buffer, which keeps its pixels.
         CHILD_CHECK(OSMesaGetCurrentContext() == t.ctx);
-        CHILD_CHECK(t.px[(5 * 64 + 5) * 4 + 1] == 255);
+        CHILD_CHECK(t.at(5, 5)[1] == 255);
         glClearColor(1, 0, 0, 1);
         glClear(GL_COLOR_BUFFER_BIT);
         glFinish();
-        CHILD_CHECK(t.red(5, 5) == 255);
+        CHILD_CHECK(t.at(5, 5)[0] == 255);
         return 0;
     });
 }

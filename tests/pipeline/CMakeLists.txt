@@ -4,6 +4,7 @@ add_executable(pipeline_tests
   fill_convention_test.cpp clip_test.cpp assembly_test.cpp line_test.cpp robustness_test.cpp
   accum_stipple_test.cpp formats_test.cpp)
 target_link_libraries(pipeline_tests PRIVATE softgl_internal GTest::gtest_main)
+target_include_directories(pipeline_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/common)
 gtest_discover_tests(pipeline_tests DISCOVERY_TIMEOUT 60)
 
 if(TARGET softgl_course)
