@@ -9,6 +9,7 @@
 #define _GNU_SOURCE
 #include <GL/gl.h>
 #include <GL/osmesa.h>
+#include "sgl_maps.h"
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -163,30 +164,6 @@ static int cmp_d(const void *a, const void *b)
     return x < y ? -1 : x > y;
 }
 
-static void mapped_lib(char *out, size_t n)
-{
-    FILE *f = fopen("/proc/self/maps", "r");
-    char line[4096];
-    snprintf(out, n, "(none)");
-    while (f && fgets(line, sizeof line, f)) {
-        char *p = strchr(line, '/');
-        if (!p)
-            continue;
-        p[strcspn(p, "\n")] = 0;
-        const char *b = strrchr(p, '/') + 1;
-        /* softgl's libOSMesa.so.8 is a filter on libsoftgl.so.0, where the
-         * code is: a mapped libsoftgl wins over any libOSMesa. */
-        if (!strncmp(b, "libsoftgl", 9)) {
-            snprintf(out, n, "%s", p);
-            break;
-        }
-        if (!strncmp(b, "libOSMesa", 9))
-            snprintf(out, n, "%s", p);
-    }
-    if (f)
-        fclose(f);
-}
-
 int main(int argc, char **argv)
 {
     int frames = 20, runs = 5;
@@ -230,8 +207,9 @@ int main(int argc, char **argv)
         fprintf(stderr, "sgl_bench: no OSMesa context\n");
         return 1;
     }
+    /* The implementation really mapped, decided by file name (tests/ref/sgl_maps.c). */
     char lib[1024];
-    mapped_lib(lib, sizeof lib);
+    if (!sgl_mapped_osmesa(lib, sizeof lib)) snprintf(lib, sizeof lib, "(none)");
     printf("# lib %s\n# renderer %s\n# %dx%d, %d frames, median of %d runs\n", lib,
            (const char *)glGetString(GL_RENDERER), W, H, frames, runs);
     setup();
