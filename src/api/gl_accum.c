@@ -4,6 +4,7 @@
  * are kept as floats clamped to [-1, 1], the range a signed fixed-point
  * accumulation buffer holds. */
 #include "fragment/fragment.h"
+#include "raster/bins.h"
 #include "api/dlist_wrap.h"
 #include "api/framebuffer_object.h"
 
@@ -22,6 +23,7 @@ static void write_return(sgl_context *ctx, const sgl_colorbuf *cb, sgl_rect r, f
 SGL_API(glAccum)(GLenum op, GLfloat value)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    sgl_bins_flush(ctx);
     if (op != GL_ACCUM && op != GL_LOAD && op != GL_RETURN && op != GL_MULT && op != GL_ADD) {
         sgl_error_why(ctx, GL_INVALID_ENUM, "op is not an accumulation operation");
         return;

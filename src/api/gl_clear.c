@@ -4,19 +4,26 @@
 #include "fragment/fragment.h"
 #include "api/dlist_wrap.h"
 #include "api/framebuffer_object.h"
+#include "raster/bins.h"
 
 #include <string.h>
+
+/* The clear colour as the buffer stores it. */
+static void clear_pixel(const sgl_context *ctx, const sgl_colorbuf *cb, uint8_t pixel[16])
+{
+    sgl_colorbuf tmp = *cb;
+    tmp.base = pixel;
+    tmp.stride = 0;
+    bool all[4] = {true, true, true, true};
+    sgl_colorbuf_write(&tmp, 0, 0, ctx->fragment.clear_color, all);
+}
 
 static void clear_color(sgl_context *ctx, const sgl_colorbuf *cb, sgl_rect r)
 {
     const sgl_fragment_state *fs = &ctx->fragment;
     /* Fast path: build one pixel, then copy it along the row. */
     uint8_t pixel[16];
-    sgl_colorbuf tmp = *cb;
-    tmp.base = pixel;
-    tmp.stride = 0;
-    bool all[4] = {true, true, true, true};
-    sgl_colorbuf_write(&tmp, 0, 0, fs->clear_color, all);
+    clear_pixel(ctx, cb, pixel);
     bool full_mask = fs->color_mask[0] && fs->color_mask[1] && fs->color_mask[2] && fs->color_mask[3];
     int bpp = cb->bytes_per_pixel;
     for (int y = r.y0; y < r.y1; y++) {
@@ -27,6 +34,44 @@ static void clear_color(sgl_context *ctx, const sgl_colorbuf *cb, sgl_rect r)
             for (int x = r.x0; x < r.x1; x++) sgl_colorbuf_write(cb, x, y, fs->clear_color, fs->color_mask);
         }
     }
+}
+
+/* Record the clear in the bins when the tile kernels can do all of it:
+ * one 4-byte colour buffer with every channel written (or no colour),
+ * depth, stencil; not the accumulation buffer. */
+static bool bin_clear(sgl_context *ctx, GLbitfield mask, sgl_rect r)
+{
+    const sgl_framebuffer *fb = ctx->draw_fb;
+    const sgl_fragment_state *fs = &ctx->fragment;
+    sgl_bin_clear c;
+    memset(&c, 0, sizeof c);
+    c.rect = r;
+    c.row_length = fb->width;
+    if ((mask & GL_ACCUM_BUFFER_BIT) && fb->accum) return false;
+    if (mask & GL_COLOR_BUFFER_BIT) {
+        if (fb->draw_both && fb->double_buffered) return false;
+        if (fb->draw_index >= 0 && fb->color[fb->draw_index].base) {
+            const sgl_colorbuf *cb = &fb->color[fb->draw_index];
+            if (!sgl_colorbuf_rgba8_order(cb->format)) return false;
+            if (!(fs->color_mask[0] && fs->color_mask[1] && fs->color_mask[2] && fs->color_mask[3])) return false;
+            uint8_t pixel[16];
+            clear_pixel(ctx, cb, pixel);
+            memcpy(&c.color_value, pixel, 4);
+            c.color = cb->base;
+            c.color_stride = cb->stride;
+        }
+    }
+    if ((mask & GL_DEPTH_BUFFER_BIT) && fb->depth && fs->depth_mask) {
+        c.depth = fb->depth;
+        c.depth_value = sgl_depth_from_float(fs->clear_depth, fb->depth_bits);
+    }
+    if ((mask & GL_STENCIL_BUFFER_BIT) && fb->stencil) {
+        c.stencil = fb->stencil;
+        c.stencil_value = (uint8_t)(fs->clear_stencil & 0xff);
+        c.stencil_mask = (uint8_t)fs->stencil_writemask[0];
+    }
+    if (!c.color && !c.depth && !c.stencil) return true;
+    return sgl_bins_add_clear(ctx, &c);
 }
 
 SGL_API(glClear)(GLbitfield mask)
@@ -42,6 +87,8 @@ SGL_API(glClear)(GLbitfield mask)
     if (!fb) return;
     sgl_rect r = sgl_fragment_bounds(ctx);
     if (r.x0 >= r.x1 || r.y0 >= r.y1) return;
+    if (bin_clear(ctx, mask, r)) return;
+    sgl_bins_flush(ctx); /* what was drawn before is cleared after it */
     const sgl_fragment_state *fs = &ctx->fragment;
 
     if (mask & GL_COLOR_BUFFER_BIT) {

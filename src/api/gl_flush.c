@@ -1,16 +1,20 @@
-/* glFlush and glFinish (GL 2.1 spec 5.5). softgl renders synchronously,
- * so every command is complete when it returns; these are the points where
- * the window system presents single-buffered drawables. */
+/* glFlush and glFinish (GL 2.1 spec 5.5): the binned primitives are
+ * rasterized (raster/bins.h), so every command is complete when they
+ * return; these are also the points where the window system presents
+ * single-buffered drawables. */
 #include "state/context.h"
+#include "raster/bins.h"
 
 SGL_EXPORT void GLAPIENTRY glFlush(void)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    sgl_bins_flush(ctx);
     if (ctx->winsys_flush) ctx->winsys_flush(ctx);
 }
 
 SGL_EXPORT void GLAPIENTRY glFinish(void)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    sgl_bins_flush(ctx);
     if (ctx->winsys_flush) ctx->winsys_flush(ctx);
 }

@@ -10,6 +10,7 @@
  * ctx->read_fb point at that view while the object is bound and complete
  * (NULL while it is incomplete, so nothing is drawn or read: fbo 4.4.4.4). */
 #include "api/framebuffer_object.h"
+#include "raster/bins.h"
 #include "api/dlist_wrap.h"
 #include "api/draw_buffer.h"
 #include "api/pixel_format.h"
@@ -63,6 +64,7 @@ enum { K_NONE = 0, K_COLOR = 1, K_DEPTH = 2, K_STENCIL = 4, K_DS = K_DEPTH | K_S
 
 static void rb_release(sgl_renderbuffer *rb)
 {
+    sgl_bins_flush_current(); /* binned drawing may write this memory */
     free(rb->color_mem);
     free(rb->depth);
     free(rb->stencil);
@@ -276,6 +278,7 @@ static void load_tex_depth(sgl_fbo *f, const sgl_tex_image *img)
 /* Store what was drawn into f->tex_depth back into the depth texture. */
 static void store_tex_depth(sgl_fbo *f)
 {
+    sgl_bins_flush_current(); /* binned drawing may write this memory */
     sgl_tex_image *img = depth_tex_image(f);
     if (img && f->tex_depth && f->tex_depth_src == img->data) {
         const double max = depth_max(img->depth_bits);
@@ -290,6 +293,7 @@ static void store_tex_depth(sgl_fbo *f)
 /* Rebuild f's status and its framebuffer view. */
 static void validate(sgl_fbo *f)
 {
+    sgl_bins_flush_current(); /* binned drawing may write this memory */
     sgl_framebuffer *fb = &f->fb;
     memset(fb, 0, sizeof(*fb));
     fb->draw_index = -1;
@@ -363,6 +367,7 @@ bool sgl_fbo_context_init(sgl_context *ctx)
 static void fbo_free(sgl_fbo *f)
 {
     if (!f) return;
+    sgl_bins_flush_current(); /* binned drawing may write this memory */
     for (int i = 0; i < SGL_ATT_COUNT; i++) att_clear(&f->att[i]);
     free(f->tex_depth);
     free(f);
@@ -1214,6 +1219,7 @@ static double blit_src(int d, int d0, int d1, int s0, int s1)
 static void blit(sgl_context *ctx, GLint sx0, GLint sy0, GLint sx1, GLint sy1, GLint dx0, GLint dy0, GLint dx1,
                  GLint dy1, GLbitfield mask, GLenum filter)
 {
+    sgl_bins_flush(ctx);
     /* The order of the checks is Mesa's (the spec gives none). */
     if (!sgl_fbo_check_draw(ctx) || !sgl_fbo_check_read(ctx)) return;
     if (filter != GL_NEAREST && filter != GL_LINEAR) {

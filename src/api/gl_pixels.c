@@ -7,6 +7,7 @@
  * operations (fragment/). Stencil indices are written to the stencil
  * buffer directly, through the stencil writemask (4.3.1). */
 #include "api/dlist_wrap.h"
+#include "raster/bins.h"
 #include "api/framebuffer_object.h"
 #include "api/pixel_format.h"
 #include "fragment/fragment.h"
@@ -309,6 +310,7 @@ SGL_API(glBitmap)(GLsizei width, GLsizei height, GLfloat xorig, GLfloat yorig, G
 SGL_API(glDrawPixels)(GLsizei width, GLsizei height, GLenum format, GLenum type, const GLvoid *pixels)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    sgl_bins_flush(ctx);
     sgl_pixel_layout l;
     /* GL_DEPTH_STENCIL: EXT_packed_depth_stencil (api/gl_framebuffer.c). */
     GLenum err = sgl_fbo_pixel_layout(format, type, &l);
@@ -398,6 +400,7 @@ out:
 SGL_API(glCopyPixels)(GLint x, GLint y, GLsizei width, GLsizei height, GLenum type)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    sgl_bins_flush(ctx);
     if (type != GL_COLOR && type != GL_DEPTH && type != GL_STENCIL && type != GL_DEPTH_STENCIL) {
         sgl_error_why(ctx, GL_INVALID_ENUM, "type is not GL_COLOR, GL_DEPTH, GL_STENCIL or GL_DEPTH_STENCIL");
         return;

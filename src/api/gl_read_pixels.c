@@ -5,6 +5,7 @@
  * length, skip pixels and rows, swap bytes). The format/type tables and
  * conversions are api/pixel_format.c's, shared with the unpack side. */
 #include "api/pixel_format.h"
+#include "raster/bins.h"
 #include "api/framebuffer_object.h"
 
 #include <stdlib.h>
@@ -43,6 +44,7 @@ SGL_EXPORT void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei
                                         GLenum type, GLvoid *pixels)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    sgl_bins_flush(ctx);
     sgl_pixel_layout l;
     GLenum err = sgl_fbo_pixel_layout(format, type, &l);
     if (err == GL_INVALID_ENUM) {

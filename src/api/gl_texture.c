@@ -6,6 +6,7 @@
 #define GL_GLEXT_PROTOTYPES 1
 #endif
 #include <stdlib.h>
+#include "raster/bins.h"
 #include <string.h>
 
 #include "api/pixel_format.h"
@@ -484,6 +485,7 @@ static void tex_sub_image(int dims, GLenum target, GLint level, GLint x, GLint y
                           GLsizei d, GLenum format, GLenum type, const GLvoid *pixels)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    sgl_bins_flush(ctx);
     tex_dest dst;
     if (!image_target(ctx, target, dims, false, &dst)) return;
     sgl_pixel_layout l;
@@ -581,6 +583,7 @@ static void copy_tex_image(int dims, GLenum target, GLint level, GLenum internal
                            GLsizei width, GLsizei height, GLint border)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    sgl_bins_flush(ctx);
     tex_dest dst;
     if (!image_target(ctx, target, dims, false, &dst)) return;
     if (!sgl_fbo_check_read(ctx)) return; /* EXT_framebuffer_object 4.4.4.4 */
@@ -624,6 +627,7 @@ static void copy_tex_sub_image(int dims, GLenum target, GLint level, GLint xo, G
                                GLsizei w, GLsizei h)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    sgl_bins_flush(ctx);
     tex_dest dst;
     if (!image_target(ctx, target, dims, false, &dst)) return;
     if (!sgl_fbo_check_read(ctx)) return; /* EXT_framebuffer_object 4.4.4.4 */
@@ -657,6 +661,7 @@ SGL_API(glCopyTexSubImage3D)(GLenum target, GLint level, GLint xoffset, GLint yo
 SGL_API(glGetTexImage)(GLenum target, GLint level, GLenum format, GLenum type, GLvoid *pixels)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    sgl_bins_flush(ctx);
     /* 6.1.4: the 1D, 2D, 3D targets and the six cube map faces (not
      * GL_TEXTURE_CUBE_MAP itself). */
     int t = sgl_tex_target_index(target), face = 0;
@@ -796,6 +801,7 @@ static void compressed_tex_sub_image(int dims, GLenum target, GLint level, GLint
                                      GLsizei h, GLsizei d, GLenum format, GLsizei image_size, const GLvoid *data)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    sgl_bins_flush(ctx);
     tex_dest dst;
     if (!image_target(ctx, target, dims, false, &dst)) return;
     if (!sgl_tex_is_s3tc(format)) {

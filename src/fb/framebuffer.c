@@ -190,3 +190,14 @@ void sgl_colorbuf_write(const sgl_colorbuf *cb, int x, int y, const float rgba[4
     uint8_t c[4] = {float_to_ub(rgba[0]), float_to_ub(rgba[1]), float_to_ub(rgba[2]), float_to_ub(rgba[3])};
     sgl_colorbuf_write_ub(cb, x, y, c, mask);
 }
+
+const int *sgl_colorbuf_rgba8_order(sgl_pixel_format format)
+{
+    static const int rgba[4] = {0, 1, 2, 3}, bgra[4] = {2, 1, 0, 3}, argb[4] = {1, 2, 3, 0};
+    switch (format) {
+    case SGL_FMT_RGBA8: return rgba;
+    case SGL_FMT_BGRA8: return bgra;
+    case SGL_FMT_ARGB8: return argb;
+    default: return NULL;
+    }
+}

@@ -66,6 +66,10 @@ static inline uint8_t *sgl_colorbuf_pixel(const sgl_colorbuf *cb, int x, int y)
     return cb->base + (ptrdiff_t)y * cb->stride + (ptrdiff_t)x * cb->bytes_per_pixel;
 }
 
+/* Byte positions of R, G, B, A in a 4-byte pixel of the format, or NULL
+ * if it is not one of those (RGBA8, BGRA8, ARGB8). */
+SGL_HIDDEN const int *sgl_colorbuf_rgba8_order(sgl_pixel_format format);
+
 /* Read/write one pixel as RGBA float in [0,1] (unclamped float buffers
  * keep their values). */
 SGL_HIDDEN void sgl_colorbuf_read(const sgl_colorbuf *cb, int x, int y, float rgba[4]);

@@ -6,6 +6,7 @@
  * comparison. */
 #include "fragment/fragment.h"
 #include "api/query.h"
+#include "raster/bins.h"
 #include "geom/light.h"
 #include "texture/texture.h"
 
@@ -186,19 +187,6 @@ static void sgl_frag_batch_move(sgl_frag_batch *b, int m, int i)
     }
 }
 
-/* Byte positions of R, G, B, A in a 4-byte pixel, or NULL if the format
- * is not one of those. */
-static const int *rgba8_order(sgl_pixel_format f)
-{
-    static const int rgba[4] = {0, 1, 2, 3}, bgra[4] = {2, 1, 0, 3}, argb[4] = {1, 2, 3, 0};
-    switch (f) {
-    case SGL_FMT_RGBA8: return rgba;
-    case SGL_FMT_BGRA8: return bgra;
-    case SGL_FMT_ARGB8: return argb;
-    default: return NULL;
-    }
-}
-
 /* The common state: no texturing, fog, colour sum, alpha, stencil, blend
  * or logic op, every channel written, one 8-bit RGBA-like colour buffer. */
 static bool simple_state(const sgl_context *ctx, const sgl_frag_needs *needs)
@@ -211,62 +199,12 @@ static bool simple_state(const sgl_context *ctx, const sgl_frag_needs *needs)
         (fs->stencil_test && fb->stencil) || fs->blend || fs->color_logic_op || !fs->color_mask[0] ||
         !fs->color_mask[1] || !fs->color_mask[2] || !fs->color_mask[3] || fb->draw_both || fb->draw_index < 0)
         return false;
-    return rgba8_order(fb->color[fb->draw_index].format) != NULL;
+    return sgl_colorbuf_rgba8_order(fb->color[fb->draw_index].format) != NULL;
 }
 
 bool sgl_fragment_span_ok(const sgl_context *ctx, const sgl_frag_needs *needs)
 {
     return simple_state(ctx, needs);
-}
-
-/* Span colours are already in [0,1] (raster/interp.c clamps them): the
- * same conversion as sgl_float_to_unorm8 without the clamp, branch-free. */
-static inline uint32_t to_byte(float c)
-{
-    float v = (c * 255.0f + 12582912.0f) - 12582912.0f;
-    return (uint32_t)(int32_t)v;
-}
-
-void sgl_fragment_write_span(sgl_context *ctx, const sgl_span *s)
-{
-    sgl_framebuffer *fb = ctx->draw_fb;
-    const sgl_fragment_state *fs = &ctx->fragment;
-    const sgl_colorbuf *cb = &fb->color[fb->draw_index];
-    const int *ord = rgba8_order(cb->format);
-    const int n = s->n;
-    /* Pack each pixel into one little-endian word in the buffer's byte
-     * order; constant shifts per format so the loop vectorises. */
-    uint32_t px[SGL_FRAG_MAX];
-#define PACK_LOOP(SR, SG, SB, SA)                                                                   \
-    for (int i = 0; i < n; i++)                                                                     \
-        px[i] = (to_byte(s->r[i]) << (SR)) | (to_byte(s->g[i]) << (SG)) | (to_byte(s->b[i]) << (SB)) | \
-                (to_byte(s->a[i]) << (SA))
-    if (ord[0] == 0)
-        PACK_LOOP(0, 8, 16, 24); /* RGBA */
-    else if (ord[0] == 2)
-        PACK_LOOP(16, 8, 0, 24); /* BGRA */
-    else
-        PACK_LOOP(8, 16, 24, 0); /* ARGB */
-#undef PACK_LOOP
-    uint8_t *row = sgl_colorbuf_pixel(cb, s->x, s->y);
-    if (!(fs->depth_test && fb->depth)) {
-        memcpy(row, px, (size_t)n * 4);
-        return;
-    }
-    uint32_t *zrow = fb->depth + (size_t)s->y * (size_t)fb->width + (size_t)s->x;
-    const GLenum func = fs->depth_func;
-    const bool write = fs->depth_mask;
-    const int bits = fb->depth_bits;
-    /* Span depths are in [0,1] already: sgl_depth_from_float without its
-     * range checks, in one vectorisable loop. */
-    const double zmax = bits >= 32 ? 4294967295.0 : (double)((1ull << bits) - 1);
-    uint32_t zq[SGL_FRAG_MAX];
-    for (int i = 0; i < n; i++) zq[i] = (uint32_t)((double)s->z[i] * zmax + 0.5);
-    for (int i = 0; i < n; i++) {
-        if (!compare(func, zq[i], zrow[i])) continue;
-        if (write) zrow[i] = zq[i];
-        memcpy(row + (size_t)i * 4, &px[i], 4);
-    }
 }
 
 /* The common state (simple_state) in one tight loop; it computes exactly
@@ -277,7 +215,7 @@ static bool flush_simple(sgl_context *ctx, sgl_frag_batch *b, int n, const sgl_f
     sgl_framebuffer *fb = ctx->draw_fb;
     const sgl_fragment_state *fs = &ctx->fragment;
     const sgl_colorbuf *cb = &fb->color[fb->draw_index];
-    const int *ord = rgba8_order(cb->format);
+    const int *ord = sgl_colorbuf_rgba8_order(cb->format);
     const bool depth_test = fs->depth_test && fb->depth;
     const bool depth_write = depth_test && fs->depth_mask;
     const GLenum func = fs->depth_func;
@@ -307,6 +245,8 @@ void sgl_fragment_flush(sgl_context *ctx, sgl_frag_batch *b)
     int n = b->n;
     b->n = 0;
     if (!fb || n == 0) return;
+    /* Binned primitives submitted before these fragments come first. */
+    sgl_bins_flush(ctx);
     const sgl_fragment_state *fs = &ctx->fragment;
     const sgl_frag_needs needs = sgl_fragment_needs(ctx);
     if (b->polygon && ctx->raster.polygon_stipple) {

@@ -22,12 +22,11 @@ SGL_HIDDEN sgl_frag_needs sgl_fragment_needs(const sgl_context *ctx);
 /* Run the batch through the per-fragment operations and reset it. */
 SGL_HIDDEN void sgl_fragment_flush(sgl_context *ctx, sgl_frag_batch *b);
 
-/* True when the current state lets primary-colour-only spans be written
- * with sgl_fragment_write_span: no fog, colour sum, alpha, stencil, blend
- * or logic op, all channels written, one 8-bit RGBA-like colour buffer. */
+/* True when the current state lets primary-colour-only primitives be
+ * drawn by raster/'s tile kernels (raster/bins.h): no fog, colour sum,
+ * alpha, stencil, blend or logic op, no active occlusion query, all
+ * channels written, one 8-bit RGBA-like colour buffer. */
 SGL_HIDDEN bool sgl_fragment_span_ok(const sgl_context *ctx, const sgl_frag_needs *needs);
-/* Depth test and write one span (colours already in [0,1]). */
-SGL_HIDDEN void sgl_fragment_write_span(sgl_context *ctx, const sgl_span *s);
 
 /* The region fragments may be written to: framebuffer ∩ scissor, as
  * [x0,x1) x [y0,y1). Empty when no framebuffer is bound. */

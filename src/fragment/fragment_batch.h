@@ -25,12 +25,4 @@ typedef struct sgl_frag_batch {
     bool polygon;                    /* from a polygon: the polygon stipple applies */
 } sgl_frag_batch;
 
-/* A run of n fragments of one row, x .. x+n-1, stored by channel so that
- * per-pixel loops vectorise: the fast path for the common state. */
-typedef struct sgl_span {
-    int x, y, n;
-    float z[SGL_FRAG_MAX];
-    float r[SGL_FRAG_MAX], g[SGL_FRAG_MAX], b[SGL_FRAG_MAX], a[SGL_FRAG_MAX];
-} sgl_span;
-
 #endif

@@ -33,8 +33,6 @@ SGL_HIDDEN int sgl_interp_gather(const sgl_frag_needs *needs, const sgl_vertex *
  * y+0.5) into the batch from index b->n on, stepping the planes
  * incrementally. The batch must have room for n fragments. */
 SGL_HIDDEN void sgl_interp_span(const sgl_interp *ip, int x0, int y, int n, sgl_frag_batch *b);
-/* The same for the primary colour only, into a channel-major span. */
-SGL_HIDDEN void sgl_interp_span_rgba(const sgl_interp *ip, int x0, int y, int n, sgl_span *s);
 /* Store interpolated values (the slots above, `count` of them) as fragment
  * i's colour, secondary colour, fog and texture coordinates; colours come
  * from `flat` instead when it is not NULL. Texture derivatives are set to

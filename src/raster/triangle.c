@@ -27,7 +27,7 @@
  * GL window coordinates was measured against it (tests/ref) and is the one
  * above. */
 #include "raster/interp.h"
-#include "raster/workers.h"
+#include "raster/bins.h"
 
 #include <math.h>
 
@@ -80,35 +80,6 @@ static void edge_row_span(const edge *e, int64_t py, int64_t *lo, int64_t *hi)
     } else if (c < 0) {
         *lo = 1;
         *hi = 0;
-    }
-}
-
-/* Triangles of at least this many pixels are rasterized by all threads. */
-#define SGL_PARALLEL_MIN_PIXELS 2048
-
-typedef struct span_job {
-    sgl_context *ctx;
-    const sgl_interp *ip;
-    const edge *e;
-    int64_t row0, row1, col0, col1;
-} span_job;
-
-/* Rows of the fast path; participant `band` of `bands` takes the rows of
- * every bands-th group of 8 (interleaved, so the work is balanced). */
-static void span_rows(void *arg, int band, int bands)
-{
-    const span_job *j = arg;
-    sgl_span span;
-    for (int64_t py = j->row0; py <= j->row1; py++) {
-        if (((py >> 3) % bands) != band) continue;
-        int64_t lo = j->col0, hi = j->col1;
-        for (int i = 0; i < 3 && lo <= hi; i++) edge_row_span(&j->e[i], py, &lo, &hi);
-        for (int64_t px = lo; px <= hi;) {
-            int n = (int)SGL_MIN((int64_t)SGL_FRAG_MAX, hi - px + 1);
-            sgl_interp_span_rgba(j->ip, (int)px, (int)py, n, &span);
-            sgl_fragment_write_span(j->ctx, &span);
-            px += n;
-        }
     }
 }
 
@@ -190,16 +161,34 @@ void sgl_raster_triangle(sgl_context *ctx, const sgl_raster_prim *p)
     setup_plane(v0->win[2] + p->z_offset, v1->win[2] + p->z_offset, v2->win[2] + p->z_offset, x10, y10, x20,
                 y20, inv_area, x0, y0, &ip.z0, &ip.dzdx, &ip.dzdy);
 
-    if (ip.count == 4 && sgl_fragment_span_ok(ctx, &needs)) {
-        /* Fast path: primary colour only, written a span at a time; large
-         * triangles are shared among the rasterizer threads by rows. */
-        span_job job = {ctx, &ip, e, row0, row1, col0, col1};
-        int64_t pixels = (area2 < 0 ? -area2 : area2) / (2 * SGL_SUBPIXEL_ONE * SGL_SUBPIXEL_ONE);
-        if (pixels >= SGL_PARALLEL_MIN_PIXELS && row1 - row0 >= 16)
-            sgl_workers_run(span_rows, &job);
-        else
-            span_rows(&job, 0, 1);
-        return;
+    sgl_bin_target target;
+    if (ip.count == 4 && sgl_fragment_span_ok(ctx, &needs) && sgl_bins_target(ctx, &target)) {
+        /* Primary colour only: deferred to the tile kernels. */
+        sgl_bin_tri *t = sgl_bins_add_triangle(ctx, &target, (int)col0, (int)row0, (int)col1, (int)row1);
+        if (t) {
+            for (int i = 0; i < 3; i++) {
+                /* e_i(px, py) = dx*(py*S - y0) - dy*(px*S - x0) - bias */
+                t->a[i] = -e[i].dy * SGL_SUBPIXEL_ONE;
+                t->b[i] = e[i].dx * SGL_SUBPIXEL_ONE;
+                t->c[i] = e[i].dy * e[i].x0 - e[i].dx * e[i].y0 - e[i].bias;
+            }
+            t->perspective = ip.perspective;
+            t->flat = ip.flat;
+            t->z0 = ip.z0;
+            t->dzdx = ip.dzdx;
+            t->dzdy = ip.dzdy;
+            t->w0 = ip.w0;
+            t->dwdx = ip.dwdx;
+            t->dwdy = ip.dwdy;
+            for (int k = 0; k < 4; k++) {
+                t->c0[k] = ip.a0[SGL_INTERP_COLOR + k];
+                t->dcdx[k] = ip.dadx[SGL_INTERP_COLOR + k];
+                t->dcdy[k] = ip.dady[SGL_INTERP_COLOR + k];
+                t->flat_color[k] = ip.flat_color[k];
+            }
+            return;
+        }
+        /* Out of memory for the bins: drawn at once below. */
     }
 
     sgl_frag_batch *b = &ctx->frag_batch;

@@ -2,6 +2,7 @@
  * state tables (chapter 6.2), the current-context pointer and errors. */
 #include "state/context.h"
 #include "state/shared.h"
+#include "raster/bins.h"
 #include "api/buffer.h"
 #include "api/eval.h"
 #include "api/framebuffer_object.h"
@@ -17,7 +18,13 @@
 static _Thread_local sgl_context *current_context;
 
 sgl_context *sgl_current_context(void) { return current_context; }
-void sgl_set_current_context(sgl_context *ctx) { current_context = ctx; }
+void sgl_set_current_context(sgl_context *ctx)
+{
+    /* A context's deferred drawing is done when it stops being current:
+     * its window system may present or the application read its buffers. */
+    if (current_context && current_context != ctx) sgl_bins_flush(current_context);
+    current_context = ctx;
+}
 
 void sgl_error_at(sgl_context *ctx, GLenum code, const char *func, const char *why)
 {
@@ -205,6 +212,9 @@ void sgl_context_destroy(sgl_context *ctx)
 {
     if (!ctx) return;
     if (current_context == ctx) current_context = NULL;
+    /* The application may still read the buffers it rendered to. */
+    sgl_bins_flush(ctx);
+    sgl_bins_free(ctx);
     sgl_dlist_free(ctx->dlist.building);
     sgl_eval_context_free(ctx);
     /* Before the texture objects: attachments hold references to them. */
@@ -227,6 +237,7 @@ void sgl_context_share(sgl_context *ctx, sgl_context *share)
 
 void sgl_context_bind_framebuffer(sgl_context *ctx, sgl_framebuffer *draw, sgl_framebuffer *read)
 {
+    sgl_bins_flush(ctx);
     bool first = !ctx->viewport_initialised;
     /* With a framebuffer object bound, draw_fb/read_fb stay on it and the
      * window system's framebuffers are kept for framebuffer 0. */

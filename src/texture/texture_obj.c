@@ -1,6 +1,7 @@
 /* Texture objects, their images and completeness (GL 2.1 spec 3.8.1,
  * 3.8.10, 3.8.12), automatic mipmap generation (3.8.8). */
 #include "texture/texture.h"
+#include "raster/bins.h"
 #include "api/framebuffer_object.h"
 
 #include <math.h>
@@ -283,6 +284,7 @@ void sgl_tex_fetch_rgba(const sgl_tex_image *img, const uint8_t *t, float c[4])
 
 void sgl_tex_image_free(sgl_tex_image *img)
 {
+    sgl_bins_flush_current(); /* binned drawing may write this memory */
     free(img->blocks);
     free(img->data);
     memset(img, 0, sizeof(*img));
@@ -292,6 +294,7 @@ void sgl_tex_image_free(sgl_tex_image *img)
 bool sgl_tex_image_alloc(sgl_tex_image *img, int dims, int w, int h, int d, int border, GLenum internal_format,
                          bool proxy)
 {
+    sgl_bins_flush_current(); /* binned drawing may write this memory */
     /* The new storage first: when it cannot be had the level keeps its
      * image and state (spec 2.5, GL_OUT_OF_MEMORY changes nothing). */
     void *data = NULL;
@@ -419,6 +422,7 @@ bool sgl_tex_complete(sgl_tex_object *o)
 
 void sgl_tex_generate_mipmap(sgl_tex_object *o, int face)
 {
+    sgl_bins_flush_current(); /* binned drawing may write this memory */
     int base = o->base_level;
     if (base >= SGL_MAX_TEXTURE_LEVELS) return;
     sgl_tex_image *lv = o->image[face];

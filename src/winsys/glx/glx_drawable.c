@@ -5,6 +5,7 @@
  * allocates. Windows are resized when the X server reports a new size,
  * checked when made current and after every swap. */
 #include "winsys/glx/glx_internal.h"
+#include "raster/bins.h"
 #include "common/env.h"
 
 #include <stdlib.h>
@@ -20,6 +21,7 @@ sgl_glx_drawable *sgl_glx_drawable_find(sgl_glx_display *d, XID xid)
 
 static void free_buffers(sgl_glx_drawable *dr)
 {
+    sgl_bins_flush_current(); /* binned drawing may point at these buffers */
     Display *dpy = dr->disp ? dr->disp->dpy : NULL;
     for (int i = 0; i < 2; i++) sgl_glx_image_free(dpy, &dr->img[i]);
     sgl_framebuffer_free_ancillary(&dr->fb);

@@ -4,6 +4,7 @@
  * the pixels from shared memory instead of the socket). Nothing is
  * converted per frame. */
 #include "winsys/glx/glx_internal.h"
+#include "raster/bins.h"
 #include "common/env.h"
 
 #include <stdlib.h>
@@ -114,6 +115,7 @@ void sgl_glx_image_free(Display *dpy, sgl_glx_image *img)
 
 void sgl_glx_present(sgl_glx_drawable *dr, int which)
 {
+    sgl_bins_flush_current(); /* what is shown is complete (raster/bins.h) */
     if (dr->dead || !dr->disp || dr->kind == SGL_GLX_PBUFFER || dr->x_drawable == None) return;
     sgl_glx_image *img = &dr->img[which];
     if (!img->image) return;

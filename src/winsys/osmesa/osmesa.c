@@ -3,6 +3,7 @@
  * (nothing is copied), so it holds the image as soon as each command
  * returns — in particular after glFinish/glFlush. */
 #include <GL/osmesa.h>
+#include "raster/bins.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -142,6 +143,8 @@ SGL_EXPORT GLboolean GLAPIENTRY OSMesaMakeCurrent(OSMesaContext c, void *buffer,
     bool type_ok = c->format == OSMESA_RGB_565 ? type == GL_UNSIGNED_SHORT_5_6_5
                                                : (type == GL_UNSIGNED_BYTE || (type == GL_FLOAT && c->format == OSMESA_RGBA));
     if (!type_ok) return GL_FALSE;
+    /* Drawing binned for the previous buffer or size goes there first. */
+    sgl_bins_flush(c->gl);
 
     if (c->fb.width != width || c->fb.height != height || (!c->fb.depth && c->depth_bits) ||
         (!c->fb.stencil && c->stencil_bits)) {
@@ -187,6 +190,7 @@ SGL_EXPORT void GLAPIENTRY OSMesaPixelStore(GLint pname, GLint value)
 {
     OSMesaContext c = current_osmesa();
     if (!c) return;
+    sgl_bins_flush(c->gl); /* binned drawing keeps the layout it was binned with */
     switch (pname) {
     case OSMESA_ROW_LENGTH:
         if (value < 0) {
@@ -238,6 +242,7 @@ SGL_EXPORT GLboolean GLAPIENTRY OSMesaGetDepthBuffer(OSMesaContext c, GLint *wid
     *width = c->width;
     *height = c->height;
     *bytesPerValue = (GLint)sizeof(uint32_t);
+    sgl_bins_flush(c->gl); /* the caller reads it now */
     *buffer = c->fb.depth;
     return GL_TRUE;
 }
@@ -253,6 +258,7 @@ SGL_EXPORT GLboolean GLAPIENTRY OSMesaGetColorBuffer(OSMesaContext c, GLint *wid
     *width = c->width;
     *height = c->height;
     *format = (GLint)c->format;
+    sgl_bins_flush(c->gl); /* the caller reads it now */
     *buffer = c->buffer;
     return GL_TRUE;
 }

@@ -1,0 +1,268 @@
+/* The bins: per-tile command lists of one context, run at flush points
+ * (raster/bins.h). */
+#include "raster/bins.h"
+#include "raster/workers.h"
+
+#include <stdatomic.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* Bins hold at most this many triangles (about 12 MB of records) before
+ * they are run: enough to keep a frame's worth of small triangles in
+ * flight, small enough to stay out of the way of the application's memory. */
+#define MAX_TRIANGLES 65536
+#define MAX_CLEARS 256
+#define MAX_TARGETS 64
+/* Below this many pixels of estimated work the bins run on the calling
+ * thread alone: waking the pool costs more than it saves. */
+#define PARALLEL_MIN_PIXELS 16384
+
+#define CMD_CLEAR 0x80000000u
+
+typedef struct tile_list {
+    uint32_t *cmd;
+    uint32_t n, cap;
+} tile_list;
+
+struct sgl_bins {
+    const sgl_framebuffer *fb;  /* the framebuffer the commands draw into */
+    int width, height, tiles_x, tiles_y;
+    tile_list *tiles;
+    int tile_capacity;
+    sgl_bin_tri *tris;
+    uint32_t ntris, cap_tris;
+    sgl_bin_clear clears[MAX_CLEARS];
+    uint32_t nclears;
+    sgl_bin_target targets[MAX_TARGETS];
+    int ntargets;
+    int64_t work;               /* pixels, estimated from the commands' boxes */
+    bool empty;
+};
+
+typedef struct run_job {
+    sgl_bins *bins;
+    atomic_int next;
+} run_job;
+
+static void run_tile(const sgl_bins *b, int t)
+{
+    const tile_list *l = &b->tiles[t];
+    if (l->n == 0) return;
+    int tx = t % b->tiles_x, ty = t / b->tiles_x;
+    sgl_rect r = {tx << SGL_TILE_SHIFT, ty << SGL_TILE_SHIFT, 0, 0};
+    r.x1 = SGL_MIN(r.x0 + SGL_TILE_SIZE, b->width);
+    r.y1 = SGL_MIN(r.y0 + SGL_TILE_SIZE, b->height);
+    for (uint32_t i = 0; i < l->n; i++) {
+        uint32_t c = l->cmd[i];
+        if (c & CMD_CLEAR)
+            sgl_tile_clear(&b->clears[c & ~CMD_CLEAR], r);
+        else
+            sgl_tile_triangle(&b->tris[c], r);
+    }
+}
+
+/* Each participant takes the next tile from a shared counter: a tile is
+ * run by exactly one thread, its commands in order. */
+static void run_tiles(void *arg, int band, int bands)
+{
+    (void)band;
+    (void)bands;
+    run_job *j = arg;
+    const int n = j->bins->tiles_x * j->bins->tiles_y;
+    for (;;) {
+        int t = atomic_fetch_add_explicit(&j->next, 1, memory_order_relaxed);
+        if (t >= n) break;
+        run_tile(j->bins, t);
+    }
+}
+
+static void reset(sgl_bins *b)
+{
+    for (int t = 0; t < b->tiles_x * b->tiles_y; t++) b->tiles[t].n = 0;
+    b->ntris = 0;
+    b->nclears = 0;
+    b->ntargets = 0;
+    b->work = 0;
+    b->empty = true;
+}
+
+void sgl_bins_flush(sgl_context *ctx)
+{
+    sgl_bins *b = ctx->bins;
+    if (!b || b->empty) return;
+    run_job j = {.bins = b};
+    atomic_init(&j.next, 0);
+    if (b->work >= PARALLEL_MIN_PIXELS && b->tiles_x * b->tiles_y > 1)
+        sgl_workers_run(run_tiles, &j);
+    else
+        run_tiles(&j, 0, 1);
+    reset(b);
+}
+
+void sgl_bins_flush_current(void)
+{
+    sgl_context *ctx = sgl_current_context();
+    if (ctx) sgl_bins_flush(ctx);
+}
+
+void sgl_bins_free(sgl_context *ctx)
+{
+    sgl_bins *b = ctx->bins;
+    if (!b) return;
+    for (int t = 0; t < b->tile_capacity; t++) free(b->tiles[t].cmd);
+    free(b->tiles);
+    free(b->tris);
+    free(b);
+    ctx->bins = NULL;
+}
+
+/* The bins of ctx, set up for its draw framebuffer; NULL on out of memory. */
+static sgl_bins *bins_for_draw(sgl_context *ctx)
+{
+    const sgl_framebuffer *fb = ctx->draw_fb;
+    sgl_bins *b = ctx->bins;
+    if (!b) {
+        b = calloc(1, sizeof *b);
+        if (!b) return NULL;
+        b->empty = true;
+        ctx->bins = b;
+    }
+    if (b->fb == fb && b->width == fb->width && b->height == fb->height) return b;
+    sgl_bins_flush(ctx);
+    int tx = (fb->width + SGL_TILE_SIZE - 1) >> SGL_TILE_SHIFT, ty = (fb->height + SGL_TILE_SIZE - 1) >> SGL_TILE_SHIFT;
+    if (tx * ty > b->tile_capacity) {
+        tile_list *t = realloc(b->tiles, (size_t)(tx * ty) * sizeof *t);
+        if (!t) return NULL;
+        memset(t + b->tile_capacity, 0, (size_t)(tx * ty - b->tile_capacity) * sizeof *t);
+        b->tiles = t;
+        b->tile_capacity = tx * ty;
+    }
+    b->fb = fb;
+    b->width = fb->width;
+    b->height = fb->height;
+    b->tiles_x = tx;
+    b->tiles_y = ty;
+    reset(b);
+    return b;
+}
+
+static bool tile_push(tile_list *l, uint32_t cmd)
+{
+    if (l->n == l->cap) {
+        uint32_t cap = l->cap ? l->cap * 2 : 64;
+        uint32_t *c = realloc(l->cmd, cap * sizeof *c);
+        if (!c) return false;
+        l->cmd = c;
+        l->cap = cap;
+    }
+    l->cmd[l->n++] = cmd;
+    return true;
+}
+
+/* Append cmd to every tile the pixel box touches. On out of memory the
+ * tiles it already reached keep it: the caller flushes them (running the
+ * command on those tiles only would split it, so the bins are run first
+ * and the command is then drawn by the caller's fallback -- see
+ * bin_command). */
+static bool bin_box(sgl_bins *b, uint32_t cmd, int x0, int y0, int x1, int y1)
+{
+    int tx0 = x0 >> SGL_TILE_SHIFT, tx1 = x1 >> SGL_TILE_SHIFT;
+    int ty0 = y0 >> SGL_TILE_SHIFT, ty1 = y1 >> SGL_TILE_SHIFT;
+    for (int ty = ty0; ty <= ty1; ty++)
+        for (int tx = tx0; tx <= tx1; tx++)
+            if (!tile_push(&b->tiles[ty * b->tiles_x + tx], cmd)) return false;
+    b->work += (int64_t)(x1 - x0 + 1) * (int64_t)(y1 - y0 + 1);
+    b->empty = false;
+    return true;
+}
+
+/* Undo a partly binned command: remove it from the tiles that got it (it
+ * is the last command of each). */
+static void unbin_box(sgl_bins *b, uint32_t cmd, int x0, int y0, int x1, int y1)
+{
+    for (int ty = y0 >> SGL_TILE_SHIFT; ty <= y1 >> SGL_TILE_SHIFT; ty++)
+        for (int tx = x0 >> SGL_TILE_SHIFT; tx <= x1 >> SGL_TILE_SHIFT; tx++) {
+            tile_list *l = &b->tiles[ty * b->tiles_x + tx];
+            if (l->n && l->cmd[l->n - 1] == cmd) l->n--;
+        }
+}
+
+bool sgl_bins_target(const sgl_context *ctx, sgl_bin_target *t)
+{
+    const sgl_framebuffer *fb = ctx->draw_fb;
+    const sgl_fragment_state *fs = &ctx->fragment;
+    const sgl_colorbuf *cb = &fb->color[fb->draw_index];
+    const int *ord = sgl_colorbuf_rgba8_order(cb->format);
+    if (!ord) return false;
+    memset(t, 0, sizeof *t); /* compared with memcmp: padding too */
+    t->color = cb->base;
+    t->color_stride = cb->stride;
+    for (int k = 0; k < 4; k++) t->shift[k] = 8 * ord[k];
+    if (fs->depth_test && fb->depth) {
+        t->depth = fb->depth;
+        t->depth_width = fb->width;
+        t->depth_func = fs->depth_func;
+        t->depth_write = fs->depth_mask;
+        t->depth_max = fb->depth_bits >= 32 ? 4294967295.0 : (double)((1ull << fb->depth_bits) - 1);
+    }
+    return true;
+}
+
+/* The bins' copy of *t (the last one is reused while the state stays). */
+static const sgl_bin_target *intern_target(sgl_context *ctx, sgl_bins *b, const sgl_bin_target *t)
+{
+    if (b->ntargets && !memcmp(&b->targets[b->ntargets - 1], t, sizeof *t)) return &b->targets[b->ntargets - 1];
+    if (b->ntargets == MAX_TARGETS) sgl_bins_flush(ctx);
+    b->targets[b->ntargets] = *t;
+    return &b->targets[b->ntargets++];
+}
+
+sgl_bin_tri *sgl_bins_add_triangle(sgl_context *ctx, const sgl_bin_target *target, int x0, int y0, int x1, int y1)
+{
+    sgl_bins *b = bins_for_draw(ctx);
+    if (!b) return NULL;
+    if (b->ntris == MAX_TRIANGLES) sgl_bins_flush(ctx);
+    /* After any flush above: the snapshot must outlive this triangle. */
+    const sgl_bin_target *tg = intern_target(ctx, b, target);
+    if (b->ntris == b->cap_tris) {
+        uint32_t cap = b->cap_tris ? b->cap_tris * 2 : 1024;
+        sgl_bin_tri *t = realloc(b->tris, cap * sizeof *t);
+        if (!t) {
+            sgl_bins_flush(ctx);
+            return NULL;
+        }
+        b->tris = t;
+        b->cap_tris = cap;
+    }
+    uint32_t id = b->ntris;
+    if (!bin_box(b, id, x0, y0, x1, y1)) {
+        unbin_box(b, id, x0, y0, x1, y1);
+        sgl_bins_flush(ctx);
+        return NULL;
+    }
+    b->ntris++;
+    sgl_bin_tri *t = &b->tris[id];
+    t->x0 = x0;
+    t->y0 = y0;
+    t->x1 = x1;
+    t->y1 = y1;
+    t->target = tg;
+    return t;
+}
+
+bool sgl_bins_add_clear(sgl_context *ctx, const sgl_bin_clear *clear)
+{
+    sgl_bins *b = bins_for_draw(ctx);
+    if (!b) return false;
+    if (b->nclears == MAX_CLEARS) sgl_bins_flush(ctx);
+    uint32_t id = b->nclears;
+    const sgl_rect r = clear->rect;
+    if (!bin_box(b, CMD_CLEAR | id, r.x0, r.y0, r.x1 - 1, r.y1 - 1)) {
+        unbin_box(b, CMD_CLEAR | id, r.x0, r.y0, r.x1 - 1, r.y1 - 1);
+        sgl_bins_flush(ctx);
+        return false;
+    }
+    b->clears[id] = *clear;
+    b->nclears++;
+    return true;
+}
