@@ -7,8 +7,11 @@ target_link_libraries(pipeline_tests PRIVATE softgl_internal GTest::gtest_main)
 target_include_directories(pipeline_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/common)
 gtest_discover_tests(pipeline_tests DISCOVERY_TIMEOUT 60)
 
+# The binned scene of threads_scene.c (static library, no Mesa).
+add_executable(threads_scene threads_scene.c)
+target_link_libraries(threads_scene PRIVATE softgl_internal)
 if(TARGET softgl_course)
   add_test(NAME pipeline.threads_identical
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/threads_identical.sh $<TARGET_FILE:softgl_course>
-                   ${CMAKE_CURRENT_BINARY_DIR}/threads_out)
+                   $<TARGET_FILE:threads_scene> ${CMAKE_CURRENT_BINARY_DIR}/threads_out)
 endif()

@@ -1,22 +1,25 @@
 #!/bin/sh
-# The rasterizer thread pool changes nothing in the output (DESIGN.md:
-# "identical for any thread count"): the course figures rendered with 1, 2
-# and 3 threads must be byte-identical.
+# The rasterizer threads change nothing in the output (DESIGN.md, issue 14:
+# "images identical for SOFTGL_THREADS=1,2,4,8"): the course figures and
+# the binned scene of threads_scene.c (colour and depth) rendered with 1,
+# 2, 4 and 8 threads must be byte-identical.
 set -eu
 course=$1
-out=$2
+scene=$2
+out=$3
 rm -rf "$out"
-for t in 1 2 3; do
+for t in 1 2 4 8; do
   mkdir -p "$out/t$t"
   SOFTGL_THREADS=$t "$course" "$out/t$t" > /dev/null
+  SOFTGL_THREADS=$t "$scene" "$out/t$t/scene.raw" > /dev/null
 done
 n=0
-for f in "$out"/t1/*.png; do
+for f in "$out"/t1/*.png "$out"/t1/scene.raw; do
   b=$(basename "$f")
-  for t in 2 3; do
+  for t in 2 4 8; do
     cmp -s "$f" "$out/t$t/$b" || { echo "differs with $t threads: $b" >&2; exit 1; }
   done
   n=$((n + 1))
 done
-[ "$n" -ge 7 ] || { echo "only $n figures rendered" >&2; exit 1; }
-echo "$n figures identical with 1, 2 and 3 threads"
+[ "$n" -ge 8 ] || { echo "only $n images rendered" >&2; exit 1; }
+echo "$n images identical with 1, 2, 4 and 8 threads"

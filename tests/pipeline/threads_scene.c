@@ -1,0 +1,108 @@
+/* A scene for pipeline.threads_identical: many overlapping depth-tested
+ * triangles (binned, raster/bins.h) interleaved with primitives that take
+ * the general fragment path (lines, blended and stippled polygons) and
+ * scissored clears, on a window that is not a whole number of tiles.
+ * Writes the colour and depth buffers to argv[1]; the test renders it with
+ * several SOFTGL_THREADS values and compares the files byte for byte. */
+#include <GL/gl.h>
+#include <GL/osmesa.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+#define W 333
+#define H 211
+
+static uint32_t rng = 7;
+static float rnd(void)
+{
+    rng = rng * 1664525u + 1013904223u;
+    return (float)(rng >> 8) / 16777216.0f;
+}
+
+static void triangles(int n, float size)
+{
+    glBegin(GL_TRIANGLES);
+    for (int i = 0; i < n; i++) {
+        float cx = rnd() * W, cy = rnd() * H, z = rnd() * 1.8f - 0.9f;
+        for (int k = 0; k < 3; k++) {
+            glColor4f(rnd(), rnd(), rnd(), rnd());
+            glVertex3f(cx + (rnd() - 0.5f) * size, cy + (rnd() - 0.5f) * size, z + rnd() * 0.1f);
+        }
+    }
+    glEnd();
+}
+
+int main(int argc, char **argv)
+{
+    if (argc != 2) return 2;
+    static uint8_t px[W * H * 4];
+    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, NULL);
+    if (!ctx || !OSMesaMakeCurrent(ctx, px, GL_UNSIGNED_BYTE, W, H)) return 1;
+    glMatrixMode(GL_PROJECTION);
+    glOrtho(0, W, 0, H, -1, 1);
+    glMatrixMode(GL_MODELVIEW);
+    glClearColor(0.1f, 0.2f, 0.3f, 1);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    triangles(3000, 12);
+    triangles(40, 300);
+    glShadeModel(GL_FLAT);
+    triangles(500, 30);
+    glShadeModel(GL_SMOOTH);
+    glDepthFunc(GL_LEQUAL);
+    glDepthMask(GL_FALSE);
+    triangles(500, 30);
+    glDepthMask(GL_TRUE);
+    /* the general path in between, then binned triangles again */
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    triangles(200, 40);
+    glDisable(GL_BLEND);
+    glBegin(GL_LINES);
+    for (int i = 0; i < 300; i++) {
+        glColor3f(rnd(), rnd(), rnd());
+        glVertex3f(rnd() * W, rnd() * H, rnd() - 0.5f);
+        glVertex3f(rnd() * W, rnd() * H, rnd() - 0.5f);
+    }
+    glEnd();
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(50, 30, 170, 99);
+    glClearColor(0.5f, 0.5f, 0, 1);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glDisable(GL_SCISSOR_TEST);
+    glDepthFunc(GL_GREATER);
+    triangles(500, 25);
+    glDepthFunc(GL_LESS);
+    /* perspective-correct colours */
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glFrustum(-1, 1, -1, 1, 1, 10);
+    glMatrixMode(GL_MODELVIEW);
+    glBegin(GL_TRIANGLES);
+    for (int i = 0; i < 200; i++) {
+        float x = rnd() * 4 - 2, y = rnd() * 4 - 2;
+        glColor3f(1, 0, 0);
+        glVertex3f(x, y, -1.5f);
+        glColor3f(0, 1, 0);
+        glVertex3f(x + 1, y, -6);
+        glColor3f(0, 0, 1);
+        glVertex3f(x, y + 1, -3);
+    }
+    glEnd();
+    glFinish();
+    GLint w, h, bpv;
+    void *depth;
+    if (!OSMesaGetDepthBuffer(ctx, &w, &h, &bpv, &depth)) return 1;
+    FILE *f = fopen(argv[1], "wb");
+    if (!f) return 1;
+    fwrite(px, 1, sizeof px, f);
+    fwrite(depth, (size_t)bpv, (size_t)w * (size_t)h, f);
+    fclose(f);
+    /* the scene must have drawn something of each kind */
+    int distinct = 0;
+    for (int i = 1; i < W * H; i++) distinct += px[i * 4] != px[i * 4 - 4];
+    printf("%d colour changes along the rows\n", distinct);
+    OSMesaDestroyContext(ctx);
+    return distinct > 1000 ? 0 : 1;
+}
