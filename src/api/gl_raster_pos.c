@@ -47,7 +47,8 @@ static void raster_pos(float x, float y, float z, float w)
      * the vertex path needs for itself. */
     bool need_eye = ctx->need_eye;
     ctx->need_eye = true;
-    sgl_geom_process_vertex(ctx, obj, &v);
+    /* Every unit: GL_CURRENT_RASTER_TEXTURE_COORDS are state (spec 2.13). */
+    sgl_geom_process_vertex_units(ctx, obj, &v, (1u << SGL_MAX_TEXTURE_UNITS) - 1);
     ctx->need_eye = need_eye;
     if (sgl_geom_clipmask(ctx, &v) != 0) {
         ctx->rasterpos.valid = false;

@@ -22,7 +22,27 @@ SGL_HIDDEN void sgl_geom_end(sgl_context *ctx);
 SGL_HIDDEN void sgl_geom_vertex(sgl_context *ctx, const float obj[4]);
 
 /* Per-vertex transform and colouring without assembly. */
-SGL_HIDDEN void sgl_geom_process_vertex(sgl_context *ctx, const float obj[4], sgl_vertex *out);
+/* The same, with the texture coordinates (texgen, texture matrix) of only
+ * the units in tex_units computed; the others keep the current
+ * coordinates untransformed. */
+SGL_HIDDEN void sgl_geom_process_vertex_units(sgl_context *ctx, const float obj[4], sgl_vertex *out,
+                                              unsigned tex_units);
+/* The units whose coordinates a vertex must carry: those with a texture
+ * target enabled (nothing else reads them in GL_RENDER mode), and unit 0
+ * in feedback mode (spec 5.3 returns its coordinates). */
+static inline unsigned sgl_geom_tex_coord_units(const sgl_context *ctx)
+{
+    unsigned m = ctx->render_mode == GL_FEEDBACK ? 1u : 0u;
+    for (int u = 0; u < SGL_MAX_TEXTURE_UNITS; u++) {
+        const bool *e = ctx->texture_enabled[u];
+        if (e[0] | e[1] | e[2] | e[3]) m |= 1u << u;
+    }
+    return m;
+}
+static inline void sgl_geom_process_vertex(sgl_context *ctx, const float obj[4], sgl_vertex *out)
+{
+    sgl_geom_process_vertex_units(ctx, obj, out, sgl_geom_tex_coord_units(ctx));
+}
 
 /* Primitive back end (geom/primitive.c): clip, divide, viewport, cull, rasterize. */
 SGL_HIDDEN void sgl_geom_point(sgl_context *ctx, const sgl_vertex *v);

@@ -39,7 +39,7 @@ unsigned sgl_geom_clipmask(const sgl_context *ctx, const sgl_vertex *v)
     return m;
 }
 
-void sgl_geom_process_vertex(sgl_context *ctx, const float obj[4], sgl_vertex *v)
+void sgl_geom_process_vertex_units(sgl_context *ctx, const float obj[4], sgl_vertex *v, unsigned tex_units)
 {
     const sgl_current *cur = &ctx->current;
     copy4(v->obj, obj);
@@ -65,6 +65,10 @@ void sgl_geom_process_vertex(sgl_context *ctx, const float obj[4], sgl_vertex *v
     }
 
     for (int u = 0; u < SGL_MAX_TEXTURE_UNITS; u++) {
+        if (!(tex_units & (1u << u))) {
+            copy4(v->tex[u], cur->tex[u]);
+            continue;
+        }
         const sgl_matrix_stack *ts = &ctx->transform.texture[u];
         /* Texture coordinate generation replaces the current coordinates
          * before the texture matrix (spec 2.11.4); it implies need_eye. */

@@ -15,9 +15,10 @@
 #include <stdlib.h>
 #include <string.h>
 
-static _Thread_local sgl_context *current_context;
-
-sgl_context *sgl_current_context(void) { return current_context; }
+/* initial-exec (context.h): one load from the thread pointer per GL call
+ * instead of a __tls_get_addr call. */
+SGL_THREAD_LOCAL sgl_context *sgl_current_context_tls SGL_TLS_INITIAL_EXEC;
+#define current_context sgl_current_context_tls
 void sgl_set_current_context(sgl_context *ctx)
 {
     /* A context's deferred drawing is done when it stops being current:

@@ -359,8 +359,18 @@ typedef struct sgl_context {
     /* ==== END attribute stacks ==== */
 } sgl_context;
 
-/* The calling thread's current context (NULL if none). */
-SGL_HIDDEN sgl_context *sgl_current_context(void);
+/* The calling thread's current context (NULL if none). Read on every GL
+ * call, so it is in the initial-exec TLS model, as GL implementations'
+ * dispatch pointers are: glibc keeps static TLS room for a few such
+ * variables in libraries loaded with dlopen (PyOpenGL loads libGL so). */
+#define SGL_TLS_INITIAL_EXEC __attribute__((tls_model("initial-exec")))
+#ifdef __cplusplus
+#define SGL_THREAD_LOCAL thread_local /* unit tests include this header */
+#else
+#define SGL_THREAD_LOCAL _Thread_local
+#endif
+SGL_HIDDEN extern SGL_THREAD_LOCAL sgl_context *sgl_current_context_tls SGL_TLS_INITIAL_EXEC;
+static inline sgl_context *sgl_current_context(void) { return sgl_current_context_tls; }
 SGL_HIDDEN void sgl_set_current_context(sgl_context *ctx);
 
 /* Create a context with every state variable at its initial value
