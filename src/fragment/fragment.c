@@ -105,13 +105,18 @@ static float blend_factor(GLenum f, const float src[4], const float dst[4], cons
     }
 }
 
+void sgl_fragment_blend_constant(const sgl_fragment_state *fs, float cc[4])
+{
+    for (int i = 0; i < 4; i++) cc[i] = (float)sgl_float_to_unorm8(fs->blend_color[i]) * (1.0f / 255.0f);
+}
+
 static void blend(const sgl_fragment_state *fs, float c[4], const float d[4])
 {
     /* Spec 4.1.8. The constant colour is used at the colour buffer's
      * precision (8 bits), as llvmpipe's blend does (measured: tests/ref
      * blend_constant_color). */
     float out[4], cc[4];
-    for (int i = 0; i < 4; i++) cc[i] = (float)sgl_float_to_unorm8(fs->blend_color[i]) * (1.0f / 255.0f);
+    sgl_fragment_blend_constant(fs, cc);
     for (int i = 0; i < 4; i++) {
         GLenum sf = i < 3 ? fs->blend_src_rgb : fs->blend_src_alpha;
         GLenum df = i < 3 ? fs->blend_dst_rgb : fs->blend_dst_alpha;
@@ -189,14 +194,14 @@ static void sgl_frag_batch_move(sgl_frag_batch *b, int m, int i)
 
 /* The common state: no texturing, fog, colour sum, alpha, stencil, blend
  * or logic op, every channel written, one 8-bit RGBA-like colour buffer. */
-static bool simple_state(const sgl_context *ctx, const sgl_frag_needs *needs)
+static bool simple_state(const sgl_context *ctx, const sgl_frag_needs *needs, bool allow_blend)
 {
     const sgl_framebuffer *fb = ctx->draw_fb;
     const sgl_fragment_state *fs = &ctx->fragment;
     /* An active occlusion query counts fragments in the general path. */
     if (!fb || sgl_query_counting(ctx) || needs->spec || needs->fog || needs->tex_units || fs->alpha_test ||
         ctx->raster.polygon_stipple ||
-        (fs->stencil_test && fb->stencil) || fs->blend || fs->color_logic_op || !fs->color_mask[0] ||
+        (fs->stencil_test && fb->stencil) || (fs->blend && !allow_blend) || fs->color_logic_op || !fs->color_mask[0] ||
         !fs->color_mask[1] || !fs->color_mask[2] || !fs->color_mask[3] || fb->draw_both || fb->draw_index < 0)
         return false;
     return sgl_colorbuf_rgba8_order(fb->color[fb->draw_index].format) != NULL;
@@ -204,14 +209,14 @@ static bool simple_state(const sgl_context *ctx, const sgl_frag_needs *needs)
 
 bool sgl_fragment_span_ok(const sgl_context *ctx, const sgl_frag_needs *needs)
 {
-    return simple_state(ctx, needs);
+    return simple_state(ctx, needs, true);
 }
 
 /* The common state (simple_state) in one tight loop; it computes exactly
  * what the general path computes. Returns false when the state is not that. */
 static bool flush_simple(sgl_context *ctx, sgl_frag_batch *b, int n, const sgl_frag_needs *needs)
 {
-    if (!simple_state(ctx, needs)) return false;
+    if (!simple_state(ctx, needs, false)) return false;
     sgl_framebuffer *fb = ctx->draw_fb;
     const sgl_fragment_state *fs = &ctx->fragment;
     const sgl_colorbuf *cb = &fb->color[fb->draw_index];

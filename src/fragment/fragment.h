@@ -24,9 +24,13 @@ SGL_HIDDEN void sgl_fragment_flush(sgl_context *ctx, sgl_frag_batch *b);
 
 /* True when the current state lets primary-colour-only primitives be
  * drawn by raster/'s tile kernels (raster/bins.h): no fog, colour sum,
- * alpha, stencil, blend or logic op, no active occlusion query, all
- * channels written, one 8-bit RGBA-like colour buffer. */
+ * alpha, stencil or logic op, no active occlusion query, all channels
+ * written, one 8-bit RGBA-like colour buffer (blending allowed). */
 SGL_HIDDEN bool sgl_fragment_span_ok(const sgl_context *ctx, const sgl_frag_needs *needs);
+
+/* The blend constant colour as blending uses it: at the colour buffer's
+ * 8-bit precision, as llvmpipe's blend does. */
+SGL_HIDDEN void sgl_fragment_blend_constant(const sgl_fragment_state *fs, float cc[4]);
 
 /* The region fragments may be written to: framebuffer ∩ scissor, as
  * [x0,x1) x [y0,y1). Empty when no framebuffer is bound. */

@@ -205,6 +205,16 @@ bool sgl_bins_target(const sgl_context *ctx, sgl_bin_target *t)
         t->depth_write = fs->depth_mask;
         t->depth_max = fb->depth_bits >= 32 ? 4294967295.0 : (double)((1ull << fb->depth_bits) - 1);
     }
+    if (fs->blend) {
+        t->blend = true;
+        t->blend_src[0] = fs->blend_src_rgb;
+        t->blend_src[1] = fs->blend_src_alpha;
+        t->blend_dst[0] = fs->blend_dst_rgb;
+        t->blend_dst[1] = fs->blend_dst_alpha;
+        t->blend_eq[0] = fs->blend_eq_rgb;
+        t->blend_eq[1] = fs->blend_eq_alpha;
+        sgl_fragment_blend_constant(fs, t->blend_color);
+    }
     return true;
 }
 

@@ -35,6 +35,11 @@ typedef struct sgl_bin_target {
     GLenum depth_func;
     bool depth_write;
     double depth_max;          /* 2^bits - 1 */
+    /* Blending (spec 4.1.8), when `blend`: factors and equations for RGB
+     * and alpha, the constant colour at the buffer's 8-bit precision. */
+    bool blend;
+    GLenum blend_src[2], blend_dst[2], blend_eq[2]; /* [0] RGB, [1] alpha */
+    float blend_color[4];
 } sgl_bin_target;
 
 /* One triangle in the fast state (primary colour only). Edge i covers

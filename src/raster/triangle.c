@@ -184,7 +184,7 @@ void sgl_raster_triangle(sgl_context *ctx, const sgl_raster_prim *p)
                 t->c0[k] = ip.a0[SGL_INTERP_COLOR + k];
                 t->dcdx[k] = ip.dadx[SGL_INTERP_COLOR + k];
                 t->dcdy[k] = ip.dady[SGL_INTERP_COLOR + k];
-                t->flat_color[k] = ip.flat_color[k];
+                t->flat_color[k] = ip.flat ? ip.flat_color[k] : 0.0f;
             }
             return;
         }

@@ -3,12 +3,16 @@
  * the general fragment path (lines, blended and stippled polygons) and
  * scissored clears, on a window that is not a whole number of tiles.
  * Writes the colour and depth buffers to argv[1]; the test renders it with
- * several SOFTGL_THREADS values and compares the files byte for byte. */
+ * several SOFTGL_THREADS values and compares the files byte for byte.
+ * With argv[2] "general", everything is drawn inside an occlusion query,
+ * which keeps every fragment on fragment/'s general path (nothing is
+ * binned): the tile kernels must give the same bytes as that path. */
 #include <GL/gl.h>
 #include <GL/osmesa.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #define W 333
 #define H 211
@@ -35,7 +39,8 @@ static void triangles(int n, float size)
 
 int main(int argc, char **argv)
 {
-    if (argc != 2) return 2;
+    if (argc != 2 && argc != 3) return 2;
+    const int general = argc == 3 && !strcmp(argv[2], "general");
     static uint8_t px[W * H * 4];
     OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, NULL);
     if (!ctx || !OSMesaMakeCurrent(ctx, px, GL_UNSIGNED_BYTE, W, H)) return 1;
@@ -44,6 +49,11 @@ int main(int argc, char **argv)
     glMatrixMode(GL_MODELVIEW);
     glClearColor(0.1f, 0.2f, 0.3f, 1);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    GLuint query = 0;
+    if (general) {
+        glGenQueries(1, &query);
+        glBeginQuery(GL_SAMPLES_PASSED, query);
+    }
     glEnable(GL_DEPTH_TEST);
     triangles(3000, 12);
     triangles(40, 300);
@@ -54,11 +64,17 @@ int main(int argc, char **argv)
     glDepthMask(GL_FALSE);
     triangles(500, 30);
     glDepthMask(GL_TRUE);
-    /* the general path in between, then binned triangles again */
+    /* blending, in the kernels too */
     glEnable(GL_BLEND);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
     triangles(200, 40);
+    glBlendFuncSeparate(GL_SRC_ALPHA_SATURATE, GL_DST_COLOR, GL_ONE_MINUS_CONSTANT_ALPHA, GL_CONSTANT_COLOR);
+    glBlendColor(0.3f, 0.6f, 0.2f, 0.7f);
+    glBlendEquationSeparate(GL_FUNC_REVERSE_SUBTRACT, GL_MAX);
+    triangles(200, 40);
+    glBlendEquation(GL_FUNC_ADD);
     glDisable(GL_BLEND);
+    /* the general path in between (lines), then binned triangles again */
     glBegin(GL_LINES);
     for (int i = 0; i < 300; i++) {
         glColor3f(rnd(), rnd(), rnd());
@@ -90,6 +106,7 @@ int main(int argc, char **argv)
         glVertex3f(x, y + 1, -3);
     }
     glEnd();
+    if (general) glEndQuery(GL_SAMPLES_PASSED);
     glFinish();
     GLint w, h, bpv;
     void *depth;
