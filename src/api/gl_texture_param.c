@@ -5,6 +5,7 @@
 #define GL_GLEXT_PROTOTYPES 1
 #endif
 #include <math.h>
+#include "raster/bins.h"
 
 #include "api/texture_get.h"
 #include "math/mat4.h"
@@ -35,6 +36,7 @@ static bool is_wrap(GLenum e)
 static void tex_parameter(GLenum target, GLenum pname, const float *v, int count)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    sgl_bins_flush(ctx); /* binned textured triangles sample with the parameters they were drawn with */
     sgl_tex_object *o = param_object(ctx, target);
     if (!o) return;
     GLenum e = (GLenum)(GLint)v[0];

@@ -193,13 +193,17 @@ static void sgl_frag_batch_move(sgl_frag_batch *b, int m, int i)
 }
 
 /* The common state: no texturing, fog, colour sum, alpha, stencil, blend
- * or logic op, every channel written, one 8-bit RGBA-like colour buffer. */
-static bool simple_state(const sgl_context *ctx, const sgl_frag_needs *needs, bool allow_blend)
+ * or logic op, every channel written, one 8-bit RGBA-like colour buffer;
+ * `binned` allows what the tile kernels add: blending, and unit 0's
+ * texturing (which raster/bins.c checks further). */
+static bool simple_state(const sgl_context *ctx, const sgl_frag_needs *needs, bool binned)
 {
+    const bool allow_blend = binned;
+    const unsigned tex_allowed = binned ? 1u : 0u;
     const sgl_framebuffer *fb = ctx->draw_fb;
     const sgl_fragment_state *fs = &ctx->fragment;
     /* An active occlusion query counts fragments in the general path. */
-    if (!fb || sgl_query_counting(ctx) || needs->spec || needs->fog || needs->tex_units || fs->alpha_test ||
+    if (!fb || sgl_query_counting(ctx) || needs->spec || needs->fog || (needs->tex_units & ~tex_allowed) || fs->alpha_test ||
         ctx->raster.polygon_stipple ||
         (fs->stencil_test && fb->stencil) || (fs->blend && !allow_blend) || fs->color_logic_op || !fs->color_mask[0] ||
         !fs->color_mask[1] || !fs->color_mask[2] || !fs->color_mask[3] || fb->draw_both || fb->draw_index < 0)

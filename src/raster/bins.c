@@ -187,7 +187,7 @@ static void unbin_box(sgl_bins *b, uint32_t cmd, int x0, int y0, int x1, int y1)
         }
 }
 
-bool sgl_bins_target(const sgl_context *ctx, sgl_bin_target *t)
+bool sgl_bins_target(const sgl_context *ctx, const sgl_frag_needs *needs, sgl_bin_target *t)
 {
     const sgl_framebuffer *fb = ctx->draw_fb;
     const sgl_fragment_state *fs = &ctx->fragment;
@@ -195,6 +195,10 @@ bool sgl_bins_target(const sgl_context *ctx, sgl_bin_target *t)
     const int *ord = sgl_colorbuf_rgba8_order(cb->format);
     if (!ord) return false;
     memset(t, 0, sizeof *t); /* compared with memcmp: padding too */
+    if (needs->tex_units) {
+        if (!sgl_texture_simple_unit0(ctx, &t->tex)) return false;
+        t->textured = true;
+    }
     t->color = cb->base;
     t->color_stride = cb->stride;
     for (int k = 0; k < 4; k++) t->shift[k] = 8 * ord[k];

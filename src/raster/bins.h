@@ -21,6 +21,7 @@
 #include "state/context.h"
 #include "fb/framebuffer.h"
 #include "fragment/fragment.h"
+#include "texture/texture.h"
 
 #define SGL_TILE_SHIFT 6
 #define SGL_TILE_SIZE (1 << SGL_TILE_SHIFT)
@@ -40,6 +41,11 @@ typedef struct sgl_bin_target {
     bool blend;
     GLenum blend_src[2], blend_dst[2], blend_eq[2]; /* [0] RGB, [1] alpha */
     float blend_color[4];
+    /* Texturing (texture/texture.h: unit 0, one level, MODULATE/REPLACE),
+     * when `textured`; the object stays as it is until the bins run
+     * (every change to it flushes them). */
+    bool textured;
+    sgl_texture_lookup tex;
 } sgl_bin_target;
 
 /* One triangle in the fast state (primary colour only). Edge i covers
@@ -55,6 +61,7 @@ typedef struct sgl_bin_tri {
     float w0, dwdx, dwdy;      /* 1/w, when perspective */
     float c0[4], dcdx[4], dcdy[4];
     float flat_color[4];
+    float t0[3], dtdx[3], dtdy[3]; /* s, t, q of unit 0 (s/w, t/w, q/w when perspective) */
 } sgl_bin_tri;
 
 /* A glClear of a rectangle. */
@@ -83,7 +90,7 @@ SGL_HIDDEN void sgl_bins_free(sgl_context *ctx);
 /* The state snapshot for a triangle in the current state, which must be
  * one sgl_fragment_span_ok accepts; false when the tile kernels do not
  * cover it (the caller then draws through fragment/). */
-SGL_HIDDEN bool sgl_bins_target(const sgl_context *ctx, sgl_bin_target *target);
+SGL_HIDDEN bool sgl_bins_target(const sgl_context *ctx, const sgl_frag_needs *needs, sgl_bin_target *target);
 /* A record to fill (all but its box and target) for a triangle with the
  * given pixel box, binned at once; NULL on out of memory, after flushing,
  * so the caller can draw it through fragment/. */

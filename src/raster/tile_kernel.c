@@ -73,7 +73,8 @@ static const block_fn (*kernel_table(void))[2][2]
 static block_fn select_kernel(const sgl_bin_tri *t)
 {
     const sgl_bin_target *tg = t->target;
-    const bool p = t->perspective && !t->flat;
+    /* Flat colours need no 1/w, texture coordinates do. */
+    const bool p = t->perspective && (!t->flat || tg->textured);
     int k = !tg->depth ? 0 : tg->depth_func == GL_LESS ? 1 : tg->depth_func == GL_LEQUAL ? 2 : 3;
     return kernel_table()[k][tg->depth && tg->depth_write][p];
 }
@@ -107,8 +108,12 @@ void sgl_tile_triangle(const sgl_bin_tri *t, sgl_rect tile)
     bool tile_full, out;
     /* The same test for the whole part of the tile first: inside a large
      * triangle no block needs its own. */
-    classify(t, x0, y0, x1, y1, e, &tile_full, &out);
-    if (out) return;
+    if (x1 - x0 >= BLOCK || y1 - y0 >= BLOCK) {
+        classify(t, x0, y0, x1, y1, e, &tile_full, &out);
+        if (out) return;
+    } else {
+        tile_full = false; /* one or a few blocks: they test themselves */
+    }
     unsigned cover[BLOCK];
     for (int by = y0 & ~(BLOCK - 1); by <= y1; by += BLOCK) {
         const int r0 = SGL_MAX(by, y0), r1 = SGL_MIN(by + BLOCK - 1, y1), rows = r1 - r0 + 1;

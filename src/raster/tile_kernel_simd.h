@@ -163,6 +163,33 @@ KINLINE void KNAME(blend)(const sgl_bin_target *tg, VF *c, VU old)
     for (int k = 0; k < 4; k++) c[k] = KNAME(clamp01)(out[k]);
 }
 
+/* Texture the colours c[] (sgl_texture_shade for unit 0's lookup): the
+ * coordinates interpolated as raster/interp.c does, divided by q, one
+ * texel lookup per covered lane, then GL_MODULATE or GL_REPLACE (3.8.13). */
+KINLINE void KNAME(texture)(const sgl_bin_target *tg, const VF (*tx)[BLOCK / KW], const float *ty, int h, VF inv,
+                            bool persp, VI pass, VF *c)
+{
+    VF tc[3];
+    for (int k = 0; k < 3; k++) {
+        tc[k] = tx[k][h] + ty[k];
+        if (persp) tc[k] *= inv;
+    }
+    const VF zero = {0};
+    const VF iq = (VF)((VI)(1.0f / tc[2]) & (VI)(tc[2] != zero));
+    const VF s = tc[0] * iq, tt = tc[1] * iq;
+    float texel[4][KW] = {{0}};
+    for (int i = 0; i < KW; i++) {
+        if (!pass[i]) continue;
+        float out[4];
+        sgl_texture_sample_2d(tg->tex.object, s[i], tt[i], out);
+        for (int k = 0; k < 4; k++) texel[k][i] = out[k];
+    }
+    VF tv[4];
+    memcpy(tv, texel, sizeof tv);
+    const int first = tg->tex.rgb ? 0 : 3, last = tg->tex.alpha ? 3 : 2;
+    for (int k = first; k <= last; k++) c[k] = tg->tex.env_mode == GL_REPLACE ? tv[k] : c[k] * tv[k];
+}
+
 /* Lanes 0 .. n-1 of a row from memory (n may be below KW, or 0). */
 KINLINE VU KNAME(load_lanes)(const uint32_t *p, int n)
 {
@@ -200,13 +227,14 @@ KINLINE void KNAME(shade_block)(const sgl_bin_tri *t, int px0, int r0, int rows,
     int nh[PARTS];
     /* The planes' x terms per lane, added first: v0 + dvdx * x + dvdy * y
      * in fragment/'s (raster/interp.c's) order, so the sums round alike. */
-    VF zx[PARTS], wx[PARTS], cx[4][PARTS];
+    VF zx[PARTS], wx[PARTS], cx[4][PARTS], tx[3][PARTS];
     for (int h = 0; h < PARTS; h++) {
         nh[h] = n - KW * h;
         const VF xs = ((float)px0 + 0.5f) + KNAME(lane_index)[h];
         zx[h] = t->z0 + t->dzdx * xs;
         wx[h] = t->w0 + t->dwdx * xs;
         for (int k = 0; k < 4; k++) cx[k][h] = t->c0[k] + t->dcdx[k] * xs;
+        for (int k = 0; k < 3; k++) tx[k][h] = t->t0[k] + t->dtdx[k] * xs;
     }
     VF flat_c[4];
     for (int k = 0; k < 4; k++) flat_c[k] = KNAME(clamp01)((VF){0} + t->flat_color[k]);
@@ -217,8 +245,9 @@ KINLINE void KNAME(shade_block)(const sgl_bin_tri *t, int px0, int r0, int rows,
         uint32_t *zrow = dk != DEPTH_OFF ? tg->depth + (size_t)py * (size_t)tg->depth_width + (size_t)px0 : NULL;
         uint32_t *crow = (uint32_t *)(void *)(tg->color + (ptrdiff_t)py * tg->color_stride + (ptrdiff_t)px0 * 4);
         const float zy = t->dzdy * fy, wy = t->dwdy * fy;
-        float cy[4];
+        float cy[4], ty[3];
         for (int k = 0; k < 4; k++) cy[k] = t->dcdy[k] * fy;
+        for (int k = 0; k < 3; k++) ty[k] = t->dtdy[k] * fy;
         for (int h = 0; h < parts; h++) {
             VI pass = (((VI){0} + (int32_t)cover[r]) & KNAME(lane_bit)[h]) != 0;
             if (!KNAME(any_lane)(pass)) continue;
@@ -229,21 +258,21 @@ KINLINE void KNAME(shade_block)(const sgl_bin_tri *t, int px0, int r0, int rows,
                 if (!KNAME(any_lane)(pass)) continue;
                 if (zwrite) KNAME(store_lanes)(zrow + KW * h, nh[h], (VU)(((VI)zq & pass) | ((VI)old & ~pass)));
             }
-            VF c[4];
-            if (t->flat) {
-                for (int k = 0; k < 4; k++) c[k] = flat_c[k];
-            } else {
-                VF inv = {0};
-                if (persp) {
-                    const VF w = wx[h] + wy, zero = {0};
-                    inv = (VF)((VI)(1.0f / w) & (VI)(w != zero));
-                }
-                for (int k = 0; k < 4; k++) {
+            VF c[4], inv = {0};
+            if (persp) {
+                const VF w = wx[h] + wy, zero = {0};
+                inv = (VF)((VI)(1.0f / w) & (VI)(w != zero));
+            }
+            for (int k = 0; k < 4; k++) {
+                if (t->flat) {
+                    c[k] = flat_c[k];
+                } else {
                     c[k] = cx[k][h] + cy[k];
                     if (persp) c[k] *= inv;
                     c[k] = KNAME(clamp01)(c[k]);
                 }
             }
+            if (tg->textured) KNAME(texture)(tg, tx, ty, h, inv, persp, pass, c);
             const VU old = KNAME(load_lanes)(crow + KW * h, nh[h]);
             if (tg->blend) KNAME(blend)(tg, c, old);
             VU px = {0};

@@ -162,8 +162,8 @@ void sgl_raster_triangle(sgl_context *ctx, const sgl_raster_prim *p)
                 y20, inv_area, x0, y0, &ip.z0, &ip.dzdx, &ip.dzdy);
 
     sgl_bin_target target;
-    if (ip.count == 4 && sgl_fragment_span_ok(ctx, &needs) && sgl_bins_target(ctx, &target)) {
-        /* Primary colour only: deferred to the tile kernels. */
+    if (sgl_fragment_span_ok(ctx, &needs) && sgl_bins_target(ctx, &needs, &target)) {
+        /* Deferred to the tile kernels. */
         sgl_bin_tri *t = sgl_bins_add_triangle(ctx, &target, (int)col0, (int)row0, (int)col1, (int)row1);
         if (t) {
             for (int i = 0; i < 3; i++) {
@@ -185,6 +185,13 @@ void sgl_raster_triangle(sgl_context *ctx, const sgl_raster_prim *p)
                 t->dcdx[k] = ip.dadx[SGL_INTERP_COLOR + k];
                 t->dcdy[k] = ip.dady[SGL_INTERP_COLOR + k];
                 t->flat_color[k] = ip.flat ? ip.flat_color[k] : 0.0f;
+            }
+            static const int tex_slot[3] = {SGL_INTERP_TEX0, SGL_INTERP_TEX0 + 1, SGL_INTERP_TEX0 + 3};
+            for (int k = 0; k < 3; k++) {
+                const int slot = tex_slot[k];
+                t->t0[k] = target.textured ? ip.a0[slot] : 0.0f;
+                t->dtdx[k] = target.textured ? ip.dadx[slot] : 0.0f;
+                t->dtdy[k] = target.textured ? ip.dady[slot] : 0.0f;
             }
             return;
         }

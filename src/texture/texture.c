@@ -169,12 +169,85 @@ static void sample_linear_depth(const sgl_tex_object *o, const sgl_tex_image *im
     out[0] = (1.0f - b) * v0 + b * v1;
 }
 
+typedef float v4f __attribute__((vector_size(16)));
+typedef uint8_t v4u8 __attribute__((vector_size(4)));
+
+/* floorf(x) for |x| < 2^30 (the callers check), without a libm call on
+ * x86-64's baseline (SSE2 has no rounding instruction). */
+static inline float floor_small(float x)
+{
+    float t = (float)(int32_t)x;
+    return t > x ? t - 1.0f : t;
+}
+
+/* wrap_linear for REPEAT and CLAMP_TO_EDGE, the common wraps, with the
+ * same arithmetic; false (nothing set) for other wraps or out-of-range
+ * coordinates, which take wrap_linear itself. */
+static inline bool wrap_linear_fast(GLenum wrap, float s, int n, int *i0, int *i1, float *frac)
+{
+    float u;
+    if (wrap == GL_REPEAT) u = s * (float)n - 0.5f;
+    else if (wrap == GL_CLAMP_TO_EDGE) u = sgl_clampf(s * (float)n, 0.5f, (float)n - 0.5f) - 0.5f;
+    else return false;
+    if (!(fabsf(u) < 1073741824.0f)) return false;
+    float f = floor_small(u);
+    *frac = u - f;
+    int i = (int)f;
+    if (wrap == GL_REPEAT) {
+        if ((n & (n - 1)) == 0) {
+            i &= n - 1; /* the same non-negative remainder, without a division */
+        } else {
+            i %= n;
+            if (i < 0) i += n;
+        }
+        *i0 = i;
+        *i1 = i + 1 == n ? 0 : i + 1;
+    } else {
+        *i0 = SGL_CLAMP(i, -1, n);
+        *i1 = SGL_CLAMP(i + 1, -1, n);
+    }
+    return true;
+}
+
+/* sample_linear for a 2D image without border texels and the common
+ * wraps: the same weights and sums, without the general texel lookup. */
+static inline bool sample_linear_2d_fast(const sgl_tex_object *o, const sgl_tex_image *img, const float c[3],
+                                         float out[4])
+{
+    int i0, i1, j0, j1;
+    float a, b;
+    if (o->dims != 2 || img->bx || img->by || !wrap_linear_fast(o->wrap_s, c[0], img->width, &i0, &i1, &a) ||
+        !wrap_linear_fast(o->wrap_t, c[1], img->height, &j0, &j1, &b))
+        return false;
+    const int js[2] = {j0, j1}, is[2] = {i0, i1};
+    v4f tx[2][2];
+    for (int jj = 0; jj < 2; jj++)
+        for (int ii = 0; ii < 2; ii++) {
+            const int i = is[ii], j = js[jj];
+            const uint8_t *p = (unsigned)i >= (unsigned)img->width || (unsigned)j >= (unsigned)img->height
+                                   ? o->border_ub
+                                   : img->data + 4 * ((size_t)j * (size_t)img->row_texels + (size_t)i);
+            v4u8 b8;
+            memcpy(&b8, p, sizeof b8);
+            tx[jj][ii] = __builtin_convertvector(b8, v4f);
+        }
+    /* As sample_linear, per channel (four lanes): weights (1 - b) and b
+     * per row, acc = 0 + row 0, then + row 1. */
+    const float w00 = (1.0f - b) * (1.0f - a), w01 = (1.0f - b) * a, w10 = b * (1.0f - a), w11 = b * a;
+    v4f acc = (v4f){0} + (w00 * tx[0][0] + w01 * tx[0][1]);
+    acc += w10 * tx[1][0] + w11 * tx[1][1];
+    acc *= inv255;
+    memcpy(out, &acc, sizeof acc);
+    return true;
+}
+
 static void sample_linear(const sgl_tex_object *o, const sgl_tex_image *img, const float c[3], float out[4])
 {
     if (img->base_format == GL_DEPTH_COMPONENT) {
         sample_linear_depth(o, img, c, out);
         return;
     }
+    if (sample_linear_2d_fast(o, img, c, out)) return;
     int i0, i1, j0 = 0, j1 = 0, k0 = 0, k1 = 0;
     float a, b = 0.0f, g = 0.0f;
     wrap_linear(o->wrap_s, c[0], img->width, &i0, &i1, &a);
@@ -265,6 +338,32 @@ static void sample_filtered(const sgl_tex_object *o, const sgl_tex_image *levels
     }
 }
 
+static inline bool has_rgb(GLenum base) { return base != GL_ALPHA; }
+static inline bool has_alpha(GLenum base) { return base == GL_ALPHA || base == GL_LUMINANCE_ALPHA || base == GL_RGBA || base == GL_INTENSITY; }
+
+void sgl_texture_sample_2d(const sgl_tex_object *o, float s, float t, float out[4])
+{
+    const float c[3] = {s, t, 0.0f};
+    sample_level(o, o->image[0], o->base_level, o->min_filter == GL_LINEAR, c, out);
+}
+
+bool sgl_texture_simple_unit0(const sgl_context *ctx, sgl_texture_lookup *lk)
+{
+    if (sgl_texture_active_units(ctx) != 1u || sgl_tex_unit_target(ctx, 0) != SGL_TEX_2D) return false;
+    const sgl_tex_unit *tu = &ctx->tex->unit[0];
+    const sgl_tex_object *o = tu->bound[SGL_TEX_2D];
+    if (o->faces != 1 || o->min_filter != o->mag_filter ||
+        (o->min_filter != GL_NEAREST && o->min_filter != GL_LINEAR))
+        return false;
+    const GLenum base = o->image[0][o->base_level].base_format;
+    if (base == GL_DEPTH_COMPONENT || (tu->env_mode != GL_MODULATE && tu->env_mode != GL_REPLACE)) return false;
+    lk->object = o;
+    lk->env_mode = tu->env_mode;
+    lk->rgb = has_rgb(base);
+    lk->alpha = has_alpha(base);
+    return true;
+}
+
 /* The base format a unit's environment sees: a depth texture's is its
  * GL_DEPTH_TEXTURE_MODE (3.8.14: LUMINANCE, INTENSITY or ALPHA). */
 static inline GLenum env_base_format(const sgl_tex_object *o)
@@ -339,8 +438,6 @@ static int cube_coords(const float r[3], const float dr[8], float c[3], float d[
 
 /* ---- texture environments (3.8.13, tables 3.22-3.24) ---- */
 
-static inline bool has_rgb(GLenum base) { return base != GL_ALPHA; }
-static inline bool has_alpha(GLenum base) { return base == GL_ALPHA || base == GL_LUMINANCE_ALPHA || base == GL_RGBA || base == GL_INTENSITY; }
 
 static void combine_arg(const sgl_tex_unit *tu, GLenum src, GLenum op, bool alpha, int k, const float *tex,
                         const float (*texall)[4], const float *prim, const float *prev, float out[4])

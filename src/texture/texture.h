@@ -37,6 +37,21 @@ SGL_HIDDEN unsigned sgl_texture_active_units(const sgl_context *ctx);
  * every active unit in turn (spec 3.8.13), using b->tex and b->tex_deriv. */
 SGL_HIDDEN void sgl_texture_shade(sgl_context *ctx, sgl_frag_batch *b, unsigned units);
 
+/* Texturing that raster/'s tile kernels do (raster/bins.h): unit 0 alone,
+ * a 2D texture whose minification and magnification filters are the same
+ * NEAREST or LINEAR (no level of detail), not a depth texture, and the
+ * GL_MODULATE or GL_REPLACE environment. */
+typedef struct sgl_texture_lookup {
+    const struct sgl_tex_object *object;
+    GLenum env_mode;
+    bool rgb, alpha;           /* the base format has colour / alpha (3.8.13 table 3.22) */
+} sgl_texture_lookup;
+/* True, and *lookup filled, when the current texturing is such. */
+SGL_HIDDEN bool sgl_texture_simple_unit0(const sgl_context *ctx, sgl_texture_lookup *lookup);
+/* The texel colour sgl_texture_shade samples from such a texture at
+ * (s, t) (already divided by q). */
+SGL_HIDDEN void sgl_texture_sample_2d(const struct sgl_tex_object *o, float s, float t, float out[4]);
+
 /* ---- state and objects (texture_obj.c) ---- */
 SGL_HIDDEN sgl_texture_state *sgl_texture_state_create(void);
 SGL_HIDDEN void sgl_texture_state_destroy(sgl_texture_state *ts);
