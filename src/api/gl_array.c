@@ -21,6 +21,7 @@
  *    Here softgl differs from Mesa 22.3 llvmpipe on purpose: Mesa lets the
  *    draw read the mapped store, without an error. */
 #include "api/vertex_attrib.h"
+#include "api/enable.h"
 #include "api/dlist_wrap.h"
 #include "api/buffer.h"
 #include "api/framebuffer_object.h"
@@ -277,6 +278,12 @@ static sgl_array *client_array(sgl_context *ctx, GLenum cap)
     case GL_TEXTURE_COORD_ARRAY: return &a->texcoord[a->client_active_texture];
     default: return NULL;
     }
+}
+
+bool *sgl_client_array_flag(sgl_context *ctx, GLenum cap)
+{
+    sgl_array *a = client_array(ctx, cap);
+    return a ? &a->enabled : NULL;
 }
 
 static void client_state(GLenum cap, bool on)

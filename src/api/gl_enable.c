@@ -47,6 +47,10 @@ static void set_cap(GLenum cap, bool value)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     bool *flag = sgl_enable_flag(ctx, cap);
+    /* The client arrays are not glEnable caps in the spec, but Mesa (the
+     * reference) takes them in compatibility contexts, as
+     * glEnableClientState, and programs (piglit's among them) rely on it. */
+    if (!flag) flag = sgl_client_array_flag(ctx, cap);
     if (!flag) {
         sgl_error_why(ctx, GL_INVALID_ENUM, "cap is not a capability");
         return;
@@ -65,18 +69,9 @@ SGL_EXPORT GLboolean GLAPIENTRY glIsEnabled(GLenum cap)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END_RET(ctx, GL_FALSE);
     bool *flag = sgl_enable_flag(ctx, cap);
-    if (flag) return *flag ? GL_TRUE : GL_FALSE;
     /* Client-side array enables are queried with glIsEnabled too (spec 6.1.1). */
-    const sgl_array_state *a = &ctx->arrays;
-    switch (cap) {
-    case GL_VERTEX_ARRAY: return a->vertex.enabled;
-    case GL_NORMAL_ARRAY: return a->normal.enabled;
-    case GL_COLOR_ARRAY: return a->color.enabled;
-    case GL_SECONDARY_COLOR_ARRAY: return a->secondary.enabled;
-    case GL_FOG_COORD_ARRAY: return a->fogcoord.enabled;
-    case GL_INDEX_ARRAY: return a->index.enabled;
-    case GL_EDGE_FLAG_ARRAY: return a->edgeflag.enabled;
-    case GL_TEXTURE_COORD_ARRAY: return a->texcoord[a->client_active_texture].enabled;
-    default: sgl_error_why(ctx, GL_INVALID_ENUM, "cap is not a capability"); return GL_FALSE;
-    }
+    if (!flag) flag = sgl_client_array_flag(ctx, cap);
+    if (flag) return *flag ? GL_TRUE : GL_FALSE;
+    sgl_error_why(ctx, GL_INVALID_ENUM, "cap is not a capability");
+    return GL_FALSE;
 }

@@ -10,8 +10,7 @@ TEST_F(ApiErrorTest, EnableDisableUnknownCap)
     glEnable(GL_DEPTH_TEST);  // some non-initial state to keep
     ASSERT_EQ(glGetError(), (GLenum)GL_NO_ERROR);
     for (GLenum cap : {(GLenum)0, (GLenum)0x1234, (GLenum)GL_LIGHT0 + SGL_MAX_LIGHTS,
-                       (GLenum)GL_CLIP_PLANE0 + SGL_MAX_CLIP_PLANES, (GLenum)GL_FLOAT,
-                       (GLenum)GL_VERTEX_ARRAY /* client state, not a cap */}) {
+                       (GLenum)GL_CLIP_PLANE0 + SGL_MAX_CLIP_PLANES, (GLenum)GL_FLOAT}) {
         SCOPED_TRACE(cap);
         EXPECT_GL_ERROR_NO_CHANGE(GL_INVALID_ENUM, glEnable(cap));
         EXPECT_GL_ERROR_NO_CHANGE(GL_INVALID_ENUM, glDisable(cap));
@@ -29,6 +28,17 @@ TEST_F(ApiErrorTest, IsEnabledUnknownCap)
     ctx->arrays.normal.enabled = true;
     EXPECT_EQ(glIsEnabled(GL_NORMAL_ARRAY), GL_TRUE);
     EXPECT_EQ(glIsEnabled(GL_VERTEX_ARRAY), GL_FALSE);
+    EXPECT_EQ(glGetError(), (GLenum)GL_NO_ERROR);
+    // ... and, as on Mesa, switched with glEnable/glDisable too.
+    glEnable(GL_VERTEX_ARRAY);
+    EXPECT_EQ(glGetError(), (GLenum)GL_NO_ERROR);
+    EXPECT_TRUE(ctx->arrays.vertex.enabled);
+    glClientActiveTexture(GL_TEXTURE1);
+    glEnable(GL_TEXTURE_COORD_ARRAY);
+    EXPECT_TRUE(ctx->arrays.texcoord[1].enabled);
+    EXPECT_FALSE(ctx->arrays.texcoord[0].enabled);
+    glDisable(GL_VERTEX_ARRAY);
+    EXPECT_FALSE(ctx->arrays.vertex.enabled);
     EXPECT_EQ(glGetError(), (GLenum)GL_NO_ERROR);
 }
 
