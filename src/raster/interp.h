@@ -14,6 +14,8 @@
 #define SGL_INTERP_FOG 8
 #define SGL_INTERP_TEX0 9
 #define SGL_INTERP_COUNT (SGL_INTERP_TEX0 + 4 * SGL_MAX_TEXTURE_UNITS)
+/* Unit 0's s, t and q (k = 0, 1, 2): what the tile kernels interpolate. */
+#define SGL_INTERP_TEX0_STQ(k) (SGL_INTERP_TEX0 + ((k) < 2 ? (k) : 3))
 
 typedef struct sgl_interp {
     int count;                 /* attributes in use (leading slots) */

@@ -186,9 +186,8 @@ void sgl_raster_triangle(sgl_context *ctx, const sgl_raster_prim *p)
                 t->dcdy[k] = ip.dady[SGL_INTERP_COLOR + k];
                 t->flat_color[k] = ip.flat ? ip.flat_color[k] : 0.0f;
             }
-            static const int tex_slot[3] = {SGL_INTERP_TEX0, SGL_INTERP_TEX0 + 1, SGL_INTERP_TEX0 + 3};
-            for (int k = 0; k < 3; k++) {
-                const int slot = tex_slot[k];
+                    for (int k = 0; k < 3; k++) {
+                const int slot = SGL_INTERP_TEX0_STQ(k);
                 t->t0[k] = target.textured ? ip.a0[slot] : 0.0f;
                 t->dtdx[k] = target.textured ? ip.dadx[slot] : 0.0f;
                 t->dtdy[k] = target.textured ? ip.dady[slot] : 0.0f;

@@ -144,6 +144,18 @@ int main(int argc, char **argv)
         }
         glEnd();
     }
+    /* points (binned as rectangles), textured and blended too */
+    for (int size = 1; size <= 4; size++) {
+        glPointSize((float)size + 0.25f * (float)(size & 1));
+        glBegin(GL_POINTS);
+        for (int i = 0; i < 300; i++) {
+            glColor4f(rnd(), rnd(), rnd(), rnd());
+            glTexCoord2f(rnd(), rnd());
+            glVertex3f(rnd() * 4 - 2, rnd() * 4 - 2, -1.5f - rnd() * 4);
+        }
+        glEnd();
+        if (size == 2) glDisable(GL_TEXTURE_2D);
+    }
     glDisable(GL_BLEND);
     glDisable(GL_TEXTURE_2D);
     if (general) glEndQuery(GL_SAMPLES_PASSED);
