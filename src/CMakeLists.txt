@@ -54,7 +54,7 @@ set_target_properties(softgl PROPERTIES
 # The drop-ins: name, SONAME version, and the symbol families each exports
 # (as Mesa's libraries do: libGL has GL and GLX, libOSMesa GL and OSMesa,
 # glvnd's libOpenGL GL only, libGLX GLX only).
-set(SOFTGL_DROPINS "GL:1:gl,glX" "OSMesa:8:gl,OSMesa" "OpenGL:0:gl" "GLX:0:glX")
+set(SOFTGL_DROPINS "GL:1:gl,glX" "OSMesa:8:gl,OSMesa" "OpenGL:0:gl" "GLX:0:glX" "EGL:1:egl")
 set(SOFTGL_DROPIN_TARGETS "")
 foreach(spec ${SOFTGL_DROPINS})
   string(REPLACE ":" ";" parts ${spec})

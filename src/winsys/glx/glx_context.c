@@ -5,6 +5,7 @@
 #include "winsys/glx/glx_internal.h"
 #include "api/draw_buffer.h"
 #include "state/context.h"
+#include "winsys/context_version.h"
 
 #include <pthread.h>
 #include <stdlib.h>
@@ -28,12 +29,7 @@ sgl_glx_context *sgl_glx_current(void) { return current; }
 void sgl_glx_flush_current(struct sgl_context *gl)
 {
     sgl_glx_context *c = gl ? gl->winsys : NULL;
-    if (!c || !c->draw) return;
-    sgl_glx_drawable *dr = c->draw;
-    if (!dr->fb.double_buffered || dr->fb.draw_index == SGL_FB_FRONT || dr->fb.draw_both)
-        sgl_glx_present(dr, SGL_FB_FRONT);
-    else if (dr->disp && !dr->dead)
-        XFlush(dr->disp->dpy);
+    if (c && c->draw) sgl_glx_drawable_flush(c->draw);
 }
 
 static sgl_glx_context *context_new(Display *dpy, const sgl_glx_config *config, sgl_glx_context *share,
@@ -175,19 +171,6 @@ SGL_EXPORT GLXContext glXCreateNewContext(Display *dpy, GLXFBConfig config, int 
     return create_common(dpy, c, share_list, GLX_RGBA_TYPE, X_GLXCreateNewContext);
 }
 
-/* OpenGL versions that exist (GLX_ARB_create_context: asking for another
- * one is BadMatch), and the highest softgl implements. */
-static bool version_defined(int major, int minor)
-{
-    switch (major) {
-    case 1: return minor >= 0 && minor <= 5;
-    case 2: return minor >= 0 && minor <= 1;
-    case 3: return minor >= 0 && minor <= 3;
-    case 4: return minor >= 0 && minor <= 6;
-    default: return false;
-    }
-}
-
 SGL_EXPORT GLXContext glXCreateContextAttribsARB(Display *dpy, GLXFBConfig config, GLXContext share_context,
                                                  Bool direct, const int *attrib_list)
 {
@@ -216,7 +199,7 @@ SGL_EXPORT GLXContext glXCreateContextAttribsARB(Display *dpy, GLXFBConfig confi
         sgl_glx_error(dpy, SGL_GLX_ERROR_BASE + GLXBadFBConfig, 0, op);
         return NULL;
     }
-    if (!version_defined(major, minor) || (flags & ~(GLX_CONTEXT_DEBUG_BIT_ARB | GLX_CONTEXT_FORWARD_COMPATIBLE_BIT_ARB)) ||
+    if (!sgl_gl_version_defined(major, minor) || (flags & ~(GLX_CONTEXT_DEBUG_BIT_ARB | GLX_CONTEXT_FORWARD_COMPATIBLE_BIT_ARB)) ||
         ((flags & GLX_CONTEXT_FORWARD_COMPATIBLE_BIT_ARB) && major < 3)) {
         sgl_glx_error(dpy, BadMatch, 0, op);
         return NULL;
@@ -232,7 +215,7 @@ SGL_EXPORT GLXContext glXCreateContextAttribsARB(Display *dpy, GLXFBConfig confi
      * core, forward-compatible or compatibility — cannot be provided:
      * "If <config> does not support compatible OpenGL contexts providing
      * the requested API major and minor version ... GLXBadFBConfig". */
-    if (major > 2) {
+    if (!sgl_gl_version_provided(major, minor)) {
         sgl_glx_error(dpy, SGL_GLX_ERROR_BASE + GLXBadFBConfig, 0, op);
         return NULL;
     }

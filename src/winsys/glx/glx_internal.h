@@ -152,6 +152,15 @@ SGL_HIDDEN void sgl_glx_image_free(Display *dpy, sgl_glx_image *img);
 /* Copy colour buffer `which` (SGL_FB_FRONT/BACK) to the X drawable. */
 SGL_HIDDEN void sgl_glx_present(sgl_glx_drawable *dr, int which);
 SGL_HIDDEN bool sgl_glx_shm_probe(Display *dpy);
+/* After glFlush/glFinish with dr the draw drawable: present front-buffer
+ * rendering (shared with EGL's window and pixmap surfaces). */
+SGL_HIDDEN void sgl_glx_drawable_flush(sgl_glx_drawable *dr);
+
+/* ---- glx_swap.c ---- */
+/* The swap itself, after the caller's implicit flush (glXSwapBuffers,
+ * eglSwapBuffers): throttle to the swap interval, present the back
+ * buffer, follow a window resize. No effect on single-buffered ones. */
+SGL_HIDDEN void sgl_glx_drawable_swap(sgl_glx_drawable *dr);
 
 /* ---- glx_context.c ---- */
 SGL_HIDDEN sgl_glx_context *sgl_glx_current(void);

@@ -132,3 +132,14 @@ void sgl_glx_present(sgl_glx_drawable *dr, int which)
     int err = sgl_glx_trap_end(dpy);
     if (err == BadDrawable || err == BadWindow || err == BadPixmap || err == BadGC) dr->dead = true;
 }
+
+/* A flush of rendering into dr (GLX 1.4 §2.2; EGL 1.5 §3.8 for EGL's
+ * window and pixmap surfaces, which are GLX drawables): front-buffer
+ * rendering becomes visible; back-buffer rendering waits for the swap. */
+void sgl_glx_drawable_flush(sgl_glx_drawable *dr)
+{
+    if (!dr->fb.double_buffered || dr->fb.draw_index == SGL_FB_FRONT || dr->fb.draw_both)
+        sgl_glx_present(dr, SGL_FB_FRONT);
+    else if (dr->disp && !dr->dead)
+        XFlush(dr->disp->dpy);
+}

@@ -51,6 +51,11 @@ SGL_EXPORT void glXSwapBuffers(Display *dpy, GLXDrawable drawable)
     if (cur && cur->draw == dr) {
         if (glFlush) glFlush();
     }
+    sgl_glx_drawable_swap(dr);
+}
+
+void sgl_glx_drawable_swap(sgl_glx_drawable *dr)
+{
     if (!dr->fb.double_buffered || dr->kind != SGL_GLX_WINDOW) return;   /* "no effect" */
     throttle(dr, &dr->last_swap);
     sgl_glx_present(dr, SGL_FB_BACK);
