@@ -47,6 +47,7 @@ endfunction()
 softgl_find_system_lib(SOFTGL_MESA_OSMESA libOSMesa.so.8)
 softgl_find_system_lib(SOFTGL_MESA_GL libGL.so.1)
 softgl_find_system_lib(SOFTGL_MESA_GLU libGLU.so.1)
+softgl_find_system_lib(SOFTGL_MESA_EGL libEGL.so.1)
 message(STATUS "Mesa reference: ${SOFTGL_MESA_OSMESA} ${SOFTGL_MESA_GL} ${SOFTGL_MESA_GLU}")
 
 # In the sanitizer build (SOFTGL_SANITIZE=ON) only the areas whose tests

@@ -29,7 +29,7 @@
 #                       two screenshots to differ in at most MAX pixels by
 #                       more than TOL per channel
 # With --softgl the client's /proc/PID/maps must show libsoftgl.so and no
-# Mesa libGL/libGLX/libGLdispatch: proof of which library really ran.
+# Mesa libGL/libGLX/libEGL/libGLdispatch: proof of which library really ran.
 set -u
 mode=none libdir="" need="" wait=0 outre="" shot="" shotbin="" size=640x480x24
 envs=()
@@ -127,7 +127,7 @@ check_maps() {
   cp "/proc/$1/maps" "$maps" 2>/dev/null || { echo "FAIL: client $1 gone before the maps check"; return 1; }
   files=$(gl_files "$maps")
   if ! echo "$files" | grep -q '/libsoftgl\.so[^/]*$'; then echo "FAIL: libsoftgl.so not mapped"; return 1; fi
-  mesa=$(echo "$files" | grep -E '/(libGLX_mesa[^/]*|libGLdispatch[^/]*|libGL\.so\.1\.[0-9][^/]*|libOpenGL\.so\.0\.0[^/]*|libglapi[^/]*)$' || true)
+  mesa=$(echo "$files" | grep -E '/(libGLX_mesa[^/]*|libEGL_mesa[^/]*|libGLdispatch[^/]*|libGL\.so\.1\.[0-9][^/]*|libEGL\.so\.1\.[0-9][^/]*|libOpenGL\.so\.0\.0[^/]*|libglapi[^/]*)$' || true)
   if [ -n "$mesa" ]; then
     echo "FAIL: Mesa's GL libraries are mapped too:"; echo "$mesa"
     return 1
@@ -142,7 +142,7 @@ if [ $wait = 1 ]; then
     # loader initialises (by the path it opened, e.g. $libdir/libGL.so.1).
     LD_DEBUG=files LD_DEBUG_OUTPUT="$work/ld" "$@" >"$work/out" 2>&1; rc=$?
     cat "$work/out"
-    inits=$(cat "$work/ld".* 2>/dev/null | grep -oE 'calling init: [^ ]*' | awk '{print $3}' | grep -E '/lib(GL|GLX|OpenGL|OSMesa|softgl|GLdispatch|glapi)[^/]*$' | sort -u)
+    inits=$(cat "$work/ld".* 2>/dev/null | grep -oE 'calling init: [^ ]*' | awk '{print $3}' | grep -E '/lib(GL|GLX|EGL|OpenGL|OSMesa|softgl|GLdispatch|glapi)[^/]*$' | sort -u)
     if [ -z "$inits" ]; then echo "FAIL: no GL library loaded"; status=1
     elif echo "$inits" | grep -v "^$libdir/" | grep -q .; then
       echo "FAIL: GL libraries from outside $libdir were loaded:"; echo "$inits" | grep -v "^$libdir/"; status=1

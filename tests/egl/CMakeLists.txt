@@ -1,0 +1,39 @@
+# EGL (issue 12). Config matching without a display; then softgl's EGL
+# through its exported entry points with no X server (DISPLAY unset), in a
+# program linked the ordinary way against the system's libEGL.so.1 and
+# libGL.so.1 and run with softgl's build/lib first on LD_LIBRARY_PATH;
+# X11 window and pixmap surfaces under a private Xvfb without GLX
+# (tests/glx/run_x.sh); PyOpenGL's EGL platform headless.
+find_package(X11 REQUIRED)
+
+add_executable(egl_config_test egl_config_test.cpp)
+target_link_libraries(egl_config_test PRIVATE softgl_internal GTest::gtest_main)
+gtest_discover_tests(egl_config_test DISCOVERY_MODE PRE_TEST)
+
+if(SOFTGL_MESA_EGL AND SOFTGL_MESA_GL)
+  # Mesa's (glvnd's) libraries at link time: NEEDED libEGL.so.1 and
+  # libGL.so.1, which LD_LIBRARY_PATH turns into softgl's at run time.
+  add_executable(egl_api_test egl_api_test.cpp)
+  target_include_directories(egl_api_test PRIVATE ${CMAKE_SOURCE_DIR}/include)
+  target_link_libraries(egl_api_test PRIVATE ${SOFTGL_MESA_EGL} ${SOFTGL_MESA_GL} GTest::gtest pthread)
+  add_dependencies(egl_api_test softgl_dropin_EGL softgl_dropin_GL)
+  # DISPLAY empty: the program unsets it (ctest can only empty it).
+  gtest_discover_tests(egl_api_test DISCOVERY_MODE PRE_TEST TEST_PREFIX egl.headless.
+    PROPERTIES ENVIRONMENT "LD_LIBRARY_PATH=${SOFTGL_LIB_DIR};DISPLAY=;EGL_PLATFORM=" LABELS egl)
+
+  add_executable(egl_x11_test egl_x11_test.cpp)
+  target_include_directories(egl_x11_test PRIVATE ${CMAKE_SOURCE_DIR}/include)
+  target_link_libraries(egl_x11_test PRIVATE ${SOFTGL_MESA_EGL} ${SOFTGL_MESA_GL} ${X11_LIBRARIES} GTest::gtest_main)
+  add_dependencies(egl_x11_test softgl_dropin_EGL softgl_dropin_GL)
+  add_test(NAME egl.x11 COMMAND ${CMAKE_SOURCE_DIR}/tests/glx/run_x.sh --softgl ${SOFTGL_LIB_DIR} --wait
+           -- $<TARGET_FILE:egl_x11_test>)
+  set_tests_properties(egl.x11 PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 LABELS "egl;glx")
+endif()
+
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME egl.pyopengl_headless
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/pyopengl_egl.py ${SOFTGL_LIB_DIR})
+  # 77: PyOpenGL or numpy not importable (the script says which).
+  set_tests_properties(egl.pyopengl_headless PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 LABELS "egl;client")
+endif()
