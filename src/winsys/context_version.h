@@ -5,6 +5,8 @@
 #ifndef SGL_WINSYS_CONTEXT_VERSION_H
 #define SGL_WINSYS_CONTEXT_VERSION_H
 
+#include "api/version.h"
+
 #include <stdbool.h>
 
 /* The OpenGL versions that were ever defined (1.0-1.5, 2.0-2.1, 3.0-3.3,
@@ -20,12 +22,16 @@ static inline bool sgl_gl_version_defined(int major, int minor)
     }
 }
 
-/* softgl's contexts are compatibility contexts of the fixed-function
- * pipeline: any version up to 2.1 can be given; 3.0 and later (core or
- * compatibility) cannot. */
+/* A context of the requested version "or any later version that is
+ * backwards compatible with it" (GLX_ARB_create_context,
+ * EGL_KHR_create_context): softgl's one kind of context, whose
+ * GL_VERSION is SGL_GL_VERSION_MAJOR.MINOR (api/version.h), provides the
+ * versions up to that one; a later one (a program asking for 2.1 when
+ * GL_VERSION says 1.2) cannot be given. */
 static inline bool sgl_gl_version_provided(int major, int minor)
 {
-    return sgl_gl_version_defined(major, minor) && major <= 2;
+    return sgl_gl_version_defined(major, minor) &&
+           (major < SGL_GL_VERSION_MAJOR || (major == SGL_GL_VERSION_MAJOR && minor <= SGL_GL_VERSION_MINOR));
 }
 
 #endif

@@ -232,7 +232,7 @@ TEST_F(Egl, CreateContextAttributes)
         a.push_back(EGL_NONE);
         return eglCreateContext(dpy, config, EGL_NO_CONTEXT, a.data());
     };
-    EGLContext ok = make({EGL_CONTEXT_MAJOR_VERSION, 2, EGL_CONTEXT_MINOR_VERSION, 1,
+    EGLContext ok = make({EGL_CONTEXT_MAJOR_VERSION, 1, EGL_CONTEXT_MINOR_VERSION, 2,
                           EGL_CONTEXT_FLAGS_KHR, EGL_CONTEXT_OPENGL_DEBUG_BIT_KHR,
                           EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT});
     EXPECT_NE(ok, EGL_NO_CONTEXT);
@@ -247,8 +247,13 @@ TEST_F(Egl, CreateContextAttributes)
     EXPECT_TRUE(eglDestroyContext(dpy, ok));
     EXPECT_NE(make({EGL_CONTEXT_OPENGL_DEBUG, EGL_TRUE}), EGL_NO_CONTEXT);
 
+    // Versions above GL_VERSION's (1.2) are not provided.
+    EXPECT_EQ(make({EGL_CONTEXT_MAJOR_VERSION, 2, EGL_CONTEXT_MINOR_VERSION, 1}), EGL_NO_CONTEXT);
+    expect_error(EGL_BAD_MATCH);
+    EXPECT_EQ(make({EGL_CONTEXT_MAJOR_VERSION, 1, EGL_CONTEXT_MINOR_VERSION, 3}), EGL_NO_CONTEXT);
+    expect_error(EGL_BAD_MATCH);
     EXPECT_EQ(make({EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3}), EGL_NO_CONTEXT);
-    expect_error(EGL_BAD_MATCH); // a version softgl does not provide
+    expect_error(EGL_BAD_MATCH);
     EXPECT_EQ(make({EGL_CONTEXT_MAJOR_VERSION, 1, EGL_CONTEXT_MINOR_VERSION, 9}), EGL_NO_CONTEXT);
     expect_error(EGL_BAD_MATCH); // a version that does not exist
     EXPECT_EQ(make({EGL_CONTEXT_FLAGS_KHR, 0x80}), EGL_NO_CONTEXT);

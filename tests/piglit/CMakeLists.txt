@@ -11,3 +11,18 @@ add_test(NAME piglit.gl1x
           --expected ${CMAKE_CURRENT_SOURCE_DIR}/expected_gl1x.txt
           --out ${CMAKE_CURRENT_BINARY_DIR}/gl1x)
 set_tests_properties(piglit.gl1x PROPERTIES LABELS piglit SKIP_RETURN_CODE 77 RUN_SERIAL ON TIMEOUT 900)
+
+# piglit's EGL tests (groups_egl.txt: every spec@egl* test) on softgl's
+# EGL, on the X11 platform under that Xvfb and on the surfaceless platform
+# with no X server (issue 12). Most of what Mesa passes and softgl does not
+# needs OpenGL ES (the tests' default EGL_RENDERABLE_TYPE) or EGLImage;
+# docs/ARCHITECTURE.md lists them. A few seconds each.
+foreach(platform x11 surfaceless)
+  add_test(NAME piglit.egl_${platform}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run_piglit.py
+            --libdir ${SOFTGL_LIB_DIR} --platform ${platform}_egl
+            --groups ${CMAKE_CURRENT_SOURCE_DIR}/groups_egl.txt
+            --expected ${CMAKE_CURRENT_SOURCE_DIR}/expected_egl_${platform}.txt
+            --out ${CMAKE_CURRENT_BINARY_DIR}/egl_${platform})
+  set_tests_properties(piglit.egl_${platform} PROPERTIES LABELS "piglit;egl" SKIP_RETURN_CODE 77 TIMEOUT 300)
+endforeach()

@@ -2,7 +2,7 @@
 """Run piglit tests on softgl and check them against a checked-in list.
 
     run_piglit.py --libdir LIB --groups FILE --expected FILE --out DIR [--record]
-                  [--mesa] [--jobs N] [--timeout S]
+                  [--mesa] [--jobs N] [--timeout S] [--platform P]
 
 piglit (Debian package `piglit`) is the conformance suite Mesa is tested
 with. This runs the tests of its quick_gl profile whose names start with
@@ -13,6 +13,10 @@ process, on the GLX platform under a private Xvfb started with -noreset:
   * softgl (default): LD_LIBRARY_PATH=LIB and an Xvfb WITHOUT the GLX
     extension, so only softgl's client-side GLX can make a context;
   * --mesa: the system's Mesa (llvmpipe), Xvfb with GLX, for comparison.
+
+--platform (PIGLIT_PLATFORM) is glx by default; x11_egl runs the tests on
+EGL's X11 platform under that Xvfb, surfaceless_egl on EGL's surfaceless
+platform with no X server at all (DISPLAY unset).
 
 Each result (pass, fail, skip, crash, timeout, warn) is compared with the
 --expected file ("result<TAB>test name" per line). Any difference fails,
@@ -102,6 +106,7 @@ def main(argv):
     ap.add_argument("--mesa", action="store_true")
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--timeout", type=int, default=60)
+    ap.add_argument("--platform", default="glx", choices=["glx", "x11_egl", "surfaceless_egl"])
     args = ap.parse_args(argv)
 
     profile = piglit_profile()
@@ -118,24 +123,30 @@ def main(argv):
         f.write("\n".join(tests) + "\n")
 
     env = dict(os.environ)
-    env["PIGLIT_PLATFORM"] = "glx"
-    env.pop("__GLX_VENDOR_LIBRARY_NAME", None)
+    env["PIGLIT_PLATFORM"] = args.platform
+    for v in ("__GLX_VENDOR_LIBRARY_NAME", "__EGL_VENDOR_LIBRARY_FILENAMES", "EGL_PLATFORM"):
+        env.pop(v, None)
     if args.mesa:
         env.pop("LD_LIBRARY_PATH", None)
     else:
         env["LD_LIBRARY_PATH"] = os.path.realpath(args.libdir)
-    xvfb, display = start_xvfb(with_glx=args.mesa)
-    env["DISPLAY"] = display
+    headless = args.platform == "surfaceless_egl"
+    xvfb, display = (None, None) if headless else start_xvfb(with_glx=args.mesa)
+    if headless:
+        env.pop("DISPLAY", None)
+    else:
+        env["DISPLAY"] = display
     results_dir = os.path.join(args.out, "results")
     start = time.time()
     try:
-        p = subprocess.run(["piglit", "run", "quick_gl", "-p", "glx", "-o", "-l", "quiet",
+        p = subprocess.run(["piglit", "run", "quick_gl", "-p", args.platform, "-o", "-l", "quiet",
                             "-j", str(args.jobs), "--timeout", str(args.timeout),
                             "--test-list", listfile, results_dir],
                            env=env, capture_output=True, text=True)
     finally:
-        xvfb.kill()
-        xvfb.wait()
+        if xvfb:
+            xvfb.kill()
+            xvfb.wait()
     if p.returncode != 0:
         print(p.stdout[-4000:] + p.stderr[-4000:])
         print(f"FAIL: piglit run exited with {p.returncode}")
@@ -144,7 +155,7 @@ def main(argv):
     counts = {}
     for r in got.values():
         counts[r] = counts.get(r, 0) + 1
-    side = "Mesa" if args.mesa else "softgl"
+    side = ("Mesa" if args.mesa else "softgl") + f" ({args.platform})"
     print(f"{len(got)} piglit tests on {side} in {time.time() - start:.0f} s: "
           + ", ".join(f"{n} {r}" for r, n in sorted(counts.items())))
 

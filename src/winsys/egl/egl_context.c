@@ -261,8 +261,9 @@ static EGLBoolean make_current(EGLDisplay dpy, EGLSurface draw, EGLSurface read,
     if (bound_elsewhere(ds, c) || bound_elsewhere(rs, c)) return sgl_egl_fail(EGL_BAD_ACCESS, EGL_FALSE);
     if (ds && (!compatible(c->config, ds->config) || !compatible(c->config, rs->config)))
         return sgl_egl_fail(EGL_BAD_MATCH, EGL_FALSE);
-    if (ds && rs != ds && (ds->fb->red_bits != rs->fb->red_bits || ds->config->format != rs->config->format))
-        return sgl_egl_fail(EGL_BAD_MATCH, EGL_FALSE);
+    /* Draw and read surfaces of different layouts cannot be bound
+     * together, with a config or without one. */
+    if (ds && !compatible(ds->config, rs->config)) return sgl_egl_fail(EGL_BAD_MATCH, EGL_FALSE);
     /* "If the native window underlying either draw or read is no longer
      * valid, EGL_BAD_NATIVE_WINDOW" */
     for (int i = 0; ds && i < 2; i++) {

@@ -173,16 +173,18 @@ static EGLSurface create_native(EGLDisplay dpy, EGLConfig config, XID native, co
     const EGLint bad_native = type == EGL_WINDOW_BIT ? EGL_BAD_NATIVE_WINDOW : EGL_BAD_NATIVE_PIXMAP;
     sgl_egl_display *d = sgl_egl_display_check(dpy);
     if (!d) return EGL_NO_SURFACE;
+    /* EGL_MESA_platform_surfaceless (and the device platform alike): no
+     * native windows or pixmaps exist, so every one is invalid, whatever
+     * the config. */
+    if (d->platform != EGL_PLATFORM_X11_KHR) return sgl_egl_fail(bad_native, EGL_NO_SURFACE);
     const sgl_egl_config *c = sgl_egl_config_check(d, config);
     if (!c) return sgl_egl_fail(EGL_BAD_CONFIG, EGL_NO_SURFACE);
     sgl_egl_surface *s = surface_new(d, type, c);
     if (!s) return sgl_egl_fail(EGL_BAD_ALLOC, EGL_NO_SURFACE);
     EGLint w = 0, h = 0;
     EGLint err = read_attribs(s, attribs, &w, &h);
-    if (err == EGL_SUCCESS && (!(c->surface_types & type) || !c->has_glx || !d->dpy))
-        /* "config does not support rendering to windows/pixmaps"; the
-         * surfaceless and device platforms have no native windows. */
-        err = d->platform == EGL_PLATFORM_X11_KHR ? EGL_BAD_MATCH : bad_native;
+    /* "config does not support rendering to windows/pixmaps" */
+    if (err == EGL_SUCCESS && (!(c->surface_types & type) || !c->has_glx)) err = EGL_BAD_MATCH;
     if (err == EGL_SUCCESS && has_surface_for(d, native)) err = EGL_BAD_ALLOC; /* §3.5.1 */
     Window root;
     int x, y;

@@ -210,11 +210,10 @@ SGL_EXPORT GLXContext glXCreateContextAttribsARB(Display *dpy, GLXFBConfig confi
         sgl_glx_error(dpy, SGL_GLX_ERROR_BASE + GLXBadProfileARB, 0, op);
         return NULL;
     }
-    /* softgl is OpenGL 2.1 with the fixed-function pipeline. Below 3.2 the
-     * profile is ignored (the version alone decides); 3.0 and later —
-     * core, forward-compatible or compatibility — cannot be provided:
-     * "If <config> does not support compatible OpenGL contexts providing
-     * the requested API major and minor version ... GLXBadFBConfig". */
+    /* Below 3.2 the profile is ignored (the version alone decides). A
+     * version above softgl's GL_VERSION cannot be provided: "If <config>
+     * does not support compatible OpenGL contexts providing the requested
+     * API major and minor version ... GLXBadFBConfig". */
     if (!sgl_gl_version_provided(major, minor)) {
         sgl_glx_error(dpy, SGL_GLX_ERROR_BASE + GLXBadFBConfig, 0, op);
         return NULL;
