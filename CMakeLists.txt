@@ -28,6 +28,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/archive)
 
 add_subdirectory(src)
+add_subdirectory(glvnd)
 if(EXISTS ${CMAKE_SOURCE_DIR}/glu/CMakeLists.txt)
   add_subdirectory(glu)
 endif()

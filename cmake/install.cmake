@@ -23,6 +23,27 @@ add_dependencies(softgl_runtime ${SOFTGL_INSTALL_TARGETS})
 install(TARGETS ${SOFTGL_INSTALL_TARGETS} EXPORT softglTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT runtime NAMELINK_COMPONENT runtime)
 
+# ---- glvnd vendor libraries --------------------------------------------------
+# libGLX_softgl.so.0 and libEGL_softgl.so.0 in a folder of their own
+# (SOFTGL_GLVND_LIBDIR, default <libdir>/glvnd: RUNPATH $ORIGIN/.. finds
+# libsoftgl.so.0), and the EGL vendor JSON in <datadir>/glvnd/egl_vendor.d,
+# Debian's glvnd's folder relative to the prefix (/usr/share/glvnd/...).
+# The JSON is written at install time with the installed library's
+# absolute path, so it is right for any --prefix. Its name sorts after
+# 50_mesa.json: in a folder glvnd reads by itself, Mesa stays the default.
+set(SOFTGL_GLVND_LIBDIR ${CMAKE_INSTALL_LIBDIR}/glvnd CACHE STRING
+    "where the glvnd vendor libraries are installed (relative to the prefix, or absolute)")
+set(SOFTGL_GLVND_JSON_DIR ${CMAKE_INSTALL_DATADIR}/glvnd/egl_vendor.d)
+if(SOFTGL_GLVND_TARGETS)
+  add_dependencies(softgl_runtime ${SOFTGL_GLVND_TARGETS})
+  install(TARGETS ${SOFTGL_GLVND_TARGETS} LIBRARY DESTINATION ${SOFTGL_GLVND_LIBDIR} COMPONENT runtime
+          NAMELINK_SKIP)
+  install(CODE "set(SOFTGL_GLVND_LIB \"${SOFTGL_GLVND_LIBDIR}/libEGL_softgl.so.0\")
+set(SOFTGL_GLVND_JSON \"${SOFTGL_GLVND_JSON_DIR}/60_softgl.json\")
+set(SOFTGL_GLVND_TEMPLATE \"${PROJECT_SOURCE_DIR}/cmake/60_softgl.json.in\")" COMPONENT runtime)
+  install(SCRIPT ${PROJECT_SOURCE_DIR}/cmake/install_glvnd_json.cmake COMPONENT runtime)
+endif()
+
 # ---- headers ---------------------------------------------------------------
 install(FILES ${PROJECT_SOURCE_DIR}/include/GL/gl.h ${PROJECT_SOURCE_DIR}/include/GL/glext.h
               ${PROJECT_SOURCE_DIR}/include/GL/glx.h ${PROJECT_SOURCE_DIR}/include/GL/osmesa.h
@@ -64,10 +85,19 @@ install(FILES ${PROJECT_BINARY_DIR}/softglConfig.cmake ${PROJECT_BINARY_DIR}/sof
 # The build tree's copy finds build/lib; the installed one finds the
 # installed libdir, by the same relative step from its own folder.
 set(SOFTGL_RUN_LIBDIR ../lib)
+set(SOFTGL_RUN_GLVNDDIR ../lib/glvnd)
+set(SOFTGL_RUN_JSON ../share/glvnd/egl_vendor.d/60_softgl.json)
 configure_file(${PROJECT_SOURCE_DIR}/tools/softgl-run.in ${CMAKE_BINARY_DIR}/bin/softgl-run @ONLY
                FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE
                                 WORLD_READ WORLD_EXECUTE)
 file(RELATIVE_PATH SOFTGL_RUN_LIBDIR /softgl-prefix/${CMAKE_INSTALL_BINDIR} /softgl-prefix/${CMAKE_INSTALL_LIBDIR})
+if(IS_ABSOLUTE "${SOFTGL_GLVND_LIBDIR}")
+  set(SOFTGL_RUN_GLVNDDIR ${SOFTGL_GLVND_LIBDIR})
+else()
+  file(RELATIVE_PATH SOFTGL_RUN_GLVNDDIR /softgl-prefix/${CMAKE_INSTALL_BINDIR} /softgl-prefix/${SOFTGL_GLVND_LIBDIR})
+endif()
+file(RELATIVE_PATH SOFTGL_RUN_JSON /softgl-prefix/${CMAKE_INSTALL_BINDIR}
+     /softgl-prefix/${SOFTGL_GLVND_JSON_DIR}/60_softgl.json)
 configure_file(${PROJECT_SOURCE_DIR}/tools/softgl-run.in ${PROJECT_BINARY_DIR}/install/softgl-run @ONLY)
 install(PROGRAMS ${PROJECT_BINARY_DIR}/install/softgl-run DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
 
