@@ -26,5 +26,12 @@ add_test(NAME install.softgl_run_glxgears
 set_tests_properties(install.softgl_run_glxgears PROPERTIES
   FIXTURES_REQUIRED softgl_installed LABELS "install;glx" SKIP_RETURN_CODE 77 TIMEOUT 60)
 
+# glvnd chooses the installed softgl by vendor (issue 12): headless EGL
+# through Debian's libEGL.so.1, GLX through its libGLX.so.0 (glxinfo).
+add_test(NAME install.glvnd_vendor
+  COMMAND ${INSTALL_TEST} glvnd ${INSTALL_PREFIX} ${CMAKE_CURRENT_BINARY_DIR}/glvnd)
+set_tests_properties(install.glvnd_vendor PROPERTIES
+  FIXTURES_REQUIRED softgl_installed LABELS "install;egl;glx" TIMEOUT 120)
+
 add_test(NAME install.deb COMMAND ${INSTALL_TEST} deb ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/deb)
 set_tests_properties(install.deb PROPERTIES LABELS install TIMEOUT 300)

@@ -8,6 +8,10 @@
 #   install_test.sh cmake    PREFIX WORK    the same through find_package(softgl)
 #   install_test.sh deb      BUILD WORK     cpack -G DEB: every file under /opt/softgl and
 #                                           none owned by an installed package (Mesa's)
+#   install_test.sh glvnd    PREFIX WORK    glvnd (Debian's libEGL.so.1 / libGLX.so.0) selects
+#                                           the installed softgl by vendor: an EGL client
+#                                           linked -lEGL -lOpenGL headless, glxinfo under
+#                                           an Xvfb (tests/glx/run_x.sh --mesa: with GLX)
 set -euo pipefail
 # No "producer | grep -q" below: with pipefail, grep -q closing the pipe
 # early kills the producer with SIGPIPE and fails the check at random.
@@ -48,6 +52,7 @@ case "${1:-}" in
              lib/libGLX.so.0 lib/libOpenGL.so.0 lib/libEGL.so.1 lib/libEGL.so lib/libGLU.so.1 lib/libGLU.so \
              include/GL/gl.h include/GL/glext.h include/GL/glx.h include/GL/osmesa.h include/GL/glu.h \
              include/softgl/course.h bin/softgl-run \
+             lib/glvnd/libGLX_softgl.so.0 lib/glvnd/libEGL_softgl.so.0 share/glvnd/egl_vendor.d/60_softgl.json \
              lib/pkgconfig/gl.pc lib/pkgconfig/glx.pc lib/pkgconfig/osmesa.pc lib/pkgconfig/glu.pc \
              lib/pkgconfig/softgl.pc lib/cmake/softgl/softglConfig.cmake; do
       [ -e "$prefix/$f" ] || fail "not installed: $f"
@@ -64,6 +69,15 @@ case "${1:-}" in
       [ -z "$other" ] || fail "$l exports more than entry points: $other"
     done
     grep -q ' softgl_line_dda' <<<"$(nm -D --defined-only "$prefix/lib/libsoftgl.so.0")" || fail "course API not in libsoftgl"
+    # The glvnd vendors export their entry point only; the JSON names the
+    # installed library by its absolute path.
+    for v in GLX EGL; do
+      lower=$(echo "$v" | tr A-Z a-z)
+      exports=$(nm -D --defined-only "$prefix/lib/glvnd/lib${v}_softgl.so.0" | awk '$2 == "T" {print $3}' | tr '\n' ' ')
+      [ "$exports" = "__${lower}_Main " ] || fail "lib${v}_softgl.so.0 exports '$exports'"
+    done
+    grep -q "\"library_path\" : \"$prefix/lib/glvnd/libEGL_softgl.so.0\"" "$prefix/share/glvnd/egl_vendor.d/60_softgl.json" \
+      || fail "60_softgl.json does not name $prefix/lib/glvnd/libEGL_softgl.so.0"
     echo "installed layout OK under $prefix"
     ;;
   pkgconfig)
@@ -109,6 +123,37 @@ case "${1:-}" in
     [ -z "$owned" ] || fail "paths already owned by installed packages: $owned"
     dpkg-deb -f "$deb" Package Version Depends
     ;;
+  glvnd)
+    prefix=$2 work=$3
+    mkdir -p "$work"
+    # Linked the way a packaged program is: glvnd's libEGL.so.1 and
+    # libOpenGL.so.0 from the system (Debian's libegl-dev, libopengl-dev).
+    cc -Wall -Werror -o "$work/egl_client" "$here/egl_client.c" -lEGL -lOpenGL
+    check_needed "$work/egl_client" "libEGL.so.1 libOpenGL.so.0 "
+    out=$(env -u DISPLAY -u LD_LIBRARY_PATH "$prefix/bin/softgl-run" --glvnd "$work/egl_client" 2>&1) || fail "EGL client failed through glvnd: $out"
+    echo "$out"
+    grep -q '^renderer: softgl' <<<"$out" || fail "glvnd did not choose softgl"
+    grep -qx "mapped: $prefix/lib/glvnd/libEGL_softgl.so.0" <<<"$out" || fail "libEGL_softgl.so.0 not mapped from $prefix"
+    # glvnd itself dispatched (its libEGL.so.1.x and libGLdispatch), and
+    # neither Mesa's EGL vendor nor softgl's own drop-in libEGL.so.1 came.
+    grep -Eq '^mapped: .*/libEGL\.so\.1\.[0-9]' <<<"$out" || fail "glvnd's libEGL.so.1 not mapped"
+    grep -q 'libGLdispatch' <<<"$out" || fail "glvnd's libGLdispatch not mapped"
+    grep -Eq 'libEGL_mesa|/libEGL\.so\.1$' <<<"$out" && fail "Mesa's EGL vendor or softgl's drop-in mapped"
+    # The same program without softgl-run stays on Mesa (glvnd's own
+    # vendor list): softgl is chosen per process only.
+    out=$(env -u DISPLAY -u LD_LIBRARY_PATH "$work/egl_client" 2>&1) || true
+    grep -q 'libEGL_softgl\|libsoftgl' <<<"$out" && fail "softgl chosen without softgl-run --glvnd: $out"
+    echo "without softgl-run: $(grep -c '^mapped:' <<<"$out") GL libraries mapped, none of softgl's"
+    # GLX: glvnd's libGLX.so.0 chooses libGLX_softgl.so.0 by name. glvnd's
+    # glXQueryVersion asks the X server, so this Xvfb has the GLX extension
+    # (softgl renders on the client side regardless).
+    out=$("$here/../glx/run_x.sh" --mesa --wait --require-cmd glxinfo -- \
+          env -u LD_LIBRARY_PATH "$prefix/bin/softgl-run" --glvnd glxinfo -B 2>&1); rc=$?
+    echo "$out"
+    [ $rc = 77 ] && { echo "SKIP: glxinfo is not installed"; exit 0; }
+    [ $rc = 0 ] || fail "glxinfo through glvnd failed"
+    grep -q 'OpenGL vendor string: softgl' <<<"$out" || fail "glvnd's libGLX did not choose softgl"
+    ;;
   *)
-    sed -n '2,12p' "$0"; exit 2 ;;
+    sed -n '2,16p' "$0"; exit 2 ;;
 esac
