@@ -1,6 +1,7 @@
 # Writes the C source of one drop-in filter library (cmake -P script).
 #
-# The drop-ins (libGL.so.1, libOSMesa.so.8, libGLX.so.0, libOpenGL.so.0) are
+# The drop-ins (libGL.so.1, libOSMesa.so.8, libGLX.so.0, libOpenGL.so.0,
+# libEGL.so.1) are
 # ELF *filters* on libsoftgl.so.0 (linked with --filter, DT_FILTER; ELF gABI
 # "Shared Object Dependencies", glibc ld.so): the link editor reads their
 # symbol table, so a program linked with -lGL records NEEDED libGL.so.1, and

@@ -1,12 +1,17 @@
 # libsoftgl.so.0: the whole pipeline plus every window-system front end
-# (OSMesa, GLX), and the course's Part II API (softgl_*). The drop-in names
-# (libGL.so.1, libOSMesa.so.8, libGLX.so.0, libOpenGL.so.0) are small ELF
+# (OSMesa, GLX, EGL), and the course's Part II API (softgl_*). The drop-in names
+# (libGL.so.1, libOSMesa.so.8, libGLX.so.0, libOpenGL.so.0, libEGL.so.1) are small ELF
 # filter libraries on it (see cmake/gen_filter_stubs.cmake): each carries its
 # standard SONAME, so programs linked against softgl record libGL.so.1 /
 # libOSMesa.so.8 and run on Mesa too, and every symbol they export resolves
 # in the one libsoftgl.so.0, so a process that loads several of them
 # (PyOpenGL does; Debian's libGLU needs libOpenGL.so.0) has one GL state.
 find_package(X11 REQUIRED)
+# EGL (src/winsys/egl) is compiled against the system's Khronos headers.
+find_path(SOFTGL_EGL_INCLUDE EGL/eglext.h)
+if(NOT SOFTGL_EGL_INCLUDE)
+  message(FATAL_ERROR "EGL/egl.h and EGL/eglext.h not found: install Debian's libegl-dev (tools/setup-deps.sh)")
+endif()
 
 file(GLOB_RECURSE SOFTGL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c)
 file(GLOB SOFTGL_API_SOURCES_LOCAL CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/api/gl_*.c)
@@ -53,7 +58,7 @@ set_target_properties(softgl PROPERTIES
 
 # The drop-ins: name, SONAME version, and the symbol families each exports
 # (as Mesa's libraries do: libGL has GL and GLX, libOSMesa GL and OSMesa,
-# glvnd's libOpenGL GL only, libGLX GLX only).
+# glvnd's libOpenGL GL only, libGLX GLX only, libEGL EGL only).
 set(SOFTGL_DROPINS "GL:1:gl,glX" "OSMesa:8:gl,OSMesa" "OpenGL:0:gl" "GLX:0:glX" "EGL:1:egl")
 set(SOFTGL_DROPIN_TARGETS "")
 foreach(spec ${SOFTGL_DROPINS})

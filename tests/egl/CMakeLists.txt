@@ -3,7 +3,7 @@
 # program linked the ordinary way against the system's libEGL.so.1 and
 # libGL.so.1 and run with softgl's build/lib first on LD_LIBRARY_PATH;
 # X11 window and pixmap surfaces under a private Xvfb without GLX
-# (tests/glx/run_x.sh); PyOpenGL's EGL platform headless.
+# (tests/glx/run_x.sh); PyOpenGL's EGL platform headless; glfw's EGL contexts.
 find_package(X11 REQUIRED)
 
 add_executable(egl_config_test egl_config_test.cpp)
@@ -36,4 +36,19 @@ if(Python3_Interpreter_FOUND)
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/pyopengl_egl.py ${SOFTGL_LIB_DIR})
   # 77: PyOpenGL or numpy not importable (the script says which).
   set_tests_properties(egl.pyopengl_headless PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 LABELS "egl;client")
+endif()
+
+# glfw's EGL context creation on X11 (a real toolkit, unmodified: it
+# dlopens libEGL.so.1 itself), under an Xvfb without GLX.
+find_library(EGL_GLFW_LIB glfw)
+find_path(EGL_GLFW_INCLUDE GLFW/glfw3native.h)
+if(EGL_GLFW_LIB AND EGL_GLFW_INCLUDE)
+  add_executable(egl_glfw glfw_egl.c)
+  target_include_directories(egl_glfw PRIVATE ${EGL_GLFW_INCLUDE})
+  target_link_libraries(egl_glfw PRIVATE ${EGL_GLFW_LIB} ${X11_LIBRARIES})
+  add_test(NAME egl.glfw COMMAND ${CMAKE_SOURCE_DIR}/tests/glx/run_x.sh --softgl ${SOFTGL_LIB_DIR} --wait
+           --output "GL_RENDERER: softgl" -- $<TARGET_FILE:egl_glfw>)
+  set_tests_properties(egl.glfw PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60 LABELS "egl;glx;client")
+else()
+  add_test(NAME egl.glfw COMMAND sh -c "echo 'glfw (libglfw3-dev) was not found when configuring: tests/egl/DEPENDENCIES'; exit 1")
 endif()

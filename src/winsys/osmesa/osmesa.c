@@ -11,6 +11,7 @@
 #include "api/proc_table.h"
 #include "common/gl_debug.h"
 #include "state/context.h"
+#include "winsys/context_version.h"
 
 #define OSMESA_MAX_SIZE SGL_MAX_VIEWPORT
 
@@ -90,9 +91,10 @@ SGL_EXPORT OSMesaContext GLAPIENTRY OSMesaCreateContextAttribs(const int *attrib
         default: return NULL;
         }
     }
-    /* Only a compatibility context of a version softgl implements. */
+    /* Only a compatibility context of a version softgl implements (the
+     * rule GLX and EGL context requests follow too). */
     if (profile != OSMESA_COMPAT_PROFILE) return NULL;
-    if (major > 2 || (major == 2 && minor > 1) || major < 1) return NULL;
+    if (!sgl_gl_version_provided(major, minor)) return NULL;
     OSMesaContext c = create(format, depth, stencil, accum);
     if (c && sharelist) sgl_context_share(c->gl, sharelist->gl);
     return c;
