@@ -273,7 +273,9 @@ TEST_F(EglX11, ClosingTheConnectionWhileCurrentIsSafe)
     draw_scene();
     glFinish();
     EXPECT_TRUE(eglMakeCurrent(dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT));
-    dpy = EGL_NO_DISPLAY; // its connection is gone: TearDown must not use it
+    // Programs often terminate EGL after closing the connection.
+    EXPECT_TRUE(eglTerminate(dpy));
+    dpy = EGL_NO_DISPLAY; // TearDown: nothing left to do
 }
 
 } // namespace

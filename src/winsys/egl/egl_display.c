@@ -214,7 +214,6 @@ SGL_EXPORT EGLBoolean EGLAPIENTRY eglInitialize(EGLDisplay dpy, EGLint *major, E
             }
             d->own_dpy = true;
         }
-        d->glx = d->dpy ? sgl_glx_display_get(d->dpy) : NULL;
         d->initialized = true;
     }
     if (major) *major = 1;
@@ -248,7 +247,6 @@ SGL_EXPORT EGLBoolean EGLAPIENTRY eglTerminate(EGLDisplay dpy)
                 d->dpy = NULL;
                 d->own_dpy = false;
             }
-            d->glx = NULL;
         }
         ok = sgl_egl_ok(EGL_TRUE);
     }

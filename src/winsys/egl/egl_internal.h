@@ -57,7 +57,6 @@ typedef struct sgl_egl_display {
     bool initialized;
     Display *dpy;              /* X11, while initialized */
     bool own_dpy;              /* opened by eglInitialize (EGL_DEFAULT_DISPLAY) */
-    sgl_glx_display *glx;
     sgl_egl_config *configs;
     int nconfigs;
     sgl_egl_surface *surfaces; /* live (not destroyed) objects, for handle checks */

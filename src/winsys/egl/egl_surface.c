@@ -201,17 +201,21 @@ static EGLSurface create_native(EGLDisplay dpy, EGLConfig config, XID native, co
         if (!ok || xerr) err = bad_native;
     }
     const sgl_glx_config *g = NULL;
+    /* GLX's bookkeeping of the connection, looked up afresh: it goes with
+     * the client's XCloseDisplay and comes back with the next use. */
+    sgl_glx_display *glx = err == EGL_SUCCESS ? sgl_glx_display_get(d->dpy) : NULL;
+    if (err == EGL_SUCCESS && !glx) err = EGL_BAD_ALLOC;
     if (err == EGL_SUCCESS) {
         g = type == EGL_PIXMAP_BIT || s->render_buffer == EGL_SINGLE_BUFFER ? &c->glx_single : &c->glx_double;
         if ((int)depth != g->depth) err = EGL_BAD_MATCH;
         if (err == EGL_SUCCESS && type == EGL_WINDOW_BIT && XVisualIDFromVisual(wa.visual) != g->visualid) {
-            const sgl_glx_config *wc = sgl_glx_config_for_visual(d->glx, XScreenNumberOfScreen(wa.screen),
+            const sgl_glx_config *wc = sgl_glx_config_for_visual(glx, XScreenNumberOfScreen(wa.screen),
                                                                  XVisualIDFromVisual(wa.visual));
             if (!wc || wc->format != g->format) err = EGL_BAD_MATCH;
         }
     }
     if (err == EGL_SUCCESS) {
-        s->drawable = sgl_glx_drawable_create(d->glx, native, native,
+        s->drawable = sgl_glx_drawable_create(glx, native, native,
                                               type == EGL_WINDOW_BIT ? SGL_GLX_WINDOW : SGL_GLX_PIXMAP, g,
                                               (int)uw, (int)uh);
         if (!s->drawable) err = EGL_BAD_ALLOC;
