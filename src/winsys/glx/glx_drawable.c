@@ -103,7 +103,15 @@ void sgl_glx_drawable_unlink(sgl_glx_drawable *dr)
 void sgl_glx_drawable_release(sgl_glx_drawable *dr)
 {
     if (!dr || --dr->refcount > 0) return;
-    if (dr->gc && dr->disp && !dr->dead) XFreeGC(dr->disp->dpy, dr->gc);
+    if (dr->gc && dr->disp) {
+        /* Also for a drawable whose window is gone: the GC outlives it on
+         * the server (or never existed there, when made for a window
+         * already destroyed), and Xlib's side of it is freed only here;
+         * an error of the request is softgl's to swallow. */
+        sgl_glx_trap_begin(dr->disp->dpy);
+        XFreeGC(dr->disp->dpy, dr->gc);
+        sgl_glx_trap_end(dr->disp->dpy);
+    }
     free_buffers(dr);
     free(dr);
 }
