@@ -72,6 +72,25 @@ SOFTGL_COURSE_API int softgl_line_bresenham(softgl_image *img, int x0, int y0, i
 SOFTGL_COURSE_API int softgl_line_dda_pixels(int x0, int y0, int x1, int y1, int *xy, int max);
 SOFTGL_COURSE_API int softgl_line_bresenham_pixels(int x0, int y0, int x1, int y1, int *xy, int max);
 
+/* Step traces, the notes' tables: one entry per pixel in drawing order with
+ * the value the algorithm held there. DDA: `exact`, the unrounded minor
+ * coordinate (y_i of the notes for x-major lines, x for y-major ones) that
+ * Round() turned into the pixel. Bresenham: `d`, the decision variable d_i
+ * at P_i that chooses P_{i+1} (for y-major lines with the roles of x and y
+ * exchanged; at the end point, the value after the last step). Write at
+ * most max steps (steps may be NULL with max 0), return the total number. */
+typedef struct softgl_dda_step {
+    int x, y;
+    double exact;
+} softgl_dda_step;
+typedef struct softgl_bresenham_step {
+    int x, y;
+    int64_t d;
+} softgl_bresenham_step;
+SOFTGL_COURSE_API int softgl_line_dda_trace(int x0, int y0, int x1, int y1, softgl_dda_step *steps, int max);
+SOFTGL_COURSE_API int softgl_line_bresenham_trace(int x0, int y0, int x1, int y1, softgl_bresenham_step *steps,
+                                                  int max);
+
 /* ---- circle (notes: "Drawing a circle") -------------------------------------- */
 
 /* The circle X^2 + Y^2 = R^2 of Cartesian radius R (in units of the pixel
@@ -87,6 +106,19 @@ SOFTGL_COURSE_API int softgl_circle_midpoint(softgl_image *img, int cx, int cy, 
 /* The first-quadrant arc from (0, R) to (~qR/p, 0) relative to the centre,
  * in drawing order, as (x, y) pairs; returns the number of pixels. */
 SOFTGL_COURSE_API int softgl_circle_midpoint_arc(int R, int p, int q, int *xy, int max);
+/* The trace of the walk, relative to the centre, in drawing order: the pixel,
+ * its region (1: the notes' T/S choice, 2: U/S) and the decision variable
+ * held there, f = 4 f(A) in region 1 and 4 f(B) in region 2, which chooses
+ * the next pixel. For p == q only the walked octant (0, R) .. (x <= y) is
+ * traced (the rest of the arc is its mirror image, with no decision of its
+ * own); for p != q the whole first-quadrant arc. Writes at most max steps,
+ * returns the total number, or -1 for bad arguments. */
+typedef struct softgl_circle_step {
+    int x, y;
+    int region;
+    int64_t f;
+} softgl_circle_step;
+SOFTGL_COURSE_API int softgl_circle_midpoint_trace(int R, int p, int q, softgl_circle_step *steps, int max);
 
 /* ---- flood fill (notes: "Flood fill algorithm") -------------------------------- */
 
@@ -97,6 +129,14 @@ SOFTGL_COURSE_API int softgl_circle_midpoint_arc(int R, int p, int q, int *xy, i
  * Returns the number of pixels filled, or -1 if out of memory. */
 SOFTGL_COURSE_API long softgl_flood_fill4(softgl_image *img, int x, int y, softgl_rgba8 boundary, softgl_rgba8 fill);
 SOFTGL_COURSE_API long softgl_flood_fill8(softgl_image *img, int x, int y, softgl_rgba8 boundary, softgl_rgba8 fill);
+/* The same fill (connectivity 4 or 8) telling trace, if not NULL, every run
+ * [x0, x1) of row y as it is filled, in fill order, with the number of
+ * seeds then pending on the stack. Returns the number of pixels filled, or
+ * -1 if out of memory or connectivity is neither 4 nor 8. */
+typedef void (*softgl_flood_span_fn)(void *user, int y, int x0, int x1, long pending);
+SOFTGL_COURSE_API long softgl_flood_fill_trace(softgl_image *img, int x, int y, softgl_rgba8 boundary,
+                                               softgl_rgba8 fill, int connectivity, softgl_flood_span_fn trace,
+                                               void *user);
 
 /* ---- polygon fill (notes: "Filling polygons") --------------------------------- */
 
@@ -113,6 +153,15 @@ typedef struct softgl_vec2 {
  * number of pixels written (inside the image), or -1 if out of memory. */
 SOFTGL_COURSE_API long softgl_polygon_fill_scanline(softgl_image *img, const softgl_vec2 *v, int n,
                                                     softgl_rgba8 colour);
+/* The same fill telling trace (if not NULL) every scanned row y, bottom up,
+ * with its n crossings sorted left to right (the notes' steps 1 and 2):
+ * exact[i], the crossing's x in pixels, and column[i], the first column
+ * whose centre is at or right of it; the row's spans are [column[0],
+ * column[1]), [column[2], column[3]), ... before clipping to the image. */
+typedef void (*softgl_scan_row_fn)(void *user, int y, int n, const double *exact, const int64_t *column);
+SOFTGL_COURSE_API long softgl_polygon_fill_scanline_trace(softgl_image *img, const softgl_vec2 *v, int n,
+                                                          softgl_rgba8 colour, softgl_scan_row_fn trace,
+                                                          void *user);
 
 /* ---- colour models (notes: "Color in Computer Graphics") ----------------------- */
 
@@ -168,6 +217,10 @@ typedef struct softgl_polygon3 {
  * the number of visible faces. */
 SOFTGL_COURSE_API int softgl_hsr_backface(const softgl_polygon3 *polys, int n, double vx, double vy, double vz,
                                           double vw, unsigned char *visible);
+/* The same, also storing <N, v> of face i in dot[i] (if dot is not NULL;
+ * 0 for a face of fewer than three vertices). */
+SOFTGL_COURSE_API int softgl_hsr_backface_trace(const softgl_polygon3 *polys, int n, double vx, double vy,
+                                                double vz, double vw, unsigned char *visible, double *dot);
 
 typedef struct softgl_depth_sort_stats {
     int swaps;      /* faces moved in front of S (step 3) */
@@ -188,8 +241,19 @@ SOFTGL_COURSE_API int softgl_hsr_depth_sort(softgl_image *img, const softgl_poly
 /* Scan-line algorithm with the notes' edge list (LE), face list (LF) with
  * plane coefficients and in-out flags, and active edge list (LAE). */
 SOFTGL_COURSE_API int softgl_hsr_scanline(softgl_image *img, const softgl_polygon3 *polys, int n);
+/* The same telling trace (if not NULL) every piece [x0, x1) of row y it
+ * paints, rows bottom up and each row left to right: how many faces had
+ * their in-out flag set there and which face (index in polys) was drawn. */
+typedef void (*softgl_hsr_span_fn)(void *user, int y, int x0, int x1, int faces_in, int face);
+SOFTGL_COURSE_API int softgl_hsr_scanline_trace(softgl_image *img, const softgl_polygon3 *polys, int n,
+                                                softgl_hsr_span_fn trace, void *user);
 /* z-buffer: one depth per pixel, faces in list order, written if Z >= ReadZ. */
 SOFTGL_COURSE_API int softgl_hsr_zbuffer(softgl_image *img, const softgl_polygon3 *polys, int n);
+/* The same with the caller's depth buffer, width * height doubles, row 0 at
+ * the bottom like the image: on return the depth of the drawn face at every
+ * pixel centre, -infinity where none is (the background). */
+SOFTGL_COURSE_API int softgl_hsr_zbuffer_depth(softgl_image *img, const softgl_polygon3 *polys, int n,
+                                               double *depth);
 
 #ifdef __cplusplus
 }

@@ -38,7 +38,10 @@
 
 #include <math.h>
 
-typedef void (*emit_fn)(void *user, int x, int y);
+/* region (1 or 2) and f (fa = 4 f(A) in region 1, fb = 4 f(B) in region 2):
+ * the decision variable held at the pixel, the one that chooses the next
+ * pixel, for the trace. */
+typedef void (*emit_fn)(void *user, int x, int y, int region, int64_t f);
 
 static bool args_ok(int R, int p, int q)
 {
@@ -70,7 +73,7 @@ static int walk(int R, int p, int q, bool eight, emit_fn emit, void *user)
     while (eight ? x <= y
                  : 2 * P2 * (x + 1) < Q2 * (2 * y - 1) ||
                        P2 * (2 * x + 1) * (2 * x + 1) + 4 * Q2 * y * y < 4 * Q2 * R * R) {
-        emit(user, (int)x, (int)y);
+        emit(user, (int)x, (int)y, 1, fa);
         n++;
         x++;
         if (fa > 0) {
@@ -83,7 +86,7 @@ static int walk(int R, int p, int q, bool eight, emit_fn emit, void *user)
     if (eight) return (int)n;
     int64_t fb = P2 * (2 * x + 1) * (2 * x + 1) + 4 * Q2 * (y - 1) * (y - 1) - 4 * Q2 * R * R;
     for (;;) {
-        emit(user, (int)x, (int)y);
+        emit(user, (int)x, (int)y, 2, fb);
         n++;
         if (y <= 0) break;
         y--;
@@ -104,8 +107,9 @@ typedef struct draw_ctx {
     softgl_rgba8 colour;
 } draw_ctx;
 
-static void emit_draw(void *user, int x, int y)
+static void emit_draw(void *user, int x, int y, int region, int64_t f)
 {
+    (void)region, (void)f;
     draw_ctx *d = user;
     for (int k = 0; k < (d->eight ? 2 : 1); k++) {
         int u = k ? y : x, v = k ? x : y;
@@ -131,8 +135,9 @@ typedef struct list_ctx {
     int last_x, last_y;
 } list_ctx;
 
-static void emit_list(void *user, int x, int y)
+static void emit_list(void *user, int x, int y, int region, int64_t f)
 {
+    (void)region, (void)f;
     list_ctx *l = user;
     if (l->xy && l->n < l->max) {
         l->xy[2 * l->n] = x;
@@ -163,4 +168,23 @@ SGL_EXPORT int softgl_circle_midpoint_arc(int R, int p, int q, int *xy, int max)
         l.n++;
     }
     return l.n;
+}
+
+typedef struct trace_ctx {
+    softgl_circle_step *steps;
+    int max, n;
+} trace_ctx;
+
+static void emit_trace(void *user, int x, int y, int region, int64_t f)
+{
+    trace_ctx *t = user;
+    if (t->n < t->max) t->steps[t->n] = (softgl_circle_step){x, y, region, f};
+    t->n++;
+}
+
+SGL_EXPORT int softgl_circle_midpoint_trace(int R, int p, int q, softgl_circle_step *steps, int max)
+{
+    if (!args_ok(R, p, q)) return -1;
+    trace_ctx t = {steps, steps ? max : 0, 0};
+    return walk(R, p, q, p == q, emit_trace, &t);
 }

@@ -50,6 +50,10 @@ SGL_HIDDEN void sgl_course_edge_rows(const sgl_course_edge *e, int64_t *first, i
  * crossing b covers columns [a, b) (notes questions (a), (b)). Exact. */
 SGL_HIDDEN int64_t sgl_course_edge_column(const sgl_course_edge *e, int64_t row);
 
+/* The exact crossing of edge e with pixel-centre row j, in pixels (for the
+ * trace of polygon fill: the value sgl_course_edge_column rounds). */
+SGL_HIDDEN double sgl_course_edge_crossing(const sgl_course_edge *e, int64_t row);
+
 /* Span callback: pixels [x0, x1) of row y, already clipped to the image. */
 typedef void (*sgl_course_span_fn)(void *user, int y, int x0, int x1);
 
@@ -58,6 +62,11 @@ typedef void (*sgl_course_span_fn)(void *user, int y, int x0, int x1);
  * memory or coordinates out of range). */
 SGL_HIDDEN long sgl_course_scan_polygon(const softgl_vec2 *v, int n, int width, int height, sgl_course_span_fn span,
                                         void *user);
+/* The same, also calling row_fn (unless NULL) for every scanned row with its
+ * sorted crossings (softgl_polygon_fill_scanline_trace). */
+SGL_HIDDEN long sgl_course_scan_polygon_rows(const softgl_vec2 *v, int n, int width, int height,
+                                             sgl_course_span_fn span, void *user, softgl_scan_row_fn row_fn,
+                                             void *row_user);
 
 /* ---- hidden-surface removal helpers (hsr_common.c) ---- */
 

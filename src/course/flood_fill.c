@@ -36,7 +36,10 @@ typedef struct seed {
 
 static bool same(const uint8_t *p, softgl_rgba8 c) { return memcmp(p, &c, 4) == 0; }
 
-static long flood(softgl_image *img, int x, int y, softgl_rgba8 boundary, softgl_rgba8 fill, int reach)
+/* trace (may be NULL) is told every run as it is filled, with the number of
+ * seeds then waiting on the stack. */
+static long flood(softgl_image *img, int x, int y, softgl_rgba8 boundary, softgl_rgba8 fill, int reach,
+                  softgl_flood_span_fn trace, void *user)
 {
     const int W = img->width, H = img->height;
 #define PIX(px, py) (img->pixels + 4 * ((size_t)(py) * (size_t)W + (size_t)(px)))
@@ -74,6 +77,7 @@ static long flood(softgl_image *img, int x, int y, softgl_rgba8 boundary, softgl
                 while (i + 1 <= b && FILLABLE(i + 1, ny)) i++; /* one seed per run */
             }
         }
+        if (trace) trace(user, s.y, l, r + 1, (long)top);
     }
     free(stack);
     return filled;
@@ -83,10 +87,17 @@ static long flood(softgl_image *img, int x, int y, softgl_rgba8 boundary, softgl
 
 SGL_EXPORT long softgl_flood_fill4(softgl_image *img, int x, int y, softgl_rgba8 boundary, softgl_rgba8 fill)
 {
-    return flood(img, x, y, boundary, fill, 0);
+    return flood(img, x, y, boundary, fill, 0, NULL, NULL);
 }
 
 SGL_EXPORT long softgl_flood_fill8(softgl_image *img, int x, int y, softgl_rgba8 boundary, softgl_rgba8 fill)
 {
-    return flood(img, x, y, boundary, fill, 1);
+    return flood(img, x, y, boundary, fill, 1, NULL, NULL);
+}
+
+SGL_EXPORT long softgl_flood_fill_trace(softgl_image *img, int x, int y, softgl_rgba8 boundary, softgl_rgba8 fill,
+                                        int connectivity, softgl_flood_span_fn trace, void *user)
+{
+    if (connectivity != 4 && connectivity != 8) return -1;
+    return flood(img, x, y, boundary, fill, connectivity == 8 ? 1 : 0, trace, user);
 }

@@ -58,6 +58,8 @@ typedef struct row_ctx {
     const int *in; /* faces with in_out == true */
     int nin;
     int y;
+    softgl_hsr_span_fn trace; /* may be NULL */
+    void *user;
 } row_ctx;
 
 static int nearest_at(const row_ctx *r, int x)
@@ -77,6 +79,7 @@ static int nearest_at(const row_ctx *r, int x)
 
 static void fill(const row_ctx *r, int x0, int x1, int f)
 {
+    if (r->trace) r->trace(r->user, r->y, x0, x1, r->nin, f);
     for (int x = x0; x < x1; x++) sgl_course_pixel_put(r->img, x, r->y, r->lf[f].colour);
 }
 
@@ -94,6 +97,12 @@ static void resolve(const row_ctx *r, int x0, int x1, int fa, int fb)
 }
 
 SGL_EXPORT int softgl_hsr_scanline(softgl_image *img, const softgl_polygon3 *polys, int n)
+{
+    return softgl_hsr_scanline_trace(img, polys, n, NULL, NULL);
+}
+
+SGL_EXPORT int softgl_hsr_scanline_trace(softgl_image *img, const softgl_polygon3 *polys, int n,
+                                         softgl_hsr_span_fn trace, void *user)
 {
     int total_v = 0;
     for (int i = 0; i < n; i++) total_v += polys[i].n > 0 ? polys[i].n : 0;
@@ -152,7 +161,7 @@ SGL_EXPORT int softgl_hsr_scanline(softgl_image *img, const softgl_polygon3 *pol
             for (; j >= 0 && xs[j].col > t.col; j--) xs[j + 1] = xs[j];
             xs[j + 1] = t;
         }
-        row_ctx rc_row = {img, lf, in, 0, (int)row};
+        row_ctx rc_row = {img, lf, in, 0, (int)row, trace, user};
         int nin = 0;
         for (int i = 0; i < nx;) {
             int64_t col = xs[i].col;

@@ -36,6 +36,14 @@ SGL_EXPORT int softgl_hsr_zbuffer(softgl_image *img, const softgl_polygon3 *poly
     size_t count = (size_t)img->width * (size_t)img->height;
     double *depth = malloc(count * sizeof *depth);
     if (!depth) return -1;
+    int rc = softgl_hsr_zbuffer_depth(img, polys, n, depth);
+    free(depth);
+    return rc;
+}
+
+SGL_EXPORT int softgl_hsr_zbuffer_depth(softgl_image *img, const softgl_polygon3 *polys, int n, double *depth)
+{
+    size_t count = (size_t)img->width * (size_t)img->height;
     for (size_t i = 0; i < count; i++) depth[i] = -INFINITY;
     int rc = 0;
     for (int f = 0; f < n && rc == 0; f++) {
@@ -45,6 +53,5 @@ SGL_EXPORT int softgl_hsr_zbuffer(softgl_image *img, const softgl_polygon3 *poly
         if (!v2 || sgl_course_scan_polygon(v2, polys[f].n, img->width, img->height, zb_span, &z) < 0) rc = -1;
         free(v2);
     }
-    free(depth);
     return rc;
 }

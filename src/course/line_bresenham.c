@@ -22,16 +22,19 @@
 
 #include <stdlib.h>
 
-typedef void (*plot_fn)(void *user, int x, int y);
+/* d: the decision variable held at the pixel, the d_i that chooses the
+ * next pixel (for the end point, the value after the last step), for the
+ * trace. */
+typedef void (*plot_fn)(void *user, int x, int y, long d);
 
 static int bresenham(int x0, int y0, int x1, int y1, plot_fn plot, void *user)
 {
     int ax = abs(x1 - x0), ay = abs(y1 - y0);
     int sx = x1 >= x0 ? 1 : -1, sy = y1 >= y0 ? 1 : -1;
     int x = x0, y = y0;
-    plot(user, x, y);
     if (ax >= ay) { /* x major: the notes' case */
         long d = 2L * ay - ax;
+        plot(user, x, y, d);
         for (int i = 0; i < ax; i++) {
             x += sx;
             if (d >= 0) {
@@ -40,11 +43,12 @@ static int bresenham(int x0, int y0, int x1, int y1, plot_fn plot, void *user)
             } else {
                 d += 2L * ay;
             }
-            plot(user, x, y);
+            plot(user, x, y, d);
         }
         return ax + 1;
     }
     long d = 2L * ax - ay; /* y major: x and y exchanged */
+    plot(user, x, y, d);
     for (int i = 0; i < ay; i++) {
         y += sy;
         if (d >= 0) {
@@ -53,7 +57,7 @@ static int bresenham(int x0, int y0, int x1, int y1, plot_fn plot, void *user)
         } else {
             d += 2L * ax;
         }
-        plot(user, x, y);
+        plot(user, x, y, d);
     }
     return ay + 1;
 }
@@ -63,8 +67,9 @@ typedef struct image_plot {
     softgl_rgba8 colour;
 } image_plot;
 
-static void plot_image(void *user, int x, int y)
+static void plot_image(void *user, int x, int y, long d)
 {
+    (void)d;
     image_plot *p = user;
     softgl_image_set(p->img, x, y, p->colour);
 }
@@ -73,8 +78,9 @@ typedef struct list_plot {
     int *xy, max, n;
 } list_plot;
 
-static void plot_list(void *user, int x, int y)
+static void plot_list(void *user, int x, int y, long d)
 {
+    (void)d;
     list_plot *l = user;
     if (l->n < l->max) {
         l->xy[2 * l->n] = x;
@@ -94,4 +100,23 @@ SGL_EXPORT int softgl_line_bresenham_pixels(int x0, int y0, int x1, int y1, int 
     list_plot l = {xy, max, 0};
     bresenham(x0, y0, x1, y1, plot_list, &l);
     return l.n;
+}
+
+typedef struct trace_plot {
+    softgl_bresenham_step *steps;
+    int max, n;
+} trace_plot;
+
+static void plot_trace(void *user, int x, int y, long d)
+{
+    trace_plot *t = user;
+    if (t->n < t->max) t->steps[t->n] = (softgl_bresenham_step){x, y, (int64_t)d};
+    t->n++;
+}
+
+SGL_EXPORT int softgl_line_bresenham_trace(int x0, int y0, int x1, int y1, softgl_bresenham_step *steps, int max)
+{
+    trace_plot t = {steps, steps ? max : 0, 0};
+    bresenham(x0, y0, x1, y1, plot_trace, &t);
+    return t.n;
 }

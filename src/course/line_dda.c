@@ -21,26 +21,31 @@
 #include <math.h>
 #include <stdlib.h>
 
-typedef void (*plot_fn)(void *user, int x, int y);
+/* exact: the unrounded minor coordinate whose Round() gave the pixel (the
+ * notes' y_i), for the trace; the major coordinate for a one-pixel line. */
+typedef void (*plot_fn)(void *user, int x, int y, double exact);
 
 static int dda(int x0, int y0, int x1, int y1, plot_fn plot, void *user)
 {
     int dx = x1 - x0, dy = y1 - y0, ax = abs(dx), ay = abs(dy);
     int steps = ax >= ay ? ax : ay;
     if (steps == 0) {
-        plot(user, x0, y0);
+        plot(user, x0, y0, ax >= ay ? y0 : x0);
         return 1;
     }
     for (int i = 0; i <= steps; i++) {
         int x, y;
+        double exact;
         if (ax >= ay) {
             x = x0 + (dx > 0 ? i : -i);
-            y = (int)floor((double)y0 + (double)dy * i / ax + 0.5);
+            exact = (double)y0 + (double)dy * i / ax;
+            y = (int)floor(exact + 0.5);
         } else {
             y = y0 + (dy > 0 ? i : -i);
-            x = (int)floor((double)x0 + (double)dx * i / ay + 0.5);
+            exact = (double)x0 + (double)dx * i / ay;
+            x = (int)floor(exact + 0.5);
         }
-        plot(user, x, y);
+        plot(user, x, y, exact);
     }
     return steps + 1;
 }
@@ -50,8 +55,9 @@ typedef struct image_plot {
     softgl_rgba8 colour;
 } image_plot;
 
-static void plot_image(void *user, int x, int y)
+static void plot_image(void *user, int x, int y, double exact)
 {
+    (void)exact;
     image_plot *p = user;
     softgl_image_set(p->img, x, y, p->colour);
 }
@@ -60,8 +66,9 @@ typedef struct list_plot {
     int *xy, max, n;
 } list_plot;
 
-static void plot_list(void *user, int x, int y)
+static void plot_list(void *user, int x, int y, double exact)
 {
+    (void)exact;
     list_plot *l = user;
     if (l->n < l->max) {
         l->xy[2 * l->n] = x;
@@ -81,4 +88,23 @@ SGL_EXPORT int softgl_line_dda_pixels(int x0, int y0, int x1, int y1, int *xy, i
     list_plot l = {xy, max, 0};
     dda(x0, y0, x1, y1, plot_list, &l);
     return l.n;
+}
+
+typedef struct trace_plot {
+    softgl_dda_step *steps;
+    int max, n;
+} trace_plot;
+
+static void plot_trace(void *user, int x, int y, double exact)
+{
+    trace_plot *t = user;
+    if (t->n < t->max) t->steps[t->n] = (softgl_dda_step){x, y, exact};
+    t->n++;
+}
+
+SGL_EXPORT int softgl_line_dda_trace(int x0, int y0, int x1, int y1, softgl_dda_step *steps, int max)
+{
+    trace_plot t = {steps, steps ? max : 0, 0};
+    dda(x0, y0, x1, y1, plot_trace, &t);
+    return t.n;
 }

@@ -18,3 +18,10 @@ SGL_EXPORT long softgl_polygon_fill_scanline(softgl_image *img, const softgl_vec
     fill_ctx f = {img, colour};
     return sgl_course_scan_polygon(v, n, img->width, img->height, fill_span, &f);
 }
+
+SGL_EXPORT long softgl_polygon_fill_scanline_trace(softgl_image *img, const softgl_vec2 *v, int n, softgl_rgba8 colour,
+                                                   softgl_scan_row_fn trace, void *user)
+{
+    fill_ctx f = {img, colour};
+    return sgl_course_scan_polygon_rows(v, n, img->width, img->height, fill_span, &f, trace, user);
+}

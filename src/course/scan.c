@@ -72,15 +72,29 @@ void sgl_course_edge_rows(const sgl_course_edge *e, int64_t *first, int64_t *las
     *last = ceil_div(e->y1 - H, S) - 1;
 }
 
+/* The crossing of edge e with the centre line of row j on the sub-pixel
+ * grid: X = x0 + (Y - y0)(x1 - x0)/(y1 - y0) = num/den, den > 0.
+ * |coordinates| < 2^28 grid units, so num < 2^59: no overflow. */
+static int64_t crossing(const sgl_course_edge *e, int64_t row, int64_t *den)
+{
+    const int64_t S = SGL_COURSE_SUB, H = SGL_COURSE_SUB / 2;
+    int64_t Y = S * row + H;
+    *den = e->y1 - e->y0;
+    return e->x0 * *den + (Y - e->y0) * (e->x1 - e->x0);
+}
+
 int64_t sgl_course_edge_column(const sgl_course_edge *e, int64_t row)
 {
-    /* The crossing is X = x0 + (Y - y0)(x1 - x0)/(y1 - y0) = num/den, and the
-     * first column whose centre S i + H is >= X is ceil((X - H) / S).
-     * |coordinates| < 2^28 grid units, so num < 2^59: no overflow. */
+    /* The first column whose centre S i + H is >= X is ceil((X - H) / S). */
     const int64_t S = SGL_COURSE_SUB, H = SGL_COURSE_SUB / 2;
-    int64_t Y = S * row + H, den = e->y1 - e->y0;
-    int64_t num = e->x0 * den + (Y - e->y0) * (e->x1 - e->x0);
+    int64_t den, num = crossing(e, row, &den);
     return ceil_div(num - H * den, S * den);
+}
+
+double sgl_course_edge_crossing(const sgl_course_edge *e, int64_t row)
+{
+    int64_t den, num = crossing(e, row, &den);
+    return (double)num / (double)den / (double)SGL_COURSE_SUB;
 }
 
 static int cmp_edge_y0(const void *pa, const void *pb)
@@ -92,13 +106,20 @@ static int cmp_edge_y0(const void *pa, const void *pb)
 long sgl_course_scan_polygon(const softgl_vec2 *v, int n, int width, int height, sgl_course_span_fn span,
                              void *user)
 {
+    return sgl_course_scan_polygon_rows(v, n, width, height, span, user, NULL, NULL);
+}
+
+long sgl_course_scan_polygon_rows(const softgl_vec2 *v, int n, int width, int height, sgl_course_span_fn span,
+                                  void *user, softgl_scan_row_fn row_fn, void *row_user)
+{
     if (n < 3) return 0;
     sgl_course_edge *edges = malloc((size_t)n * sizeof *edges);
     int64_t *xs = malloc((size_t)n * sizeof *xs);
+    double *exact = row_fn ? malloc((size_t)n * sizeof *exact) : NULL;
     sgl_course_edge **active = malloc((size_t)n * sizeof *active);
     long total = -1;
     int ne;
-    if (!edges || !xs || !active || (ne = sgl_course_polygon_edges(v, n, 0, edges)) < 0) goto out;
+    if (!edges || !xs || !active || (row_fn && !exact) || (ne = sgl_course_polygon_edges(v, n, 0, edges)) < 0) goto out;
     total = 0;
     if (ne == 0) goto out;
     /* The edge list (LE), sorted by y_min as in the notes. */
@@ -126,16 +147,25 @@ long sgl_course_scan_polygon(const softgl_vec2 *v, int n, int width, int height,
             sgl_course_edge_rows(active[i], &r0, &r1);
             if (r1 < row) continue;
             active[k++] = active[i];
-            if (r0 <= row) xs[nx++] = sgl_course_edge_column(active[i], row);
+            if (r0 <= row) {
+                if (exact) exact[nx] = sgl_course_edge_crossing(active[i], row);
+                xs[nx++] = sgl_course_edge_column(active[i], row);
+            }
         }
         nactive = k;
         /* Step 2: sort the intersections (insertion sort: few per row). */
         for (int i = 1; i < nx; i++) {
             int64_t t = xs[i];
+            double te = exact ? exact[i] : 0.0;
             int j = i - 1;
-            for (; j >= 0 && xs[j] > t; j--) xs[j + 1] = xs[j];
+            for (; j >= 0 && xs[j] > t; j--) {
+                xs[j + 1] = xs[j];
+                if (exact) exact[j + 1] = exact[j];
+            }
             xs[j + 1] = t;
+            if (exact) exact[j + 1] = te;
         }
+        if (row_fn) row_fn(row_user, (int)row, nx, exact, xs);
         /* Step 3: fill [x1, x2), [x3, x4), ... (nx is even: every closed
          * polygon crosses a row an even number of times with rule (c)). */
         for (int i = 0; i + 1 < nx; i += 2) {
@@ -150,6 +180,7 @@ long sgl_course_scan_polygon(const softgl_vec2 *v, int n, int width, int height,
 out:
     free(edges);
     free(xs);
+    free(exact);
     free(active);
     return total;
 }

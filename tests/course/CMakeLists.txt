@@ -25,7 +25,7 @@ endif()
 
 add_executable(course_tests
   lines_test.cpp circle_test.cpp flood_fill_test.cpp polygon_fill_test.cpp
-  colour_test.cpp hsr_test.cpp)
+  colour_test.cpp hsr_test.cpp trace_test.cpp)
 # softgl_internal: the same objects as libsoftgl.so, including OSMesa, so the
 # GL comparison runs softgl's own rasterizer in this process.
 target_link_libraries(course_tests PRIVATE softgl_internal GTest::gtest_main)
