@@ -192,6 +192,19 @@ SOFTGL_COURSE_API int softgl_chromaticity(softgl_xyz c, double *x, double *y, do
 SOFTGL_COURSE_API softgl_xyY softgl_xyz_to_xyY(softgl_xyz c);
 SOFTGL_COURSE_API softgl_xyz softgl_xyY_to_xyz(softgl_xyY c);
 
+/* One of the conversions above on n triples: in and out are 3 * n doubles
+ * (the structs' members in order; in == out is allowed). Returns 0, or -1
+ * for an unknown op. */
+typedef enum softgl_colour_op {
+    SOFTGL_RGB_TO_CMY = 1,
+    SOFTGL_CMY_TO_RGB,
+    SOFTGL_RGB_TO_HSV,
+    SOFTGL_HSV_TO_RGB,
+    SOFTGL_XYZ_TO_XYY,
+    SOFTGL_XYY_TO_XYZ
+} softgl_colour_op;
+SOFTGL_COURSE_API int softgl_colour_convert(softgl_colour_op op, const double *in, double *out, size_t n);
+
 /* ---- hidden-surface removal (notes: "Hidden surface removal") ------------------- */
 
 typedef struct softgl_vec3 {

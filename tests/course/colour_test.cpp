@@ -102,3 +102,24 @@ TEST(Colour, Chromaticity)
         EXPECT_NEAR(q.y, p.y, 1e-15);
     }
 }
+
+// The array form gives what the scalar functions give, triple by triple.
+TEST(Colour, ArrayConversionEqualsTheScalarFunctions)
+{
+    const double in[] = {0.1, 0.5, 0.9, 1.0, 0.0, 0.25, 0.3, 0.3, 0.3};
+    double out[9];
+    ASSERT_EQ(softgl_colour_convert(SOFTGL_RGB_TO_HSV, in, out, 3), 0);
+    for (int i = 0; i < 3; i++) {
+        softgl_hsv h = softgl_rgb_to_hsv({in[3 * i], in[3 * i + 1], in[3 * i + 2]});
+        EXPECT_EQ(out[3 * i], h.h);
+        EXPECT_EQ(out[3 * i + 1], h.s);
+        EXPECT_EQ(out[3 * i + 2], h.v);
+    }
+    ASSERT_EQ(softgl_colour_convert(SOFTGL_HSV_TO_RGB, out, out, 3), 0); // in place
+    for (int i = 0; i < 9; i++) EXPECT_NEAR(out[i], in[i], 1e-12);
+    ASSERT_EQ(softgl_colour_convert(SOFTGL_XYZ_TO_XYY, in, out, 1), 0);
+    EXPECT_DOUBLE_EQ(out[0], 0.1 / 1.5);
+    EXPECT_DOUBLE_EQ(out[1], 0.5 / 1.5);
+    EXPECT_DOUBLE_EQ(out[2], 0.5);
+    EXPECT_EQ(softgl_colour_convert(static_cast<softgl_colour_op>(99), in, out, 1), -1);
+}
