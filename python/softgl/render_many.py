@@ -1,0 +1,258 @@
+"""softgl.render_many: many frames or scenes, each rendered in a worker
+process that owns a softgl.Context, locally or on a Dask cluster."""
+import multiprocessing
+import os
+import pickle
+import threading
+import traceback
+from multiprocessing.connection import wait
+
+from .context import GL_ERROR_NAMES, Context
+
+
+class JobError(Exception):
+    """One job that failed: .index and .job say which, .error what (the
+    exception's type and message, or how the worker process died), .traceback
+    the worker's traceback when there is one."""
+
+    def __init__(self, index, job, error, tb=""):
+        self.index, self.job, self.error, self.traceback = index, job, error, tb
+        super().__init__("job %d (%r) failed: %s" % (index, job, error))
+
+
+class RenderManyError(Exception):
+    """Raised by render_many(errors="raise") when some job failed, after all
+    others have finished: .results has every result in job order (None for
+    a failed job), .failures the JobErrors."""
+
+    def __init__(self, results, failures):
+        self.results, self.failures = results, failures
+        lines = "; ".join(str(f) for f in failures[:5])
+        more = " (and %d more)" % (len(failures) - 5) if len(failures) > 5 else ""
+        super().__init__("%d of %d jobs failed: %s%s" % (len(failures), len(results), lines, more))
+
+
+# ---- what runs in a worker ---------------------------------------------------
+_contexts = threading.local()  # one Context per (thread, size, options): a GL context is per thread
+
+
+def _worker_context(size, options):
+    key = (tuple(size), tuple(sorted(options.items())))
+    cache = getattr(_contexts, "cache", None)
+    if cache is None:
+        cache = _contexts.cache = {}
+    ctx = cache.get(key)
+    if ctx is None:
+        ctx = cache[key] = Context(size[0], size[1], **options)
+    return ctx
+
+
+def _run_one(render, job, size, options):
+    """render(ctx, job) in this worker's context; its result, or ctx.read()
+    when it returns None. A GL error left by render raises GLError."""
+    ctx = _worker_context(size, options)
+    ctx.make_current()
+    try:
+        ctx.check_errors()
+    except Exception:  # a previous job's leftovers are not this job's errors
+        pass
+    result = render(ctx, job)
+    ctx.check_errors("after render(ctx, job)")
+    return ctx.read() if result is None else result
+
+
+def _describe(e):
+    """The exception as one line; a GL error (softgl.GLError, or PyOpenGL's
+    GLError, which carries the code as .err) is named by its GL name."""
+    text = "%s: %s" % (type(e).__name__, e)
+    code = getattr(e, "err", None)
+    if isinstance(code, int) and code in GL_ERROR_NAMES:
+        text = "%s (%s)" % (GL_ERROR_NAMES[code], " ".join(text.split()))
+    return text
+
+
+def _dumps(obj):
+    try:
+        import cloudpickle  # pickles lambdas and notebook functions by value
+        return cloudpickle.dumps(obj)
+    except ImportError:
+        return pickle.dumps(obj)
+
+
+def _worker_main(conn, render_bytes, size, options):
+    render = pickle.loads(render_bytes)
+    while True:
+        msg = conn.recv()
+        if msg is None:
+            return
+        index, job = msg
+        try:
+            reply = (index, True, _run_one(render, job, size, options), "")
+        except BaseException as e:  # reported for this job, the worker goes on
+            reply = (index, False, _describe(e), traceback.format_exc())
+        try:
+            conn.send(reply)
+        except Exception as e:  # an unpicklable result
+            conn.send((index, False, "result of job cannot be sent back: %s: %s" % (type(e).__name__, e),
+                       traceback.format_exc()))
+
+
+def _dask_task(render, index, job, size, options):
+    try:
+        return (index, True, _run_one(render, job, size, options), "")
+    except Exception as e:
+        return (index, False, _describe(e), traceback.format_exc())
+
+
+# ---- the two schedulers -----------------------------------------------------
+def _progress_bar(total, enabled):
+    if not enabled:
+        return None
+    try:
+        from tqdm.auto import tqdm
+    except ImportError:
+        return None
+    return tqdm(total=total, desc="softgl.render_many", unit="job")
+
+
+def _run_local(render, jobs, size, options, processes, on_done):
+    """A process per worker (spawn: a fresh interpreter, no forked GL or
+    thread state), fed one job at a time, so a crash loses only the job the
+    dead worker had; it is replaced by a new worker."""
+    mp = multiprocessing.get_context("spawn")
+    render_bytes = _dumps(render)
+    pending = list(enumerate(jobs))[::-1]
+    workers = {}  # connection -> [process, (index, job) or None]
+
+    def start():
+        parent, child = mp.Pipe()
+        p = mp.Process(target=_worker_main, args=(child, render_bytes, size, options), daemon=True)
+        p.start()
+        child.close()
+        workers[parent] = [p, None]
+        return parent
+
+    def feed(conn):
+        if pending:
+            item = pending.pop()
+            workers[conn][1] = item
+            conn.send(item)
+        else:
+            workers[conn][1] = None
+
+    n = min(processes, len(jobs))
+    for _ in range(n):
+        feed(start())
+    try:
+        while any(w[1] is not None for w in workers.values()):
+            busy = [c for c, w in workers.items() if w[1] is not None]
+            ready = wait(busy + [workers[c][0].sentinel for c in busy])
+            for c in busy:
+                proc, item = workers[c]
+                if c in ready:
+                    try:
+                        index, ok, value, tb = c.recv()
+                    except (EOFError, OSError):
+                        ready.append(proc.sentinel)  # died while answering: handled below
+                    else:
+                        on_done(index, jobs[index], ok, value, tb)
+                        feed(c)
+                        continue
+                if proc.sentinel in ready:
+                    proc.join()
+                    code = proc.exitcode
+                    why = ("killed by signal %d" % -code) if code is not None and code < 0 else \
+                        "exited with status %s" % code
+                    on_done(item[0], item[1], False, "worker process crashed (%s) while rendering this job" % why,
+                            "")
+                    del workers[c]
+                    c.close()
+                    if pending:
+                        feed(start())
+    finally:
+        for c, (proc, _) in workers.items():
+            try:
+                c.send(None)
+            except OSError:
+                pass
+        for c, (proc, _) in workers.items():
+            proc.join(timeout=5)
+            if proc.is_alive():
+                proc.kill()
+            c.close()
+
+
+def _run_dask(render, jobs, size, options, client, on_done):
+    from dask.distributed import as_completed
+
+    futures = [client.submit(_dask_task, render, i, job, size, options, pure=False) for i, job in enumerate(jobs)]
+    index_of = {f.key: i for i, f in enumerate(futures)}
+    for f in as_completed(futures):
+        i = index_of[f.key]
+        try:
+            index, ok, value, tb = f.result()
+        except Exception as e:  # the task never returned: e.g. KilledWorker after worker crashes
+            index, ok, value, tb = i, False, "%s: %s" % (type(e).__name__, e), ""
+        on_done(index, jobs[index], ok, value, tb)
+        f.release()
+
+
+def render_many(render, jobs, *, client=None, processes=None, progress=True, size=(256, 256), context=None,
+                errors="raise"):
+    """Calls render(ctx, job) for every job, in worker processes that each own
+    a softgl.Context of `size` (width, height) made with the keyword
+    arguments in `context` (see softgl.Context).
+
+    render's return value is the job's result; if it returns None the result
+    is ctx.read(). Results come back in job order. With `client` (a
+    dask.distributed.Client) the jobs run on that cluster; without it on a
+    local pool of `processes` worker processes (default: os.cpu_count()).
+    render must be picklable (with cloudpickle, which Dask brings, lambdas
+    and notebook functions are).
+
+    A job fails when render raises, leaves a GL error (softgl.GLError names
+    it) or its worker process dies; the other jobs go on. errors="raise"
+    then raises RenderManyError (with .results and .failures) at the end;
+    errors="return" puts a JobError in the failed job's place instead.
+    """
+    jobs = list(jobs)
+    if errors not in ("raise", "return"):
+        raise ValueError("errors=%r: must be 'raise' or 'return'" % (errors,))
+    if not callable(render):
+        raise TypeError("render must be callable, got %r" % (render,))
+    if len(size) != 2:
+        raise ValueError("size=%r: must be (width, height)" % (size,))
+    options = dict(context or {})
+    results = [None] * len(jobs)
+    failures = []
+    bar = _progress_bar(len(jobs), progress)
+
+    def on_done(index, job, ok, value, tb):
+        if ok:
+            results[index] = value
+        else:
+            err = JobError(index, job, value, tb)
+            failures.append(err)
+            if errors == "return":
+                results[index] = err
+        if bar is not None:
+            bar.update(1)
+
+    try:
+        if not jobs:
+            return results
+        if client is not None:
+            _run_dask(render, jobs, size, options, client, on_done)
+        else:
+            if processes is None:
+                processes = os.cpu_count() or 1
+            if isinstance(processes, bool) or not isinstance(processes, int) or processes < 1:
+                raise ValueError("processes=%r: must be a positive int" % (processes,))
+            _run_local(render, jobs, size, options, processes, on_done)
+    finally:
+        if bar is not None:
+            bar.close()
+    failures.sort(key=lambda f: f.index)
+    if failures and errors == "raise":
+        raise RenderManyError(results, failures)
+    return results
