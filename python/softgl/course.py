@@ -293,7 +293,7 @@ def flood_fill(image, seed_xy, new_value, connectivity=4, *, boundary=None, trac
         if not np.array_equal(value.astype(np.float64), np.broadcast_to(np.asarray(new_value, np.float64),
                                                                        pix_shape)):
             raise ValueError
-    except (TypeError, ValueError):
+    except (TypeError, ValueError, OverflowError):
         raise ValueError("%s: new_value=%r does not fit the image's pixels (%s of shape %s)" %
                          (fn, new_value, a.dtype, pix_shape)) from None
 
@@ -306,7 +306,7 @@ def flood_fill(image, seed_xy, new_value, connectivity=4, *, boundary=None, trac
     else:
         try:
             b = np.broadcast_to(np.asarray(boundary, dtype=a.dtype), pix_shape)
-        except (TypeError, ValueError):
+        except (TypeError, ValueError, OverflowError):
             raise ValueError("%s: boundary=%r does not fit the image's pixels" % (fn, boundary)) from None
         fillable = ~equal(b) & ~equal(value)
     img = _CImage(h, w, _BLACK)
