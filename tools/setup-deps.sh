@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Install what building softgl (argument "build"), benchmarking it against
 # Mesa ("bench") or testing it ("test") needs on Debian: the packages below,
-# for "test" also every tests/*/DEPENDENCIES list and PyOpenGL from PyPI.
+# for "test" also every tests/*/DEPENDENCIES list (Debian packages) and the
+# PyPI packages of every tests/*/PIP_DEPENDENCIES list ("pip-name module"
+# per line; installed with pip when the module does not import).
 # As root it installs; otherwise it prints the exact commands and installs
 # nothing.
 set -euo pipefail
@@ -29,14 +31,23 @@ missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
-need_pyopengl=0
-if [ "$what" = test ] && ! python3 -c "import OpenGL" 2>/dev/null; then need_pyopengl=1; fi
+pip_missing=()
+if [ "$what" = test ]; then
+  for f in tests/*/PIP_DEPENDENCIES; do
+    [ -f "$f" ] || continue
+    while read -r name module _; do
+      name=${name%%#*}
+      [ -n "$name" ] || continue
+      python3 -c "import $module" 2>/dev/null || pip_missing+=("$name")
+    done < "$f"
+  done
+fi
 
-if [ ${#missing[@]} -eq 0 ] && [ $need_pyopengl -eq 0 ]; then exit 0; fi
+if [ ${#missing[@]} -eq 0 ] && [ ${#pip_missing[@]} -eq 0 ]; then exit 0; fi
 if [ "$(id -u)" -ne 0 ]; then
   echo "softgl needs these; run as root (or with sudo):" >&2
   [ ${#missing[@]} -gt 0 ] && echo "  apt-get install -y ${missing[*]}" >&2
-  [ $need_pyopengl -eq 1 ] && echo "  python3 -m pip install PyOpenGL" >&2
+  [ ${#pip_missing[@]} -gt 0 ] && echo "  python3 -m pip install ${pip_missing[*]}" >&2
   exit 1
 fi
 if [ ${#missing[@]} -gt 0 ]; then
@@ -44,6 +55,9 @@ if [ ${#missing[@]} -gt 0 ]; then
   apt-get update -qq || true
   apt-get install -y -qq "${missing[@]}"
 fi
-if [ $need_pyopengl -eq 1 ]; then
-  python3 -m pip install -q PyOpenGL || python3 -m pip install -q --break-system-packages PyOpenGL
+if [ ${#pip_missing[@]} -gt 0 ]; then
+  # Debian's own python3 is "externally managed" (PEP 668): pip refuses
+  # without --break-system-packages there (and needs it only there).
+  python3 -m pip install -q "${pip_missing[@]}" ||
+    python3 -m pip install -q --break-system-packages "${pip_missing[@]}"
 fi

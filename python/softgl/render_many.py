@@ -191,8 +191,11 @@ def _run_dask(render, jobs, size, options, client, on_done):
         i = index_of[f.key]
         try:
             index, ok, value, tb = f.result()
-        except Exception as e:  # the task never returned: e.g. KilledWorker after worker crashes
-            index, ok, value, tb = i, False, "%s: %s" % (type(e).__name__, e), ""
+        except Exception as e:  # the task never returned
+            text = "%s: %s" % (type(e).__name__, e)
+            if type(e).__name__ == "KilledWorker":  # its worker died (more than allowed-failures times)
+                text = "worker process crashed while rendering this job (%s)" % text
+            index, ok, value, tb = i, False, text, ""
         on_done(index, jobs[index], ok, value, tb)
         f.release()
 
