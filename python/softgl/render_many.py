@@ -1,8 +1,6 @@
 """softgl.render_many: many frames or scenes, each rendered in a worker
 process that owns a softgl.Context, locally or on a Dask cluster."""
-import multiprocessing
 import os
-import pickle
 import threading
 import traceback
 from multiprocessing.connection import wait
@@ -72,29 +70,9 @@ def _describe(e):
 
 
 def _dumps(obj):
-    try:
-        import cloudpickle  # pickles lambdas and notebook functions by value
-        return cloudpickle.dumps(obj)
-    except ImportError:
-        return pickle.dumps(obj)
+    import cloudpickle  # pickles lambdas and __main__'s functions by value
 
-
-def _worker_main(conn, render_bytes, size, options):
-    render = pickle.loads(render_bytes)
-    while True:
-        msg = conn.recv()
-        if msg is None:
-            return
-        index, job = msg
-        try:
-            reply = (index, True, _run_one(render, job, size, options), "")
-        except BaseException as e:  # reported for this job, the worker goes on
-            reply = (index, False, _describe(e), traceback.format_exc())
-        try:
-            conn.send(reply)
-        except Exception as e:  # an unpicklable result
-            conn.send((index, False, "result of job cannot be sent back: %s: %s" % (type(e).__name__, e),
-                       traceback.format_exc()))
+    return cloudpickle.dumps(obj)
 
 
 def _dask_task(render, index, job, size, options):
@@ -116,69 +94,65 @@ def _progress_bar(total, enabled):
 
 
 def _run_local(render, jobs, size, options, processes, on_done):
-    """A process per worker (spawn: a fresh interpreter, no forked GL or
-    thread state), fed one job at a time, so a crash loses only the job the
-    dead worker had; it is replaced by a new worker."""
-    mp = multiprocessing.get_context("spawn")
+    """`processes` worker processes (softgl._worker: fresh interpreters, no
+    forked GL or thread state, the parent's script not run again), fed one
+    job at a time, so a crash loses only the job the dead worker had; it is
+    replaced by a new worker."""
+    from . import _worker
+
     render_bytes = _dumps(render)
     pending = list(enumerate(jobs))[::-1]
-    workers = {}  # connection -> [process, (index, job) or None]
+    workers = {}  # connection -> [Popen, (index, job) or None]
 
     def start():
-        parent, child = mp.Pipe()
-        p = mp.Process(target=_worker_main, args=(child, render_bytes, size, options), daemon=True)
-        p.start()
-        child.close()
-        workers[parent] = [p, None]
-        return parent
+        proc, conn = _worker.start(render_bytes, size, options)
+        workers[conn] = [proc, None]
+        return conn
 
     def feed(conn):
         if pending:
             item = pending.pop()
             workers[conn][1] = item
-            conn.send(item)
+            try:
+                conn.send(item)
+            except OSError:  # died before it got it: its EOF is read below
+                pass
         else:
             workers[conn][1] = None
 
-    n = min(processes, len(jobs))
-    for _ in range(n):
+    for _ in range(min(processes, len(jobs))):
         feed(start())
     try:
         while any(w[1] is not None for w in workers.values()):
             busy = [c for c, w in workers.items() if w[1] is not None]
-            ready = wait(busy + [workers[c][0].sentinel for c in busy])
-            for c in busy:
+            for c in wait(busy):
                 proc, item = workers[c]
-                if c in ready:
-                    try:
-                        index, ok, value, tb = c.recv()
-                    except (EOFError, OSError):
-                        ready.append(proc.sentinel)  # died while answering: handled below
-                    else:
-                        on_done(index, jobs[index], ok, value, tb)
-                        feed(c)
-                        continue
-                if proc.sentinel in ready:
-                    proc.join()
-                    code = proc.exitcode
-                    why = ("killed by signal %d" % -code) if code is not None and code < 0 else \
-                        "exited with status %s" % code
+                try:
+                    index, ok, value, tb = c.recv()
+                except (EOFError, OSError):  # the worker died on this job
+                    code = proc.wait()
+                    why = ("killed by signal %d" % -code) if code < 0 else "exited with status %d" % code
                     on_done(item[0], item[1], False, "worker process crashed (%s) while rendering this job" % why,
                             "")
                     del workers[c]
                     c.close()
                     if pending:
                         feed(start())
+                    continue
+                on_done(index, jobs[index], ok, value, tb)
+                feed(c)
     finally:
-        for c, (proc, _) in workers.items():
+        for c in workers:
             try:
                 c.send(None)
             except OSError:
                 pass
         for c, (proc, _) in workers.items():
-            proc.join(timeout=5)
-            if proc.is_alive():
+            try:
+                proc.wait(timeout=10)
+            except Exception:
                 proc.kill()
+                proc.wait()
             c.close()
 
 
@@ -209,9 +183,10 @@ def render_many(render, jobs, *, client=None, processes=None, progress=True, siz
     render's return value is the job's result; if it returns None the result
     is ctx.read(). Results come back in job order. With `client` (a
     dask.distributed.Client) the jobs run on that cluster; without it on a
-    local pool of `processes` worker processes (default: os.cpu_count()).
-    render must be picklable (with cloudpickle, which Dask brings, lambdas
-    and notebook functions are).
+    local pool of `processes` worker processes (default: os.cpu_count()),
+    fresh interpreters that do not run the calling script again (no
+    `if __name__ == "__main__"` needed). render is sent with cloudpickle, so
+    lambdas and functions of a notebook or script work.
 
     A job fails when render raises, leaves a GL error (softgl.GLError names
     it) or its worker process dies; the other jobs go on. errors="raise"

@@ -76,13 +76,13 @@ def test_fresh_venv_course_and_render_many(venv_python, tmp_path):
         import numpy as np, softgl
         from softgl import course
         assert course.line_bresenham(0, 0, 5, 2).tolist() == [[0,0],[1,0],[2,1],[3,1],[4,2],[5,2]]
+        from OpenGL import GL
         def render(ctx, job):
-            from OpenGL import GL
             GL.glClearColor(job / 4.0, 0, 0, 1)
             GL.glClear(GL.GL_COLOR_BUFFER_BIT)
-        if __name__ == "__main__":
-            out = softgl.render_many(render, range(4), processes=2, size=(8, 8), progress=False)
-            print([int(o[0, 0, 0]) for o in out])
+        # no __main__ guard: the workers do not run this script again
+        out = softgl.render_many(render, range(4), processes=2, size=(8, 8), progress=False)
+        print([int(o[0, 0, 0]) for o in out])
     """)
     (tmp_path / "s.py").write_text(script)
     r = run([venv_python, str(tmp_path / "s.py")], env=bare_env(), cwd=str(tmp_path))
