@@ -6,7 +6,12 @@ set when no platform was chosen), so nothing of the system's Mesa is loaded.
 """
 from . import _lib
 
-_lib.install_pyopengl_platform()
+if not _lib.install_pyopengl_platform() and not _lib.pyopengl_uses_softgl() and "OpenGL.platform" in __import__(
+        "sys").modules:
+    import warnings
+
+    warnings.warn("softgl was imported after PyOpenGL chose its platform: PyOpenGL does not draw with softgl's "
+                  "libraries in this process (import softgl before OpenGL)", RuntimeWarning, stacklevel=2)
 
 from .context import Context, GLError, GL_ERROR_NAMES  # noqa: E402
 from .render_many import render_many, JobError, RenderManyError  # noqa: E402

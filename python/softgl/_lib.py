@@ -99,9 +99,14 @@ def install_pyopengl_platform():
 
 
 def pyopengl_uses_softgl():
-    """True if PyOpenGL is imported and its GL library is softgl's."""
+    """True if PyOpenGL has chosen its platform and that platform's GL
+    library is softgl's. Loads nothing: a platform whose library is not
+    loaded yet is judged by its class."""
     platform = sys.modules.get("OpenGL.platform")
-    if platform is None:
+    current = getattr(platform, "PLATFORM", None) if platform is not None else None
+    if current is None:
         return False
-    lib = getattr(platform.PLATFORM, "GL", None)
+    if type(current).__module__ == "softgl._pyopengl":
+        return True
+    lib = current.__dict__.get("GL")  # lazy_property caches the loaded library here
     return lib is not None and os.path.dirname(os.path.realpath(lib._name)) == os.path.realpath(LIBDIR)

@@ -23,7 +23,6 @@ import numpy as np
 from . import _lib, _png
 
 _L = _lib.softgl
-_int_p = ctypes.POINTER(ctypes.c_int)
 _dbl_p = ctypes.POINTER(ctypes.c_double)
 
 
@@ -243,8 +242,8 @@ def circle_image(shape, xc, yc, r, aspect=1.0, colour=(0, 0, 0, 255), background
     softgl_circle_midpoint (clipped at the edges)."""
     h, w = _shape_arg("circle_image", shape)
     p, q = _aspect_arg(aspect)
-    img = _CImage(h, w, tuple(_colour_arg("circle_image", "background", background).__getattribute__(k)
-                              for k in "rgba"))
+    bg = _colour_arg("circle_image", "background", background)
+    img = _CImage(h, w, (bg.r, bg.g, bg.b, bg.a))
     if _circle_draw(ctypes.byref(img.c), _int_arg("circle_image", "xc", xc), _int_arg("circle_image", "yc", yc),
                     _int_arg("circle_image", "r", r, 0, 1 << 20), p, q,
                     _colour_arg("circle_image", "colour", colour)) < 0:

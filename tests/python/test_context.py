@@ -195,3 +195,4 @@ def test_control_pyopengl_first_does_map_system_mesa():
     r = run_maps_check("", clean_env(PYOPENGL_PLATFORM="osmesa"))
     assert r.returncode == 1, r.stdout + r.stderr
     assert "libOSMesa" in r.stdout and "pyopengl uses softgl: False" in r.stdout
+    assert "RuntimeWarning: softgl was imported after PyOpenGL chose its platform" in r.stderr

@@ -40,9 +40,6 @@ def test_fill_traces():
         np.testing.assert_array_equal(r["columns"], np.ceil(r["exact"] - 0.5))
 
 
-CUBE_FACES = None
-
-
 def cube(x0, y0, z0, s, colours):
     """A closed axis-aligned cube's six faces, counter-clockwise from outside."""
     p = np.array([[x0 + dx * s, y0 + dy * s, z0 + dz * s] for dz in (0, 1) for dy in (0, 1) for dx in (0, 1)])
