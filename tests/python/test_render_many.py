@@ -74,11 +74,12 @@ def test_render_many_arguments():
 def test_dask_local_cluster_two_workers_64_frames(reference):
     dask = pytest.importorskip("dask")
     distributed = pytest.importorskip("dask.distributed")
-    # allowed-failures 0: a job that kills its worker is given up at once
-    # (Dask's default retries it on 3 more workers first); worker-saturation
-    # 1.0: a worker holds only the task it runs, so no other job is on the
-    # worker the crash takes down (Dask would count it as suspect too).
-    config = {"distributed.scheduler.allowed-failures": 0, "distributed.scheduler.worker-saturation": 1.0}
+    # allowed-failures 1: a job that kills its worker is given up after one
+    # retry (Dask's default retries it 3 times); a job that merely was on the
+    # dying worker is retried too, so it would have to be there twice to be
+    # lost. worker-saturation 1.0: a worker holds only the task it runs, which
+    # makes that very unlikely.
+    config = {"distributed.scheduler.allowed-failures": 1, "distributed.scheduler.worker-saturation": 1.0}
     with dask.config.set(config), distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None,
                                   silence_logs=40) as cluster, distributed.Client(cluster) as client:
         got = softgl.render_many(scenes.frame, range(64), client=client, size=SIZE, progress=False)
