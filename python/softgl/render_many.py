@@ -1,7 +1,6 @@
 """softgl.render_many: many frames or scenes, each rendered in a worker
 process that owns a softgl.Context, locally or on a Dask cluster."""
 import os
-import threading
 import traceback
 from multiprocessing.connection import wait
 
@@ -31,32 +30,19 @@ class RenderManyError(Exception):
 
 
 # ---- what runs in a worker ---------------------------------------------------
-_contexts = threading.local()  # one Context per (thread, size, options): a GL context is per thread
-
-
-def _worker_context(size, options):
-    key = (tuple(size), tuple(sorted(options.items())))
-    cache = getattr(_contexts, "cache", None)
-    if cache is None:
-        cache = _contexts.cache = {}
-    ctx = cache.get(key)
-    if ctx is None:
-        ctx = cache[key] = Context(size[0], size[1], **options)
-    return ctx
-
-
 def _run_one(render, job, size, options):
-    """render(ctx, job) in this worker's context; its result, or ctx.read()
-    when it returns None. A GL error left by render raises GLError."""
-    ctx = _worker_context(size, options)
-    ctx.make_current()
+    """render(ctx, job) in a new context of its own (a GL context is cheap:
+    about 1 ms at 256 x 256), so no job sees GL state another job left and
+    a result does not depend on which worker ran what before; its result,
+    or ctx.read() when it returns None. A GL error left by render raises
+    GLError."""
+    ctx = Context(size[0], size[1], **options)
     try:
-        ctx.check_errors()
-    except Exception:  # a previous job's leftovers are not this job's errors
-        pass
-    result = render(ctx, job)
-    ctx.check_errors("after render(ctx, job)")
-    return ctx.read() if result is None else result
+        result = render(ctx, job)
+        ctx.check_errors("after render(ctx, job)")
+        return ctx.read() if result is None else result
+    finally:
+        ctx.close()
 
 
 def _describe(e):
@@ -176,9 +162,10 @@ def _run_dask(render, jobs, size, options, client, on_done):
 
 def render_many(render, jobs, *, client=None, processes=None, progress=True, size=(256, 256), context=None,
                 errors="raise"):
-    """Calls render(ctx, job) for every job, in worker processes that each own
-    a softgl.Context of `size` (width, height) made with the keyword
-    arguments in `context` (see softgl.Context).
+    """Calls render(ctx, job) for every job, in worker processes, ctx a new
+    softgl.Context of `size` (width, height) made with the keyword
+    arguments in `context` (see softgl.Context), current on the calling
+    thread, for that job alone.
 
     render's return value is the job's result; if it returns None the result
     is ctx.read(). Results come back in job order. With `client` (a
@@ -198,9 +185,18 @@ def render_many(render, jobs, *, client=None, processes=None, progress=True, siz
         raise ValueError("errors=%r: must be 'raise' or 'return'" % (errors,))
     if not callable(render):
         raise TypeError("render must be callable, got %r" % (render,))
-    if len(size) != 2:
-        raise ValueError("size=%r: must be (width, height)" % (size,))
+    try:
+        w, h = size
+    except (TypeError, ValueError):
+        raise ValueError("size=%r: must be (width, height)" % (size,)) from None
     options = dict(context or {})
+    # the arguments the workers will use, checked here once (1 x 1: no
+    # allocation); each raises TypeError/ValueError naming the bad value
+    Context(1, 1, **options).close()
+    for name, v in (("width", w), ("height", h)):
+        if isinstance(v, bool) or not isinstance(v, int) or not 1 <= v <= 16384:
+            raise ValueError("size=%r: %s must be an int in [1, 16384]" % (size, name))
+    size = (w, h)
     results = [None] * len(jobs)
     failures = []
     bar = _progress_bar(len(jobs), progress)

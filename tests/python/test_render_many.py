@@ -68,6 +68,10 @@ def test_render_many_arguments():
         softgl.render_many(scenes.frame, [1], processes=0)
     with pytest.raises(TypeError, match="callable"):
         softgl.render_many(42, [1])
+    with pytest.raises(ValueError, match="width must be an int"):
+        softgl.render_many(scenes.frame, [1], size=(0, 4))
+    with pytest.raises(TypeError, match="unexpected keyword"):
+        softgl.render_many(scenes.frame, [1], context={"depth": 8})
     assert softgl.render_many(scenes.frame, [], processes=1) == []
 
 
