@@ -67,12 +67,14 @@ def lit_scene(ctx, angle):
     GL.glEnable(GL.GL_LIGHTING)
     GL.glEnable(GL.GL_LIGHT0)
     GL.glEnable(GL.GL_NORMALIZE)
-    GL.glLightfv(GL.GL_LIGHT0, GL.GL_POSITION, (2.0, 3.0, 4.0, 0.0))
     GL.glMatrixMode(GL.GL_PROJECTION)
     GL.glLoadIdentity()
     GLU.gluPerspective(40.0, ctx.width / ctx.height, 1.0, 20.0)
     GL.glMatrixMode(GL.GL_MODELVIEW)
     GL.glLoadIdentity()
+    # the light's position is transformed by the modelview matrix of the
+    # moment (spec 2.14.1): set here, it is fixed in eye coordinates
+    GL.glLightfv(GL.GL_LIGHT0, GL.GL_POSITION, (2.0, 3.0, 4.0, 0.0))
     GLU.gluLookAt(0, 1.5, 6, 0, 0, 0, 0, 1, 0)
     GL.glRotatef(angle, 0, 1, 0)
     quad = GLU.gluNewQuadric()
