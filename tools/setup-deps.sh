@@ -57,7 +57,11 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 if [ ${#pip_missing[@]} -gt 0 ]; then
   # Debian's own python3 is "externally managed" (PEP 668): pip refuses
-  # without --break-system-packages there (and needs it only there).
+  # without --break-system-packages there (and needs it only there). If a
+  # newer version of a package apt installed is needed (python3-numpy comes
+  # with python3-opengl), pip cannot uninstall apt's copy; --ignore-installed
+  # puts its own beside it, under /usr/local, which is found first.
   python3 -m pip install -q "${pip_missing[@]}" ||
-    python3 -m pip install -q --break-system-packages "${pip_missing[@]}"
+    python3 -m pip install -q --break-system-packages "${pip_missing[@]}" ||
+    python3 -m pip install -q --break-system-packages --ignore-installed "${pip_missing[@]}"
 fi
