@@ -163,6 +163,105 @@ KINLINE void KNAME(blend)(const sgl_bin_target *tg, VF *c, VU old)
     for (int k = 0; k < 4; k++) c[k] = KNAME(clamp01)(out[k]);
 }
 
+KINLINE bool KNAME(any_lane)(VI m)
+{
+    VI z = {0};
+    return memcmp(&m, &z, sizeof m) != 0;
+}
+
+/* floorf per lane for |x| < 2^30 (texture.c's floor_small). */
+KINLINE VF KNAME(floor_lanes)(VF x)
+{
+    const VF t = __builtin_convertvector(__builtin_convertvector(x, VI), VF);
+    const VI m = t > x;
+    return (VF)(((VI)(t - 1.0f) & m) | ((VI)t & ~m));
+}
+
+KINLINE VI KNAME(clamp_int)(VI x, int lo, int hi)
+{
+    const VI l = (VI){0} + lo, h = (VI){0} + hi;
+    VI m = x < l;
+    x = (l & m) | (x & ~m);
+    m = x > h;
+    return (h & m) | (x & ~m);
+}
+
+/* One dimension's texel indices and weight, lane-parallel, with
+ * wrap_linear_fast's / wrap_nearest's arithmetic; *ok clears lanes whose
+ * coordinate is out of the range that arithmetic covers. */
+KINLINE void KNAME(wrap_lanes)(GLenum wrap, bool linear, VF s, int n, VI *i0, VI *i1, VF *frac, VI *ok)
+{
+    const VF fn = (VF){0} + (float)n;
+    VF u;
+    if (linear) {
+        u = wrap == GL_REPEAT ? s * fn - 0.5f : KNAME(vmin)(KNAME(vmax)(s * fn, (VF){0} + 0.5f), fn - 0.5f) - 0.5f;
+    } else {
+        u = wrap == GL_REPEAT ? s * fn : KNAME(vmin)(KNAME(vmax)(s, (VF){0} - 1.0f), (VF){0} + 2.0f) * fn;
+    }
+    const VF lim = (VF){0} + 1073741824.0f;
+    *ok &= (u < lim) & (u > -lim); /* NaN fails both */
+    const VF f = KNAME(floor_lanes)(u);
+    *frac = u - f;
+    VI i = __builtin_convertvector(f, VI);
+    if (wrap == GL_REPEAT) {
+        i &= n - 1; /* power-of-two sizes only (sgl_texture_lookup.direct) */
+        *i0 = i;
+        *i1 = (VI)((VU)(i + 1) & (VU)((i + 1) != n));
+    } else if (linear) {
+        *i0 = KNAME(clamp_int)(i, -1, n);
+        *i1 = KNAME(clamp_int)(i + 1, -1, n);
+    } else {
+        *i0 = KNAME(clamp_int)(i, 0, n - 1);
+    }
+}
+
+/* The texels at (i, j) of the lanes in m (others read texel (0, 0)), or
+ * the border colour outside the image, as four channel vectors. */
+KINLINE void KNAME(fetch)(const sgl_texture_lookup *lk, VI i, VI j, VI m, VF *ch)
+{
+    const VI out = ((VU)i >= (VU){0} + (uint32_t)lk->width) | ((VU)j >= (VU){0} + (uint32_t)lk->height);
+    const VI idx = (j * lk->row_texels + i) & ~out & m;
+    uint32_t border;
+    memcpy(&border, lk->border, 4);
+    VU t;
+    for (int l = 0; l < KW; l++) {
+        uint32_t v;
+        memcpy(&v, lk->texels + 4 * (size_t)(uint32_t)idx[l], 4);
+        t[l] = v;
+    }
+    t = (VU)(((VI)t & ~out) | ((VI)((VU){0} + border) & out));
+    for (int k = 0; k < 4; k++) ch[k] = __builtin_convertvector((VI)((t >> (8 * k)) & 255u), VF);
+}
+
+/* sample_linear_2d_fast / sample_nearest for every lane of `want` at once:
+ * returns the lanes done (texel colours in tv[]). */
+KINLINE VI KNAME(sample_direct)(const sgl_texture_lookup *lk, VF s, VF t, VI want, VF *tv)
+{
+    VI ok = want, i0, i1 = {0}, j0, j1 = {0};
+    VF a, b;
+    KNAME(wrap_lanes)(lk->wrap_s, lk->linear, s, lk->width, &i0, &i1, &a, &ok);
+    KNAME(wrap_lanes)(lk->wrap_t, lk->linear, t, lk->height, &j0, &j1, &b, &ok);
+    const float inv255 = 1.0f / 255.0f;
+    if (!lk->linear) {
+        KNAME(fetch)(lk, i0, j0, ok, tv);
+        for (int k = 0; k < 4; k++) tv[k] *= inv255;
+        return ok;
+    }
+    VF t00[4], t01[4], t10[4], t11[4];
+    KNAME(fetch)(lk, i0, j0, ok, t00);
+    KNAME(fetch)(lk, i1, j0, ok, t01);
+    KNAME(fetch)(lk, i0, j1, ok, t10);
+    KNAME(fetch)(lk, i1, j1, ok, t11);
+    const VF one = (VF){0} + 1.0f;
+    const VF w00 = (one - b) * (one - a), w01 = (one - b) * a, w10 = b * (one - a), w11 = b * a;
+    for (int k = 0; k < 4; k++) {
+        VF acc = (VF){0} + (w00 * t00[k] + w01 * t01[k]);
+        acc += w10 * t10[k] + w11 * t11[k];
+        tv[k] = acc * inv255;
+    }
+    return ok;
+}
+
 /* Texture the colours c[] (sgl_texture_shade for unit 0's lookup): the
  * coordinates interpolated as raster/interp.c does, divided by q, one
  * texel lookup per covered lane, then GL_MODULATE or GL_REPLACE (3.8.13). */
@@ -177,15 +276,20 @@ KINLINE void KNAME(texture)(const sgl_bin_target *tg, const VF (*tx)[BLOCK / KW]
     const VF zero = {0};
     const VF iq = (VF)((VI)(1.0f / tc[2]) & (VI)(tc[2] != zero));
     const VF s = tc[0] * iq, tt = tc[1] * iq;
-    float texel[4][KW] = {{0}};
-    for (int i = 0; i < KW; i++) {
-        if (!pass[i]) continue;
-        float out[4];
-        sgl_texture_sample_2d(tg->tex.object, s[i], tt[i], out);
-        for (int k = 0; k < 4; k++) texel[k][i] = out[k];
-    }
     VF tv[4];
-    memcpy(tv, texel, sizeof tv);
+    const VI todo = pass & ~(tg->tex.direct ? KNAME(sample_direct)(&tg->tex, s, tt, pass, tv) : (VI){0});
+    if (KNAME(any_lane)(todo)) {
+        /* Lanes the direct sampler left (or all): texture/'s sampler. */
+        float texel[4][KW];
+        memcpy(texel, tv, sizeof texel);
+        for (int i = 0; i < KW; i++) {
+            if (!todo[i]) continue;
+            float out[4];
+            sgl_texture_sample_2d(tg->tex.object, s[i], tt[i], out);
+            for (int k = 0; k < 4; k++) texel[k][i] = out[k];
+        }
+        memcpy(tv, texel, sizeof tv);
+    }
     const int first = tg->tex.rgb ? 0 : 3, last = tg->tex.alpha ? 3 : 2;
     for (int k = first; k <= last; k++) c[k] = tg->tex.env_mode == GL_REPLACE ? tv[k] : c[k] * tv[k];
 }
@@ -209,11 +313,6 @@ KINLINE void KNAME(store_lanes)(uint32_t *p, int n, VU v)
         for (int i = 0; i < n; i++) p[i] = v[i];
 }
 
-KINLINE bool KNAME(any_lane)(VI m)
-{
-    VI z = {0};
-    return memcmp(&m, &z, sizeof m) != 0;
-}
 
 /* Shade the pixels of rows r0 .. r0+rows-1, columns px0 .. px0+n-1 (n <= 8)
  * whose bits are set in cover[row]: depth test and write, interpolate,

@@ -361,6 +361,19 @@ bool sgl_texture_simple_unit0(const sgl_context *ctx, sgl_texture_lookup *lk)
     lk->env_mode = tu->env_mode;
     lk->rgb = has_rgb(base);
     lk->alpha = has_alpha(base);
+    const sgl_tex_image *img = &o->image[0][o->base_level];
+    const bool pot_w = (img->width & (img->width - 1)) == 0, pot_h = (img->height & (img->height - 1)) == 0;
+    lk->direct = o->dims == 2 && !img->bx && !img->by &&
+                 (o->wrap_s == GL_CLAMP_TO_EDGE || (o->wrap_s == GL_REPEAT && pot_w)) &&
+                 (o->wrap_t == GL_CLAMP_TO_EDGE || (o->wrap_t == GL_REPEAT && pot_h));
+    lk->linear = o->min_filter == GL_LINEAR;
+    lk->texels = img->data;
+    lk->width = img->width;
+    lk->height = img->height;
+    lk->row_texels = img->row_texels;
+    lk->wrap_s = o->wrap_s;
+    lk->wrap_t = o->wrap_t;
+    lk->border = o->border_ub;
     return true;
 }
 

@@ -45,6 +45,15 @@ typedef struct sgl_texture_lookup {
     const struct sgl_tex_object *object;
     GLenum env_mode;
     bool rgb, alpha;           /* the base format has colour / alpha (3.8.13 table 3.22) */
+    /* `direct`: the base image has no border texels and both wraps are
+     * CLAMP_TO_EDGE or a REPEAT of a power-of-two size, so a kernel may
+     * sample it lane-parallel with the same arithmetic as texture.c's
+     * sample_linear_2d_fast / wrap_nearest (texels R,G,B,A bytes). */
+    bool direct, linear;
+    const uint8_t *texels;     /* texel (0, 0) */
+    int width, height, row_texels;
+    GLenum wrap_s, wrap_t;
+    const uint8_t *border;     /* the border colour texel */
 } sgl_texture_lookup;
 /* True, and *lookup filled, when the current texturing is such. */
 SGL_HIDDEN bool sgl_texture_simple_unit0(const sgl_context *ctx, sgl_texture_lookup *lookup);
