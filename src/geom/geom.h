@@ -6,6 +6,8 @@
 
 #include "state/context.h"
 
+#include <string.h>
+
 /* A triangle in clip space as it leaves primitive assembly. edge[i] is the
  * boundary flag of the edge from v[i] to v[(i+1)%3] (spec 2.6.2, 3.5.4). */
 typedef struct sgl_triangle {
@@ -33,9 +35,12 @@ SGL_HIDDEN void sgl_geom_process_vertex_units(sgl_context *ctx, const float obj[
 static inline unsigned sgl_geom_tex_coord_units(const sgl_context *ctx)
 {
     unsigned m = ctx->render_mode == GL_FEEDBACK ? 1u : 0u;
+    /* Per vertex: a unit's four enables read as one word. */
+    _Static_assert(sizeof ctx->texture_enabled[0] == 4, "four bool enables per unit");
     for (int u = 0; u < SGL_MAX_TEXTURE_UNITS; u++) {
-        const bool *e = ctx->texture_enabled[u];
-        if (e[0] | e[1] | e[2] | e[3]) m |= 1u << u;
+        uint32_t e;
+        memcpy(&e, ctx->texture_enabled[u], sizeof e);
+        m |= (unsigned)(e != 0) << u;
     }
     return m;
 }

@@ -8,6 +8,7 @@
  * destroyed while current lives until it is released (§3.5.5). */
 #include "winsys/egl/egl_internal.h"
 #include "state/context.h"
+#include "raster/bins.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -27,6 +28,7 @@ static void surface_free(sgl_egl_surface *s)
         }
         sgl_glx_drawable_release(dr);
     } else {
+        sgl_bins_flush_current(); /* binned drawing may point at this memory (raster/bins.h) */
         sgl_framebuffer_free_ancillary(&s->own_fb);
         free(s->color_memory);
     }
