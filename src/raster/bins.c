@@ -1,5 +1,13 @@
 /* The bins: per-tile command lists of one context, run at flush points
- * (raster/bins.h). */
+ * (raster/bins.h).
+ *
+ * A context has two scenes. Commands go into the current one; when it is
+ * full (MAX_TRIANGLES and friends) and the pool has worker threads, it is
+ * handed to them to run while this thread goes on binning into the other
+ * (so geometry and rasterization overlap); a scene is handed over only
+ * after the previous one has finished, and a flush point waits for the
+ * running scene (helping with its remaining tiles) before it runs the
+ * current one. Each tile still sees every command in submission order. */
 #include "raster/bins.h"
 #include "raster/workers.h"
 
@@ -7,13 +15,13 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* Bins hold at most this many triangles (about 12 MB of records) before
- * they are run: enough to keep a frame's worth of small triangles in
- * flight, small enough to stay out of the way of the application's memory. */
-#define MAX_TRIANGLES 65536
+/* A scene holds at most this many triangles (about 1.6 MB of records)
+ * before it is run: small enough to stay in the last-level cache while the
+ * workers run it, large enough that handing it over is rare. */
+#define MAX_TRIANGLES 8192
 #define MAX_CLEARS 256
 #define MAX_TARGETS 64
-/* Below this many pixels of estimated work the bins run on the calling
+/* Below this many pixels of estimated work a scene runs on the calling
  * thread alone: waking the pool costs more than it saves. */
 #define PARALLEL_MIN_PIXELS 16384
 
@@ -24,7 +32,7 @@ typedef struct tile_list {
     uint32_t n, cap;
 } tile_list;
 
-struct sgl_bins {
+typedef struct scene {
     const sgl_framebuffer *fb;  /* the framebuffer the commands draw into */
     int width, height, tiles_x, tiles_y;
     tile_list *tiles;
@@ -37,14 +45,21 @@ struct sgl_bins {
     int ntargets;
     int64_t work;               /* pixels, estimated from the commands' boxes */
     bool empty;
-};
+} scene;
 
 typedef struct run_job {
-    sgl_bins *bins;
+    const scene *sc;
     atomic_int next;
 } run_job;
 
-static void run_tile(const sgl_bins *b, int t)
+struct sgl_bins {
+    scene s[2];
+    int cur;                    /* the scene commands go into */
+    bool running;               /* s[cur ^ 1] is being run by the pool */
+    run_job job;                /* the running scene's */
+};
+
+static void run_tile(const scene *b, int t)
 {
     const tile_list *l = &b->tiles[t];
     if (l->n == 0) return;
@@ -68,15 +83,15 @@ static void run_tiles(void *arg, int band, int bands)
     (void)band;
     (void)bands;
     run_job *j = arg;
-    const int n = j->bins->tiles_x * j->bins->tiles_y;
+    const int n = j->sc->tiles_x * j->sc->tiles_y;
     for (;;) {
         int t = atomic_fetch_add_explicit(&j->next, 1, memory_order_relaxed);
         if (t >= n) break;
-        run_tile(j->bins, t);
+        run_tile(j->sc, t);
     }
 }
 
-static void reset(sgl_bins *b)
+static void reset(scene *b)
 {
     for (int t = 0; t < b->tiles_x * b->tiles_y; t++) b->tiles[t].n = 0;
     b->ntris = 0;
@@ -86,17 +101,34 @@ static void reset(sgl_bins *b)
     b->empty = true;
 }
 
-void sgl_bins_flush(sgl_context *ctx)
+/* Wait for the scene the pool is running, helping with its tiles. */
+static void finish_running(sgl_bins *b)
 {
-    sgl_bins *b = ctx->bins;
-    if (!b || b->empty) return;
-    run_job j = {.bins = b};
+    if (!b->running) return;
+    run_tiles(&b->job, 0, 1);
+    sgl_workers_wait();
+    b->running = false;
+    reset(&b->s[b->cur ^ 1]);
+}
+
+static void run_now(scene *sc)
+{
+    if (sc->empty) return;
+    run_job j = {.sc = sc};
     atomic_init(&j.next, 0);
-    if (b->work >= PARALLEL_MIN_PIXELS && b->tiles_x * b->tiles_y > 1)
+    if (sc->work >= PARALLEL_MIN_PIXELS && sc->tiles_x * sc->tiles_y > 1)
         sgl_workers_run(run_tiles, &j);
     else
         run_tiles(&j, 0, 1);
-    reset(b);
+    reset(sc);
+}
+
+void sgl_bins_flush(sgl_context *ctx)
+{
+    sgl_bins *b = ctx->bins;
+    if (!b) return;
+    finish_running(b);
+    run_now(&b->s[b->cur]);
 }
 
 void sgl_bins_flush_current(void)
@@ -109,41 +141,76 @@ void sgl_bins_free(sgl_context *ctx)
 {
     sgl_bins *b = ctx->bins;
     if (!b) return;
-    for (int t = 0; t < b->tile_capacity; t++) free(b->tiles[t].cmd);
-    free(b->tiles);
-    free(b->tris);
+    finish_running(b);
+    for (int k = 0; k < 2; k++) {
+        scene *sc = &b->s[k];
+        for (int t = 0; t < sc->tile_capacity; t++) free(sc->tiles[t].cmd);
+        free(sc->tiles);
+        free(sc->tris);
+    }
     free(b);
     ctx->bins = NULL;
 }
 
-/* The bins of ctx, set up for its draw framebuffer; NULL on out of memory. */
-static sgl_bins *bins_for_draw(sgl_context *ctx)
+/* Set scene sc up for framebuffer fb (it must be empty); false on out of
+ * memory. */
+static bool scene_for(scene *sc, const sgl_framebuffer *fb)
+{
+    if (sc->fb == fb && sc->width == fb->width && sc->height == fb->height) return true;
+    int tx = (fb->width + SGL_TILE_SIZE - 1) >> SGL_TILE_SHIFT, ty = (fb->height + SGL_TILE_SIZE - 1) >> SGL_TILE_SHIFT;
+    if (tx * ty > sc->tile_capacity) {
+        tile_list *t = realloc(sc->tiles, (size_t)(tx * ty) * sizeof *t);
+        if (!t) return false;
+        memset(t + sc->tile_capacity, 0, (size_t)(tx * ty - sc->tile_capacity) * sizeof *t);
+        sc->tiles = t;
+        sc->tile_capacity = tx * ty;
+    }
+    sc->fb = fb;
+    sc->width = fb->width;
+    sc->height = fb->height;
+    sc->tiles_x = tx;
+    sc->tiles_y = ty;
+    reset(sc);
+    return true;
+}
+
+/* The current scene of ctx's bins, set up for its draw framebuffer; NULL on
+ * out of memory. */
+static scene *scene_for_draw(sgl_context *ctx)
 {
     const sgl_framebuffer *fb = ctx->draw_fb;
     sgl_bins *b = ctx->bins;
     if (!b) {
         b = calloc(1, sizeof *b);
         if (!b) return NULL;
-        b->empty = true;
+        b->s[0].empty = b->s[1].empty = true;
         ctx->bins = b;
     }
-    if (b->fb == fb && b->width == fb->width && b->height == fb->height) return b;
+    scene *sc = &b->s[b->cur];
+    if (sc->fb == fb && sc->width == fb->width && sc->height == fb->height) return sc;
     sgl_bins_flush(ctx);
-    int tx = (fb->width + SGL_TILE_SIZE - 1) >> SGL_TILE_SHIFT, ty = (fb->height + SGL_TILE_SIZE - 1) >> SGL_TILE_SHIFT;
-    if (tx * ty > b->tile_capacity) {
-        tile_list *t = realloc(b->tiles, (size_t)(tx * ty) * sizeof *t);
-        if (!t) return NULL;
-        memset(t + b->tile_capacity, 0, (size_t)(tx * ty - b->tile_capacity) * sizeof *t);
-        b->tiles = t;
-        b->tile_capacity = tx * ty;
+    return scene_for(sc, fb) ? sc : NULL;
+}
+
+/* The current scene is full: hand it to the pool and go on in the other
+ * one, or (no worker threads, little work, or no memory for the other)
+ * run it here. Returns the scene to bin into. */
+static scene *scene_full(sgl_context *ctx)
+{
+    sgl_bins *b = ctx->bins;
+    scene *sc = &b->s[b->cur];
+    finish_running(b);
+    scene *next = &b->s[b->cur ^ 1];
+    if (sgl_workers_count() < 2 || sc->work < PARALLEL_MIN_PIXELS || !scene_for(next, sc->fb)) {
+        run_now(sc);
+        return sc;
     }
-    b->fb = fb;
-    b->width = fb->width;
-    b->height = fb->height;
-    b->tiles_x = tx;
-    b->tiles_y = ty;
-    reset(b);
-    return b;
+    b->job.sc = sc;
+    atomic_init(&b->job.next, 0);
+    sgl_workers_start(run_tiles, &b->job);
+    b->running = true;
+    b->cur ^= 1;
+    return next;
 }
 
 static bool tile_push(tile_list *l, uint32_t cmd)
@@ -159,12 +226,9 @@ static bool tile_push(tile_list *l, uint32_t cmd)
     return true;
 }
 
-/* Append cmd to every tile the pixel box touches. On out of memory the
- * tiles it already reached keep it: the caller flushes them (running the
- * command on those tiles only would split it, so the bins are run first
- * and the command is then drawn by the caller's fallback -- see
- * bin_command). */
-static bool bin_box(sgl_bins *b, uint32_t cmd, int x0, int y0, int x1, int y1)
+/* Append cmd to every tile the pixel box touches; false on out of memory
+ * (the tiles it reached keep it: see unbin_box). */
+static bool bin_box(scene *b, uint32_t cmd, int x0, int y0, int x1, int y1)
 {
     int tx0 = x0 >> SGL_TILE_SHIFT, tx1 = x1 >> SGL_TILE_SHIFT;
     int ty0 = y0 >> SGL_TILE_SHIFT, ty1 = y1 >> SGL_TILE_SHIFT;
@@ -178,7 +242,7 @@ static bool bin_box(sgl_bins *b, uint32_t cmd, int x0, int y0, int x1, int y1)
 
 /* Undo a partly binned command: remove it from the tiles that got it (it
  * is the last command of each). */
-static void unbin_box(sgl_bins *b, uint32_t cmd, int x0, int y0, int x1, int y1)
+static void unbin_box(scene *b, uint32_t cmd, int x0, int y0, int x1, int y1)
 {
     for (int ty = y0 >> SGL_TILE_SHIFT; ty <= y1 >> SGL_TILE_SHIFT; ty++)
         for (int tx = x0 >> SGL_TILE_SHIFT; tx <= x1 >> SGL_TILE_SHIFT; tx++) {
@@ -222,22 +286,24 @@ bool sgl_bins_target(const sgl_context *ctx, const sgl_frag_needs *needs, sgl_bi
     return true;
 }
 
-/* The bins' copy of *t (the last one is reused while the state stays). */
-static const sgl_bin_target *intern_target(sgl_context *ctx, sgl_bins *b, const sgl_bin_target *t)
+/* The scene's copy of *t (the last one is reused while the state stays);
+ * *scp may move to the other scene when this one is full. */
+static const sgl_bin_target *intern_target(sgl_context *ctx, scene **scp, const sgl_bin_target *t)
 {
+    scene *b = *scp;
     if (b->ntargets && !memcmp(&b->targets[b->ntargets - 1], t, sizeof *t)) return &b->targets[b->ntargets - 1];
-    if (b->ntargets == MAX_TARGETS) sgl_bins_flush(ctx);
+    if (b->ntargets == MAX_TARGETS) *scp = b = scene_full(ctx);
     b->targets[b->ntargets] = *t;
     return &b->targets[b->ntargets++];
 }
 
 sgl_bin_tri *sgl_bins_add_triangle(sgl_context *ctx, const sgl_bin_target *target, int x0, int y0, int x1, int y1)
 {
-    sgl_bins *b = bins_for_draw(ctx);
+    scene *b = scene_for_draw(ctx);
     if (!b) return NULL;
-    if (b->ntris == MAX_TRIANGLES) sgl_bins_flush(ctx);
-    /* After any flush above: the snapshot must outlive this triangle. */
-    const sgl_bin_target *tg = intern_target(ctx, b, target);
+    if (b->ntris == MAX_TRIANGLES) b = scene_full(ctx);
+    /* After any hand-over above: the snapshot lives in the triangle's scene. */
+    const sgl_bin_target *tg = intern_target(ctx, &b, target);
     if (b->ntris == b->cap_tris) {
         uint32_t cap = b->cap_tris ? b->cap_tris * 2 : 1024;
         sgl_bin_tri *t = realloc(b->tris, cap * sizeof *t);
@@ -266,9 +332,9 @@ sgl_bin_tri *sgl_bins_add_triangle(sgl_context *ctx, const sgl_bin_target *targe
 
 bool sgl_bins_add_clear(sgl_context *ctx, const sgl_bin_clear *clear)
 {
-    sgl_bins *b = bins_for_draw(ctx);
+    scene *b = scene_for_draw(ctx);
     if (!b) return false;
-    if (b->nclears == MAX_CLEARS) sgl_bins_flush(ctx);
+    if (b->nclears == MAX_CLEARS) b = scene_full(ctx);
     uint32_t id = b->nclears;
     const sgl_rect r = clear->rect;
     if (!bin_box(b, CMD_CLEAR | id, r.x0, r.y0, r.x1 - 1, r.y1 - 1)) {

@@ -1,7 +1,6 @@
 /* The rasterizer thread pool: started on first use, one participant per
  * online processor (at most 9), or SOFTGL_THREADS of them ("1": no worker
- * threads; "0" or "auto": the default). bench/run.sh measures both; on the
- * 2-core machines large triangles render about 1.3x faster with the pool.
+ * threads; "0" or "auto": the default; bench/run.sh measures both).
  * A job is published by bumping a generation counter; workers spin briefly
  * (jobs are short and frequent), then sleep on a condition variable. */
 #include "raster/workers.h"
@@ -22,7 +21,8 @@ static int participants = 1;
 
 static pthread_mutex_t pool_lock = PTHREAD_MUTEX_INITIALIZER;
 static pthread_cond_t pool_wake = PTHREAD_COND_INITIALIZER;
-static pthread_mutex_t run_lock = PTHREAD_MUTEX_INITIALIZER; /* one job at a time */
+static pthread_cond_t pool_idle = PTHREAD_COND_INITIALIZER;
+static bool busy; /* a job is published and some worker has not finished it (pool_lock) */
 static atomic_uint generation;
 static atomic_int pending;
 static sgl_band_fn job_fn;
@@ -50,7 +50,13 @@ static void *worker_main(void *p)
         }
         seen = g;
         job_fn(job_arg, band, participants);
-        atomic_fetch_sub_explicit(&pending, 1, memory_order_release);
+        if (atomic_fetch_sub_explicit(&pending, 1, memory_order_acq_rel) == 1) {
+            /* The last worker out lets the next job be published. */
+            pthread_mutex_lock(&pool_lock);
+            busy = false;
+            pthread_cond_broadcast(&pool_idle);
+            pthread_mutex_unlock(&pool_lock);
+        }
     }
     return NULL;
 }
@@ -86,6 +92,26 @@ int sgl_workers_count(void)
     return participants;
 }
 
+void sgl_workers_start(sgl_band_fn fn, void *job)
+{
+    int n = sgl_workers_count();
+    pthread_mutex_lock(&pool_lock);
+    while (busy) pthread_cond_wait(&pool_idle, &pool_lock); /* another thread's job */
+    busy = true;
+    job_fn = fn;
+    job_arg = job;
+    atomic_store(&pending, n - 1);
+    atomic_fetch_add_explicit(&generation, 1, memory_order_release);
+    pthread_cond_broadcast(&pool_wake);
+    pthread_mutex_unlock(&pool_lock);
+}
+
+void sgl_workers_wait(void)
+{
+    for (int spins = 0; atomic_load_explicit(&pending, memory_order_acquire) > 0; spins++)
+        if (spins > SPIN_ITERATIONS) sched_yield(); /* a loaded machine: let the worker run */
+}
+
 void sgl_workers_run(sgl_band_fn fn, void *job)
 {
     int n = sgl_workers_count();
@@ -93,16 +119,7 @@ void sgl_workers_run(sgl_band_fn fn, void *job)
         fn(job, 0, 1);
         return;
     }
-    pthread_mutex_lock(&run_lock);
-    job_fn = fn;
-    job_arg = job;
-    atomic_store(&pending, n - 1);
-    pthread_mutex_lock(&pool_lock);
-    atomic_fetch_add_explicit(&generation, 1, memory_order_release);
-    pthread_cond_broadcast(&pool_wake);
-    pthread_mutex_unlock(&pool_lock);
+    sgl_workers_start(fn, job);
     fn(job, 0, n);
-    for (int spins = 0; atomic_load_explicit(&pending, memory_order_acquire) > 0; spins++)
-        if (spins > SPIN_ITERATIONS) sched_yield(); /* a loaded machine: let the worker run */
-    pthread_mutex_unlock(&run_lock);
+    sgl_workers_wait();
 }

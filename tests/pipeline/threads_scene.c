@@ -55,7 +55,7 @@ int main(int argc, char **argv)
         glBeginQuery(GL_SAMPLES_PASSED, query);
     }
     glEnable(GL_DEPTH_TEST);
-    triangles(3000, 12);
+    triangles(20000, 8); /* more than a scene holds: scenes are handed to the pool while binning goes on */
     triangles(40, 300);
     glShadeModel(GL_FLAT);
     triangles(500, 30);
