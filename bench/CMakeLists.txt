@@ -18,3 +18,13 @@ target_include_directories(sgl_bench PRIVATE ${CMAKE_SOURCE_DIR}/tests/ref)
 target_compile_options(sgl_bench PRIVATE -O2)
 set_target_properties(sgl_bench PROPERTIES SKIP_BUILD_RPATH TRUE)
 target_link_libraries(sgl_bench PRIVATE -l:libOSMesa.so.8 m)
+
+# Not a benchmark in `make test` (no timed tests): only that sgl_bench runs
+# one tiny frame of every scene on softgl and prints a line for each.
+if(SOFTGL_TESTS)
+  enable_testing()
+  add_test(NAME bench.sgl_bench_smoke
+    COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:sgl_bench> -DLIBDIR=${SOFTGL_LIB_DIR}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/check_smoke.cmake)
+  set_tests_properties(bench.sgl_bench_smoke PROPERTIES LABELS "bench" TIMEOUT 120)
+endif()

@@ -1,51 +1,149 @@
 #!/bin/sh
 # Benchmark softgl against Mesa llvmpipe and softpipe in the same run.
 #
-#   bench/run.sh [BUILD_DIR] [sgl_bench options...]
+#   bench/run.sh [BUILD_DIR] [--rounds N] [--callgrind] [--out DIR]
+#                [sgl_bench options] [scene...]
 #
 # BUILD_DIR (default: build) must hold bin/sgl_bench and lib/ with softgl
-# (or set SGL_BENCH_LIB to the softgl lib dir).
-# Columns: softgl (LD_LIBRARY_PATH=BUILD_DIR/lib), llvmpipe with its default
-# threads, llvmpipe single-threaded (LP_NUM_THREADS=0, the fair comparison
-# for a single-threaded rasterizer), softpipe (GALLIUM_DRIVER=softpipe).
-# Ratio columns are softgl time / Mesa time: below 1 means softgl is faster.
-# softgl runs single-threaded here (SOFTGL_THREADS=1); softgl-mt is its
-# default, the rasterizer thread pool on; mt's ratio is against llvmpipe with
-# its default threads.
+# (or set SGL_BENCH_LIB to another softgl lib dir). sgl_bench options
+# (--size WxH, --time MS, --frames N) pass through; scenes default to all.
+#
+# Implementations (columns):
+#   softgl-1t    SOFTGL_THREADS=1, softgl on the calling thread only
+#   softgl       softgl's default threads (one per online processor)
+#   llvmpipe-2t  LP_NUM_THREADS=2
+#   llvmpipe-1t  LP_NUM_THREADS=0: everything on the calling thread
+#   softpipe     GALLIUM_DRIVER=softpipe
+# Each measurement is one process rendering one scene for --time ms (after a
+# warm-up frame). Runs are interleaved: every round measures each scene on
+# every implementation back to back, in a rotating order, so machine noise
+# hits all alike; the table quotes the median over the rounds (default 5).
+# Ratios are Mesa time / softgl time (issue 14): above 1, softgl is faster.
+#
+# --callgrind instead counts instructions of one frame of each scene with
+# valgrind --tool=callgrind (softgl-1t and llvmpipe-1t, default size
+# 512x384): instructions per pixel and per primitive, stable on a noisy
+# machine where times are not.
+#
+# Writes OUT (default out/bench): results.tsv (every measurement) or
+# callgrind.tsv, table.md, and ratios.png (bench/report.py; the chart needs
+# python3 with matplotlib).
 set -eu
 here=$(cd "$(dirname "$0")/.." && pwd)
-build=${1:-$here/build}
-[ $# -gt 0 ] && shift
+build=$here/build
+case "${1:-}" in -*|"") ;; *) build=$1; shift ;; esac
+rounds=5 callgrind=0 out=$here/out/bench size_given=0
+opts="" scenes=""
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --rounds) rounds=$2; shift 2 ;;
+    --callgrind) callgrind=1; shift ;;
+    --out) out=$2; shift 2 ;;
+    --size) size_given=1; opts="$opts $1 $2"; shift 2 ;;
+    --time|--frames) opts="$opts $1 $2"; shift 2 ;;
+    --runs) shift 2 ;;  # one run per process; the rounds give the median
+    -*) echo "run.sh: unknown option $1" >&2; exit 2 ;;
+    *) scenes="$scenes $1"; shift ;;
+  esac
+done
 bench=$build/bin/sgl_bench
-lib=${SGL_BENCH_LIB:-$build/lib}   # SGL_BENCH_LIB: another softgl lib dir
+lib=${SGL_BENCH_LIB:-$build/lib}
 [ -x "$bench" ] || { echo "no $bench: build first (cmake --build $build --target sgl_bench)" >&2; exit 1; }
 [ -e "$lib/libOSMesa.so.8" ] || { echo "no $lib/libOSMesa.so.8: build softgl first" >&2; exit 1; }
+# shellcheck disable=SC2086 # scene names and options are single words
+scenes=$("$bench" --list $scenes)
+mkdir -p "$out"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
-env -u LD_LIBRARY_PATH LD_LIBRARY_PATH="$lib" SOFTGL_THREADS=1 "$bench" "$@" > "$tmp/softgl"
-env -u LD_LIBRARY_PATH LD_LIBRARY_PATH="$lib" SOFTGL_THREADS=auto "$bench" "$@" > "$tmp/softglmt"
-env -u LD_LIBRARY_PATH "$bench" "$@" > "$tmp/llvmpipe"
-env -u LD_LIBRARY_PATH LP_NUM_THREADS=0 "$bench" "$@" > "$tmp/llvmpipe1"
-env -u LD_LIBRARY_PATH GALLIUM_DRIVER=softpipe "$bench" "$@" > "$tmp/softpipe"
+# impl_env NAME: the environment of one column.
+impl_env() {
+  case "$1" in
+    softgl-1t)   echo "LD_LIBRARY_PATH=$lib SOFTGL_THREADS=1" ;;
+    softgl)      echo "LD_LIBRARY_PATH=$lib" ;;
+    llvmpipe-2t) echo "LP_NUM_THREADS=2" ;;
+    llvmpipe-1t) echo "LP_NUM_THREADS=0" ;;
+    softpipe)    echo "GALLIUM_DRIVER=softpipe" ;;
+  esac
+}
+# run NAME ARGS...: sgl_bench in that column's environment only.
+run() {
+  name=$1; shift
+  # shellcheck disable=SC2046 # impl_env prints VAR=value words
+  env -u LD_LIBRARY_PATH -u SOFTGL_THREADS -u LP_NUM_THREADS -u GALLIUM_DRIVER $(impl_env "$name") "$@"
+}
+# check NAME FILE: the column ran the implementation it is named after
+# (sgl_bench's "# lib" line names libsoftgl for softgl, then the renderer).
+check() {
+  case "$1:$(grep -E '^# (lib|renderer)' "$2" | tr '\n' ' ')" in
+    softgl*:*libsoftgl*|llvmpipe*:*libOSMesa*llvmpipe*|softpipe:*libOSMesa*softpipe*) ;;
+    *) echo "warning: column $1 did not run what it is named after:" $(grep -E '^# (lib|renderer)' "$2") >&2 ;;
+  esac
+}
+# The report's chart needs matplotlib, which may be in the system python only.
+py=python3
+for p in python3 /usr/bin/python3; do
+  if "$p" -c 'import matplotlib' 2>/dev/null; then py=$p; break; fi
+done
+machine="$(nproc) cores, $(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -1)"
 
-grep '^#' "$tmp/softgl" | sed 's/^/softgl  /'
-grep '^# renderer' "$tmp/llvmpipe" | sed 's/^/mesa    /'
-grep '^# renderer' "$tmp/softpipe" | sed 's/^/mesa    /'
-case "$(grep '^# lib' "$tmp/softgl")" in
-  *libsoftgl*) ;;
-  *) echo "warning: the softgl column did not run libsoftgl.so" >&2 ;;
-esac
-echo
-awk '
-  FNR == 1 { f++ }
-  /^#/ { next }
-  { t[f, $1] = $2; if (f == 1) order[++n] = $1 }
-  END {
-    printf "%-12s %10s %10s %10s %10s %10s | %9s %9s %9s %9s\n", "ms/frame", "softgl", "softgl-mt", "llvmpipe", "llvmpipe1", "softpipe", "/llvmpipe", "/llvm1thr", "/softpipe", "mt/llvmpipe"
-    for (i = 1; i <= n; i++) {
-      s = order[i]
-      printf "%-12s %10.3f %10.3f %10.3f %10.3f %10.3f | %9.2f %9.2f %9.2f %9.2f\n", s, t[1, s], t[5, s], t[2, s], t[3, s], t[4, s],
-        t[1, s] / t[2, s], t[1, s] / t[3, s], t[1, s] / t[4, s], t[5, s] / t[2, s]
-    }
-  }' "$tmp/softgl" "$tmp/llvmpipe" "$tmp/llvmpipe1" "$tmp/softpipe" "$tmp/softglmt"
+if [ $callgrind -eq 1 ]; then
+  command -v valgrind >/dev/null || { echo "run.sh --callgrind needs valgrind" >&2; exit 1; }
+  [ $size_given -eq 1 ] || opts="$opts --size 512x384"
+  res=$out/callgrind.tsv
+  { echo "# machine $machine"; echo "# date $(date -u '+%Y-%m-%d %H:%M UTC')"; echo "# options$opts"
+    printf 'impl\tscene\tinstructions\tfragments\tprimitives\tunit\ttarget\n'; } > "$res"
+  for s in $scenes; do
+    for impl in softgl-1t llvmpipe-1t; do
+      cg=$tmp/cg.$impl.$s
+      # shellcheck disable=SC2086
+      run $impl valgrind --tool=callgrind --callgrind-out-file="$cg" "$bench" --callgrind $opts "$s" \
+        > "$tmp/line" 2> "$tmp/err" || { echo "run.sh: $impl $s failed under valgrind:" >&2; tail -5 "$tmp/err" >&2; continue; }
+      check $impl "$tmp/line"
+      # The frame's counts are the first dump (sgl_bench's client request);
+      # "totals:" lists the events, Ir first.
+      ir=$(sed -n 's/^totals: *\([0-9]*\).*/\1/p' "$cg.1")
+      grep -v '^#' "$tmp/line" | awk -v i=$impl -v ir="$ir" '{ printf "%s\t%s\t%s\t%s\t%s\t%s\t%s\n", i, $1, ir, $3, $4, $5, $6 }' >> "$res"
+      printf '%-12s %-20s %s instructions\n' $impl "$s" "$ir"
+    done
+  done
+  "$py" "$here/bench/report.py" "$res" "$out"
+  exit 0
+fi
+
+impls="softgl-1t softgl llvmpipe-2t llvmpipe-1t softpipe"
+res=$out/results.tsv
+{ echo "# machine $machine"; echo "# date $(date -u '+%Y-%m-%d %H:%M UTC')"; echo "# options$opts, $rounds rounds"
+  for impl in $impls; do
+    run $impl "$bench" --list >/dev/null  # the column can start at all
+    # shellcheck disable=SC2086
+    run $impl "$bench" --frames 1 --runs 1 $opts clear > "$tmp/hdr"
+    check $impl "$tmp/hdr"
+    echo "# $impl: $(sed -n 's/^# renderer //p' "$tmp/hdr"), $(sed -n 's/^# lib //p' "$tmp/hdr")"
+  done
+  printf 'impl\tround\tscene\tms\tfragments\tprimitives\tunit\ttarget\n'; } > "$res"
+grep '^#' "$res"
+nimpl=$(echo $impls | wc -w)
+r=1
+while [ $r -le "$rounds" ]; do
+  k=0
+  for s in $scenes; do
+    # Rotate the starting column by round and scene.
+    i=0
+    while [ $i -lt "$nimpl" ]; do
+      impl=$(echo $impls | cut -d' ' -f$(( (i + r + k) % nimpl + 1 )))
+      # shellcheck disable=SC2086
+      if run $impl "$bench" --runs 1 $opts "$s" > "$tmp/line" 2> "$tmp/err"; then
+        grep -v '^#' "$tmp/line" | awk -v i=$impl -v r=$r \
+          '{ printf "%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n", i, r, $1, $2, $3, $4, $5, $6 }' >> "$res"
+      else
+        echo "run.sh: $impl $s failed:" >&2; tail -3 "$tmp/err" >&2
+      fi
+      i=$((i + 1))
+    done
+    k=$((k + 1))
+  done
+  echo "round $r of $rounds done" >&2
+  r=$((r + 1))
+done
+"$py" "$here/bench/report.py" "$res" "$out"
