@@ -21,7 +21,9 @@ RATIOS = [
     ("llvmpipe-1t", "softgl-1t", "llvmpipe-1t / softgl-1t"),
     ("softpipe", "softgl", "softpipe / softgl"),
 ]
-RATE_UNITS = {"px": "Mpix/s", "tri": "Mtri/s", "line": "Mlines/s", "point": "Mpoints/s"}
+# unit: (rate label, items per ms in one of these)
+RATE_UNITS = {"px": ("Mpix/s", 1e3), "tri": ("Mtri/s", 1e3), "line": ("Mlines/s", 1e3),
+              "point": ("Mpoints/s", 1e3), "frame": ("frames/s", 1e-3)}
 
 
 def read(path):
@@ -66,6 +68,7 @@ def timings(meta, rows, out):
     med = {k: statistics.median(v) for k, v in times.items()}
     order, info = scene_info(rows)
     impls = [i for i in IMPLS if any((i, s) in med for s in order)]
+    ratios = [r for r in RATIOS if r[0] in impls and r[1] in impls]
     nrounds = max(len(v) for v in times.values())
 
     def ratio(num, den, s):
@@ -73,13 +76,13 @@ def timings(meta, rows, out):
             return med[num, s] / med[den, s]
         return None
 
-    head = ["scene"] + [f"{i} ms" for i in impls] + [lab for _, _, lab in RATIOS] + ["target", "holds"]
+    head = ["scene"] + [f"{i} ms" for i in impls] + [lab for _, _, lab in ratios] + ["target", "holds"]
     body, notes = [], []
     for s in order:
         tgt = float(info[s]["target"])
         main = ratio("llvmpipe-2t", "softgl", s)
         holds = "-" if main is None else ("yes" if main >= tgt else "no")
-        body.append([s] + [fmt(med.get((i, s)), 2) for i in impls] + [fmt(ratio(n, d, s)) for n, d, _ in RATIOS]
+        body.append([s] + [fmt(med.get((i, s)), 2) for i in impls] + [fmt(ratio(n, d, s)) for n, d, _ in ratios]
                     + [f">= {tgt:g}", holds])
     fill1 = ratio("llvmpipe-2t", "softgl-1t", "fill")
     if fill1 is not None:
@@ -93,8 +96,8 @@ def timings(meta, rows, out):
         count = float(info[s]["fragments"] if unit == "px" else info[s]["primitives"])
         if count <= 0:
             continue
-        rbody.append([s, RATE_UNITS.get(unit, unit)]
-                     + [fmt(count / med[i, s] / 1e3, 2) if (i, s) in med else "-" for i in impls])
+        label, per_ms = RATE_UNITS.get(unit, (unit, 1e3))
+        rbody.append([s, label] + [fmt(count / med[i, s] / per_ms, 2) if (i, s) in med else "-" for i in impls])
 
     text = "\n".join(
         [f"- {m}" for m in meta] + ["",
@@ -103,10 +106,12 @@ def timings(meta, rows, out):
          md_table(head, body), ""] + [f"- {n}" for n in notes] + ["", "Rates (median):", "", md_table(rhead, rbody), ""])
     print(text)
     (out / "table.md").write_text(text)
-    chart(meta, order, info, ratio, out / "ratios.png")
+    chart(meta, order, info, ratio, [r for r in ratios if r[0] != "softpipe"], out / "ratios.png")
 
 
-def chart(meta, order, info, ratio, path):
+def chart(meta, order, info, ratio, series, path):
+    """Bars of the llvmpipe ratios per scene (softpipe's are off the scale),
+    with each scene's target as a red dash."""
     try:
         import matplotlib
         matplotlib.use("Agg")
@@ -114,8 +119,7 @@ def chart(meta, order, info, ratio, path):
     except ImportError:
         print(f"(no matplotlib: {path} not written; tools/setup-deps.sh bench installs it)")
         return
-    series = RATIOS[:3]
-    fig, ax = plt.subplots(figsize=(12, 5.5), dpi=100)
+    fig, ax = plt.subplots(figsize=(13, 5.5), dpi=100)
     width = 0.8 / len(series)
     colors = ["#4c72b0", "#55a868", "#c28e0d"]
     for k, (num, den, lab) in enumerate(series):
@@ -133,6 +137,8 @@ def chart(meta, order, info, ratio, path):
                   label="target (llvmpipe-2t / softgl)" if j == 0 else None)
     ax.axhline(1, color="black", linewidth=0.8)
     ax.set_yscale("log")
+    lo, hi = ax.get_ylim()
+    ax.set_ylim(min(lo, 0.5), max(hi, 1.4 * max(float(info[s]["target"]) for s in order)))
     # Powers of two read better than 10^k on a range of about 0.1 to 10.
     ticks = [2.0 ** e for e in range(-6, 7)]
     lo, hi = ax.get_ylim()
@@ -144,7 +150,7 @@ def chart(meta, order, info, ratio, path):
     ax.set_xticklabels(order, rotation=20, ha="right")
     ax.set_ylabel("llvmpipe time / softgl time (log; > 1: softgl faster)")
     ax.set_title("softgl vs llvmpipe, median per scene\n" + "; ".join(meta[:3]), fontsize=9)
-    ax.legend(fontsize=8, loc="upper left")
+    ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     fig.tight_layout()
     fig.savefig(path)
     plt.close(fig)
@@ -164,6 +170,8 @@ def instructions(meta, rows, out):
 
         def per(v, n):
             return fmt(v / n, 1) if v is not None and n > 0 else "-"
+        # Per primitive only where primitives are many (not fill's 16 triangles).
+        prims = prims if prims >= 1000 else 0
         body.append([s, fmt(x, 0), fmt(y, 0), per(x, px), per(y, px), per(x, prims), per(y, prims),
                      fmt(y / x if x and y else None)])
     text = "\n".join([f"- {m}" for m in meta] + ["",

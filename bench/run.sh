@@ -1,8 +1,8 @@
 #!/bin/sh
 # Benchmark softgl against Mesa llvmpipe and softpipe in the same run.
 #
-#   bench/run.sh [BUILD_DIR] [--rounds N] [--callgrind] [--out DIR]
-#                [sgl_bench options] [scene...]
+#   bench/run.sh [BUILD_DIR] [--rounds N] [--impls A,B,..] [--gears]
+#                [--callgrind] [--out DIR] [sgl_bench options] [scene...]
 #
 # BUILD_DIR (default: build) must hold bin/sgl_bench and lib/ with softgl
 # (or set SGL_BENCH_LIB to another softgl lib dir). sgl_bench options
@@ -19,6 +19,9 @@
 # every implementation back to back, in a rotating order, so machine noise
 # hits all alike; the table quotes the median over the rounds (default 5).
 # Ratios are Mesa time / softgl time (issue 14): above 1, softgl is faster.
+# --impls picks columns (e.g. --impls softgl,llvmpipe-2t for a quick look).
+# --gears adds glxgears (its default 300x300 window) under a private Xvfb to
+# every round: the frames it counts in 5 seconds, as ms/frame.
 #
 # --callgrind instead counts instructions of one frame of each scene with
 # valgrind --tool=callgrind (softgl-1t and llvmpipe-1t, default size
@@ -32,12 +35,15 @@ set -eu
 here=$(cd "$(dirname "$0")/.." && pwd)
 build=$here/build
 case "${1:-}" in -*|"") ;; *) build=$1; shift ;; esac
-rounds=5 callgrind=0 out=$here/out/bench size_given=0
+rounds=5 callgrind=0 gears=0 out=$here/out/bench size_given=0
+impls="softgl-1t softgl llvmpipe-2t llvmpipe-1t softpipe"
 opts="" scenes=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --rounds) rounds=$2; shift 2 ;;
     --callgrind) callgrind=1; shift ;;
+    --gears) gears=1; shift ;;
+    --impls) impls=$(echo "$2" | tr ',' ' '); shift 2 ;;
     --out) out=$2; shift 2 ;;
     --size) size_given=1; opts="$opts $1 $2"; shift 2 ;;
     --time|--frames) opts="$opts $1 $2"; shift 2 ;;
@@ -54,7 +60,8 @@ lib=${SGL_BENCH_LIB:-$build/lib}
 scenes=$("$bench" --list $scenes)
 mkdir -p "$out"
 tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+xvfb=""
+trap '[ -z "$xvfb" ] || kill "$xvfb" 2>/dev/null; rm -rf "$tmp"' EXIT
 
 # impl_env NAME: the environment of one column.
 impl_env() {
@@ -64,6 +71,7 @@ impl_env() {
     llvmpipe-2t) echo "LP_NUM_THREADS=2" ;;
     llvmpipe-1t) echo "LP_NUM_THREADS=0" ;;
     softpipe)    echo "GALLIUM_DRIVER=softpipe" ;;
+    *) echo "run.sh: unknown implementation $1" >&2; exit 2 ;;
   esac
 }
 # run NAME ARGS...: sgl_bench in that column's environment only.
@@ -91,7 +99,7 @@ if [ $callgrind -eq 1 ]; then
   command -v valgrind >/dev/null || { echo "run.sh --callgrind needs valgrind" >&2; exit 1; }
   [ $size_given -eq 1 ] || opts="$opts --size 512x384"
   res=$out/callgrind.tsv
-  { echo "# machine $machine"; echo "# date $(date -u '+%Y-%m-%d %H:%M UTC')"; echo "# options$opts"
+  { echo "# machine $machine"; echo "# date $(date -u '+%Y-%m-%d %H:%M UTC')"; echo "# sgl_bench options:${opts:- (defaults)}"
     printf 'impl\tscene\tinstructions\tfragments\tprimitives\tunit\ttarget\n'; } > "$res"
   for s in $scenes; do
     for impl in softgl-1t llvmpipe-1t; do
@@ -111,9 +119,8 @@ if [ $callgrind -eq 1 ]; then
   exit 0
 fi
 
-impls="softgl-1t softgl llvmpipe-2t llvmpipe-1t softpipe"
 res=$out/results.tsv
-{ echo "# machine $machine"; echo "# date $(date -u '+%Y-%m-%d %H:%M UTC')"; echo "# options$opts, $rounds rounds"
+{ echo "# machine $machine"; echo "# date $(date -u '+%Y-%m-%d %H:%M UTC')"; echo "# $rounds rounds, sgl_bench options:${opts:- (defaults)}"
   for impl in $impls; do
     run $impl "$bench" --list >/dev/null  # the column can start at all
     # shellcheck disable=SC2086
@@ -123,6 +130,31 @@ res=$out/results.tsv
   done
   printf 'impl\tround\tscene\tms\tfragments\tprimitives\tunit\ttarget\n'; } > "$res"
 grep '^#' "$res"
+if [ $gears -eq 1 ]; then
+  command -v Xvfb >/dev/null && command -v glxgears >/dev/null ||
+    { echo "run.sh --gears needs Xvfb and glxgears (xvfb, mesa-utils)" >&2; exit 1; }
+  Xvfb -displayfd 3 -screen 0 1024x768x24 -nolisten tcp 3> "$tmp/display" 2> "$tmp/xvfb.log" &
+  xvfb=$!
+  n=0
+  while [ ! -s "$tmp/display" ] && [ $n -lt 100 ]; do sleep 0.1; n=$((n + 1)); done
+  [ -s "$tmp/display" ] || { echo "run.sh: Xvfb did not start:" >&2; cat "$tmp/xvfb.log" >&2; exit 1; }
+  display=:$(cat "$tmp/display")
+fi
+# gears NAME ROUND: one glxgears measurement (vblank_mode=0: Mesa unthrottled;
+# softgl swaps unthrottled by default).
+gears() {
+  run "$1" env DISPLAY="$display" vblank_mode=0 timeout 7 glxgears -info > "$tmp/gears" 2>&1 || true
+  case "$1:$(grep GL_RENDERER "$tmp/gears")" in
+    softgl*:*softgl*|llvmpipe*:*llvmpipe*|softpipe:*softpipe*) ;;
+    *) echo "warning: glxgears column $1 ran:" $(grep GL_RENDERER "$tmp/gears") >&2 ;;
+  esac
+  fps=$(sed -n 's/.* frames in .* seconds = *\([0-9.]*\) FPS.*/\1/p' "$tmp/gears" | head -1)
+  if [ -n "$fps" ]; then
+    awk -v i="$1" -v r="$2" -v f="$fps" 'BEGIN { printf "%s\t%s\tglxgears\t%.4f\t-1\t1\tframe\t2\n", i, r, 1000 / f }' >> "$res"
+  else
+    echo "run.sh: glxgears on $1 printed no frame count:" >&2; tail -3 "$tmp/gears" >&2
+  fi
+}
 nimpl=$(echo $impls | wc -w)
 r=1
 while [ $r -le "$rounds" ]; do
@@ -143,6 +175,13 @@ while [ $r -le "$rounds" ]; do
     done
     k=$((k + 1))
   done
+  if [ $gears -eq 1 ]; then
+    i=0
+    while [ $i -lt "$nimpl" ]; do
+      gears "$(echo $impls | cut -d' ' -f$(( (i + r + k) % nimpl + 1 )))" $r
+      i=$((i + 1))
+    done
+  fi
   echo "round $r of $rounds done" >&2
   r=$((r + 1))
 done
