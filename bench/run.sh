@@ -34,7 +34,7 @@
 set -eu
 here=$(cd "$(dirname "$0")/.." && pwd)
 build=$here/build
-case "${1:-}" in -*|"") ;; *) build=$1; shift ;; esac
+if [ $# -gt 0 ] && [ -d "$1" ]; then build=$1; shift; fi
 rounds=5 callgrind=0 gears=0 out=$here/out/bench size_given=0
 impls="softgl-1t softgl llvmpipe-2t llvmpipe-1t softpipe"
 opts="" scenes=""
@@ -111,6 +111,10 @@ if [ $callgrind -eq 1 ]; then
       # The frame's counts are the first dump (sgl_bench's client request);
       # "totals:" lists the events, Ir first.
       ir=$(sed -n 's/^totals: *\([0-9]*\).*/\1/p' "$cg.1")
+      # A JIT compilation inside the frame would count the compiler, not the
+      # rendering: sgl_bench's warm-up is meant to leave none for it to do.
+      ! grep -q '^c\{0,1\}fn=.*llvm::' "$cg.1" ||
+        echo "warning: $impl $s: LLVM compiled code inside the measured frame" >&2
       grep -v '^#' "$tmp/line" | awk -v i=$impl -v ir="$ir" '{ printf "%s\t%s\t%s\t%s\t%s\t%s\t%s\n", i, $1, ir, $3, $4, $5, $6 }' >> "$res"
       printf '%-12s %-20s %s instructions\n' $impl "$s" "$ir"
     done

@@ -9,13 +9,13 @@
  * rasterization is always inside the timed region. A run renders --frames
  * frames, or as many as fit in --time milliseconds (at least one); the
  * printed time is the median over --runs runs, divided by the frames.
- * --callgrind renders the warm-up frame, then exactly one frame between
+ * --callgrind renders the warm-up frames, then exactly one frame between
  * callgrind's zero-stats and dump-stats client requests (all threads
  * counted), for bench/run.sh --callgrind.
  *
  * One line per scene (after '#' comment lines):
  *   name  ms/frame  fragments/frame  primitives/frame  unit  target
- * fragments: GL_SAMPLES_PASSED over the warm-up frame (pixels written for
+ * fragments: GL_SAMPLES_PASSED over the first warm-up frame (pixels written for
  * the clear scene), -1 when the implementation has no occlusion query;
  * unit: what a per-item rate means for the scene ("px" or the primitive);
  * target: the speed ratio issue 14 asks for (llvmpipe-2t time / softgl time). */
@@ -459,8 +459,10 @@ static void find_queries(void)
 #define SGL_SAMPLES_PASSED 0x8914
 #define SGL_QUERY_RESULT 0x8866
 
-/* The warm-up frame (JIT compilation in llvmpipe, first touch of the
- * buffers), counting the fragments that pass (spec 4.1.7, occlusion queries). */
+/* The warm-up: one frame counting the fragments that pass (spec 4.1.7,
+ * occlusion queries), then one plain frame. Both before any measurement:
+ * llvmpipe JIT-compiles its shader variants on first use, and a variant
+ * with occlusion counting is not the one the measured frames use. */
 static long warm_up(const struct scene *s)
 {
     GLuint id = 0;
@@ -472,13 +474,13 @@ static long warm_up(const struct scene *s)
     if (q.get)
         q.end(SGL_SAMPLES_PASSED);
     glFinish();
+    GLuint n = 0;
+    if (q.get)
+        q.get(id, SGL_QUERY_RESULT, &n);
+    sgl_bench_frame(s);
     if (s->draw == scene_clear)
         return (long)W * H;
-    if (!q.get)
-        return -1;
-    GLuint n = 0;
-    q.get(id, SGL_QUERY_RESULT, &n);
-    return (long)n;
+    return q.get ? (long)n : -1;
 }
 
 static int usage(void)
