@@ -125,6 +125,7 @@ fi
 
 res=$out/results.tsv
 { echo "# machine $machine"; echo "# date $(date -u '+%Y-%m-%d %H:%M UTC')"; echo "# $rounds rounds, sgl_bench options:${opts:- (defaults)}"
+  echo "# load average at the start: $(cut -d' ' -f1-3 /proc/loadavg)"
   for impl in $impls; do
     run $impl "$bench" --list >/dev/null  # the column can start at all
     # shellcheck disable=SC2086
@@ -189,4 +190,5 @@ while [ $r -le "$rounds" ]; do
   echo "round $r of $rounds done" >&2
   r=$((r + 1))
 done
+echo "# load average at the end: $(cut -d' ' -f1-3 /proc/loadavg)" >> "$res"
 "$py" "$here/bench/report.py" "$res" "$out"
