@@ -175,7 +175,7 @@ def instructions(meta, rows, out):
         body.append([s, fmt(x, 0), fmt(y, 0), per(x, px), per(y, px), per(x, prims), per(y, prims),
                      fmt(y / x if x and y else None)])
     text = "\n".join([f"- {m}" for m in meta] + ["",
-                      "Instructions (callgrind Ir, all threads) of one frame after a warm-up frame; "
+                      "Instructions (callgrind Ir, all threads) of one frame after the warm-up frames; "
                       "per pixel written and per primitive.", "", md_table(head, body), ""])
     print(text)
     (out / "callgrind.md").write_text(text)

@@ -11,9 +11,12 @@ what=${1:-build}
 build_pkgs=(cmake ninja-build gcc g++ make pkg-config python3 libpng-dev libx11-dev libxext-dev)
 test_pkgs=(googletest libgtest-dev libosmesa6 libosmesa6-dev mesa-common-dev libgl1-mesa-dri
            libglu1-mesa libglu1-mesa-dev python3-pip valgrind)
-bench_pkgs=(libosmesa6 libosmesa6-dev mesa-common-dev libgl1-mesa-dri valgrind python3-matplotlib)
+bench_pkgs=(libosmesa6 libosmesa6-dev mesa-common-dev libgl1-mesa-dri)
+# Only for bench/run.sh itself, not the tests: its chart (matplotlib),
+# --callgrind (valgrind) and --gears (Xvfb, glxgears).
+bench_run_pkgs=(python3-matplotlib valgrind xvfb mesa-utils)
 pkgs=("${build_pkgs[@]}")
-if [ "$what" = bench ]; then pkgs+=("${bench_pkgs[@]}"); fi
+if [ "$what" = bench ]; then pkgs+=("${bench_pkgs[@]}" "${bench_run_pkgs[@]}"); fi
 if [ "$what" = test ]; then
   pkgs+=("${test_pkgs[@]}" "${bench_pkgs[@]}")
   for f in tests/*/DEPENDENCIES; do
