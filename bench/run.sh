@@ -71,9 +71,11 @@ impl_env() {
     llvmpipe-2t) echo "LP_NUM_THREADS=2" ;;
     llvmpipe-1t) echo "LP_NUM_THREADS=0" ;;
     softpipe)    echo "GALLIUM_DRIVER=softpipe" ;;
-    *) echo "run.sh: unknown implementation $1" >&2; exit 2 ;;
   esac
 }
+for i in $impls; do
+  [ -n "$(impl_env "$i")" ] || { echo "run.sh: unknown implementation $i" >&2; exit 2; }
+done
 # run NAME ARGS...: sgl_bench in that column's environment only.
 run() {
   name=$1; shift
