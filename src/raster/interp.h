@@ -14,6 +14,8 @@
 #define SGL_INTERP_FOG 8
 #define SGL_INTERP_TEX0 9
 #define SGL_INTERP_COUNT (SGL_INTERP_TEX0 + 4 * SGL_MAX_TEXTURE_UNITS)
+/* Unit 0's s, t and q (k = 0, 1, 2): what the tile kernels interpolate. */
+#define SGL_INTERP_TEX0_STQ(k) (SGL_INTERP_TEX0 + ((k) < 2 ? (k) : 3))
 
 typedef struct sgl_interp {
     int count;                 /* attributes in use (leading slots) */
@@ -33,8 +35,6 @@ SGL_HIDDEN int sgl_interp_gather(const sgl_frag_needs *needs, const sgl_vertex *
  * y+0.5) into the batch from index b->n on, stepping the planes
  * incrementally. The batch must have room for n fragments. */
 SGL_HIDDEN void sgl_interp_span(const sgl_interp *ip, int x0, int y, int n, sgl_frag_batch *b);
-/* The same for the primary colour only, into a channel-major span. */
-SGL_HIDDEN void sgl_interp_span_rgba(const sgl_interp *ip, int x0, int y, int n, sgl_span *s);
 /* Store interpolated values (the slots above, `count` of them) as fragment
  * i's colour, secondary colour, fog and texture coordinates; colours come
  * from `flat` instead when it is not NULL. Texture derivatives are set to

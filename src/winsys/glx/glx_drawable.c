@@ -5,6 +5,7 @@
  * allocates. Windows are resized when the X server reports a new size,
  * checked when made current and after every swap. */
 #include "winsys/glx/glx_internal.h"
+#include "raster/bins.h"
 #include "common/env.h"
 
 #include <stdlib.h>
@@ -20,6 +21,7 @@ sgl_glx_drawable *sgl_glx_drawable_find(sgl_glx_display *d, XID xid)
 
 static void free_buffers(sgl_glx_drawable *dr)
 {
+    sgl_bins_flush_current(); /* binned drawing may point at these buffers */
     Display *dpy = dr->disp ? dr->disp->dpy : NULL;
     for (int i = 0; i < 2; i++) sgl_glx_image_free(dpy, &dr->img[i]);
     sgl_framebuffer_free_ancillary(&dr->fb);
@@ -103,7 +105,15 @@ void sgl_glx_drawable_unlink(sgl_glx_drawable *dr)
 void sgl_glx_drawable_release(sgl_glx_drawable *dr)
 {
     if (!dr || --dr->refcount > 0) return;
-    if (dr->gc && dr->disp && !dr->dead) XFreeGC(dr->disp->dpy, dr->gc);
+    if (dr->gc && dr->disp) {
+        /* Also for a drawable whose window is gone: the GC outlives it on
+         * the server (or never existed there, when made for a window
+         * already destroyed), and Xlib's side of it is freed only here;
+         * an error of the request is softgl's to swallow. */
+        sgl_glx_trap_begin(dr->disp->dpy);
+        XFreeGC(dr->disp->dpy, dr->gc);
+        sgl_glx_trap_end(dr->disp->dpy);
+    }
     free_buffers(dr);
     free(dr);
 }

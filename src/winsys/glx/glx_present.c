@@ -4,6 +4,7 @@
  * the pixels from shared memory instead of the socket). Nothing is
  * converted per frame. */
 #include "winsys/glx/glx_internal.h"
+#include "raster/bins.h"
 #include "common/env.h"
 
 #include <stdlib.h>
@@ -114,6 +115,7 @@ void sgl_glx_image_free(Display *dpy, sgl_glx_image *img)
 
 void sgl_glx_present(sgl_glx_drawable *dr, int which)
 {
+    sgl_bins_flush_current(); /* what is shown is complete (raster/bins.h) */
     if (dr->dead || !dr->disp || dr->kind == SGL_GLX_PBUFFER || dr->x_drawable == None) return;
     sgl_glx_image *img = &dr->img[which];
     if (!img->image) return;
@@ -131,4 +133,15 @@ void sgl_glx_present(sgl_glx_drawable *dr, int which)
         XPutImage(dpy, dr->x_drawable, dr->gc, img->image, 0, 0, 0, 0, w, h);
     int err = sgl_glx_trap_end(dpy);
     if (err == BadDrawable || err == BadWindow || err == BadPixmap || err == BadGC) dr->dead = true;
+}
+
+/* A flush of rendering into dr (GLX 1.4 §2.2; EGL 1.5 §3.8 for EGL's
+ * window and pixmap surfaces, which are GLX drawables): front-buffer
+ * rendering becomes visible; back-buffer rendering waits for the swap. */
+void sgl_glx_drawable_flush(sgl_glx_drawable *dr)
+{
+    if (!dr->fb.double_buffered || dr->fb.draw_index == SGL_FB_FRONT || dr->fb.draw_both)
+        sgl_glx_present(dr, SGL_FB_FRONT);
+    else if (dr->disp && !dr->dead)
+        XFlush(dr->disp->dpy);
 }
