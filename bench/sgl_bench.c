@@ -602,6 +602,11 @@ int main(int argc, char **argv)
             qsort(t, (size_t)runs, sizeof t[0], cmp_d);
             ms = t[runs / 2];
         }
+        /* The clear scene's colour always has blue 0.5 and alpha 1: a frame
+         * that left the application's buffer unwritten would time nothing. */
+        const unsigned char *px = (const unsigned char *)buf + ((size_t)(H / 2) * (size_t)W + (size_t)(W / 2)) * 4;
+        if (s->draw == scene_clear && (px[2] < 126 || px[2] > 129 || px[3] != 255))
+            printf("# %s: the buffer does not hold the clear colour after glFinish\n", s->name);
         GLenum err = glGetError();
         if (err != GL_NO_ERROR)
             printf("# %s: GL error 0x%x\n", s->name, err);
