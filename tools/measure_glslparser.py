@@ -140,7 +140,14 @@ def main():
     ap.add_argument('--display', default=os.environ.get('DISPLAY', ':0'))
     ap.add_argument('--jobs', type=int, default=2)
     ap.add_argument('--out', default='docs/glsl/glslparser.tsv')
+    ap.add_argument('--summarize', metavar='TSV',
+                    help='only print the summary of an earlier run')
     args = ap.parse_args()
+
+    if args.summarize:
+        rows = read_tsv(args.summarize)
+        summarize(rows, any(r[3] != '-' for r in rows))
+        return 0
 
     tests = find_tests(args.piglit)
 
@@ -168,6 +175,19 @@ def main():
     summarize(rows, args.mesa)
 
 
+def read_tsv(path):
+    rows = []
+    with open(path) as f:
+        next(f)
+        for line in f:
+            c = line.rstrip('\n').split('\t')
+            cfg = {'glsl_version': c[1], 'check_link': c[3],
+                   'require_extensions': '' if c[4] == '-' else c[4],
+                   'expect_result': c[5]}
+            rows.append((c[0], cfg, c[6], c[7], c[8]))
+    return rows
+
+
 def summarize(rows, with_mesa):
     count = collections.Counter((cfg['glsl_version'], cfg['expect_result'])
                                 for _, cfg, _, _, _ in rows)
@@ -186,7 +206,7 @@ def summarize(rows, with_mesa):
                  and r[1]['expect_result'] == 'pass')
         other = collections.Counter(r[idx] for r in subset
                                     if r[idx] not in ('pass', 'fail'))
-        print('  %-8s agrees %d/%d (%.1f%%); accepts bad %d, rejects good %d;'
+        print('  %-8s agrees %d/%d (%.2f%%); accepts bad %d, rejects good %d;'
               ' not run: %s' % (name, ok, len(ran),
                                 100.0 * ok / max(len(ran), 1), fp, fn,
                                 dict(other) or 'none'))
