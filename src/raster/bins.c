@@ -227,15 +227,17 @@ static bool tile_push(tile_list *l, uint32_t cmd)
 }
 
 /* Append cmd to every tile the pixel box touches; false on out of memory
- * (the tiles it reached keep it: see unbin_box). */
-static bool bin_box(scene *b, uint32_t cmd, int x0, int y0, int x1, int y1)
+ * (the tiles it reached keep it: see unbin_box). `shaded`: the box's
+ * pixels count as work for the choice of threads (a clear's do not: it
+ * runs at memory speed, faster than the pool wakes up). */
+static bool bin_box(scene *b, uint32_t cmd, int x0, int y0, int x1, int y1, bool shaded)
 {
     int tx0 = x0 >> SGL_TILE_SHIFT, tx1 = x1 >> SGL_TILE_SHIFT;
     int ty0 = y0 >> SGL_TILE_SHIFT, ty1 = y1 >> SGL_TILE_SHIFT;
     for (int ty = ty0; ty <= ty1; ty++)
         for (int tx = tx0; tx <= tx1; tx++)
             if (!tile_push(&b->tiles[ty * b->tiles_x + tx], cmd)) return false;
-    b->work += (int64_t)(x1 - x0 + 1) * (int64_t)(y1 - y0 + 1);
+    if (shaded) b->work += (int64_t)(x1 - x0 + 1) * (int64_t)(y1 - y0 + 1);
     b->empty = false;
     return true;
 }
@@ -315,7 +317,7 @@ sgl_bin_tri *sgl_bins_add_triangle(sgl_context *ctx, const sgl_bin_target *targe
         b->cap_tris = cap;
     }
     uint32_t id = b->ntris;
-    if (!bin_box(b, id, x0, y0, x1, y1)) {
+    if (!bin_box(b, id, x0, y0, x1, y1, true)) {
         unbin_box(b, id, x0, y0, x1, y1);
         sgl_bins_flush(ctx);
         return NULL;
@@ -337,7 +339,7 @@ bool sgl_bins_add_clear(sgl_context *ctx, const sgl_bin_clear *clear)
     if (b->nclears == MAX_CLEARS) b = scene_full(ctx);
     uint32_t id = b->nclears;
     const sgl_rect r = clear->rect;
-    if (!bin_box(b, CMD_CLEAR | id, r.x0, r.y0, r.x1 - 1, r.y1 - 1)) {
+    if (!bin_box(b, CMD_CLEAR | id, r.x0, r.y0, r.x1 - 1, r.y1 - 1, false)) {
         unbin_box(b, CMD_CLEAR | id, r.x0, r.y0, r.x1 - 1, r.y1 - 1);
         sgl_bins_flush(ctx);
         return false;
