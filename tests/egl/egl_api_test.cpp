@@ -21,6 +21,7 @@
 #include <string>
 #include <thread>
 #include <vector>
+#include "egl_scene.h"
 
 namespace {
 
@@ -77,18 +78,6 @@ std::vector<unsigned char> read_rgba(int x, int y, int w, int h)
     return p;
 }
 
-// A green triangle over the lower-left half of a red clear.
-void draw_scene()
-{
-    glClearColor(1, 0, 0, 1);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    glColor3f(0, 1, 0);
-    glBegin(GL_TRIANGLES);
-    glVertex2f(-1, -1);
-    glVertex2f(1, -1);
-    glVertex2f(-1, 1);
-    glEnd();
-}
 
 TEST(EglHeadless, NoXServer)
 {

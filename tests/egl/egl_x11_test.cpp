@@ -13,6 +13,7 @@
 #include <X11/Xutil.h>
 
 #include <cstring>
+#include "egl_scene.h"
 
 namespace {
 
@@ -82,18 +83,6 @@ struct EglX11 : ::testing::Test {
     }
 };
 
-// A green triangle over the lower-left half of a red clear.
-void draw_scene()
-{
-    glClearColor(1, 0, 0, 1);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    glColor3f(0, 1, 0);
-    glBegin(GL_TRIANGLES);
-    glVertex2f(-1, -1);
-    glVertex2f(1, -1);
-    glVertex2f(-1, 1);
-    glEnd();
-}
 
 TEST_F(EglX11, DisplaysOfTheSameConnection)
 {
