@@ -27,6 +27,7 @@
 #include "api/framebuffer_object.h"
 #include "geom/geom.h"
 
+#include <stdlib.h>
 #include <string.h>
 
 static int type_bytes(GLenum type)
@@ -457,6 +458,54 @@ static const void *index_data(const sgl_context *ctx, GLsizei count, GLenum type
     return b->data + off;
 }
 
+/* A post-transform vertex cache (issue 14): an index met again within a
+ * draw reuses its processed vertex, since nothing the vertex stage reads
+ * can change during one draw. Direct-mapped by the index's low bits: 32
+ * entries on the stack for small draws, 1024 on the heap for large ones
+ * (a grid mesh reuses vertices a row apart). The current attributes a hit
+ * would have set are restored after the draw anyway (save_current);
+ * colour-material tracking sees every missed vertex's colour before it is
+ * processed, as without the cache. */
+typedef struct cached_vertex {
+    GLint index;
+    bool valid;
+    sgl_vertex v;
+} cached_vertex;
+
+#define SMALL_VERTEX_CACHE 32
+#define LARGE_VERTEX_CACHE 1024
+
+static void draw_elements_cached(sgl_context *ctx, GLsizei count, GLenum type, const void *indices, GLsizei avail)
+{
+    cached_vertex small[SMALL_VERTEX_CACHE];
+    cached_vertex *cache = small;
+    unsigned size = SMALL_VERTEX_CACHE;
+    if (count > 4 * LARGE_VERTEX_CACHE) {
+        cached_vertex *big = malloc(LARGE_VERTEX_CACHE * sizeof *big);
+        if (big) {
+            cache = big;
+            size = LARGE_VERTEX_CACHE;
+        }
+    }
+    for (unsigned k = 0; k < size; k++) cache[k].valid = false;
+    for (GLsizei i = 0; i < count; i++) {
+        GLint idx = i < avail ? index_at(type, indices, i) : 0;
+        cached_vertex *c = &cache[(unsigned)idx & (size - 1)];
+        if (c->valid && c->index == idx) {
+            sgl_geom_vertex_processed(ctx, &c->v);
+            continue;
+        }
+        ctx->assembly.last = NULL;
+        array_element(ctx, &draw_sink, idx);
+        c->valid = ctx->assembly.last != NULL;
+        if (c->valid) {
+            c->index = idx;
+            c->v = *ctx->assembly.last;
+        }
+    }
+    if (cache != small) free(cache);
+}
+
 static void draw_elements(sgl_context *ctx, const element_sink *sink, GLenum mode, GLsizei count, GLenum type,
                           const void *indices)
 {
@@ -467,7 +516,11 @@ static void draw_elements(sgl_context *ctx, const element_sink *sink, GLenum mod
     saved_current saved;
     if (sink == &draw_sink) save_current(ctx, &saved);
     sink->begin(ctx, mode);
-    for (GLsizei i = 0; i < count; i++) array_element(ctx, sink, i < avail ? index_at(type, indices, i) : 0);
+    if (sink == &draw_sink) {
+        draw_elements_cached(ctx, count, type, indices, avail);
+    } else {
+        for (GLsizei i = 0; i < count; i++) array_element(ctx, sink, i < avail ? index_at(type, indices, i) : 0);
+    }
     sink->end(ctx);
     if (sink == &draw_sink) restore_current(ctx, &saved);
 }

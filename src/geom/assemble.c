@@ -22,7 +22,18 @@ static void emit_quad(sgl_context *ctx, const sgl_vertex *a, const sgl_vertex *b
                       const sgl_vertex *d, const sgl_vertex *provoking, bool ea, bool eb, bool ec, bool ed,
                       bool split13);
 
-static bool hold_vertex(sgl_context *ctx, const float obj[4])
+/* Fill slot out with the vertex: processed from obj, or copied from pre
+ * (already processed). */
+static void produce(sgl_context *ctx, const float *obj, const sgl_vertex *pre, sgl_vertex *out)
+{
+    if (pre)
+        *out = *pre;
+    else
+        sgl_geom_process_vertex(ctx, obj, out);
+    ctx->assembly.last = out;
+}
+
+static bool hold_vertex(sgl_context *ctx, const float obj[4], const sgl_vertex *pre)
 {
     sgl_assembly *as = &ctx->assembly;
     unsigned n = as->count - 1;
@@ -37,7 +48,7 @@ static bool hold_vertex(sgl_context *ctx, const float obj[4])
         as->held = nb;
         as->held_cap = cap;
     }
-    sgl_geom_process_vertex(ctx, obj, &as->held[n]);
+    produce(ctx, obj, pre, &as->held[n]);
     if (as->held[n].clipmask) as->held_clipped = true;
     return true;
 }
@@ -79,7 +90,7 @@ void sgl_geom_begin(sgl_context *ctx, GLenum mode)
     ctx->assembly.held_clipped = false;
 }
 
-void sgl_geom_vertex(sgl_context *ctx, const float obj[4])
+static void assemble(sgl_context *ctx, const float *obj, const sgl_vertex *pre)
 {
     sgl_assembly *as = &ctx->assembly;
     if (ctx->derived_dirty) sgl_update_derived(ctx);
@@ -88,36 +99,36 @@ void sgl_geom_vertex(sgl_context *ctx, const float obj[4])
 
     switch (as->mode) {
     case GL_POINTS:
-        sgl_geom_process_vertex(ctx, obj, &v[0]);
+        produce(ctx, obj, pre, &v[0]);
         sgl_geom_point(ctx, &v[0]);
         break;
     case GL_LINES:
-        sgl_geom_process_vertex(ctx, obj, &v[n & 1]);
+        produce(ctx, obj, pre, &v[n & 1]);
         if (n & 1) sgl_geom_line(ctx, &v[0], &v[1], &v[1], true);
         break;
     case GL_LINE_STRIP:
     case GL_LINE_LOOP: {
         /* slot 0: first vertex (for the loop), slots 1/2 alternate. */
         if (n == 0) {
-            sgl_geom_process_vertex(ctx, obj, &v[0]);
+            produce(ctx, obj, pre, &v[0]);
             break;
         }
         sgl_vertex *prev = (n == 1) ? &v[0] : &v[1 + ((n - 1) & 1)];
         sgl_vertex *cur = &v[1 + (n & 1)];
-        sgl_geom_process_vertex(ctx, obj, cur);
+        produce(ctx, obj, pre, cur);
         sgl_geom_line(ctx, prev, cur, cur, n == 1);
         break;
     }
     case GL_TRIANGLES: {
         unsigned k = n % 3;
-        sgl_geom_process_vertex(ctx, obj, &v[k]);
+        produce(ctx, obj, pre, &v[k]);
         if (k == 2)
             emit_tri(ctx, &v[0], &v[1], &v[2], &v[2], v[0].edge, v[1].edge, v[2].edge);
         break;
     }
     case GL_TRIANGLE_STRIP: {
         sgl_vertex *cur = &v[n % 3];
-        sgl_geom_process_vertex(ctx, obj, cur);
+        produce(ctx, obj, pre, cur);
         if (n >= 2) {
             const sgl_vertex *a = &v[(n - 2) % 3], *b = &v[(n - 1) % 3];
             /* Odd triangles swap their first two vertices so every triangle
@@ -131,17 +142,17 @@ void sgl_geom_vertex(sgl_context *ctx, const float obj[4])
     }
     case GL_TRIANGLE_FAN: {
         if (n == 0) {
-            sgl_geom_process_vertex(ctx, obj, &v[0]);
+            produce(ctx, obj, pre, &v[0]);
             break;
         }
         sgl_vertex *cur = &v[1 + (n & 1)];
-        sgl_geom_process_vertex(ctx, obj, cur);
+        produce(ctx, obj, pre, cur);
         if (n >= 2) emit_tri(ctx, &v[0], &v[1 + ((n - 1) & 1)], cur, cur, true, true, true);
         break;
     }
     case GL_QUADS:
     case GL_QUAD_STRIP:
-        hold_vertex(ctx, obj);
+        hold_vertex(ctx, obj, pre);
         break;
     case GL_POLYGON: {
         /* A convex polygon as a fan around its first vertex (spec 2.6.1).
@@ -150,11 +161,11 @@ void sgl_geom_vertex(sgl_context *ctx, const float obj[4])
          * (back to vertex 0) is a boundary edge. slot 0: first vertex;
          * slots 1,2,3 rotate. */
         if (n == 0) {
-            sgl_geom_process_vertex(ctx, obj, &v[0]);
+            produce(ctx, obj, pre, &v[0]);
             break;
         }
         sgl_vertex *cur = &v[1 + (n - 1) % 3];
-        sgl_geom_process_vertex(ctx, obj, cur);
+        produce(ctx, obj, pre, cur);
         if (n >= 3) {
             const sgl_vertex *a = &v[1 + (n - 3) % 3], *b = &v[1 + (n - 2) % 3];
             emit_tri(ctx, &v[0], a, b, &v[0], n == 3 ? v[0].edge : false, a->edge, false);
@@ -165,6 +176,10 @@ void sgl_geom_vertex(sgl_context *ctx, const float obj[4])
         break;
     }
 }
+
+void sgl_geom_vertex(sgl_context *ctx, const float obj[4]) { assemble(ctx, obj, NULL); }
+
+void sgl_geom_vertex_processed(sgl_context *ctx, const sgl_vertex *v) { assemble(ctx, NULL, v); }
 
 void sgl_geom_end(sgl_context *ctx)
 {

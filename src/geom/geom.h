@@ -22,6 +22,9 @@ SGL_HIDDEN void sgl_geom_end(sgl_context *ctx);
 /* Process one vertex whose object coordinates are obj, with the context's
  * current attributes (spec 2.7), and feed it to primitive assembly. */
 SGL_HIDDEN void sgl_geom_vertex(sgl_context *ctx, const float obj[4]);
+/* The same for a vertex processed before in this glBegin/glEnd (a
+ * post-transform cache hit of an element draw): assembled as it is. */
+SGL_HIDDEN void sgl_geom_vertex_processed(sgl_context *ctx, const sgl_vertex *v);
 
 /* Per-vertex transform and colouring without assembly. */
 /* The same, with the texture coordinates (texgen, texture matrix) of only

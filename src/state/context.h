@@ -170,6 +170,7 @@ typedef struct sgl_assembly {
     sgl_vertex *held;
     unsigned held_cap;
     bool held_clipped;         /* some held vertex lies outside the clip volume */
+    const sgl_vertex *last;    /* the vertex just processed (valid until the next one) */
 } sgl_assembly;
 
 typedef struct sgl_hints {

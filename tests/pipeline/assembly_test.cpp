@@ -191,3 +191,62 @@ TEST(Assembly, LineLoopClosesAndStripSharesNoPixel)
 }
 
 }  // namespace
+
+// glDrawElements reuses the processed vertex of an index met again in the
+// same draw (gl_array.c's post-transform cache): the image must be the one
+// glArrayElement draws, vertex by vertex, with lighting and colour-material
+// tracking (which a skipped colour could change), for a small draw (the
+// stack cache) and a large one (the heap cache), in every mode that shares
+// vertices.
+namespace {
+std::vector<uint8_t> draw_grid(bool elements, GLenum mode, int cols, int rows)
+{
+    Offscreen o(200, 160);
+    std::vector<float> pos, col;
+    for (int j = 0; j <= rows; j++)
+        for (int i = 0; i <= cols; i++) {
+            pos.insert(pos.end(), {200.0f * i / cols, 160.0f * j / rows, 0.3f * std::sin(0.7f * i + 0.3f * j)});
+            col.insert(col.end(), {float(i % 7) / 7, float(j % 5) / 5, float((i + j) % 3) / 3});
+        }
+    std::vector<GLuint> idx;
+    for (int j = 0; j < rows; j++)
+        for (int i = 0; i < cols; i++) {
+            GLuint a = GLuint(j * (cols + 1) + i), b = a + 1, c = a + GLuint(cols) + 1, d = c + 1;
+            if (mode == GL_TRIANGLES) idx.insert(idx.end(), {a, b, c, b, d, c});
+            else idx.insert(idx.end(), {a, b, d, c}); // GL_QUADS
+        }
+    glEnable(GL_DEPTH_TEST);
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glEnable(GL_COLOR_MATERIAL);
+    glNormal3f(0, 0, 1);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_COLOR_ARRAY);
+    glVertexPointer(3, GL_FLOAT, 0, pos.data());
+    glColorPointer(3, GL_FLOAT, 0, col.data());
+    if (elements) {
+        glDrawElements(mode, GLsizei(idx.size()), GL_UNSIGNED_INT, idx.data());
+    } else {
+        glBegin(mode);
+        for (GLuint k : idx) glArrayElement(GLint(k));
+        glEnd();
+    }
+    glFinish();
+    return o.px;
+}
+} // namespace
+
+TEST(Assembly, DrawElementsVertexCacheChangesNothing)
+{
+    for (GLenum mode : {GLenum(GL_TRIANGLES), GLenum(GL_QUADS)}) {
+        for (int cols : {3, 80}) { // 54 and 14400+ indices: the small and the large cache
+            SCOPED_TRACE(cols);
+            const int rows = cols == 3 ? 3 : 30;
+            auto a = draw_grid(true, mode, cols, rows), b = draw_grid(false, mode, cols, rows);
+            int lit = 0;
+            for (size_t i = 0; i < a.size(); i += 4) lit += a[i] || a[i + 1] || a[i + 2];
+            EXPECT_GT(lit, 1000);
+            EXPECT_TRUE(a == b);
+        }
+    }
+}
