@@ -519,13 +519,7 @@ GLenum sgl_fbo_pixel_layout(GLenum format, GLenum type, sgl_pixel_layout *l)
     /* EXT_packed_depth_stencil: DEPTH_STENCIL takes UNSIGNED_INT_24_8 only;
      * any other type is INVALID_ENUM (as Mesa answers). */
     if (type != GL_UNSIGNED_INT_24_8) return GL_INVALID_ENUM;
-    memset(l, 0, sizeof(*l));
-    l->format = GL_DEPTH_STENCIL;
-    l->type = type;
-    l->components = 1;
-    l->elem_size = 4;
-    l->packed = true;
-    l->group_bytes = 4;
+    sgl_pixel_depth_stencil_layout(l);
     return GL_NO_ERROR;
 }
 

@@ -321,13 +321,7 @@ static GLenum client_layout(GLenum format, GLenum type, sgl_pixel_layout *l, int
         if (type != GL_UNSIGNED_INT_24_8)
             return type == GL_BITMAP || sgl_pixel_type_size(type, GL_RGBA, &packed) == 0 ? GL_INVALID_ENUM
                                                                                        : GL_INVALID_OPERATION;
-        memset(l, 0, sizeof(*l));
-        l->format = format;
-        l->type = type;
-        l->components = 1;
-        l->elem_size = 4;
-        l->packed = true;
-        l->group_bytes = 4;
+        sgl_pixel_depth_stencil_layout(l);
         return GL_NO_ERROR;
     }
     if (*kind != DATA_COLOR) {

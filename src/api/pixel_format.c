@@ -363,3 +363,14 @@ void sgl_pixel_format_to_rgba(GLenum format, const float in[4], float rgba[4])
     default: memcpy(rgba, in, 4 * sizeof(float)); break;
     }
 }
+
+void sgl_pixel_depth_stencil_layout(sgl_pixel_layout *l)
+{
+    memset(l, 0, sizeof(*l));
+    l->format = GL_DEPTH_STENCIL;
+    l->type = GL_UNSIGNED_INT_24_8;
+    l->components = 1;
+    l->elem_size = 4;
+    l->packed = true;
+    l->group_bytes = 4;
+}

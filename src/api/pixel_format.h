@@ -35,6 +35,10 @@ typedef struct sgl_pixel_addr {
  * type) or GL_INVALID_OPERATION (a packed type the format does not allow,
  * GL_BITMAP with a non-index format). */
 SGL_HIDDEN GLenum sgl_pixel_layout_init(GLenum format, GLenum type, sgl_pixel_layout *l);
+/* GL_DEPTH_STENCIL / GL_UNSIGNED_INT_24_8 (EXT_packed_depth_stencil):
+ * one packed 32-bit group per pixel. The callers check the pair; each
+ * answers other types with its own command's error. */
+SGL_HIDDEN void sgl_pixel_depth_stencil_layout(sgl_pixel_layout *l);
 /* The same for colour formats only (RED ... BGRA, LUMINANCE[_ALPHA]):
  * index, depth and stencil formats are GL_INVALID_ENUM. */
 SGL_HIDDEN GLenum sgl_pixel_color_layout(GLenum format, GLenum type, sgl_pixel_layout *l);
