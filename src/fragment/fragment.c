@@ -211,7 +211,7 @@ static bool simple_state(const sgl_context *ctx, const sgl_frag_needs *needs, bo
     return sgl_colorbuf_rgba8_order(fb->color[fb->draw_index].format) != NULL;
 }
 
-bool sgl_fragment_span_ok(const sgl_context *ctx, const sgl_frag_needs *needs)
+bool sgl_fragment_binnable(const sgl_context *ctx, const sgl_frag_needs *needs)
 {
     return simple_state(ctx, needs, true);
 }

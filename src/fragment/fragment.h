@@ -27,7 +27,7 @@ SGL_HIDDEN void sgl_fragment_flush(sgl_context *ctx, sgl_frag_batch *b);
  * alpha, stencil or logic op, no active occlusion query, all channels
  * written, one 8-bit RGBA-like colour buffer (blending allowed, and
  * texturing on unit 0 only). */
-SGL_HIDDEN bool sgl_fragment_span_ok(const sgl_context *ctx, const sgl_frag_needs *needs);
+SGL_HIDDEN bool sgl_fragment_binnable(const sgl_context *ctx, const sgl_frag_needs *needs);
 
 /* The blend constant colour as blending uses it: at the colour buffer's
  * 8-bit precision, as llvmpipe's blend does. */

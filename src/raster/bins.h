@@ -88,7 +88,7 @@ SGL_HIDDEN void sgl_bins_flush_current(void);
 SGL_HIDDEN void sgl_bins_free(sgl_context *ctx);
 
 /* The state snapshot for a triangle in the current state, which must be
- * one sgl_fragment_span_ok accepts; false when the tile kernels do not
+ * one sgl_fragment_binnable accepts; false when the tile kernels do not
  * cover it (the caller then draws through fragment/). */
 SGL_HIDDEN bool sgl_bins_target(const sgl_context *ctx, const sgl_frag_needs *needs, sgl_bin_target *target);
 /* A record to fill (all but its box and target) for a triangle with the

@@ -162,7 +162,7 @@ void sgl_raster_triangle(sgl_context *ctx, const sgl_raster_prim *p)
                 y20, inv_area, x0, y0, &ip.z0, &ip.dzdx, &ip.dzdy);
 
     sgl_bin_target target;
-    if (sgl_fragment_span_ok(ctx, &needs) && sgl_bins_target(ctx, &needs, &target)) {
+    if (sgl_fragment_binnable(ctx, &needs) && sgl_bins_target(ctx, &needs, &target)) {
         /* Deferred to the tile kernels. */
         sgl_bin_tri *t = sgl_bins_add_triangle(ctx, &target, (int)col0, (int)row0, (int)col1, (int)row1);
         if (t) {
