@@ -273,6 +273,11 @@ typedef struct sgl_context {
      * api/shader_object.h); NULL: fixed function. */
     struct {
         struct sgl_program_object *current;
+        /* The executable in use (glsl/program.h), one reference held:
+         * set by glUseProgram and by a successful relink of the current
+         * program; a failed relink keeps it (spec 2.15.2). NULL: fixed
+         * function. The pipeline reads only this. */
+        struct sgl_glsl_program *executable;
     } program;
 
     void *winsys;              /* the window system's object that owns this context */
