@@ -126,6 +126,11 @@ typedef struct sgl_glsl_binding {
 } sgl_glsl_binding;
 
 typedef bool (*sgl_glsl_bind_fn)(void *user, const sgl_glsl_var *var, sgl_glsl_binding *out);
+/* The same for a built-in variable the shader does not name but a built-in
+ * function reads (ftransform: gl_ModelViewProjectionMatrix, gl_Vertex; the
+ * linker allots them whenever a stage calls ftransform); *type is its type. */
+typedef bool (*sgl_glsl_bind_name_fn)(void *user, const char *name, sgl_glsl_binding *out,
+                                      const sgl_glsl_type **type);
 /* A prototype's definition among the stage's shaders (several shader
  * objects of one stage link into one program: GLSL 1.20 §4.3/§6.1), NULL
  * when none (the linker has already reported that). */
@@ -137,6 +142,7 @@ typedef struct sgl_glsl_lower_request {
     int shader_count;
     const sgl_glsl_function *main_fn;       /* the one main() */
     sgl_glsl_bind_fn bind;
+    sgl_glsl_bind_name_fn bind_name;
     sgl_glsl_resolve_fn resolve;
     void *user;
 } sgl_glsl_lower_request;
