@@ -36,6 +36,14 @@ typedef struct sgl_vertex {
     float point_size;
     unsigned clipmask;         /* bit i set: outside clip plane i (frustum 0..5, user 6..11) */
     bool edge;                 /* edge flag (spec 2.6.2) */
+    /* A vertex shader's user varyings (glsl/program.h: SGL_VARY_USER0 + k
+     * is vary[k]); the first ctx->program.executable->user_varying_floats
+     * are valid, and clipping interpolates those (geom/clip.c). The
+     * built-in varyings live in the fields above: gl_Position in clip,
+     * gl_ClipVertex in eye, gl_Front/BackColor in color[0]/[1], the
+     * secondary colours in spec[], gl_TexCoord in tex, gl_FogFragCoord in
+     * fog, gl_PointSize in point_size. */
+    float vary[64];            /* SGL_GLSL_MAX_VARYING_FLOATS */
 } sgl_vertex;
 
 /* ---- current vertex attributes (spec 2.7) ---- */
