@@ -12,6 +12,7 @@
 #include "api/enable.h"
 #include "api/eval.h"
 #include "state/context.h"
+#include "texture/texture_attrib.h"
 
 /* The caps of the enable group (GL_ENABLE_BIT) that are not per texture
  * unit, in the order of sgl_attrib_frame.enables. Caps glEnable does not
@@ -223,7 +224,10 @@ static void restore(sgl_context *ctx, const struct sgl_attrib_frame *f)
         memcpy(ctx->texture_enabled, f->texture_enabled, sizeof(ctx->texture_enabled));
         restore_texgen(ctx, f->texgen_enabled);
     }
-    if (m & GL_TEXTURE_BIT) ctx->active_texture = f->active_texture;
+    if (m & GL_TEXTURE_BIT) {
+        ctx->active_texture = f->active_texture;
+        sgl_tex_attrib_restore(ctx->tex, f->texture);
+    }
     if (m & GL_ENABLE_BIT) {
         for (size_t i = 0; i < SGL_ARRAY_SIZE(enable_caps); i++) {
             bool *flag = sgl_enable_flag(ctx, enable_caps[i]);
@@ -241,7 +245,16 @@ SGL_API(glPushAttrib)(GLbitfield mask)
         return;
     }
     /* Bits naming no group are ignored (spec 6.1.14 defines no error). */
-    save(ctx, &ctx->attrib_stack[ctx->attrib_depth], mask);
+    struct sgl_attrib_frame *f = &ctx->attrib_stack[ctx->attrib_depth];
+    f->texture = NULL;
+    if (mask & GL_TEXTURE_BIT) {
+        f->texture = sgl_tex_attrib_save(ctx->tex);
+        if (!f->texture) {
+            sgl_error_why(ctx, GL_OUT_OF_MEMORY, "no memory to save the texture group");
+            return;
+        }
+    }
+    save(ctx, f, mask);
     sgl_eval_attrib_save(ctx, ctx->attrib_depth); /* GL_EVAL_BIT state (api/gl_eval.c) */
     ctx->attrib_depth++;
 }

@@ -68,6 +68,7 @@ SGL_API(glDeleteTextures)(GLsizei n, const GLuint *textures)
         sgl_tex_object **pp = &ts->hash[name % SGL_TEX_HASH];
         while (*pp != o) pp = &(*pp)->next;
         *pp = o->next;
+        o->deleted = true; /* references (a pushed GL_TEXTURE_BIT) may outlive the name */
         sgl_tex_unref(o);
     }
 }

@@ -1,6 +1,7 @@
 /* Context creation with the initial state of the GL 2.1 specification's
  * state tables (chapter 6.2), the current-context pointer and errors. */
 #include "state/context.h"
+#include "texture/texture_attrib.h"
 #include "state/shared.h"
 #include "raster/bins.h"
 #include "raster/raster.h"
@@ -237,6 +238,7 @@ void sgl_context_destroy(sgl_context *ctx)
     sgl_buffer_release_context(ctx); /* before the share group may go */
     sgl_program_release_context(ctx);
     sgl_shared_unref(ctx->shared);
+    for (int i = 0; i < ctx->attrib_depth; i++) sgl_tex_attrib_free(ctx->attrib_stack[i].texture);
     sgl_texture_state_destroy(ctx->tex);
     free(ctx->assembly.held);
     free(ctx);

@@ -413,6 +413,8 @@ typedef struct sgl_context {
         struct sgl_rasterpos rasterpos;          /* GL_CURRENT_BIT */
         struct sgl_pixel_transfer pixel;         /* GL_PIXEL_MODE_BIT */
         GLuint list_base;                        /* GL_LIST_BIT */
+        struct sgl_tex_attrib *texture;          /* GL_TEXTURE_BIT: bindings, env, texgen, object
+                                                    parameters (texture/texture_attrib.h) */
     } attrib_stack[SGL_MAX_ATTRIB_STACK];
     int attrib_depth;              /* frames in use */
     struct sgl_client_attrib_frame {

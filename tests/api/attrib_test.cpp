@@ -402,3 +402,77 @@ TEST_F(AttribTest, InsideBeginEndIsInvalidOperation)
     EXPECT_EQ(ctx->attrib_depth, 1);
     EXPECT_EQ(ctx->client_attrib_depth, 1);
 }
+
+// GL_TEXTURE_BIT (tables 6.16-6.22, "texture" attribute): the bindings of
+// every unit, the environment, texgen and the bound objects' parameters.
+TEST_F(AttribTest, TextureBitRestoresBindingsEnvironmentAndObjectParameters)
+{
+    GLuint tex[3];
+    glGenTextures(3, tex);
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_2D, tex[0]);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP);
+    const GLfloat border[4] = {0.25f, 0.5f, 0.75f, 1.0f};
+    glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, border);
+    glBindTexture(GL_TEXTURE_1D, tex[2]);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_DECAL);
+    glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_OBJECT_LINEAR);
+
+    glPushAttrib(GL_TEXTURE_BIT);
+    glBindTexture(GL_TEXTURE_2D, tex[1]);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, tex[1]);
+    glActiveTexture(GL_TEXTURE1);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_BLEND);
+    glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_SPHERE_MAP);
+    // Change the pushed object's parameters through another binding.
+    glActiveTexture(GL_TEXTURE2);
+    glBindTexture(GL_TEXTURE_2D, tex[0]);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    const GLfloat black[4] = {0, 0, 0, 0};
+    glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, black);
+    glDeleteTextures(1, &tex[2]);  // bound to 1D of unit 1 when pushed
+    glPopAttrib();
+    ASSERT_EQ(glGetError(), (GLenum)GL_NO_ERROR);
+
+    GLint v = -1;
+    glGetIntegerv(GL_ACTIVE_TEXTURE, &v);
+    EXPECT_EQ(v, GL_TEXTURE1);
+    glGetIntegerv(GL_TEXTURE_BINDING_2D, &v);
+    EXPECT_EQ((GLuint)v, tex[0]);
+    glGetIntegerv(GL_TEXTURE_BINDING_1D, &v);
+    EXPECT_EQ(v, 0) << "a name deleted while pushed comes back as the default object";
+    glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, &v);
+    EXPECT_EQ(v, GL_NEAREST);
+    glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, &v);
+    EXPECT_EQ(v, GL_CLAMP);
+    GLfloat b[4];
+    glGetTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, b);
+    for (int i = 0; i < 4; i++) EXPECT_EQ(b[i], border[i]);
+    glGetTexEnviv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, &v);
+    EXPECT_EQ(v, GL_DECAL);
+    glGetTexGeniv(GL_S, GL_TEXTURE_GEN_MODE, &v);
+    EXPECT_EQ(v, GL_OBJECT_LINEAR);
+    glActiveTexture(GL_TEXTURE0);
+    glGetIntegerv(GL_TEXTURE_BINDING_2D, &v);
+    EXPECT_EQ(v, 0);
+    glActiveTexture(GL_TEXTURE2);
+    glGetIntegerv(GL_TEXTURE_BINDING_2D, &v);
+    EXPECT_EQ(v, 0) << "unit 2's binding made after the push is undone";
+    glDeleteTextures(2, tex);
+}
+
+TEST_F(AttribTest, TextureBitFramesLeftOnTheStackAreReleasedWithTheContext)
+{
+    GLuint t;
+    glGenTextures(1, &t);
+    glBindTexture(GL_TEXTURE_2D, t);
+    glPushAttrib(GL_TEXTURE_BIT);
+    glPushAttrib(GL_ALL_ATTRIB_BITS);
+    glDeleteTextures(1, &t);
+    // TearDown destroys the context with two frames holding references
+    // (ASan/LSan builds check nothing leaks or is freed twice).
+    EXPECT_EQ(glGetError(), (GLenum)GL_NO_ERROR);
+}
