@@ -784,7 +784,7 @@ static void framebuffer_texture(GLenum target, GLenum attachment, GLenum textarg
             sgl_error_why(ctx, GL_INVALID_ENUM, "textarget is not a texture image target");
             return;
         }
-        o = sgl_tex_lookup(ctx->tex, texture);
+        o = sgl_tex_lookup(ctx->shared, texture);
         if (!o || o->target == 0) {
             sgl_error_why(ctx, GL_INVALID_OPERATION, "texture names no texture object");
             return;
@@ -814,7 +814,7 @@ static void framebuffer_texture(GLenum target, GLenum attachment, GLenum textarg
         sgl_fbo_attachment *a = &f->att[i];
         att_clear(a);
         if (o) {
-            o->refcount++; /* the attachment keeps the object alive (fbo 4.4.2.3) */
+            sgl_tex_ref(o); /* the attachment keeps the object alive (fbo 4.4.2.3) */
             a->type = GL_TEXTURE;
             a->tex = o;
             a->textarget = textarget;

@@ -30,17 +30,15 @@ SGL_API(glGenTextures)(GLsizei n, GLuint *textures)
         sgl_error_why(ctx, GL_INVALID_VALUE, "n is negative");
         return;
     }
-    sgl_texture_state *ts = ctx->tex;
     for (GLsizei i = 0; i < n; i++) {
-        GLuint name = ts->next_name;
-        while (name == 0 || sgl_tex_lookup(ts, name)) name++;
         /* The name is marked used; the object gets its target (and
          * becomes a texture for glIsTexture) when first bound. */
-        if (!sgl_tex_create(ts, name)) {
+        sgl_tex_object *o = sgl_tex_gen(ctx->shared);
+        if (!o) {
             sgl_error_why(ctx, GL_OUT_OF_MEMORY, "no memory for a texture object");
             return;
         }
-        textures[i] = name;
+        textures[i] = o->name;
     }
 }
 
@@ -55,20 +53,18 @@ SGL_API(glDeleteTextures)(GLsizei n, const GLuint *textures)
     for (GLsizei i = 0; i < n; i++) {
         GLuint name = textures[i];
         if (name == 0) continue; /* silently ignored (3.8.12) */
-        sgl_tex_object *o = sgl_tex_lookup(ts, name);
+        sgl_tex_object *o = sgl_tex_remove(ctx->shared, name);
         if (!o) continue;
-        /* A bound texture reverts to the default binding of its target. */
+        /* A texture bound in this context reverts to the default binding
+         * of its target; other contexts of the share group keep theirs
+         * (3.8.12: only the current context's bindings revert). */
         for (int u = 0; u < SGL_MAX_TEX_UNITS; u++)
             for (int t = 0; t < SGL_TEX_TARGETS; t++)
                 if (ts->unit[u].bound[t] == o) {
                     ts->unit[u].bound[t] = ts->default_obj[t];
-                    ts->default_obj[t]->refcount++;
+                    sgl_tex_ref(ts->default_obj[t]);
                     sgl_tex_unref(o);
                 }
-        sgl_tex_object **pp = &ts->hash[name % SGL_TEX_HASH];
-        while (*pp != o) pp = &(*pp)->next;
-        *pp = o->next;
-        o->deleted = true; /* references (a pushed GL_TEXTURE_BIT) may outlive the name */
         sgl_tex_unref(o);
     }
 }
@@ -86,13 +82,13 @@ SGL_API(glBindTexture)(GLenum target, GLuint texture)
     if (texture == 0) {
         o = ts->default_obj[t];
     } else {
-        o = sgl_tex_lookup(ts, texture);
+        o = sgl_tex_lookup(ctx->shared, texture);
         if (o && o->target != 0 && o->target != target) {
             /* 3.8.12: binding an object to a target other than its own. */
             sgl_error_why(ctx, GL_INVALID_OPERATION, "the texture was first bound to another target");
             return;
         }
-        if (!o) o = sgl_tex_create(ts, texture);
+        if (!o) o = sgl_tex_create(ctx->shared, texture);
         if (!o) {
             sgl_error_why(ctx, GL_OUT_OF_MEMORY, "no memory for a texture object");
             return;
@@ -100,7 +96,7 @@ SGL_API(glBindTexture)(GLenum target, GLuint texture)
         if (o->target == 0) sgl_tex_set_target(o, target);
     }
     sgl_tex_unit *tu = &ts->unit[ctx->active_texture];
-    o->refcount++;
+    sgl_tex_ref(o);
     sgl_tex_unref(tu->bound[t]);
     tu->bound[t] = o;
 }
@@ -109,7 +105,7 @@ SGL_API(glIsTexture)(GLuint texture)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END_RET(ctx, GL_FALSE);
     if (texture == 0) return GL_FALSE;
-    const sgl_tex_object *o = sgl_tex_lookup(ctx->tex, texture);
+    const sgl_tex_object *o = sgl_tex_lookup(ctx->shared, texture);
     return o && o->target != 0 ? GL_TRUE : GL_FALSE;
 }
 
@@ -122,7 +118,7 @@ SGL_API(glAreTexturesResident)(GLsizei n, const GLuint *textures, GLboolean *res
         return GL_FALSE;
     }
     for (GLsizei i = 0; i < n; i++) {
-        const sgl_tex_object *o = textures[i] ? sgl_tex_lookup(ctx->tex, textures[i]) : NULL;
+        const sgl_tex_object *o = textures[i] ? sgl_tex_lookup(ctx->shared, textures[i]) : NULL;
         if (!o || o->target == 0) {
             sgl_error_why(ctx, GL_INVALID_VALUE, "a name is not a texture");
             return GL_FALSE;
@@ -142,7 +138,7 @@ SGL_API(glPrioritizeTextures)(GLsizei n, const GLuint *textures, const GLclampf 
     }
     for (GLsizei i = 0; i < n; i++) {
         if (textures[i] == 0) continue;
-        sgl_tex_object *o = sgl_tex_lookup(ctx->tex, textures[i]);
+        sgl_tex_object *o = sgl_tex_lookup(ctx->shared, textures[i]);
         if (o) o->priority = sgl_clampf(priorities[i], 0.0f, 1.0f);
     }
 }

@@ -1,6 +1,7 @@
 /* Shared objects: reference counting and the sorted name maps. */
 #include "state/shared.h"
 #include "api/shader_object.h"
+#include "texture/texture.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -10,6 +11,7 @@ sgl_shared *sgl_shared_create(void)
     sgl_shared *s = calloc(1, sizeof(*s));
     if (!s) return NULL;
     s->refcount = 1;
+    s->texture_next_name = 1;
     pthread_mutex_init(&s->lock, NULL);
     return s;
 }
@@ -39,6 +41,9 @@ void sgl_shared_unref(sgl_shared *s)
     }
     free(s->buffers.e);
     sgl_shader_objects_free_all(&s->shader_objects);
+    /* Bindings in contexts hold their own references. */
+    for (size_t i = 0; i < s->textures.count; i++) sgl_tex_unref(s->textures.e[i].obj);
+    free(s->textures.e);
     pthread_mutex_destroy(&s->lock);
     free(s);
 }

@@ -28,7 +28,10 @@ typedef struct sgl_shared {
     sgl_name_map buffers;     /* buffer objects (GL 2.1 spec 2.9): sgl_buffer * */
     /* shader and program objects, one name space (spec 2.15; api/shader_object.h) */
     sgl_name_map shader_objects;
-    /* texture objects go here */
+    /* texture objects (spec 3.8.12): struct sgl_tex_object *, one reference
+     * each held by the map; names handed out from texture_next_name on */
+    sgl_name_map textures;
+    GLuint texture_next_name;
 } sgl_shared;
 
 /* A buffer object (GL 2.1 spec 2.9, table 2.6). It is referenced by its

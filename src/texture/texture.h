@@ -84,10 +84,18 @@ static inline int sgl_tex_cube_face(GLenum target)
                ? (int)(target - GL_TEXTURE_CUBE_MAP_POSITIVE_X)
                : -1;
 }
-SGL_HIDDEN sgl_tex_object *sgl_tex_lookup(const sgl_texture_state *ts, GLuint name);
-/* A new object called name (> 0) in the name table; NULL on out of memory. */
-SGL_HIDDEN sgl_tex_object *sgl_tex_create(sgl_texture_state *ts, GLuint name);
+/* Texture names are the share group's (state/shared.h); these take its lock. */
+SGL_HIDDEN sgl_tex_object *sgl_tex_lookup(struct sgl_shared *s, GLuint name);
+/* The object called name (> 0), made if the name is unused (glBindTexture
+ * of a new name); NULL on out of memory. */
+SGL_HIDDEN sgl_tex_object *sgl_tex_create(struct sgl_shared *s, GLuint name);
+/* A new object under an unused name (glGenTextures); NULL on out of memory. */
+SGL_HIDDEN sgl_tex_object *sgl_tex_gen(struct sgl_shared *s);
+/* Takes the name away (glDeleteTextures): the object, marked deleted, with
+ * the map's reference now the caller's; NULL if the name was unused. */
+SGL_HIDDEN sgl_tex_object *sgl_tex_remove(struct sgl_shared *s, GLuint name);
 SGL_HIDDEN void sgl_tex_object_init(sgl_tex_object *o, GLuint name, GLenum target);
+SGL_HIDDEN void sgl_tex_ref(sgl_tex_object *o);
 SGL_HIDDEN void sgl_tex_unref(sgl_tex_object *o);
 /* The texture a unit uses for target index t (its binding). */
 static inline sgl_tex_object *sgl_tex_bound(const sgl_context *ctx, int unit, int t)

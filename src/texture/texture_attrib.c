@@ -71,7 +71,7 @@ sgl_tex_attrib *sgl_tex_attrib_save(const sgl_texture_state *ts)
         a->unit[u] = ts->unit[u];
         for (int t = 0; t < SGL_TEX_TARGETS; t++) {
             sgl_tex_object *o = a->unit[u].bound[t];
-            o->refcount++;
+            sgl_tex_ref(o);
             get_params(o, &a->params[u][t]);
         }
     }
@@ -91,7 +91,7 @@ void sgl_tex_attrib_restore(sgl_texture_state *ts, sgl_tex_attrib *a)
                 /* The name went away while pushed: the target's default. */
                 sgl_tex_unref(o);
                 o = ts->default_obj[t];
-                o->refcount++;
+                sgl_tex_ref(o);
             } else {
                 set_params(o, &a->params[u][t]);
             }

@@ -3,6 +3,7 @@
 #include "texture/texture.h"
 #include "raster/bins.h"
 #include "api/framebuffer_object.h"
+#include "state/shared.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -64,16 +65,17 @@ static void free_object(sgl_tex_object *o)
     free(o);
 }
 
+void sgl_tex_ref(sgl_tex_object *o) { __atomic_add_fetch(&o->refcount, 1, __ATOMIC_RELAXED); }
+
 void sgl_tex_unref(sgl_tex_object *o)
 {
-    if (o && --o->refcount == 0) free_object(o);
+    if (o && __atomic_sub_fetch(&o->refcount, 1, __ATOMIC_ACQ_REL) == 0) free_object(o);
 }
 
 sgl_texture_state *sgl_texture_state_create(void)
 {
     sgl_texture_state *ts = calloc(1, sizeof(*ts));
     if (!ts) return NULL;
-    ts->next_name = 1;
     for (int t = 0; t < SGL_TEX_TARGETS; t++) {
         ts->default_obj[t] = new_object(0, target_enums[t]);
         ts->proxy[t] = new_object(0, target_enums[t]);
@@ -86,7 +88,7 @@ sgl_texture_state *sgl_texture_state_create(void)
         sgl_tex_unit *tu = &ts->unit[u];
         for (int t = 0; t < SGL_TEX_TARGETS; t++) {
             tu->bound[t] = ts->default_obj[t];
-            ts->default_obj[t]->refcount++;
+            sgl_tex_ref(ts->default_obj[t]);
         }
         /* Table 6.19/6.20 initial values. */
         tu->env_mode = GL_MODULATE;
@@ -113,14 +115,6 @@ void sgl_texture_state_destroy(sgl_texture_state *ts)
     if (!ts) return;
     for (int u = 0; u < SGL_MAX_TEX_UNITS; u++)
         for (int t = 0; t < SGL_TEX_TARGETS; t++) sgl_tex_unref(ts->unit[u].bound[t]);
-    for (int h = 0; h < SGL_TEX_HASH; h++) {
-        sgl_tex_object *o = ts->hash[h];
-        while (o) {
-            sgl_tex_object *n = o->next;
-            sgl_tex_unref(o);
-            o = n;
-        }
-    }
     for (int t = 0; t < SGL_TEX_TARGETS; t++) {
         sgl_tex_unref(ts->default_obj[t]);
         sgl_tex_unref(ts->proxy[t]);
@@ -128,22 +122,63 @@ void sgl_texture_state_destroy(sgl_texture_state *ts)
     free(ts);
 }
 
-sgl_tex_object *sgl_tex_lookup(const sgl_texture_state *ts, GLuint name)
+sgl_tex_object *sgl_tex_lookup(sgl_shared *s, GLuint name)
 {
-    for (sgl_tex_object *o = ts->hash[name % SGL_TEX_HASH]; o; o = o->next)
-        if (o->name == name) return o;
-    return NULL;
+    pthread_mutex_lock(&s->lock);
+    sgl_tex_object *o = sgl_name_map_find(&s->textures, name);
+    pthread_mutex_unlock(&s->lock);
+    return o;
 }
 
-sgl_tex_object *sgl_tex_create(sgl_texture_state *ts, GLuint name)
+sgl_tex_object *sgl_tex_create(sgl_shared *s, GLuint name)
 {
     sgl_tex_object *o = new_object(name, 0);
     if (!o) return NULL;
     o->dims = 0;
     o->faces = 1;
-    o->next = ts->hash[name % SGL_TEX_HASH];
-    ts->hash[name % SGL_TEX_HASH] = o;
-    if (name >= ts->next_name) ts->next_name = name + 1;
+    pthread_mutex_lock(&s->lock);
+    sgl_tex_object *had = sgl_name_map_find(&s->textures, name);
+    void *r = had ? (void *)-1 : sgl_name_map_set(&s->textures, name, o);
+    if (!had && r != (void *)-1 && name >= s->texture_next_name) s->texture_next_name = name + 1;
+    pthread_mutex_unlock(&s->lock);
+    if (had) {
+        /* Another context of the group made it in the meantime. */
+        free_object(o);
+        return had;
+    }
+    if (r == (void *)-1) {
+        free_object(o);
+        return NULL;
+    }
+    return o;
+}
+
+sgl_tex_object *sgl_tex_remove(sgl_shared *s, GLuint name)
+{
+    pthread_mutex_lock(&s->lock);
+    sgl_tex_object *o = sgl_name_map_remove(&s->textures, name);
+    pthread_mutex_unlock(&s->lock);
+    if (o) o->deleted = true; /* references (bindings, pushed groups) may outlive the name */
+    return o;
+}
+
+sgl_tex_object *sgl_tex_gen(sgl_shared *s)
+{
+    sgl_tex_object *o = new_object(0, 0);
+    if (!o) return NULL;
+    o->dims = 0;
+    o->faces = 1;
+    pthread_mutex_lock(&s->lock);
+    GLuint name = s->texture_next_name;
+    while (name == 0 || sgl_name_map_find(&s->textures, name)) name++;
+    o->name = name;
+    bool stored = sgl_name_map_set(&s->textures, name, o) != (void *)-1;
+    if (stored) s->texture_next_name = name + 1;
+    pthread_mutex_unlock(&s->lock);
+    if (!stored) {
+        free_object(o);
+        return NULL;
+    }
     return o;
 }
 

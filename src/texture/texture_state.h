@@ -3,8 +3,10 @@
  * bindings, the texture environment and coordinate generation (2.11.4).
  * Reached from sgl_context through ctx->tex (state/context.h).
  *
- * Texture objects live here, per context: softgl has no shared-object
- * store yet (state/shared.h); when it exists the name table moves there. */
+ * Texture objects are shared between the contexts of a share group (spec
+ * 3.8.12): their names live in sgl_shared.textures (state/shared.h); the
+ * default objects (name 0), the proxies and the per-unit state here are
+ * per context. */
 #ifndef SGL_TEXTURE_STATE_H
 #define SGL_TEXTURE_STATE_H
 
@@ -71,8 +73,10 @@ typedef struct sgl_tex_object {
     bool dirty;
     bool complete;
     int last_level;            /* q: the last level used by mipmapping */
-    struct sgl_tex_object *next; /* hash chain */
-    int refcount;              /* bindings (units) + 1 while the name exists */
+    /* The name map's reference while the name exists, and one per binding
+     * (units of any context, framebuffer attachments, pushed texture
+     * groups); changed atomically (contexts may live in several threads). */
+    int refcount;
     bool deleted;
 } sgl_tex_object;
 
@@ -96,11 +100,7 @@ typedef struct sgl_tex_unit {
     sgl_texgen gen[4];
 } sgl_tex_unit;
 
-#define SGL_TEX_HASH 256
-
 typedef struct sgl_texture_state {
-    sgl_tex_object *hash[SGL_TEX_HASH];
-    GLuint next_name;          /* glGenTextures hands out names from here on */
     sgl_tex_object *default_obj[SGL_TEX_TARGETS]; /* texture object 0 of each target */
     sgl_tex_unit unit[SGL_MAX_TEX_UNITS];
     /* The proxy targets' single object each (3.8.11). */

@@ -358,3 +358,52 @@ TEST_F(Tex, NpotWrapModes)
     EXPECT_NEAR(out[1], 0.0f, 1e-5);
     EXPECT_NEAR(out[2], 0.5f, 1e-5);
 }
+
+// Spec 3.8.12 / GLX 1.4 3.3.7: texture objects belong to the share group;
+// the default objects (name 0) and the bindings stay per context.
+TEST_F(Tex, ObjectsAreSharedWithTheShareGroup)
+{
+    GLuint t = tex2d(2, quad_px);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    sgl_context *other = sgl_context_create();
+    sgl_context *alone = sgl_context_create();
+    ASSERT_TRUE(other && alone);
+    sgl_context_share(other, ctx);
+
+    sgl_set_current_context(alone);
+    EXPECT_FALSE(glIsTexture(t));
+
+    sgl_set_current_context(other);
+    EXPECT_TRUE(glIsTexture(t));
+    GLint v = -1;
+    glGetIntegerv(GL_TEXTURE_BINDING_2D, &v);
+    EXPECT_EQ(v, 0) << "bindings are per context";
+    glBindTexture(GL_TEXTURE_2D, t);
+    glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, &v);
+    EXPECT_EQ(v, GL_NEAREST) << "the same object";
+    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, &v);
+    EXPECT_EQ(v, 2);
+    GLuint u;
+    glGenTextures(1, &u);
+    EXPECT_NE(u, t) << "one name space";
+    glBindTexture(GL_TEXTURE_1D, u); // a texture from its first binding on
+    glBindTexture(GL_TEXTURE_2D, t);
+    // Deleting in the current context frees the name for the group but
+    // leaves the other context's binding in place (it keeps the object).
+    sgl_set_current_context(ctx);
+    glDeleteTextures(1, &t);
+    EXPECT_FALSE(glIsTexture(t));
+    sgl_set_current_context(other);
+    glGetIntegerv(GL_TEXTURE_BINDING_2D, &v);
+    EXPECT_EQ((GLuint)v, t);
+    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, &v);
+    EXPECT_EQ(v, 2) << "the object lives while bound";
+    EXPECT_TRUE(glIsTexture(u));
+    sgl_set_current_context(ctx);
+    EXPECT_TRUE(glIsTexture(u));
+    sgl_context_destroy(other);
+    sgl_context_destroy(alone);
+    sgl_set_current_context(ctx);
+    EXPECT_TRUE(glIsTexture(u)) << "names outlive the context that made them";
+    EXPECT_EQ(err(), (GLenum)GL_NO_ERROR);
+}
