@@ -300,9 +300,13 @@ SGL_API(glBitmap)(GLsizei width, GLsizei height, GLfloat xorig, GLfloat yorig, G
         sgl_pixel_layout_init(GL_COLOR_INDEX, GL_BITMAP, &l);
         sgl_pixel_addr a = sgl_pixel_address(&ctx->unpack, &l, width, height);
         /* Lower left corner (floor(xr - xo), floor(yr - yo)); bitmaps are
-         * not zoomed. */
-        int xll = (int)floorf(ctx->rasterpos.win[0] - xorig);
-        int yll = (int)floorf(ctx->rasterpos.win[1] - yorig);
+         * not zoomed. The raster position carries the transform's float
+         * rounding (glOrtho(0, 400) maps x = 242 to 241.999985), so, as
+         * Mesa does, a small tolerance lands a bitmap placed at a whole
+         * pixel on that pixel instead of the one before it. */
+        const float tolerance = 1e-4f;
+        int xll = (int)floorf(ctx->rasterpos.win[0] + tolerance - xorig);
+        int yll = (int)floorf(ctx->rasterpos.win[1] + tolerance - yorig);
         frag_sink s;
         sink_init(&s, ctx);
         for (int j = 0; j < height; j++) {

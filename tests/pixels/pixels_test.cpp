@@ -153,6 +153,25 @@ TEST_F(Pixels, BitmapDrawsAndAdvances)
     EXPECT_FLOAT_EQ(get(GL_CURRENT_RASTER_POSITION, 1)[0], 9.2f);
 }
 
+// A whole-pixel raster position that the transform's float rounding puts
+// just below the pixel (glOrtho(0, 400): x = 242 -> 241.999985) draws at
+// that pixel, as Mesa does (piglit gl-1.0-scissor-bitmap).
+TEST_F(Pixels, BitmapAtAWholePixelLandsOnItDespiteRounding)
+{
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(0, 400, 0, 400, -1, 1);
+    glMatrixMode(GL_MODELVIEW);
+    glViewport(-221, 0, 400, 400); // pixel 242 of the 400-wide mapping is x = 21 here
+    glRasterPos2f(242, 0);
+    ASSERT_LT(get(GL_CURRENT_RASTER_POSITION, 1)[0], 21.0f) << "the rounding this test is about";
+    const GLubyte bits[1] = {0x80};
+    glColor3f(0, 1, 0);
+    glBitmap(1, 1, 0, 0, 0, 0, bits);
+    EXPECT_EQ(px(21, 0)[1], 255);
+    EXPECT_EQ(px(20, 0)[1], 0);
+}
+
 TEST_F(Pixels, BitmapWithInvalidRasterPositionIsIgnored)
 {
     const GLubyte bits[1] = {0xff};
