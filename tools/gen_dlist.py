@@ -426,6 +426,15 @@ def main(argv):
           "        break;",
           "    }",
           "}",
+          "",
+          "sgl_dlist_node_kind sgl_dlist_node_kind_of(const sgl_dlist_word *w)",
+          "{",
+          "    switch (w[0].h.op) {",
+          "    case SGL_OP_Begin: return SGL_DLIST_NODE_BEGIN;",
+          "    case SGL_OP_End: return SGL_DLIST_NODE_END;",
+          "    default: return SGL_DLIST_NODE_OTHER;",
+          "    }",
+          "}",
           ""]
     gh.emit(os.path.join(args.outdir, "dlist_record.c"), "\n".join(c))
     return 0

@@ -65,6 +65,19 @@ SGL_HIDDEN void sgl_dlist_unpack_restore(sgl_context *ctx, const sgl_pixel_store
 
 /* Generated: run one recorded command through its implementation. */
 SGL_HIDDEN void sgl_dlist_replay_node(struct sgl_context *ctx, const sgl_dlist_word *w);
+/* The header's pad bits: SGL_DLIST_FLAG_DRAW marks the glBegin of a
+ * primitive recorded for a draw command (sgl_dlist_mark_draw, right after
+ * recording it): the replay skips the primitive up to its glEnd when it
+ * meets it inside glBegin/glEnd. */
+#define SGL_DLIST_FLAG_DRAW 1u
+SGL_HIDDEN void sgl_dlist_mark_draw(sgl_context *ctx);
+/* Generated: whether a node is a glBegin or a glEnd. */
+typedef enum sgl_dlist_node_kind {
+    SGL_DLIST_NODE_OTHER,
+    SGL_DLIST_NODE_BEGIN,
+    SGL_DLIST_NODE_END,
+} sgl_dlist_node_kind;
+SGL_HIDDEN sgl_dlist_node_kind sgl_dlist_node_kind_of(const sgl_dlist_word *w);
 
 /* Execute list `name` (glCallList), honouring GL_MAX_LIST_NESTING. */
 SGL_HIDDEN void sgl_dlist_call(sgl_context *ctx, GLuint name);

@@ -6203,3 +6203,12 @@ void sgl_dlist_replay_node(struct sgl_context *ctx, const sgl_dlist_word *w)
         break;
     }
 }
+
+sgl_dlist_node_kind sgl_dlist_node_kind_of(const sgl_dlist_word *w)
+{
+    switch (w[0].h.op) {
+    case SGL_OP_Begin: return SGL_DLIST_NODE_BEGIN;
+    case SGL_OP_End: return SGL_DLIST_NODE_END;
+    default: return SGL_DLIST_NODE_OTHER;
+    }
+}

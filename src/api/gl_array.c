@@ -22,6 +22,7 @@
  *    draw read the mapped store, without an error. */
 #include "api/vertex_attrib.h"
 #include "api/enable.h"
+#include "api/dlist.h"
 #include "api/dlist_wrap.h"
 #include "api/buffer.h"
 #include "api/framebuffer_object.h"
@@ -116,7 +117,11 @@ static const element_sink draw_sink = {
     draw_normal, draw_fogcoord, draw_index, draw_vertex, draw_attrib,
 };
 
-static void rec_begin(sgl_context *ctx, GLenum mode) { sgl_rec_glBegin(ctx, mode); }
+static void rec_begin(sgl_context *ctx, GLenum mode)
+{
+    sgl_rec_glBegin(ctx, mode);
+    sgl_dlist_mark_draw(ctx);
+}
 static void rec_end(sgl_context *ctx) { sgl_rec_glEnd(ctx); }
 static void rec_edge(sgl_context *ctx, bool flag) { sgl_rec_glEdgeFlag(ctx, flag ? GL_TRUE : GL_FALSE); }
 static void rec_texcoord(sgl_context *ctx, int u, const float v[4])
@@ -480,9 +485,23 @@ static void restore_current(sgl_context *ctx, const saved_current *s)
     memcpy(ctx->lighting.material, s->material, sizeof s->material);
 }
 
+/* A draw that provokes no vertex draws nothing, but compiled into a list
+ * it still records an empty glBegin/glEnd: executed inside glBegin/glEnd
+ * the command is an error (spec 2.8), which the replay raises for the
+ * recorded glBegin (api/gl_dlist.c). */
+static bool draws_nothing(sgl_context *ctx, const element_sink *sink, GLenum mode, GLsizei count)
+{
+    if (count != 0 && provokes_vertices(&ctx->arrays)) return false;
+    if (sink == &record_sink) {
+        sink->begin(ctx, mode);
+        sink->end(ctx);
+    }
+    return true;
+}
+
 static void draw_arrays(sgl_context *ctx, const element_sink *sink, GLenum mode, GLint first, GLsizei count)
 {
-    if (count == 0 || !provokes_vertices(&ctx->arrays)) return;
+    if (draws_nothing(ctx, sink, mode, count)) return;
     saved_current saved;
     if (sink == &draw_sink) save_current(ctx, &saved);
     sink->begin(ctx, mode);
@@ -586,7 +605,7 @@ static void draw_elements_cached(sgl_context *ctx, GLsizei count, GLenum type, c
 static void draw_elements(sgl_context *ctx, const element_sink *sink, GLenum mode, GLsizei count, GLenum type,
                           const void *indices)
 {
-    if (count == 0 || !provokes_vertices(&ctx->arrays)) return;
+    if (draws_nothing(ctx, sink, mode, count)) return;
     GLsizei avail;
     indices = index_data(ctx, count, type, indices, &avail);
     if (!indices) return;

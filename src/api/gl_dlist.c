@@ -67,8 +67,16 @@ sgl_dlist_word *sgl_dlist_append(sgl_context *ctx, unsigned op, size_t words)
     memset(w, 0, words * sizeof(*w));
     w[0].h.op = (uint16_t)op;
     w[0].h.n = (uint32_t)words;
+    ctx->dlist.last_node = l->len;
     l->len += words;
     return w;
+}
+
+void sgl_dlist_mark_draw(sgl_context *ctx)
+{
+    sgl_display_list *l = ctx->dlist.building;
+    if (!l || ctx->dlist.out_of_memory || ctx->dlist.last_node >= l->len) return;
+    l->words[ctx->dlist.last_node].h.pad |= SGL_DLIST_FLAG_DRAW;
 }
 
 size_t sgl_dlist_bytes(long long count, size_t elem_size)
@@ -201,7 +209,24 @@ void sgl_dlist_call(sgl_context *ctx, GLuint name)
     sgl_display_list *l = lookup(ctx, name);
     if (!l) return;
     ctx->dlist.nesting++;
-    for (size_t i = 0; i < l->len; i += l->words[i].h.n) sgl_dlist_replay_node(ctx, &l->words[i]);
+    for (size_t i = 0; i < l->len; i += l->words[i].h.n) {
+        const sgl_dlist_word *w = &l->words[i];
+        if (ctx->assembly.inside && (w[0].h.pad & SGL_DLIST_FLAG_DRAW)) {
+            /* A compiled glDrawArrays/glDrawElements/glArrayElement... (a
+             * primitive recorded in their place) met inside glBegin/glEnd:
+             * the command is an error (spec 2.8) and its vertices must not
+             * join the open primitive, so it is skipped up to its glEnd,
+             * as Mesa does. A glBegin the list holds itself just raises its
+             * error (spec 2.6.3). */
+            sgl_error_why(ctx, GL_INVALID_OPERATION, SGL_WHY_INSIDE_BEGIN_END);
+            while (i + w[0].h.n < l->len && sgl_dlist_node_kind_of(w) != SGL_DLIST_NODE_END) {
+                i += w[0].h.n;
+                w = &l->words[i];
+            }
+            continue;
+        }
+        sgl_dlist_replay_node(ctx, w);
+    }
     ctx->dlist.nesting--;
 }
 

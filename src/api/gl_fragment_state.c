@@ -309,3 +309,9 @@ SGL_API(glClearIndex)(GLfloat c)
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     (void)c; /* colour-index mode is not supported; the value has no effect in RGBA mode */
 }
+
+SGL_API(glIndexMask)(GLuint mask)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    (void)mask; /* as glClearIndex: no colour-index buffers, nothing for the mask to protect */
+}

@@ -306,6 +306,7 @@ typedef struct sgl_context {
         struct sgl_display_list *building;    /* the list being compiled */
         size_t cap;                           /* its allocated words */
         bool out_of_memory;                   /* it could not grow: it stops growing */
+        size_t last_node;                     /* word offset of the node appended last */
         GLuint base;                          /* GL_LIST_BASE */
         int nesting;                          /* glCallList depth (GL_MAX_LIST_NESTING) */
     } dlist;

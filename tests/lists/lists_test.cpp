@@ -312,3 +312,49 @@ TEST_F(Lists, BitmapInListIgnoresLaterUnpackState)
 }
 
 } // namespace
+
+// Spec 2.8: glDrawArrays/glDrawElements between glBegin and glEnd are
+// errors, also when they were compiled into a list that is called there:
+// the recorded primitive is skipped, its vertices do not join the open one
+// (piglit gl-1.0-dlist-beginend). A glBegin the list holds itself only
+// raises its error.
+TEST_F(Lists, CompiledDrawInsideBeginEndIsAnErrorAndDrawsNothing)
+{
+    static const GLfloat quad[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+    glVertexPointer(2, GL_FLOAT, 0, quad);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glNewList(30, GL_COMPILE);
+    glColor3f(0, 1, 0);
+    glVertex2f(-1, -1);
+    glVertex2f(1, -1);
+    glVertex2f(1, 1);
+    glVertex2f(-1, 1);
+    glColor3f(1, 0, 0);
+    glDrawArrays(GL_QUADS, 0, 4);
+    glEndList();
+    glDisableClientState(GL_VERTEX_ARRAY);
+    glNewList(31, GL_COMPILE);
+    glDrawArrays(GL_QUADS, 0, 4); // no vertex array enabled: draws nothing, still an error here
+    glEndList();
+    ASSERT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+
+    glClear(GL_COLOR_BUFFER_BIT);
+    glBegin(GL_QUADS);
+    glCallList(30);
+    glEnd();
+    EXPECT_EQ(glGetError(), GLenum(GL_INVALID_OPERATION));
+    glFinish();
+    const unsigned char *mid = &buf[(16 * 32 + 16) * 4];
+    EXPECT_EQ(mid[0], 0);
+    EXPECT_EQ(mid[1], 255) << "the list's own quad is drawn, the compiled draw's red one is not";
+    glBegin(GL_POINTS);
+    glCallList(31);
+    glEnd();
+    EXPECT_EQ(glGetError(), GLenum(GL_INVALID_OPERATION));
+    glCallList(31); // outside glBegin/glEnd: nothing, no error
+    EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+    glBegin(GL_POINTS);
+    glIndexMask(0);
+    glEnd();
+    EXPECT_EQ(glGetError(), GLenum(GL_INVALID_OPERATION));
+}
