@@ -268,23 +268,34 @@ static void material(sgl_context *ctx, GLenum face, GLenum pname, const float *v
         sgl_error_why(ctx, GL_INVALID_VALUE, "the shininess is not in [0, 128]");
         return;
     }
+    const sgl_lighting_state *L = &ctx->lighting;
     for (int f = 0; f < 2; f++) {
         if (face == (f == 0 ? GL_BACK : GL_FRONT)) continue;
         sgl_material *m = &ctx->lighting.material[f];
+        /* The properties that track the current colour (2.14.3) keep
+         * following it: a glMaterial of them is ignored, as Mesa does, so
+         * they still hold the colour when tracking is disabled. */
+        GLenum tracked = 0;
+        if (L->color_material &&
+            (L->color_material_face == GL_FRONT_AND_BACK || L->color_material_face == (f == 0 ? GL_FRONT : GL_BACK)))
+            tracked = L->color_material_mode;
+        bool keep_ambient = tracked == GL_AMBIENT || tracked == GL_AMBIENT_AND_DIFFUSE;
+        bool keep_diffuse = tracked == GL_DIFFUSE || tracked == GL_AMBIENT_AND_DIFFUSE;
         switch (pname) {
         case GL_AMBIENT:
-            for (int k = 0; k < 4; k++) m->ambient[k] = v[k];
-            break;
         case GL_DIFFUSE:
-            for (int k = 0; k < 4; k++) m->diffuse[k] = v[k];
-            break;
         case GL_AMBIENT_AND_DIFFUSE:
-            for (int k = 0; k < 4; k++) m->ambient[k] = m->diffuse[k] = v[k];
+            for (int k = 0; k < 4; k++) {
+                if (pname != GL_DIFFUSE && !keep_ambient) m->ambient[k] = v[k];
+                if (pname != GL_AMBIENT && !keep_diffuse) m->diffuse[k] = v[k];
+            }
             break;
         case GL_SPECULAR:
+            if (tracked == GL_SPECULAR) break;
             for (int k = 0; k < 4; k++) m->specular[k] = v[k];
             break;
         case GL_EMISSION:
+            if (tracked == GL_EMISSION) break;
             for (int k = 0; k < 4; k++) m->emission[k] = v[k];
             break;
         case GL_SHININESS: m->shininess = v[0]; break;

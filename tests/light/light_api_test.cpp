@@ -291,3 +291,28 @@ TEST_F(LightTest, DerivedStateFollowsGlLight)
 }
 
 } // namespace
+
+/* 2.14.3: while a property tracks the current colour, glMaterial does not
+ * replace it (Mesa ignores the call for tracked properties; piglit
+ * dlist-color-material), so it still holds the colour once tracking is
+ * off; the untracked properties and faces take the call. */
+TEST_F(LightTest, MaterialOfATrackedPropertyIsIgnored)
+{
+    glColorMaterial(GL_FRONT, GL_DIFFUSE);
+    glEnable(GL_COLOR_MATERIAL);
+    glColor4f(1, 0, 0, 1);
+    const float blue[4] = {0, 0, 1, 1};
+    glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE, blue);
+    glDisable(GL_COLOR_MATERIAL);
+    float v[4];
+    glGetMaterialfv(GL_FRONT, GL_DIFFUSE, v);
+    EXPECT_EQ(v[0], 1.0f);
+    EXPECT_EQ(v[2], 0.0f);
+    glGetMaterialfv(GL_FRONT, GL_AMBIENT, v);
+    EXPECT_EQ(v[2], 1.0f) << "ambient is not tracked";
+    glGetMaterialfv(GL_BACK, GL_DIFFUSE, v);
+    EXPECT_EQ(v[2], 1.0f) << "the back face is not tracked";
+    glMaterialfv(GL_FRONT, GL_DIFFUSE, blue);  // tracking off: taken
+    glGetMaterialfv(GL_FRONT, GL_DIFFUSE, v);
+    EXPECT_EQ(v[2], 1.0f);
+}
