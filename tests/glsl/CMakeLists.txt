@@ -68,3 +68,12 @@ target_compile_definitions(glsl_frontend_fuzz_tests PRIVATE
   SOFTGL_GLSL_EXPECTED="${CMAKE_CURRENT_SOURCE_DIR}/glslparser_expected.tsv")
 gtest_discover_tests(glsl_frontend_fuzz_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS glsl)
 # --- end glsl-front ---
+
+# --- glsl-lower: lowering the typed tree into the IR, run on 64 lanes and one
+# (lower_harness.h is the test linker the built-in library's tests share),
+# and every piglit shader that compiles lowered without a crash ---
+add_executable(glsl_lower_tests lower_test.cpp)
+target_link_libraries(glsl_lower_tests PRIVATE softgl_internal GTest::gtest_main)
+target_compile_options(glsl_lower_tests PRIVATE -ffp-contract=off)
+gtest_discover_tests(glsl_lower_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS glsl)
+# --- end glsl-lower ---

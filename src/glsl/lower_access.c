@@ -1,0 +1,226 @@
+/* L-values and the selection of parts of values (GLSL 1.20 §5.5-§5.7):
+ * variables, struct fields, constant and run-time indices into arrays,
+ * matrices and vectors, swizzles. An access is a list of component
+ * positions in one variable, plus at most one run-time index; reads and
+ * writes through it go to registers, uniform words or slots, with
+ * LOAD_INDEX/STORE_INDEX/UNIFORM_INDEX where the storage is an array the
+ * IR can index, and per-element selects where it is not. */
+#include "glsl/lower_internal.h"
+
+void sgl_lower_lval_whole(sgl_lower *L, sgl_lower_var *var, sgl_lower_lval *out)
+{
+    out->var = var;
+    out->type = var->type;
+    out->n = var->n;
+    out->pos = sgl_lower_alloc(L, (size_t)(var->n ? var->n : 1) * sizeof *out->pos);
+    for (uint32_t k = 0; k < var->n; k++)
+        out->pos[k] = k;
+    out->dyn = SGL_IR_NOREG;
+    out->dyn_count = out->dyn_stride = 0;
+}
+
+/* Components [first, first + n) of the access as a new one of type t. */
+static void narrow(sgl_lower *L, sgl_lower_lval *lv, uint32_t first, const sgl_glsl_type *t)
+{
+    uint32_t n = (uint32_t)sgl_glsl_type_components(t);
+    if (first + n > lv->n) {
+        sgl_lower_error(L, "internal: selection out of its value");
+        n = first < lv->n ? lv->n - first : 0;
+    }
+    lv->pos += first;
+    lv->n = n;
+    lv->type = t;
+}
+
+/* x[i] with a run-time i: elements of `stride` components, `count` of them. */
+static void index_dynamic(sgl_lower *L, sgl_lower_lval *lv, sgl_ir_reg index, uint32_t count, uint32_t stride,
+                          const sgl_glsl_type *elem)
+{
+    /* the element's components lie at pos[k] + j * step for element j */
+    bool linear = count * stride <= lv->n;
+    uint32_t step = linear && count > 1 ? lv->pos[stride] - lv->pos[0] : 1;
+    for (uint32_t j = 0; linear && j < count; j++)
+        for (uint32_t k = 0; linear && k < stride; k++)
+            linear = lv->pos[j * stride + k] == lv->pos[k] + j * step;
+    if (!linear || lv->dyn != SGL_IR_NOREG) {
+        /* a run-time index into a swizzle, or a second one (s[i].a[j]):
+         * select the element into a value and go on from that */
+        sgl_lower_value whole;
+        sgl_lower_read(L, lv, &whole);
+        sgl_lower_lval_whole(L, sgl_lower_wrap_value(L, &whole), lv);
+    }
+    if (lv->dyn != SGL_IR_NOREG)
+        return;
+    lv->dyn = index;
+    lv->dyn_count = count;
+    lv->dyn_stride = step;
+    narrow(L, lv, 0, elem);
+}
+
+bool sgl_lower_access(sgl_lower *L, const sgl_glsl_expr *e, sgl_lower_lval *out)
+{
+    switch (e->kind) {
+    case SGL_GLSL_EXPR_VAR:
+        sgl_lower_lval_whole(L, sgl_lower_lookup(L, e->var), out);
+        return true;
+    case SGL_GLSL_EXPR_FIELD:
+        if (!sgl_lower_access(L, e->args[0], out))
+            return false;
+        narrow(L, out, (uint32_t)sgl_glsl_type_field_offset(e->args[0]->type, e->field), e->type);
+        return true;
+    case SGL_GLSL_EXPR_SWIZZLE: {
+        if (!sgl_lower_access(L, e->args[0], out))
+            return false;
+        uint32_t *pos = sgl_lower_alloc(L, 4 * sizeof *pos);
+        for (int k = 0; k < e->swizzle_count; k++)
+            pos[k] = (uint32_t)e->swizzle[k] < out->n ? out->pos[e->swizzle[k]] : out->pos[0];
+        out->pos = pos;
+        out->n = (uint32_t)e->swizzle_count;
+        out->type = e->type;
+        return true;
+    }
+    case SGL_GLSL_EXPR_INDEX: {
+        if (!sgl_lower_access(L, e->args[0], out))
+            return false;
+        const sgl_glsl_type *t = e->args[0]->type;
+        uint32_t count = t->base == SGL_GLSL_ARRAY ? (uint32_t)t->length
+                         : sgl_glsl_type_is_matrix(t) ? (uint32_t)t->cols
+                                                      : (uint32_t)t->rows;
+        uint32_t stride = (uint32_t)sgl_glsl_type_components(e->type);
+        if (t->base == SGL_GLSL_ARRAY && count == 0 && stride)
+            count = out->n / stride; /* an unsized built-in, sized by its uses */
+        if (e->args[1]->value) {
+            int i = e->args[1]->value->v[0].i;
+            if (i < 0 || (uint32_t)i >= count) {
+                sgl_lower_error(L, "index %d out of range", i);
+                return false;
+            }
+            narrow(L, out, (uint32_t)i * stride, e->type);
+            return true;
+        }
+        sgl_lower_value idx;
+        sgl_lower_expr(L, e->args[1], &idx);
+        if (sgl_lower_failed(L) || !count || !stride)
+            return false;
+        index_dynamic(L, out, idx.reg[0], count, stride, e->type);
+        return true;
+    }
+    default: {
+        /* any other value: its registers, read-only */
+        sgl_lower_value v;
+        sgl_lower_expr(L, e, &v);
+        if (sgl_lower_failed(L))
+            return false;
+        sgl_lower_lval_whole(L, sgl_lower_wrap_value(L, &v), out);
+        return true;
+    }
+    }
+}
+
+static uint32_t slot_of(const sgl_lower_var *v, uint32_t k)
+{
+    const sgl_glsl_type *t = v->type, *elem = t->base == SGL_GLSL_ARRAY ? t->elem : t;
+    uint32_t ec = (uint32_t)sgl_glsl_type_components(elem);
+    uint32_t e = ec ? k / ec : 0, r = ec ? k % ec : k;
+    uint32_t rows = elem->base == SGL_GLSL_STRUCT ? ec : (uint32_t)(elem->rows ? elem->rows : 1);
+    uint32_t col = r / rows, row = r % rows;
+    uint32_t es = v->bind.elem_stride ? v->bind.elem_stride : ec;
+    uint32_t cs = v->bind.col_stride ? v->bind.col_stride : rows;
+    return v->bind.base + e * es + col * cs + row;
+}
+
+/* The register of component p of var (made on first use for uniforms and slots). */
+static sgl_ir_reg var_reg(sgl_lower *L, sgl_lower_var *v, uint32_t p)
+{
+    if (p >= v->n) {
+        sgl_lower_error(L, "internal: component out of its variable");
+        return SGL_IR_NOREG;
+    }
+    if (v->ctype[p] == SGL_LOWER_SAMPLER || v->reg[p] != SGL_IR_NOREG || v->kind == SGL_LOWER_VAR_REGS)
+        return v->reg[p];
+    sgl_ir_type t = (sgl_ir_type)v->ctype[p];
+    if (v->kind == SGL_LOWER_VAR_UNIFORM)
+        v->reg[p] = sgl_ir_uniform(L->b, t, v->bind.base + p);
+    else if (v->output)
+        v->reg[p] = sgl_ir_output(L->b, t, slot_of(v, p));
+    else
+        v->reg[p] = sgl_ir_input(L->b, t, slot_of(v, p));
+    return sgl_lower_check(L, v->reg[p]);
+}
+
+void sgl_lower_read(sgl_lower *L, const sgl_lower_lval *lv, sgl_lower_value *out)
+{
+    sgl_lower_value_init(L, out, lv->type);
+    sgl_lower_var *v = lv->var;
+    for (uint32_t k = 0; k < lv->n && k < out->n; k++) {
+        uint32_t p = lv->pos[k];
+        if (p >= v->n) {
+            sgl_lower_error(L, "internal: component out of its variable");
+            return;
+        }
+        if (v->ctype[p] == SGL_LOWER_SAMPLER) {
+            /* GLSL 1.20 indexes sampler arrays with constants only */
+            out->reg[k] = var_reg(L, v, p);
+            if (out->sampler < 0)
+                out->sampler = (int)out->reg[k];
+            continue;
+        }
+        if (lv->dyn == SGL_IR_NOREG) {
+            out->reg[k] = var_reg(L, v, p);
+        } else if (v->kind == SGL_LOWER_VAR_REGS && v->consecutive) {
+            out->reg[k] = sgl_lower_check(
+                L, sgl_ir_load_index(L->b, v->reg[0] + p, lv->dyn_count, lv->dyn_stride, lv->dyn));
+        } else if (v->kind == SGL_LOWER_VAR_UNIFORM) {
+            out->reg[k] = sgl_lower_check(L, sgl_ir_uniform_index(L->b, (sgl_ir_type)v->ctype[p], v->bind.base + p,
+                                                                  lv->dyn_count, lv->dyn_stride, lv->dyn));
+        } else {
+            /* element 0 unless the index names another one */
+            sgl_ir_reg r = var_reg(L, v, p);
+            for (uint32_t j = 1; j < lv->dyn_count && !sgl_lower_failed(L); j++) {
+                sgl_ir_reg is_j = sgl_lower_op2(L, SGL_IR_IEQ, lv->dyn, sgl_ir_const_i(L->b, (int32_t)j));
+                r = sgl_lower_op3(L, SGL_IR_SELECT, is_j, var_reg(L, v, p + j * lv->dyn_stride), r);
+            }
+            out->reg[k] = r;
+        }
+    }
+}
+
+static bool writable(sgl_lower *L, const sgl_lower_var *v)
+{
+    if (v->kind == SGL_LOWER_VAR_UNIFORM || (v->kind == SGL_LOWER_VAR_SLOTS && !v->output)) {
+        sgl_lower_error(L, "internal: a write to a read-only variable");
+        return false;
+    }
+    return true;
+}
+
+void sgl_lower_write(sgl_lower *L, const sgl_lower_lval *lv, const sgl_lower_value *val)
+{
+    sgl_lower_var *v = lv->var;
+    if (!writable(L, v) || sgl_lower_failed(L))
+        return;
+    for (uint32_t k = 0; k < lv->n && k < val->n; k++) {
+        uint32_t p = lv->pos[k];
+        if (p >= v->n) {
+            sgl_lower_error(L, "internal: component out of its variable");
+            return;
+        }
+        if (v->ctype[p] == SGL_LOWER_SAMPLER) {
+            v->reg[p] = val->reg[k]; /* a sampler parameter takes its argument's index */
+            continue;
+        }
+        if (lv->dyn == SGL_IR_NOREG) {
+            sgl_ir_mov(L->b, var_reg(L, v, p), val->reg[k]);
+        } else if (v->kind == SGL_LOWER_VAR_REGS && v->consecutive) {
+            sgl_ir_store_index(L->b, v->reg[0] + p, lv->dyn_count, lv->dyn_stride, lv->dyn, val->reg[k]);
+        } else {
+            /* GLSL 1.20 §4.1.9: an index out of range writes nothing
+             * defined; this writes no element */
+            for (uint32_t j = 0; j < lv->dyn_count && !sgl_lower_failed(L); j++) {
+                sgl_ir_reg is_j = sgl_lower_op2(L, SGL_IR_IEQ, lv->dyn, sgl_ir_const_i(L->b, (int32_t)j));
+                sgl_ir_reg dst = var_reg(L, v, p + j * lv->dyn_stride);
+                sgl_ir_emit(L->b, SGL_IR_SELECT, dst, is_j, val->reg[k], dst);
+            }
+        }
+    }
+}
