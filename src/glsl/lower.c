@@ -84,7 +84,7 @@ void sgl_lower_error(sgl_lower *L, const char *fmt, ...)
         va_start(ap, fmt);
         vsnprintf(msg, sizeof msg, fmt, ap);
         va_end(ap);
-        sgl_glsl_log_plain(L->log, "error: %s", msg);
+        sgl_glsl_log_plain(L->log, "%s", msg);
     }
 }
 
@@ -411,13 +411,13 @@ sgl_ir_program *sgl_glsl_lower(const sgl_glsl_lower_request *rq, sgl_glsl_log *l
     L->rq = rq;
     L->log = log;
     if (!rq->main_fn || !rq->main_fn->body) {
-        sgl_glsl_log_plain(log, "error: the %s shader has no main()",
+        sgl_glsl_log_plain(log, "the %s shader has no main()",
                            rq->stage == SGL_GLSL_STAGE_VERTEX ? "vertex" : "fragment");
         return NULL;
     }
     L->b = sgl_ir_builder_create(rq->stage);
     if (!L->b) {
-        sgl_glsl_log_plain(log, "error: out of memory");
+        sgl_glsl_log_plain(log, "out of memory");
         return NULL;
     }
     /* which variables a run-time index reaches (they get array temps) */
@@ -441,12 +441,12 @@ sgl_ir_program *sgl_glsl_lower(const sgl_glsl_lower_request *rq, sgl_glsl_log *l
         p = sgl_ir_finish(L->b, &err);
         L->b = NULL;
         if (!p)
-            sgl_glsl_log_plain(log, "error: the %s shader is too complex to run: %s",
+            sgl_glsl_log_plain(log, "the %s shader is too complex to run: %s",
                                rq->stage == SGL_GLSL_STAGE_VERTEX ? "vertex" : "fragment", err ? err : "?");
         else if (L->arena.failed) {
             sgl_ir_program_free(p);
             p = NULL;
-            sgl_glsl_log_plain(log, "error: out of memory");
+            sgl_glsl_log_plain(log, "out of memory");
         }
     }
     if (L->b)

@@ -80,4 +80,365 @@ TEST(Lower, SingleLaneAgrees)
     EXPECT_EQ(one.out(B), -18.0f);
 }
 
+
+// A fragment program reading varying float v = f(lane), run on all lanes.
+struct Lanes {
+    Frag f;
+    Exec *x = nullptr;
+    Lanes(const std::string &src, const std::function<float(int)> &v) : f(src)
+    {
+        EXPECT_TRUE(f.ok) << f.s.log;
+        if (!f.ok) return;
+        x = new Exec(f.s);
+        if (f.s.bound.count("v")) x->input_var("v", 0, v);
+    }
+    ~Lanes() { delete x; }
+    uint64_t run(uint64_t lanes = ~0ull) { return x ? x->run(lanes) : 0; }
+    float at(uint32_t slot, int l) const { return x ? x->out_at(slot, l) : -1.0f; }
+};
+
+TEST(Lower, LoopBreakContinueDivergent)
+{
+    // s sums i over 0..n-1 skipping odd i, stopping at i == 7: n = lane % 12
+    Lanes t("varying float v; void main() { int n = int(v); float s = 0.0; int it = 0;\n"
+            "  for (int i = 0; i < n; i++) { it++; if (i == 7) break; if (i - (i / 2) * 2 == 1) continue; s += float(i); }\n"
+            "  gl_FragColor = vec4(s, float(it), 0.0, 1.0); }",
+            [](int l) { return float(l % 12); });
+    t.run();
+    for (int l = 0; l < L; l++) {
+        int n = l % 12;
+        float s = 0;
+        int it = 0;
+        for (int i = 0; i < n; i++) {
+            it++;
+            if (i == 7) break;
+            if (i % 2 == 1) continue;
+            s += i;
+        }
+        EXPECT_EQ(t.at(R, l), s) << l;
+        EXPECT_EQ(t.at(G, l), float(it)) << l;
+    }
+}
+
+TEST(Lower, WhileAndDoWhileWithContinue)
+{
+    Lanes t("varying float v; void main() { int n = int(v); int a = 0; int k = 0;\n"
+            "  while (k < n) { k++; if (k == 3) continue; a += k; }\n"
+            "  int b = 0; int j = 0; do { j++; if (j == 2) continue; b += j; } while (j < n);\n"
+            "  gl_FragColor = vec4(float(a), float(b), float(k), float(j)); }",
+            [](int l) { return float(l % 7); });
+    t.run();
+    for (int l = 0; l < L; l++) {
+        int n = l % 7, a = 0, k = 0;
+        while (k < n) {
+            k++;
+            if (k == 3) continue;
+            a += k;
+        }
+        int b = 0, j = 0;
+        do {
+            j++;
+            if (j == 2) continue;
+            b += j;
+        } while (j < n);
+        EXPECT_EQ(t.at(R, l), float(a)) << l;
+        EXPECT_EQ(t.at(G, l), float(b)) << l;
+        EXPECT_EQ(t.at(B, l), float(k)) << l;
+        EXPECT_EQ(t.at(A, l), float(j)) << l;
+    }
+}
+
+TEST(Lower, FunctionsWithOutInoutAndEarlyReturn)
+{
+    Lanes t("varying float v;\n"
+            "void split(in float x, out float whole, inout float acc) { whole = float(int(x)); acc += x - whole; }\n"
+            "float firstAbove(float limit) { for (int i = 0; i < 10; i++) { if (float(i * i) > limit) return float(i); }\n"
+            "  return -1.0; }\n"
+            "float sgn(float x) { if (x < 20.0) return -1.0; return 1.0; }\n"
+            "void main() { float w; float acc = 0.5; split(v * 0.25, w, acc);\n"
+            "  gl_FragColor = vec4(w, acc, firstAbove(v), sgn(v)); }",
+            [](int l) { return float(l); });
+    if (!t.f.ok) return;
+    t.run();
+    for (int l = 0; l < L; l++) {
+        float x = l * 0.25f, w = float(int(x));
+        EXPECT_EQ(t.at(R, l), w) << l;
+        EXPECT_EQ(t.at(G, l), 0.5f + (x - w)) << l;
+        int fa = -1;
+        for (int i = 0; i < 10; i++)
+            if (float(i * i) > float(l)) {
+                fa = i;
+                break;
+            }
+        EXPECT_EQ(t.at(B, l), float(fa)) << l;
+        EXPECT_EQ(t.at(A, l), l < 20 ? -1.0f : 1.0f) << l;
+    }
+}
+
+TEST(Lower, StructsAndArrays)
+{
+    Lanes t("#version 120\nvarying float v;\n"
+            "struct P { vec2 pos; float w[3]; int id; };\n"
+            "void main() { P p = P(vec2(v, 2.0), float[3](1.0, 2.0, 3.0), 7);\n"
+            "  p.w[1] = v * 3.0; p.pos.y += p.w[2];\n"
+            "  P q = p; q.id = 8;\n"
+            "  gl_FragColor = vec4(p.pos.y, p.w[1], float(q.id + p.id), (p == q) ? 1.0 : 0.0); }",
+            [](int l) { return float(l); });
+    if (!t.f.ok) return;
+    t.run();
+    for (int l = 0; l < L; l++) {
+        EXPECT_EQ(t.at(R, l), 5.0f);
+        EXPECT_EQ(t.at(G, l), 3.0f * l);
+        EXPECT_EQ(t.at(B, l), 15.0f);
+        EXPECT_EQ(t.at(A, l), 0.0f);
+    }
+}
+
+TEST(Lower, WholeValueEquality)
+{
+    Lanes t("#version 120\nvarying float v;\n"
+            "struct S { vec2 a; int b; };\n"
+            "void main() { float x[2] = float[2](v, 1.0); float y[2] = float[2](3.0, 1.0);\n"
+            "  S s = S(vec2(v, 0.0), 1); S u = S(vec2(5.0, 0.0), 1);\n"
+            "  gl_FragColor = vec4(x == y ? 1.0 : 0.0, s == u ? 1.0 : 0.0, s != u ? 1.0 : 0.0,\n"
+            "                      vec3(v) == vec3(4.0) ? 1.0 : 0.0); }",
+            [](int l) { return float(l); });
+    if (!t.f.ok) return;
+    t.run();
+    for (int l = 0; l < L; l++) {
+        EXPECT_EQ(t.at(R, l), l == 3 ? 1.0f : 0.0f) << l;
+        EXPECT_EQ(t.at(G, l), l == 5 ? 1.0f : 0.0f) << l;
+        EXPECT_EQ(t.at(B, l), l == 5 ? 0.0f : 1.0f) << l;
+        EXPECT_EQ(t.at(A, l), l == 4 ? 1.0f : 0.0f) << l;
+    }
+}
+
+TEST(Lower, DynamicIndexing)
+{
+    Lanes t("#version 120\nvarying float v; uniform vec2 u[4]; uniform mat3 m;\n"
+            "void main() { int i = int(v) - (int(v) / 4) * 4;\n"
+            "  float a[4] = float[4](10.0, 20.0, 30.0, 40.0);\n"
+            "  a[i] += 1.0;                       // store through a run-time index\n"
+            "  vec4 c = vec4(0.0); c[3 - i] = 5.0; // into a vector\n"
+            "  mat2 k = mat2(1.0, 2.0, 3.0, 4.0); k[i / 2][1] = 9.0;\n"
+            "  gl_FragColor = vec4(a[i] + a[0], u[i].y, m[i - (i / 3) * 3][1] + c.x + c.w, k[1][1] + k[0][1]); }",
+            [](int l) { return float(l); });
+    if (!t.f.ok) return;
+    std::vector<float> u = {0, 1, 0, 2, 0, 3, 0, 4};
+    t.x->uniform("u", u);
+    std::vector<float> m = {1, 2, 3, 4, 5, 6, 7, 8, 9};
+    t.x->uniform("m", m);
+    t.run();
+    for (int l = 0; l < L; l++) {
+        int i = l % 4;
+        float a[4] = {10, 20, 30, 40};
+        a[i] += 1.0f;
+        float c[4] = {0, 0, 0, 0};
+        c[3 - i] = 5.0f;
+        float k[4] = {1, 2, 3, 4};
+        k[(i / 2) * 2 + 1] = 9.0f;
+        EXPECT_EQ(t.at(R, l), a[i] + a[0]) << l;
+        EXPECT_EQ(t.at(G, l), u[2 * i + 1]) << l;
+        EXPECT_EQ(t.at(B, l), m[(i % 3) * 3 + 1] + c[0] + c[3]) << l;
+        EXPECT_EQ(t.at(A, l), k[3] + k[1]) << l;
+    }
+}
+
+TEST(Lower, MatrixProducts)
+{
+    Lanes t("#version 120\nvarying float v; uniform mat3 m; uniform mat2x3 n;\n"
+            "void main() { vec3 p = vec3(v, 1.0, 2.0);\n"
+            "  vec3 a = m * p; vec3 b = p * m; mat3 c = m * m; vec3 d = n * vec2(1.0, v);\n"
+            "  mat3 e = m + m * 2.0;\n"
+            "  gl_FragColor = vec4(a.x + a.z, b.y, c[2][1], d.z + e[1][0]); }",
+            [](int l) { return float(l); });
+    if (!t.f.ok) return;
+    std::vector<float> m = {1, 2, 3, 4, 5, 6, 7, 8, 9};  // columns
+    std::vector<float> n = {1, 0, 2, 3, 1, 4};           // two columns of three
+    t.x->uniform("m", m);
+    t.x->uniform("n", n);
+    t.run();
+    for (int l = 0; l < L; l++) {
+        float p[3] = {float(l), 1, 2};
+        auto M = [&](int c, int r) { return m[c * 3 + r]; };
+        float a[3], b[3];
+        for (int r = 0; r < 3; r++) a[r] = M(0, r) * p[0] + M(1, r) * p[1] + M(2, r) * p[2];
+        for (int c = 0; c < 3; c++) b[c] = p[0] * M(c, 0) + p[1] * M(c, 1) + p[2] * M(c, 2);
+        float c21 = M(0, 1) * M(2, 0) + M(1, 1) * M(2, 1) + M(2, 1) * M(2, 2);
+        float d2 = n[2] * 1.0f + n[5] * float(l);
+        float e10 = M(1, 0) + M(1, 0) * 2.0f;
+        EXPECT_EQ(t.at(R, l), a[0] + a[2]) << l;
+        EXPECT_EQ(t.at(G, l), b[1]) << l;
+        EXPECT_EQ(t.at(B, l), c21) << l;
+        EXPECT_EQ(t.at(A, l), d2 + e10) << l;
+    }
+}
+
+TEST(Lower, Constructors)
+{
+    Lanes t("#version 120\nvarying float v;\n"
+            "void main() { mat3 d = mat3(v);            // diagonal\n"
+            "  mat2 s = mat2(mat3(1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0)); // upper-left\n"
+            "  mat3 g = mat3(mat2(2.0));                 // identity beyond the 2x2\n"
+            "  vec4 c = vec4(vec2(v, 1.0), vec3(7.0, 8.0, 9.0).yz); // a component list\n"
+            "  ivec2 iv = ivec2(vec2(v * 0.5, -v * 0.5));  // float -> int truncates\n"
+            "  bvec2 bv = bvec2(v, 0.0);\n"
+            "  float f = float(ivec3(3, 4, 5)) + float(bv.x) + float(true);\n"
+            "  gl_FragColor = vec4(d[1][1] + d[0][1], s[1][0] + g[2][2] + g[1][1] + g[0][2], c.y + c.z + c.w,\n"
+            "                      float(iv.x + iv.y) + f); }",
+            [](int l) { return float(l); });
+    if (!t.f.ok) return;
+    t.run();
+    for (int l = 0; l < L; l++) {
+        int ix = int(l * 0.5f), iy = int(-l * 0.5f);
+        float f = 3.0f + (l != 0 ? 1.0f : 0.0f) + 1.0f;
+        EXPECT_EQ(t.at(R, l), float(l)) << l;
+        EXPECT_EQ(t.at(G, l), 4.0f + 1.0f + 2.0f + 0.0f) << l;
+        EXPECT_EQ(t.at(B, l), 1.0f + 8.0f + 9.0f) << l;
+        EXPECT_EQ(t.at(A, l), float(ix + iy) + f) << l;
+    }
+}
+
+TEST(Lower, ShortCircuitAndConditional)
+{
+    // the right side of && / || and the arms of ?: run only where needed
+    Lanes t("varying float v;\n"
+            "void main() { int n = 0; int m = 0; int k = 0;\n"
+            "  bool a = v > 10.0 && (++n > 0);\n"
+            "  bool b = v > 20.0 || (m++ > 100);\n"
+            "  float c = v > 30.0 ? float(k += 2) : float(k -= 1);\n"
+            "  gl_FragColor = vec4(float(n) + (a ? 10.0 : 0.0), float(m) + (b ? 10.0 : 0.0), c, float(k)); }",
+            [](int l) { return float(l); });
+    if (!t.f.ok) return;
+    t.run();
+    for (int l = 0; l < L; l++) {
+        int n = 0, m = 0, k = 0;
+        bool a = l > 10 && (++n > 0);
+        bool b = l > 20 || (m++ > 100);
+        float c = l > 30 ? float(k += 2) : float(k -= 1);
+        EXPECT_EQ(t.at(R, l), float(n) + (a ? 10.0f : 0.0f)) << l;
+        EXPECT_EQ(t.at(G, l), float(m) + (b ? 10.0f : 0.0f)) << l;
+        EXPECT_EQ(t.at(B, l), c) << l;
+        EXPECT_EQ(t.at(A, l), float(k)) << l;
+    }
+}
+
+TEST(Lower, IncrementsCompoundAssignmentsComma)
+{
+    Lanes t("varying float v;\n"
+            "void main() { int i = int(v); int a = i++; int b = ++i; int c = i--; int d = --i;\n"
+            "  vec2 w = vec2(v); w *= 2.0; w.y -= 1.0; w /= vec2(2.0, 4.0);\n"
+            "  float e = (i += 3, float(i) * 2.0);\n"
+            "  gl_FragColor = vec4(float(a + b * 10), float(c + d * 10), w.x + w.y, e); }",
+            [](int l) { return float(l); });
+    if (!t.f.ok) return;
+    t.run();
+    for (int l = 0; l < L; l++) {
+        int i = l, a = i++, b = ++i, c = i--, d = --i;
+        float wx = l * 2.0f / 2.0f, wy = (l * 2.0f - 1.0f) / 4.0f;
+        i += 3;
+        EXPECT_EQ(t.at(R, l), float(a + b * 10)) << l;
+        EXPECT_EQ(t.at(G, l), float(c + d * 10)) << l;
+        EXPECT_EQ(t.at(B, l), wx + wy) << l;
+        EXPECT_EQ(t.at(A, l), float(i) * 2.0f) << l;
+    }
+}
+
+TEST(Lower, DiscardLeavesLanes)
+{
+    Lanes t("varying float v; void main() { if (v > 40.0) discard; gl_FragColor = vec4(v); }",
+            [](int l) { return float(l); });
+    if (!t.f.ok) return;
+    uint64_t live = t.run();
+    for (int l = 0; l < L; l++) {
+        EXPECT_EQ((live >> l) & 1, l > 40 ? 0u : 1u) << l;
+        if (l <= 40) {
+            EXPECT_EQ(t.at(R, l), float(l));
+        }
+    }
+}
+
+TEST(Lower, ReturnFromMain)
+{
+    Lanes t("varying float v; void main() { gl_FragColor = vec4(1.0); if (v < 5.0) return; gl_FragColor = vec4(2.0); }",
+            [](int l) { return float(l); });
+    if (!t.f.ok) return;
+    t.run();
+    for (int l = 0; l < L; l++) EXPECT_EQ(t.at(R, l), l < 5 ? 1.0f : 2.0f) << l;
+}
+
+TEST(Lower, GlobalInitializersAndSeveralShaders)
+{
+    Stage s(SGL_GLSL_STAGE_FRAGMENT);
+    ASSERT_TRUE(s.build({"varying float v; float scale = 3.0; float helper(float x);\n"
+                         "void main() { gl_FragColor = vec4(helper(v), scale, 0.0, 1.0); }",
+                         "float offset = 0.5; float scale; float helper(float x) { return x * scale + offset; }"}))
+        << s.log;
+    Exec x(s);
+    x.input_var("v", 0, [](int l) { return float(l); });
+    x.run();
+    for (int l = 0; l < L; l++) {
+        EXPECT_EQ(x.out_at(R, l), l * 3.0f + 0.5f) << l;
+        EXPECT_EQ(x.out_at(G, l), 3.0f);
+    }
+}
+
+TEST(Lower, VertexStageOutputsAndAttributes)
+{
+    Stage s(SGL_GLSL_STAGE_VERTEX);
+    ASSERT_TRUE(s.build({"attribute vec3 pos; attribute mat2 rot; uniform mat4 mvp; varying vec2 t;\n"
+                         "void main() { gl_Position = mvp * vec4(pos, 1.0); t = rot * pos.xy;\n"
+                         "  gl_TexCoord[1] = vec4(pos.z); }"}))
+        << s.log;
+    Exec x(s);
+    std::vector<float> mvp = {2, 0, 0, 0, 0, 3, 0, 0, 0, 0, 4, 0, 1, 1, 1, 1};
+    x.uniform("mvp", mvp);
+    const sgl_glsl_binding &pos = s.binding("pos"), &rot = s.binding("rot");
+    for (int c = 0; c < 3; c++) x.input(pos.base + c, [c](int l) { return float(l + c); });
+    // rot = mat2(1, 2, 3, 4): column k at slots base + 4 k
+    for (int c = 0; c < 2; c++)
+        for (int r = 0; r < 2; r++) x.input(rot.base + 4 * c + r, [c, r](int) { return float(c * 2 + r + 1); });
+    x.run();
+    const sgl_glsl_binding &t = s.binding("t");
+    for (int l = 0; l < L; l++) {
+        float px = l, py = l + 1, pz = l + 2;
+        EXPECT_EQ(x.out_at(SGL_VARY_POSITION + 0, l), 2 * px + 1) << l;
+        EXPECT_EQ(x.out_at(SGL_VARY_POSITION + 1, l), 3 * py + 1) << l;
+        EXPECT_EQ(x.out_at(SGL_VARY_POSITION + 2, l), 4 * pz + 1) << l;
+        EXPECT_EQ(x.out_at(SGL_VARY_POSITION + 3, l), 1.0f) << l;
+        EXPECT_EQ(x.out_at(t.base + 0, l), 1 * px + 3 * py) << l;
+        EXPECT_EQ(x.out_at(t.base + 1, l), 2 * px + 4 * py) << l;
+        EXPECT_EQ(x.out_at(SGL_VARY_TEXCOORD0 + 4 + 2, l), pz) << l;
+    }
+}
+
+TEST(Lower, IntDivisionAndBoolLogic)
+{
+    Lanes t("varying float v; void main() { int i = int(v) - 32; int q = i / 5; bool p = i > 0;\n"
+            "  bool x = p ^^ (q == 2); gl_FragColor = vec4(float(q), float(x), float(!p), float(-i)); }",
+            [](int l) { return float(l); });
+    if (!t.f.ok) return;
+    t.run();
+    for (int l = 0; l < L; l++) {
+        int i = l - 32, q = i / 5;
+        bool p = i > 0, xr = p != (q == 2);
+        EXPECT_EQ(t.at(R, l), float(q)) << l;
+        EXPECT_EQ(t.at(G, l), xr ? 1.0f : 0.0f) << l;
+        EXPECT_EQ(t.at(B, l), p ? 0.0f : 1.0f) << l;
+        EXPECT_EQ(t.at(A, l), float(-i)) << l;
+    }
+}
+
+TEST(Lower, TooDeepNestingIsAnError)
+{
+    std::string src = "varying float v; void main() { float r = 0.0;\n";
+    for (int i = 0; i < 70; i++) src += "if (v > " + std::to_string(i) + ".0) {\n";
+    src += "r = 1.0;";
+    for (int i = 0; i < 70; i++) src += "}";
+    src += " gl_FragColor = vec4(r); }";
+    Stage s(SGL_GLSL_STAGE_FRAGMENT);
+    EXPECT_FALSE(s.build({src}));
+    EXPECT_NE(s.log.find("error: "), std::string::npos) << s.log;
+}
+
 } // namespace
