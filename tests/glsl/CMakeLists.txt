@@ -68,3 +68,12 @@ target_compile_definitions(glsl_frontend_fuzz_tests PRIVATE
   SOFTGL_GLSL_EXPECTED="${CMAKE_CURRENT_SOURCE_DIR}/glslparser_expected.tsv")
 gtest_discover_tests(glsl_frontend_fuzz_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS glsl)
 # --- end glsl-front ---
+
+# --- glsl-builtins: lowering's built-in functions (GLSL 1.20 §8) from GLSL
+# source, against builtin_math and the constant folder ---
+add_executable(glsl_lower_builtin_tests lower_builtin_test.cpp)
+target_link_libraries(glsl_lower_builtin_tests PRIVATE softgl_internal GTest::gtest_main)
+# the C references compute with builtin_math.h's inline functions
+target_compile_options(glsl_lower_builtin_tests PRIVATE -ffp-contract=off)
+gtest_discover_tests(glsl_lower_builtin_tests DISCOVERY_TIMEOUT 60)
+# --- end glsl-builtins ---
