@@ -155,6 +155,10 @@ typedef enum sgl_ir_op {
     SGL_IR_OP_COUNT
 } sgl_ir_op;
 
+/* ARB_texture_rectangle's lookups (texture2DRect*, shadow2DRect*) are
+ * the 2D and SHADOW2D targets: the request's sampler index belongs to a
+ * sampler2DRect / sampler2DRectShadow (sgl_glsl_program.samplers[i].dim),
+ * whose s, t are in texels (not normalized) and whose level is always 0. */
 typedef enum sgl_ir_tex_target {
     SGL_IR_TEX_1D, SGL_IR_TEX_2D, SGL_IR_TEX_3D, SGL_IR_TEX_CUBE,
     SGL_IR_TEX_SHADOW1D, SGL_IR_TEX_SHADOW2D,
