@@ -206,7 +206,7 @@ void sgl_lower_copy(sgl_lower *L, const sgl_lower_value *v, sgl_lower_value *out
 
 /* A type whose unsized arrays (built-ins like gl_TexCoord) take the size
  * their uses gave them. */
-static const sgl_glsl_type *sized_type(sgl_lower *L, const sgl_glsl_var *v)
+const sgl_glsl_type *sgl_lower_sized_type(sgl_lower *L, const sgl_glsl_var *v)
 {
     const sgl_glsl_type *t = v->type;
     if (t->base == SGL_GLSL_ARRAY && t->length == 0)
@@ -325,7 +325,7 @@ sgl_lower_var *sgl_lower_lookup(sgl_lower *L, const sgl_glsl_var *v)
             sgl_lower_const(L, v->value, &c);
             lv = sgl_lower_wrap_value(L, &c);
         } else {
-            lv = sgl_lower_new_local(L, sized_type(L, v), false);
+            lv = sgl_lower_new_local(L, sgl_lower_sized_type(L, v), false);
         }
         sgl_lower_map_put(L, &L->vars, v, lv);
         return lv;
@@ -345,7 +345,7 @@ sgl_lower_var *sgl_lower_lookup(sgl_lower *L, const sgl_glsl_var *v)
             sgl_lower_const(L, v->value, &c);
             lv = sgl_lower_wrap_value(L, &c);
         } else {
-            lv = bound_var(L, sized_type(L, v), &bind, indexed);
+            lv = bound_var(L, sgl_lower_sized_type(L, v), &bind, indexed);
         }
         lv->name = v->name;
         add_global(L, lv);

@@ -1,10 +1,11 @@
 /* L-values and the selection of parts of values (GLSL 1.20 §5.5-§5.7):
  * variables, struct fields, constant and run-time indices into arrays,
  * matrices and vectors, swizzles. An access is a list of component
- * positions in one variable, plus at most one run-time index; reads and
- * writes through it go to registers, uniform words or slots, with
- * LOAD_INDEX/STORE_INDEX/UNIFORM_INDEX where the storage is an array the
- * IR can index, and per-element selects where it is not. */
+ * positions in one variable, plus the run-time indices met on the way;
+ * reads and writes through it go to registers, uniform words or slots,
+ * with LOAD_INDEX/STORE_INDEX/UNIFORM_INDEX where the storage is an array
+ * the IR can index (the innermost index), and per-element selects where it
+ * is not (outer indices, swizzled vectors, slots). */
 #include "glsl/lower_internal.h"
 
 void sgl_lower_lval_whole(sgl_lower *L, sgl_lower_var *var, sgl_lower_lval *out)
@@ -15,8 +16,7 @@ void sgl_lower_lval_whole(sgl_lower *L, sgl_lower_var *var, sgl_lower_lval *out)
     out->pos = sgl_lower_alloc(L, (size_t)(var->n ? var->n : 1) * sizeof *out->pos);
     for (uint32_t k = 0; k < var->n; k++)
         out->pos[k] = k;
-    out->dyn = SGL_IR_NOREG;
-    out->dyn_count = out->dyn_stride = 0;
+    out->ndyn = 0;
 }
 
 /* Components [first, first + n) of the access as a new one of type t. */
@@ -32,28 +32,31 @@ static void narrow(sgl_lower *L, sgl_lower_lval *lv, uint32_t first, const sgl_g
     lv->type = t;
 }
 
-/* x[i] with a run-time i: elements of `stride` components, `count` of them. */
+/* x[i] with a run-time i: `count` elements of `stride` components. */
 static void index_dynamic(sgl_lower *L, sgl_lower_lval *lv, sgl_ir_reg index, uint32_t count, uint32_t stride,
                           const sgl_glsl_type *elem)
 {
-    /* the element's components lie at pos[k] + j * step for element j */
-    bool linear = count * stride <= lv->n;
-    uint32_t step = linear && count > 1 ? lv->pos[stride] - lv->pos[0] : 1;
-    for (uint32_t j = 0; linear && j < count; j++)
-        for (uint32_t k = 0; linear && k < stride; k++)
-            linear = lv->pos[j * stride + k] == lv->pos[k] + j * step;
-    if (!linear || lv->dyn != SGL_IR_NOREG) {
-        /* a run-time index into a swizzle, or a second one (s[i].a[j]):
-         * select the element into a value and go on from that */
-        sgl_lower_value whole;
-        sgl_lower_read(L, lv, &whole);
-        sgl_lower_lval_whole(L, sgl_lower_wrap_value(L, &whole), lv);
-    }
-    if (lv->dyn != SGL_IR_NOREG)
+    if (lv->ndyn == SGL_LOWER_MAX_DYN || (uint64_t)count * stride > lv->n) {
+        sgl_lower_error(L, "too many run-time indices in one access");
         return;
-    lv->dyn = index;
-    lv->dyn_count = count;
-    lv->dyn_stride = step;
+    }
+    int32_t *off = sgl_lower_alloc(L, count * sizeof *off);
+    bool linear = true;
+    for (uint32_t j = 0; j < count; j++) {
+        off[j] = (int32_t)lv->pos[j * stride] - (int32_t)lv->pos[0];
+        for (uint32_t k = 1; k < stride; k++)
+            if ((int32_t)lv->pos[j * stride + k] - (int32_t)lv->pos[k] != off[j]) {
+                sgl_lower_error(L, "internal: elements of different shapes");
+                return;
+            }
+        linear = linear && off[j] == (int32_t)j * (count > 1 ? off[1] : 1);
+    }
+    sgl_lower_dyn *d = &lv->dyn[lv->ndyn++];
+    d->index = index;
+    d->count = count;
+    d->off = off;
+    d->stride = count > 1 ? (uint32_t)off[1] : 1;
+    d->linear = linear && d->stride > 0 && d->stride <= 0xffff;
     narrow(L, lv, 0, elem);
 }
 
@@ -148,40 +151,77 @@ static sgl_ir_reg var_reg(sgl_lower *L, sgl_lower_var *v, uint32_t p)
     return sgl_lower_check(L, v->reg[p]);
 }
 
+static sgl_ir_reg is_element(sgl_lower *L, sgl_ir_reg index, uint32_t j)
+{
+    return sgl_lower_op2(L, SGL_IR_IEQ, index, sgl_ir_const_i(L->b, (int32_t)j));
+}
+
+/* Component at position p (+ the run-time indices from term t on). */
+static sgl_ir_reg read_at(sgl_lower *L, const sgl_lower_lval *lv, int64_t p, int t)
+{
+    sgl_lower_var *v = lv->var;
+    if (t >= lv->ndyn || t >= SGL_LOWER_MAX_DYN)
+        return p >= 0 && p < (int64_t)v->n ? var_reg(L, v, (uint32_t)p) : var_reg(L, v, v->n);
+    const sgl_lower_dyn *d = &lv->dyn[t];
+    if (t == lv->ndyn - 1 && d->linear && p >= 0 && p < (int64_t)v->n) {
+        if (v->kind == SGL_LOWER_VAR_REGS && v->consecutive)
+            return sgl_lower_check(L, sgl_ir_load_index(L->b, v->reg[0] + (uint32_t)p, d->count, d->stride, d->index));
+        if (v->kind == SGL_LOWER_VAR_UNIFORM)
+            return sgl_lower_check(L, sgl_ir_uniform_index(L->b, (sgl_ir_type)v->ctype[p], v->bind.base + (uint32_t)p,
+                                                           d->count, d->stride, d->index));
+    }
+    /* element 0 unless the index names another one */
+    sgl_ir_reg r = read_at(L, lv, p + d->off[0], t + 1);
+    for (uint32_t j = 1; j < d->count && !sgl_lower_failed(L); j++)
+        r = sgl_lower_op3(L, SGL_IR_SELECT, is_element(L, d->index, j), read_at(L, lv, p + d->off[j], t + 1), r);
+    return r;
+}
+
+/* value into position p (+ indices from term t on) in the lanes of guard
+ * (NOREG: all). GLSL 1.20 §4.1.9: an index out of range writes nothing
+ * defined; here it writes nothing. */
+static void write_at(sgl_lower *L, const sgl_lower_lval *lv, int64_t p, int t, sgl_ir_reg guard, sgl_ir_reg value)
+{
+    sgl_lower_var *v = lv->var;
+    if (t >= lv->ndyn || t >= SGL_LOWER_MAX_DYN) {
+        sgl_ir_reg dst = p >= 0 && p < (int64_t)v->n ? var_reg(L, v, (uint32_t)p) : var_reg(L, v, v->n);
+        if (guard == SGL_IR_NOREG)
+            sgl_ir_mov(L->b, dst, value);
+        else
+            sgl_ir_emit(L->b, SGL_IR_SELECT, dst, guard, value, dst);
+        return;
+    }
+    const sgl_lower_dyn *d = &lv->dyn[t];
+    if (t == lv->ndyn - 1 && d->linear && p >= 0 && p < (int64_t)v->n && v->kind == SGL_LOWER_VAR_REGS && v->consecutive) {
+        /* STORE_INDEX drops the lanes whose index is out of range: -1 outside guard */
+        sgl_ir_reg index = guard == SGL_IR_NOREG
+                               ? d->index
+                               : sgl_lower_op3(L, SGL_IR_SELECT, guard, d->index, sgl_ir_const_i(L->b, -1));
+        sgl_ir_store_index(L->b, v->reg[0] + (uint32_t)p, d->count, d->stride, index, value);
+        return;
+    }
+    for (uint32_t j = 0; j < d->count && !sgl_lower_failed(L); j++) {
+        sgl_ir_reg g = is_element(L, d->index, j);
+        if (guard != SGL_IR_NOREG)
+            g = sgl_lower_op2(L, SGL_IR_BAND, guard, g);
+        write_at(L, lv, p + d->off[j], t + 1, g, value);
+    }
+}
+
 void sgl_lower_read(sgl_lower *L, const sgl_lower_lval *lv, sgl_lower_value *out)
 {
     sgl_lower_value_init(L, out, lv->type);
     sgl_lower_var *v = lv->var;
-    for (uint32_t k = 0; k < lv->n && k < out->n; k++) {
+    for (uint32_t k = 0; k < lv->n && k < out->n && !sgl_lower_failed(L); k++) {
         uint32_t p = lv->pos[k];
-        if (p >= v->n) {
-            sgl_lower_error(L, "internal: component out of its variable");
-            return;
-        }
-        if (v->ctype[p] == SGL_LOWER_SAMPLER) {
+        if (p < (int64_t)v->n && v->ctype[p] == SGL_LOWER_SAMPLER) {
             /* GLSL 1.20 indexes sampler arrays with constants only */
             out->reg[k] = var_reg(L, v, p);
             if (out->sampler < 0)
                 out->sampler = (int)out->reg[k];
             continue;
         }
-        if (lv->dyn == SGL_IR_NOREG) {
-            out->reg[k] = var_reg(L, v, p);
-        } else if (v->kind == SGL_LOWER_VAR_REGS && v->consecutive) {
-            out->reg[k] = sgl_lower_check(
-                L, sgl_ir_load_index(L->b, v->reg[0] + p, lv->dyn_count, lv->dyn_stride, lv->dyn));
-        } else if (v->kind == SGL_LOWER_VAR_UNIFORM) {
-            out->reg[k] = sgl_lower_check(L, sgl_ir_uniform_index(L->b, (sgl_ir_type)v->ctype[p], v->bind.base + p,
-                                                                  lv->dyn_count, lv->dyn_stride, lv->dyn));
-        } else {
-            /* element 0 unless the index names another one */
-            sgl_ir_reg r = var_reg(L, v, p);
-            for (uint32_t j = 1; j < lv->dyn_count && !sgl_lower_failed(L); j++) {
-                sgl_ir_reg is_j = sgl_lower_op2(L, SGL_IR_IEQ, lv->dyn, sgl_ir_const_i(L->b, (int32_t)j));
-                r = sgl_lower_op3(L, SGL_IR_SELECT, is_j, var_reg(L, v, p + j * lv->dyn_stride), r);
-            }
-            out->reg[k] = r;
-        }
+        out->reg[k] = read_at(L, lv, p, 0);
     }
 }
 
@@ -199,28 +239,12 @@ void sgl_lower_write(sgl_lower *L, const sgl_lower_lval *lv, const sgl_lower_val
     sgl_lower_var *v = lv->var;
     if (!writable(L, v) || sgl_lower_failed(L))
         return;
-    for (uint32_t k = 0; k < lv->n && k < val->n; k++) {
+    for (uint32_t k = 0; k < lv->n && k < val->n && !sgl_lower_failed(L); k++) {
         uint32_t p = lv->pos[k];
-        if (p >= v->n) {
-            sgl_lower_error(L, "internal: component out of its variable");
-            return;
-        }
-        if (v->ctype[p] == SGL_LOWER_SAMPLER) {
+        if (p < (int64_t)v->n && v->ctype[p] == SGL_LOWER_SAMPLER) {
             v->reg[p] = val->reg[k]; /* a sampler parameter takes its argument's index */
             continue;
         }
-        if (lv->dyn == SGL_IR_NOREG) {
-            sgl_ir_mov(L->b, var_reg(L, v, p), val->reg[k]);
-        } else if (v->kind == SGL_LOWER_VAR_REGS && v->consecutive) {
-            sgl_ir_store_index(L->b, v->reg[0] + p, lv->dyn_count, lv->dyn_stride, lv->dyn, val->reg[k]);
-        } else {
-            /* GLSL 1.20 §4.1.9: an index out of range writes nothing
-             * defined; this writes no element */
-            for (uint32_t j = 0; j < lv->dyn_count && !sgl_lower_failed(L); j++) {
-                sgl_ir_reg is_j = sgl_lower_op2(L, SGL_IR_IEQ, lv->dyn, sgl_ir_const_i(L->b, (int32_t)j));
-                sgl_ir_reg dst = var_reg(L, v, p + j * lv->dyn_stride);
-                sgl_ir_emit(L->b, SGL_IR_SELECT, dst, is_j, val->reg[k], dst);
-            }
-        }
+        write_at(L, lv, p, 0, SGL_IR_NOREG, val->reg[k]);
     }
 }

@@ -7,9 +7,12 @@
  * body's last statement runs in the IR's one-iteration loop (glsl/ir.h). */
 #include "glsl/lower_internal.h"
 
-/* SGL_INLINE_MAX: calls nested this deep (a checked program has no
- * recursion, so only a very long call chain gets here) */
+/* Calls nested this deep (a checked program has no recursion, so only a
+ * very long call chain gets here), and calls inlined in all: functions
+ * calling others twice, 30 levels deep, would otherwise be a billion
+ * copies. */
 #define SGL_LOWER_INLINE_MAX 64
+#define SGL_LOWER_INLINE_TOTAL 65536u
 
 static void builtin_call(sgl_lower *L, const sgl_glsl_expr *e, sgl_lower_value *out)
 {
@@ -94,6 +97,10 @@ static void user_call(sgl_lower *L, const sgl_glsl_expr *e, sgl_lower_value *out
     }
     if (L->inline_depth >= SGL_LOWER_INLINE_MAX) {
         sgl_lower_error(L, "function calls nested too deeply (`%s')", fn->name);
+        return;
+    }
+    if (++L->inlined > SGL_LOWER_INLINE_TOTAL) {
+        sgl_lower_error(L, "too many function calls to inline (`%s')", fn->name);
         return;
     }
     int n = e->arg_count;

@@ -35,16 +35,28 @@ typedef struct sgl_lower_var {
     const char *name;        /* globals: matched by name across the stage's shaders */
 } sgl_lower_var;
 
+/* A run-time index into an access: element j of `count` lies off[j]
+ * components after element 0 (linear: off[j] = j * stride, which
+ * LOAD_INDEX/STORE_INDEX/UNIFORM_INDEX can follow). */
+typedef struct sgl_lower_dyn {
+    sgl_ir_reg index;
+    uint32_t count, stride;
+    bool linear;
+    const int32_t *off;
+} sgl_lower_dyn;
+
+#define SGL_LOWER_MAX_DYN 4 /* run-time indices in one access (s[i].a[j]) */
+
 /* An l-value (or any selected part of a value): components pos[0..n) of
- * var, plus dyn * dyn_stride when a run-time index selects an element
- * (dyn NOREG: none; the index is clamped to [0, dyn_count - 1]). */
+ * var for element 0 of every run-time index, shifted by each index's
+ * element offset. */
 typedef struct sgl_lower_lval {
     sgl_lower_var *var;
     const sgl_glsl_type *type;
     uint32_t n;
     uint32_t *pos;
-    sgl_ir_reg dyn;
-    uint32_t dyn_count, dyn_stride;
+    sgl_lower_dyn dyn[SGL_LOWER_MAX_DYN];
+    int ndyn;
 } sgl_lower_lval;
 
 /* The function being lowered (main or an inlined one). */
@@ -79,6 +91,7 @@ struct sgl_lower {
     int global_count, global_cap;
     sgl_lower_fn *fn;
     int inline_depth;
+    uint32_t inlined;        /* calls inlined so far (a bound on the program's size) */
     int errors;
     bool builder_failed;     /* a builder call returned NOREG: it has an error for finish */
 };
@@ -98,6 +111,9 @@ SGL_HIDDEN sgl_ir_reg sgl_lower_temp(sgl_lower *L, sgl_ir_type t);
 SGL_HIDDEN sgl_ir_type sgl_lower_ir_type(sgl_glsl_base base);
 /* The IR types of t's flattened components (n = components). */
 SGL_HIDDEN uint8_t *sgl_lower_flatten(sgl_lower *L, const sgl_glsl_type *t, uint32_t *n);
+/* v's type, an unsized array sized by the largest constant index used
+ * (GLSL 1.20 §4.1.9: the size is implicit). */
+SGL_HIDDEN const sgl_glsl_type *sgl_lower_sized_type(sgl_lower *L, const sgl_glsl_var *v);
 /* The storage of a variable: bound on first use (globals through the
  * request's bind, locals by their declaration). */
 SGL_HIDDEN sgl_lower_var *sgl_lower_lookup(sgl_lower *L, const sgl_glsl_var *v);

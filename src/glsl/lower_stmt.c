@@ -72,9 +72,9 @@ static void declaration(sgl_lower *L, const sgl_glsl_stmt *s)
     sgl_lower_value init;
     if (s->init)
         sgl_lower_expr(L, s->init, &init);
-    const sgl_glsl_type *t = var->type;
-    if (t->base == SGL_GLSL_ARRAY && t->length == 0 && s->init)
-        t = s->init->type;
+    const sgl_glsl_type *t = s->init && var->type->base == SGL_GLSL_ARRAY && var->type->length == 0
+                                 ? s->init->type
+                                 : sgl_lower_sized_type(L, var);
     sgl_lower_var *v = sgl_lower_new_local(L, t, sgl_lower_map_get(&L->dyn_indexed, var) != NULL);
     sgl_lower_map_put(L, &L->vars, var, v);
     if (s->init) {

@@ -76,6 +76,9 @@ add_executable(glsl_lower_tests lower_test.cpp)
 target_link_libraries(glsl_lower_tests PRIVATE softgl_internal GTest::gtest_main)
 target_compile_options(glsl_lower_tests PRIVATE -ffp-contract=off)
 gtest_discover_tests(glsl_lower_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS glsl)
+add_executable(glsl_lower_corpus_tests lower_corpus_test.cpp)
+target_link_libraries(glsl_lower_corpus_tests PRIVATE softgl_internal GTest::gtest_main)
+gtest_discover_tests(glsl_lower_corpus_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "glsl;piglit")
 # --- end glsl-lower ---
 
 # --- glsl-builtins: lowering's built-in functions (GLSL 1.20 §8) from GLSL

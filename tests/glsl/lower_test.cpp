@@ -4,6 +4,7 @@
 // hand from the source.
 #include "lower_harness.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace {
@@ -439,6 +440,124 @@ TEST(Lower, TooDeepNestingIsAnError)
     Stage s(SGL_GLSL_STAGE_FRAGMENT);
     EXPECT_FALSE(s.build({src}));
     EXPECT_NE(s.log.find("error: "), std::string::npos) << s.log;
+}
+
+
+TEST(Lower, InlineExplosionIsBounded)
+{
+    // each level calls the next twice: 2^24 copies if inlined blindly
+    std::string src = "void f24() { gl_FragColor += vec4(1.0); }\n";
+    for (int i = 23; i >= 1; i--)
+        src += "void f" + std::to_string(i) + "() { f" + std::to_string(i + 1) + "(); f" + std::to_string(i + 1) +
+               "(); }\n";
+    src += "void main() { gl_FragColor = vec4(0.0); f1(); }";
+    Stage s(SGL_GLSL_STAGE_FRAGMENT);
+    EXPECT_FALSE(s.build({src}));
+    EXPECT_EQ(s.log.rfind("error: ", 0), 0u) << s.log;
+}
+
+TEST(Lower, ImplicitlySizedArrays)
+{
+    Lanes t("#version 120\nvarying float v; void main() { float a[]; a[0] = v; a[2] = 2.0 * v;\n"
+            "  gl_FragColor = vec4(a[0], a[2], 0.0, 1.0); }",
+            [](int l) { return float(l); });
+    if (!t.f.ok) return;
+    t.run();
+    for (int l = 0; l < L; l++) {
+        EXPECT_EQ(t.at(R, l), float(l));
+        EXPECT_EQ(t.at(G, l), 2.0f * l);
+    }
+}
+
+TEST(Lower, DynamicIndexIntoOutputsAndUniformStructs)
+{
+    Lanes t("#version 120\nvarying float v; struct S { float a; vec2 b; }; uniform S u[3];\n"
+            "void main() { int i = int(v) - (int(v) / 3) * 3; int j = 1 - i / 2;\n"
+            "  for (int k = 0; k < 3; k++) gl_FragData[k] = vec4(0.0);\n"
+            "  gl_FragData[i] = vec4(u[i].a, u[i].b[j], u[i].b.y, 1.0); }",
+            [](int l) { return float(l); });
+    if (!t.f.ok) return;
+    std::vector<float> u = {1, 10, 11, 2, 20, 21, 3, 30, 31};
+    t.x->uniform("u", u);
+    t.run();
+    for (int l = 0; l < L; l++) {
+        int i = l % 3, j = 1 - i / 2;
+        for (int k = 0; k < 3; k++) {
+            uint32_t base = SGL_FS_OUT_DATA0 + 4 * k;
+            EXPECT_EQ(t.at(base + 0, l), k == i ? u[3 * i] : 0.0f) << l;
+            EXPECT_EQ(t.at(base + 1, l), k == i ? u[3 * i + 1 + j] : 0.0f) << l;
+            EXPECT_EQ(t.at(base + 2, l), k == i ? u[3 * i + 2] : 0.0f) << l;
+        }
+    }
+}
+
+TEST(Lower, TwoRunTimeIndicesInOneAccess)
+{
+    Lanes t("#version 120\nvarying float v; struct S { float w; float a[3]; };\n"
+            "void main() { S s[2]; for (int k = 0; k < 2; k++) { s[k].w = -1.0; for (int m = 0; m < 3; m++)\n"
+            "    s[k].a[m] = float(k * 10 + m); }\n"
+            "  int i = int(v) / 3 - (int(v) / 6) * 2; int j = int(v) - (int(v) / 3) * 3;\n"
+            "  gl_FragColor = vec4(s[i].a[j], s[i].w, 0.0, 1.0); }",
+            [](int l) { return float(l); });
+    if (!t.f.ok) return;
+    t.run();
+    for (int l = 0; l < L; l++) {
+        int i = (l / 3) % 2, j = l % 3;
+        EXPECT_EQ(t.at(R, l), float(i * 10 + j)) << l;
+        EXPECT_EQ(t.at(G, l), -1.0f) << l;
+    }
+}
+
+// What a texture request named: the sampler index and the s coordinate.
+struct TexLog {
+    std::vector<uint32_t> sampler;
+    std::vector<float> s0;
+};
+void log_tex(void *user, const sgl_ir_tex_request *rq, float *const out[4])
+{
+    TexLog *t = static_cast<TexLog *>(user);
+    t->sampler.push_back(rq->sampler);
+    t->s0.push_back(rq->coord[0][0]);
+    for (int c = 0; c < 4; c++)
+        for (int l = 0; l < rq->lanes; l++) out[c][l] = float(rq->sampler * 100) + rq->coord[0][l];
+}
+
+TEST(Lower, SamplerIndicesThroughStructsArraysAndParameters)
+{
+    Frag f("#version 120\nvarying float v; struct T { float k; sampler2D s; }; uniform T t[2]; uniform sampler2D a;\n"
+           "vec4 look(sampler2D x, float c) { return texture2D(x, vec2(c, 0.0)); }\n"
+           "void main() { gl_FragColor = vec4(look(t[1].s, v).x, texture2D(a, vec2(v)).x, look(a, 2.0).x, t[1].k); }");
+    ASSERT_TRUE(f.ok) << f.s.log;
+    Exec x(f.s);
+    x.uniform("t", {5.0f, 0.0f, 6.0f, 0.0f});
+    x.input_var("v", 0, [](int l) { return float(l); });
+    TexLog log;
+    sgl_ir_exec_set_sampler(x.e, log_tex, &log);
+    x.run();
+    int ts = f.s.binding("t").sampler, as = f.s.binding("a").sampler;
+    ASSERT_EQ(log.sampler.size(), 3u);
+    for (int l = 0; l < L; l++) {
+        EXPECT_EQ(x.out_at(R, l), float((ts + 1) * 100 + l)) << l;  // t[1].s: the second sampler of t
+        EXPECT_EQ(x.out_at(G, l), float(as * 100 + l)) << l;
+        EXPECT_EQ(x.out_at(B, l), float(as * 100) + 2.0f) << l;
+        EXPECT_EQ(x.out_at(A, l), 6.0f) << l;
+    }
+}
+
+TEST(Lower, BuiltinCallsInsideInlinedLoops)
+{
+    Lanes t("varying float v; float steps(float x) { float s = 0.0; for (int i = 0; i < 3; i++) s += floor(x * 0.5);\n"
+            "  return s; }\n"
+            "void main() { gl_FragColor = vec4(steps(v), max(v, 10.0), clamp(v, 2.0, 5.0), 1.0); }",
+            [](int l) { return float(l) + 0.5f; });
+    if (!t.f.ok) return;
+    t.run();
+    for (int l = 0; l < L; l++) {
+        float v = l + 0.5f;
+        EXPECT_EQ(t.at(R, l), 3.0f * std::floor(v * 0.5f)) << l;
+        EXPECT_EQ(t.at(G, l), std::max(v, 10.0f)) << l;
+        EXPECT_EQ(t.at(B, l), std::min(std::max(v, 2.0f), 5.0f)) << l;
+    }
 }
 
 } // namespace
