@@ -234,11 +234,39 @@ static bool writable(sgl_lower *L, const sgl_lower_var *v)
     return true;
 }
 
-void sgl_lower_write(sgl_lower *L, const sgl_lower_lval *lv, const sgl_lower_value *val)
+/* The value reads registers of var itself (v = v.yx, s = s.inner...):
+ * writing component by component would read what it has just written. */
+static bool overlaps(const sgl_lower_var *v, const sgl_lower_value *val)
+{
+    if (v->kind == SGL_LOWER_VAR_UNIFORM)
+        return false;
+    for (uint32_t k = 0; k < val->n; k++) {
+        sgl_ir_reg r = val->reg[k];
+        if (r == SGL_IR_NOREG)
+            continue;
+        if (v->consecutive) {
+            if (r >= v->reg[0] && r - v->reg[0] < v->n)
+                return true;
+            continue;
+        }
+        for (uint32_t p = 0; p < v->n; p++)
+            if (v->reg[p] == r && v->ctype[p] != SGL_LOWER_SAMPLER)
+                return true;
+    }
+    return false;
+}
+
+void sgl_lower_write(sgl_lower *L, const sgl_lower_lval *lv, const sgl_lower_value *value)
 {
     sgl_lower_var *v = lv->var;
     if (!writable(L, v) || sgl_lower_failed(L))
         return;
+    sgl_lower_value copy;
+    const sgl_lower_value *val = value;
+    if (overlaps(v, value)) {
+        sgl_lower_copy(L, value, &copy);
+        val = &copy;
+    }
     for (uint32_t k = 0; k < lv->n && k < val->n && !sgl_lower_failed(L); k++) {
         uint32_t p = lv->pos[k];
         if (p < (int64_t)v->n && v->ctype[p] == SGL_LOWER_SAMPLER) {

@@ -81,6 +81,18 @@ static void convert_to(sgl_lower *L, const sgl_lower_value *v, const sgl_glsl_ty
         out->reg[i] = sgl_lower_convert(L, v->reg[i], t->base);
 }
 
+/* The argument is (part of) a global the body could assign while it still
+ * reads the parameter: such a parameter is a copy. */
+static bool reads_writable_global(const sgl_glsl_expr *e)
+{
+    while (e->kind == SGL_GLSL_EXPR_FIELD || e->kind == SGL_GLSL_EXPR_INDEX || e->kind == SGL_GLSL_EXPR_SWIZZLE)
+        e = e->args[0];
+    if (e->kind != SGL_GLSL_EXPR_VAR || !e->var->global)
+        return false;
+    /* written in this shader, or a plain global another shader may write */
+    return e->var->written || e->var->storage == SGL_GLSL_STORAGE_NONE;
+}
+
 static void user_call(sgl_lower *L, const sgl_glsl_expr *e, sgl_lower_value *out)
 {
     const sgl_glsl_function *fn = e->fn;
@@ -126,7 +138,8 @@ static void user_call(sgl_lower *L, const sgl_glsl_expr *e, sgl_lower_value *out
         const sgl_glsl_var *pv = fn->params[i];
         bool indexed = sgl_lower_map_get(&L->dyn_indexed, pv) != NULL;
         bool copy_in = pv->storage != SGL_GLSL_STORAGE_OUT;
-        if (copy_in && !pv->written && !indexed && pv->storage != SGL_GLSL_STORAGE_INOUT) {
+        if (copy_in && !pv->written && !indexed && pv->storage != SGL_GLSL_STORAGE_INOUT &&
+            !reads_writable_global(e->args[i])) {
             param[i] = sgl_lower_wrap_value(L, &in[i]); /* read-only: the argument's registers */
         } else {
             param[i] = sgl_lower_new_local(L, pv->type, indexed);

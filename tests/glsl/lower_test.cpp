@@ -560,4 +560,24 @@ TEST(Lower, BuiltinCallsInsideInlinedLoops)
     }
 }
 
+
+TEST(Lower, SelfOverlappingAssignmentsAndAliasedParameters)
+{
+    Lanes t("varying float v; vec2 g;\n"
+            "float readAfterWrite(float p) { g = vec2(100.0); return p; }\n"
+            "void main() { vec3 a = vec3(v, 1.0, 2.0); a = a.zxy; a.xy = a.yx;\n"
+            "  g = vec2(v, 3.0); float r = readAfterWrite(g.x);\n"
+            "  gl_FragColor = vec4(a, r); gl_FragColor.xw = gl_FragColor.wx; }",
+            [](int l) { return float(l); });
+    if (!t.f.ok) return;
+    t.run();
+    for (int l = 0; l < L; l++) {
+        // a = (2, v, 1) -> a.xy = (v, 2): (v, 2, 1); then x and w swap with r = v
+        EXPECT_EQ(t.at(R, l), float(l)) << l;
+        EXPECT_EQ(t.at(G, l), 2.0f) << l;
+        EXPECT_EQ(t.at(B, l), 1.0f) << l;
+        EXPECT_EQ(t.at(A, l), float(l)) << l;
+    }
+}
+
 } // namespace
