@@ -236,7 +236,7 @@ static bool writable(sgl_lower *L, const sgl_lower_var *v)
 
 /* The value reads registers of var itself (v = v.yx, s = s.inner...):
  * writing component by component would read what it has just written. */
-static bool overlaps(const sgl_lower_var *v, const sgl_lower_value *val)
+bool sgl_lower_overlaps(const sgl_lower_var *v, const sgl_lower_value *val)
 {
     if (v->kind == SGL_LOWER_VAR_UNIFORM)
         return false;
@@ -263,7 +263,7 @@ void sgl_lower_write(sgl_lower *L, const sgl_lower_lval *lv, const sgl_lower_val
         return;
     sgl_lower_value copy;
     const sgl_lower_value *val = value;
-    if (overlaps(v, value)) {
+    if (sgl_lower_overlaps(v, value)) {
         sgl_lower_copy(L, value, &copy);
         val = &copy;
     }
@@ -275,4 +275,13 @@ void sgl_lower_write(sgl_lower *L, const sgl_lower_lval *lv, const sgl_lower_val
         }
         write_at(L, lv, p, 0, SGL_IR_NOREG, val->reg[k]);
     }
+}
+
+sgl_ir_reg sgl_lower_direct_reg(sgl_lower *L, const sgl_lower_lval *lv, uint32_t k)
+{
+    sgl_lower_var *v = lv->var;
+    if (lv->ndyn || k >= lv->n || lv->pos[k] >= v->n || v->ctype[lv->pos[k]] == SGL_LOWER_SAMPLER ||
+        v->kind == SGL_LOWER_VAR_UNIFORM || (v->kind == SGL_LOWER_VAR_SLOTS && !v->output))
+        return SGL_IR_NOREG;
+    return var_reg(L, v, lv->pos[k]);
 }

@@ -191,16 +191,29 @@ static void binary(sgl_lower *L, const sgl_glsl_expr *e, sgl_lower_value *out)
 
 /* ---- unary, assignment ---- */
 
-static void incdec(sgl_lower *L, const sgl_glsl_expr *e, sgl_lower_value *out)
+static bool assign_in_place(sgl_lower *L, const sgl_glsl_expr *e, const sgl_lower_lval *lv, const sgl_lower_value *r,
+                            sgl_lower_value *out);
+
+static void incdec(sgl_lower *L, const sgl_glsl_expr *e, bool value_used, sgl_lower_value *out)
 {
     bool inc = e->op == SGL_GLSL_OP_PREINC || e->op == SGL_GLSL_OP_POSTINC;
-    bool post = e->op == SGL_GLSL_OP_POSTINC || e->op == SGL_GLSL_OP_POSTDEC;
+    bool post = value_used && (e->op == SGL_GLSL_OP_POSTINC || e->op == SGL_GLSL_OP_POSTDEC);
     sgl_lower_lval lv;
     if (!sgl_lower_access(L, e->args[0], &lv)) {
         sgl_lower_value_init(L, out, e->type);
         return;
     }
     sgl_lower_value cur, old, now;
+    if (!post) {
+        /* in place: x = x + 1 into x's own registers */
+        sgl_lower_value k1;
+        sgl_lower_value_init(L, &k1, sgl_glsl_type_scalar(e->type->base));
+        k1.reg[0] = one(L, e->type->base);
+        sgl_glsl_expr as = *e;
+        as.op = inc ? SGL_GLSL_OP_ADD : SGL_GLSL_OP_SUB;
+        if (assign_in_place(L, &as, &lv, &k1, out))
+            return;
+    }
     sgl_lower_read(L, &lv, &cur);
     if (post)
         sgl_lower_copy(L, &cur, &old); /* the old value outlives the write */
@@ -217,7 +230,7 @@ static void incdec(sgl_lower *L, const sgl_glsl_expr *e, sgl_lower_value *out)
 static void unary(sgl_lower *L, const sgl_glsl_expr *e, sgl_lower_value *out)
 {
     if (e->op != SGL_GLSL_OP_NEG && e->op != SGL_GLSL_OP_POS && e->op != SGL_GLSL_OP_NOT) {
-        incdec(L, e, out);
+        incdec(L, e, true, out);
         return;
     }
     sgl_lower_value x;
@@ -232,6 +245,34 @@ static void unary(sgl_lower *L, const sgl_glsl_expr *e, sgl_lower_value *out)
         out->reg[i] = sgl_lower_op1(L, op, x.reg[i]);
 }
 
+/* x op= y component-wise straight into x's registers (no temp and move),
+ * when y does not read x's other components and no run-time index is in
+ * the way. */
+static bool assign_in_place(sgl_lower *L, const sgl_glsl_expr *e, const sgl_lower_lval *lv, const sgl_lower_value *r,
+                            sgl_lower_value *out)
+{
+    bool linear = e->op == SGL_GLSL_OP_MUL && !sgl_glsl_type_is_scalar(r->type) &&
+                  (sgl_glsl_type_is_matrix(e->type) || sgl_glsl_type_is_matrix(r->type));
+    if (linear || lv->ndyn || sgl_lower_overlaps(lv->var, r) || sgl_lower_failed(L))
+        return false;
+    sgl_ir_reg *dst = sgl_lower_regs(L, lv->n);
+    for (uint32_t k = 0; k < lv->n; k++)
+        if ((dst[k] = sgl_lower_direct_reg(L, lv, k)) == SGL_IR_NOREG)
+            return false;
+    for (uint32_t j = 0; j < lv->n; j++)
+        for (uint32_t k = 0; k < j; k++)
+            if (dst[j] == dst[k])
+                return false;
+    sgl_ir_op op = arith_op(e->op, e->type->base);
+    bool rs = sgl_glsl_type_is_scalar(r->type);
+    for (uint32_t k = 0; k < lv->n; k++)
+        sgl_ir_emit(L->b, op, dst[k], dst[k], r->reg[rs ? 0 : k], SGL_IR_NOREG);
+    sgl_lower_value_init(L, out, e->type);
+    for (uint32_t k = 0; k < out->n && k < lv->n; k++)
+        out->reg[k] = dst[k];
+    return true;
+}
+
 static void assign(sgl_lower *L, const sgl_glsl_expr *e, sgl_lower_value *out)
 {
     sgl_lower_lval lv;
@@ -241,6 +282,8 @@ static void assign(sgl_lower *L, const sgl_glsl_expr *e, sgl_lower_value *out)
     }
     sgl_lower_value r;
     sgl_lower_expr(L, e->args[1], &r);
+    if (e->op != SGL_GLSL_OP_NONE && assign_in_place(L, e, &lv, &r, out))
+        return;
     if (e->op != SGL_GLSL_OP_NONE) {
         sgl_lower_value cur;
         sgl_lower_read(L, &lv, &cur);
@@ -382,8 +425,7 @@ void sgl_lower_expr(sgl_lower *L, const sgl_glsl_expr *e, sgl_lower_value *out)
         conditional(L, e, out);
         return;
     case SGL_GLSL_EXPR_COMMA: {
-        sgl_lower_value drop;
-        sgl_lower_expr(L, e->args[0], &drop);
+        sgl_lower_discard_expr(L, e->args[0]);
         sgl_lower_expr(L, e->args[1], out);
         return;
     }
@@ -392,4 +434,14 @@ void sgl_lower_expr(sgl_lower *L, const sgl_glsl_expr *e, sgl_lower_value *out)
         sgl_lower_value_init(L, out, e->type);
         return;
     }
+}
+
+void sgl_lower_discard_expr(sgl_lower *L, const sgl_glsl_expr *e)
+{
+    sgl_lower_value drop;
+    if (e->kind == SGL_GLSL_EXPR_UNARY && (e->op == SGL_GLSL_OP_POSTINC || e->op == SGL_GLSL_OP_POSTDEC) &&
+        !sgl_lower_failed(L))
+        incdec(L, e, false, &drop);
+    else
+        sgl_lower_expr(L, e, &drop);
 }

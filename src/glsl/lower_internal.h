@@ -133,6 +133,11 @@ SGL_HIDDEN bool sgl_lower_access(sgl_lower *L, const sgl_glsl_expr *e, sgl_lower
 SGL_HIDDEN void sgl_lower_lval_whole(sgl_lower *L, sgl_lower_var *var, sgl_lower_lval *out);
 SGL_HIDDEN void sgl_lower_read(sgl_lower *L, const sgl_lower_lval *lv, sgl_lower_value *out);
 SGL_HIDDEN void sgl_lower_write(sgl_lower *L, const sgl_lower_lval *lv, const sgl_lower_value *v);
+/* val reads registers of var. */
+SGL_HIDDEN bool sgl_lower_overlaps(const sgl_lower_var *var, const sgl_lower_value *val);
+/* The register component k of lv is written to when it is one (no
+ * run-time index, writable storage), else NOREG. */
+SGL_HIDDEN sgl_ir_reg sgl_lower_direct_reg(sgl_lower *L, const sgl_lower_lval *lv, uint32_t k);
 
 /* lower_expr.c */
 SGL_HIDDEN void sgl_lower_expr(sgl_lower *L, const sgl_glsl_expr *e, sgl_lower_value *out);
@@ -142,6 +147,10 @@ SGL_HIDDEN sgl_ir_reg sgl_lower_cond(sgl_lower *L, const sgl_glsl_expr *e);
 SGL_HIDDEN bool sgl_lower_has_side_effects(const sgl_glsl_expr *e);
 /* A component converted to another base type (§5.4.1). */
 SGL_HIDDEN sgl_ir_reg sgl_lower_convert(sgl_lower *L, sgl_ir_reg r, sgl_glsl_base to);
+
+/* An expression whose value is not used (statements, for increments,
+ * the left of a comma): x++ as ++x. */
+SGL_HIDDEN void sgl_lower_discard_expr(sgl_lower *L, const sgl_glsl_expr *e);
 
 /* lower_call.c */
 SGL_HIDDEN void sgl_lower_call(sgl_lower *L, const sgl_glsl_expr *e, sgl_lower_value *out);

@@ -134,8 +134,7 @@ static void loop(sgl_lower *L, const sgl_glsl_stmt *s)
         sgl_lower_stmt(L, s->then);
         if (s->expr) {
             sgl_ir_continue_point(L->b);
-            sgl_lower_value drop;
-            sgl_lower_expr(L, s->expr, &drop);
+            sgl_lower_discard_expr(L, s->expr);
         }
         break;
     }
@@ -172,10 +171,8 @@ void sgl_lower_stmt(sgl_lower *L, const sgl_glsl_stmt *s)
         return;
     switch (s->kind) {
     case SGL_GLSL_STMT_EXPR:
-        if (s->expr) {
-            sgl_lower_value drop;
-            sgl_lower_expr(L, s->expr, &drop);
-        }
+        if (s->expr)
+            sgl_lower_discard_expr(L, s->expr);
         return;
     case SGL_GLSL_STMT_DECL:
         declaration(L, s);
