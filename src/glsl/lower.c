@@ -204,14 +204,38 @@ void sgl_lower_copy(sgl_lower *L, const sgl_lower_value *v, sgl_lower_value *out
 
 /* ---- variables ---- */
 
-/* A type whose unsized arrays (built-ins like gl_TexCoord) take the size
- * their uses gave them. */
+/* The size a use of an unsized array gives it (-1: none). */
+static int used_size(const sgl_glsl_var *v)
+{
+    if (v->type->base != SGL_GLSL_ARRAY)
+        return -1;
+    return v->type->length ? v->type->length : v->max_index + 1;
+}
+
+/* A type whose unsized arrays (built-ins like gl_TexCoord, or `float a[];`)
+ * take the size their uses gave them: for a global, the largest over the
+ * stage's shaders (a declared size wins), as the linker sizes it. */
 const sgl_glsl_type *sgl_lower_sized_type(sgl_lower *L, const sgl_glsl_var *v)
 {
     const sgl_glsl_type *t = v->type;
-    if (t->base == SGL_GLSL_ARRAY && t->length == 0)
-        t = sgl_glsl_type_array(&L->arena, t->elem, v->max_index >= 0 ? v->max_index + 1 : 1);
-    return t;
+    if (t->base != SGL_GLSL_ARRAY || t->length)
+        return t;
+    int size = used_size(v);
+    for (int s = 0; v->global && s < L->rq->shader_count; s++) {
+        const sgl_glsl_unit *u = L->rq->shaders[s] ? L->rq->shaders[s]->unit : NULL;
+        for (int i = 0; u && i < u->global_count + u->builtin_var_count; i++) {
+            const sgl_glsl_var *o = i < u->global_count ? u->globals[i].var : u->builtin_vars[i - u->global_count];
+            if (!o || o == v || strcmp(o->name, v->name) || o->type->base != SGL_GLSL_ARRAY)
+                continue;
+            if (o->type->length) {
+                size = o->type->length;
+                return sgl_glsl_type_array(&L->arena, t->elem, size);
+            }
+            if (used_size(o) > size)
+                size = used_size(o);
+        }
+    }
+    return sgl_glsl_type_array(&L->arena, t->elem, size > 0 ? size : 1);
 }
 
 static sgl_lower_var *new_var(sgl_lower *L, const sgl_glsl_type *t, sgl_lower_var_kind kind)

@@ -580,4 +580,19 @@ TEST(Lower, SelfOverlappingAssignmentsAndAliasedParameters)
     }
 }
 
+
+TEST(Lower, UnsizedBuiltinArraySizedAcrossShaders)
+{
+    Stage s(SGL_GLSL_STAGE_VERTEX);
+    ASSERT_TRUE(s.build({"void more(); void main() { gl_Position = vec4(0.0); gl_TexCoord[0] = vec4(1.0); more(); }",
+                         "void more() { gl_TexCoord[3] = vec4(4.0); }"}))
+        << s.log;
+    Exec x(s);
+    x.run();
+    for (int l = 0; l < L; l++) {
+        EXPECT_EQ(x.out_at(SGL_VARY_TEXCOORD0 + 0, l), 1.0f);
+        EXPECT_EQ(x.out_at(SGL_VARY_TEXCOORD0 + 12 + 3, l), 4.0f);
+    }
+}
+
 } // namespace
