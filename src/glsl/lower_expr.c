@@ -31,6 +31,23 @@ bool sgl_lower_has_side_effects(const sgl_glsl_expr *e)
     return false;
 }
 
+bool sgl_lower_fresh_value(const sgl_glsl_expr *e)
+{
+    if (e->value)
+        return false;
+    switch (e->kind) {
+    case SGL_GLSL_EXPR_BINARY:
+        return e->op == SGL_GLSL_OP_ADD || e->op == SGL_GLSL_OP_SUB || e->op == SGL_GLSL_OP_MUL ||
+               e->op == SGL_GLSL_OP_DIV;
+    case SGL_GLSL_EXPR_UNARY:
+        return e->op == SGL_GLSL_OP_NEG || e->op == SGL_GLSL_OP_NOT;
+    case SGL_GLSL_EXPR_CONVERT:
+        return true;
+    default:
+        return false;
+    }
+}
+
 sgl_ir_reg sgl_lower_convert(sgl_lower *L, sgl_ir_reg r, sgl_glsl_base to)
 {
     sgl_ir_type from = sgl_ir_reg_type(L->b, r), want = sgl_lower_ir_type(to);
@@ -191,8 +208,8 @@ static void binary(sgl_lower *L, const sgl_glsl_expr *e, sgl_lower_value *out)
 
 /* ---- unary, assignment ---- */
 
-static bool assign_in_place(sgl_lower *L, const sgl_glsl_expr *e, const sgl_lower_lval *lv, const sgl_lower_value *r,
-                            sgl_lower_value *out);
+static bool arith_in_place(sgl_lower *L, sgl_glsl_op op, const sgl_glsl_type *rt, const sgl_lower_lval *lv,
+                           const sgl_lower_value *x, const sgl_lower_value *y, sgl_lower_value *out);
 
 static void incdec(sgl_lower *L, const sgl_glsl_expr *e, bool value_used, sgl_lower_value *out)
 {
@@ -209,9 +226,7 @@ static void incdec(sgl_lower *L, const sgl_glsl_expr *e, bool value_used, sgl_lo
         sgl_lower_value k1;
         sgl_lower_value_init(L, &k1, sgl_glsl_type_scalar(e->type->base));
         k1.reg[0] = one(L, e->type->base);
-        sgl_glsl_expr as = *e;
-        as.op = inc ? SGL_GLSL_OP_ADD : SGL_GLSL_OP_SUB;
-        if (assign_in_place(L, &as, &lv, &k1, out))
+        if (arith_in_place(L, inc ? SGL_GLSL_OP_ADD : SGL_GLSL_OP_SUB, e->type, &lv, NULL, &k1, out))
             return;
     }
     sgl_lower_read(L, &lv, &cur);
@@ -245,15 +260,33 @@ static void unary(sgl_lower *L, const sgl_glsl_expr *e, sgl_lower_value *out)
         out->reg[i] = sgl_lower_op1(L, op, x.reg[i]);
 }
 
-/* x op= y component-wise straight into x's registers (no temp and move),
- * when y does not read x's other components and no run-time index is in
- * the way. */
-static bool assign_in_place(sgl_lower *L, const sgl_glsl_expr *e, const sgl_lower_lval *lv, const sgl_lower_value *r,
-                            sgl_lower_value *out)
+static bool is_linear(sgl_glsl_op op, const sgl_lower_value *x, const sgl_lower_value *y)
 {
-    bool linear = e->op == SGL_GLSL_OP_MUL && !sgl_glsl_type_is_scalar(r->type) &&
-                  (sgl_glsl_type_is_matrix(e->type) || sgl_glsl_type_is_matrix(r->type));
-    if (linear || lv->ndyn || sgl_lower_overlaps(lv->var, r) || sgl_lower_failed(L))
+    return op == SGL_GLSL_OP_MUL && !sgl_glsl_type_is_scalar(x->type) && !sgl_glsl_type_is_scalar(y->type) &&
+           (sgl_glsl_type_is_matrix(x->type) || sgl_glsl_type_is_matrix(y->type));
+}
+
+/* An operand of dst = x op y may read dst's registers only component for
+ * component (x = x + y), never another component (v = v.yx + 1.0). */
+static bool safe_operand(const sgl_lower_var *var, const sgl_ir_reg *dst, uint32_t n, const sgl_lower_value *x)
+{
+    if (!sgl_lower_overlaps(var, x))
+        return true;
+    if (x->n != n)
+        return false;
+    for (uint32_t k = 0; k < n; k++)
+        if (x->reg[k] != dst[k])
+            return false;
+    return true;
+}
+
+/* dst = x op y component-wise straight into the registers of lv (x NULL:
+ * lv itself, for x op= y), without a temp and a move per component; false
+ * when a run-time index, the storage or an overlap is in the way. */
+static bool arith_in_place(sgl_lower *L, sgl_glsl_op op, const sgl_glsl_type *rt, const sgl_lower_lval *lv,
+                           const sgl_lower_value *x, const sgl_lower_value *y, sgl_lower_value *out)
+{
+    if (lv->ndyn || sgl_lower_failed(L) || !sgl_glsl_type_equal(rt, lv->type))
         return false;
     sgl_ir_reg *dst = sgl_lower_regs(L, lv->n);
     for (uint32_t k = 0; k < lv->n; k++)
@@ -263,14 +296,24 @@ static bool assign_in_place(sgl_lower *L, const sgl_glsl_expr *e, const sgl_lowe
         for (uint32_t k = 0; k < j; k++)
             if (dst[j] == dst[k])
                 return false;
-    sgl_ir_op op = arith_op(e->op, e->type->base);
-    bool rs = sgl_glsl_type_is_scalar(r->type);
+    sgl_lower_value self = {.type = lv->type, .n = lv->n, .reg = dst, .sampler = -1};
+    if (!x)
+        x = &self;
+    if (is_linear(op, x, y) || !safe_operand(lv->var, dst, lv->n, x) || !safe_operand(lv->var, dst, lv->n, y))
+        return false;
+    sgl_ir_op iop = arith_op(op, rt->base);
+    bool xs = sgl_glsl_type_is_scalar(x->type), ys = sgl_glsl_type_is_scalar(y->type);
     for (uint32_t k = 0; k < lv->n; k++)
-        sgl_ir_emit(L->b, op, dst[k], dst[k], r->reg[rs ? 0 : k], SGL_IR_NOREG);
-    sgl_lower_value_init(L, out, e->type);
-    for (uint32_t k = 0; k < out->n && k < lv->n; k++)
-        out->reg[k] = dst[k];
+        sgl_ir_emit(L->b, iop, dst[k], x->reg[xs ? 0 : k], y->reg[ys ? 0 : k], SGL_IR_NOREG);
+    *out = self;
     return true;
+}
+
+static bool is_arith(const sgl_glsl_expr *e)
+{
+    return e->kind == SGL_GLSL_EXPR_BINARY && !e->value &&
+           (e->op == SGL_GLSL_OP_ADD || e->op == SGL_GLSL_OP_SUB || e->op == SGL_GLSL_OP_MUL ||
+            e->op == SGL_GLSL_OP_DIV);
 }
 
 static void assign(sgl_lower *L, const sgl_glsl_expr *e, sgl_lower_value *out)
@@ -281,8 +324,19 @@ static void assign(sgl_lower *L, const sgl_glsl_expr *e, sgl_lower_value *out)
         return;
     }
     sgl_lower_value r;
-    sgl_lower_expr(L, e->args[1], &r);
-    if (e->op != SGL_GLSL_OP_NONE && assign_in_place(L, e, &lv, &r, out))
+    if (e->op == SGL_GLSL_OP_NONE && is_arith(e->args[1])) {
+        /* x = a op b: into x when nothing is in the way */
+        const sgl_glsl_expr *rhs = e->args[1];
+        sgl_lower_value a, b;
+        sgl_lower_expr(L, rhs->args[0], &a);
+        sgl_lower_expr(L, rhs->args[1], &b);
+        if (arith_in_place(L, rhs->op, rhs->type, &lv, &a, &b, out))
+            return;
+        arith(L, rhs->op, rhs->type, &a, &b, &r);
+    } else {
+        sgl_lower_expr(L, e->args[1], &r);
+    }
+    if (e->op != SGL_GLSL_OP_NONE && arith_in_place(L, e->op, e->type, &lv, NULL, &r, out))
         return;
     if (e->op != SGL_GLSL_OP_NONE) {
         sgl_lower_value cur;

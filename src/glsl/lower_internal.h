@@ -145,6 +145,9 @@ SGL_HIDDEN void sgl_lower_expr(sgl_lower *L, const sgl_glsl_expr *e, sgl_lower_v
 SGL_HIDDEN sgl_ir_reg sgl_lower_cond(sgl_lower *L, const sgl_glsl_expr *e);
 /* The expression may change state (assignments, ++/--, user calls). */
 SGL_HIDDEN bool sgl_lower_has_side_effects(const sgl_glsl_expr *e);
+/* The expression's value is registers made for it alone (arithmetic,
+ * negation, conversion), which a new variable may take over. */
+SGL_HIDDEN bool sgl_lower_fresh_value(const sgl_glsl_expr *e);
 /* A component converted to another base type (§5.4.1). */
 SGL_HIDDEN sgl_ir_reg sgl_lower_convert(sgl_lower *L, sgl_ir_reg r, sgl_glsl_base to);
 

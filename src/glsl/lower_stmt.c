@@ -75,7 +75,13 @@ static void declaration(sgl_lower *L, const sgl_glsl_stmt *s)
     const sgl_glsl_type *t = s->init && var->type->base == SGL_GLSL_ARRAY && var->type->length == 0
                                  ? s->init->type
                                  : sgl_lower_sized_type(L, var);
-    sgl_lower_var *v = sgl_lower_new_local(L, t, sgl_lower_map_get(&L->dyn_indexed, var) != NULL);
+    bool indexed = sgl_lower_map_get(&L->dyn_indexed, var) != NULL;
+    if (s->init && !indexed && sgl_lower_fresh_value(s->init) && !sgl_lower_failed(L)) {
+        /* vec3 t = a * b: t is the registers the product was computed in */
+        sgl_lower_map_put(L, &L->vars, var, sgl_lower_wrap_value(L, &init));
+        return;
+    }
+    sgl_lower_var *v = sgl_lower_new_local(L, t, indexed);
     sgl_lower_map_put(L, &L->vars, var, v);
     if (s->init) {
         sgl_lower_lval lv;

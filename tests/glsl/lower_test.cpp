@@ -595,4 +595,32 @@ TEST(Lower, UnsizedBuiltinArraySizedAcrossShaders)
     }
 }
 
+
+TEST(Lower, AssignmentsIntoTheirDestination)
+{
+    // x = a op b and declarations from arithmetic write their destination
+    // directly; a right side reading other components of it must not see
+    // half-written values
+    Lanes t("varying float v;\n"
+            "void main() { vec2 p = vec2(v, 1.0) * 2.0; vec2 q = p; p = p.yx + 1.0; q = q + q;\n"
+            "  float s = v + 1.0; if (v > 30.0) s = -s; vec2 r = -p; r = r.yx * p;\n"
+            "  gl_FragColor = vec4(p.x + p.y * 100.0, q.x + q.y * 100.0, s, r.x + r.y * 1000.0); }",
+            [](int l) { return float(l); });
+    if (!t.f.ok) return;
+    t.run();
+    for (int l = 0; l < L; l++) {
+        float px = 2.0f * l, py = 2.0f;
+        float qx = px + px, qy = py + py;
+        float nx = py + 1.0f, ny = px + 1.0f;  // p = p.yx + 1
+        float s = l + 1.0f;
+        if (l > 30) s = -s;
+        float rx = -nx, ry = -ny;
+        float r2x = ry * nx, r2y = rx * ny;
+        EXPECT_EQ(t.at(R, l), nx + ny * 100.0f) << l;
+        EXPECT_EQ(t.at(G, l), qx + qy * 100.0f) << l;
+        EXPECT_EQ(t.at(B, l), s) << l;
+        EXPECT_EQ(t.at(A, l), r2x + r2y * 1000.0f) << l;
+    }
+}
+
 } // namespace
