@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 
 namespace {
 
@@ -620,6 +622,117 @@ TEST(Lower, AssignmentsIntoTheirDestination)
         EXPECT_EQ(t.at(G, l), qx + qy * 100.0f) << l;
         EXPECT_EQ(t.at(B, l), s) << l;
         EXPECT_EQ(t.at(A, l), r2x + r2y * 1000.0f) << l;
+    }
+}
+
+
+// The same expressions over uniforms (lowered, run on 64 lanes and one)
+// and over constants (folded by the front end, const_value.c): the
+// results must be the same bits -- operator order in matrix products,
+// constructor forms, conversions, comparisons.
+struct Operand {
+    const char *type, *name;
+    std::vector<float> v;  // as floats; int types are converted
+};
+
+std::string literal(const Operand &o)
+{
+    bool is_int = o.type[0] == 'i';
+    std::string s = std::string(o.type) + "(";
+    for (size_t i = 0; i < o.v.size(); i++) {
+        char b[64];
+        if (is_int)
+            std::snprintf(b, sizeof b, "%d", int(o.v[i]));
+        else
+            std::snprintf(b, sizeof b, "%.9g", double(o.v[i]));
+        s += (i ? ", " : "") + std::string(b);
+        if (!is_int && !std::strchr(b, '.') && !std::strchr(b, 'e')) s += ".0";
+    }
+    return s + ")";
+}
+
+TEST(Lower, FoldedAndRunTimeOperatorsAgree)
+{
+    const std::vector<Operand> ops = {
+        {"float", "a", {1.5f}},
+        {"float", "b", {-0.375f}},
+        {"int", "i", {7}},
+        {"int", "j", {-3}},
+        {"vec2", "v2", {0.1f, -2.5f}},
+        {"vec3", "v3", {1.25f, 3.0f, -0.7f}},
+        {"vec3", "w3", {1.25f, 2.0f, 0.3f}},
+        {"vec4", "v4", {0.3f, -1.7f, 2.9f, 0.0f}},
+        {"ivec3", "k3", {2, -5, 9}},
+        {"mat2", "m2", {1.1f, -0.2f, 0.35f, 4.0f}},
+        {"mat3", "m3", {0.1f, 0.2f, 0.3f, -1.4f, 1.5f, 1.6f, 2.7f, -2.8f, 0.9f}},
+        {"mat3", "n3", {1.3f, -0.1f, 0.7f, 0.25f, 2.5f, -1.5f, 0.6f, 0.4f, 3.3f}},
+        {"mat4", "m4", {0.5f, 0.1f, 0, 0.2f, -0.3f, 1.2f, 0.4f, 0, 0.1f, 0.2f, 0.9f, 0.3f, 1, 2, 3, 1}},
+        {"mat2x3", "r23", {0.5f, 1.5f, -2.5f, 3.5f, 0.25f, -0.75f}},
+        {"mat3x2", "r32", {1.0f, -1.0f, 0.5f, 2.0f, 0.125f, 4.0f}},
+    };
+    const char *exprs[] = {
+        "vec4(m3 * v3, a)",
+        "vec4(v3 * m3, b)",
+        "vec4((m3 * n3)[0] + (m3 * n3)[2], (n3 * m3)[1][1])",
+        "m4 * v4",
+        "v4 * m4",
+        "(m4 * m4)[3] - (m4 * m4)[1]",
+        "vec4(r23 * v2, (r32 * v3).y)",
+        "vec4((r23 * r32)[2], (r32 * r23)[1][0])",
+        "vec4(v2 * r32, (m2 * m2 * v2))",
+        "vec4((a * m3 - n3 / b)[1], (m3 + n3)[2][0])",
+        "vec4(mat3(m2)[2], mat2(m3)[1][1])",
+        "vec4(mat2x3(m4)[1], mat4(r32)[2][1])",
+        "vec4(mat3(a)[1], mat2(v4)[1][0])",
+        "vec4(ivec4(v4 * 3.7)) + vec4(bvec4(v4)) * 10.0",
+        "vec4(float(i / j), float(i * j - i), float(k3.z / k3.x), float(-k3.y / j))",
+        "vec4(v3.zxy / w3.yzx, a / b)",
+        "vec4(float(v3 == w3), float(a < b), float(i >= j), float(!(v2 != v2.yx)))",
+        "vec4(v2, v2.yx * a) - vec4(b) + vec4(vec3(float(i)), 1.0)",
+        "vec4(-v3, float(-i)) * vec4(a, b, a * b, b - a)",
+        "vec4(vec2(ivec2(k3.xy)) / vec2(a), vec2(bvec2(j, 0)))",
+    };
+    std::string uniforms, consts;
+    for (const Operand &o : ops) {
+        uniforms += std::string("uniform ") + o.type + " " + o.name + ";\n";
+        consts += std::string("const ") + o.type + " " + o.name + " = " + literal(o) + ";\n";
+    }
+    for (const char *e : exprs) {
+        SCOPED_TRACE(e);
+        std::string body = std::string("void main() { gl_FragColor = ") + e + "; }\n";
+        Stage run(SGL_GLSL_STAGE_FRAGMENT), folded(SGL_GLSL_STAGE_FRAGMENT);
+        ASSERT_TRUE(run.build({"#version 120\n" + uniforms + body})) << run.log;
+        ASSERT_TRUE(folded.build({"#version 120\n" + consts + body})) << folded.log;
+        Exec x(run), f(folded);
+        Single one(run);
+        for (const Operand &o : ops) {
+            if (!run.bound.count(o.name)) continue;
+            if (o.type[0] == 'i') {
+                std::vector<int> iv(o.v.begin(), o.v.end());
+                x.uniform_i(o.name, iv);
+                for (size_t k = 0; k < iv.size(); k++) one.block.at(run.binding(o.name).base + k) = (uint32_t)iv[k];
+            } else {
+                x.uniform(o.name, o.v);
+                one.uniform(o.name, o.v);
+            }
+        }
+        // the constant version is folded whole: its program only moves constants
+        for (uint32_t k = 0; k < folded.ir->ncode; k++)
+            EXPECT_TRUE(folded.ir->code[k].op == SGL_IR_MOV || folded.ir->code[k].op == SGL_IR_END)
+                << sgl_ir_op_name((sgl_ir_op)folded.ir->code[k].op);
+        EXPECT_GT(run.ir->uniform_words, 0u); // and the other reads its uniforms
+        x.run();
+        f.run();
+        ASSERT_TRUE(one.run());
+        bool nonzero = false;
+        for (uint32_t c = 0; c < 4; c++) nonzero = nonzero || f.out_at(SGL_FS_OUT_COLOR + c, 0) != 0.0f;
+        EXPECT_TRUE(nonzero);
+        for (uint32_t c = 0; c < 4; c++) {
+            uint32_t want = lower_harness::fbits(f.out_at(SGL_FS_OUT_COLOR + c, 0));
+            EXPECT_EQ(lower_harness::fbits(one.out(SGL_FS_OUT_COLOR + c)), want) << "component " << c;
+            for (int l = 0; l < L; l++)
+                EXPECT_EQ(lower_harness::fbits(x.out_at(SGL_FS_OUT_COLOR + c, l)), want) << "component " << c;
+        }
     }
 }
 
