@@ -1,7 +1,7 @@
 // The built-in function library of lowering (src/glsl/lower_builtin*.c,
 // GLSL 1.20 §8), end to end from GLSL source: each shader is compiled by
-// the front end, lowered by sgl_glsl_lower (glsl/program.h) with a small
-// test linker (the bind callbacks below), and run over a block of 64
+// the front end, lowered by sgl_glsl_lower (glsl/program.h) with the
+// lowering tests' test linker (lower_harness.h), and run over a block of 64
 // lanes with per-lane inputs. Every result is compared bit for bit with
 // glsl/builtin_math.h's scalar functions, and with what the front end's
 // constant folder makes of the same call on constant arguments (the
@@ -13,7 +13,7 @@
 #include <cmath>
 #include <cstring>
 #include <functional>
-#include <map>
+#include <memory>
 #include <random>
 #include <string>
 #include <vector>
@@ -26,6 +26,8 @@ extern "C" {
 #include "glsl/types.h"
 #include "math/mat4.h"
 }
+
+#include "lower_harness.h"
 
 namespace {
 
@@ -41,169 +43,43 @@ uint32_t bits(float f)
 // bit for bit, except that any NaN equals any NaN
 bool same(float a, float b) { return bits(a) == bits(b) || (std::isnan(a) && std::isnan(b)); }
 
-// ---- a test linker: where each variable lives ----
-struct Stage {
-    sgl_glsl_stage stage;
-    sgl_glsl_shader *sh = nullptr;
+// One shader through the shared test linker (lower_harness.h), with the
+// vec4-per-lane helpers these tests use.
+struct Shader {
+    lower_harness::Stage st;
+    std::unique_ptr<lower_harness::Exec> x;
     sgl_ir_program *p = nullptr;
     sgl_ir_exec *e = nullptr;
-    std::string log;
-    std::map<std::string, sgl_glsl_binding> bound;
-    std::map<std::string, uint32_t> uniform_word;
-    std::map<std::string, int> sampler_index;
-    std::map<std::string, uint32_t> input_slot;
-    std::vector<uint32_t> block;
-    uint32_t next_word = 0, next_user = 0, next_attrib = 1;
-    int next_sampler = 0;
 
-    Stage(sgl_glsl_stage st, const std::string &src) : stage(st)
+    Shader(sgl_glsl_stage stage, const std::string &src) : st(stage)
     {
-        const char *s = src.c_str();
-        sgl_glsl_log clog = {};
-        sh = sgl_glsl_compile(st, &s, nullptr, 1, nullptr, &clog);
-        const char *t = sgl_glsl_log_text(&clog);
-        log = t ? t : "";
-        sgl_glsl_log_free(&clog);
-        if (!sh || !sh->compiled) {
-            ADD_FAILURE() << "compile failed:\n" << log << "\n" << src;
+        if (!st.build({src})) {
+            ADD_FAILURE() << st.log << "\n" << src;
             return;
         }
-        const sgl_glsl_function *main_fn = nullptr;
-        for (int i = 0; i < sh->unit->function_count; i++)
-            if (!strcmp(sh->unit->functions[i]->name, "main") && sh->unit->functions[i]->defined)
-                main_fn = sh->unit->functions[i];
-        const sgl_glsl_shader *shaders[1] = {sh};
-        sgl_glsl_lower_request rq = {};
-        rq.stage = st;
-        rq.shaders = shaders;
-        rq.shader_count = 1;
-        rq.main_fn = main_fn;
-        rq.bind = bind;
-        rq.bind_name = bind_name;
-        rq.resolve = resolve;
-        rq.user = this;
-        sgl_glsl_log llog = {};
-        p = sgl_glsl_lower(&rq, &llog);
-        t = sgl_glsl_log_text(&llog);
-        log += t ? t : "";
-        sgl_glsl_log_free(&llog);
-        if (!p) {
-            ADD_FAILURE() << "lowering failed:\n" << log << "\n" << src;
-            return;
-        }
-        e = sgl_ir_exec_create(p);
-        block.resize(next_word + 1, 0);
-    }
-    ~Stage()
-    {
-        sgl_ir_exec_destroy(e);
-        sgl_ir_program_free(p);
-        sgl_glsl_shader_free(sh);
+        x.reset(new lower_harness::Exec(st));
+        p = st.ir;
+        e = x->e;
     }
     bool ok() const { return e != nullptr; }
-
-    uint32_t alloc_words(const std::string &name, uint32_t n)
-    {
-        auto it = uniform_word.find(name);
-        if (it != uniform_word.end()) return it->second;
-        uniform_word[name] = next_word;
-        next_word += n;
-        return uniform_word[name];
-    }
-    static bool bind_builtin(Stage *S, const char *name, sgl_glsl_binding *out)
-    {
-        *out = sgl_glsl_binding{SGL_GLSL_BIND_OUTPUT, 0, 0, 0, -1};
-        if (!strcmp(name, "gl_FragColor")) return out->base = SGL_FS_OUT_COLOR, true;
-        if (!strcmp(name, "gl_FragData")) return out->base = SGL_FS_OUT_DATA0, out->elem_stride = 4, true;
-        if (!strcmp(name, "gl_Position")) return out->base = SGL_VARY_POSITION, true;
-        out->kind = SGL_GLSL_BIND_INPUT;
-        if (!strcmp(name, "gl_Vertex")) return out->base = SGL_VS_IN_GENERIC0, out->col_stride = 4, true;
-        if (!strcmp(name, "gl_FragCoord")) return out->base = SGL_FS_IN_FRAG_COORD, true;
-        if (!strcmp(name, "gl_ModelViewProjectionMatrix")) {
-            out->kind = SGL_GLSL_BIND_UNIFORM;
-            out->base = S->alloc_words(name, 16);
-            return true;
-        }
-        return false;
-    }
-    static bool bind(void *user, const sgl_glsl_var *var, sgl_glsl_binding *out)
-    {
-        Stage *S = static_cast<Stage *>(user);
-        std::string name = var->name;
-        auto it = S->bound.find(name);
-        if (it != S->bound.end()) return *out = it->second, true;
-        uint32_t n = (uint32_t)sgl_glsl_type_components(var->type);
-        if (var->builtin) {
-            if (!bind_builtin(S, var->name, out)) return false;
-        } else if (var->storage == SGL_GLSL_STORAGE_UNIFORM) {
-            *out = sgl_glsl_binding{SGL_GLSL_BIND_UNIFORM, 0, 0, 0, -1};
-            if (var->type->base == SGL_GLSL_SAMPLER) {
-                out->sampler = S->next_sampler++;
-                S->sampler_index[name] = out->sampler;
-            } else {
-                out->base = S->alloc_words(name, n);
-            }
-        } else if (var->storage == SGL_GLSL_STORAGE_VARYING && S->stage == SGL_GLSL_STAGE_FRAGMENT) {
-            *out = sgl_glsl_binding{SGL_GLSL_BIND_INPUT, SGL_FS_IN_USER0 + S->next_user, 0, 0, -1};
-            S->input_slot[name] = out->base;
-            S->next_user += n;
-        } else if (var->storage == SGL_GLSL_STORAGE_ATTRIBUTE) {
-            *out = sgl_glsl_binding{SGL_GLSL_BIND_INPUT, 4 * S->next_attrib, 0, 4, -1};
-            S->input_slot[name] = out->base;
-            S->next_attrib += var->type->cols;
-        } else {
-            return false;
-        }
-        S->bound[name] = *out;
-        return true;
-    }
-    static bool bind_name(void *user, const char *name, sgl_glsl_binding *out, const sgl_glsl_type **type)
-    {
-        Stage *S = static_cast<Stage *>(user);
-        if (!bind_builtin(S, name, out)) return false;
-        *type = !strcmp(name, "gl_Vertex") ? sgl_glsl_type_vector(SGL_GLSL_FLOAT, 4)
-                                           : sgl_glsl_type_basic(SGL_GLSL_FLOAT, 4, 4);
-        return true;
-    }
-    static const sgl_glsl_function *resolve(void *user, const sgl_glsl_function *fn)
-    {
-        Stage *S = static_cast<Stage *>(user);
-        for (int i = 0; i < S->sh->unit->function_count; i++) {
-            const sgl_glsl_function *f = S->sh->unit->functions[i];
-            if (!f->defined || strcmp(f->name, fn->name) || f->param_count != fn->param_count) continue;
-            bool eq = true;
-            for (int k = 0; k < f->param_count; k++)
-                eq = eq && sgl_glsl_type_equal(f->params[k]->type, fn->params[k]->type);
-            if (eq) return f;
-        }
-        return nullptr;
-    }
-
+    bool has(const std::string &name) const { return st.bound.count(name) != 0; }
+    int sampler(const std::string &name) const { return st.binding(name).sampler; }
     // a varying / attribute vec4 with per-lane values v[lane]
     void input(const std::string &name, const std::vector<V> &v)
     {
-        ASSERT_TRUE(input_slot.count(name)) << name;
-        for (int c = 0; c < 4; c++) {
-            float *d = sgl_ir_exec_input(e, input_slot[name] + c);
-            if (!d) continue; // a component the program does not read
-            for (int l = 0; l < L; l++) d[l] = v[l][c];
-        }
+        for (uint32_t c = 0; c < 4; c++) x->input_var(name, c, [&](int l) { return v[l][c]; });
     }
-    void uniform(const std::string &name, const float *v, int n)
+    void input_if_used(const char *name, const std::vector<V> &v)
     {
-        ASSERT_TRUE(uniform_word.count(name)) << name;
-        std::memcpy(&block[uniform_word[name]], v, 4 * n);
+        if (has(name)) input(name, v);
     }
-    uint64_t run(uint64_t lanes = ~0ull)
-    {
-        sgl_ir_exec_set_uniforms(e, block.data(), block.size());
-        return sgl_ir_exec_run(e, lanes);
-    }
+    void uniform(const std::string &name, const float *v, int n) { x->uniform(name, std::vector<float>(v, v + n)); }
+    uint64_t run() { return x->run(); }
     V out(uint32_t slot, int lane) const
     {
         V r;
-        for (int c = 0; c < 4; c++) {
-            const float *o = sgl_ir_exec_output(e, slot + c);
+        for (uint32_t c = 0; c < 4; c++) {
+            const float *o = x->out(slot + c);
             r[c] = o ? o[lane] : NAN;
         }
         return r;
@@ -535,10 +411,9 @@ TEST(LowerBuiltin, ComponentwiseMatchBuiltinMathPerLane)
     std::vector<V> X = lane_values(1), Y = lane_values(2), Z = lane_values(3);
     for (const Case &c : arithmetic_cases()) {
         SCOPED_TRACE(c.expr);
-        Stage s(SGL_GLSL_STAGE_FRAGMENT, fragment_source("varying vec4 x, y, z;\n", c.expr));
+        Shader s(SGL_GLSL_STAGE_FRAGMENT, fragment_source("varying vec4 x, y, z;\n", c.expr));
         if (!s.ok()) continue;
-        for (const char *n : {"x", "y", "z"})
-            if (s.input_slot.count(n)) s.input(n, n[0] == 'x' ? X : n[0] == 'y' ? Y : Z);
+        s.input_if_used("x", X), s.input_if_used("y", Y), s.input_if_used("z", Z);
         EXPECT_EQ(s.run(), ~0ull);
         for (int l = 0; l < L; l++) {
             V want = c.ref(X[l], Y[l], Z[l]), got = s.out(SGL_FS_OUT_COLOR, l);
@@ -558,15 +433,14 @@ TEST(LowerBuiltin, ConstantFoldedCallsEqualRunTime)
     const int lanes[] = {3, 20, 40, 50, 57};
     for (const Case &c : arithmetic_cases()) {
         SCOPED_TRACE(c.expr);
-        Stage rt(SGL_GLSL_STAGE_FRAGMENT, fragment_source("varying vec4 x, y, z;\n", c.expr));
+        Shader rt(SGL_GLSL_STAGE_FRAGMENT, fragment_source("varying vec4 x, y, z;\n", c.expr));
         if (!rt.ok()) continue;
-        for (const char *n : {"x", "y", "z"})
-            if (rt.input_slot.count(n)) rt.input(n, n[0] == 'x' ? X : n[0] == 'y' ? Y : Z);
+        rt.input_if_used("x", X), rt.input_if_used("y", Y), rt.input_if_used("z", Z);
         rt.run();
         for (int l : lanes) {
             std::string decls = "const vec4 x = " + vec4_literal(X[l]) + ", y = " + vec4_literal(Y[l]) +
                                 ", z = " + vec4_literal(Z[l]) + ";\n";
-            Stage k(SGL_GLSL_STAGE_FRAGMENT, fragment_source(decls, c.expr));
+            Shader k(SGL_GLSL_STAGE_FRAGMENT, fragment_source(decls, c.expr));
             if (!k.ok()) continue;
             k.run();
             V folded = k.out(SGL_FS_OUT_COLOR, 0), run = rt.out(SGL_FS_OUT_COLOR, l);
@@ -574,7 +448,8 @@ TEST(LowerBuiltin, ConstantFoldedCallsEqualRunTime)
                 EXPECT_TRUE(same(folded[i], run[i]))
                     << "lane " << l << " comp " << i << ": folded " << folded[i] << " run time " << run[i];
             // the folder did the work: nothing but copies of constants
-            for (uint32_t i = 0; i < k.p->ncode; i++)
+            // (noise is no constant expression, Mesa does not fold it)
+            for (uint32_t i = 0; i < k.p->ncode && !strstr(c.expr, "noise"); i++)
                 EXPECT_TRUE(k.p->code[i].op == SGL_IR_MOV || k.p->code[i].op == SGL_IR_END)
                     << "not folded: " << sgl_ir_op_name((sgl_ir_op)k.p->code[i].op);
         }
@@ -592,7 +467,7 @@ void lane_xy(int l, int *x, int *y)
 // §8.8: differences to the quad's neighbour; fwidth = |dFdx| + |dFdy|.
 TEST(LowerBuiltin, DerivativesAreQuadDifferences)
 {
-    Stage s(SGL_GLSL_STAGE_FRAGMENT,
+    Shader s(SGL_GLSL_STAGE_FRAGMENT,
             "varying vec4 x;\n"
             "void main() { gl_FragData[0] = dFdx(x); gl_FragData[1] = dFdy(x);\n"
             "  gl_FragData[2] = vec4(fwidth(x.xy), dFdx(x.z * x.z), fwidth(x.w)); }\n");
@@ -769,20 +644,21 @@ void check_tex(const TexCase &c, sgl_glsl_stage stage)
     // a second sampler first, so the index passed is s's own
     std::string src = "#version 120\n" + decls + "void main() { vec4 o = texture2D(other, vec2(0.5)); " +
                       (frag ? "gl_FragColor" : "gl_Position") + " = " + c.call + " + o * 0.0; }\n";
-    Stage s(stage, src);
+    Shader s(stage, src);
     ASSERT_TRUE(s.ok());
-    ASSERT_EQ(s.sampler_index.count("s"), 1u);
+    ASSERT_TRUE(s.has("s"));
+    ASSERT_GE(s.sampler("s"), 0);
     std::vector<V> X = lane_values(7), Y = lane_values(8);
     for (int l = 0; l < L; l++) X[l][3] = X[l][3] == 0.0f ? 2.0f : X[l][3]; // some q, avoid 0/0 noise only
     s.input("x", X);
-    if (s.input_slot.count("y")) s.input("y", Y);
+    s.input_if_used("y", Y);
     Recorder rec;
     sgl_ir_exec_set_sampler(s.e, record_sample, &rec);
     s.run();
     ASSERT_EQ(rec.rq.size(), 2u);
     const Request *q = nullptr;
     for (const Request &r : rec.rq)
-        if (r.sampler == (uint32_t)s.sampler_index["s"]) q = &r;
+        if (r.sampler == (uint32_t)s.sampler("s")) q = &r;
     ASSERT_NE(q, nullptr);
     EXPECT_EQ(q->target, c.target);
     EXPECT_EQ(q->lod_kind, c.kind);
@@ -802,9 +678,13 @@ void check_tex(const TexCase &c, sgl_glsl_stage stage)
         }
         // the four channels come back in order
         V got = s.out(frag ? (uint32_t)SGL_FS_OUT_COLOR : (uint32_t)SGL_VARY_POSITION, l);
-        for (int i = 0; i < 3; i++)
-            EXPECT_TRUE(same(got[i], std::isnan(want[i]) ? 0.0f : want[i])) << "lane " << l << " channel " << i;
-        EXPECT_TRUE(same(got[3], std::isnan(want[3]) ? -1.0f : want[3]));
+        // (+ o * 0.0 of the other lookup, which returned (0.5, 0.5, 0, -1): a
+        // -0 becomes +0 in the first three channels)
+        const float other[4] = {0.5f, 0.5f, 0.0f, -1.0f};
+        for (int i = 0; i < 4; i++) {
+            float w = std::isnan(want[i]) ? (i < 3 ? 0.0f : -1.0f) : want[i];
+            EXPECT_TRUE(same(got[i], w + other[i] * 0.0f)) << "lane " << l << " channel " << i;
+        }
     }
     // the implicit level: derivatives of the (projected) coordinates per quad
     // in the fragment stage, none in the vertex stage
@@ -835,9 +715,9 @@ TEST(LowerBuiltin, VertexTextureLookups)
 // sums as geom/vertex.c's sgl_mat4_transform by the same matrix.
 TEST(LowerBuiltin, FtransformIsFixedFunctionTransformBitForBit)
 {
-    Stage s(SGL_GLSL_STAGE_VERTEX, "void main() { gl_Position = ftransform(); }\n");
+    Shader s(SGL_GLSL_STAGE_VERTEX, "void main() { gl_Position = ftransform(); }\n");
     ASSERT_TRUE(s.ok());
-    ASSERT_TRUE(s.uniform_word.count("gl_ModelViewProjectionMatrix"));
+    ASSERT_TRUE(s.has("gl_ModelViewProjectionMatrix"));
     std::mt19937 rng(9);
     std::uniform_real_distribution<float> d(-3.0f, 3.0f);
     for (int trial = 0; trial < 4; trial++) {
@@ -868,7 +748,7 @@ TEST(LowerBuiltin, FtransformIsFixedFunctionTransformBitForBit)
 // order), not a multiplication by inversesqrt.
 TEST(LowerBuiltin, GeometricCallsUseTheBuilderHelpersOperations)
 {
-    Stage s(SGL_GLSL_STAGE_FRAGMENT, "varying vec4 x;\nvoid main() { gl_FragColor = normalize(x); }\n");
+    Shader s(SGL_GLSL_STAGE_FRAGMENT, "varying vec4 x;\nvoid main() { gl_FragColor = normalize(x); }\n");
     ASSERT_TRUE(s.ok());
     EXPECT_TRUE(s.uses(SGL_IR_FSQRT));
     EXPECT_TRUE(s.uses(SGL_IR_FDIV));
