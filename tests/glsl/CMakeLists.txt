@@ -84,5 +84,8 @@ add_executable(glsl_lower_builtin_tests lower_builtin_test.cpp)
 target_link_libraries(glsl_lower_builtin_tests PRIVATE softgl_internal GTest::gtest_main)
 # the C references compute with builtin_math.h's inline functions
 target_compile_options(glsl_lower_builtin_tests PRIVATE -ffp-contract=off)
-gtest_discover_tests(glsl_lower_builtin_tests DISCOVERY_TIMEOUT 60)
+# twice, like glsl_ir_tests: the interpreter's AVX2 copy and its SSE2 copy
+gtest_discover_tests(glsl_lower_builtin_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS glsl)
+gtest_discover_tests(glsl_lower_builtin_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX sse2.
+                     PROPERTIES LABELS glsl ENVIRONMENT SOFTGL_AVX2=0)
 # --- end glsl-builtins ---

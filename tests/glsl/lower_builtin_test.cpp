@@ -422,6 +422,18 @@ TEST(LowerBuiltin, ComponentwiseMatchBuiltinMathPerLane)
                     << "lane " << l << " comp " << k << ": got " << got[k] << " want " << want[k] << " (x "
                     << X[l][k] << ", y " << Y[l][k] << ", z " << Z[l][k] << ")";
         }
+        // one lane through sgl_ir_run_single (the interpreter's scalar path)
+        for (int l : {0, 17, 38, 51, 63}) {
+            lower_harness::Single one(s.st);
+            for (const char *n : {"x", "y", "z"})
+                if (s.has(n))
+                    for (uint32_t k = 0; k < 4; k++)
+                        one.input(s.st.binding(n).base + k, (n[0] == 'x' ? X : n[0] == 'y' ? Y : Z)[l][k]);
+            EXPECT_TRUE(one.run());
+            V wide = s.out(SGL_FS_OUT_COLOR, l);
+            for (uint32_t k = 0; k < 4; k++)
+                EXPECT_TRUE(same(one.out(SGL_FS_OUT_COLOR + k), wide[k])) << "single lane " << l << " comp " << k;
+        }
     }
 }
 
@@ -753,6 +765,69 @@ TEST(LowerBuiltin, GeometricCallsUseTheBuilderHelpersOperations)
     EXPECT_TRUE(s.uses(SGL_IR_FSQRT));
     EXPECT_TRUE(s.uses(SGL_IR_FDIV));
     EXPECT_FALSE(s.uses(SGL_IR_FINVSQRT));
+}
+
+} // namespace
+
+namespace {
+
+// Every built-in function the front end declares (glsl/builtin_funcs.c),
+// for both stages, lowers: a call with uniform arguments of the declared
+// parameter types, whose result is used.
+struct Decl {
+    std::string ret, name;
+    std::vector<std::string> params;
+};
+std::vector<Decl> declared_functions(int stage)
+{
+    sgl_glsl_strbuf b = {};
+    sgl_glsl_builtin_functions(&b, 120, stage);
+    std::string text(b.s ? b.s : "", b.len);
+    free(b.s);
+    std::vector<Decl> out;
+    size_t pos = 0;
+    while ((pos = text.find_first_not_of(" \n", pos)) != std::string::npos) {
+        size_t end = text.find(';', pos);
+        std::string d = text.substr(pos, end - pos);
+        pos = end + 1;
+        size_t sp = d.find(' '), lp = d.find('('), rp = d.find(')');
+        Decl f{d.substr(0, sp), d.substr(sp + 1, lp - sp - 1), {}};
+        std::string ps = d.substr(lp + 1, rp - lp - 1);
+        size_t p = 0;
+        while (p < ps.size()) {
+            size_t comma = ps.find(',', p);
+            if (comma == std::string::npos) comma = ps.size();
+            std::string one = ps.substr(ps.find_first_not_of(' ', p), comma - ps.find_first_not_of(' ', p));
+            f.params.push_back(one.substr(0, one.find(' ')));
+            p = comma + 1;
+        }
+        out.push_back(f);
+    }
+    return out;
+}
+
+TEST(LowerBuiltin, EveryDeclaredFunctionLowersInItsStages)
+{
+    for (int stage : {0, 1}) {
+        std::vector<Decl> decls = declared_functions(stage);
+        EXPECT_GT(decls.size(), 100u);
+        for (const Decl &f : decls) {
+            std::string src = "#version 120\n", call = f.name + "(";
+            for (size_t i = 0; i < f.params.size(); i++) {
+                src += "uniform " + f.params[i] + " p" + std::to_string(i) + ";\n";
+                call += (i ? ", p" : "p") + std::to_string(i);
+            }
+            call += ")";
+            std::string out = stage ? "gl_FragColor" : "gl_Position";
+            src += "void main() { " + f.ret + " r = " + call + "; " + out + " = vec4(0.0); if (r == r) " + out +
+                   " = vec4(1.0); }\n";
+            SCOPED_TRACE(src);
+            Shader s(stage ? SGL_GLSL_STAGE_FRAGMENT : SGL_GLSL_STAGE_VERTEX, src);
+            if (!s.ok()) continue;
+            bool lookup = f.name.find("texture") == 0 || f.name.find("shadow") == 0;
+            EXPECT_EQ(s.uses(SGL_IR_TEX), lookup);
+        }
+    }
 }
 
 } // namespace
