@@ -15,6 +15,9 @@
 #include <functional>
 #include <memory>
 #include <random>
+#include <sstream>
+#include <algorithm>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -828,6 +831,133 @@ TEST(LowerBuiltin, EveryDeclaredFunctionLowersInItsStages)
             EXPECT_EQ(s.uses(SGL_IR_TEX), lookup);
         }
     }
+}
+
+} // namespace
+
+#include "piglit_corpus.h"
+
+namespace {
+
+// piglit's generated built-in function tests for GLSL 1.10 and 1.20
+// (generated_tests/spec/glsl-1.{10,20}/execution/built-in-functions: each
+// draw sets uniform arguments, the shader calls one built-in and colours
+// the rectangle by the result, a probe says the colour) read in place from
+// an installed piglit and run through lowering on one lane: every probe's
+// colour, as the framebuffer would clamp it, within piglit's usual 1%.
+struct PiglitRun {
+    std::string vs, fs;
+    std::vector<std::vector<std::string>> steps; // "uniform ..." and "draw ..." lines, split
+    std::map<std::string, std::array<float, 4>> probes; // by "x y w h"
+};
+
+std::vector<std::string> split_words(std::string s)
+{
+    for (char &c : s)
+        if (c == '(' || c == ')' || c == ',') c = ' ';
+    std::istringstream in(s);
+    std::vector<std::string> w;
+    std::string t;
+    while (in >> t) w.push_back(t);
+    return w;
+}
+
+PiglitRun parse_piglit(const std::string &text)
+{
+    PiglitRun r;
+    std::istringstream in(text);
+    std::string line, section;
+    while (std::getline(in, line)) {
+        std::string t = piglit_corpus::trim(line);
+        if (!t.empty() && t[0] == '[') {
+            section = t;
+            continue;
+        }
+        if (section == "[vertex shader]") r.vs += line + "\n";
+        else if (section == "[fragment shader]") r.fs += line + "\n";
+        else if (section == "[test]") {
+            std::vector<std::string> w = split_words(t);
+            if (w.size() >= 2 && (w[0] == "uniform" || (w[0] == "draw" && w[1] == "rect")))
+                r.steps.push_back(w);
+            else if (w.size() == 11 && w[0] == "probe" && w[1] == "rect" && w[2] == "rgba")
+                r.probes[w[3] + " " + w[4] + " " + w[5] + " " + w[6]] = {std::stof(w[7]), std::stof(w[8]),
+                                                                          std::stof(w[9]), std::stof(w[10])};
+        }
+    }
+    return r;
+}
+
+const sgl_glsl_var *global_var(const lower_harness::Stage &s, const std::string &name)
+{
+    for (const sgl_glsl_shader *sh : s.shaders)
+        for (int i = 0; i < sh->unit->global_count; i++)
+            if (sh->unit->globals[i].var && name == sh->unit->globals[i].var->name) return sh->unit->globals[i].var;
+    return nullptr;
+}
+
+TEST(LowerBuiltin, PiglitGeneratedBuiltinFunctionTests)
+{
+    namespace fs = std::filesystem;
+    fs::path root = fs::path(piglit_corpus::dir()) / "generated_tests/spec";
+    if (!fs::is_directory(root / "glsl-1.10/execution/built-in-functions"))
+        GTEST_SKIP() << "piglit's generated tests are not installed under " << piglit_corpus::dir();
+    int files = 0, draws = 0;
+    for (const char *dir : {"glsl-1.10/execution/built-in-functions", "glsl-1.20/execution/built-in-functions"}) {
+        std::vector<fs::path> paths;
+        for (const auto &e : fs::directory_iterator(root / dir))
+            if (e.path().extension() == ".shader_test") paths.push_back(e.path());
+        std::sort(paths.begin(), paths.end());
+        for (const fs::path &path : paths) {
+            std::string name = path.filename().string();
+            bool vertex = name.rfind("vs-", 0) == 0;
+            if (!vertex && name.rfind("fs-", 0) != 0) continue;
+            SCOPED_TRACE(path.string());
+            PiglitRun run = parse_piglit(piglit_corpus::read(path));
+            lower_harness::Stage s(vertex ? SGL_GLSL_STAGE_VERTEX : SGL_GLSL_STAGE_FRAGMENT);
+            // the directory's version (shader_runner's [require] GLSL >= 1.20;
+            // the sources carry no #version)
+            std::string src = vertex ? run.vs : run.fs;
+            if (std::string(dir).find("1.20") != std::string::npos && src.find("#version") == std::string::npos)
+                src = "#version 120\n" + src;
+            if (!s.build({src})) {
+                ADD_FAILURE() << s.log;
+                continue;
+            }
+            files++;
+            uint32_t color = vertex ? s.binding("color").base : (uint32_t)SGL_FS_OUT_COLOR;
+            std::vector<uint32_t> block(s.next_word + 1, 0);
+            for (const std::vector<std::string> &w : run.steps) {
+                if (w[0] == "uniform") {
+                    ASSERT_GE(w.size(), 4u);
+                    const sgl_glsl_var *v = global_var(s, w[2]);
+                    if (!v || !s.bound.count(w[2])) continue; // not read by the program
+                    uint32_t base = s.binding(w[2]).base;
+                    bool is_float = w[1].find("vec") == 0 || w[1].find("mat") == 0 || w[1] == "float";
+                    for (size_t i = 3; i < w.size(); i++) {
+                        uint32_t word = is_float ? lower_harness::fbits(std::stof(w[i])) : (uint32_t)std::stoi(w[i]);
+                        if (v->type->base == SGL_GLSL_BOOL) word = word != 0; // glUniform*i on a bool
+                        block.at(base + i - 3) = word;
+                    }
+                    continue;
+                }
+                // draw rect [ortho] x y w h: one lane with the current uniforms
+                std::string key = w[w.size() - 4] + " " + w[w.size() - 3] + " " + w[w.size() - 2] + " " + w.back();
+                ASSERT_TRUE(run.probes.count(key)) << key;
+                lower_harness::Single one(s);
+                one.block = block;
+                EXPECT_TRUE(one.run());
+                const std::array<float, 4> &want = run.probes[key];
+                for (uint32_t c = 0; c < 4; c++) {
+                    float got = std::fmin(std::fmax(one.out(color + c), 0.0f), 1.0f);
+                    EXPECT_NEAR(got, want[c], 0.01) << "draw " << key << " channel " << c;
+                }
+                draws++;
+            }
+        }
+    }
+    EXPECT_GT(files, 1400);
+    EXPECT_GT(draws, 10000);
+    std::printf("piglit built-in function tests: %d files, %d draws\n", files, draws);
 }
 
 } // namespace
