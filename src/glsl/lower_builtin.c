@@ -32,18 +32,22 @@ bool sgl_lower_builtin_result(sgl_lower *L, const sgl_glsl_function *fn, sgl_low
     return true;
 }
 
-bool sgl_lower_builtin_bad_args(sgl_lower *L, const sgl_glsl_function *fn, sgl_lower_value *result)
+void sgl_lower_builtin_zero(sgl_lower *L, sgl_lower_value *result)
 {
-    sgl_lower_error(L, "the arguments of built-in function %s do not match its declaration", fn->name);
-    if (!sgl_lower_builtin_result(L, fn, result))
-        return true;
     sgl_ir_builder *b = sgl_lower_builder(L);
-    sgl_ir_type t = sgl_lower_builtin_ir_type(fn->return_type);
+    sgl_ir_type t = sgl_lower_builtin_ir_type(result->type);
     sgl_ir_reg zero = t == SGL_IR_FLOAT ? sgl_ir_const_f(b, 0.0f)
                       : t == SGL_IR_INT ? sgl_ir_const_i(b, 0)
                                         : sgl_ir_const_b(b, false);
     for (uint32_t i = 0; i < result->n; i++)
         result->reg[i] = zero;
+}
+
+bool sgl_lower_builtin_bad_args(sgl_lower *L, const sgl_glsl_function *fn, sgl_lower_value *result)
+{
+    sgl_lower_error(L, "the arguments of built-in function %s do not match its declaration", fn->name);
+    if (sgl_lower_builtin_result(L, fn, result))
+        sgl_lower_builtin_zero(L, result);
     return true;
 }
 
@@ -186,9 +190,16 @@ bool sgl_lower_builtin_call(sgl_lower *L, const sgl_glsl_function *fn, const sgl
 {
     if (!fn || !fn->name || !fn->return_type || nargs < 0 || (nargs && !args))
         return false;
-    for (size_t k = 0; k < COUNT(componentwise); k++)
-        if (!strcmp(fn->name, componentwise[k].name) && nargs == componentwise[k].nargs)
+    bool componentwise_name = false; /* atan has two arities; the others one */
+    for (size_t k = 0; k < COUNT(componentwise); k++) {
+        if (strcmp(fn->name, componentwise[k].name))
+            continue;
+        if (nargs == componentwise[k].nargs)
             return lower_componentwise(L, fn, componentwise[k].op, args, nargs, result);
+        componentwise_name = true;
+    }
+    if (componentwise_name)
+        return sgl_lower_builtin_bad_args(L, fn, result);
     for (size_t k = 0; k < COUNT(relational); k++)
         if (!strcmp(fn->name, relational[k].name))
             return lower_relational(L, fn, (int)k, args, nargs, result);

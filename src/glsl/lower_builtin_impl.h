@@ -16,8 +16,12 @@
  * assigned: the caller fills every one). False when out of registers
  * (an error is recorded). */
 SGL_HIDDEN bool sgl_lower_builtin_result(sgl_lower *L, const sgl_glsl_function *fn, sgl_lower_value *result);
-/* Fills every register of result with the constant 0 of its type and
- * records "msg" for fn: the answer to arguments that do not fit. */
+/* Every register of result (already made by sgl_lower_builtin_result) the
+ * constant 0 of its type. */
+SGL_HIDDEN void sgl_lower_builtin_zero(sgl_lower *L, sgl_lower_value *result);
+/* The answer to arguments that do not fit fn's declaration: records a
+ * lowering error and makes result fn's return type with every register
+ * the constant 0 of its type. Returns true (the call was known). */
 SGL_HIDDEN bool sgl_lower_builtin_bad_args(sgl_lower *L, const sgl_glsl_function *fn, sgl_lower_value *result);
 /* The IR type of a basic GLSL type's components. */
 SGL_HIDDEN sgl_ir_type sgl_lower_builtin_ir_type(const sgl_glsl_type *t);

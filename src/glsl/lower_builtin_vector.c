@@ -70,8 +70,11 @@ static bool lower_ftransform(sgl_lower *L, const sgl_glsl_function *fn, int narg
     sgl_lower_value m, v;
     if (nargs != 0 || result->n != 4)
         return sgl_lower_builtin_bad_args(L, fn, result);
-    if (!sgl_lower_builtin_var(L, "gl_ModelViewProjectionMatrix", &m) || !sgl_lower_builtin_var(L, "gl_Vertex", &v) ||
-        !floats(&m, 16) || !floats(&v, 4))
+    if (!sgl_lower_builtin_var(L, "gl_ModelViewProjectionMatrix", &m) || !sgl_lower_builtin_var(L, "gl_Vertex", &v)) {
+        sgl_lower_builtin_zero(L, result); /* the error is recorded */
+        return true;
+    }
+    if (!floats(&m, 16) || !floats(&v, 4))
         return sgl_lower_builtin_bad_args(L, fn, result);
     sgl_ir_builder *b = sgl_lower_builder(L);
     for (int row = 0; row < 4; row++) {

@@ -961,3 +961,108 @@ TEST(LowerBuiltin, PiglitGeneratedBuiltinFunctionTests)
 }
 
 } // namespace
+
+extern "C" {
+#include "glsl/lower.h"
+#include "glsl/lower_internal.h"
+}
+
+namespace {
+
+// Calls the front end's overload resolution never makes (arguments that do
+// not fit the declaration, a sampler value without an index, ftransform
+// where the linker has no gl_ModelViewProjectionMatrix) are lowering
+// errors naming the function, with a result of the declared type; a name
+// the library does not know is left to the core (false).
+struct DirectCall {
+    sgl_glsl_lower_request rq{};
+    sgl_glsl_log log{};
+    sgl_lower L{};
+    explicit DirectCall(sgl_glsl_stage stage)
+    {
+        rq.stage = stage;
+        L.rq = &rq;
+        L.log = &log;
+        L.b = sgl_ir_builder_create(stage);
+    }
+    ~DirectCall()
+    {
+        sgl_ir_builder_destroy(L.b);
+        sgl_glsl_arena_free(&L.arena);
+        sgl_glsl_log_free(&log);
+    }
+    sgl_lower_value value(const sgl_glsl_type *t, int sampler = -1)
+    {
+        sgl_lower_value v{t, (uint32_t)sgl_glsl_type_components(t), nullptr, sampler};
+        if (t->base == SGL_GLSL_SAMPLER) v.n = 0;
+        v.reg = sgl_lower_regs(&L, v.n);
+        for (uint32_t i = 0; i < v.n; i++) v.reg[i] = sgl_ir_temp(L.b, sgl_lower_ir_type(t->base));
+        return v;
+    }
+    bool call(const char *name, const sgl_glsl_type *ret, std::vector<sgl_lower_value> args, sgl_lower_value *out)
+    {
+        sgl_glsl_function fn{};
+        fn.name = name;
+        fn.return_type = ret;
+        fn.builtin = true;
+        return sgl_lower_builtin_call(&L, &fn, args.data(), (int)args.size(), out);
+    }
+    std::string text() const
+    {
+        const char *t = sgl_glsl_log_text(&log);
+        return t ? t : "";
+    }
+};
+
+TEST(LowerBuiltin, MalformedCallsAreErrorsNotCrashes)
+{
+    const sgl_glsl_type *f = sgl_glsl_type_scalar(SGL_GLSL_FLOAT), *v2 = sgl_glsl_type_vector(SGL_GLSL_FLOAT, 2),
+                        *v3 = sgl_glsl_type_vector(SGL_GLSL_FLOAT, 3), *v4 = sgl_glsl_type_vector(SGL_GLSL_FLOAT, 4),
+                        *b2 = sgl_glsl_type_vector(SGL_GLSL_BOOL, 2), *i2 = sgl_glsl_type_vector(SGL_GLSL_INT, 2),
+                        *s2d = sgl_glsl_type_sampler(SGL_GLSL_SAMPLER_2D),
+                        *s3d = sgl_glsl_type_sampler(SGL_GLSL_SAMPLER_3D);
+    struct Bad {
+        const char *name;
+        const sgl_glsl_type *ret;
+        std::vector<const sgl_glsl_type *> args;
+        int sampler;
+    } bad[] = {
+        {"sin", v4, {v3}, -1},                // size mismatch
+        {"mix", v4, {v4, v2, f}, -1},         // neither n nor 1 components
+        {"clamp", v2, {v2, f}, -1},           // one argument short
+        {"cross", v3, {v2, v2}, -1},          // cross is vec3 only
+        {"dot", f, {v3, v4}, -1},
+        {"refract", v3, {v3, v3, v2}, -1},    // eta must be a float
+        {"lessThan", b2, {b2, b2}, -1},       // ordering on bools
+        {"equal", b2, {v2, i2}, -1},
+        {"any", sgl_glsl_type_scalar(SGL_GLSL_BOOL), {v2}, -1},
+        {"transpose", sgl_glsl_type_basic(SGL_GLSL_FLOAT, 2, 3), {sgl_glsl_type_basic(SGL_GLSL_FLOAT, 2, 3)}, -1},
+        {"texture2D", v4, {s2d, v2}, -1},     // a sampler without an index
+        {"texture2D", v4, {s3d, v2}, 0},      // the wrong sampler type
+        {"texture2DProj", v4, {s2d, v2}, 0},  // no q
+        {"texture2DLod", v4, {s2d, v2}, 0},   // no level
+        {"ftransform", v4, {}, -1},           // the test linker has no gl_ModelViewProjectionMatrix
+    };
+    for (const Bad &c : bad) {
+        SCOPED_TRACE(c.name);
+        DirectCall d(SGL_GLSL_STAGE_VERTEX);
+        std::vector<sgl_lower_value> args;
+        for (size_t i = 0; i < c.args.size(); i++) args.push_back(d.value(c.args[i], i == 0 ? c.sampler : -1));
+        sgl_lower_value out{};
+        EXPECT_TRUE(d.call(c.name, c.ret, args, &out));
+        EXPECT_EQ(d.L.errors, 1) << d.text();
+        std::string named = strcmp(c.name, "ftransform") ? c.name : "gl_ModelViewProjectionMatrix";
+        EXPECT_NE(d.text().find(named), std::string::npos) << d.text();
+        // a value of the declared type, every register a constant 0
+        EXPECT_EQ(out.type, c.ret);
+        EXPECT_EQ(out.n, (uint32_t)sgl_glsl_type_components(c.ret));
+        for (uint32_t i = 0; i < out.n; i++) EXPECT_NE(out.reg[i], SGL_IR_NOREG);
+    }
+    DirectCall d(SGL_GLSL_STAGE_FRAGMENT);
+    sgl_lower_value out{};
+    EXPECT_FALSE(d.call("texture4D", v4, {d.value(s2d, 0), d.value(v4)}, &out));
+    EXPECT_FALSE(d.call("sinh", f, {d.value(f)}, &out));
+    EXPECT_EQ(d.L.errors, 0);
+}
+
+} // namespace
