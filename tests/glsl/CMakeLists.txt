@@ -68,3 +68,9 @@ target_compile_definitions(glsl_frontend_fuzz_tests PRIVATE
   SOFTGL_GLSL_EXPECTED="${CMAKE_CURRENT_SOURCE_DIR}/glslparser_expected.tsv")
 gtest_discover_tests(glsl_frontend_fuzz_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS glsl)
 # --- end glsl-front ---
+
+# --- glsl-link: the program linker's tables and errors from real shaders ---
+add_executable(glsl_link_tests link_test.cpp)
+target_link_libraries(glsl_link_tests PRIVATE softgl_internal GTest::gtest_main)
+gtest_discover_tests(glsl_link_tests DISCOVERY_TIMEOUT 60)
+# --- end glsl-link ---
