@@ -13,6 +13,7 @@
 #include "api/dlist_wrap.h"
 #include "api/get_table.h"
 #include "api/impl_limits.h"
+#include "glsl/program.h"
 #include "state/shared.h"
 
 #include <stdlib.h>
@@ -447,6 +448,9 @@ SGL_EXPORT void GLAPIENTRY glLinkProgram(GLuint program)
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     sgl_program_object *p = sgl_program_lookup(ctx, program);
     if (p) sgl_program_link(p);
+    /* Spec 2.15.2: relinking the program in use installs the new
+     * executable; a failed relink leaves the old one running. */
+    if (p && p == ctx->program.current && p->link_status) sgl_program_install_executable(ctx, p);
     sgl_shader_objects_unlock(ctx);
 }
 
@@ -458,11 +462,20 @@ SGL_EXPORT void GLAPIENTRY glValidateProgram(GLuint program)
     sgl_shader_objects_unlock(ctx);
 }
 
-/* Makes p (may be NULL) ctx's current program; the previous one may go if
- * it was flagged for deletion. Lock held. */
+void sgl_program_install_executable(sgl_context *ctx, const sgl_program_object *p)
+{
+    sgl_glsl_program *old = ctx->program.executable;
+    ctx->program.executable = p ? sgl_glsl_program_ref(p->linked) : NULL;
+    sgl_glsl_program_unref(old);
+}
+
+/* Makes p (may be NULL) ctx's current program, running its executable; the
+ * previous program may go if it was flagged for deletion. Lock held. */
 static void set_current(sgl_context *ctx, sgl_program_object *p)
 {
     sgl_program_object *old = ctx->program.current;
+    /* UseProgram again after a relink picks up the new executable */
+    sgl_program_install_executable(ctx, p);
     if (old == p) return;
     if (p) p->use_count++;
     ctx->program.current = p;
@@ -492,7 +505,7 @@ SGL_API(glUseProgram)(GLuint program)
 
 void sgl_program_release_context(sgl_context *ctx)
 {
-    if (!ctx->program.current) return;
+    if (!ctx->program.current && !ctx->program.executable) return;
     pthread_mutex_lock(&ctx->shared->lock);
     set_current(ctx, NULL);
     pthread_mutex_unlock(&ctx->shared->lock);

@@ -5,7 +5,7 @@
  *
  * These commands check what the spec asks of their arguments and of the
  * program (current, linked), and leave the variables themselves to the
- * linker's tables (api/shader_compile.c: sgl_program_uniform_location,
+ * linker's tables (api/program_tables.c: sgl_program_uniform_location,
  * sgl_program_set_uniform ...). glUniform* and glUseProgram are compiled
  * into display lists (spec 5.4 does not exempt them). */
 #include "api/dlist_wrap.h"
@@ -20,7 +20,9 @@
 
 /* The checks every glUniform* makes before the linker's table is asked:
  * a negative count is GL_INVALID_VALUE; no current program is
- * GL_INVALID_OPERATION; location -1 is silently ignored. */
+ * GL_INVALID_OPERATION; location -1 is silently ignored. The values go to
+ * the executable in use (which a failed relink of the current program
+ * keeps, spec 2.15.2). */
 static void load_uniform(GLint location, GLsizei count, int components, GLenum base_type, const void *values,
                          bool transpose)
 {
@@ -36,9 +38,13 @@ static void load_uniform(GLint location, GLsizei count, int components, GLenum b
     }
     if (location == -1) return;
     pthread_mutex_lock(&ctx->shared->lock);
-    GLenum err = sgl_program_set_uniform(p, location, count, components, base_type, values, transpose);
+    GLenum err =
+        sgl_program_set_uniform(ctx->program.executable, location, count, components, base_type, values, transpose);
     pthread_mutex_unlock(&ctx->shared->lock);
-    if (err != GL_NO_ERROR) sgl_error_why(ctx, err, "no uniform of this type and size at the location");
+    if (err == GL_INVALID_VALUE)
+        sgl_error_why(ctx, err, "a sampler's value is not a texture image unit");
+    else if (err != GL_NO_ERROR)
+        sgl_error_why(ctx, err, "no uniform of this type and size at the location");
 }
 
 #define UNIFORM_SCALARS(N, SUFFIX, CTYPE, BASE, ...)                                  \
@@ -141,8 +147,9 @@ SGL_EXPORT void GLAPIENTRY glGetUniformiv(GLuint program, GLint location, GLint 
 
 /* glGetActiveUniform/glGetActiveAttrib: index counts the active variables
  * the linker found (GL_ACTIVE_UNIFORMS / GL_ACTIVE_ATTRIBUTES); past them
- * is GL_INVALID_VALUE (spec 2.15.3). */
-static void get_active(GLuint program, GLuint index, GLsizei bufSize, GLenum count_pname)
+ * (or for a program that is not linked) is GL_INVALID_VALUE (spec 2.15.3). */
+static void get_active(GLuint program, GLuint index, GLsizei bufSize, GLenum count_pname, GLsizei *length,
+                       GLint *size, GLenum *type, GLchar *name)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     if (bufSize < 0) {
@@ -150,24 +157,21 @@ static void get_active(GLuint program, GLuint index, GLsizei bufSize, GLenum cou
         return;
     }
     sgl_program_object *p = sgl_program_lookup(ctx, program);
-    GLint active = 0;
-    if (p && !sgl_program_linked_param(p, count_pname, &active)) active = 0;
-    if (p && index >= (GLuint)active) sgl_error_why(ctx, GL_INVALID_VALUE, "index is not of an active variable");
+    if (p && !sgl_program_active_variable(p, count_pname, index, bufSize, length, size, type, name))
+        sgl_error_why(ctx, GL_INVALID_VALUE, "index is not of an active variable");
     sgl_shader_objects_unlock(ctx);
 }
 
 SGL_EXPORT void GLAPIENTRY glGetActiveUniform(GLuint program, GLuint index, GLsizei bufSize, GLsizei *length,
                                               GLint *size, GLenum *type, GLchar *name)
 {
-    (void)length, (void)size, (void)type, (void)name;
-    get_active(program, index, bufSize, GL_ACTIVE_UNIFORMS);
+    get_active(program, index, bufSize, GL_ACTIVE_UNIFORMS, length, size, type, name);
 }
 
 SGL_EXPORT void GLAPIENTRY glGetActiveAttrib(GLuint program, GLuint index, GLsizei bufSize, GLsizei *length,
                                              GLint *size, GLenum *type, GLchar *name)
 {
-    (void)length, (void)size, (void)type, (void)name;
-    get_active(program, index, bufSize, GL_ACTIVE_ATTRIBUTES);
+    get_active(program, index, bufSize, GL_ACTIVE_ATTRIBUTES, length, size, type, name);
 }
 
 /* ---- glBindAttribLocation (spec 2.15.3 "Vertex Attributes") ---- */

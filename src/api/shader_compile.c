@@ -1,24 +1,21 @@
 /* The compiler and linker behind glCompileShader, glLinkProgram and
- * glValidateProgram (GL 2.1 spec 2.15.1, 2.15.2): runs softgl's GLSL front
- * end (glsl/glsl.h) on a shader object's source and keeps the typed tree
- * for the linker.
- *
- * Compilation is real: GL_COMPILE_STATUS and the info log are the front
- * end's. Linking is not built yet (issue 9: the program linker, lowering to
- * the IR and shader execution in the pipeline come next), so glLinkProgram
- * runs the checks each shader allows alone and then fails with a log that
- * says linking is missing: a program can never be made current and drawn
- * with fixed function in its place. softgl does not advertise OpenGL 2.0 or
- * GL_ARB_shader_objects meanwhile. */
+ * glValidateProgram (GL 2.1 spec 2.15.1, 2.15.2, 2.15.4): runs softgl's
+ * GLSL front end (glsl/glsl.h) on a shader object's source and keeps the
+ * typed tree for the linker, and the linker (glsl/program.h) on a
+ * program's shaders. The linked program is reference counted: the program
+ * object holds one reference, each context running it another, so a
+ * relink or a deletion never pulls an executable from under a context
+ * (spec 2.15.2: a failed relink keeps the old executable in use). */
 #include "api/shader_object.h"
-#include "glsl/glsl.h"
+#include "glsl/program.h"
 
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 void sgl_shader_compiled_free(void *compiled) { sgl_glsl_shader_free(compiled); }
 
-void sgl_program_linked_free(void *linked) { (void)linked; }
+void sgl_program_linked_free(sgl_glsl_program *linked) { sgl_glsl_program_unref(linked); }
 
 void sgl_shader_compile(sgl_shader_object *shader)
 {
@@ -48,63 +45,65 @@ void sgl_program_link(sgl_program_object *program)
     sgl_program_linked_free(program->linked);
     program->linked = NULL;
     free(program->info_log);
+    program->info_log = NULL;
     program->link_status = false;
 
     sgl_glsl_log log = {0};
+    const sgl_glsl_shader **shaders = malloc((size_t)(program->shader_count + 1) * sizeof *shaders);
+    sgl_glsl_attrib_binding *bindings = malloc((size_t)(program->binding_count + 1) * sizeof *bindings);
+    if (!shaders || !bindings) {
+        sgl_glsl_log_plain(&log, "out of memory linking the program");
+        goto out;
+    }
     /* Spec 2.15.2: linking fails when an attached shader did not compile. */
     for (int i = 0; i < program->shader_count; i++) {
         sgl_shader_object *s = program->shaders[i];
-        if (!s->compile_status)
+        if (!s->compile_status || !s->compiled)
             sgl_glsl_log_plain(&log, "shader %u is not compiled", s->name);
+        shaders[i] = s->compiled;
     }
-    if (log.errors == 0) sgl_glsl_log_plain(&log, "this softgl build cannot link GLSL programs yet");
+    for (int i = 0; i < program->binding_count; i++) {
+        bindings[i].name = program->bindings[i].name;
+        bindings[i].index = program->bindings[i].index;
+    }
+    if (log.errors == 0)
+        program->linked = sgl_glsl_link(shaders, program->shader_count, bindings, program->binding_count, &log);
+    program->link_status = program->linked != NULL;
+out:
+    free(shaders);
+    free(bindings);
     program->info_log = strdup(sgl_glsl_log_text(&log));
     sgl_glsl_log_free(&log);
+}
+
+/* GL 2.0 §2.15.4 "Validation": samplers of different types may not use
+ * one texture image unit. */
+static bool samplers_conflict(const sgl_glsl_program *x, char *why, size_t n)
+{
+    for (int i = 0; i < x->sampler_count; i++) {
+        for (int k = 0; k < i; k++) {
+            uint32_t ui = x->block[x->samplers[i].unit_word], uk = x->block[x->samplers[k].unit_word];
+            if (ui == uk && x->samplers[i].dim != x->samplers[k].dim) {
+                snprintf(why, n, "error: samplers of different types use texture unit %u\n", ui);
+                return true;
+            }
+        }
+    }
+    return false;
 }
 
 void sgl_program_validate(sgl_context *ctx, sgl_program_object *program)
 {
     (void)ctx;
+    char why[128];
+    program->validate_status = false;
     /* Spec 2.15.2 / 6.1.14: a program that did not link cannot execute. */
-    program->validate_status = program->link_status;
-    if (!program->link_status) {
+    if (!program->link_status || !program->linked)
+        snprintf(why, sizeof why, "error: the program is not linked\n");
+    else if (!samplers_conflict(program->linked, why, sizeof why))
+        program->validate_status = true;
+    if (!program->validate_status) {
         free(program->info_log);
-        program->info_log = strdup("error: the program is not linked\n");
+        program->info_log = strdup(why);
     }
-}
-
-bool sgl_program_linked_param(const sgl_program_object *p, GLenum pname, GLint *out)
-{
-    (void)p;
-    (void)pname;
-    (void)out;
-    return false;
-}
-
-/* The linker's tables: empty until programs link (see the top of the file). */
-GLint sgl_program_uniform_location(const sgl_program_object *p, const char *name)
-{
-    (void)p;
-    (void)name;
-    return -1;
-}
-
-GLint sgl_program_attrib_location(const sgl_program_object *p, const char *name)
-{
-    (void)p;
-    (void)name;
-    return -1;
-}
-
-GLenum sgl_program_set_uniform(sgl_program_object *p, GLint location, GLsizei count, int components,
-                               GLenum base_type, const void *values, bool transpose)
-{
-    (void)p, (void)location, (void)count, (void)components, (void)base_type, (void)values, (void)transpose;
-    return GL_INVALID_OPERATION;
-}
-
-GLenum sgl_program_get_uniform(const sgl_program_object *p, GLint location, GLenum base_type, void *params)
-{
-    (void)p, (void)location, (void)base_type, (void)params;
-    return GL_INVALID_OPERATION;
 }

@@ -50,7 +50,7 @@ typedef struct sgl_program_object {
     bool link_status;          /* GL_LINK_STATUS */
     bool validate_status;      /* GL_VALIDATE_STATUS */
     char *info_log;
-    void *linked;              /* the linker's result (api/shader_compile.c) */
+    struct sgl_glsl_program *linked; /* the linker's result (glsl/program.h), one reference; NULL unlinked */
 } sgl_program_object;
 
 /* Looks up a program by name, raising GL_INVALID_VALUE (no object) or
@@ -60,14 +60,24 @@ SGL_HIDDEN sgl_program_object *sgl_program_lookup(sgl_context *ctx, GLuint name)
 SGL_HIDDEN void sgl_shader_objects_unlock(sgl_context *ctx);
 
 /* What the linker knows of a linked program's uniforms and attributes
- * (api/shader_compile.c): a uniform's location by name (-1: none), and
- * storing values at a location; GL_NO_ERROR or the error to raise. */
+ * (api/program_tables.c, over glsl/program.h's tables): a variable's
+ * location by name (-1: none), storing values at a location of the
+ * executable in use, reading them back from a linked program, and the
+ * active variables by index. GL_NO_ERROR or the error to raise. */
+struct sgl_glsl_program;
 SGL_HIDDEN GLint sgl_program_uniform_location(const sgl_program_object *p, const char *name);
 SGL_HIDDEN GLint sgl_program_attrib_location(const sgl_program_object *p, const char *name);
-SGL_HIDDEN GLenum sgl_program_set_uniform(sgl_program_object *p, GLint location, GLsizei count, int components,
-                                          GLenum base_type, const void *values, bool transpose);
+/* components: the vector size, or columns * 10 + rows for matrices
+ * (base_type GL_FLOAT_MAT2 marks a glUniformMatrix*). */
+SGL_HIDDEN GLenum sgl_program_set_uniform(struct sgl_glsl_program *exe, GLint location, GLsizei count,
+                                          int components, GLenum base_type, const void *values, bool transpose);
 SGL_HIDDEN GLenum sgl_program_get_uniform(const sgl_program_object *p, GLint location, GLenum base_type,
                                           void *params);
+/* glGetActiveUniform (count_pname GL_ACTIVE_UNIFORMS) / glGetActiveAttrib
+ * (GL_ACTIVE_ATTRIBUTES): false when index is not an active variable. */
+SGL_HIDDEN bool sgl_program_active_variable(const sgl_program_object *p, GLenum count_pname, GLuint index,
+                                            GLsizei buf_size, GLsizei *length, GLint *size, GLenum *type,
+                                            GLchar *name);
 
 /* The compiler and linker behind glCompileShader/glLinkProgram
  * (api/shader_compile.c): they set the status, the info log and the
@@ -76,7 +86,7 @@ SGL_HIDDEN void sgl_shader_compile(sgl_shader_object *shader);
 SGL_HIDDEN void sgl_program_link(sgl_program_object *program);
 SGL_HIDDEN void sgl_program_validate(sgl_context *ctx, sgl_program_object *program);
 SGL_HIDDEN void sgl_shader_compiled_free(void *compiled);
-SGL_HIDDEN void sgl_program_linked_free(void *linked);
+SGL_HIDDEN void sgl_program_linked_free(struct sgl_glsl_program *linked);
 
 /* Active attributes/uniforms counts and name lengths of a linked program
  * (GL_ACTIVE_*): false when the linker has no answer (not linked). */
@@ -89,7 +99,10 @@ SGL_HIDDEN void sgl_program_get_current(sgl_context *ctx, GLenum pname, struct s
 /* Frees every object of a share group's name space (state/shared.c, when
  * the last context of the group goes). */
 SGL_HIDDEN void sgl_shader_objects_free_all(struct sgl_name_map *map);
-/* Releases ctx's current program (context destruction). */
+/* Releases ctx's current program and executable (context destruction). */
 SGL_HIDDEN void sgl_program_release_context(sgl_context *ctx);
+/* Makes the program's linked executable (NULL: fixed function) the one ctx
+ * runs, holding a reference (glUseProgram, a successful relink). */
+SGL_HIDDEN void sgl_program_install_executable(sgl_context *ctx, const sgl_program_object *p);
 
 #endif

@@ -219,7 +219,7 @@ TEST_F(ShaderObjects, FailedCompileAndLinkHaveLogsAndCannotBeUsed)
     glAttachShader(p, s);
     glLinkProgram(p);
     EXPECT_ERR(GL_NO_ERROR);
-    if (program_param(p, GL_LINK_STATUS)) GTEST_SKIP() << "a linker is built in: tests/glsl cover linking";
+    ASSERT_EQ(program_param(p, GL_LINK_STATUS), GL_FALSE); // the shader was never compiled
     // Spec 2.15.2: UseProgram of a program that did not link is an error,
     // and the current program stays.
     glUseProgram(p);
