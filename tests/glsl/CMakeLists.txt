@@ -89,3 +89,9 @@ gtest_discover_tests(glsl_lower_builtin_tests DISCOVERY_TIMEOUT 60 PROPERTIES LA
 gtest_discover_tests(glsl_lower_builtin_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX sse2.
                      PROPERTIES LABELS glsl ENVIRONMENT SOFTGL_AVX2=0)
 # --- end glsl-builtins ---
+
+# --- glsl-link: the program linker's tables and errors from real shaders ---
+add_executable(glsl_link_tests link_test.cpp)
+target_link_libraries(glsl_link_tests PRIVATE softgl_internal GTest::gtest_main)
+gtest_discover_tests(glsl_link_tests DISCOVERY_TIMEOUT 60)
+# --- end glsl-link ---
