@@ -70,8 +70,10 @@ void sgl_apply_draw_read_buffers(sgl_context *ctx)
         for (int k = 0; k < SGL_FB_MAX_DRAW_BUFFERS - 1; k++) {
             bool f, b;
             buffer_targets(ctx->fragment.draw_buffers_more[k], &f, &b);
-            if (f) fb->more_draw[fb->more_draw_count++] = &fb->color[SGL_FB_FRONT];
-            else if (b && has_back) fb->more_draw[fb->more_draw_count++] = &fb->color[SGL_FB_BACK];
+            if (f) fb->more_draw[fb->more_draw_count] = &fb->color[SGL_FB_FRONT];
+            else if (b && has_back) fb->more_draw[fb->more_draw_count] = &fb->color[SGL_FB_BACK];
+            else continue;
+            fb->more_draw_buffer[fb->more_draw_count++] = k + 1;
         }
     }
     sgl_framebuffer *rf = sgl_fbo_read_bound(ctx) ? NULL : ctx->read_fb;

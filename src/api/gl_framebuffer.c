@@ -333,8 +333,10 @@ static void validate(sgl_fbo *f)
     /* The other draw buffers of glDrawBuffers (GL 2.0 spec 4.2.1). */
     for (int k = 0; k < SGL_FB_MAX_DRAW_BUFFERS - 1; k++) {
         int dk = color_index(f->draw_buffers_more[k]);
-        if (dk >= 0 && att_colorbuf(&f->att[dk], &f->more_color[k], bits))
+        if (dk >= 0 && att_colorbuf(&f->att[dk], &f->more_color[k], bits)) {
+            fb->more_draw_buffer[fb->more_draw_count] = k + 1;
             fb->more_draw[fb->more_draw_count++] = &f->more_color[k];
+        }
     }
     const sgl_fbo_attachment *da = &f->att[SGL_ATT_DEPTH], *sa = &f->att[SGL_ATT_STENCIL];
     if (da->type == GL_RENDERBUFFER && da->rb->depth) {

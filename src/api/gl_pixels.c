@@ -9,6 +9,7 @@
 #include "api/dlist_wrap.h"
 #include "raster/bins.h"
 #include "raster/raster.h"
+#include "raster/shade.h"
 #include "api/framebuffer_object.h"
 #include "api/pixel_buffer.h"
 #include "api/pixel_format.h"
@@ -165,6 +166,10 @@ typedef struct frag_sink {
     sgl_frag_batch *b;
     sgl_rect bounds;
     unsigned tex_units;
+    /* GL 2.0 §3.11: with a fragment program the fragments are its */
+    sgl_fs_state *fs;
+    sgl_fs_point fs_inputs;
+    sgl_fs_scatter fs_queue;
 } frag_sink;
 
 static void sink_init(frag_sink *s, sgl_context *ctx)
@@ -174,11 +179,21 @@ static void sink_init(frag_sink *s, sgl_context *ctx)
     s->b = sgl_raster_batch_start(ctx, true, false, false);
     s->bounds = sgl_fragment_bounds(ctx);
     s->tex_units = sgl_fragment_needs(ctx).tex_units;
+    s->fs = sgl_fs_begin(ctx);
+    if (s->fs) {
+        sgl_fs_raster_pos_setup(s->fs, ctx, &s->fs_inputs);
+        sgl_fs_scatter_begin(&s->fs_queue, ctx, s->fs, sgl_fs_point_eval, &s->fs_inputs, true, false);
+    }
 }
 
 static void sink_emit(frag_sink *s, int x, int y, float z, const float color[4])
 {
     if (x < s->bounds.x0 || x >= s->bounds.x1 || y < s->bounds.y0 || y >= s->bounds.y1) return;
+    if (s->fs) {
+        sgl_fs_raster_pos_color(&s->fs_inputs, color);
+        sgl_fs_scatter_add(&s->fs_queue, x, y, z, 1.0f);
+        return;
+    }
     sgl_frag_batch *b = s->b;
     const sgl_context *ctx = s->ctx;
     int i = b->n;
@@ -204,6 +219,7 @@ static void sink_emit(frag_sink *s, int x, int y, float z, const float color[4])
 
 static void sink_done(frag_sink *s)
 {
+    if (s->fs) sgl_fs_scatter_end(&s->fs_queue);
     if (s->b->n) sgl_fragment_flush(s->ctx, s->b);
 }
 

@@ -46,6 +46,7 @@ typedef struct sgl_framebuffer {
      * draw_both selection, which is the first one's. */
     int more_draw_count;
     const sgl_colorbuf *more_draw[SGL_FB_MAX_DRAW_BUFFERS - 1];
+    int more_draw_buffer[SGL_FB_MAX_DRAW_BUFFERS - 1]; /* the draw buffer (1..) more_draw[k] is, for gl_FragData */
     int depth_bits;            /* 0, 16, 24 or 32 */
     uint32_t *depth;           /* width*height values in [0, 2^depth_bits - 1], row 0 = bottom */
     int stencil_bits;          /* 0 or 8 */
@@ -78,8 +79,11 @@ static inline uint8_t *sgl_colorbuf_pixel(const sgl_colorbuf *cb, int x, int y)
 SGL_HIDDEN const int *sgl_colorbuf_rgba8_order(sgl_pixel_format format);
 
 /* Every colour buffer fragments are written to, in draw-buffer order: the
- * draw_index or draw_both selection, then more_draw. Returns how many. */
-static inline int sgl_fb_draw_targets(const sgl_framebuffer *fb, const sgl_colorbuf *out[SGL_FB_MAX_DRAW_BUFFERS + 1])
+ * draw_index or draw_both selection, then more_draw. Returns how many.
+ * more_index, when not NULL, receives for each the k of more_draw[k] it
+ * is, or -1 for the first selection. */
+static inline int sgl_fb_draw_targets_indexed(const sgl_framebuffer *fb,
+                                              const sgl_colorbuf *out[SGL_FB_MAX_DRAW_BUFFERS + 1], int *more_index)
 {
     int n = 0;
     if (fb->draw_both && fb->double_buffered) {
@@ -88,9 +92,18 @@ static inline int sgl_fb_draw_targets(const sgl_framebuffer *fb, const sgl_color
     } else if (fb->draw_index >= 0 && fb->color[fb->draw_index].base) {
         out[n++] = &fb->color[fb->draw_index];
     }
+    if (more_index)
+        for (int k = 0; k < n; k++) more_index[k] = -1;
     for (int k = 0; k < fb->more_draw_count; k++)
-        if (fb->more_draw[k]->base) out[n++] = fb->more_draw[k];
+        if (fb->more_draw[k]->base) {
+            if (more_index) more_index[n] = k;
+            out[n++] = fb->more_draw[k];
+        }
     return n;
+}
+static inline int sgl_fb_draw_targets(const sgl_framebuffer *fb, const sgl_colorbuf *out[SGL_FB_MAX_DRAW_BUFFERS + 1])
+{
+    return sgl_fb_draw_targets_indexed(fb, out, NULL);
 }
 
 /* Read/write one pixel as RGBA float in [0,1] (unclamped float buffers

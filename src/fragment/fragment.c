@@ -245,7 +245,9 @@ void sgl_fragment_flush(sgl_context *ctx, sgl_frag_batch *b)
     /* Binned primitives submitted before these fragments come first. */
     sgl_bins_flush(ctx);
     const sgl_fragment_state *fs = &ctx->fragment;
-    const sgl_frag_needs needs = sgl_fragment_needs(ctx);
+    /* A fragment program's colour replaces texturing, colour sum and fog
+     * (GL 2.1 §3.11): the per-fragment operations start from it. */
+    const sgl_frag_needs needs = b->shaded ? (sgl_frag_needs){false, false, 0} : sgl_fragment_needs(ctx);
     if (b->polygon && ctx->raster.polygon_stipple) {
         /* Polygon stipple (spec 3.5.6): keep fragments whose bit at window
          * (x mod 32, y mod 32) is set; the rest are discarded first. */
@@ -278,7 +280,8 @@ void sgl_fragment_flush(sgl_context *ctx, sgl_frag_batch *b)
     const bool any_color_write = fs->color_mask[0] || fs->color_mask[1] || fs->color_mask[2] || fs->color_mask[3];
     const bool counting = sgl_query_counting(ctx);
     const sgl_colorbuf *targets[SGL_FB_MAX_DRAW_BUFFERS + 1];
-    const int ntargets = sgl_fb_draw_targets(fb, targets);
+    int more_index[SGL_FB_MAX_DRAW_BUFFERS + 1];
+    const int ntargets = sgl_fb_draw_targets_indexed(fb, targets, more_index);
 
     for (int i = 0; i < n; i++) {
         int x = b->x[i], y = b->y[i];
@@ -329,9 +332,12 @@ void sgl_fragment_flush(sgl_context *ctx, sgl_frag_batch *b)
         if (counting) sgl_query_count(ctx);
         if (!any_color_write) continue;
         /* Every draw buffer gets the same colour (GL 2.0 spec 4.2.1, fixed
-         * function), each blended with its own destination. */
+         * function and gl_FragColor) or a fragment program's gl_FragData for
+         * it, each blended with its own destination. */
         for (int k = 0; k < ntargets; k++) {
-            float ck[4] = {c[0], c[1], c[2], c[3]};
+            const float *src = b->more_color && more_index[k] >= 0 ? b->more_color[more_index[k]][i] : c;
+            float ck[4] = {src[0], src[1], src[2], src[3]};
+            if (src != c && b->antialiased) ck[3] *= b->coverage[i];
             write_color(ctx, targets[k], x, y, ck);
         }
     }

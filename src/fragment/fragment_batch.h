@@ -29,6 +29,13 @@ typedef struct sgl_frag_batch {
     bool front_facing;
     bool polygon;                    /* from a polygon: the polygon stipple applies */
     bool antialiased;                /* coverage[] multiplies alpha (spec 3.12) */
+    /* Coloured by a fragment program (GL 2.1 §3.11): color[] is final, no
+     * texturing, colour sum or fog (fragment/fragment_program.h). */
+    bool shaded;
+    /* A shaded batch's gl_FragData for the framebuffer's further draw
+     * buffers: more_color[k][i] is fragment i's colour for fb->more_draw[k].
+     * NULL: color[] goes to every draw buffer. */
+    const float (*more_color)[SGL_FRAG_MAX][4];
 } sgl_frag_batch;
 
 /* Fragment i of the batch becomes fragment m (compacting a batch in

@@ -6,6 +6,8 @@
 #include "fragment/fragment.h"
 #include "raster/raster.h"
 
+#include <math.h>
+
 /* Attribute slots interpolated for a fragment: color(4), spec(4), fog(1),
  * then (s,t,r,q) of each texture unit. Only the leading `count` slots
  * that the current state needs are interpolated. */
@@ -27,6 +29,38 @@ typedef struct sgl_interp {
     float w0, dwdx, dwdy;      /* 1/w plane */
     float z0, dzdx, dzdy;      /* window z plane (always linear) */
 } sgl_interp;
+
+/* A triangle's attribute planes (spec 3.5.1, eq. 3.6) in window
+ * coordinates: a(x, y) = a0 + dadx x + dady y through the values at the
+ * three vertices, from vertex 0's position and the edges to vertices 1 and
+ * 2. */
+typedef struct sgl_plane_frame {
+    float x0, y0, x10, y10, x20, y20, inv_area;
+} sgl_plane_frame;
+
+static inline void sgl_plane_frame_init(sgl_plane_frame *f, const sgl_vertex *v0, const sgl_vertex *v1,
+                                        const sgl_vertex *v2, int64_t snapped_area2)
+{
+    f->x0 = v0->win[0];
+    f->y0 = v0->win[1];
+    f->x10 = v1->win[0] - f->x0;
+    f->y10 = v1->win[1] - f->y0;
+    f->x20 = v2->win[0] - f->x0;
+    f->y20 = v2->win[1] - f->y0;
+    float farea = f->x10 * f->y20 - f->x20 * f->y10;
+    if (farea == 0.0f || !isfinite(farea))
+        farea = (float)snapped_area2 / (float)(SGL_SUBPIXEL_ONE * SGL_SUBPIXEL_ONE);
+    f->inv_area = 1.0f / farea;
+}
+
+static inline void sgl_plane_setup(const sgl_plane_frame *f, float f0, float f1, float f2, float *a0, float *dadx,
+                                   float *dady)
+{
+    float d1 = f1 - f0, d2 = f2 - f0;
+    *dadx = (d1 * f->y20 - d2 * f->y10) * f->inv_area;
+    *dady = (d2 * f->x10 - d1 * f->x20) * f->inv_area;
+    *a0 = f0 - *dadx * f->x0 - *dady * f->y0;
+}
 
 /* Fill the per-vertex values of vertex v into vals[] (the slots above). */
 SGL_HIDDEN int sgl_interp_gather(const sgl_frag_needs *needs, const sgl_vertex *v, int color_index,

@@ -17,6 +17,7 @@
 #include "raster/coverage.h"
 #include "raster/hsr.h"
 #include "raster/interp.h"
+#include "raster/shade.h"
 
 #include <math.h>
 
@@ -33,7 +34,17 @@ typedef struct line_ctx {
     bool stipple;
     unsigned *stipple_counter;
     unsigned local_counter;
+    sgl_fs_state *fs;          /* a fragment program's, or NULL (raster/shade.h) */
+    sgl_fs_line fs_line;
+    sgl_fs_scatter fs_queue;
 } line_ctx;
+
+/* The fragments produced so far go on to fragment/. */
+static void line_flush(line_ctx *lc)
+{
+    if (lc->fs) sgl_fs_scatter_end(&lc->fs_queue);
+    sgl_fragment_flush(lc->ctx, lc->b);
+}
 
 /* (du, dv): offset from a pixel centre on the sub-pixel grid. */
 static bool in_diamond(int64_t du, int64_t dv, int64_t half)
@@ -83,6 +94,10 @@ static void emit_run(line_ctx *lc, int64_t u, int64_t v0, int n)
         else
             x = px + k;
         if (x < lc->bounds.x0 || x >= lc->bounds.x1 || y < lc->bounds.y0 || y >= lc->bounds.y1) continue;
+        if (lc->fs) {
+            sgl_fs_scatter_add(&lc->fs_queue, x, y, sgl_clampf(z, 0.0f, 1.0f), 1.0f);
+            continue;
+        }
         sgl_frag_batch *b = lc->b;
         int i = b->n++;
         b->x[i] = x;
@@ -196,6 +211,13 @@ static void smooth_line(sgl_context *ctx, const sgl_raster_prim *p, unsigned *st
     sgl_interp_gather(&needs, bv, 0, vb);
     const float wa = a->win[3], wb = bv->win[3];
     sgl_frag_batch *b = sgl_raster_batch_start(ctx, p->front_facing, false, true);
+    sgl_fs_state *fs = sgl_fs_begin(ctx);
+    sgl_fs_line fs_line;
+    sgl_fs_scatter fs_queue;
+    if (fs) {
+        sgl_fs_line_setup(fs, p, true, &fs_line);
+        sgl_fs_scatter_begin(&fs_queue, ctx, fs, sgl_fs_line_eval, &fs_line, p->front_facing, true);
+    }
 
     double ymin = fmin(fmin(ry[0], ry[1]), fmin(ry[2], ry[3])), ymax = fmax(fmax(ry[0], ry[1]), fmax(ry[2], ry[3]));
     long row0 = SGL_MAX((long)floor(ymin), (long)p->bounds.y0);
@@ -219,6 +241,11 @@ static void smooth_line(sgl_context *ctx, const sgl_raster_prim *p, unsigned *st
                 if (!((rs->line_stipple_pattern >> bit) & 1u)) continue;
             }
             float tf = (float)t, tp = tf;
+            if (fs) {
+                const float z = sgl_clampf((1.0f - tf) * a->win[2] + tf * bv->win[2] + p->z_offset, 0.0f, 1.0f);
+                sgl_fs_scatter_add(&fs_queue, (int)px, (int)py, z, (float)SGL_MIN(cov, 1.0));
+                continue;
+            }
             if (wa != wb) { /* perspective-correct weight (eq. 3.5) */
                 float denom = (1.0f - tf) * wa + tf * wb;
                 tp = denom != 0.0f ? tf * wb / denom : tf;
@@ -242,6 +269,7 @@ static void smooth_line(sgl_context *ctx, const sgl_raster_prim *p, unsigned *st
             if (b->n == SGL_FRAG_MAX) sgl_fragment_flush(ctx, b);
         }
     }
+    if (fs) sgl_fs_scatter_end(&fs_queue);
     sgl_fragment_flush(ctx, b);
 }
 
@@ -290,6 +318,11 @@ static void line_walk(sgl_context *ctx, const sgl_raster_prim *p, unsigned *stip
     lc.stipple = stipple;
     lc.stipple_counter = stipple_counter;
     lc.local_counter = 0;
+    lc.fs = sgl_fs_begin(ctx);
+    if (lc.fs) {
+        sgl_fs_line_setup(lc.fs, p, false, &lc.fs_line);
+        sgl_fs_scatter_begin(&lc.fs_queue, ctx, lc.fs, sgl_fs_line_eval, &lc.fs_line, p->front_facing, false);
+    }
 
     /* Work in (u, v) = (major, minor) coordinates on the sub-pixel grid
      * (S units per pixel); pixel i's centre line is u = i*S + S/2. */
@@ -297,19 +330,19 @@ static void line_walk(sgl_context *ctx, const sgl_raster_prim *p, unsigned *stip
     float fua = lc.x_major ? ax : ay, fva = lc.x_major ? ay : ax;
     float fub = lc.x_major ? bx : by, fvb = lc.x_major ? by : bx;
     if (fabsf(fua) > 1e8f || fabsf(fva) > 1e8f || fabsf(fub) > 1e8f || fabsf(fvb) > 1e8f) {
-        sgl_fragment_flush(ctx, lc.b);
+        line_flush(&lc);
         return; /* beyond any window; clipping keeps real lines far inside this */
     }
     if (width > 1.0f) { /* llvmpipe's threshold for its wide-line path */
         wide_line(&lc, fua, fva, fub, fvb, width);
-        sgl_fragment_flush(ctx, lc.b);
+        line_flush(&lc);
         return;
     }
     int64_t Ua = llrintf(fua * (float)S), Va = llrintf(fva * (float)S);
     int64_t Ub = llrintf(fub * (float)S), Vb = llrintf(fvb * (float)S);
     int64_t du = Ub - Ua, dv = Vb - Va;
     if (du == 0) {
-        sgl_fragment_flush(ctx, lc.b);
+        line_flush(&lc);
         return;
     }
     int step = du > 0 ? 1 : -1;
@@ -318,7 +351,7 @@ static void line_walk(sgl_context *ctx, const sgl_raster_prim *p, unsigned *stip
     bool a_in = in_diamond(Ua - (pa_u * S + H), Va - (pa_v * S + H), H);
     bool b_in = in_diamond(Ub - (pb_u * S + H), Vb - (pb_v * S + H), H);
     if (a_in && b_in && pa_u == pb_u && pa_v == pb_v) {
-        sgl_fragment_flush(ctx, lc.b);
+        line_flush(&lc);
         return; /* the segment never leaves the diamond it starts in */
     }
 
@@ -349,7 +382,7 @@ static void line_walk(sgl_context *ctx, const sgl_raster_prim *p, unsigned *stip
         last = SGL_MAX(last, vis_lo);
     }
     if (step > 0 ? first > last : first < last) {
-        sgl_fragment_flush(ctx, lc.b);
+        line_flush(&lc);
         return;
     }
 
@@ -388,5 +421,5 @@ static void line_walk(sgl_context *ctx, const sgl_raster_prim *p, unsigned *stip
             q--;
         }
     }
-    sgl_fragment_flush(ctx, lc.b);
+    line_flush(&lc);
 }

@@ -5,6 +5,7 @@
 #include "raster/coverage.h"
 #include "raster/hsr.h"
 #include "raster/interp.h"
+#include "raster/shade.h"
 
 #include <math.h>
 #include <string.h>
@@ -68,6 +69,13 @@ static void emit_point(sgl_context *ctx, const sgl_raster_prim *p, const point_s
     const float tsign = ctx->raster.point_sprite_origin == GL_LOWER_LEFT ? 1.0f : -1.0f;
     sgl_frag_batch *b = sgl_raster_batch_start(ctx, p->front_facing, false, smooth);
     float z = sgl_clampf(v->win[2] + p->z_offset, 0.0f, 1.0f);
+    sgl_fs_state *fs = sgl_fs_begin(ctx);
+    sgl_fs_point fs_point;
+    sgl_fs_scatter fs_queue;
+    if (fs) {
+        sgl_fs_point_setup(fs, ctx, p, sprite, size, &fs_point);
+        sgl_fs_scatter_begin(&fs_queue, ctx, fs, sgl_fs_point_eval, &fs_point, p->front_facing, smooth);
+    }
     for (long py = ys; py < ye; py++) {
         for (long px = xs; px < xe; px++) {
             double a = 1.0;
@@ -75,6 +83,10 @@ static void emit_point(sgl_context *ctx, const sgl_raster_prim *p, const point_s
                 a = sgl_coverage_disc(x, y, sh->disc_radius, (double)px, (double)py, (double)px + 1.0,
                                       (double)py + 1.0);
                 if (!(a > 0.0)) continue;
+            }
+            if (fs) {
+                sgl_fs_scatter_add(&fs_queue, (int)px, (int)py, z, (float)SGL_MIN(a, 1.0));
+                continue;
             }
             int i = b->n++;
             b->x[i] = (int)px;
@@ -96,6 +108,7 @@ static void emit_point(sgl_context *ctx, const sgl_raster_prim *p, const point_s
             if (b->n == SGL_FRAG_MAX) sgl_fragment_flush(ctx, b);
         }
     }
+    if (fs) sgl_fs_scatter_end(&fs_queue);
     sgl_fragment_flush(ctx, b);
 }
 

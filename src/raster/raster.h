@@ -33,6 +33,8 @@ static inline sgl_frag_batch *sgl_raster_batch_start(sgl_context *ctx, bool fron
     b->front_facing = front_facing;
     b->polygon = polygon;
     b->antialiased = antialiased;
+    b->shaded = false;
+    b->more_color = NULL;
     return b;
 }
 

@@ -29,6 +29,7 @@
 #include "raster/interp.h"
 #include "raster/bins.h"
 #include "raster/hsr.h"
+#include "raster/shade.h"
 
 #include <math.h>
 
@@ -84,15 +85,6 @@ static void edge_row_span(const edge *e, int64_t py, int64_t *lo, int64_t *hi)
     }
 }
 
-static void setup_plane(float f0, float f1, float f2, float x10, float y10, float x20, float y20,
-                        float inv_area, float x0, float y0, float *a0, float *dadx, float *dady)
-{
-    float d1 = f1 - f0, d2 = f2 - f0;
-    *dadx = (d1 * y20 - d2 * y10) * inv_area;
-    *dady = (d2 * x10 - d1 * x20) * inv_area;
-    *a0 = f0 - *dadx * x0 - *dady * y0;
-}
-
 /* The attribute planes of the triangle (spec 3.5.1, eq. 3.6). */
 static void setup_interp(const sgl_raster_prim *p, const sgl_frag_needs *needs, int64_t area2, sgl_interp *ip)
 {
@@ -103,12 +95,8 @@ static void setup_interp(const sgl_raster_prim *p, const sgl_frag_needs *needs, 
     ip->count = sgl_interp_gather(needs, v0, p->color_index, va[0]);
     sgl_interp_gather(needs, v1, p->color_index, va[1]);
     sgl_interp_gather(needs, v2, p->color_index, va[2]);
-    float x0 = v0->win[0], y0 = v0->win[1];
-    float x10 = v1->win[0] - x0, y10 = v1->win[1] - y0;
-    float x20 = v2->win[0] - x0, y20 = v2->win[1] - y0;
-    float farea = x10 * y20 - x20 * y10;
-    if (farea == 0.0f || !isfinite(farea)) farea = (float)area2 / (float)(SGL_SUBPIXEL_ONE * SGL_SUBPIXEL_ONE);
-    float inv_area = 1.0f / farea;
+    sgl_plane_frame fr;
+    sgl_plane_frame_init(&fr, v0, v1, v2, area2);
     float w[3] = {v0->win[3], v1->win[3], v2->win[3]};
     ip->perspective = !(w[0] == w[1] && w[1] == w[2]);
     ip->flat = p->flat != NULL;
@@ -125,11 +113,11 @@ static void setup_interp(const sgl_raster_prim *p, const sgl_frag_needs *needs, 
             f1 *= w[1];
             f2 *= w[2];
         }
-        setup_plane(f0, f1, f2, x10, y10, x20, y20, inv_area, x0, y0, &ip->a0[k], &ip->dadx[k], &ip->dady[k]);
+        sgl_plane_setup(&fr, f0, f1, f2, &ip->a0[k], &ip->dadx[k], &ip->dady[k]);
     }
-    setup_plane(w[0], w[1], w[2], x10, y10, x20, y20, inv_area, x0, y0, &ip->w0, &ip->dwdx, &ip->dwdy);
-    setup_plane(v0->win[2] + p->z_offset, v1->win[2] + p->z_offset, v2->win[2] + p->z_offset, x10, y10, x20,
-                y20, inv_area, x0, y0, &ip->z0, &ip->dzdx, &ip->dzdy);
+    sgl_plane_setup(&fr, w[0], w[1], w[2], &ip->w0, &ip->dwdx, &ip->dwdy);
+    sgl_plane_setup(&fr, v0->win[2] + p->z_offset, v1->win[2] + p->z_offset, v2->win[2] + p->z_offset, &ip->z0,
+                    &ip->dzdx, &ip->dzdy);
 }
 
 /* Fragments to fragment/, through the hidden-surface filter while a
@@ -140,13 +128,44 @@ static void emit(sgl_context *ctx, sgl_frag_batch *b)
     sgl_fragment_flush(ctx, b);
 }
 
+/* With a fragment program: the covered pixels of each 8x8 block of the
+ * bounding rectangle [col0, col1] x [row0, row1], by the same edge rows
+ * as fixed function's spans (raster/shade.h). */
+static void shade_blocks(sgl_context *ctx, sgl_fs_state *fs, const sgl_raster_prim *p, const edge e[3],
+                         int64_t area2, int64_t row0, int64_t row1, int64_t col0, int64_t col1)
+{
+    sgl_fs_triangle t;
+    sgl_fs_triangle_setup(fs, p, area2, &t);
+    for (int64_t by = row0 - (row0 & 7); by <= row1; by += 8) {
+        int64_t lo[8], hi[8], xmin = col1 + 1, xmax = col0 - 1;
+        for (int r = 0; r < 8; r++) {
+            int64_t py = by + r;
+            lo[r] = col0;
+            hi[r] = py >= row0 && py <= row1 ? col1 : col0 - 1;
+            for (int i = 0; i < 3 && lo[r] <= hi[r]; i++) edge_row_span(&e[i], py, &lo[r], &hi[r]);
+            if (lo[r] > hi[r]) continue;
+            xmin = SGL_MIN(xmin, lo[r]);
+            xmax = SGL_MAX(xmax, hi[r]);
+        }
+        for (int64_t bx = xmin - (xmin & 7); bx <= xmax; bx += 8) {
+            uint64_t covered = 0;
+            for (int r = 0; r < 8; r++)
+                for (int64_t px = SGL_MAX(lo[r], bx); px <= SGL_MIN(hi[r], bx + 7); px++)
+                    covered |= 1ull << sgl_ir_lane((int)(px - bx), r);
+            if (covered) sgl_fs_triangle_block(ctx, fs, &t, (int)bx, (int)by, covered);
+        }
+    }
+}
+
 void sgl_raster_triangle(sgl_context *ctx, const sgl_raster_prim *p)
 {
+    sgl_fs_state *fs = sgl_fs_begin(ctx);
     /* Depth sort and scan-line take the triangle into their batch; an
      * antialiased polygon is not sorted (its coverage is only seen through
      * blending, which raster/hsr.h leaves to the z-buffer): the polygons
-     * held before it are drawn first. */
-    if (ctx->raster.polygon_smooth) {
+     * held before it are drawn first. A fragment program's triangles are
+     * neither sorted nor antialiased yet (raster/shade.h). */
+    if (fs || ctx->raster.polygon_smooth) {
         if (ctx->hsr && !sgl_hsr_filtering(ctx)) sgl_hsr_flush(ctx);
     } else if (sgl_hsr_active(ctx) && sgl_hsr_collect(ctx, p)) {
         return;
@@ -161,7 +180,7 @@ void sgl_raster_triangle(sgl_context *ctx, const sgl_raster_prim *p)
     /* What the fragment stage needs, asked once per triangle. */
     const sgl_frag_needs needs = sgl_fragment_needs(ctx);
     sgl_interp ip;
-    if (ctx->raster.polygon_smooth) {
+    if (ctx->raster.polygon_smooth && !fs) {
         /* antialiased: raster/smooth_polygon.c */
         setup_interp(p, &needs, area2, &ip);
         sgl_raster_smooth_piece(ctx, p, &ip);
@@ -188,6 +207,10 @@ void sgl_raster_triangle(sgl_context *ctx, const sgl_raster_prim *p)
     int64_t col0 = SGL_MAX(ceil_div(xmin, SGL_SUBPIXEL_ONE), (int64_t)r.x0);
     int64_t col1 = SGL_MIN(floor_div(xmax, SGL_SUBPIXEL_ONE), (int64_t)r.x1 - 1);
     if (row0 > row1 || col0 > col1) return;
+    if (fs) {
+        shade_blocks(ctx, fs, p, e, area2, row0, row1, col0, col1);
+        return;
+    }
 
     setup_interp(p, &needs, area2, &ip);
 

@@ -5,6 +5,7 @@
 #include "raster/bins.h"
 #include "raster/raster.h"
 #include "raster/hsr.h"
+#include "fragment/fragment_program.h"
 #include "api/buffer.h"
 #include "api/eval.h"
 #include "api/framebuffer_object.h"
@@ -228,6 +229,7 @@ void sgl_context_destroy(sgl_context *ctx)
     sgl_bins_flush(ctx);
     sgl_bins_free(ctx);
     sgl_raster_smooth_polygon_free(ctx);
+    sgl_fs_free(ctx);
     sgl_hsr_free(ctx);
     sgl_dlist_free(ctx->dlist.building);
     sgl_eval_context_free(ctx);

@@ -240,6 +240,7 @@ typedef struct sgl_context {
     sgl_frag_batch frag_batch;  /* scratch: fragments on their way from raster/ to fragment/ */
     struct sgl_bins *bins;      /* deferred primitives (raster/bins.h); NULL until first used */
     struct sgl_smooth_polygon *smooth_polygon; /* raster/smooth_polygon.c; NULL until first used */
+    struct sgl_fs_state *fs;    /* fragment/fragment_program.c: the fragment program's execution; NULL until used */
     /* Hidden-surface method (GL_SOFTGL_hidden_surface, raster/hsr.h):
      * GL_ZBUFFER_SOFTGL, GL_DEPTH_SORT_SOFTGL or GL_SCANLINE_SOFTGL; the
      * batch of the other two (NULL until used); hsr_filtering while one of

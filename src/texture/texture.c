@@ -313,9 +313,12 @@ static inline void sample_level(const sgl_tex_object *o, const sgl_tex_image *le
 }
 
 /* Level of detail lambda (3.8.8, equations 3.17-3.19): rho is the larger
- * of the two scale factors |d(u,v,w)/dx| and |d(u,v,w)/dy|. */
-static float compute_lambda(const sgl_tex_object *o, const sgl_tex_image *base, const float d[8], float bias)
+ * of the two scale factors |d(u,v,w)/dx| and |d(u,v,w)/dy|. Without
+ * derivatives (d NULL: a vertex program's lookups, GL 2.0 §2.15.4.1) the
+ * level is the bias alone. */
+static float compute_lambda(const sgl_tex_object *o, const sgl_tex_image *base, const float *d, float bias)
 {
+    if (!d) return sgl_clampf(bias, o->min_lod, o->max_lod);
     float w = (float)base->width, h = (float)base->height, dp = (float)base->depth;
     float ux = d[0] * w, uy = d[4] * w;
     float vx = o->dims >= 2 ? d[1] * h : 0.0f, vy = o->dims >= 2 ? d[5] * h : 0.0f;
@@ -328,7 +331,7 @@ static float compute_lambda(const sgl_tex_object *o, const sgl_tex_image *base, 
     return sgl_clampf(lambda, o->min_lod, o->max_lod);
 }
 
-static void sample_filtered(const sgl_tex_object *o, const sgl_tex_image *levels, const float c[3], const float d[8],
+static void sample_filtered(const sgl_tex_object *o, const sgl_tex_image *levels, const float c[3], const float *d,
                             float bias, float out[4])
 {
     const int base = o->base_level;
@@ -426,7 +429,7 @@ static inline GLenum env_base_format(const sgl_tex_object *o)
     return base == GL_DEPTH_COMPONENT ? o->depth_mode : base;
 }
 
-static void sample(const sgl_tex_object *o, const sgl_tex_image *levels, const float c[3], const float d[8],
+static void sample(const sgl_tex_object *o, const sgl_tex_image *levels, const float c[3], const float *d,
                    float bias, float out[4])
 {
     sample_filtered(o, levels, c, d, bias, out);
@@ -488,6 +491,20 @@ static int cube_coords(const float r[3], const float dr[8], float c[3], float d[
         d[4 * k + 2] = d[4 * k + 3] = 0.0f;
     }
     return face;
+}
+
+void sgl_texture_sample(const sgl_tex_object *o, const float str[3], const float *d, float bias, float out[4])
+{
+    pthread_once(&srgb_once, srgb_init);
+    if (o->faces == SGL_TEX_FACES) {
+        /* Cube maps: (s, t, r) is a direction (3.8.6). */
+        static const float no_deriv[8];
+        float c[3], dc[8];
+        int face = cube_coords(str, d ? d : no_deriv, c, dc);
+        sample(o, o->image[face], c, d ? dc : NULL, bias, out);
+        return;
+    }
+    sample(o, o->image[0], str, d, bias, out);
 }
 
 /* ---- texture environments (3.8.13, tables 3.22-3.24) ---- */
@@ -622,10 +639,8 @@ void sgl_texture_shade(sgl_context *ctx, sgl_frag_batch *b, unsigned units)
             float c[3], d[8];
             const float *dv = b->tex_deriv[u][i];
             if (obj[u]->faces == SGL_TEX_FACES) {
-                /* Cube maps: (s, t, r) is a direction (3.8.6); q does not
-                 * enter. */
-                int face = cube_coords(tc, dv, c, d);
-                sample(obj[u], obj[u]->image[face], c, d, bias[u], texc[u]);
+                /* Cube maps: q does not enter. */
+                sgl_texture_sample(obj[u], tc, dv, bias[u], texc[u]);
                 continue;
             }
             if (q == 1.0f) {
@@ -644,7 +659,7 @@ void sgl_texture_shade(sgl_context *ctx, sgl_frag_batch *b, unsigned units)
                 }
                 d[3] = d[7] = 0.0f;
             }
-            sample(obj[u], obj[u]->image[0], c, d, bias[u], texc[u]);
+            sgl_texture_sample(obj[u], c, d, bias[u], texc[u]);
         }
         float *col = b->color[i];
         float prim[4] = {col[0], col[1], col[2], col[3]};

@@ -46,6 +46,15 @@ SGL_HIDDEN unsigned sgl_texture_active_units(const sgl_context *ctx);
  * every active unit in turn (spec 3.8.13), using b->tex and b->tex_deriv. */
 SGL_HIDDEN void sgl_texture_shade(sgl_context *ctx, sgl_frag_batch *b, unsigned units);
 
+/* One lookup of object o as texturing does it (3.8.6-3.8.9, 3.8.14): at
+ * (s, t, r) already divided by q (a direction for cube maps), with the
+ * level of detail from d -- the derivatives ds/dx dt/dx dr/dx dq/dx ds/dy
+ * dt/dy dr/dy dq/dy, as in sgl_frag_batch.tex_deriv -- plus bias, or
+ * lambda = bias when d is NULL; depth textures compare and expand as their
+ * parameters say. o must be complete. */
+SGL_HIDDEN void sgl_texture_sample(const struct sgl_tex_object *o, const float str[3], const float *d, float bias,
+                                   float out[4]);
+
 /* Texturing that raster/'s tile kernels do (raster/bins.h): unit 0 alone,
  * a 2D texture whose minification and magnification filters are the same
  * NEAREST or LINEAR (no level of detail), not a depth texture, and the

@@ -1,0 +1,106 @@
+/* A triangle's fragment-program inputs over 8x8 blocks (raster/shade.h):
+ * the attribute planes of triangle.c (raster/interp.h sgl_plane_setup),
+ * evaluated at each lane's pixel centre with the same expressions as
+ * fixed function's sgl_interp_fragment, so gl_Color is bit for bit the
+ * colour fixed function would have used. */
+#include "raster/interp.h"
+#include "raster/shade.h"
+
+#include <string.h>
+
+/* Position of lane `lane` in its 8x8 block (the inverse of sgl_ir_lane). */
+static inline int lane_x(int lane) { return ((lane >> 2) & 3) * 2 + (lane & 1); }
+static inline int lane_y(int lane) { return (lane >> 4) * 2 + ((lane >> 1) & 1); }
+
+void sgl_fs_triangle_setup(const sgl_fs_state *s, const sgl_raster_prim *p, int64_t snapped_area2,
+                           sgl_fs_triangle *t)
+{
+    const sgl_vertex *v0 = p->v[0], *v1 = p->v[1], *v2 = p->v[2];
+    sgl_plane_frame fr;
+    sgl_plane_frame_init(&fr, v0, v1, v2, snapped_area2);
+    const float w[3] = {v0->win[3], v1->win[3], v2->win[3]};
+    t->perspective = !(w[0] == w[1] && w[1] == w[2]);
+    t->front_facing = p->front_facing;
+    const sgl_fs_varyings *vy = sgl_fs_varyings_of(s);
+    for (int j = 0; j < vy->count; j++) {
+        const uint32_t slot = vy->slot[j];
+        if (p->flat && sgl_fs_is_color_slot(slot)) {
+            /* Flat shading (§2.14.7): the provoking vertex's colours. */
+            t->constant[j] = true;
+            t->a0[j] = sgl_fs_vertex_value(p->flat, p->color_index, slot);
+            t->dadx[j] = t->dady[j] = 0.0f;
+            continue;
+        }
+        float f0 = sgl_fs_vertex_value(v0, p->color_index, slot);
+        float f1 = sgl_fs_vertex_value(v1, p->color_index, slot);
+        float f2 = sgl_fs_vertex_value(v2, p->color_index, slot);
+        if (t->perspective) {
+            f0 *= w[0];
+            f1 *= w[1];
+            f2 *= w[2];
+        }
+        t->constant[j] = false;
+        sgl_plane_setup(&fr, f0, f1, f2, &t->a0[j], &t->dadx[j], &t->dady[j]);
+    }
+    sgl_plane_setup(&fr, w[0], w[1], w[2], &t->w0, &t->dwdx, &t->dwdy);
+    sgl_plane_setup(&fr, v0->win[2] + p->z_offset, v1->win[2] + p->z_offset, v2->win[2] + p->z_offset, &t->z0,
+                    &t->dzdx, &t->dzdy);
+}
+
+/* The pixels of the block the polygon stipple (§3.5.6) keeps. */
+static uint64_t stipple_mask(const sgl_context *ctx, int bx, int by)
+{
+    const GLubyte *pat = ctx->raster.polygon_stipple_pattern;
+    uint64_t m = 0;
+    for (int lane = 0; lane < SGL_IR_LANES; lane++) {
+        int x = (bx + lane_x(lane)) & 31, y = (by + lane_y(lane)) & 31;
+        if ((pat[y * 4 + x / 8] >> (7 - x % 8)) & 1) m |= 1ull << lane;
+    }
+    return m;
+}
+
+void sgl_fs_triangle_block(sgl_context *ctx, sgl_fs_state *s, const sgl_fs_triangle *t, int bx, int by,
+                           uint64_t covered)
+{
+    if (ctx->raster.polygon_stipple) covered &= stipple_mask(ctx, bx, by);
+    if (!covered) return;
+    sgl_fs_lanes l;
+    float fx[SGL_IR_LANES], fy[SGL_IR_LANES], w[SGL_IR_LANES], inv[SGL_IR_LANES];
+    for (int i = 0; i < SGL_IR_LANES; i++) {
+        l.x[i] = bx + lane_x(i);
+        l.y[i] = by + lane_y(i);
+        fx[i] = (float)l.x[i] + 0.5f;
+        fy[i] = (float)l.y[i] + 0.5f;
+        l.z[i] = sgl_clampf(t->z0 + t->dzdx * fx[i] + t->dzdy * fy[i], 0.0f, 1.0f);
+        l.coverage[i] = 1.0f;
+        w[i] = t->w0 + t->dwdx * fx[i] + t->dwdy * fy[i];
+        inv[i] = w[i] != 0.0f ? 1.0f / w[i] : 0.0f;
+    }
+    /* gl_FragCoord (GL 2.0 §3.11.2): the pixel centre, window z, 1/w_clip. */
+    float *fc[4];
+    for (int c = 0; c < 4; c++) fc[c] = sgl_fs_input(s, SGL_FS_IN_FRAG_COORD + (uint32_t)c);
+    if (fc[0]) memcpy(fc[0], fx, sizeof fx);
+    if (fc[1]) memcpy(fc[1], fy, sizeof fy);
+    if (fc[2]) memcpy(fc[2], l.z, sizeof l.z);
+    if (fc[3]) memcpy(fc[3], w, sizeof w);
+    for (int c = 0; c < 2; c++) { /* gl_PointCoord outside point sprites */
+        float *pc = sgl_fs_input(s, SGL_FS_IN_POINT_COORD + (uint32_t)c);
+        if (pc) memset(pc, 0, sizeof(float) * SGL_IR_LANES);
+    }
+    const sgl_fs_varyings *vy = sgl_fs_varyings_of(s);
+    for (int j = 0; j < vy->count; j++) {
+        float *in = sgl_fs_input(s, vy->slot[j]);
+        const float a0 = t->a0[j], dadx = t->dadx[j], dady = t->dady[j];
+        if (t->constant[j]) {
+            for (int i = 0; i < SGL_IR_LANES; i++) in[i] = a0;
+        } else if (t->perspective) {
+            for (int i = 0; i < SGL_IR_LANES; i++) in[i] = (a0 + dadx * fx[i] + dady * fy[i]) * inv[i];
+        } else {
+            for (int i = 0; i < SGL_IR_LANES; i++) in[i] = a0 + dadx * fx[i] + dady * fy[i];
+        }
+    }
+    l.covered = covered;
+    l.front_facing = t->front_facing;
+    l.antialiased = false;
+    sgl_fs_shade(ctx, s, &l);
+}
