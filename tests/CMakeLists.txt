@@ -54,7 +54,7 @@ message(STATUS "Mesa reference: ${SOFTGL_MESA_OSMESA} ${SOFTGL_MESA_GL} ${SOFTGL
 # run softgl inside their own instrumented process are built: a test that
 # starts an uninstrumented program (Mesa reference runs, X clients, Python)
 # cannot load an ASan-built libsoftgl.
-set(SOFTGL_SANITIZER_AREAS pipeline api light lists pixels eval texture course fuzz glsl hsr)
+set(SOFTGL_SANITIZER_AREAS pipeline api light lists pixels eval texture course fuzz glsl hsr shader)
 
 file(GLOB SOFTGL_TEST_AREAS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(area ${SOFTGL_TEST_AREAS})

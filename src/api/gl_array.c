@@ -593,7 +593,9 @@ static void draw_elements(sgl_context *ctx, const element_sink *sink, GLenum mod
     saved_current saved;
     if (sink == &draw_sink) save_current(ctx, &saved);
     sink->begin(ctx, mode);
-    if (sink == &draw_sink) {
+    /* A vertex program's vertices are processed in blocks, after their
+     * element is fetched: no cache of processed vertices. */
+    if (sink == &draw_sink && !ctx->program.vertex_running) {
         draw_elements_cached(ctx, count, type, indices, avail);
     } else {
         for (GLsizei i = 0; i < count; i++) array_element(ctx, sink, i < avail ? index_at(type, indices, i) : 0);

@@ -37,6 +37,8 @@ bool *sgl_enable_flag(sgl_context *ctx, GLenum cap)
     case GL_BLEND: return &ctx->fragment.blend;
     case GL_DITHER: return &ctx->fragment.dither;
     case GL_COLOR_LOGIC_OP: return &ctx->fragment.color_logic_op;
+    case GL_VERTEX_PROGRAM_POINT_SIZE: return &ctx->program.vertex_point_size;
+    case GL_VERTEX_PROGRAM_TWO_SIDE: return &ctx->program.vertex_two_side;
     case GL_TEXTURE_1D: return &ctx->texture_enabled[ctx->active_texture][0];
     case GL_TEXTURE_2D: return &ctx->texture_enabled[ctx->active_texture][1];
     case GL_TEXTURE_3D: return &ctx->texture_enabled[ctx->active_texture][2];

@@ -8,6 +8,7 @@
 #include "api/raster_pos.h"
 #include "geom/feedback.h"
 #include "geom/geom.h"
+#include "geom/vertex_program.h"
 
 #include <math.h>
 #include <string.h>
@@ -37,12 +38,41 @@ void sgl_raster_pos_init(sgl_context *ctx)
     }
 }
 
+/* The raster position from its processed vertex v (fixed function's, or
+ * a vertex program's outputs: GL 2.0 spec 2.13, gl_Position, the front
+ * colours, gl_TexCoord and gl_FogFragCoord as the distance): clip-tested
+ * against the view volume and the user clip planes, then in window
+ * coordinates. */
+static void raster_pos_from(sgl_context *ctx, sgl_vertex *v, float distance)
+{
+    if (sgl_geom_clipmask(ctx, v) != 0) {
+        ctx->rasterpos.valid = false;
+        return;
+    }
+    sgl_geom_to_window(ctx, v);
+    ctx->rasterpos.valid = true;
+    ctx->rasterpos.win[0] = v->win[0];
+    ctx->rasterpos.win[1] = v->win[1];
+    ctx->rasterpos.win[2] = sgl_clampf(v->win[2], 0.0f, 1.0f);
+    ctx->rasterpos.win[3] = v->clip[3];
+    memcpy(ctx->rasterpos.color, v->color[0], sizeof(v->color[0]));
+    memcpy(ctx->rasterpos.secondary, v->spec[0], sizeof(v->spec[0]));
+    memcpy(ctx->rasterpos.tex, v->tex, sizeof(v->tex));
+    ctx->rasterpos.index = ctx->current.index;
+    ctx->rasterpos.distance = distance;
+    sgl_select_raster_pos(ctx); /* a hit in selection mode (spec 5.2) */
+}
+
 static void raster_pos(float x, float y, float z, float w)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     sgl_update_derived(ctx);
     const float obj[4] = {x, y, z, w};
     sgl_vertex v;
+    if (sgl_vertex_program_run_one(ctx, obj, &v)) {
+        raster_pos_from(ctx, &v, v.fog);
+        return;
+    }
     /* Eye coordinates for the user clip planes and the distance, whatever
      * the vertex path needs for itself. */
     bool need_eye = ctx->need_eye;
@@ -50,26 +80,12 @@ static void raster_pos(float x, float y, float z, float w)
     /* Every unit: GL_CURRENT_RASTER_TEXTURE_COORDS are state (spec 2.13). */
     sgl_geom_process_vertex_units(ctx, obj, &v, (1u << SGL_MAX_TEXTURE_UNITS) - 1);
     ctx->need_eye = need_eye;
-    if (sgl_geom_clipmask(ctx, &v) != 0) {
-        ctx->rasterpos.valid = false;
-        return;
-    }
-    sgl_geom_to_window(ctx, &v);
-    ctx->rasterpos.valid = true;
-    ctx->rasterpos.win[0] = v.win[0];
-    ctx->rasterpos.win[1] = v.win[1];
-    ctx->rasterpos.win[2] = sgl_clampf(v.win[2], 0.0f, 1.0f);
-    ctx->rasterpos.win[3] = v.clip[3];
-    memcpy(ctx->rasterpos.color, v.color[0], sizeof(v.color[0]));
-    memcpy(ctx->rasterpos.secondary, v.spec[0], sizeof(v.spec[0]));
-    memcpy(ctx->rasterpos.tex, v.tex, sizeof(v.tex));
-    ctx->rasterpos.index = ctx->current.index;
     /* Spec 2.13: the distance from the origin of eye coordinates, or the
      * fog coordinate when that is the fog source. */
-    ctx->rasterpos.distance = ctx->fog.coord_src == GL_FOG_COORD
-                                  ? ctx->current.fogcoord
-                                  : sqrtf(v.eye[0] * v.eye[0] + v.eye[1] * v.eye[1] + v.eye[2] * v.eye[2]);
-    sgl_select_raster_pos(ctx); /* a hit in selection mode (spec 5.2) */
+    float distance = ctx->fog.coord_src == GL_FOG_COORD
+                         ? ctx->current.fogcoord
+                         : sqrtf(v.eye[0] * v.eye[0] + v.eye[1] * v.eye[1] + v.eye[2] * v.eye[2]);
+    raster_pos_from(ctx, &v, distance);
 }
 
 #define RASTER_POS_FUNCS(suffix, type)                                                                     \

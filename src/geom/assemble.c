@@ -6,6 +6,7 @@
  * dropped (spec 2.6.1: "extra vertices are ignored"). Only a few vertices
  * are kept, so arbitrarily long strips and polygons need no storage. */
 #include "geom/geom.h"
+#include "geom/vertex_program.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -84,6 +85,7 @@ void sgl_geom_begin(sgl_context *ctx, GLenum mode)
 {
     sgl_geom_polygon_end(ctx); /* none is open across glBegin/glEnd pairs */
     sgl_update_derived(ctx);
+    sgl_vertex_program_begin(ctx);
     ctx->assembly.inside = true;
     ctx->assembly.mode = mode;
     ctx->assembly.count = 0;
@@ -181,12 +183,19 @@ static void assemble(sgl_context *ctx, const float *obj, const sgl_vertex *pre)
     }
 }
 
-void sgl_geom_vertex(sgl_context *ctx, const float obj[4]) { assemble(ctx, obj, NULL); }
+void sgl_geom_vertex(sgl_context *ctx, const float obj[4])
+{
+    if (ctx->program.vertex_running)
+        sgl_vertex_program_queue(ctx, obj); /* assembled when its block has run */
+    else
+        assemble(ctx, obj, NULL);
+}
 
 void sgl_geom_vertex_processed(sgl_context *ctx, const sgl_vertex *v) { assemble(ctx, NULL, v); }
 
 void sgl_geom_end(sgl_context *ctx)
 {
+    sgl_vertex_program_flush(ctx);
     sgl_assembly *as = &ctx->assembly;
     sgl_vertex *v = as->v;
     unsigned n = as->count;

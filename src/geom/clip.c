@@ -7,7 +7,8 @@
 #include <string.h>
 
 /* Every interpolated attribute is a float in the leading part of sgl_vertex
- * (obj .. point_size); they are blended as one array. */
+ * (obj .. point_size); they are blended as one array, then the user
+ * varyings in use (vary[]). */
 #define SGL_VERTEX_FLOATS (offsetof(sgl_vertex, clipmask) / sizeof(float))
 
 float sgl_clip_distance(const sgl_context *ctx, const sgl_vertex *v, int plane)
@@ -27,11 +28,14 @@ float sgl_clip_distance(const sgl_context *ctx, const sgl_vertex *v, int plane)
     }
 }
 
-void sgl_clip_lerp(sgl_vertex *out, const sgl_vertex *a, const sgl_vertex *b, float t)
+void sgl_clip_lerp(const sgl_context *ctx, sgl_vertex *out, const sgl_vertex *a, const sgl_vertex *b, float t)
 {
     const float *fa = (const float *)a, *fb = (const float *)b;
     float *fo = (float *)out;
     for (size_t i = 0; i < SGL_VERTEX_FLOATS; i++) fo[i] = fa[i] + (fb[i] - fa[i]) * t;
+    /* A vertex program's user varyings, only as many as it has. */
+    int nvary = ctx->program.vertex_varyings;
+    for (int i = 0; i < nvary; i++) out->vary[i] = a->vary[i] + (b->vary[i] - a->vary[i]) * t;
     out->edge = a->edge;
     out->clipmask = 0;
 }
@@ -58,10 +62,10 @@ int sgl_clip_polygon(const sgl_context *ctx, unsigned planes, const sgl_vertex *
                  * polygons get bit-identical new vertices). */
                 sgl_vertex *nv = &dst[m++];
                 if (ina) {
-                    sgl_clip_lerp(nv, a, b, da / (da - db));
+                    sgl_clip_lerp(ctx, nv, a, b, da / (da - db));
                     nv->edge = true; /* the new edge along the clip plane */
                 } else {
-                    sgl_clip_lerp(nv, b, a, db / (db - da));
+                    sgl_clip_lerp(ctx, nv, b, a, db / (db - da));
                     nv->edge = a->edge; /* the remaining part of the original edge a->b */
                 }
             }
@@ -93,8 +97,8 @@ bool sgl_clip_line(const sgl_context *ctx, unsigned planes, sgl_vertex *a, sgl_v
         if (t0 > t1) return false;
     }
     sgl_vertex na = *a, nb = *b;
-    if (t0 > 0.0f) sgl_clip_lerp(&na, a, b, t0);
-    if (t1 < 1.0f) sgl_clip_lerp(&nb, a, b, t1);
+    if (t0 > 0.0f) sgl_clip_lerp(ctx, &na, a, b, t0);
+    if (t1 < 1.0f) sgl_clip_lerp(ctx, &nb, a, b, t1);
     *a = na;
     *b = nb;
     return true;

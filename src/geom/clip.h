@@ -15,8 +15,10 @@
 
 /* Signed distance of v from clip plane `plane` (>= 0 inside). */
 SGL_HIDDEN float sgl_clip_distance(const sgl_context *ctx, const sgl_vertex *v, int plane);
-/* Vertex on the segment a->b at parameter t, every attribute interpolated. */
-SGL_HIDDEN void sgl_clip_lerp(sgl_vertex *out, const sgl_vertex *a, const sgl_vertex *b, float t);
+/* Vertex on the segment a->b at parameter t, every attribute interpolated
+ * (the user varyings: the first ctx->program.vertex_varyings). */
+SGL_HIDDEN void sgl_clip_lerp(const sgl_context *ctx, sgl_vertex *out, const sgl_vertex *a, const sgl_vertex *b,
+                              float t);
 /* Sutherland–Hodgman clipping of the convex polygon in[0..n-1] against the
  * planes in `planes`. Each vertex's `edge` flag is the boundary flag of the
  * edge that starts at it; edges created along a clip plane are boundary

@@ -33,11 +33,14 @@ SGL_HIDDEN void sgl_geom_vertex_processed(sgl_context *ctx, const sgl_vertex *v)
 SGL_HIDDEN void sgl_geom_process_vertex_units(sgl_context *ctx, const float obj[4], sgl_vertex *out,
                                               unsigned tex_units);
 /* The units whose coordinates a vertex must carry: those with a texture
- * target enabled (nothing else reads them in GL_RENDER mode), and unit 0
- * in feedback mode (spec 5.3 returns its coordinates). */
+ * target enabled or that a fragment program reads (nothing else reads them
+ * in GL_RENDER mode), and unit 0 in feedback mode (spec 5.3 returns its
+ * coordinates). */
 static inline unsigned sgl_geom_tex_coord_units(const sgl_context *ctx)
 {
-    unsigned m = ctx->render_mode == GL_FEEDBACK ? 1u : 0u;
+    /* A fragment program reads gl_TexCoord[u] whether or not unit u has
+     * a target enabled (frozen at sgl_geom_begin). */
+    unsigned m = (ctx->render_mode == GL_FEEDBACK ? 1u : 0u) | ctx->program.fragment_tex_units;
     /* Per vertex: a unit's four enables read as one word. */
     _Static_assert(sizeof ctx->texture_enabled[0] == 4, "four bool enables per unit");
     for (int u = 0; u < SGL_MAX_TEXTURE_UNITS; u++) {

@@ -160,7 +160,12 @@ void sgl_geom_triangle(sgl_context *ctx, const sgl_triangle *tri)
         GLenum cf = ctx->raster.cull_face_mode;
         if (cf == GL_FRONT_AND_BACK || (cf == GL_FRONT && front) || (cf == GL_BACK && !front)) return;
     }
-    int color_index = (!front && ctx->lighting.enabled && ctx->lighting.two_side) ? 1 : 0;
+    /* Back faces take the back colours with two-sided lighting (spec
+     * 2.14.1) or, with a vertex program, in vertex program two-side mode
+     * (GL 2.0 spec 2.15.3: gl_BackColor). */
+    bool two_side = ctx->program.vertex_running ? ctx->program.vertex_two_side
+                                                : ctx->lighting.enabled && ctx->lighting.two_side;
+    int color_index = (!front && two_side) ? 1 : 0;
     const sgl_vertex *flat = ctx->raster.shade_model == GL_FLAT ? tri->provoking : NULL;
     GLenum mode = ctx->raster.polygon_mode[front ? 0 : 1];
 

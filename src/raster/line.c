@@ -154,8 +154,8 @@ static void stippled_line(sgl_context *ctx, const sgl_raster_prim *p, unsigned *
         while (j < pieces && ((rs->line_stipple_pattern >> (((*counter + (unsigned)j) / (unsigned)rs->line_stipple_factor) & 15u)) & 1u))
             j++;
         sgl_vertex va, vb;
-        sgl_clip_lerp(&va, a, b, (float)i / len);
-        sgl_clip_lerp(&vb, a, b, SGL_MIN((float)j / len, 1.0f));
+        sgl_clip_lerp(ctx, &va, a, b, (float)i / len);
+        sgl_clip_lerp(ctx, &vb, a, b, SGL_MIN((float)j / len, 1.0f));
         sgl_raster_prim piece = *p;
         piece.v[0] = &va;
         piece.v[1] = &vb;

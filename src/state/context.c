@@ -13,6 +13,7 @@
 #include "api/shader_object.h"
 #include "api/raster_pos.h"
 #include "texture/texture.h"
+#include "geom/vertex_program.h"
 #include "common/gl_debug.h"
 
 #include <stdlib.h>
@@ -235,6 +236,7 @@ void sgl_context_destroy(sgl_context *ctx)
     sgl_fbo_context_free(ctx);
     sgl_query_context_free(ctx);
     sgl_buffer_release_context(ctx); /* before the share group may go */
+    sgl_vertex_program_free(ctx); /* holds a reference to an executable */
     sgl_program_release_context(ctx);
     sgl_shared_unref(ctx->shared);
     sgl_texture_state_destroy(ctx->tex);

@@ -286,6 +286,21 @@ typedef struct sgl_context {
          * program; a failed relink keeps it (spec 2.15.2). NULL: fixed
          * function. The pipeline reads only this. */
         struct sgl_glsl_program *executable;
+        /* GL_VERTEX_PROGRAM_POINT_SIZE (GL 2.0 spec 3.3: gl_PointSize is
+         * the point size) and GL_VERTEX_PROGRAM_TWO_SIDE (2.15.3: back
+         * faces take gl_BackColor), both GL_ENABLE_BIT state. */
+        bool vertex_point_size, vertex_two_side;
+        /* Frozen at sgl_geom_begin (geom/vertex_program.h): the vertices
+         * of this glBegin/glEnd or draw run the executable's vertex IR;
+         * the user varying floats they carry (0 without a vertex program);
+         * the texture units whose coordinates a fragment program reads
+         * (bit u: gl_TexCoord[u]), computed by fixed function then. */
+        bool vertex_running;
+        int vertex_varyings;
+        unsigned fragment_tex_units;
+        /* The vertex stage's execution (geom/vertex_program.c); NULL
+         * until a vertex program first runs. */
+        struct sgl_vertex_program *vertex;
     } program;
 
     void *winsys;              /* the window system's object that owns this context */
