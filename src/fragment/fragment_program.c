@@ -53,7 +53,11 @@ static bool bind_program(sgl_fs_state *s, sgl_glsl_program *p)
 sgl_fs_state *sgl_fs_begin(sgl_context *ctx)
 {
     sgl_glsl_program *p = ctx->program.executable;
-    if (!p || !p->ir[SGL_GLSL_STAGE_FRAGMENT]) return NULL;
+    if (!p || !p->ir[SGL_GLSL_STAGE_FRAGMENT]) {
+        /* a program no longer in use is not kept alive by its execution */
+        if (ctx->fs && ctx->fs->program) release(ctx->fs);
+        return NULL;
+    }
     if (!ctx->fs) {
         ctx->fs = calloc(1, sizeof *ctx->fs);
         if (!ctx->fs) return NULL;
