@@ -5,6 +5,7 @@
 #include "raster/bins.h"
 #include "raster/raster.h"
 #include "raster/hsr.h"
+#include "fragment/fragment_program.h"
 #include "api/buffer.h"
 #include "api/eval.h"
 #include "api/framebuffer_object.h"
@@ -13,6 +14,7 @@
 #include "api/shader_object.h"
 #include "api/raster_pos.h"
 #include "texture/texture.h"
+#include "geom/vertex_program.h"
 #include "common/gl_debug.h"
 
 #include <stdlib.h>
@@ -228,6 +230,7 @@ void sgl_context_destroy(sgl_context *ctx)
     sgl_bins_flush(ctx);
     sgl_bins_free(ctx);
     sgl_raster_smooth_polygon_free(ctx);
+    sgl_fs_free(ctx);
     sgl_hsr_free(ctx);
     sgl_dlist_free(ctx->dlist.building);
     sgl_eval_context_free(ctx);
@@ -235,6 +238,7 @@ void sgl_context_destroy(sgl_context *ctx)
     sgl_fbo_context_free(ctx);
     sgl_query_context_free(ctx);
     sgl_buffer_release_context(ctx); /* before the share group may go */
+    sgl_vertex_program_free(ctx); /* holds a reference to an executable */
     sgl_program_release_context(ctx);
     sgl_shared_unref(ctx->shared);
     sgl_texture_state_destroy(ctx->tex);

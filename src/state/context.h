@@ -240,6 +240,7 @@ typedef struct sgl_context {
     sgl_frag_batch frag_batch;  /* scratch: fragments on their way from raster/ to fragment/ */
     struct sgl_bins *bins;      /* deferred primitives (raster/bins.h); NULL until first used */
     struct sgl_smooth_polygon *smooth_polygon; /* raster/smooth_polygon.c; NULL until first used */
+    struct sgl_fs_state *fs;    /* fragment/fragment_program.c: the fragment program's execution; NULL until used */
     /* Hidden-surface method (GL_SOFTGL_hidden_surface, raster/hsr.h):
      * GL_ZBUFFER_SOFTGL, GL_DEPTH_SORT_SOFTGL or GL_SCANLINE_SOFTGL; the
      * batch of the other two (NULL until used); hsr_filtering while one of
@@ -286,6 +287,21 @@ typedef struct sgl_context {
          * program; a failed relink keeps it (spec 2.15.2). NULL: fixed
          * function. The pipeline reads only this. */
         struct sgl_glsl_program *executable;
+        /* GL_VERTEX_PROGRAM_POINT_SIZE (GL 2.0 spec 3.3: gl_PointSize is
+         * the point size) and GL_VERTEX_PROGRAM_TWO_SIDE (2.15.3: back
+         * faces take gl_BackColor), both GL_ENABLE_BIT state. */
+        bool vertex_point_size, vertex_two_side;
+        /* Frozen at sgl_geom_begin (geom/vertex_program.h): the vertices
+         * of this glBegin/glEnd or draw run the executable's vertex IR;
+         * the user varying floats they carry (0 without a vertex program);
+         * the texture units whose coordinates a fragment program reads
+         * (bit u: gl_TexCoord[u]), computed by fixed function then. */
+        bool vertex_running;
+        int vertex_varyings;
+        unsigned fragment_tex_units;
+        /* The vertex stage's execution (geom/vertex_program.c); NULL
+         * until a vertex program first runs. */
+        struct sgl_vertex_program *vertex;
     } program;
 
     void *winsys;              /* the window system's object that owns this context */
