@@ -246,14 +246,8 @@ static void bind_temps(sgl_link_stage *s)
     }
 }
 
-/* Until the lowering (branch glsl-lower) is merged, a link without it
- * builds the tables only and leaves ir[] NULL. */
-#pragma weak sgl_glsl_lower
-
 static void lower_stage(sgl_linker *L, int stage)
 {
-    if (!sgl_glsl_lower)
-        return;
     sgl_link_stage *s = &L->stage[stage];
     sgl_glsl_lower_request rq = {
         .stage = (sgl_glsl_stage)stage,

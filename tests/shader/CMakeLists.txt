@@ -11,3 +11,10 @@ add_executable(shader_fragment_tests fragment_program_test.cpp)
 target_link_libraries(shader_fragment_tests PRIVATE softgl_internal GTest::gtest_main)
 target_include_directories(shader_fragment_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/common)
 gtest_discover_tests(shader_fragment_tests DISCOVERY_TIMEOUT 60)
+
+# The GLSL built-in functions from source through glLinkProgram and both
+# pipelines, against fixed function (builtin_pipeline_test.cpp).
+add_executable(shader_builtin_tests builtin_pipeline_test.cpp)
+target_link_libraries(shader_builtin_tests PRIVATE softgl_internal GTest::gtest_main)
+target_include_directories(shader_builtin_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/common)
+gtest_discover_tests(shader_builtin_tests DISCOVERY_TIMEOUT 60)
