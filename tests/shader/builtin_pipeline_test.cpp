@@ -196,9 +196,8 @@ const char *texcoord_vs =
     "void main() { gl_Position = ftransform(); gl_TexCoord[0] = gl_MultiTexCoord0; }\n";
 
 // texture2D and both texture2DProj forms against GL_REPLACE texturing:
-// the same texel at every pixel but the rare one where the shader's and
-// fixed function's (mathematically equal) coordinates round to different
-// sides of a texel edge.
+// the same texel at every pixel (the fragment stage interpolates s, t, q as
+// fixed function does, and both divide by q once).
 TEST_F(BuiltinPipeline, TextureLookupsReadWhatFixedFunctionTexturingReads)
 {
     glDisable(GL_DEPTH_TEST);
@@ -235,10 +234,7 @@ TEST_F(BuiltinPipeline, TextureLookupsReadWhatFixedFunctionTexturingReads)
             differ += std::memcmp(&fixed.color[4 * i], &shaded.color[4 * i], 4) != 0;
         }
         EXPECT_GT(covered, W * H / 2);
-        EXPECT_LE(differ, covered / 100) << differ << " of " << covered << " pixels differ";
-        if (c.q == flat) {
-            EXPECT_EQ(differ, 0); // the same interpolated s, t
-        }
+        EXPECT_EQ(differ, 0) << differ << " of " << covered << " pixels differ";
     }
     glDeleteTextures(1, &tex);
 }
