@@ -239,6 +239,69 @@ TEST_F(BuiltinPipeline, TextureLookupsReadWhatFixedFunctionTexturingReads)
     glDeleteTextures(1, &tex);
 }
 
+// shadow2D / shadow2DProj: the reference is r (r/q), compared as the
+// texture object's GL_TEXTURE_COMPARE_MODE/FUNC say, as fixed function
+// compares texture coordinate r (GL 2.1 §3.8.14).
+TEST_F(BuiltinPipeline, ShadowLookupsCompareAsFixedFunction)
+{
+    glDisable(GL_DEPTH_TEST);
+    GLuint tex;
+    glGenTextures(1, &tex);
+    glBindTexture(GL_TEXTURE_2D, tex);
+    std::vector<float> depth(16 * 16);
+    for (int i = 0; i < 256; i++) depth[i] = float((i * 53) % 256) / 255.0f;
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT, 16, 16, 0, GL_DEPTH_COMPONENT, GL_FLOAT, depth.data());
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_R_TO_TEXTURE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+    glTexParameteri(GL_TEXTURE_2D, GL_DEPTH_TEXTURE_MODE, GL_LUMINANCE);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+    // r runs from 0 to 1 across the quad, so both outcomes occur
+    auto quad = [](float q) {
+        const float xy[4][2] = {{2, 2}, {62, 2}, {62, 62}, {2, 62}}, str[4][3] = {{0, 0, 0.0f}, {1, 0, 0.5f},
+                                                                                   {1, 1, 1.0f}, {0, 1, 0.5f}};
+        glBegin(GL_QUADS);
+        for (int i = 0; i < 4; i++) {
+            glTexCoord4f(str[i][0] * q, str[i][1] * q, str[i][2] * q, q);
+            glVertex2f(xy[i][0], xy[i][1]);
+        }
+        glEnd();
+    };
+    struct {
+        const char *fs;
+        float q;
+    } cases[] = {
+        {"uniform sampler2DShadow s; void main() { gl_FragColor = shadow2D(s, gl_TexCoord[0].xyz); }\n", 1.0f},
+        {"uniform sampler2DShadow s; void main() { gl_FragColor = shadow2DProj(s, gl_TexCoord[0]); }\n", 2.0f},
+    };
+    for (const auto &c : cases) {
+        SCOPED_TRACE(c.fs);
+        glUseProgram(0);
+        glEnable(GL_TEXTURE_2D);
+        clear();
+        quad(c.q);
+        Frame fixed = read_frame();
+        glDisable(GL_TEXTURE_2D);
+        GLuint p = program(texcoord_vs, c.fs);
+        glUseProgram(p);
+        glUniform1i(glGetUniformLocation(p, "s"), 0);
+        clear();
+        quad(c.q);
+        Frame shaded = read_frame();
+        int covered = 0, lit = 0, differ = 0;
+        for (size_t i = 0; i < size_t(W) * H; i++) {
+            covered += fixed.color[4 * i + 3] != 0;
+            lit += fixed.color[4 * i] == 255;
+            differ += std::memcmp(&fixed.color[4 * i], &shaded.color[4 * i], 4) != 0;
+        }
+        EXPECT_GT(lit, covered / 5);
+        EXPECT_LT(lit, covered * 4 / 5);
+        EXPECT_EQ(differ, 0) << differ << " of " << covered << " pixels differ";
+    }
+    glDeleteTextures(1, &tex);
+}
+
 // §8.8 in the pipeline: gl_FragCoord grows by one pixel per pixel.
 TEST_F(BuiltinPipeline, DerivativesOfFragCoordAreOnePixel)
 {
