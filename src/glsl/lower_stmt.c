@@ -72,10 +72,16 @@ static void declaration(sgl_lower *L, const sgl_glsl_stmt *s)
     sgl_lower_value init;
     if (s->init)
         sgl_lower_expr(L, s->init, &init);
-    const sgl_glsl_type *t = var->type;
-    if (t->base == SGL_GLSL_ARRAY && t->length == 0 && s->init)
-        t = s->init->type;
-    sgl_lower_var *v = sgl_lower_new_local(L, t, sgl_lower_map_get(&L->dyn_indexed, var) != NULL);
+    const sgl_glsl_type *t = s->init && var->type->base == SGL_GLSL_ARRAY && var->type->length == 0
+                                 ? s->init->type
+                                 : sgl_lower_sized_type(L, var);
+    bool indexed = sgl_lower_map_get(&L->dyn_indexed, var) != NULL;
+    if (s->init && !indexed && sgl_lower_fresh_value(s->init) && !sgl_lower_failed(L)) {
+        /* vec3 t = a * b: t is the registers the product was computed in */
+        sgl_lower_map_put(L, &L->vars, var, sgl_lower_wrap_value(L, &init));
+        return;
+    }
+    sgl_lower_var *v = sgl_lower_new_local(L, t, indexed);
     sgl_lower_map_put(L, &L->vars, var, v);
     if (s->init) {
         sgl_lower_lval lv;
@@ -134,8 +140,7 @@ static void loop(sgl_lower *L, const sgl_glsl_stmt *s)
         sgl_lower_stmt(L, s->then);
         if (s->expr) {
             sgl_ir_continue_point(L->b);
-            sgl_lower_value drop;
-            sgl_lower_expr(L, s->expr, &drop);
+            sgl_lower_discard_expr(L, s->expr);
         }
         break;
     }
@@ -172,10 +177,8 @@ void sgl_lower_stmt(sgl_lower *L, const sgl_glsl_stmt *s)
         return;
     switch (s->kind) {
     case SGL_GLSL_STMT_EXPR:
-        if (s->expr) {
-            sgl_lower_value drop;
-            sgl_lower_expr(L, s->expr, &drop);
-        }
+        if (s->expr)
+            sgl_lower_discard_expr(L, s->expr);
         return;
     case SGL_GLSL_STMT_DECL:
         declaration(L, s);
