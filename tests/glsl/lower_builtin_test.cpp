@@ -1,7 +1,7 @@
 // The built-in function library of lowering (src/glsl/lower_builtin*.c,
 // GLSL 1.20 §8), end to end from GLSL source: each shader is compiled by
-// the front end, lowered by sgl_glsl_lower (glsl/program.h) with a small
-// test linker (the bind callbacks below), and run over a block of 64
+// the front end, lowered by sgl_glsl_lower (glsl/program.h) with the
+// lowering tests' test linker (lower_harness.h), and run over a block of 64
 // lanes with per-lane inputs. Every result is compared bit for bit with
 // glsl/builtin_math.h's scalar functions, and with what the front end's
 // constant folder makes of the same call on constant arguments (the
@@ -13,8 +13,11 @@
 #include <cmath>
 #include <cstring>
 #include <functional>
-#include <map>
+#include <memory>
 #include <random>
+#include <sstream>
+#include <algorithm>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -26,6 +29,8 @@ extern "C" {
 #include "glsl/types.h"
 #include "math/mat4.h"
 }
+
+#include "lower_harness.h"
 
 namespace {
 
@@ -41,169 +46,43 @@ uint32_t bits(float f)
 // bit for bit, except that any NaN equals any NaN
 bool same(float a, float b) { return bits(a) == bits(b) || (std::isnan(a) && std::isnan(b)); }
 
-// ---- a test linker: where each variable lives ----
-struct Stage {
-    sgl_glsl_stage stage;
-    sgl_glsl_shader *sh = nullptr;
+// One shader through the shared test linker (lower_harness.h), with the
+// vec4-per-lane helpers these tests use.
+struct Shader {
+    lower_harness::Stage st;
+    std::unique_ptr<lower_harness::Exec> x;
     sgl_ir_program *p = nullptr;
     sgl_ir_exec *e = nullptr;
-    std::string log;
-    std::map<std::string, sgl_glsl_binding> bound;
-    std::map<std::string, uint32_t> uniform_word;
-    std::map<std::string, int> sampler_index;
-    std::map<std::string, uint32_t> input_slot;
-    std::vector<uint32_t> block;
-    uint32_t next_word = 0, next_user = 0, next_attrib = 1;
-    int next_sampler = 0;
 
-    Stage(sgl_glsl_stage st, const std::string &src) : stage(st)
+    Shader(sgl_glsl_stage stage, const std::string &src) : st(stage)
     {
-        const char *s = src.c_str();
-        sgl_glsl_log clog = {};
-        sh = sgl_glsl_compile(st, &s, nullptr, 1, nullptr, &clog);
-        const char *t = sgl_glsl_log_text(&clog);
-        log = t ? t : "";
-        sgl_glsl_log_free(&clog);
-        if (!sh || !sh->compiled) {
-            ADD_FAILURE() << "compile failed:\n" << log << "\n" << src;
+        if (!st.build({src})) {
+            ADD_FAILURE() << st.log << "\n" << src;
             return;
         }
-        const sgl_glsl_function *main_fn = nullptr;
-        for (int i = 0; i < sh->unit->function_count; i++)
-            if (!strcmp(sh->unit->functions[i]->name, "main") && sh->unit->functions[i]->defined)
-                main_fn = sh->unit->functions[i];
-        const sgl_glsl_shader *shaders[1] = {sh};
-        sgl_glsl_lower_request rq = {};
-        rq.stage = st;
-        rq.shaders = shaders;
-        rq.shader_count = 1;
-        rq.main_fn = main_fn;
-        rq.bind = bind;
-        rq.bind_name = bind_name;
-        rq.resolve = resolve;
-        rq.user = this;
-        sgl_glsl_log llog = {};
-        p = sgl_glsl_lower(&rq, &llog);
-        t = sgl_glsl_log_text(&llog);
-        log += t ? t : "";
-        sgl_glsl_log_free(&llog);
-        if (!p) {
-            ADD_FAILURE() << "lowering failed:\n" << log << "\n" << src;
-            return;
-        }
-        e = sgl_ir_exec_create(p);
-        block.resize(next_word + 1, 0);
-    }
-    ~Stage()
-    {
-        sgl_ir_exec_destroy(e);
-        sgl_ir_program_free(p);
-        sgl_glsl_shader_free(sh);
+        x.reset(new lower_harness::Exec(st));
+        p = st.ir;
+        e = x->e;
     }
     bool ok() const { return e != nullptr; }
-
-    uint32_t alloc_words(const std::string &name, uint32_t n)
-    {
-        auto it = uniform_word.find(name);
-        if (it != uniform_word.end()) return it->second;
-        uniform_word[name] = next_word;
-        next_word += n;
-        return uniform_word[name];
-    }
-    static bool bind_builtin(Stage *S, const char *name, sgl_glsl_binding *out)
-    {
-        *out = sgl_glsl_binding{SGL_GLSL_BIND_OUTPUT, 0, 0, 0, -1};
-        if (!strcmp(name, "gl_FragColor")) return out->base = SGL_FS_OUT_COLOR, true;
-        if (!strcmp(name, "gl_FragData")) return out->base = SGL_FS_OUT_DATA0, out->elem_stride = 4, true;
-        if (!strcmp(name, "gl_Position")) return out->base = SGL_VARY_POSITION, true;
-        out->kind = SGL_GLSL_BIND_INPUT;
-        if (!strcmp(name, "gl_Vertex")) return out->base = SGL_VS_IN_GENERIC0, out->col_stride = 4, true;
-        if (!strcmp(name, "gl_FragCoord")) return out->base = SGL_FS_IN_FRAG_COORD, true;
-        if (!strcmp(name, "gl_ModelViewProjectionMatrix")) {
-            out->kind = SGL_GLSL_BIND_UNIFORM;
-            out->base = S->alloc_words(name, 16);
-            return true;
-        }
-        return false;
-    }
-    static bool bind(void *user, const sgl_glsl_var *var, sgl_glsl_binding *out)
-    {
-        Stage *S = static_cast<Stage *>(user);
-        std::string name = var->name;
-        auto it = S->bound.find(name);
-        if (it != S->bound.end()) return *out = it->second, true;
-        uint32_t n = (uint32_t)sgl_glsl_type_components(var->type);
-        if (var->builtin) {
-            if (!bind_builtin(S, var->name, out)) return false;
-        } else if (var->storage == SGL_GLSL_STORAGE_UNIFORM) {
-            *out = sgl_glsl_binding{SGL_GLSL_BIND_UNIFORM, 0, 0, 0, -1};
-            if (var->type->base == SGL_GLSL_SAMPLER) {
-                out->sampler = S->next_sampler++;
-                S->sampler_index[name] = out->sampler;
-            } else {
-                out->base = S->alloc_words(name, n);
-            }
-        } else if (var->storage == SGL_GLSL_STORAGE_VARYING && S->stage == SGL_GLSL_STAGE_FRAGMENT) {
-            *out = sgl_glsl_binding{SGL_GLSL_BIND_INPUT, SGL_FS_IN_USER0 + S->next_user, 0, 0, -1};
-            S->input_slot[name] = out->base;
-            S->next_user += n;
-        } else if (var->storage == SGL_GLSL_STORAGE_ATTRIBUTE) {
-            *out = sgl_glsl_binding{SGL_GLSL_BIND_INPUT, 4 * S->next_attrib, 0, 4, -1};
-            S->input_slot[name] = out->base;
-            S->next_attrib += var->type->cols;
-        } else {
-            return false;
-        }
-        S->bound[name] = *out;
-        return true;
-    }
-    static bool bind_name(void *user, const char *name, sgl_glsl_binding *out, const sgl_glsl_type **type)
-    {
-        Stage *S = static_cast<Stage *>(user);
-        if (!bind_builtin(S, name, out)) return false;
-        *type = !strcmp(name, "gl_Vertex") ? sgl_glsl_type_vector(SGL_GLSL_FLOAT, 4)
-                                           : sgl_glsl_type_basic(SGL_GLSL_FLOAT, 4, 4);
-        return true;
-    }
-    static const sgl_glsl_function *resolve(void *user, const sgl_glsl_function *fn)
-    {
-        Stage *S = static_cast<Stage *>(user);
-        for (int i = 0; i < S->sh->unit->function_count; i++) {
-            const sgl_glsl_function *f = S->sh->unit->functions[i];
-            if (!f->defined || strcmp(f->name, fn->name) || f->param_count != fn->param_count) continue;
-            bool eq = true;
-            for (int k = 0; k < f->param_count; k++)
-                eq = eq && sgl_glsl_type_equal(f->params[k]->type, fn->params[k]->type);
-            if (eq) return f;
-        }
-        return nullptr;
-    }
-
+    bool has(const std::string &name) const { return st.bound.count(name) != 0; }
+    int sampler(const std::string &name) const { return st.binding(name).sampler; }
     // a varying / attribute vec4 with per-lane values v[lane]
     void input(const std::string &name, const std::vector<V> &v)
     {
-        ASSERT_TRUE(input_slot.count(name)) << name;
-        for (int c = 0; c < 4; c++) {
-            float *d = sgl_ir_exec_input(e, input_slot[name] + c);
-            if (!d) continue; // a component the program does not read
-            for (int l = 0; l < L; l++) d[l] = v[l][c];
-        }
+        for (uint32_t c = 0; c < 4; c++) x->input_var(name, c, [&](int l) { return v[l][c]; });
     }
-    void uniform(const std::string &name, const float *v, int n)
+    void input_if_used(const char *name, const std::vector<V> &v)
     {
-        ASSERT_TRUE(uniform_word.count(name)) << name;
-        std::memcpy(&block[uniform_word[name]], v, 4 * n);
+        if (has(name)) input(name, v);
     }
-    uint64_t run(uint64_t lanes = ~0ull)
-    {
-        sgl_ir_exec_set_uniforms(e, block.data(), block.size());
-        return sgl_ir_exec_run(e, lanes);
-    }
+    void uniform(const std::string &name, const float *v, int n) { x->uniform(name, std::vector<float>(v, v + n)); }
+    uint64_t run() { return x->run(); }
     V out(uint32_t slot, int lane) const
     {
         V r;
-        for (int c = 0; c < 4; c++) {
-            const float *o = sgl_ir_exec_output(e, slot + c);
+        for (uint32_t c = 0; c < 4; c++) {
+            const float *o = x->out(slot + c);
             r[c] = o ? o[lane] : NAN;
         }
         return r;
@@ -535,10 +414,9 @@ TEST(LowerBuiltin, ComponentwiseMatchBuiltinMathPerLane)
     std::vector<V> X = lane_values(1), Y = lane_values(2), Z = lane_values(3);
     for (const Case &c : arithmetic_cases()) {
         SCOPED_TRACE(c.expr);
-        Stage s(SGL_GLSL_STAGE_FRAGMENT, fragment_source("varying vec4 x, y, z;\n", c.expr));
+        Shader s(SGL_GLSL_STAGE_FRAGMENT, fragment_source("varying vec4 x, y, z;\n", c.expr));
         if (!s.ok()) continue;
-        for (const char *n : {"x", "y", "z"})
-            if (s.input_slot.count(n)) s.input(n, n[0] == 'x' ? X : n[0] == 'y' ? Y : Z);
+        s.input_if_used("x", X), s.input_if_used("y", Y), s.input_if_used("z", Z);
         EXPECT_EQ(s.run(), ~0ull);
         for (int l = 0; l < L; l++) {
             V want = c.ref(X[l], Y[l], Z[l]), got = s.out(SGL_FS_OUT_COLOR, l);
@@ -546,6 +424,18 @@ TEST(LowerBuiltin, ComponentwiseMatchBuiltinMathPerLane)
                 EXPECT_TRUE(same(got[k], want[k]))
                     << "lane " << l << " comp " << k << ": got " << got[k] << " want " << want[k] << " (x "
                     << X[l][k] << ", y " << Y[l][k] << ", z " << Z[l][k] << ")";
+        }
+        // one lane through sgl_ir_run_single (the interpreter's scalar path)
+        for (int l : {0, 17, 38, 51, 63}) {
+            lower_harness::Single one(s.st);
+            for (const char *n : {"x", "y", "z"})
+                if (s.has(n))
+                    for (uint32_t k = 0; k < 4; k++)
+                        one.input(s.st.binding(n).base + k, (n[0] == 'x' ? X : n[0] == 'y' ? Y : Z)[l][k]);
+            EXPECT_TRUE(one.run());
+            V wide = s.out(SGL_FS_OUT_COLOR, l);
+            for (uint32_t k = 0; k < 4; k++)
+                EXPECT_TRUE(same(one.out(SGL_FS_OUT_COLOR + k), wide[k])) << "single lane " << l << " comp " << k;
         }
     }
 }
@@ -558,15 +448,14 @@ TEST(LowerBuiltin, ConstantFoldedCallsEqualRunTime)
     const int lanes[] = {3, 20, 40, 50, 57};
     for (const Case &c : arithmetic_cases()) {
         SCOPED_TRACE(c.expr);
-        Stage rt(SGL_GLSL_STAGE_FRAGMENT, fragment_source("varying vec4 x, y, z;\n", c.expr));
+        Shader rt(SGL_GLSL_STAGE_FRAGMENT, fragment_source("varying vec4 x, y, z;\n", c.expr));
         if (!rt.ok()) continue;
-        for (const char *n : {"x", "y", "z"})
-            if (rt.input_slot.count(n)) rt.input(n, n[0] == 'x' ? X : n[0] == 'y' ? Y : Z);
+        rt.input_if_used("x", X), rt.input_if_used("y", Y), rt.input_if_used("z", Z);
         rt.run();
         for (int l : lanes) {
             std::string decls = "const vec4 x = " + vec4_literal(X[l]) + ", y = " + vec4_literal(Y[l]) +
                                 ", z = " + vec4_literal(Z[l]) + ";\n";
-            Stage k(SGL_GLSL_STAGE_FRAGMENT, fragment_source(decls, c.expr));
+            Shader k(SGL_GLSL_STAGE_FRAGMENT, fragment_source(decls, c.expr));
             if (!k.ok()) continue;
             k.run();
             V folded = k.out(SGL_FS_OUT_COLOR, 0), run = rt.out(SGL_FS_OUT_COLOR, l);
@@ -574,7 +463,8 @@ TEST(LowerBuiltin, ConstantFoldedCallsEqualRunTime)
                 EXPECT_TRUE(same(folded[i], run[i]))
                     << "lane " << l << " comp " << i << ": folded " << folded[i] << " run time " << run[i];
             // the folder did the work: nothing but copies of constants
-            for (uint32_t i = 0; i < k.p->ncode; i++)
+            // (noise is no constant expression, Mesa does not fold it)
+            for (uint32_t i = 0; i < k.p->ncode && !strstr(c.expr, "noise"); i++)
                 EXPECT_TRUE(k.p->code[i].op == SGL_IR_MOV || k.p->code[i].op == SGL_IR_END)
                     << "not folded: " << sgl_ir_op_name((sgl_ir_op)k.p->code[i].op);
         }
@@ -592,7 +482,7 @@ void lane_xy(int l, int *x, int *y)
 // §8.8: differences to the quad's neighbour; fwidth = |dFdx| + |dFdy|.
 TEST(LowerBuiltin, DerivativesAreQuadDifferences)
 {
-    Stage s(SGL_GLSL_STAGE_FRAGMENT,
+    Shader s(SGL_GLSL_STAGE_FRAGMENT,
             "varying vec4 x;\n"
             "void main() { gl_FragData[0] = dFdx(x); gl_FragData[1] = dFdy(x);\n"
             "  gl_FragData[2] = vec4(fwidth(x.xy), dFdx(x.z * x.z), fwidth(x.w)); }\n");
@@ -769,20 +659,21 @@ void check_tex(const TexCase &c, sgl_glsl_stage stage)
     // a second sampler first, so the index passed is s's own
     std::string src = "#version 120\n" + decls + "void main() { vec4 o = texture2D(other, vec2(0.5)); " +
                       (frag ? "gl_FragColor" : "gl_Position") + " = " + c.call + " + o * 0.0; }\n";
-    Stage s(stage, src);
+    Shader s(stage, src);
     ASSERT_TRUE(s.ok());
-    ASSERT_EQ(s.sampler_index.count("s"), 1u);
+    ASSERT_TRUE(s.has("s"));
+    ASSERT_GE(s.sampler("s"), 0);
     std::vector<V> X = lane_values(7), Y = lane_values(8);
     for (int l = 0; l < L; l++) X[l][3] = X[l][3] == 0.0f ? 2.0f : X[l][3]; // some q, avoid 0/0 noise only
     s.input("x", X);
-    if (s.input_slot.count("y")) s.input("y", Y);
+    s.input_if_used("y", Y);
     Recorder rec;
     sgl_ir_exec_set_sampler(s.e, record_sample, &rec);
     s.run();
     ASSERT_EQ(rec.rq.size(), 2u);
     const Request *q = nullptr;
     for (const Request &r : rec.rq)
-        if (r.sampler == (uint32_t)s.sampler_index["s"]) q = &r;
+        if (r.sampler == (uint32_t)s.sampler("s")) q = &r;
     ASSERT_NE(q, nullptr);
     EXPECT_EQ(q->target, c.target);
     EXPECT_EQ(q->lod_kind, c.kind);
@@ -802,9 +693,13 @@ void check_tex(const TexCase &c, sgl_glsl_stage stage)
         }
         // the four channels come back in order
         V got = s.out(frag ? (uint32_t)SGL_FS_OUT_COLOR : (uint32_t)SGL_VARY_POSITION, l);
-        for (int i = 0; i < 3; i++)
-            EXPECT_TRUE(same(got[i], std::isnan(want[i]) ? 0.0f : want[i])) << "lane " << l << " channel " << i;
-        EXPECT_TRUE(same(got[3], std::isnan(want[3]) ? -1.0f : want[3]));
+        // (+ o * 0.0 of the other lookup, which returned (0.5, 0.5, 0, -1): a
+        // -0 becomes +0 in the first three channels)
+        const float other[4] = {0.5f, 0.5f, 0.0f, -1.0f};
+        for (int i = 0; i < 4; i++) {
+            float w = std::isnan(want[i]) ? (i < 3 ? 0.0f : -1.0f) : want[i];
+            EXPECT_TRUE(same(got[i], w + other[i] * 0.0f)) << "lane " << l << " channel " << i;
+        }
     }
     // the implicit level: derivatives of the (projected) coordinates per quad
     // in the fragment stage, none in the vertex stage
@@ -835,9 +730,9 @@ TEST(LowerBuiltin, VertexTextureLookups)
 // sums as geom/vertex.c's sgl_mat4_transform by the same matrix.
 TEST(LowerBuiltin, FtransformIsFixedFunctionTransformBitForBit)
 {
-    Stage s(SGL_GLSL_STAGE_VERTEX, "void main() { gl_Position = ftransform(); }\n");
+    Shader s(SGL_GLSL_STAGE_VERTEX, "void main() { gl_Position = ftransform(); }\n");
     ASSERT_TRUE(s.ok());
-    ASSERT_TRUE(s.uniform_word.count("gl_ModelViewProjectionMatrix"));
+    ASSERT_TRUE(s.has("gl_ModelViewProjectionMatrix"));
     std::mt19937 rng(9);
     std::uniform_real_distribution<float> d(-3.0f, 3.0f);
     for (int trial = 0; trial < 4; trial++) {
@@ -868,11 +763,306 @@ TEST(LowerBuiltin, FtransformIsFixedFunctionTransformBitForBit)
 // order), not a multiplication by inversesqrt.
 TEST(LowerBuiltin, GeometricCallsUseTheBuilderHelpersOperations)
 {
-    Stage s(SGL_GLSL_STAGE_FRAGMENT, "varying vec4 x;\nvoid main() { gl_FragColor = normalize(x); }\n");
+    Shader s(SGL_GLSL_STAGE_FRAGMENT, "varying vec4 x;\nvoid main() { gl_FragColor = normalize(x); }\n");
     ASSERT_TRUE(s.ok());
     EXPECT_TRUE(s.uses(SGL_IR_FSQRT));
     EXPECT_TRUE(s.uses(SGL_IR_FDIV));
     EXPECT_FALSE(s.uses(SGL_IR_FINVSQRT));
+}
+
+} // namespace
+
+namespace {
+
+// Every built-in function the front end declares (glsl/builtin_funcs.c),
+// for both stages, lowers: a call with uniform arguments of the declared
+// parameter types, whose result is used.
+struct Decl {
+    std::string ret, name;
+    std::vector<std::string> params;
+};
+std::vector<Decl> declared_functions(int stage)
+{
+    sgl_glsl_strbuf b = {};
+    sgl_glsl_builtin_functions(&b, 120, stage);
+    std::string text(b.s ? b.s : "", b.len);
+    free(b.s);
+    std::vector<Decl> out;
+    size_t pos = 0;
+    while ((pos = text.find_first_not_of(" \n", pos)) != std::string::npos) {
+        size_t end = text.find(';', pos);
+        std::string d = text.substr(pos, end - pos);
+        pos = end + 1;
+        size_t sp = d.find(' '), lp = d.find('('), rp = d.find(')');
+        Decl f{d.substr(0, sp), d.substr(sp + 1, lp - sp - 1), {}};
+        std::string ps = d.substr(lp + 1, rp - lp - 1);
+        size_t p = 0;
+        while (p < ps.size()) {
+            size_t comma = ps.find(',', p);
+            if (comma == std::string::npos) comma = ps.size();
+            std::string one = ps.substr(ps.find_first_not_of(' ', p), comma - ps.find_first_not_of(' ', p));
+            f.params.push_back(one.substr(0, one.find(' ')));
+            p = comma + 1;
+        }
+        out.push_back(f);
+    }
+    return out;
+}
+
+TEST(LowerBuiltin, EveryDeclaredFunctionLowersInItsStages)
+{
+    for (int stage : {0, 1}) {
+        std::vector<Decl> decls = declared_functions(stage);
+        EXPECT_GT(decls.size(), 100u);
+        for (const Decl &f : decls) {
+            std::string src = "#version 120\n", call = f.name + "(";
+            for (size_t i = 0; i < f.params.size(); i++) {
+                src += "uniform " + f.params[i] + " p" + std::to_string(i) + ";\n";
+                call += (i ? ", p" : "p") + std::to_string(i);
+            }
+            call += ")";
+            std::string out = stage ? "gl_FragColor" : "gl_Position";
+            src += "void main() { " + f.ret + " r = " + call + "; " + out + " = vec4(0.0); if (r == r) " + out +
+                   " = vec4(1.0); }\n";
+            SCOPED_TRACE(src);
+            Shader s(stage ? SGL_GLSL_STAGE_FRAGMENT : SGL_GLSL_STAGE_VERTEX, src);
+            if (!s.ok()) continue;
+            bool lookup = f.name.find("texture") == 0 || f.name.find("shadow") == 0;
+            EXPECT_EQ(s.uses(SGL_IR_TEX), lookup);
+        }
+    }
+}
+
+} // namespace
+
+#include "piglit_corpus.h"
+
+namespace {
+
+// piglit's generated built-in function tests for GLSL 1.10 and 1.20
+// (generated_tests/spec/glsl-1.{10,20}/execution/built-in-functions: each
+// draw sets uniform arguments, the shader calls one built-in and colours
+// the rectangle by the result, a probe says the colour) read in place from
+// an installed piglit and run through lowering on one lane: every probe's
+// colour, as the framebuffer would clamp it, within piglit's usual 1%.
+struct PiglitRun {
+    std::string vs, fs;
+    std::vector<std::vector<std::string>> steps; // "uniform ..." and "draw ..." lines, split
+    std::map<std::string, std::array<float, 4>> probes; // by "x y w h"
+};
+
+std::vector<std::string> split_words(std::string s)
+{
+    for (char &c : s)
+        if (c == '(' || c == ')' || c == ',') c = ' ';
+    std::istringstream in(s);
+    std::vector<std::string> w;
+    std::string t;
+    while (in >> t) w.push_back(t);
+    return w;
+}
+
+PiglitRun parse_piglit(const std::string &text)
+{
+    PiglitRun r;
+    std::istringstream in(text);
+    std::string line, section;
+    while (std::getline(in, line)) {
+        std::string t = piglit_corpus::trim(line);
+        if (!t.empty() && t[0] == '[') {
+            section = t;
+            continue;
+        }
+        if (section == "[vertex shader]") r.vs += line + "\n";
+        else if (section == "[fragment shader]") r.fs += line + "\n";
+        else if (section == "[test]") {
+            std::vector<std::string> w = split_words(t);
+            if (w.size() >= 2 && (w[0] == "uniform" || (w[0] == "draw" && w[1] == "rect")))
+                r.steps.push_back(w);
+            else if (w.size() == 11 && w[0] == "probe" && w[1] == "rect" && w[2] == "rgba")
+                r.probes[w[3] + " " + w[4] + " " + w[5] + " " + w[6]] = {std::stof(w[7]), std::stof(w[8]),
+                                                                          std::stof(w[9]), std::stof(w[10])};
+        }
+    }
+    return r;
+}
+
+const sgl_glsl_var *global_var(const lower_harness::Stage &s, const std::string &name)
+{
+    for (const sgl_glsl_shader *sh : s.shaders)
+        for (int i = 0; i < sh->unit->global_count; i++)
+            if (sh->unit->globals[i].var && name == sh->unit->globals[i].var->name) return sh->unit->globals[i].var;
+    return nullptr;
+}
+
+TEST(LowerBuiltin, PiglitGeneratedBuiltinFunctionTests)
+{
+    namespace fs = std::filesystem;
+    fs::path root = fs::path(piglit_corpus::dir()) / "generated_tests/spec";
+    if (!fs::is_directory(root / "glsl-1.10/execution/built-in-functions"))
+        GTEST_SKIP() << "piglit's generated tests are not installed under " << piglit_corpus::dir();
+    int files = 0, draws = 0;
+    for (const char *dir : {"glsl-1.10/execution/built-in-functions", "glsl-1.20/execution/built-in-functions"}) {
+        std::vector<fs::path> paths;
+        for (const auto &e : fs::directory_iterator(root / dir))
+            if (e.path().extension() == ".shader_test") paths.push_back(e.path());
+        std::sort(paths.begin(), paths.end());
+        for (const fs::path &path : paths) {
+            std::string name = path.filename().string();
+            bool vertex = name.rfind("vs-", 0) == 0;
+            if (!vertex && name.rfind("fs-", 0) != 0) continue;
+            SCOPED_TRACE(path.string());
+            PiglitRun run = parse_piglit(piglit_corpus::read(path));
+            lower_harness::Stage s(vertex ? SGL_GLSL_STAGE_VERTEX : SGL_GLSL_STAGE_FRAGMENT);
+            // the directory's version (shader_runner's [require] GLSL >= 1.20;
+            // the sources carry no #version)
+            std::string src = vertex ? run.vs : run.fs;
+            if (std::string(dir).find("1.20") != std::string::npos && src.find("#version") == std::string::npos)
+                src = "#version 120\n" + src;
+            if (!s.build({src})) {
+                ADD_FAILURE() << s.log;
+                continue;
+            }
+            files++;
+            uint32_t color = vertex ? s.binding("color").base : (uint32_t)SGL_FS_OUT_COLOR;
+            std::vector<uint32_t> block(s.next_word + 1, 0);
+            for (const std::vector<std::string> &w : run.steps) {
+                if (w[0] == "uniform") {
+                    ASSERT_GE(w.size(), 4u);
+                    const sgl_glsl_var *v = global_var(s, w[2]);
+                    if (!v || !s.bound.count(w[2])) continue; // not read by the program
+                    uint32_t base = s.binding(w[2]).base;
+                    bool is_float = w[1].find("vec") == 0 || w[1].find("mat") == 0 || w[1] == "float";
+                    for (size_t i = 3; i < w.size(); i++) {
+                        uint32_t word = is_float ? lower_harness::fbits(std::stof(w[i])) : (uint32_t)std::stoi(w[i]);
+                        if (v->type->base == SGL_GLSL_BOOL) word = word != 0; // glUniform*i on a bool
+                        block.at(base + i - 3) = word;
+                    }
+                    continue;
+                }
+                // draw rect [ortho] x y w h: one lane with the current uniforms
+                std::string key = w[w.size() - 4] + " " + w[w.size() - 3] + " " + w[w.size() - 2] + " " + w.back();
+                ASSERT_TRUE(run.probes.count(key)) << key;
+                lower_harness::Single one(s);
+                one.block = block;
+                EXPECT_TRUE(one.run());
+                const std::array<float, 4> &want = run.probes[key];
+                for (uint32_t c = 0; c < 4; c++) {
+                    float got = std::fmin(std::fmax(one.out(color + c), 0.0f), 1.0f);
+                    EXPECT_NEAR(got, want[c], 0.01) << "draw " << key << " channel " << c;
+                }
+                draws++;
+            }
+        }
+    }
+    EXPECT_GT(files, 1400);
+    EXPECT_GT(draws, 10000);
+    std::printf("piglit built-in function tests: %d files, %d draws\n", files, draws);
+}
+
+} // namespace
+
+extern "C" {
+#include "glsl/lower.h"
+#include "glsl/lower_internal.h"
+}
+
+namespace {
+
+// Calls the front end's overload resolution never makes (arguments that do
+// not fit the declaration, a sampler value without an index, ftransform
+// where the linker has no gl_ModelViewProjectionMatrix) are lowering
+// errors naming the function, with a result of the declared type; a name
+// the library does not know is left to the core (false).
+struct DirectCall {
+    sgl_glsl_lower_request rq{};
+    sgl_glsl_log log{};
+    sgl_lower L{};
+    explicit DirectCall(sgl_glsl_stage stage)
+    {
+        rq.stage = stage;
+        L.rq = &rq;
+        L.log = &log;
+        L.b = sgl_ir_builder_create(stage);
+    }
+    ~DirectCall()
+    {
+        sgl_ir_builder_destroy(L.b);
+        sgl_glsl_arena_free(&L.arena);
+        sgl_glsl_log_free(&log);
+    }
+    sgl_lower_value value(const sgl_glsl_type *t, int sampler = -1)
+    {
+        sgl_lower_value v{t, (uint32_t)sgl_glsl_type_components(t), nullptr, sampler};
+        if (t->base == SGL_GLSL_SAMPLER) v.n = 0;
+        v.reg = sgl_lower_regs(&L, v.n);
+        for (uint32_t i = 0; i < v.n; i++) v.reg[i] = sgl_ir_temp(L.b, sgl_lower_ir_type(t->base));
+        return v;
+    }
+    bool call(const char *name, const sgl_glsl_type *ret, std::vector<sgl_lower_value> args, sgl_lower_value *out)
+    {
+        sgl_glsl_function fn{};
+        fn.name = name;
+        fn.return_type = ret;
+        fn.builtin = true;
+        return sgl_lower_builtin_call(&L, &fn, args.data(), (int)args.size(), out);
+    }
+    std::string text() const
+    {
+        const char *t = sgl_glsl_log_text(&log);
+        return t ? t : "";
+    }
+};
+
+TEST(LowerBuiltin, MalformedCallsAreErrorsNotCrashes)
+{
+    const sgl_glsl_type *f = sgl_glsl_type_scalar(SGL_GLSL_FLOAT), *v2 = sgl_glsl_type_vector(SGL_GLSL_FLOAT, 2),
+                        *v3 = sgl_glsl_type_vector(SGL_GLSL_FLOAT, 3), *v4 = sgl_glsl_type_vector(SGL_GLSL_FLOAT, 4),
+                        *b2 = sgl_glsl_type_vector(SGL_GLSL_BOOL, 2), *i2 = sgl_glsl_type_vector(SGL_GLSL_INT, 2),
+                        *s2d = sgl_glsl_type_sampler(SGL_GLSL_SAMPLER_2D),
+                        *s3d = sgl_glsl_type_sampler(SGL_GLSL_SAMPLER_3D);
+    struct Bad {
+        const char *name;
+        const sgl_glsl_type *ret;
+        std::vector<const sgl_glsl_type *> args;
+        int sampler;
+    } bad[] = {
+        {"sin", v4, {v3}, -1},                // size mismatch
+        {"mix", v4, {v4, v2, f}, -1},         // neither n nor 1 components
+        {"clamp", v2, {v2, f}, -1},           // one argument short
+        {"cross", v3, {v2, v2}, -1},          // cross is vec3 only
+        {"dot", f, {v3, v4}, -1},
+        {"refract", v3, {v3, v3, v2}, -1},    // eta must be a float
+        {"lessThan", b2, {b2, b2}, -1},       // ordering on bools
+        {"equal", b2, {v2, i2}, -1},
+        {"any", sgl_glsl_type_scalar(SGL_GLSL_BOOL), {v2}, -1},
+        {"transpose", sgl_glsl_type_basic(SGL_GLSL_FLOAT, 2, 3), {sgl_glsl_type_basic(SGL_GLSL_FLOAT, 2, 3)}, -1},
+        {"texture2D", v4, {s2d, v2}, -1},     // a sampler without an index
+        {"texture2D", v4, {s3d, v2}, 0},      // the wrong sampler type
+        {"texture2DProj", v4, {s2d, v2}, 0},  // no q
+        {"texture2DLod", v4, {s2d, v2}, 0},   // no level
+        {"ftransform", v4, {}, -1},           // the test linker has no gl_ModelViewProjectionMatrix
+    };
+    for (const Bad &c : bad) {
+        SCOPED_TRACE(c.name);
+        DirectCall d(SGL_GLSL_STAGE_VERTEX);
+        std::vector<sgl_lower_value> args;
+        for (size_t i = 0; i < c.args.size(); i++) args.push_back(d.value(c.args[i], i == 0 ? c.sampler : -1));
+        sgl_lower_value out{};
+        EXPECT_TRUE(d.call(c.name, c.ret, args, &out));
+        EXPECT_EQ(d.L.errors, 1) << d.text();
+        std::string named = strcmp(c.name, "ftransform") ? c.name : "gl_ModelViewProjectionMatrix";
+        EXPECT_NE(d.text().find(named), std::string::npos) << d.text();
+        // a value of the declared type, every register a constant 0
+        EXPECT_EQ(out.type, c.ret);
+        EXPECT_EQ(out.n, (uint32_t)sgl_glsl_type_components(c.ret));
+        for (uint32_t i = 0; i < out.n; i++) EXPECT_NE(out.reg[i], SGL_IR_NOREG);
+    }
+    DirectCall d(SGL_GLSL_STAGE_FRAGMENT);
+    sgl_lower_value out{};
+    EXPECT_FALSE(d.call("texture4D", v4, {d.value(s2d, 0), d.value(v4)}, &out));
+    EXPECT_FALSE(d.call("sinh", f, {d.value(f)}, &out));
+    EXPECT_EQ(d.L.errors, 0);
 }
 
 } // namespace
