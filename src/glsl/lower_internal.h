@@ -66,7 +66,6 @@ typedef struct sgl_lower_fn {
     sgl_lower_value ret;     /* the return value's registers (inlined, non-void) */
     bool wrapped;            /* inlined inside the one-iteration loop (returns not only at the end) */
     sgl_ir_reg returned;     /* wrapped: bool, set by a return, breaks the loops around it */
-    int loops;               /* loops open inside this function */
     struct sgl_lower_fn *outer;
 } sgl_lower_fn;
 

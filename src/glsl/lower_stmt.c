@@ -109,7 +109,6 @@ static void break_unless(sgl_lower *L, const sgl_glsl_expr *cond)
 static void loop_end(sgl_lower *L, const sgl_glsl_stmt *body)
 {
     sgl_ir_endloop(L->b);
-    L->fn->loops--;
     if (!L->fn->is_main && L->fn->wrapped && sgl_lower_stmt_has_return(body))
         sgl_ir_break(L->b, L->fn->returned);
 }
@@ -119,7 +118,6 @@ static void loop(sgl_lower *L, const sgl_glsl_stmt *s)
     switch (s->kind) {
     case SGL_GLSL_STMT_WHILE:
         sgl_ir_loop(L->b);
-        L->fn->loops++;
         if (s->init_stmt)
             sgl_lower_stmt(L, s->init_stmt); /* while (bool b = ...): once per test */
         break_unless(L, s->cond);
@@ -127,7 +125,6 @@ static void loop(sgl_lower *L, const sgl_glsl_stmt *s)
         break;
     case SGL_GLSL_STMT_DO:
         sgl_ir_loop(L->b);
-        L->fn->loops++;
         sgl_lower_stmt(L, s->then);
         sgl_ir_continue_point(L->b); /* continue goes to the test */
         break_unless(L, s->cond);
@@ -135,7 +132,6 @@ static void loop(sgl_lower *L, const sgl_glsl_stmt *s)
     default: /* FOR */
         sgl_lower_stmt(L, s->init_stmt);
         sgl_ir_loop(L->b);
-        L->fn->loops++;
         break_unless(L, s->cond);
         sgl_lower_stmt(L, s->then);
         if (s->expr) {
