@@ -79,6 +79,9 @@ gtest_discover_tests(glsl_lower_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gls
 add_executable(glsl_lower_corpus_tests lower_corpus_test.cpp)
 target_link_libraries(glsl_lower_corpus_tests PRIVATE softgl_internal GTest::gtest_main)
 gtest_discover_tests(glsl_lower_corpus_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "glsl;piglit")
+add_executable(glsl_lower_piglit_exec_tests lower_piglit_exec_test.cpp)
+target_link_libraries(glsl_lower_piglit_exec_tests PRIVATE softgl_internal GTest::gtest_main)
+gtest_discover_tests(glsl_lower_piglit_exec_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "glsl;piglit")
 # --- end glsl-lower ---
 
 # --- glsl-builtins: lowering's built-in functions (GLSL 1.20 §8) from GLSL
