@@ -151,14 +151,10 @@ static void user_call(sgl_lower *L, const sgl_glsl_expr *e, sgl_lower_value *out
         }
         sgl_lower_map_put(L, &L->vars, pv, param[i]);
     }
+    /* the return value's registers come with the first return (lower_stmt.c) */
     sgl_lower_fn f = {.fn = fn, .returned = SGL_IR_NOREG};
-    if (fn->return_type->base != SGL_GLSL_VOID) {
-        sgl_lower_var *ret = sgl_lower_new_local(L, fn->return_type, false);
-        f.ret.type = fn->return_type;
-        f.ret.n = ret->n;
-        f.ret.reg = ret->reg;
-        f.ret.sampler = -1;
-    }
+    f.ret.type = fn->return_type;
+    f.ret.sampler = -1;
     L->inline_depth++;
     sgl_lower_function_body(L, &f, fn->body);
     L->inline_depth--;
@@ -174,8 +170,11 @@ static void user_call(sgl_lower *L, const sgl_glsl_expr *e, sgl_lower_value *out
         convert_to(L, &v, ref[i].type, &conv);
         sgl_lower_write(L, &ref[i], &conv);
     }
-    if (f.ret.reg)
-        *out = f.ret;
+    if (fn->return_type->base == SGL_GLSL_VOID)
+        return;
+    if (!f.ret.reg)
+        sgl_lower_return_regs(L, &f); /* no return reached: a value never written (0) */
+    *out = f.ret;
 }
 
 void sgl_lower_call(sgl_lower *L, const sgl_glsl_expr *e, sgl_lower_value *out)

@@ -43,6 +43,9 @@ bool sgl_lower_fresh_value(const sgl_glsl_expr *e)
         return e->op == SGL_GLSL_OP_NEG || e->op == SGL_GLSL_OP_NOT;
     case SGL_GLSL_EXPR_CONVERT:
         return true;
+    case SGL_GLSL_EXPR_CALL:
+        /* an inlined function's result registers belong to that call */
+        return e->fn && !e->fn->builtin && e->fn->return_type->base != SGL_GLSL_VOID;
     default:
         return false;
     }

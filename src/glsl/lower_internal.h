@@ -63,7 +63,7 @@ typedef struct sgl_lower_lval {
 typedef struct sgl_lower_fn {
     const sgl_glsl_function *fn;
     bool is_main;
-    sgl_lower_value ret;     /* the return value's registers (inlined, non-void) */
+    sgl_lower_value ret;     /* the return value's registers (inlined, non-void; reg NULL until a return) */
     bool wrapped;            /* inlined inside the one-iteration loop (returns not only at the end) */
     sgl_ir_reg returned;     /* wrapped: bool, set by a return, breaks the loops around it */
     struct sgl_lower_fn *outer;
@@ -145,7 +145,8 @@ SGL_HIDDEN sgl_ir_reg sgl_lower_cond(sgl_lower *L, const sgl_glsl_expr *e);
 /* The expression may change state (assignments, ++/--, user calls). */
 SGL_HIDDEN bool sgl_lower_has_side_effects(const sgl_glsl_expr *e);
 /* The expression's value is registers made for it alone (arithmetic,
- * negation, conversion), which a new variable may take over. */
+ * negation, conversion, a user function's result), which a new variable
+ * may take over. */
 SGL_HIDDEN bool sgl_lower_fresh_value(const sgl_glsl_expr *e);
 /* A component converted to another base type (§5.4.1). */
 SGL_HIDDEN sgl_ir_reg sgl_lower_convert(sgl_lower *L, sgl_ir_reg r, sgl_glsl_base to);
@@ -162,6 +163,8 @@ SGL_HIDDEN void sgl_lower_function_body(sgl_lower *L, sgl_lower_fn *fn, const sg
 /* lower_stmt.c */
 SGL_HIDDEN void sgl_lower_stmt(sgl_lower *L, const sgl_glsl_stmt *s);
 SGL_HIDDEN bool sgl_lower_stmt_has_return(const sgl_glsl_stmt *s);
+/* Temps for an inlined function's return value, once. */
+SGL_HIDDEN void sgl_lower_return_regs(sgl_lower *L, sgl_lower_fn *f);
 /* Marks the variables indexed at run time in the statement's expressions. */
 SGL_HIDDEN void sgl_lower_scan_stmt(sgl_lower *L, const sgl_glsl_stmt *s);
 SGL_HIDDEN void sgl_lower_scan_expr(sgl_lower *L, const sgl_glsl_expr *e);

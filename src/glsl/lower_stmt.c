@@ -143,6 +143,17 @@ static void loop(sgl_lower *L, const sgl_glsl_stmt *s)
     loop_end(L, s->then);
 }
 
+void sgl_lower_return_regs(sgl_lower *L, sgl_lower_fn *f)
+{
+    if (f->ret.reg)
+        return;
+    sgl_lower_var *ret = sgl_lower_new_local(L, f->fn->return_type, false);
+    f->ret.type = f->fn->return_type;
+    f->ret.n = ret->n;
+    f->ret.reg = ret->reg;
+    f->ret.sampler = -1;
+}
+
 static void return_stmt(sgl_lower *L, const sgl_glsl_stmt *s)
 {
     sgl_lower_fn *f = L->fn;
@@ -157,9 +168,15 @@ static void return_stmt(sgl_lower *L, const sgl_glsl_stmt *s)
     if (s->expr) {
         sgl_lower_value v;
         sgl_lower_expr(L, s->expr, &v);
-        sgl_lower_lval lv;
-        sgl_lower_lval_whole(L, sgl_lower_wrap_value(L, &f->ret), &lv);
-        sgl_lower_write(L, &lv, &v);
+        if (!f->ret.reg && !f->wrapped && sgl_lower_fresh_value(s->expr) && !sgl_lower_failed(L)) {
+            f->ret = v; /* the body's one return: its value's own registers */
+            f->ret.type = f->fn->return_type;
+        } else {
+            sgl_lower_return_regs(L, f);
+            sgl_lower_lval lv;
+            sgl_lower_lval_whole(L, sgl_lower_wrap_value(L, &f->ret), &lv);
+            sgl_lower_write(L, &lv, &v);
+        }
     }
     if (f->wrapped) {
         sgl_ir_mov(L->b, f->returned, sgl_ir_const_b(L->b, true));
