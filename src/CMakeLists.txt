@@ -34,13 +34,6 @@ target_compile_options(softgl_objects PRIVATE -fvisibility=hidden -fno-math-errn
 # and vectorize them.
 file(GLOB SOFTGL_GLSL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/glsl/*.c)
 set_source_files_properties(${SOFTGL_GLSL_SOURCES} PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fno-trapping-math")
-# Lowering's built-in function library (glsl/lower_builtin.c, issue 9) lands
-# on its own branch: until it is there, lowering reports a built-in call as
-# one it cannot run instead of failing to link.
-if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/glsl/lower_builtin.c)
-  set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/glsl/lower_call.c APPEND PROPERTY COMPILE_DEFINITIONS
-               SGL_LOWER_NO_BUILTIN_LIBRARY)
-endif()
 
 set(SOFTGL_LINK_LIBS m ${X11_LIBRARIES} ${X11_Xext_LIB} pthread)
 add_library(softgl SHARED $<TARGET_OBJECTS:softgl_objects>)

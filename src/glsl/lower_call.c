@@ -23,12 +23,7 @@ static void builtin_call(sgl_lower *L, const sgl_glsl_expr *e, sgl_lower_value *
     sgl_lower_value_init(L, out, e->type);
     if (sgl_lower_failed(L))
         return;
-#ifdef SGL_LOWER_NO_BUILTIN_LIBRARY
-    bool known = false; /* src/CMakeLists.txt: glsl/lower_builtin.c is not in this tree yet */
-#else
-    bool known = sgl_lower_builtin_call(L, e->fn, args, n, out);
-#endif
-    if (!known && !sgl_lower_failed(L))
+    if (!sgl_lower_builtin_call(L, e->fn, args, n, out) && !sgl_lower_failed(L))
         sgl_lower_error(L, "the built-in function `%s' cannot be run", e->fn->name);
 }
 
