@@ -6,6 +6,7 @@
 #include "raster/bins.h"
 #include "raster/raster.h"
 #include "raster/hsr.h"
+#include "fragment/fragment_program.h"
 #include "api/buffer.h"
 #include "api/eval.h"
 #include "api/framebuffer_object.h"
@@ -14,6 +15,7 @@
 #include "api/shader_object.h"
 #include "api/raster_pos.h"
 #include "texture/texture.h"
+#include "geom/vertex_program.h"
 #include "common/gl_debug.h"
 
 #include <stdlib.h>
@@ -229,6 +231,7 @@ void sgl_context_destroy(sgl_context *ctx)
     sgl_bins_flush(ctx);
     sgl_bins_free(ctx);
     sgl_raster_smooth_polygon_free(ctx);
+    sgl_fs_free(ctx);
     sgl_hsr_free(ctx);
     sgl_dlist_free(ctx->dlist.building);
     sgl_eval_context_free(ctx);
@@ -236,6 +239,7 @@ void sgl_context_destroy(sgl_context *ctx)
     sgl_fbo_context_free(ctx);
     sgl_query_context_free(ctx);
     sgl_buffer_release_context(ctx); /* before the share group may go */
+    sgl_vertex_program_free(ctx); /* holds a reference to an executable */
     sgl_program_release_context(ctx);
     sgl_shared_unref(ctx->shared);
     for (int i = 0; i < ctx->attrib_depth; i++) sgl_tex_attrib_free(ctx->attrib_stack[i].texture);
