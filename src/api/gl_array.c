@@ -577,7 +577,7 @@ static void draw_elements_cached(sgl_context *ctx, GLsizei count, GLenum type, c
         c->valid = ctx->assembly.last != NULL;
         if (c->valid) {
             c->index = idx;
-            c->v = *ctx->assembly.last;
+            sgl_vertex_copy(ctx, &c->v, ctx->assembly.last);
         }
     }
     if (cache != small) free(cache);

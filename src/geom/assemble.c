@@ -28,7 +28,7 @@ static void emit_quad(sgl_context *ctx, const sgl_vertex *a, const sgl_vertex *b
 static void produce(sgl_context *ctx, const float *obj, const sgl_vertex *pre, sgl_vertex *out)
 {
     if (pre)
-        *out = *pre;
+        sgl_vertex_copy(ctx, out, pre);
     else
         sgl_geom_process_vertex(ctx, obj, out);
     ctx->assembly.last = out;

@@ -3,6 +3,7 @@
  * "the value of t is used ... in clipping color, secondary color, texture
  * coordinates, fog coordinate"). */
 #include "geom/clip.h"
+#include "geom/geom.h"
 
 #include <string.h>
 
@@ -55,7 +56,7 @@ int sgl_clip_polygon(const sgl_context *ctx, unsigned planes, const sgl_vertex *
             const sgl_vertex *a = src[i], *b = src[(i + 1) % count];
             float da = sgl_clip_distance(ctx, a, plane), db = sgl_clip_distance(ctx, b, plane);
             bool ina = da >= 0.0f, inb = db >= 0.0f;
-            if (ina) dst[m++] = *a;
+            if (ina) sgl_vertex_copy(ctx, &dst[m++], a);
             if (ina != inb && m < SGL_CLIP_MAX_VERTS) {
                 /* Interpolate from the inside vertex so that the result does
                  * not depend on the edge's direction (shared edges of two
@@ -75,7 +76,7 @@ int sgl_clip_polygon(const sgl_context *ctx, unsigned planes, const sgl_vertex *
         for (int i = 0; i < count; i++) src[i] = &dst[i];
         which ^= 1;
     }
-    for (int i = 0; i < count; i++) out[i] = *src[i];
+    for (int i = 0; i < count; i++) sgl_vertex_copy(ctx, &out[i], src[i]);
     return count >= 3 ? count : 0;
 }
 
@@ -96,7 +97,9 @@ bool sgl_clip_line(const sgl_context *ctx, unsigned planes, sgl_vertex *a, sgl_v
         }
         if (t0 > t1) return false;
     }
-    sgl_vertex na = *a, nb = *b;
+    sgl_vertex na, nb;
+    sgl_vertex_copy(ctx, &na, a);
+    sgl_vertex_copy(ctx, &nb, b);
     if (t0 > 0.0f) sgl_clip_lerp(ctx, &na, a, b, t0);
     if (t1 < 1.0f) sgl_clip_lerp(ctx, &nb, a, b, t1);
     *a = na;

@@ -6,6 +6,7 @@
 
 #include "state/context.h"
 
+#include <stddef.h>
 #include <string.h>
 
 /* A triangle in clip space as it leaves primitive assembly. edge[i] is the
@@ -15,6 +16,16 @@ typedef struct sgl_triangle {
     const sgl_vertex *provoking;
     bool edge[3];
 } sgl_triangle;
+
+/* *d = *s without the user varyings no vertex program of this draw
+ * writes (all of them without one): vary[] is most of sgl_vertex, and the
+ * hot paths copy vertices a few times each. */
+static inline void sgl_vertex_copy(const sgl_context *ctx, sgl_vertex *d, const sgl_vertex *s)
+{
+    memcpy(d, s, offsetof(sgl_vertex, vary));
+    int n = ctx->program.vertex_varyings;
+    if (n) memcpy(d->vary, s->vary, (size_t)n * sizeof(float));
+}
 
 /* Called once at glBegin/draw-call time: freezes derived state. */
 SGL_HIDDEN void sgl_geom_begin(sgl_context *ctx, GLenum mode);

@@ -59,7 +59,8 @@ void sgl_geom_point(sgl_context *ctx, const sgl_vertex *v)
 {
     /* A point is clipped by its position only (spec 2.12). */
     if (v->clipmask) return;
-    sgl_vertex w = *v;
+    sgl_vertex w;
+    sgl_vertex_copy(ctx, &w, v);
     sgl_geom_to_window(ctx, &w);
     /* Feedback/selection (spec 5.2-5.3): reported instead of rasterized. */
     if (ctx->render_mode != GL_RENDER) {
@@ -84,7 +85,9 @@ void sgl_geom_line(sgl_context *ctx, const sgl_vertex *a, const sgl_vertex *b, c
 {
     if (reset_stipple) ctx->assembly.stipple_counter = 0;
     if ((a->clipmask & b->clipmask) || ((a->clipmask | b->clipmask) & SGL_CLIP_INVALID)) return;
-    sgl_vertex va = *a, vb = *b;
+    sgl_vertex va, vb;
+    sgl_vertex_copy(ctx, &va, a);
+    sgl_vertex_copy(ctx, &vb, b);
     unsigned or_mask = a->clipmask | b->clipmask;
     if (or_mask) {
         const sgl_vertex *pair[2] = {a, b};
@@ -135,7 +138,7 @@ void sgl_geom_triangle(sgl_context *ctx, const sgl_triangle *tri)
         sgl_vertex src[3];
         const sgl_vertex *srcp[3];
         for (int i = 0; i < 3; i++) {
-            src[i] = *in[i];
+            sgl_vertex_copy(ctx, &src[i], in[i]);
             src[i].edge = tri->edge[i];
             srcp[i] = &src[i];
         }
@@ -143,7 +146,7 @@ void sgl_geom_triangle(sgl_context *ctx, const sgl_triangle *tri)
         if (n < 3) return;
     } else {
         for (int i = 0; i < 3; i++) {
-            verts[i] = *in[i];
+            sgl_vertex_copy(ctx, &verts[i], in[i]);
             verts[i].edge = tri->edge[i];
         }
     }

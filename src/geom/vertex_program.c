@@ -27,6 +27,7 @@ typedef struct sgl_vertex_program {
     vp_input inputs[SGL_VS_IN_COUNT];
     int ninputs;
     const float *out[SGL_VARY_COUNT]; /* output slot values, NULL: not written (0) */
+    bool state_stale;           /* rewrite the built-in state before the next block */
     /* the queued block */
     int count;
     float obj[SGL_IR_LANES][4];
@@ -81,6 +82,19 @@ static bool bind_program(sgl_context *ctx, sgl_vertex_program *vp, sgl_glsl_prog
     return true;
 }
 
+/* The built-in state into the program's block, and the block into the
+ * execution when it changed. */
+static void refresh_uniforms(sgl_context *ctx, sgl_vertex_program *vp)
+{
+    sgl_glsl_program *p = vp->program;
+    sgl_shader_state_write(ctx, p);
+    if (vp->block_generation != p->block_generation) {
+        sgl_ir_exec_set_uniforms(vp->exec, p->block, p->block_words);
+        vp->block_generation = p->block_generation;
+    }
+    vp->state_stale = false;
+}
+
 /* The execution of the current executable's vertex stage, ready to run
  * (built-in state and uniforms current); NULL when there is none. */
 static sgl_vertex_program *prepare(sgl_context *ctx)
@@ -97,11 +111,7 @@ static sgl_vertex_program *prepare(sgl_context *ctx)
         ctx->program.vertex = vp;
     }
     if (!bind_program(ctx, vp, p)) return NULL;
-    sgl_shader_state_write(ctx, p);
-    if (vp->block_generation != p->block_generation) {
-        sgl_ir_exec_set_uniforms(vp->exec, p->block, p->block_words);
-        vp->block_generation = p->block_generation;
-    }
+    refresh_uniforms(ctx, vp);
     vp->count = 0;
     return vp;
 }
@@ -136,6 +146,7 @@ bool sgl_vertex_program_begin(sgl_context *ctx)
 void sgl_vertex_program_queue(sgl_context *ctx, const float obj[4])
 {
     sgl_vertex_program *vp = ctx->program.vertex;
+    if (vp->state_stale) refresh_uniforms(ctx, vp); /* only ever with an empty block */
     int k = vp->count++;
     memcpy(vp->obj[k], obj, sizeof vp->obj[k]);
     vp->edge[k] = ctx->current.edge;
@@ -200,6 +211,13 @@ void sgl_vertex_program_flush(sgl_context *ctx)
     vp->count = 0;
     run_block(ctx, vp, n);
     for (int k = 0; k < n; k++) sgl_geom_vertex_processed(ctx, &vp->done[k]);
+}
+
+void sgl_vertex_program_state_changing(sgl_context *ctx)
+{
+    if (!ctx->assembly.inside || !ctx->program.vertex_running) return;
+    sgl_vertex_program_flush(ctx);
+    ctx->program.vertex->state_stale = true;
 }
 
 bool sgl_vertex_program_run_one(sgl_context *ctx, const float obj[4], sgl_vertex *out)

@@ -40,7 +40,9 @@ constexpr int W = 64, H = 64;
 struct HandProgram {
     sgl_glsl_program p{};
     std::vector<uint32_t> block = std::vector<uint32_t>(64, 0);
-    sgl_glsl_state_uniform state[1] = {{"gl_ModelViewProjectionMatrix", nullptr, 0, 16}};
+    // + gl_FrontMaterial at words 16..32
+    sgl_glsl_state_uniform state[2] = {{"gl_ModelViewProjectionMatrix", nullptr, 0, 16},
+                                       {"gl_FrontMaterial", nullptr, 16, 17}};
     explicit HandProgram(sgl_ir_program *vs, int varyings = 0)
     {
         p.refcount = 1;
@@ -48,7 +50,7 @@ struct HandProgram {
         p.block = block.data();
         p.block_words = (uint32_t)block.size();
         p.state = state;
-        p.state_count = 1;
+        p.state_count = 2;
         p.user_varying_floats = varyings;
     }
     ~HandProgram()
@@ -204,6 +206,45 @@ TEST_F(VertexProgram, OutputsReplaceFixedFunctionColouring)
     EXPECT_EQ(p[0], 0);
     EXPECT_EQ(p[1], 128);
     EXPECT_EQ(p[2], 255);
+}
+
+TEST_F(VertexProgram, MaterialChangesBetweenVerticesReachTheFollowingOnes)
+{
+    // gl_FrontColor = gl_FrontMaterial.diffuse (words 16 + 8..11)
+    sgl_ir_builder *b = sgl_ir_builder_create(SGL_GLSL_STAGE_VERTEX);
+    emit_ftransform(b);
+    for (uint32_t c = 0; c < 4; c++)
+        sgl_ir_mov(b, sgl_ir_output(b, SGL_IR_FLOAT, SGL_VARY_FRONT_COLOR + c),
+                   sgl_ir_uniform(b, SGL_IR_FLOAT, 16 + 8 + c));
+    HandProgram hp(finish(b));
+    use(&hp);
+    const float red[4] = {1, 0, 0, 1}, green[4] = {0, 1, 0, 1}, blue[4] = {0, 0, 1, 1};
+    glMaterialfv(GL_FRONT, GL_DIFFUSE, red);
+    glBegin(GL_TRIANGLES);
+    glVertex2f(2, 2);
+    glVertex2f(20, 2);
+    glVertex2f(2, 20);
+    glMaterialfv(GL_FRONT, GL_DIFFUSE, green);
+    glVertex2f(40, 40);
+    glVertex2f(60, 40);
+    glVertex2f(40, 60);
+    glEnd();
+    EXPECT_EQ(at(4, 4)[0], 255);
+    EXPECT_EQ(at(4, 4)[1], 0);
+    EXPECT_EQ(at(42, 42)[0], 0);
+    EXPECT_EQ(at(42, 42)[1], 255);
+    // colour material: every glColor is a material change
+    glEnable(GL_COLOR_MATERIAL);
+    glColorMaterial(GL_FRONT, GL_DIFFUSE);
+    glBegin(GL_TRIANGLES);
+    glColor4fv(blue);
+    glVertex2f(40, 2);
+    glVertex2f(60, 2);
+    glVertex2f(40, 20);
+    glEnd();
+    glDisable(GL_COLOR_MATERIAL);
+    EXPECT_EQ(at(42, 4)[2], 255);
+    EXPECT_EQ(at(42, 4)[1], 0);
 }
 
 TEST_F(VertexProgram, GenericAttributesFromCurrentValuesAndArrays)
