@@ -74,3 +74,21 @@ add_executable(glsl_link_tests link_test.cpp)
 target_link_libraries(glsl_link_tests PRIVATE softgl_internal GTest::gtest_main)
 gtest_discover_tests(glsl_link_tests DISCOVERY_TIMEOUT 60)
 # --- end glsl-link ---
+
+# --- glsl-lower: lowering the typed tree into the IR, run on 64 lanes and one
+# (lower_harness.h is the test linker the built-in library's tests share),
+# and every piglit shader that compiles lowered without a crash ---
+add_executable(glsl_lower_tests lower_test.cpp)
+target_link_libraries(glsl_lower_tests PRIVATE softgl_internal GTest::gtest_main)
+target_compile_options(glsl_lower_tests PRIVATE -ffp-contract=off)
+gtest_discover_tests(glsl_lower_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS glsl)
+# --- end glsl-lower ---
+
+# --- glsl-builtins: lowering's built-in functions (GLSL 1.20 §8) from GLSL
+# source, against builtin_math and the constant folder ---
+add_executable(glsl_lower_builtin_tests lower_builtin_test.cpp)
+target_link_libraries(glsl_lower_builtin_tests PRIVATE softgl_internal GTest::gtest_main)
+# the C references compute with builtin_math.h's inline functions
+target_compile_options(glsl_lower_builtin_tests PRIVATE -ffp-contract=off)
+gtest_discover_tests(glsl_lower_builtin_tests DISCOVERY_TIMEOUT 60)
+# --- end glsl-builtins ---
