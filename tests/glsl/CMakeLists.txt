@@ -69,12 +69,6 @@ target_compile_definitions(glsl_frontend_fuzz_tests PRIVATE
 gtest_discover_tests(glsl_frontend_fuzz_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS glsl)
 # --- end glsl-front ---
 
-# --- glsl-link: the program linker's tables and errors from real shaders ---
-add_executable(glsl_link_tests link_test.cpp)
-target_link_libraries(glsl_link_tests PRIVATE softgl_internal GTest::gtest_main)
-gtest_discover_tests(glsl_link_tests DISCOVERY_TIMEOUT 60)
-# --- end glsl-link ---
-
 # --- glsl-lower: lowering the typed tree into the IR, run on 64 lanes and one
 # (lower_harness.h is the test linker the built-in library's tests share),
 # and every piglit shader that compiles lowered without a crash ---
@@ -90,5 +84,14 @@ add_executable(glsl_lower_builtin_tests lower_builtin_test.cpp)
 target_link_libraries(glsl_lower_builtin_tests PRIVATE softgl_internal GTest::gtest_main)
 # the C references compute with builtin_math.h's inline functions
 target_compile_options(glsl_lower_builtin_tests PRIVATE -ffp-contract=off)
-gtest_discover_tests(glsl_lower_builtin_tests DISCOVERY_TIMEOUT 60)
+# twice, like glsl_ir_tests: the interpreter's AVX2 copy and its SSE2 copy
+gtest_discover_tests(glsl_lower_builtin_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS glsl)
+gtest_discover_tests(glsl_lower_builtin_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX sse2.
+                     PROPERTIES LABELS glsl ENVIRONMENT SOFTGL_AVX2=0)
 # --- end glsl-builtins ---
+
+# --- glsl-link: the program linker's tables and errors from real shaders ---
+add_executable(glsl_link_tests link_test.cpp)
+target_link_libraries(glsl_link_tests PRIVATE softgl_internal GTest::gtest_main)
+gtest_discover_tests(glsl_link_tests DISCOVERY_TIMEOUT 60)
+# --- end glsl-link ---
