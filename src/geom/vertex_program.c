@@ -50,14 +50,20 @@ static const float *input_source(const sgl_context *ctx, uint32_t slot, int *com
     return &cur->tex[t / 4][t % 4];
 }
 
+static void release(sgl_vertex_program *vp)
+{
+    if (vp->exec) sgl_ir_exec_destroy(vp->exec);
+    vp->exec = NULL;
+    if (vp->program) sgl_glsl_program_unref(vp->program);
+    vp->program = NULL;
+}
+
 /* The execution for program p: created anew when p is not the one the
  * current execution was made for. */
 static bool bind_program(sgl_context *ctx, sgl_vertex_program *vp, sgl_glsl_program *p)
 {
     if (vp->program == p && vp->exec) return true;
-    if (vp->exec) sgl_ir_exec_destroy(vp->exec);
-    if (vp->program) sgl_glsl_program_unref(vp->program);
-    vp->program = NULL;
+    release(vp);
     vp->exec = sgl_ir_exec_create(p->ir[SGL_GLSL_STAGE_VERTEX]);
     if (!vp->exec) {
         sgl_error_why(ctx, GL_OUT_OF_MEMORY, "no memory for the vertex program's registers");
@@ -100,8 +106,12 @@ static void refresh_uniforms(sgl_context *ctx, sgl_vertex_program *vp)
 static sgl_vertex_program *prepare(sgl_context *ctx)
 {
     sgl_glsl_program *p = ctx->program.executable;
-    if (!p || !p->ir[SGL_GLSL_STAGE_VERTEX]) return NULL;
     sgl_vertex_program *vp = ctx->program.vertex;
+    if (!p || !p->ir[SGL_GLSL_STAGE_VERTEX]) {
+        /* a program no longer in use is not kept alive by its execution */
+        if (vp) release(vp);
+        return NULL;
+    }
     if (!vp) {
         vp = calloc(1, sizeof *vp);
         if (!vp) {
@@ -236,8 +246,7 @@ void sgl_vertex_program_free(sgl_context *ctx)
 {
     sgl_vertex_program *vp = ctx->program.vertex;
     if (!vp) return;
-    if (vp->exec) sgl_ir_exec_destroy(vp->exec);
-    if (vp->program) sgl_glsl_program_unref(vp->program);
+    release(vp);
     free(vp);
     ctx->program.vertex = NULL;
 }

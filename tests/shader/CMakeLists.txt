@@ -1,7 +1,8 @@
 # Running GLSL programs in the pipeline (issue 9): the vertex stage with
-# hand-built IR (vertex_program_test.cpp), through OSMesa contexts of the
-# internal library (no Mesa involved).
-add_executable(shader_vertex_tests vertex_program_test.cpp)
+# hand-built IR (vertex_program_test.cpp) and from GLSL through the GL API
+# (vertex_shader_gl_test.cpp), on OSMesa contexts of the internal library
+# (no Mesa involved).
+add_executable(shader_vertex_tests vertex_program_test.cpp vertex_shader_gl_test.cpp)
 target_link_libraries(shader_vertex_tests PRIVATE softgl_internal GTest::gtest_main)
 target_include_directories(shader_vertex_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/common)
 gtest_discover_tests(shader_vertex_tests DISCOVERY_TIMEOUT 60)
