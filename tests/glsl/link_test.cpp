@@ -419,3 +419,50 @@ TEST(Link, ReferenceCounting)
 }
 
 } // namespace
+
+namespace {
+
+// Linked and lowered: the vertex program reads the attribute from the
+// location the linker gave it and the uniform from its block word, and
+// writes gl_Position and the packed varying where the fragment program
+// reads it.
+TEST(Link, LoweredStagesUseTheLinkersSlots)
+{
+    Link l;
+    l.vs("uniform vec4 off;\nattribute vec4 pos;\nvarying vec2 v;\n"
+         "void main() { gl_Position = pos + off; v = pos.xy * 2.0; }\n")
+        .fs("varying vec2 v;\nvoid main() { gl_FragColor = vec4(v, 0.0, 1.0); }\n");
+    ASSERT_TRUE(l.link()) << l.text();
+    ASSERT_NE(l.prog->ir[0], nullptr);
+    ASSERT_NE(l.prog->ir[1], nullptr);
+    const sgl_glsl_attribute *pos = l.attribute("pos");
+    const sgl_glsl_uniform *off = l.uniform("off");
+    ASSERT_TRUE(pos && off);
+    const float in[4] = {1, 2, 3, 4}, o[4] = {10, 20, 30, 40};
+    memcpy(&l.prog->block[off->offset], o, sizeof o);
+    const sgl_ir_program *vp = l.prog->ir[0];
+    std::vector<uint32_t> regs(vp->nregs);
+    for (int c = 0; c < 4; c++) {
+        uint32_t slot = SGL_VS_IN_GENERIC0 + 4 * pos->location + c;
+        ASSERT_LT(slot, vp->ninput_slots);
+        ASSERT_NE(vp->input_reg[slot], SGL_IR_NOREG);
+        memcpy(&regs[vp->input_reg[slot]], &in[c], 4);
+    }
+    ASSERT_TRUE(sgl_ir_run_single(vp, l.prog->block, l.prog->block_words, regs.data(), nullptr, nullptr, nullptr));
+    auto out = [&](uint32_t slot) {
+        float f;
+        EXPECT_LT(slot, vp->noutput_slots);
+        memcpy(&f, &regs[vp->output_reg[slot]], 4);
+        return f;
+    };
+    EXPECT_EQ(out(SGL_VARY_POSITION + 0), 11.0f);
+    EXPECT_EQ(out(SGL_VARY_POSITION + 3), 44.0f);
+    EXPECT_EQ(out(SGL_VARY_USER0 + 0), 2.0f);
+    EXPECT_EQ(out(SGL_VARY_USER0 + 1), 4.0f);
+    const sgl_ir_program *fp = l.prog->ir[1];
+    ASSERT_GT(fp->ninput_slots, (uint32_t)SGL_FS_IN_USER0 + 1);
+    EXPECT_NE(fp->input_reg[SGL_FS_IN_USER0], SGL_IR_NOREG);
+    EXPECT_NE(fp->input_reg[SGL_FS_IN_USER0 + 1], SGL_IR_NOREG);
+}
+
+} // namespace
