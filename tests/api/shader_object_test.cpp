@@ -15,6 +15,11 @@
 
 #include "offscreen.h"
 
+extern "C" {
+#include "api/shader_object.h"
+#include "glsl/program.h"
+}
+
 namespace {
 
 class ShaderObjects : public ::testing::Test {
@@ -374,6 +379,313 @@ TEST_F(ShaderObjects, UniformAndAttributeCommandsCheckTheirProgram)
     GLuint s = glCreateShader(GL_VERTEX_SHADER);
     glBindAttribLocation(s, 1, "x");
     EXPECT_ERR(GL_INVALID_OPERATION);
+}
+
+} // namespace
+
+namespace {
+
+// Linking through the API (GL 2.1 spec 2.15.2, 2.15.3) and the uniform
+// and attribute commands on a linked program.
+class LinkedPrograms : public ShaderObjects {
+protected:
+    static GLuint shader(GLenum type, const char *src)
+    {
+        GLuint s = glCreateShader(type);
+        glShaderSource(s, 1, &src, nullptr);
+        glCompileShader(s);
+        EXPECT_EQ(shader_param(s, GL_COMPILE_STATUS), GL_TRUE) << src;
+        return s;
+    }
+    static GLuint program(const char *vs, const char *fs)
+    {
+        GLuint p = glCreateProgram();
+        if (vs) glAttachShader(p, shader(GL_VERTEX_SHADER, vs));
+        if (fs) glAttachShader(p, shader(GL_FRAGMENT_SHADER, fs));
+        glLinkProgram(p);
+        return p;
+    }
+    static std::string log_of(GLuint p)
+    {
+        char buf[1024] = "";
+        glGetProgramInfoLog(p, sizeof buf, nullptr, buf);
+        return buf;
+    }
+    sgl_context *ctx() { return sgl_current_context(); }
+};
+
+const char *kPassVs = "void main() { gl_Position = gl_Vertex; }\n";
+const char *kUniformVs = "#version 120\n"
+                         "struct S { float f; vec2 g[2]; };\n"
+                         "uniform S s;\n"
+                         "uniform vec4 a[3];\n"
+                         "uniform mat2x3 m;\n"
+                         "uniform bool flag;\n"
+                         "uniform ivec2 iv;\n"
+                         "attribute vec4 pos;\n"
+                         "attribute mat2 am;\n"
+                         "void main() {\n"
+                         "  gl_Position = pos + a[2] * s.f + vec4(s.g[1], m[1].xy) + vec4(am[1], float(iv.y), 0.0);\n"
+                         "  if (flag) gl_Position = -gl_Position;\n"
+                         "}\n";
+const char *kUniformFs = "#version 120\nuniform sampler2D tex;\nuniform float k = 0.25;\n"
+                         "void main() { gl_FragColor = texture2D(tex, vec2(k)); }\n";
+
+TEST_F(LinkedPrograms, LinkStatusLogAndActiveCounts)
+{
+    GLuint p = program(kUniformVs, kUniformFs);
+    ASSERT_EQ(program_param(p, GL_LINK_STATUS), GL_TRUE) << log_of(p);
+    EXPECT_ERR(GL_NO_ERROR);
+    // s.f, s.g[0], a[0], m, flag, iv, tex, k
+    EXPECT_EQ(program_param(p, GL_ACTIVE_UNIFORMS), 8);
+    EXPECT_EQ(program_param(p, GL_ACTIVE_UNIFORM_MAX_LENGTH), (GLint)sizeof "s.g[0]");
+    EXPECT_EQ(program_param(p, GL_ACTIVE_ATTRIBUTES), 2);
+    EXPECT_EQ(program_param(p, GL_ACTIVE_ATTRIBUTE_MAX_LENGTH), (GLint)sizeof "pos");
+
+    bool found_a = false;
+    for (GLint i = 0; i < program_param(p, GL_ACTIVE_UNIFORMS); i++) {
+        char name[32];
+        GLsizei len = -1;
+        GLint size = 0;
+        GLenum type = 0;
+        glGetActiveUniform(p, i, sizeof name, &len, &size, &type, name);
+        EXPECT_EQ(len, (GLsizei)strlen(name));
+        if (!strcmp(name, "a[0]")) {
+            found_a = true;
+            EXPECT_EQ(size, 3);
+            EXPECT_EQ(type, (GLenum)GL_FLOAT_VEC4);
+        }
+        if (!strcmp(name, "m")) {
+            EXPECT_EQ(type, (GLenum)GL_FLOAT_MAT2x3);
+        }
+    }
+    EXPECT_TRUE(found_a);
+    char small[3];
+    GLsizei len = -1;
+    glGetActiveAttrib(p, 0, sizeof small, &len, nullptr, nullptr, small);
+    EXPECT_EQ(len, 2); // truncated to bufSize - 1
+    EXPECT_EQ(strlen(small), 2u);
+    glGetActiveUniform(p, 8, 0, nullptr, nullptr, nullptr, nullptr);
+    EXPECT_ERR(GL_INVALID_VALUE);
+
+    // a link error: log with "error:", status false
+    GLuint bad = program(kPassVs, "varying vec4 nowhere;\nvoid main() { gl_FragColor = nowhere; }\n");
+    EXPECT_EQ(program_param(bad, GL_LINK_STATUS), GL_FALSE);
+    EXPECT_NE(log_of(bad).find("error: fragment shader varying nowhere not written by vertex shader"),
+              std::string::npos)
+        << log_of(bad);
+    EXPECT_EQ(program_param(bad, GL_ACTIVE_UNIFORMS), 0);
+}
+
+TEST_F(LinkedPrograms, UniformLocationsByName)
+{
+    GLuint p = program(kUniformVs, kUniformFs);
+    ASSERT_EQ(program_param(p, GL_LINK_STATUS), GL_TRUE) << log_of(p);
+    GLint a = glGetUniformLocation(p, "a");
+    EXPECT_GE(a, 0);
+    EXPECT_EQ(glGetUniformLocation(p, "a[0]"), a);
+    EXPECT_EQ(glGetUniformLocation(p, "a[2]"), a + 2);
+    EXPECT_EQ(glGetUniformLocation(p, "a[3]"), -1);
+    EXPECT_EQ(glGetUniformLocation(p, "a[x]"), -1);
+    EXPECT_GE(glGetUniformLocation(p, "s.f"), 0);
+    EXPECT_EQ(glGetUniformLocation(p, "s.g[1]"), glGetUniformLocation(p, "s.g") + 1);
+    EXPECT_EQ(glGetUniformLocation(p, "s"), -1);
+    EXPECT_EQ(glGetUniformLocation(p, "m[0]"), -1);
+    EXPECT_EQ(glGetUniformLocation(p, "gl_ModelViewMatrix"), -1);
+    EXPECT_EQ(glGetUniformLocation(p, "nothing"), -1);
+    EXPECT_ERR(GL_NO_ERROR);
+    EXPECT_GE(glGetAttribLocation(p, "pos"), 1);
+    EXPECT_EQ(glGetAttribLocation(p, "gl_Vertex"), -1);
+    EXPECT_EQ(glGetAttribLocation(p, "nothing"), -1);
+}
+
+TEST_F(LinkedPrograms, UniformRoundTripsAndTypeErrors)
+{
+    GLuint p = program(kUniformVs, kUniformFs);
+    ASSERT_EQ(program_param(p, GL_LINK_STATUS), GL_TRUE) << log_of(p);
+    glUseProgram(p);
+    EXPECT_ERR(GL_NO_ERROR);
+    sgl_glsl_program *x = ctx()->program.executable;
+    ASSERT_NE(x, nullptr);
+    uint64_t gen = x->block_generation;
+
+    GLint a = glGetUniformLocation(p, "a");
+    const GLfloat v[8] = {1, 2, 3, 4, 5, 6, 7, 8};
+    glUniform4fv(a + 1, 5, v); // count past the end: only a[1], a[2]
+    EXPECT_ERR(GL_NO_ERROR);
+    EXPECT_GT(x->block_generation, gen);
+    GLfloat got[8] = {0};
+    glGetUniformfv(p, a + 2, got);
+    EXPECT_EQ(got[0], 5.0f);
+    EXPECT_EQ(got[3], 8.0f);
+
+    // the 1.20 initializer, then a new value
+    GLint k = glGetUniformLocation(p, "k");
+    glGetUniformfv(p, k, got);
+    EXPECT_EQ(got[0], 0.25f);
+    glUniform1f(k, 3.7f);
+    GLint gi = 0;
+    glGetUniformiv(p, k, &gi);
+    EXPECT_EQ(gi, 4); // rounded
+
+    // non-square matrix, transposed input
+    GLint m = glGetUniformLocation(p, "m");
+    const GLfloat rows[6] = {1, 2, 3, 4, 5, 6}; // 3 rows of 2 columns
+    glUniformMatrix2x3fv(m, 1, GL_TRUE, rows);
+    EXPECT_ERR(GL_NO_ERROR);
+    glGetUniformfv(p, m, got);
+    const GLfloat cols[6] = {1, 3, 5, 2, 4, 6};
+    for (int i = 0; i < 6; i++) EXPECT_EQ(got[i], cols[i]) << i;
+    glUniformMatrix3x2fv(m, 1, GL_FALSE, rows);
+    EXPECT_ERR(GL_INVALID_OPERATION); // the other shape
+    glUniform3fv(m, 2, rows);
+    EXPECT_ERR(GL_INVALID_OPERATION);
+
+    // bools from floats and ints; read back as 0/1
+    GLint flag = glGetUniformLocation(p, "flag");
+    glUniform1f(flag, 0.5f);
+    EXPECT_ERR(GL_NO_ERROR);
+    glGetUniformiv(p, flag, &gi);
+    EXPECT_EQ(gi, 1);
+    glUniform1i(flag, 0);
+    glGetUniformfv(p, flag, got);
+    EXPECT_EQ(got[0], 0.0f);
+
+    // ints: only the int commands of the right size; count > 1 for a non-array
+    GLint iv = glGetUniformLocation(p, "iv");
+    glUniform2i(iv, -3, 9);
+    GLint ints[2] = {0, 0};
+    glGetUniformiv(p, iv, ints);
+    EXPECT_EQ(ints[0], -3);
+    EXPECT_EQ(ints[1], 9);
+    glUniform2f(iv, 1, 2);
+    EXPECT_ERR(GL_INVALID_OPERATION);
+    glUniform3i(iv, 1, 2, 3);
+    EXPECT_ERR(GL_INVALID_OPERATION);
+    glUniform2iv(iv, 2, ints);
+    EXPECT_ERR(GL_INVALID_OPERATION);
+
+    // samplers: glUniform1i only, a texture image unit
+    GLint tex = glGetUniformLocation(p, "tex");
+    glUniform1i(tex, 2);
+    EXPECT_ERR(GL_NO_ERROR);
+    glGetUniformiv(p, tex, &gi);
+    EXPECT_EQ(gi, 2);
+    glUniform1f(tex, 1.0f);
+    EXPECT_ERR(GL_INVALID_OPERATION);
+    glUniform1i(tex, 99);
+    EXPECT_ERR(GL_INVALID_VALUE);
+    glUniform1i(tex, -1);
+    EXPECT_ERR(GL_INVALID_VALUE);
+    glGetUniformiv(p, tex, &gi);
+    EXPECT_EQ(gi, 2); // unchanged by the errors
+
+    // locations: -1 is ignored, others that no uniform has are errors
+    glUniform1f(-1, 1.0f);
+    EXPECT_ERR(GL_NO_ERROR);
+    glUniform1f(1000, 1.0f);
+    EXPECT_ERR(GL_INVALID_OPERATION);
+    glUniform1f(-2, 1.0f);
+    EXPECT_ERR(GL_INVALID_OPERATION);
+    glGetUniformfv(p, 1000, got);
+    EXPECT_ERR(GL_INVALID_OPERATION);
+    glUseProgram(0);
+    EXPECT_EQ(ctx()->program.executable, nullptr);
+    glUniform1f(k, 1.0f);
+    EXPECT_ERR(GL_INVALID_OPERATION); // no program in use
+}
+
+// Spec 2.15.2: a successful relink of the program in use installs the new
+// executable; a failed one keeps the old one running (and its uniforms
+// loadable), though the program's own state says "not linked".
+TEST_F(LinkedPrograms, RelinkSemantics)
+{
+    GLuint vs = shader(GL_VERTEX_SHADER, "uniform vec4 u;\nvoid main() { gl_Position = gl_Vertex + u; }\n");
+    GLuint p = glCreateProgram();
+    glAttachShader(p, vs);
+    glLinkProgram(p);
+    ASSERT_EQ(program_param(p, GL_LINK_STATUS), GL_TRUE) << log_of(p);
+    glUseProgram(p);
+    sgl_glsl_program *first = ctx()->program.executable;
+    ASSERT_NE(first, nullptr);
+    GLint u = glGetUniformLocation(p, "u");
+
+    // relink with a new shader: installed at once
+    glDetachShader(p, vs);
+    GLuint vs2 = shader(GL_VERTEX_SHADER, "uniform vec4 w;\nuniform vec4 u;\nvoid main() { gl_Position = u + w; }\n");
+    glAttachShader(p, vs2);
+    glLinkProgram(p);
+    ASSERT_EQ(program_param(p, GL_LINK_STATUS), GL_TRUE) << log_of(p);
+    sgl_glsl_program *second = ctx()->program.executable;
+    EXPECT_NE(second, nullptr);
+    EXPECT_EQ(second, ctx()->program.current->linked);
+    EXPECT_EQ(program_param(p, GL_ACTIVE_UNIFORMS), 2);
+
+    // a failed relink: the executable stays
+    GLuint broken = shader(GL_VERTEX_SHADER, "void f();\nvoid main() { f(); }\n");
+    glAttachShader(p, broken);
+    glLinkProgram(p);
+    EXPECT_EQ(program_param(p, GL_LINK_STATUS), GL_FALSE);
+    EXPECT_EQ(ctx()->program.executable, second);
+    u = 0;
+    for (; u < second->location_count; u++)
+        if (!strcmp(second->uniforms[second->locations[u].uniform].name, "u")) break;
+    ASSERT_LT(u, second->location_count);
+    glUniform4f(u, 1, 2, 3, 4);
+    EXPECT_ERR(GL_NO_ERROR); // loads into the executable in use
+    float w;
+    memcpy(&w, &second->block[second->uniforms[second->locations[u].uniform].offset + 3], 4);
+    EXPECT_EQ(w, 4.0f);
+    EXPECT_EQ(glGetUniformLocation(p, "u"), -1);
+    EXPECT_ERR(GL_INVALID_OPERATION); // not linked
+    glUseProgram(p);
+    EXPECT_ERR(GL_INVALID_OPERATION);
+
+    // deleting the program in use is deferred; the executable lives on
+    glDetachShader(p, broken);
+    glLinkProgram(p);
+    ASSERT_EQ(program_param(p, GL_LINK_STATUS), GL_TRUE);
+    glDeleteProgram(p);
+    EXPECT_TRUE(glIsProgram(p));
+    EXPECT_NE(ctx()->program.executable, nullptr);
+    glUseProgram(0);
+    EXPECT_FALSE(glIsProgram(p));
+    EXPECT_EQ(ctx()->program.executable, nullptr);
+}
+
+// GL 2.0 §2.15.4: samplers of different types on one texture image unit
+// fail validation.
+TEST_F(LinkedPrograms, ValidateChecksSamplerUnits)
+{
+    GLuint p = program(nullptr, "uniform sampler2D a;\nuniform sampler3D b;\n"
+                                "void main() { gl_FragColor = texture2D(a, vec2(0.0)) + texture3D(b, vec3(0.0)); }\n");
+    ASSERT_EQ(program_param(p, GL_LINK_STATUS), GL_TRUE) << log_of(p);
+    glValidateProgram(p);
+    EXPECT_EQ(program_param(p, GL_VALIDATE_STATUS), GL_FALSE); // both on unit 0
+    EXPECT_NE(log_of(p).find("texture unit 0"), std::string::npos) << log_of(p);
+    glUseProgram(p);
+    glUniform1i(glGetUniformLocation(p, "b"), 1);
+    glValidateProgram(p);
+    EXPECT_EQ(program_param(p, GL_VALIDATE_STATUS), GL_TRUE);
+    EXPECT_ERR(GL_NO_ERROR);
+}
+
+// glBindAttribLocation takes effect at the next link (spec 2.15.3).
+TEST_F(LinkedPrograms, AttributeBindingsApplyAtLink)
+{
+    GLuint p = glCreateProgram();
+    glAttachShader(p, shader(GL_VERTEX_SHADER, "attribute vec4 a;\nattribute vec4 b;\n"
+                                               "void main() { gl_Position = a + b; }\n"));
+    glBindAttribLocation(p, 7, "b");
+    glLinkProgram(p);
+    ASSERT_EQ(program_param(p, GL_LINK_STATUS), GL_TRUE) << log_of(p);
+    EXPECT_EQ(glGetAttribLocation(p, "b"), 7);
+    EXPECT_EQ(glGetAttribLocation(p, "a"), 1);
+    glBindAttribLocation(p, 3, "a");
+    EXPECT_EQ(glGetAttribLocation(p, "a"), 1); // not before the relink
+    glLinkProgram(p);
+    EXPECT_EQ(glGetAttribLocation(p, "a"), 3);
+    EXPECT_ERR(GL_NO_ERROR);
 }
 
 } // namespace
