@@ -229,6 +229,12 @@ void sgl_link_varyings(sgl_linker *L)
                                sgl_glsl_type_name(in->type, b, sizeof b));
             continue;
         }
+        /* §4.3.6: "the presence of the invariant qualifiers ... must match" */
+        if (in->invariant != out->invariant) {
+            sgl_glsl_log_plain(L->log, "varying `%s' is invariant in the %s shader only", in->name,
+                               out->invariant ? "vertex" : "fragment");
+            continue;
+        }
         if (!in->read)
             continue;
         uint32_t n = (uint32_t)sgl_glsl_type_components(in->type);

@@ -26,6 +26,7 @@ typedef struct sgl_link_var {
     sgl_glsl_storage storage;
     bool builtin;
     bool read, written;
+    bool invariant;                 /* declared invariant (varyings) */
     int max_index;                  /* largest constant index, -1 none */
     int location;                   /* layout(location = N), -1 none */
     const sgl_glsl_const *init;     /* a uniform's initializer value */

@@ -125,6 +125,7 @@ static void merge(sgl_linker *L, sgl_link_stage *s, const sgl_glsl_var *var, con
     }
     v->read |= var->read;
     v->written |= var->written;
+    v->invariant |= var->invariant;
     if (var->max_index > v->max_index)
         v->max_index = var->max_index;
 }

@@ -304,6 +304,13 @@ TEST(Link, VaryingsMatchAndPack)
               std::string::npos)
         << type.text();
 
+    // GLSL 1.20 §4.3.6: invariant on both sides or neither
+    Link inv;
+    inv.vs("#version 120\ninvariant varying vec4 v;\nvoid main() { gl_Position = gl_Vertex; v = gl_Vertex; }\n")
+        .fs("#version 120\nvarying vec4 v;\nvoid main() { gl_FragColor = v; }\n");
+    EXPECT_FALSE(inv.link());
+    EXPECT_NE(inv.text().find("varying `v' is invariant in the vertex shader only"), std::string::npos) << inv.text();
+
     // declared but unused by the fragment shader: no error, no slot
     Link unused;
     unused.vs(kPassVs).fs("varying vec4 v;\nvoid main() { gl_FragColor = vec4(1.0); }\n");
