@@ -7,9 +7,12 @@
  * body's last statement runs in the IR's one-iteration loop (glsl/ir.h). */
 #include "glsl/lower_internal.h"
 
-/* SGL_INLINE_MAX: calls nested this deep (a checked program has no
- * recursion, so only a very long call chain gets here) */
+/* Calls nested this deep (a checked program has no recursion, so only a
+ * very long call chain gets here), and calls inlined in all: functions
+ * calling others twice, 30 levels deep, would otherwise be a billion
+ * copies. */
 #define SGL_LOWER_INLINE_MAX 64
+#define SGL_LOWER_INLINE_TOTAL 65536u
 
 static void builtin_call(sgl_lower *L, const sgl_glsl_expr *e, sgl_lower_value *out)
 {
@@ -78,6 +81,18 @@ static void convert_to(sgl_lower *L, const sgl_lower_value *v, const sgl_glsl_ty
         out->reg[i] = sgl_lower_convert(L, v->reg[i], t->base);
 }
 
+/* The argument is (part of) a global the body could assign while it still
+ * reads the parameter: such a parameter is a copy. */
+static bool reads_writable_global(const sgl_glsl_expr *e)
+{
+    while (e->kind == SGL_GLSL_EXPR_FIELD || e->kind == SGL_GLSL_EXPR_INDEX || e->kind == SGL_GLSL_EXPR_SWIZZLE)
+        e = e->args[0];
+    if (e->kind != SGL_GLSL_EXPR_VAR || !e->var->global)
+        return false;
+    /* written in this shader, or a plain global another shader may write */
+    return e->var->written || e->var->storage == SGL_GLSL_STORAGE_NONE;
+}
+
 static void user_call(sgl_lower *L, const sgl_glsl_expr *e, sgl_lower_value *out)
 {
     const sgl_glsl_function *fn = e->fn;
@@ -94,6 +109,10 @@ static void user_call(sgl_lower *L, const sgl_glsl_expr *e, sgl_lower_value *out
     }
     if (L->inline_depth >= SGL_LOWER_INLINE_MAX) {
         sgl_lower_error(L, "function calls nested too deeply (`%s')", fn->name);
+        return;
+    }
+    if (++L->inlined > SGL_LOWER_INLINE_TOTAL) {
+        sgl_lower_error(L, "too many function calls to inline (`%s')", fn->name);
         return;
     }
     int n = e->arg_count;
@@ -119,7 +138,8 @@ static void user_call(sgl_lower *L, const sgl_glsl_expr *e, sgl_lower_value *out
         const sgl_glsl_var *pv = fn->params[i];
         bool indexed = sgl_lower_map_get(&L->dyn_indexed, pv) != NULL;
         bool copy_in = pv->storage != SGL_GLSL_STORAGE_OUT;
-        if (copy_in && !pv->written && !indexed && pv->storage != SGL_GLSL_STORAGE_INOUT) {
+        if (copy_in && !pv->written && !indexed && pv->storage != SGL_GLSL_STORAGE_INOUT &&
+            !reads_writable_global(e->args[i])) {
             param[i] = sgl_lower_wrap_value(L, &in[i]); /* read-only: the argument's registers */
         } else {
             param[i] = sgl_lower_new_local(L, pv->type, indexed);
