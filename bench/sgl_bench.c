@@ -385,6 +385,180 @@ static void scene_points(void)
     glPointSize(1);
 }
 
+/* ---- GLSL programs (GL 2.0 entry points looked up at run time: the
+ * system headers need not declare them) ---- */
+typedef GLuint (*create_shader_fn)(GLenum);
+typedef void (*shader_source_fn)(GLuint, GLsizei, const char *const *, const GLint *);
+typedef void (*gl_uint_fn)(GLuint);
+typedef void (*attach_shader_fn)(GLuint, GLuint);
+typedef GLuint (*create_program_fn)(void);
+typedef void (*get_iv_fn)(GLuint, GLenum, GLint *);
+typedef void (*get_log_fn)(GLuint, GLsizei, GLsizei *, char *);
+typedef GLint (*get_location_fn)(GLuint, const char *);
+typedef void (*uniform1f_fn)(GLint, GLfloat);
+static struct {
+    create_shader_fn create_shader;
+    shader_source_fn shader_source;
+    gl_uint_fn compile_shader, link_program, use_program;
+    attach_shader_fn attach_shader;
+    create_program_fn create_program;
+    get_iv_fn get_shader_iv, get_program_iv;
+    get_log_fn get_shader_log, get_program_log;
+    get_location_fn get_uniform_location;
+    uniform1f_fn uniform1f;
+} sh;
+#define SGL_FRAGMENT_SHADER 0x8B30
+#define SGL_VERTEX_SHADER 0x8B31
+#define SGL_COMPILE_STATUS 0x8B81
+#define SGL_LINK_STATUS 0x8B82
+
+static int find_shader_functions(void)
+{
+    sh.create_shader = (create_shader_fn)OSMesaGetProcAddress("glCreateShader");
+    sh.shader_source = (shader_source_fn)OSMesaGetProcAddress("glShaderSource");
+    sh.compile_shader = (gl_uint_fn)OSMesaGetProcAddress("glCompileShader");
+    sh.link_program = (gl_uint_fn)OSMesaGetProcAddress("glLinkProgram");
+    sh.use_program = (gl_uint_fn)OSMesaGetProcAddress("glUseProgram");
+    sh.attach_shader = (attach_shader_fn)OSMesaGetProcAddress("glAttachShader");
+    sh.create_program = (create_program_fn)OSMesaGetProcAddress("glCreateProgram");
+    sh.get_shader_iv = (get_iv_fn)OSMesaGetProcAddress("glGetShaderiv");
+    sh.get_program_iv = (get_iv_fn)OSMesaGetProcAddress("glGetProgramiv");
+    sh.get_shader_log = (get_log_fn)OSMesaGetProcAddress("glGetShaderInfoLog");
+    sh.get_program_log = (get_log_fn)OSMesaGetProcAddress("glGetProgramInfoLog");
+    sh.get_uniform_location = (get_location_fn)OSMesaGetProcAddress("glGetUniformLocation");
+    sh.uniform1f = (uniform1f_fn)OSMesaGetProcAddress("glUniform1f");
+    return sh.create_shader && sh.shader_source && sh.compile_shader && sh.link_program && sh.use_program &&
+           sh.attach_shader && sh.create_program && sh.get_shader_iv && sh.get_program_iv && sh.get_shader_log &&
+           sh.get_program_log && sh.get_uniform_location && sh.uniform1f;
+}
+
+/* A linked program of the two sources, or 0 with the reason on a '#' line
+ * (the scene then draws nothing: its time says nothing either). */
+static GLuint build_program(const char *scene, const char *vs, const char *fs)
+{
+    if (!find_shader_functions()) {
+        printf("# %s: no GL 2.0 shader entry points\n", scene);
+        return 0;
+    }
+    GLuint prog = sh.create_program();
+    const char *src[2] = { vs, fs };
+    const GLenum type[2] = { SGL_VERTEX_SHADER, SGL_FRAGMENT_SHADER };
+    char log[1024];
+    for (int i = 0; i < 2; i++) {
+        GLuint s = sh.create_shader(type[i]);
+        GLint ok = 0;
+        sh.shader_source(s, 1, &src[i], NULL);
+        sh.compile_shader(s);
+        sh.get_shader_iv(s, SGL_COMPILE_STATUS, &ok);
+        if (!ok) {
+            sh.get_shader_log(s, sizeof log, NULL, log);
+            printf("# %s: %s shader does not compile: %s\n", scene, i ? "fragment" : "vertex", log);
+            return 0;
+        }
+        sh.attach_shader(prog, s);
+    }
+    GLint ok = 0;
+    sh.link_program(prog);
+    sh.get_program_iv(prog, SGL_LINK_STATUS, &ok);
+    if (!ok) {
+        sh.get_program_log(prog, sizeof log, NULL, log);
+        printf("# %s: program does not link: %s\n", scene, log);
+        return 0;
+    }
+    return prog;
+}
+
+/* shader_lit_spheres: lit_spheres' four spheres lit per pixel by a GLSL
+ * program (the two lights' diffuse and Blinn-Phong specular terms from the
+ * interpolated eye-space normal and position, gl_LightSource state). */
+static GLuint lit_prog;
+static void init_shader_spheres(void)
+{
+    init_spheres();
+    static const char *vs =
+        "varying vec3 n, e;\n"
+        "void main() {\n"
+        "    n = gl_NormalMatrix * gl_Normal;\n"
+        "    e = vec3(gl_ModelViewMatrix * gl_Vertex);\n"
+        "    gl_Position = ftransform();\n"
+        "}\n";
+    static const char *fs =
+        "varying vec3 n, e;\n"
+        "vec3 light(int i, vec3 N, vec3 V) {\n"
+        "    vec4 p = gl_LightSource[i].position;\n"
+        "    vec3 L = normalize(p.xyz - e * p.w);\n"
+        "    vec3 H = normalize(L + V);\n"
+        "    float d = max(dot(N, L), 0.0);\n"
+        "    float s = d > 0.0 ? pow(max(dot(N, H), 0.0), 30.0) : 0.0;\n"
+        "    return d * gl_LightSource[i].diffuse.rgb + s * gl_LightSource[i].specular.rgb;\n"
+        "}\n"
+        "void main() {\n"
+        "    vec3 N = normalize(n), V = normalize(-e);\n"
+        "    vec3 c = vec3(0.2) * 0.2 + 0.8 * (light(0, N, V) + light(1, N, V));\n"
+        "    gl_FragColor = vec4(clamp(c, 0.0, 1.0), 1.0);\n"
+        "}\n";
+    lit_prog = build_program("shader_lit_spheres", vs, fs);
+}
+static void scene_shader_lit_spheres(void)
+{
+    if (!lit_prog) {
+        clear_all();
+        return;
+    }
+    sh.use_program(lit_prog);
+    scene_lit_spheres(); /* the same geometry and lights; the program shades */
+    sh.use_program(0);
+}
+
+/* shader_procedural: 4 window-sized quads coloured by a procedural
+ * texture (bricks from floor/fract/step, a hash per brick from sin, a
+ * smoothstep ring), no texture memory; depth-tested like fill. */
+#define PROC_LAYERS 4
+static GLuint proc_prog;
+static GLint proc_scale;
+static void init_shader_procedural(void)
+{
+    static const char *vs =
+        "varying vec2 uv;\n"
+        "void main() {\n"
+        "    uv = gl_MultiTexCoord0.xy;\n"
+        "    gl_FrontColor = gl_Color;\n"
+        "    gl_Position = ftransform();\n"
+        "}\n";
+    static const char *fs =
+        "varying vec2 uv;\n"
+        "uniform float scale;\n"
+        "void main() {\n"
+        "    vec2 p = uv * scale;\n"
+        "    p.x += step(1.0, mod(floor(p.y), 2.0)) * 0.5;\n"
+        "    vec2 cell = floor(p), f = fract(p);\n"
+        "    float mortar = step(0.06, f.x) * step(0.1, f.y);\n"
+        "    float h = fract(sin(dot(cell, vec2(12.9898, 78.233))) * 43758.5453);\n"
+        "    vec3 brick = mix(vec3(0.55, 0.18, 0.1), vec3(0.8, 0.4, 0.2), h) * gl_Color.rgb;\n"
+        "    float ring = smoothstep(0.25, 0.5, length(f - vec2(0.5)));\n"
+        "    gl_FragColor = vec4(mix(vec3(0.8), brick * (1.0 - 0.3 * ring), mortar), gl_Color.a);\n"
+        "}\n";
+    proc_prog = build_program("shader_procedural", vs, fs);
+    if (proc_prog) proc_scale = sh.get_uniform_location(proc_prog, "scale");
+}
+static void scene_shader_procedural(void)
+{
+    clear_all();
+    if (!proc_prog)
+        return;
+    sh.use_program(proc_prog);
+    sh.uniform1f(proc_scale, 8.0f);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glShadeModel(GL_SMOOTH);
+    glBegin(GL_QUADS);
+    for (int i = 0; i < PROC_LAYERS; i++)
+        window_quad(-0.5f + 0.25f * (float)i, (float)i / PROC_LAYERS);
+    glEnd();
+    glDisable(GL_DEPTH_TEST);
+    sh.use_program(0);
+}
+
 static const struct scene {
     const char *name, *alias; /* alias: the name of an earlier bench version */
     void (*init)(void);
@@ -403,6 +577,8 @@ static const struct scene {
     { "clear", NULL, NULL, scene_clear, 0, "px", 2 },
     { "lines", NULL, init_lines, scene_lines, NLINES, "line", 5 },
     { "points", NULL, init_points, scene_points, NPOINTS, "point", 5 },
+    { "shader_lit_spheres", NULL, init_shader_spheres, scene_shader_lit_spheres, 4 * SPH_ST * SPH_SL * 2, "px", 1 },
+    { "shader_procedural", NULL, init_shader_procedural, scene_shader_procedural, PROC_LAYERS * 2, "px", 1 },
 };
 #define NSCENES (sizeof scenes / sizeof scenes[0])
 
