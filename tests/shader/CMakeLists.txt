@@ -11,3 +11,18 @@ add_executable(shader_fragment_tests fragment_program_test.cpp)
 target_link_libraries(shader_fragment_tests PRIVATE softgl_internal GTest::gtest_main)
 target_include_directories(shader_fragment_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/common)
 gtest_discover_tests(shader_fragment_tests DISCOVERY_TIMEOUT 60)
+
+# Fragment shaders from GLSL source through the GL API (needs glsl-link,
+# glsl-lower and glsl-builtins).
+add_executable(shader_fragment_glsl_tests fragment_glsl_test.cpp)
+target_link_libraries(shader_fragment_glsl_tests PRIVATE softgl_internal GTest::gtest_main)
+target_include_directories(shader_fragment_glsl_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/common)
+gtest_discover_tests(shader_fragment_glsl_tests DISCOVERY_TIMEOUT 60)
+
+# The rasterizer threads change nothing with shaders either: the scene of
+# shader_threads_scene.c byte-identical with 1 and 4 threads.
+add_executable(shader_threads_scene shader_threads_scene.c)
+target_link_libraries(shader_threads_scene PRIVATE softgl_internal)
+add_test(NAME shader.threads_identical
+         COMMAND sh -c "SOFTGL_THREADS=1 \"$1\" \"$2.t1\" && SOFTGL_THREADS=4 \"$1\" \"$2.t4\" && cmp \"$2.t1\" \"$2.t4\""
+                 sh $<TARGET_FILE:shader_threads_scene> ${CMAKE_CURRENT_BINARY_DIR}/shader_threads_scene.raw)
