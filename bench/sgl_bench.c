@@ -412,21 +412,22 @@ static struct {
 #define SGL_COMPILE_STATUS 0x8B81
 #define SGL_LINK_STATUS 0x8B82
 
+/* (through void (*)(void), the cast -Wcast-function-type allows) */
 static int find_shader_functions(void)
 {
-    sh.create_shader = (create_shader_fn)OSMesaGetProcAddress("glCreateShader");
-    sh.shader_source = (shader_source_fn)OSMesaGetProcAddress("glShaderSource");
-    sh.compile_shader = (gl_uint_fn)OSMesaGetProcAddress("glCompileShader");
-    sh.link_program = (gl_uint_fn)OSMesaGetProcAddress("glLinkProgram");
-    sh.use_program = (gl_uint_fn)OSMesaGetProcAddress("glUseProgram");
-    sh.attach_shader = (attach_shader_fn)OSMesaGetProcAddress("glAttachShader");
-    sh.create_program = (create_program_fn)OSMesaGetProcAddress("glCreateProgram");
-    sh.get_shader_iv = (get_iv_fn)OSMesaGetProcAddress("glGetShaderiv");
-    sh.get_program_iv = (get_iv_fn)OSMesaGetProcAddress("glGetProgramiv");
-    sh.get_shader_log = (get_log_fn)OSMesaGetProcAddress("glGetShaderInfoLog");
-    sh.get_program_log = (get_log_fn)OSMesaGetProcAddress("glGetProgramInfoLog");
-    sh.get_uniform_location = (get_location_fn)OSMesaGetProcAddress("glGetUniformLocation");
-    sh.uniform1f = (uniform1f_fn)OSMesaGetProcAddress("glUniform1f");
+    sh.create_shader = (create_shader_fn)(void (*)(void))OSMesaGetProcAddress("glCreateShader");
+    sh.shader_source = (shader_source_fn)(void (*)(void))OSMesaGetProcAddress("glShaderSource");
+    sh.compile_shader = (gl_uint_fn)(void (*)(void))OSMesaGetProcAddress("glCompileShader");
+    sh.link_program = (gl_uint_fn)(void (*)(void))OSMesaGetProcAddress("glLinkProgram");
+    sh.use_program = (gl_uint_fn)(void (*)(void))OSMesaGetProcAddress("glUseProgram");
+    sh.attach_shader = (attach_shader_fn)(void (*)(void))OSMesaGetProcAddress("glAttachShader");
+    sh.create_program = (create_program_fn)(void (*)(void))OSMesaGetProcAddress("glCreateProgram");
+    sh.get_shader_iv = (get_iv_fn)(void (*)(void))OSMesaGetProcAddress("glGetShaderiv");
+    sh.get_program_iv = (get_iv_fn)(void (*)(void))OSMesaGetProcAddress("glGetProgramiv");
+    sh.get_shader_log = (get_log_fn)(void (*)(void))OSMesaGetProcAddress("glGetShaderInfoLog");
+    sh.get_program_log = (get_log_fn)(void (*)(void))OSMesaGetProcAddress("glGetProgramInfoLog");
+    sh.get_uniform_location = (get_location_fn)(void (*)(void))OSMesaGetProcAddress("glGetUniformLocation");
+    sh.uniform1f = (uniform1f_fn)(void (*)(void))OSMesaGetProcAddress("glUniform1f");
     return sh.create_shader && sh.shader_source && sh.compile_shader && sh.link_program && sh.use_program &&
            sh.attach_shader && sh.create_program && sh.get_shader_iv && sh.get_program_iv && sh.get_shader_log &&
            sh.get_program_log && sh.get_uniform_location && sh.uniform1f;
