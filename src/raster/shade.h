@@ -5,7 +5,8 @@
  *   Triangles (shade_triangle.c): 8x8 blocks aligned in window coordinates,
  *   each lane a pixel (glsl/ir.h sgl_ir_lane); triangle.c decides the
  *   coverage with its fill rule, the uncovered pixels of a quad with a
- *   covered one are the helpers. Every input the program reads is the
+ *   covered one are the helpers; the non-empty quads of the triangle's
+ *   blocks are packed 16 to a run. Every input the program reads is the
  *   perspective-correct interpolation at the pixel centre (§3.5.1 eq. 3.6).
  *
  *   Lines, points, pixel rectangles, antialiased polygons
@@ -42,14 +43,22 @@ typedef struct sgl_fs_triangle {
      * (perspective) or a, or a constant (flat colours: dadx = dady = 0) */
     float a0[SGL_FS_IN_COUNT], dadx[SGL_FS_IN_COUNT], dady[SGL_FS_IN_COUNT];
     bool constant[SGL_FS_IN_COUNT];
+    /* the quads waiting for a run: those of several blocks share one */
+    int quads;
+    sgl_fs_lanes lanes;
 } sgl_fs_triangle;
 
 SGL_HIDDEN void sgl_fs_triangle_setup(const sgl_fs_state *s, const sgl_raster_prim *p, int64_t snapped_area2,
                                       sgl_fs_triangle *t);
-/* Shades the covered pixels (bit sgl_ir_lane(x - bx, y - by)) of the 8x8
- * block at (bx, by); polygon stipple (§3.5.6) removes pixels first. */
-SGL_HIDDEN void sgl_fs_triangle_block(sgl_context *ctx, sgl_fs_state *s, const sgl_fs_triangle *t, int bx, int by,
+/* The covered pixels (bit sgl_ir_lane(x - bx, y - by)) of the 8x8 block
+ * at (bx, by), after polygon stipple (§3.5.6): their quads go into the
+ * next run, which holds 16 quads of any blocks of the triangle (a run's
+ * lanes need not be one block: each quad is its pixels' own 2x2), so a
+ * small triangle over several blocks is one run. sgl_fs_triangle_end runs
+ * the rest. */
+SGL_HIDDEN void sgl_fs_triangle_block(sgl_context *ctx, sgl_fs_state *s, sgl_fs_triangle *t, int bx, int by,
                                       uint64_t covered);
+SGL_HIDDEN void sgl_fs_triangle_end(sgl_context *ctx, sgl_fs_state *s, sgl_fs_triangle *t);
 
 /* ---- scattered fragments ----
  * The primitive's inputs at window position (x, y) (pixel-centre

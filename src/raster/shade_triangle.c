@@ -21,6 +21,8 @@ void sgl_fs_triangle_setup(const sgl_fs_state *s, const sgl_raster_prim *p, int6
     const float w[3] = {v0->win[3], v1->win[3], v2->win[3]};
     t->perspective = !(w[0] == w[1] && w[1] == w[2]);
     t->front_facing = p->front_facing;
+    t->quads = 0;
+    t->lanes.covered = 0;
     const sgl_fs_varyings *vy = sgl_fs_varyings_of(s);
     for (int j = 0; j < vy->count; j++) {
         const uint32_t slot = vy->slot[j];
@@ -59,20 +61,18 @@ static uint64_t stipple_mask(const sgl_context *ctx, int bx, int by)
     return m;
 }
 
-void sgl_fs_triangle_block(sgl_context *ctx, sgl_fs_state *s, const sgl_fs_triangle *t, int bx, int by,
-                           uint64_t covered)
+/* Runs the program on the quads collected so far. */
+static void run_quads(sgl_context *ctx, sgl_fs_state *s, sgl_fs_triangle *t)
 {
-    if (ctx->raster.polygon_stipple) covered &= stipple_mask(ctx, bx, by);
-    if (!covered) return;
-    sgl_fs_lanes l;
+    sgl_fs_lanes *l = &t->lanes;
+    if (!l->covered) return;
+    for (int i = 4 * t->quads; i < SGL_IR_LANES; i++) l->x[i] = l->y[i] = 0; /* lanes not run */
     float fx[SGL_IR_LANES], fy[SGL_IR_LANES], w[SGL_IR_LANES], inv[SGL_IR_LANES];
     for (int i = 0; i < SGL_IR_LANES; i++) {
-        l.x[i] = bx + lane_x(i);
-        l.y[i] = by + lane_y(i);
-        fx[i] = (float)l.x[i] + 0.5f;
-        fy[i] = (float)l.y[i] + 0.5f;
-        l.z[i] = sgl_clampf(t->z0 + t->dzdx * fx[i] + t->dzdy * fy[i], 0.0f, 1.0f);
-        l.coverage[i] = 1.0f;
+        fx[i] = (float)l->x[i] + 0.5f;
+        fy[i] = (float)l->y[i] + 0.5f;
+        l->z[i] = sgl_clampf(t->z0 + t->dzdx * fx[i] + t->dzdy * fy[i], 0.0f, 1.0f);
+        l->coverage[i] = 1.0f;
         w[i] = t->w0 + t->dwdx * fx[i] + t->dwdy * fy[i];
         inv[i] = w[i] != 0.0f ? 1.0f / w[i] : 0.0f;
     }
@@ -81,7 +81,7 @@ void sgl_fs_triangle_block(sgl_context *ctx, sgl_fs_state *s, const sgl_fs_trian
     for (int c = 0; c < 4; c++) fc[c] = sgl_fs_input(s, SGL_FS_IN_FRAG_COORD + (uint32_t)c);
     if (fc[0]) memcpy(fc[0], fx, sizeof fx);
     if (fc[1]) memcpy(fc[1], fy, sizeof fy);
-    if (fc[2]) memcpy(fc[2], l.z, sizeof l.z);
+    if (fc[2]) memcpy(fc[2], l->z, sizeof l->z);
     if (fc[3]) memcpy(fc[3], w, sizeof w);
     for (int c = 0; c < 2; c++) { /* gl_PointCoord outside point sprites */
         float *pc = sgl_fs_input(s, SGL_FS_IN_POINT_COORD + (uint32_t)c);
@@ -99,8 +99,30 @@ void sgl_fs_triangle_block(sgl_context *ctx, sgl_fs_state *s, const sgl_fs_trian
             for (int i = 0; i < SGL_IR_LANES; i++) in[i] = a0 + dadx * fx[i] + dady * fy[i];
         }
     }
-    l.covered = covered;
-    l.front_facing = t->front_facing;
-    l.antialiased = false;
-    sgl_fs_shade(ctx, s, &l);
+    l->front_facing = t->front_facing;
+    l->antialiased = false;
+    sgl_fs_shade(ctx, s, l);
+    l->covered = 0;
+    t->quads = 0;
 }
+
+void sgl_fs_triangle_block(sgl_context *ctx, sgl_fs_state *s, sgl_fs_triangle *t, int bx, int by, uint64_t covered)
+{
+    if (ctx->raster.polygon_stipple) covered &= stipple_mask(ctx, bx, by);
+    sgl_fs_lanes *l = &t->lanes;
+    for (int q = 0; q < SGL_IR_QUADS; q++) {
+        const uint64_t quad = (covered >> (4 * q)) & 0xF;
+        if (!quad) continue;
+        /* the block's quad q becomes the run's quad t->quads, its lanes in
+         * the same order (glsl/ir.h: a quad is 4 consecutive lanes) */
+        for (int k = 0; k < 4; k++) {
+            const int src = 4 * q + k, dst = 4 * t->quads + k;
+            l->x[dst] = bx + lane_x(src);
+            l->y[dst] = by + lane_y(src);
+        }
+        l->covered |= quad << (4 * t->quads);
+        if (++t->quads == SGL_IR_QUADS) run_quads(ctx, s, t);
+    }
+}
+
+void sgl_fs_triangle_end(sgl_context *ctx, sgl_fs_state *s, sgl_fs_triangle *t) { run_quads(ctx, s, t); }

@@ -155,6 +155,7 @@ static void shade_blocks(sgl_context *ctx, sgl_fs_state *fs, const sgl_raster_pr
             if (covered) sgl_fs_triangle_block(ctx, fs, &t, (int)bx, (int)by, covered);
         }
     }
+    sgl_fs_triangle_end(ctx, fs, &t);
 }
 
 void sgl_raster_triangle(sgl_context *ctx, const sgl_raster_prim *p)
