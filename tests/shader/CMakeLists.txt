@@ -27,3 +27,10 @@ target_link_libraries(shader_threads_scene PRIVATE softgl_internal)
 add_test(NAME shader.threads_identical
          COMMAND sh -c "SOFTGL_THREADS=1 \"$1\" \"$2.t1\" && SOFTGL_THREADS=4 \"$1\" \"$2.t4\" && cmp \"$2.t1\" \"$2.t4\""
                  sh $<TARGET_FILE:shader_threads_scene> ${CMAKE_CURRENT_BINARY_DIR}/shader_threads_scene.raw)
+
+# The GLSL built-in functions from source through glLinkProgram and both
+# pipelines, against fixed function (builtin_pipeline_test.cpp).
+add_executable(shader_builtin_tests builtin_pipeline_test.cpp)
+target_link_libraries(shader_builtin_tests PRIVATE softgl_internal GTest::gtest_main)
+target_include_directories(shader_builtin_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/common)
+gtest_discover_tests(shader_builtin_tests DISCOVERY_TIMEOUT 60)
