@@ -153,7 +153,7 @@ void lit_scene()
     glMatrixMode(GL_MODELVIEW);
     glLoadIdentity();
     const float dir[4] = {0.3f, 0.5f, 1.0f, 0.0f}, pos[4] = {-1.0f, 1.0f, -1.0f, 1.0f};
-    const float white[4] = {1, 1, 1, 1}, warm[4] = {0.8f, 0.6f, 0.3f, 1}, amb[4] = {0.1f, 0.1f, 0.2f, 1};
+    const float warm[4] = {0.8f, 0.6f, 0.3f, 1}, amb[4] = {0.1f, 0.1f, 0.2f, 1};
     glLightfv(GL_LIGHT0, GL_POSITION, dir);
     glLightfv(GL_LIGHT1, GL_POSITION, pos);
     glLightfv(GL_LIGHT1, GL_DIFFUSE, warm);
@@ -164,8 +164,7 @@ void lit_scene()
     glMaterialfv(GL_FRONT, GL_DIFFUSE, diffuse);
     glMaterialfv(GL_FRONT, GL_SPECULAR, spec);
     glMaterialf(GL_FRONT, GL_SHININESS, 20.0f);
-    (void)white;
-    glTranslatef(0, 0, -3);
+    glTranslatef(0, 0, -2);
     glRotatef(30, 1, 0.5f, 0);
     // a sphere as triangle strips, normals = positions
     const int stacks = 12, slices = 16;
