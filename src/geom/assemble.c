@@ -85,7 +85,10 @@ void sgl_geom_begin(sgl_context *ctx, GLenum mode)
 {
     sgl_geom_polygon_end(ctx); /* none is open across glBegin/glEnd pairs */
     sgl_update_derived(ctx);
-    sgl_vertex_program_begin(ctx);
+    /* Fixed function through and through (the common case) skips the
+     * call; it resets the frozen program state after a program's draw. */
+    if (ctx->program.executable || ctx->program.vertex_running || ctx->program.fragment_tex_units)
+        sgl_vertex_program_begin(ctx);
     ctx->assembly.inside = true;
     ctx->assembly.mode = mode;
     ctx->assembly.count = 0;
@@ -195,7 +198,7 @@ void sgl_geom_vertex_processed(sgl_context *ctx, const sgl_vertex *v) { assemble
 
 void sgl_geom_end(sgl_context *ctx)
 {
-    sgl_vertex_program_flush(ctx);
+    if (ctx->program.vertex_running) sgl_vertex_program_flush(ctx);
     sgl_assembly *as = &ctx->assembly;
     sgl_vertex *v = as->v;
     unsigned n = as->count;
