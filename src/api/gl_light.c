@@ -8,7 +8,6 @@
 #include "api/dlist_wrap.h"
 
 #include "geom/light.h"
-#include "geom/vertex_program.h"
 #include "state/context.h"
 
 /* Integer colour component -> float, table 2.9 of the GL 2.1 spec:
@@ -269,7 +268,6 @@ static void material(sgl_context *ctx, GLenum face, GLenum pname, const float *v
         sgl_error_why(ctx, GL_INVALID_VALUE, "the shininess is not in [0, 128]");
         return;
     }
-    sgl_vertex_program_state_changing(ctx); /* between glBegin and glEnd */
     for (int f = 0; f < 2; f++) {
         if (face == (f == 0 ? GL_BACK : GL_FRONT)) continue;
         sgl_material *m = &ctx->lighting.material[f];

@@ -26,7 +26,6 @@
  * the spot factor. The spec applies the cone to directional lights too (with
  * P_pliV = -VP_pli); we do the same. */
 #include "geom/light.h"
-#include "geom/vertex_program.h"
 
 #include <math.h>
 #include <string.h>
@@ -325,7 +324,6 @@ void sgl_lighting_track_color(sgl_context *ctx, const float color[4])
 {
     sgl_lighting_state *L = &ctx->lighting;
     if (!L->color_material) return;
-    sgl_vertex_program_state_changing(ctx); /* gl_FrontMaterial ... follow per vertex */
     for (int f = 0; f < 2; f++) {
         if (!face_tracked(L->color_material_face, f)) continue;
         sgl_material *m = &L->material[f];

@@ -27,7 +27,6 @@ typedef struct sgl_vertex_program {
     vp_input inputs[SGL_VS_IN_COUNT];
     int ninputs;
     const float *out[SGL_VARY_COUNT]; /* output slot values, NULL: not written (0) */
-    bool state_stale;           /* rewrite the built-in state before the next block */
     /* the queued block */
     int count;
     float obj[SGL_IR_LANES][4];
@@ -89,7 +88,10 @@ static bool bind_program(sgl_context *ctx, sgl_vertex_program *vp, sgl_glsl_prog
 }
 
 /* The built-in state into the program's block, and the block into the
- * execution when it changed. */
+ * execution when it changed. Once per glBegin/glEnd or draw: uniforms do
+ * not change within a primitive (GLSL 1.20 §4.3.5), so glMaterial and
+ * colour-material tracking between glBegin and glEnd reach the program at
+ * the next glBegin (as in Mesa; piglit gl-2.0-shader-materials). */
 static void refresh_uniforms(sgl_context *ctx, sgl_vertex_program *vp)
 {
     sgl_glsl_program *p = vp->program;
@@ -98,7 +100,6 @@ static void refresh_uniforms(sgl_context *ctx, sgl_vertex_program *vp)
         sgl_ir_exec_set_uniforms(vp->exec, p->block, p->block_words);
         vp->block_generation = p->block_generation;
     }
-    vp->state_stale = false;
 }
 
 /* The execution of the current executable's vertex stage, ready to run
@@ -156,7 +157,6 @@ bool sgl_vertex_program_begin(sgl_context *ctx)
 void sgl_vertex_program_queue(sgl_context *ctx, const float obj[4])
 {
     sgl_vertex_program *vp = ctx->program.vertex;
-    if (vp->state_stale) refresh_uniforms(ctx, vp); /* only ever with an empty block */
     int k = vp->count++;
     memcpy(vp->obj[k], obj, sizeof vp->obj[k]);
     vp->edge[k] = ctx->current.edge;
@@ -221,13 +221,6 @@ void sgl_vertex_program_flush(sgl_context *ctx)
     vp->count = 0;
     run_block(ctx, vp, n);
     for (int k = 0; k < n; k++) sgl_geom_vertex_processed(ctx, &vp->done[k]);
-}
-
-void sgl_vertex_program_state_changing(sgl_context *ctx)
-{
-    if (!ctx->assembly.inside || !ctx->program.vertex_running) return;
-    sgl_vertex_program_flush(ctx);
-    ctx->program.vertex->state_stale = true;
 }
 
 bool sgl_vertex_program_run_one(sgl_context *ctx, const float obj[4], sgl_vertex *out)

@@ -26,11 +26,6 @@ SGL_HIDDEN void sgl_vertex_program_queue(sgl_context *ctx, const float obj[4]);
 /* Runs the queued vertices and hands them to assembly (at glEnd, the end
  * of a draw, before anything that must see them drawn). */
 SGL_HIDDEN void sgl_vertex_program_flush(sgl_context *ctx);
-/* Built-in state a program may read is about to change between glBegin
- * and glEnd (glMaterial, colour-material tracking: spec 2.6.3 allows
- * them there): the queued vertices run with the state they were given
- * under, and the ones after take the new state. No-op otherwise. */
-SGL_HIDDEN void sgl_vertex_program_state_changing(sgl_context *ctx);
 /* One vertex through the program, outside glBegin/glEnd (glRasterPos,
  * GL 2.0 spec 2.13): its outputs in *out, clipmask included. False when
  * there is no vertex program. */

@@ -163,9 +163,12 @@ TEST_F(VertexProgram, OutputsReplaceFixedFunctionColouring)
     EXPECT_EQ(p[2], 255);
 }
 
-TEST_F(VertexProgram, MaterialChangesBetweenVerticesReachTheFollowingOnes)
+TEST_F(VertexProgram, BuiltInStateIsConstantWithinAPrimitive)
 {
-    // gl_FrontColor = gl_FrontMaterial.diffuse (words 16 + 8..11)
+    // gl_FrontColor = gl_FrontMaterial.diffuse (words 16 + 8..11): a
+    // uniform, constant across a glBegin/glEnd (GLSL 1.20 §4.3.5), so a
+    // glMaterial between glBegin and glEnd reaches the program at the
+    // next glBegin (piglit gl-2.0-shader-materials, as Mesa).
     sgl_ir_builder *b = sgl_ir_builder_create(SGL_GLSL_STAGE_VERTEX);
     emit_ftransform(b);
     for (uint32_t c = 0; c < 4; c++)
@@ -173,7 +176,7 @@ TEST_F(VertexProgram, MaterialChangesBetweenVerticesReachTheFollowingOnes)
                    sgl_ir_uniform(b, SGL_IR_FLOAT, 16 + 8 + c));
     HandProgram hp(finish(b));
     use(&hp);
-    const float red[4] = {1, 0, 0, 1}, green[4] = {0, 1, 0, 1}, blue[4] = {0, 0, 1, 1};
+    const float red[4] = {1, 0, 0, 1}, green[4] = {0, 1, 0, 1};
     glMaterialfv(GL_FRONT, GL_DIFFUSE, red);
     glBegin(GL_TRIANGLES);
     glVertex2f(2, 2);
@@ -185,21 +188,15 @@ TEST_F(VertexProgram, MaterialChangesBetweenVerticesReachTheFollowingOnes)
     glVertex2f(40, 60);
     glEnd();
     EXPECT_EQ(at(4, 4)[0], 255);
-    EXPECT_EQ(at(4, 4)[1], 0);
-    EXPECT_EQ(at(42, 42)[0], 0);
-    EXPECT_EQ(at(42, 42)[1], 255);
-    // colour material: every glColor is a material change
-    glEnable(GL_COLOR_MATERIAL);
-    glColorMaterial(GL_FRONT, GL_DIFFUSE);
+    EXPECT_EQ(at(42, 42)[0], 255);
+    EXPECT_EQ(at(42, 42)[1], 0);
     glBegin(GL_TRIANGLES);
-    glColor4fv(blue);
     glVertex2f(40, 2);
     glVertex2f(60, 2);
     glVertex2f(40, 20);
     glEnd();
-    glDisable(GL_COLOR_MATERIAL);
-    EXPECT_EQ(at(42, 4)[2], 255);
-    EXPECT_EQ(at(42, 4)[1], 0);
+    EXPECT_EQ(at(42, 4)[0], 0);
+    EXPECT_EQ(at(42, 4)[1], 255);
 }
 
 TEST_F(VertexProgram, GenericAttributesFromCurrentValuesAndArrays)
