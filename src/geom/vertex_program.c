@@ -49,14 +49,20 @@ static const float *input_source(const sgl_context *ctx, uint32_t slot, int *com
     return &cur->tex[t / 4][t % 4];
 }
 
+static void release(sgl_vertex_program *vp)
+{
+    if (vp->exec) sgl_ir_exec_destroy(vp->exec);
+    vp->exec = NULL;
+    if (vp->program) sgl_glsl_program_unref(vp->program);
+    vp->program = NULL;
+}
+
 /* The execution for program p: created anew when p is not the one the
  * current execution was made for. */
 static bool bind_program(sgl_context *ctx, sgl_vertex_program *vp, sgl_glsl_program *p)
 {
     if (vp->program == p && vp->exec) return true;
-    if (vp->exec) sgl_ir_exec_destroy(vp->exec);
-    if (vp->program) sgl_glsl_program_unref(vp->program);
-    vp->program = NULL;
+    release(vp);
     vp->exec = sgl_ir_exec_create(p->ir[SGL_GLSL_STAGE_VERTEX]);
     if (!vp->exec) {
         sgl_error_why(ctx, GL_OUT_OF_MEMORY, "no memory for the vertex program's registers");
@@ -81,13 +87,32 @@ static bool bind_program(sgl_context *ctx, sgl_vertex_program *vp, sgl_glsl_prog
     return true;
 }
 
+/* The built-in state into the program's block, and the block into the
+ * execution when it changed. Once per glBegin/glEnd or draw: uniforms do
+ * not change within a primitive (GLSL 1.20 §4.3.5), so glMaterial and
+ * colour-material tracking between glBegin and glEnd reach the program at
+ * the next glBegin (as in Mesa; piglit gl-2.0-shader-materials). */
+static void refresh_uniforms(sgl_context *ctx, sgl_vertex_program *vp)
+{
+    sgl_glsl_program *p = vp->program;
+    sgl_shader_state_write(ctx, p);
+    if (vp->block_generation != p->block_generation) {
+        sgl_ir_exec_set_uniforms(vp->exec, p->block, p->block_words);
+        vp->block_generation = p->block_generation;
+    }
+}
+
 /* The execution of the current executable's vertex stage, ready to run
  * (built-in state and uniforms current); NULL when there is none. */
 static sgl_vertex_program *prepare(sgl_context *ctx)
 {
     sgl_glsl_program *p = ctx->program.executable;
-    if (!p || !p->ir[SGL_GLSL_STAGE_VERTEX]) return NULL;
     sgl_vertex_program *vp = ctx->program.vertex;
+    if (!p || !p->ir[SGL_GLSL_STAGE_VERTEX]) {
+        /* a program no longer in use is not kept alive by its execution */
+        if (vp) release(vp);
+        return NULL;
+    }
     if (!vp) {
         vp = calloc(1, sizeof *vp);
         if (!vp) {
@@ -97,11 +122,7 @@ static sgl_vertex_program *prepare(sgl_context *ctx)
         ctx->program.vertex = vp;
     }
     if (!bind_program(ctx, vp, p)) return NULL;
-    sgl_shader_state_write(ctx, p);
-    if (vp->block_generation != p->block_generation) {
-        sgl_ir_exec_set_uniforms(vp->exec, p->block, p->block_words);
-        vp->block_generation = p->block_generation;
-    }
+    refresh_uniforms(ctx, vp);
     vp->count = 0;
     return vp;
 }
@@ -218,8 +239,7 @@ void sgl_vertex_program_free(sgl_context *ctx)
 {
     sgl_vertex_program *vp = ctx->program.vertex;
     if (!vp) return;
-    if (vp->exec) sgl_ir_exec_destroy(vp->exec);
-    if (vp->program) sgl_glsl_program_unref(vp->program);
+    release(vp);
     free(vp);
     ctx->program.vertex = NULL;
 }

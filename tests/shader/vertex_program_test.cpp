@@ -29,6 +29,7 @@ extern "C" {
 }
 
 #include "offscreen.h"
+#include "vertex_scene.h"
 
 namespace {
 
@@ -40,7 +41,9 @@ constexpr int W = 64, H = 64;
 struct HandProgram {
     sgl_glsl_program p{};
     std::vector<uint32_t> block = std::vector<uint32_t>(64, 0);
-    sgl_glsl_state_uniform state[1] = {{"gl_ModelViewProjectionMatrix", nullptr, 0, 16}};
+    // + gl_FrontMaterial at words 16..32
+    sgl_glsl_state_uniform state[2] = {{"gl_ModelViewProjectionMatrix", nullptr, 0, 16},
+                                       {"gl_FrontMaterial", nullptr, 16, 17}};
     explicit HandProgram(sgl_ir_program *vs, int varyings = 0)
     {
         p.refcount = 1;
@@ -48,7 +51,7 @@ struct HandProgram {
         p.block = block.data();
         p.block_words = (uint32_t)block.size();
         p.state = state;
-        p.state_count = 1;
+        p.state_count = 2;
         p.user_varying_floats = varyings;
     }
     ~HandProgram()
@@ -124,52 +127,6 @@ struct VertexProgram : ::testing::Test {
     }
 };
 
-// A scene of smooth-shaded primitives, some crossing the near plane (so
-// they are clipped) and the guard band, in immediate mode and arrays.
-void draw_scene()
-{
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glFrustum(-1, 1, -1, 1, 1, 10);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
-    glTranslatef(0.1f, -0.2f, -3.0f);
-    glRotatef(20.0f, 0.3f, 1.0f, 0.2f);
-    glBegin(GL_TRIANGLES);
-    glColor3f(1, 0, 0); glVertex3f(-1, -1, 0);
-    glColor3f(0, 1, 0); glVertex3f(1, -1, 0.5f);
-    glColor3f(0, 0, 1); glVertex3f(0, 1, -0.5f);
-    // through the near plane
-    glColor4f(1, 1, 0, 0.5f); glVertex3f(-0.5f, 0.5f, 2.8f);
-    glColor3f(0, 1, 1); glVertex3f(0.8f, 0.2f, -1);
-    glColor3f(1, 0, 1); glVertex3f(-0.9f, -0.6f, -1);
-    glEnd();
-    glBegin(GL_QUADS);
-    glColor3f(0.2f, 0.4f, 0.6f); glVertex3f(-2, -2, -2);
-    glColor3f(0.9f, 0.1f, 0.3f); glVertex3f(-1, -2, -2);
-    glColor3f(0.5f, 0.5f, 0.1f); glVertex3f(-1, -1, -2);
-    glColor3f(0.1f, 0.8f, 0.8f); glVertex3f(-2, -1, -2);
-    glEnd();
-    // more than one block of 64 vertices in one draw: a fan strip of 150
-    std::vector<float> pos, col;
-    for (int i = 0; i < 150; i++) {
-        float a = float(i) * 0.05f, r = 0.3f + 0.004f * float(i);
-        pos.insert(pos.end(), {r * std::cos(a) + 0.6f, r * std::sin(a) + 0.4f, 0.3f});
-        col.insert(col.end(), {float(i % 7) / 6.0f, float(i % 5) / 4.0f, float(i % 3) / 2.0f, 1.0f});
-    }
-    glEnableClientState(GL_VERTEX_ARRAY);
-    glEnableClientState(GL_COLOR_ARRAY);
-    glVertexPointer(3, GL_FLOAT, 0, pos.data());
-    glColorPointer(4, GL_FLOAT, 0, col.data());
-    glDrawArrays(GL_TRIANGLE_STRIP, 0, 150);
-    std::vector<GLushort> idx;
-    for (int i = 0; i + 2 < 100; i += 1) idx.insert(idx.end(), {GLushort(i), GLushort(i + 2), GLushort(i + 1)});
-    glTranslatef(-0.8f, 0.0f, 0.2f);
-    glDrawElements(GL_TRIANGLES, (GLsizei)idx.size(), GL_UNSIGNED_SHORT, idx.data());
-    glDisableClientState(GL_VERTEX_ARRAY);
-    glDisableClientState(GL_COLOR_ARRAY);
-}
-
 TEST_F(VertexProgram, PassThroughGivesTheFixedFunctionImage)
 {
     draw_scene();
@@ -204,6 +161,42 @@ TEST_F(VertexProgram, OutputsReplaceFixedFunctionColouring)
     EXPECT_EQ(p[0], 0);
     EXPECT_EQ(p[1], 128);
     EXPECT_EQ(p[2], 255);
+}
+
+TEST_F(VertexProgram, BuiltInStateIsConstantWithinAPrimitive)
+{
+    // gl_FrontColor = gl_FrontMaterial.diffuse (words 16 + 8..11): a
+    // uniform, constant across a glBegin/glEnd (GLSL 1.20 §4.3.5), so a
+    // glMaterial between glBegin and glEnd reaches the program at the
+    // next glBegin (piglit gl-2.0-shader-materials, as Mesa).
+    sgl_ir_builder *b = sgl_ir_builder_create(SGL_GLSL_STAGE_VERTEX);
+    emit_ftransform(b);
+    for (uint32_t c = 0; c < 4; c++)
+        sgl_ir_mov(b, sgl_ir_output(b, SGL_IR_FLOAT, SGL_VARY_FRONT_COLOR + c),
+                   sgl_ir_uniform(b, SGL_IR_FLOAT, 16 + 8 + c));
+    HandProgram hp(finish(b));
+    use(&hp);
+    const float red[4] = {1, 0, 0, 1}, green[4] = {0, 1, 0, 1};
+    glMaterialfv(GL_FRONT, GL_DIFFUSE, red);
+    glBegin(GL_TRIANGLES);
+    glVertex2f(2, 2);
+    glVertex2f(20, 2);
+    glVertex2f(2, 20);
+    glMaterialfv(GL_FRONT, GL_DIFFUSE, green);
+    glVertex2f(40, 40);
+    glVertex2f(60, 40);
+    glVertex2f(40, 60);
+    glEnd();
+    EXPECT_EQ(at(4, 4)[0], 255);
+    EXPECT_EQ(at(42, 42)[0], 255);
+    EXPECT_EQ(at(42, 42)[1], 0);
+    glBegin(GL_TRIANGLES);
+    glVertex2f(40, 2);
+    glVertex2f(60, 2);
+    glVertex2f(40, 20);
+    glEnd();
+    EXPECT_EQ(at(42, 4)[0], 0);
+    EXPECT_EQ(at(42, 4)[1], 255);
 }
 
 TEST_F(VertexProgram, GenericAttributesFromCurrentValuesAndArrays)
