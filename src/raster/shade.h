@@ -35,6 +35,7 @@ static inline bool sgl_fs_is_color_slot(uint32_t slot) { return slot < SGL_FS_IN
 
 /* ---- triangles ---- */
 typedef struct sgl_fs_triangle {
+    const sgl_fs_state *s;
     bool perspective;
     bool front_facing;
     float w0, dwdx, dwdy;      /* 1/w_clip plane */
@@ -59,6 +60,15 @@ SGL_HIDDEN void sgl_fs_triangle_setup(const sgl_fs_state *s, const sgl_raster_pr
 SGL_HIDDEN void sgl_fs_triangle_block(sgl_context *ctx, sgl_fs_state *s, sgl_fs_triangle *t, int bx, int by,
                                       uint64_t covered);
 SGL_HIDDEN void sgl_fs_triangle_end(sgl_context *ctx, sgl_fs_state *s, sgl_fs_triangle *t);
+
+/* The pixels of the 8x8 block at (bx, by) the polygon stipple (§3.5.6)
+ * keeps (bit sgl_ir_lane), and whether it keeps pixel (x, y). */
+static inline bool sgl_fs_stipple_keeps(const sgl_context *ctx, int x, int y)
+{
+    x &= 31;
+    y &= 31;
+    return (ctx->raster.polygon_stipple_pattern[y * 4 + x / 8] >> (7 - x % 8)) & 1;
+}
 
 /* ---- scattered fragments ----
  * The primitive's inputs at window position (x, y) (pixel-centre
@@ -85,8 +95,19 @@ SGL_HIDDEN void sgl_fs_scatter_begin(sgl_fs_scatter *q, sgl_context *ctx, sgl_fs
 /* Fragment (x, y) with depth z (in [0,1]) and coverage (1 unless
  * antialiased). */
 SGL_HIDDEN void sgl_fs_scatter_add(sgl_fs_scatter *q, int x, int y, float z, float coverage);
+/* The same with the inputs of primitive `prim` evaluated at (ex, ey) and
+ * one pixel right and up from there instead of at the pixel centres (an
+ * antialiased polygon's fragment takes its data at the centroid of its
+ * part of the pixel, raster/smooth_polygon.c); gl_FragCoord.xy stays the
+ * pixel centre. */
+SGL_HIDDEN void sgl_fs_scatter_add_at(sgl_fs_scatter *q, const void *prim, int x, int y, float ex, float ey, float z,
+                                      float coverage);
 /* Shades what is queued (sgl_fs_scatter_add does when 16 are). */
 SGL_HIDDEN void sgl_fs_scatter_end(sgl_fs_scatter *q);
+
+/* A triangle's inputs at any position: its planes (antialiased polygons,
+ * raster/smooth_polygon.c; prim is an sgl_fs_triangle). */
+SGL_HIDDEN void sgl_fs_triangle_eval(const void *prim, float x, float y, float *vals, sgl_fs_position_inputs *pi);
 
 /* A line segment's inputs (§3.4.1-3.4.2): its end points' values, blended
  * with the perspective-correct weight of eq. 3.5 at the parameter t of the

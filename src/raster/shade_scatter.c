@@ -27,6 +27,12 @@ void sgl_fs_scatter_begin(sgl_fs_scatter *q, sgl_context *ctx, sgl_fs_state *s, 
 
 void sgl_fs_scatter_add(sgl_fs_scatter *q, int x, int y, float z, float coverage)
 {
+    sgl_fs_scatter_add_at(q, q->prim, x, y, (float)x + 0.5f, (float)y + 0.5f, z, coverage);
+}
+
+void sgl_fs_scatter_add_at(sgl_fs_scatter *q, const void *prim, int x, int y, float ex, float ey, float z,
+                           float coverage)
+{
     const int nv = sgl_fs_varyings_of(q->s)->count;
     float vals[SGL_FS_IN_COUNT];
     sgl_fs_lanes *l = &q->lanes;
@@ -35,7 +41,7 @@ void sgl_fs_scatter_add(sgl_fs_scatter *q, int x, int y, float z, float coverage
         const int lane = 4 * q->quads + k, dx = k & 1, dy = k >> 1;
         const float fx = (float)(x + dx) + 0.5f, fy = (float)(y + dy) + 0.5f;
         sgl_fs_position_inputs pi;
-        q->eval(q->prim, fx, fy, vals, &pi);
+        q->eval(prim, ex + (float)dx, ey + (float)dy, vals, &pi);
         for (int j = 0; j < nv; j++) q->in[j][lane] = vals[j];
         const float fc[4] = {fx, fy, k == 0 ? z : sgl_clampf(pi.frag_z, 0.0f, 1.0f), pi.frag_w};
         for (int c = 0; c < 4; c++)

@@ -19,6 +19,7 @@ void sgl_fs_triangle_setup(const sgl_fs_state *s, const sgl_raster_prim *p, int6
     sgl_plane_frame fr;
     sgl_plane_frame_init(&fr, v0, v1, v2, snapped_area2);
     const float w[3] = {v0->win[3], v1->win[3], v2->win[3]};
+    t->s = s;
     t->perspective = !(w[0] == w[1] && w[1] == w[2]);
     t->front_facing = p->front_facing;
     t->quads = 0;
@@ -52,13 +53,23 @@ void sgl_fs_triangle_setup(const sgl_fs_state *s, const sgl_raster_prim *p, int6
 /* The pixels of the block the polygon stipple (§3.5.6) keeps. */
 static uint64_t stipple_mask(const sgl_context *ctx, int bx, int by)
 {
-    const GLubyte *pat = ctx->raster.polygon_stipple_pattern;
     uint64_t m = 0;
-    for (int lane = 0; lane < SGL_IR_LANES; lane++) {
-        int x = (bx + lane_x(lane)) & 31, y = (by + lane_y(lane)) & 31;
-        if ((pat[y * 4 + x / 8] >> (7 - x % 8)) & 1) m |= 1ull << lane;
-    }
+    for (int lane = 0; lane < SGL_IR_LANES; lane++)
+        if (sgl_fs_stipple_keeps(ctx, bx + lane_x(lane), by + lane_y(lane))) m |= 1ull << lane;
     return m;
+}
+
+void sgl_fs_triangle_eval(const void *prim, float x, float y, float *vals, sgl_fs_position_inputs *pi)
+{
+    const sgl_fs_triangle *t = prim;
+    const float w = t->w0 + t->dwdx * x + t->dwdy * y;
+    const float inv = t->perspective ? (w != 0.0f ? 1.0f / w : 0.0f) : 1.0f;
+    const int n = sgl_fs_varyings_of(t->s)->count;
+    for (int j = 0; j < n; j++)
+        vals[j] = t->constant[j] ? t->a0[j] : (t->a0[j] + t->dadx[j] * x + t->dady[j] * y) * inv;
+    pi->frag_z = t->z0 + t->dzdx * x + t->dzdy * y;
+    pi->frag_w = w;
+    pi->point_coord[0] = pi->point_coord[1] = 0.0f;
 }
 
 /* Runs the program on the quads collected so far. */

@@ -18,6 +18,7 @@
  * these fragments. */
 #include "raster/coverage.h"
 #include "raster/interp.h"
+#include "raster/shade.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -27,6 +28,7 @@ typedef struct piece {
     double x[3], y[3];
     double x0, y0, x1, y1;      /* bounding box */
     sgl_interp ip;
+    sgl_fs_triangle *fs;        /* with a fragment program: its inputs' planes (malloc'd), else NULL */
 } piece;
 
 struct sgl_smooth_polygon {
@@ -48,6 +50,7 @@ static struct sgl_smooth_polygon *state(sgl_context *ctx)
 void sgl_raster_smooth_polygon_free(sgl_context *ctx)
 {
     if (!ctx->smooth_polygon) return;
+    for (int j = 0; j < ctx->smooth_polygon->n; j++) free(ctx->smooth_polygon->p[j].fs);
     free(ctx->smooth_polygon->p);
     free(ctx->smooth_polygon->rows);
     free(ctx->smooth_polygon);
@@ -88,10 +91,13 @@ static void add_piece(data_sum *d, sgl_frag_batch *scratch, const piece *q, doub
 /* The fragment of pixel (px, py) from the row's pieces rp[0..n-1], into
  * slot i of b; false when they cover nothing of it. scratch may be NULL
  * when n == 1. A square only one piece meets (almost all of them) takes
- * that piece's data as they are. */
+ * that piece's data as they are. *largest: the piece with the largest
+ * part of the square, (*gx, *gy) that part's centroid (where a fragment
+ * program's inputs are taken). */
 static bool pixel_fragment(sgl_frag_batch *scratch, const row_piece *rp, int n, long px, long py, sgl_frag_batch *b,
-                           int i)
+                           int i, const piece **largest, double *lgx, double *lgy)
 {
+    double largest_area = 0.0;
     const double X0 = (double)px, Y0 = (double)py, X1 = X0 + 1.0, Y1 = Y0 + 1.0;
     double total = 0.0, a1 = 0.0, g1x = 0.0, g1y = 0.0;
     const piece *first = NULL;
@@ -105,6 +111,12 @@ static bool pixel_fragment(sgl_frag_batch *scratch, const row_piece *rp, int n, 
         double a = sgl_coverage_convex(q->x, q->y, 3, X0, Y0, X1, Y1, &gx, &gy);
         if (!(a > 0.0)) continue;
         total += a;
+        if (a > largest_area) {
+            largest_area = a;
+            *largest = q;
+            *lgx = gx;
+            *lgy = gy;
+        }
         if (++meets == 1) {
             first = q;
             a1 = a;
@@ -146,6 +158,12 @@ static void draw_pieces(sgl_context *ctx, const piece *pc, int n, bool front_fac
         y1 = fmax(y1, pc[j].y1);
     }
     sgl_frag_batch *b = sgl_raster_batch_start(ctx, front_facing, true, true);
+    /* With a fragment program (raster/shade.h) each fragment runs it with
+     * the largest part's inputs at that part's centroid; the polygon
+     * stipple is applied here, before the program. */
+    sgl_fs_state *fs = pc[0].fs ? sgl_fs_begin(ctx) : NULL;
+    sgl_fs_scatter fs_queue;
+    if (fs) sgl_fs_scatter_begin(&fs_queue, ctx, fs, sgl_fs_triangle_eval, pc[0].fs, front_facing, true);
     long row0 = SGL_MAX((long)floor(y0), (long)bounds.y0);
     long row1 = SGL_MIN((long)ceil(y1), (long)bounds.y1); /* exclusive */
     for (long py = row0; py < row1; py++) {
@@ -169,23 +187,34 @@ static void draw_pieces(sgl_context *ctx, const piece *pc, int n, bool front_fac
         long col0 = SGL_MAX((long)floor(xmin), (long)bounds.x0);
         long col1 = SGL_MIN((long)ceil(xmax), (long)bounds.x1);
         for (long px = col0; px < col1; px++) {
-            if (!pixel_fragment(scratch, rp, m, px, py, b, b->n)) continue;
+            const piece *largest = NULL;
+            double gx = 0.0, gy = 0.0;
+            if (!pixel_fragment(scratch, rp, m, px, py, b, b->n, &largest, &gx, &gy)) continue;
+            if (fs) {
+                if (largest->fs && (!ctx->raster.polygon_stipple || sgl_fs_stipple_keeps(ctx, (int)px, (int)py)))
+                    sgl_fs_scatter_add_at(&fs_queue, largest->fs, (int)px, (int)py, (float)gx, (float)gy,
+                                          b->z[b->n], b->coverage[b->n]);
+                continue;
+            }
             if (++b->n == SGL_FRAG_MAX) sgl_fragment_flush(ctx, b);
         }
     }
+    if (fs) sgl_fs_scatter_end(&fs_queue);
     sgl_fragment_flush(ctx, b);
 }
 
-/* One piece as a polygon of its own. */
-static void draw_piece(sgl_context *ctx, const piece *q, bool front_facing, sgl_rect bounds)
+/* One piece as a polygon of its own (its planes freed after). */
+static void draw_piece(sgl_context *ctx, piece *q, bool front_facing, sgl_rect bounds)
 {
     row_piece rp[1];
     draw_pieces(ctx, q, 1, front_facing, bounds, NULL, rp);
+    free(q->fs);
 }
 
 static void flush_pieces(sgl_context *ctx, struct sgl_smooth_polygon *s)
 {
     draw_pieces(ctx, s->p, s->n, s->front_facing, s->bounds, &s->scratch, s->rows);
+    for (int j = 0; j < s->n; j++) free(s->p[j].fs);
     s->n = 0;
 }
 
@@ -219,6 +248,13 @@ void sgl_raster_smooth_piece(sgl_context *ctx, const sgl_raster_prim *p, const s
     q.y0 = fmin(q.y[0], fmin(q.y[1], q.y[2]));
     q.y1 = fmax(q.y[0], fmax(q.y[1], q.y[2]));
     q.ip = *ip;
+    q.fs = NULL;
+    sgl_fs_state *fs = sgl_fs_begin(ctx);
+    if (fs) {
+        q.fs = malloc(sizeof *q.fs);
+        if (!q.fs) return; /* no memory: the piece is lost, as a failed allocation of the state would */
+        sgl_fs_triangle_setup(fs, p, sgl_raster_snapped_area2(p->v[0], p->v[1], p->v[2]), q.fs);
+    }
     struct sgl_smooth_polygon *s = state(ctx);
     if (!s) { /* no memory for the state: the piece as a polygon of its own */
         draw_piece(ctx, &q, p->front_facing, p->bounds);

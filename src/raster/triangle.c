@@ -165,7 +165,7 @@ void sgl_raster_triangle(sgl_context *ctx, const sgl_raster_prim *p)
      * antialiased polygon is not sorted (its coverage is only seen through
      * blending, which raster/hsr.h leaves to the z-buffer): the polygons
      * held before it are drawn first. A fragment program's triangles are
-     * neither sorted nor antialiased yet (raster/shade.h). */
+     * not sorted (raster/shade.h). */
     if (fs || ctx->raster.polygon_smooth) {
         if (ctx->hsr && !sgl_hsr_filtering(ctx)) sgl_hsr_flush(ctx);
     } else if (sgl_hsr_active(ctx) && sgl_hsr_collect(ctx, p)) {
@@ -181,7 +181,7 @@ void sgl_raster_triangle(sgl_context *ctx, const sgl_raster_prim *p)
     /* What the fragment stage needs, asked once per triangle. */
     const sgl_frag_needs needs = sgl_fragment_needs(ctx);
     sgl_interp ip;
-    if (ctx->raster.polygon_smooth && !fs) {
+    if (ctx->raster.polygon_smooth) {
         /* antialiased: raster/smooth_polygon.c */
         setup_interp(p, &needs, area2, &ip);
         sgl_raster_smooth_piece(ctx, p, &ip);

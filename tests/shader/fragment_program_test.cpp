@@ -592,6 +592,46 @@ TEST_F(FragmentProgram, LinesAndPointsRunTheProgram)
     EXPECT_EQ(0, std::memcmp(fixed.data(), shaded.data(), fixed.size()));
 }
 
+TEST_F(FragmentProgram, AntialiasedPolygonsRunTheProgram)
+{
+    HandProgram hp(copy_input(SGL_FS_IN_COLOR));
+    auto smooth = [] {
+        glEnable(GL_BLEND);
+        glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+        glEnable(GL_POLYGON_SMOOTH);
+        // one piece each: the data at each pixel's centroid, as fixed function
+        draw_triangles();
+        glDisable(GL_POLYGON_SMOOTH);
+        glDisable(GL_BLEND);
+    };
+    std::vector<uint8_t> fixed, shaded;
+    both(hp, smooth, fixed, shaded);
+    int partial = 0;
+    for (size_t i = 3; i < fixed.size(); i += 4) partial += fixed[i] > 0 && fixed[i] < 200;
+    EXPECT_GT(partial, 50);
+    EXPECT_EQ(0, std::memcmp(fixed.data(), shaded.data(), fixed.size()));
+    // a quad is one polygon: its diagonal shows no seam (coverage summed);
+    // one colour, so the largest part's data equal the mean
+    HandProgram white(constant_color(1, 1, 1, 1));
+    auto quad = [] {
+        glEnable(GL_BLEND);
+        glBlendFunc(GL_SRC_ALPHA, GL_ONE);
+        glEnable(GL_POLYGON_SMOOTH);
+        glBegin(GL_QUADS);
+        glColor3f(1, 1, 1);
+        glVertex2f(4.3f, 4.6f);
+        glVertex2f(50.2f, 8.1f);
+        glVertex2f(55.7f, 50.4f);
+        glVertex2f(7.9f, 40.3f);
+        glEnd();
+        glDisable(GL_POLYGON_SMOOTH);
+        glDisable(GL_BLEND);
+    };
+    both(white, quad, fixed, shaded);
+    EXPECT_EQ(0, std::memcmp(fixed.data(), shaded.data(), fixed.size()));
+    EXPECT_EQ(px(shaded, 30, 25)[0], 255);
+}
+
 TEST_F(FragmentProgram, LineDerivativesFollowTheLine)
 {
     // b = dFdx(gl_Color.r) * 32: the colour's change per pixel along x
