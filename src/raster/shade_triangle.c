@@ -77,9 +77,10 @@ static void run_quads(sgl_context *ctx, sgl_fs_state *s, sgl_fs_triangle *t)
 {
     sgl_fs_lanes *l = &t->lanes;
     if (!l->covered) return;
-    for (int i = 4 * t->quads; i < SGL_IR_LANES; i++) l->x[i] = l->y[i] = 0; /* lanes not run */
+    /* Only the lanes of the quads collected are run (and read after). */
+    const int n = 4 * t->quads;
     float fx[SGL_IR_LANES], fy[SGL_IR_LANES], w[SGL_IR_LANES], inv[SGL_IR_LANES];
-    for (int i = 0; i < SGL_IR_LANES; i++) {
+    for (int i = 0; i < n; i++) {
         fx[i] = (float)l->x[i] + 0.5f;
         fy[i] = (float)l->y[i] + 0.5f;
         l->z[i] = sgl_clampf(t->z0 + t->dzdx * fx[i] + t->dzdy * fy[i], 0.0f, 1.0f);
@@ -90,24 +91,24 @@ static void run_quads(sgl_context *ctx, sgl_fs_state *s, sgl_fs_triangle *t)
     /* gl_FragCoord (GL 2.0 §3.11.2): the pixel centre, window z, 1/w_clip. */
     float *fc[4];
     for (int c = 0; c < 4; c++) fc[c] = sgl_fs_input(s, SGL_FS_IN_FRAG_COORD + (uint32_t)c);
-    if (fc[0]) memcpy(fc[0], fx, sizeof fx);
-    if (fc[1]) memcpy(fc[1], fy, sizeof fy);
-    if (fc[2]) memcpy(fc[2], l->z, sizeof l->z);
-    if (fc[3]) memcpy(fc[3], w, sizeof w);
+    if (fc[0]) memcpy(fc[0], fx, sizeof(float) * (size_t)n);
+    if (fc[1]) memcpy(fc[1], fy, sizeof(float) * (size_t)n);
+    if (fc[2]) memcpy(fc[2], l->z, sizeof(float) * (size_t)n);
+    if (fc[3]) memcpy(fc[3], w, sizeof(float) * (size_t)n);
     for (int c = 0; c < 2; c++) { /* gl_PointCoord outside point sprites */
         float *pc = sgl_fs_input(s, SGL_FS_IN_POINT_COORD + (uint32_t)c);
-        if (pc) memset(pc, 0, sizeof(float) * SGL_IR_LANES);
+        if (pc) memset(pc, 0, sizeof(float) * (size_t)n);
     }
     const sgl_fs_varyings *vy = sgl_fs_varyings_of(s);
     for (int j = 0; j < vy->count; j++) {
         float *in = sgl_fs_input(s, vy->slot[j]);
         const float a0 = t->a0[j], dadx = t->dadx[j], dady = t->dady[j];
         if (t->constant[j]) {
-            for (int i = 0; i < SGL_IR_LANES; i++) in[i] = a0;
+            for (int i = 0; i < n; i++) in[i] = a0;
         } else if (t->perspective) {
-            for (int i = 0; i < SGL_IR_LANES; i++) in[i] = (a0 + dadx * fx[i] + dady * fy[i]) * inv[i];
+            for (int i = 0; i < n; i++) in[i] = (a0 + dadx * fx[i] + dady * fy[i]) * inv[i];
         } else {
-            for (int i = 0; i < SGL_IR_LANES; i++) in[i] = a0 + dadx * fx[i] + dady * fy[i];
+            for (int i = 0; i < n; i++) in[i] = a0 + dadx * fx[i] + dady * fy[i];
         }
     }
     l->front_facing = t->front_facing;
