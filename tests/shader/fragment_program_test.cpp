@@ -18,8 +18,11 @@
 #include <functional>
 #include <vector>
 
+// geom/'s inline code is C11 (_Static_assert is static_assert in C++)
+#define _Static_assert static_assert
 extern "C" {
 #include "fragment/fragment_program.h"
+#include "geom/vertex_program.h"
 #include "glsl/ir.h"
 #include "glsl/program.h"
 #include "state/context.h"
@@ -52,6 +55,13 @@ struct HandProgram {
     }
     ~HandProgram()
     {
+        // The stages' executions hold a reference to the program, which
+        // does not keep a hand-made one alive: they go first.
+        if (sgl_context *c = sgl_current_context()) {
+            if (c->program.executable == &p) c->program.executable = nullptr;
+            sgl_fs_free(c);
+            sgl_vertex_program_free(c);
+        }
         sgl_ir_program_free(p.ir[SGL_GLSL_STAGE_FRAGMENT]);
         sgl_ir_program_free(p.ir[SGL_GLSL_STAGE_VERTEX]);
     }
@@ -103,10 +113,12 @@ struct FragmentProgram : ::testing::Test {
     void TearDown() override { use(nullptr); }
     void use(HandProgram *hp)
     {
-        // The stand-in references (until glsl-link is merged) do not keep a
-        // hand-made program alive: drop the cached execution so that a new
-        // program at the same address is not taken for the old one.
+        // The stages' executions hold a reference to the program in use,
+        // which does not keep a hand-made program alive: drop them, so that
+        // none outlives its program and a new program at the same address
+        // is not taken for the old one.
         sgl_fs_free(ctx);
+        sgl_vertex_program_free(ctx);
         ctx->program.executable = hp ? &hp->p : nullptr;
     }
     int diff_count(const std::vector<uint8_t> &a, const std::vector<uint8_t> &b, int *first = nullptr)
