@@ -386,7 +386,8 @@ static void scene_points(void)
 }
 
 /* ---- GLSL programs (GL 2.0 entry points looked up at run time: the
- * system headers need not declare them) ---- */
+ * system headers need not declare them). Issue 14 names no target for
+ * shader scenes; theirs is parity with llvmpipe-2t (1). ---- */
 typedef GLuint (*create_shader_fn)(GLenum);
 typedef void (*shader_source_fn)(GLuint, GLsizei, const char *const *, const GLint *);
 typedef void (*gl_uint_fn)(GLuint);
