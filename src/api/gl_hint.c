@@ -24,6 +24,8 @@ SGL_API(glHint)(GLenum target, GLenum mode)
     case GL_FOG_HINT: slot = &h->fog; break;
     case GL_GENERATE_MIPMAP_HINT: slot = &h->generate_mipmap; break;
     case GL_TEXTURE_COMPRESSION_HINT: slot = &h->texture_compression; break; /* accepted, no effect */
+    /* dFdx/dFdy are exact quad differences whatever the hint (GLSL 1.20 §8.8) */
+    case GL_FRAGMENT_SHADER_DERIVATIVE_HINT: slot = &h->fragment_shader_derivative; break;
     default: sgl_error_why(ctx, GL_INVALID_ENUM, "target is not a hint"); return;
     }
     *slot = mode;

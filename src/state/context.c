@@ -206,6 +206,7 @@ sgl_context *sgl_context_create(void)
     ctx->hints.perspective_correction = ctx->hints.point_smooth = ctx->hints.line_smooth =
         ctx->hints.polygon_smooth = ctx->hints.fog = ctx->hints.generate_mipmap = GL_DONT_CARE;
     ctx->hints.texture_compression = GL_DONT_CARE;
+    ctx->hints.fragment_shader_derivative = GL_DONT_CARE;
 
     ctx->tex = sgl_texture_state_create();
     if (!ctx->tex) {

@@ -222,6 +222,7 @@ typedef struct sgl_hints {
     GLenum perspective_correction, point_smooth, line_smooth, polygon_smooth, fog;
     GLenum generate_mipmap;
     GLenum texture_compression; /* GL_TEXTURE_COMPRESSION_HINT (GL 1.3) */
+    GLenum fragment_shader_derivative; /* GL_FRAGMENT_SHADER_DERIVATIVE_HINT (GL 2.0) */
 } sgl_hints;
 
 typedef struct sgl_context {

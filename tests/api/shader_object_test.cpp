@@ -689,3 +689,32 @@ TEST_F(LinkedPrograms, AttributeBindingsApplyAtLink)
 }
 
 } // namespace
+
+namespace {
+
+// GL 2.0 table 6.37: the limits the linker enforces are the ones glGet
+// reports; the derivative hint is state (table 6.29).
+TEST_F(ShaderObjects, ShaderLimitsAndDerivativeHint)
+{
+    GLint v = 0;
+    glGetIntegerv(GL_MAX_VARYING_FLOATS, &v);
+    EXPECT_EQ(v, 64);
+    glGetIntegerv(GL_MAX_VERTEX_UNIFORM_COMPONENTS, &v);
+    EXPECT_EQ(v, 4096);
+    glGetIntegerv(GL_MAX_FRAGMENT_UNIFORM_COMPONENTS, &v);
+    EXPECT_EQ(v, 4096);
+    glGetIntegerv(GL_MAX_TEXTURE_IMAGE_UNITS, &v);
+    EXPECT_EQ(v, 4);
+    glGetIntegerv(GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS, &v);
+    EXPECT_EQ(v, 4);
+    glGetIntegerv(GL_MAX_TEXTURE_COORDS, &v);
+    EXPECT_EQ(v, 4);
+    glGetIntegerv(GL_FRAGMENT_SHADER_DERIVATIVE_HINT, &v);
+    EXPECT_EQ(v, GL_DONT_CARE);
+    glHint(GL_FRAGMENT_SHADER_DERIVATIVE_HINT, GL_NICEST);
+    glGetIntegerv(GL_FRAGMENT_SHADER_DERIVATIVE_HINT, &v);
+    EXPECT_EQ(v, GL_NICEST);
+    EXPECT_ERR(GL_NO_ERROR);
+}
+
+} // namespace
