@@ -4,7 +4,10 @@
 // hand from the source.
 #include "lower_harness.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 
 namespace {
 
@@ -439,6 +442,298 @@ TEST(Lower, TooDeepNestingIsAnError)
     Stage s(SGL_GLSL_STAGE_FRAGMENT);
     EXPECT_FALSE(s.build({src}));
     EXPECT_NE(s.log.find("error: "), std::string::npos) << s.log;
+}
+
+
+TEST(Lower, InlineExplosionIsBounded)
+{
+    // each level calls the next twice: 2^24 copies if inlined blindly
+    std::string src = "void f24() { gl_FragColor += vec4(1.0); }\n";
+    for (int i = 23; i >= 1; i--)
+        src += "void f" + std::to_string(i) + "() { f" + std::to_string(i + 1) + "(); f" + std::to_string(i + 1) +
+               "(); }\n";
+    src += "void main() { gl_FragColor = vec4(0.0); f1(); }";
+    Stage s(SGL_GLSL_STAGE_FRAGMENT);
+    EXPECT_FALSE(s.build({src}));
+    EXPECT_EQ(s.log.rfind("error: ", 0), 0u) << s.log;
+}
+
+TEST(Lower, ImplicitlySizedArrays)
+{
+    Lanes t("#version 120\nvarying float v; void main() { float a[]; a[0] = v; a[2] = 2.0 * v;\n"
+            "  gl_FragColor = vec4(a[0], a[2], 0.0, 1.0); }",
+            [](int l) { return float(l); });
+    if (!t.f.ok) return;
+    t.run();
+    for (int l = 0; l < L; l++) {
+        EXPECT_EQ(t.at(R, l), float(l));
+        EXPECT_EQ(t.at(G, l), 2.0f * l);
+    }
+}
+
+TEST(Lower, DynamicIndexIntoOutputsAndUniformStructs)
+{
+    Lanes t("#version 120\nvarying float v; struct S { float a; vec2 b; }; uniform S u[3];\n"
+            "void main() { int i = int(v) - (int(v) / 3) * 3; int j = 1 - i / 2;\n"
+            "  for (int k = 0; k < 3; k++) gl_FragData[k] = vec4(0.0);\n"
+            "  gl_FragData[i] = vec4(u[i].a, u[i].b[j], u[i].b.y, 1.0); }",
+            [](int l) { return float(l); });
+    if (!t.f.ok) return;
+    std::vector<float> u = {1, 10, 11, 2, 20, 21, 3, 30, 31};
+    t.x->uniform("u", u);
+    t.run();
+    for (int l = 0; l < L; l++) {
+        int i = l % 3, j = 1 - i / 2;
+        for (int k = 0; k < 3; k++) {
+            uint32_t base = SGL_FS_OUT_DATA0 + 4 * k;
+            EXPECT_EQ(t.at(base + 0, l), k == i ? u[3 * i] : 0.0f) << l;
+            EXPECT_EQ(t.at(base + 1, l), k == i ? u[3 * i + 1 + j] : 0.0f) << l;
+            EXPECT_EQ(t.at(base + 2, l), k == i ? u[3 * i + 2] : 0.0f) << l;
+        }
+    }
+}
+
+TEST(Lower, TwoRunTimeIndicesInOneAccess)
+{
+    Lanes t("#version 120\nvarying float v; struct S { float w; float a[3]; };\n"
+            "void main() { S s[2]; for (int k = 0; k < 2; k++) { s[k].w = -1.0; for (int m = 0; m < 3; m++)\n"
+            "    s[k].a[m] = float(k * 10 + m); }\n"
+            "  int i = int(v) / 3 - (int(v) / 6) * 2; int j = int(v) - (int(v) / 3) * 3;\n"
+            "  gl_FragColor = vec4(s[i].a[j], s[i].w, 0.0, 1.0); }",
+            [](int l) { return float(l); });
+    if (!t.f.ok) return;
+    t.run();
+    for (int l = 0; l < L; l++) {
+        int i = (l / 3) % 2, j = l % 3;
+        EXPECT_EQ(t.at(R, l), float(i * 10 + j)) << l;
+        EXPECT_EQ(t.at(G, l), -1.0f) << l;
+    }
+}
+
+// What a texture request named: the sampler index and the s coordinate.
+struct TexLog {
+    std::vector<uint32_t> sampler;
+    std::vector<float> s0;
+};
+void log_tex(void *user, const sgl_ir_tex_request *rq, float *const out[4])
+{
+    TexLog *t = static_cast<TexLog *>(user);
+    t->sampler.push_back(rq->sampler);
+    t->s0.push_back(rq->coord[0][0]);
+    for (int c = 0; c < 4; c++)
+        for (int l = 0; l < rq->lanes; l++) out[c][l] = float(rq->sampler * 100) + rq->coord[0][l];
+}
+
+TEST(Lower, SamplerIndicesThroughStructsArraysAndParameters)
+{
+    Frag f("#version 120\nvarying float v; struct T { float k; sampler2D s; }; uniform T t[2]; uniform sampler2D a;\n"
+           "vec4 look(sampler2D x, float c) { return texture2D(x, vec2(c, 0.0)); }\n"
+           "void main() { gl_FragColor = vec4(look(t[1].s, v).x, texture2D(a, vec2(v)).x, look(a, 2.0).x, t[1].k); }");
+    ASSERT_TRUE(f.ok) << f.s.log;
+    Exec x(f.s);
+    x.uniform("t", {5.0f, 0.0f, 6.0f, 0.0f});
+    x.input_var("v", 0, [](int l) { return float(l); });
+    TexLog log;
+    sgl_ir_exec_set_sampler(x.e, log_tex, &log);
+    x.run();
+    int ts = f.s.binding("t").sampler, as = f.s.binding("a").sampler;
+    ASSERT_EQ(log.sampler.size(), 3u);
+    for (int l = 0; l < L; l++) {
+        EXPECT_EQ(x.out_at(R, l), float((ts + 1) * 100 + l)) << l;  // t[1].s: the second sampler of t
+        EXPECT_EQ(x.out_at(G, l), float(as * 100 + l)) << l;
+        EXPECT_EQ(x.out_at(B, l), float(as * 100) + 2.0f) << l;
+        EXPECT_EQ(x.out_at(A, l), 6.0f) << l;
+    }
+}
+
+TEST(Lower, BuiltinCallsInsideInlinedLoops)
+{
+    Lanes t("varying float v; float steps(float x) { float s = 0.0; for (int i = 0; i < 3; i++) s += floor(x * 0.5);\n"
+            "  return s; }\n"
+            "void main() { gl_FragColor = vec4(steps(v), max(v, 10.0), clamp(v, 2.0, 5.0), 1.0); }",
+            [](int l) { return float(l) + 0.5f; });
+    if (!t.f.ok) return;
+    t.run();
+    for (int l = 0; l < L; l++) {
+        float v = l + 0.5f;
+        EXPECT_EQ(t.at(R, l), 3.0f * std::floor(v * 0.5f)) << l;
+        EXPECT_EQ(t.at(G, l), std::max(v, 10.0f)) << l;
+        EXPECT_EQ(t.at(B, l), std::min(std::max(v, 2.0f), 5.0f)) << l;
+    }
+}
+
+
+TEST(Lower, SelfOverlappingAssignmentsAndAliasedParameters)
+{
+    Lanes t("varying float v; vec2 g;\n"
+            "float readAfterWrite(float p) { g = vec2(100.0); return p; }\n"
+            "void main() { vec3 a = vec3(v, 1.0, 2.0); a = a.zxy; a.xy = a.yx;\n"
+            "  g = vec2(v, 3.0); float r = readAfterWrite(g.x);\n"
+            "  gl_FragColor = vec4(a, r); gl_FragColor.xw = gl_FragColor.wx; }",
+            [](int l) { return float(l); });
+    if (!t.f.ok) return;
+    t.run();
+    for (int l = 0; l < L; l++) {
+        // a = (2, v, 1) -> a.xy = (v, 2): (v, 2, 1); then x and w swap with r = v
+        EXPECT_EQ(t.at(R, l), float(l)) << l;
+        EXPECT_EQ(t.at(G, l), 2.0f) << l;
+        EXPECT_EQ(t.at(B, l), 1.0f) << l;
+        EXPECT_EQ(t.at(A, l), float(l)) << l;
+    }
+}
+
+
+TEST(Lower, UnsizedBuiltinArraySizedAcrossShaders)
+{
+    Stage s(SGL_GLSL_STAGE_VERTEX);
+    ASSERT_TRUE(s.build({"void more(); void main() { gl_Position = vec4(0.0); gl_TexCoord[0] = vec4(1.0); more(); }",
+                         "void more() { gl_TexCoord[3] = vec4(4.0); }"}))
+        << s.log;
+    Exec x(s);
+    x.run();
+    for (int l = 0; l < L; l++) {
+        EXPECT_EQ(x.out_at(SGL_VARY_TEXCOORD0 + 0, l), 1.0f);
+        EXPECT_EQ(x.out_at(SGL_VARY_TEXCOORD0 + 12 + 3, l), 4.0f);
+    }
+}
+
+
+TEST(Lower, AssignmentsIntoTheirDestination)
+{
+    // x = a op b and declarations from arithmetic write their destination
+    // directly; a right side reading other components of it must not see
+    // half-written values
+    Lanes t("varying float v;\n"
+            "void main() { vec2 p = vec2(v, 1.0) * 2.0; vec2 q = p; p = p.yx + 1.0; q = q + q;\n"
+            "  float s = v + 1.0; if (v > 30.0) s = -s; vec2 r = -p; r = r.yx * p;\n"
+            "  gl_FragColor = vec4(p.x + p.y * 100.0, q.x + q.y * 100.0, s, r.x + r.y * 1000.0); }",
+            [](int l) { return float(l); });
+    if (!t.f.ok) return;
+    t.run();
+    for (int l = 0; l < L; l++) {
+        float px = 2.0f * l, py = 2.0f;
+        float qx = px + px, qy = py + py;
+        float nx = py + 1.0f, ny = px + 1.0f;  // p = p.yx + 1
+        float s = l + 1.0f;
+        if (l > 30) s = -s;
+        float rx = -nx, ry = -ny;
+        float r2x = ry * nx, r2y = rx * ny;
+        EXPECT_EQ(t.at(R, l), nx + ny * 100.0f) << l;
+        EXPECT_EQ(t.at(G, l), qx + qy * 100.0f) << l;
+        EXPECT_EQ(t.at(B, l), s) << l;
+        EXPECT_EQ(t.at(A, l), r2x + r2y * 1000.0f) << l;
+    }
+}
+
+
+// The same expressions over uniforms (lowered, run on 64 lanes and one)
+// and over constants (folded by the front end, const_value.c): the
+// results must be the same bits -- operator order in matrix products,
+// constructor forms, conversions, comparisons.
+struct Operand {
+    const char *type, *name;
+    std::vector<float> v;  // as floats; int types are converted
+};
+
+std::string literal(const Operand &o)
+{
+    bool is_int = o.type[0] == 'i';
+    std::string s = std::string(o.type) + "(";
+    for (size_t i = 0; i < o.v.size(); i++) {
+        char b[64];
+        if (is_int)
+            std::snprintf(b, sizeof b, "%d", int(o.v[i]));
+        else
+            std::snprintf(b, sizeof b, "%.9g", double(o.v[i]));
+        s += (i ? ", " : "") + std::string(b);
+        if (!is_int && !std::strchr(b, '.') && !std::strchr(b, 'e')) s += ".0";
+    }
+    return s + ")";
+}
+
+TEST(Lower, FoldedAndRunTimeOperatorsAgree)
+{
+    const std::vector<Operand> ops = {
+        {"float", "a", {1.5f}},
+        {"float", "b", {-0.375f}},
+        {"int", "i", {7}},
+        {"int", "j", {-3}},
+        {"vec2", "v2", {0.1f, -2.5f}},
+        {"vec3", "v3", {1.25f, 3.0f, -0.7f}},
+        {"vec3", "w3", {1.25f, 2.0f, 0.3f}},
+        {"vec4", "v4", {0.3f, -1.7f, 2.9f, 0.0f}},
+        {"ivec3", "k3", {2, -5, 9}},
+        {"mat2", "m2", {1.1f, -0.2f, 0.35f, 4.0f}},
+        {"mat3", "m3", {0.1f, 0.2f, 0.3f, -1.4f, 1.5f, 1.6f, 2.7f, -2.8f, 0.9f}},
+        {"mat3", "n3", {1.3f, -0.1f, 0.7f, 0.25f, 2.5f, -1.5f, 0.6f, 0.4f, 3.3f}},
+        {"mat4", "m4", {0.5f, 0.1f, 0, 0.2f, -0.3f, 1.2f, 0.4f, 0, 0.1f, 0.2f, 0.9f, 0.3f, 1, 2, 3, 1}},
+        {"mat2x3", "r23", {0.5f, 1.5f, -2.5f, 3.5f, 0.25f, -0.75f}},
+        {"mat3x2", "r32", {1.0f, -1.0f, 0.5f, 2.0f, 0.125f, 4.0f}},
+    };
+    const char *exprs[] = {
+        "vec4(m3 * v3, a)",
+        "vec4(v3 * m3, b)",
+        "vec4((m3 * n3)[0] + (m3 * n3)[2], (n3 * m3)[1][1])",
+        "m4 * v4",
+        "v4 * m4",
+        "(m4 * m4)[3] - (m4 * m4)[1]",
+        "vec4(r23 * v2, (r32 * v3).y)",
+        "vec4((r23 * r32)[2], (r32 * r23)[1][0])",
+        "vec4(v2 * r32, (m2 * m2 * v2))",
+        "vec4((a * m3 - n3 / b)[1], (m3 + n3)[2][0])",
+        "vec4(mat3(m2)[2], mat2(m3)[1][1])",
+        "vec4(mat2x3(m4)[1], mat4(r32)[2][1])",
+        "vec4(mat3(a)[1], mat2(v4)[1][0])",
+        "vec4(ivec4(v4 * 3.7)) + vec4(bvec4(v4)) * 10.0",
+        "vec4(float(i / j), float(i * j - i), float(k3.z / k3.x), float(-k3.y / j))",
+        "vec4(v3.zxy / w3.yzx, a / b)",
+        "vec4(float(v3 == w3), float(a < b), float(i >= j), float(!(v2 != v2.yx)))",
+        "vec4(v2, v2.yx * a) - vec4(b) + vec4(vec3(float(i)), 1.0)",
+        "vec4(-v3, float(-i)) * vec4(a, b, a * b, b - a)",
+        "vec4(vec2(ivec2(k3.xy)) / vec2(a), vec2(bvec2(j, 0)))",
+    };
+    std::string uniforms, consts;
+    for (const Operand &o : ops) {
+        uniforms += std::string("uniform ") + o.type + " " + o.name + ";\n";
+        consts += std::string("const ") + o.type + " " + o.name + " = " + literal(o) + ";\n";
+    }
+    for (const char *e : exprs) {
+        SCOPED_TRACE(e);
+        std::string body = std::string("void main() { gl_FragColor = ") + e + "; }\n";
+        Stage run(SGL_GLSL_STAGE_FRAGMENT), folded(SGL_GLSL_STAGE_FRAGMENT);
+        ASSERT_TRUE(run.build({"#version 120\n" + uniforms + body})) << run.log;
+        ASSERT_TRUE(folded.build({"#version 120\n" + consts + body})) << folded.log;
+        Exec x(run), f(folded);
+        Single one(run);
+        for (const Operand &o : ops) {
+            if (!run.bound.count(o.name)) continue;
+            if (o.type[0] == 'i') {
+                std::vector<int> iv(o.v.begin(), o.v.end());
+                x.uniform_i(o.name, iv);
+                for (size_t k = 0; k < iv.size(); k++) one.block.at(run.binding(o.name).base + k) = (uint32_t)iv[k];
+            } else {
+                x.uniform(o.name, o.v);
+                one.uniform(o.name, o.v);
+            }
+        }
+        // the constant version is folded whole: its program only moves constants
+        for (uint32_t k = 0; k < folded.ir->ncode; k++)
+            EXPECT_TRUE(folded.ir->code[k].op == SGL_IR_MOV || folded.ir->code[k].op == SGL_IR_END)
+                << sgl_ir_op_name((sgl_ir_op)folded.ir->code[k].op);
+        EXPECT_GT(run.ir->uniform_words, 0u); // and the other reads its uniforms
+        x.run();
+        f.run();
+        ASSERT_TRUE(one.run());
+        bool nonzero = false;
+        for (uint32_t c = 0; c < 4; c++) nonzero = nonzero || f.out_at(SGL_FS_OUT_COLOR + c, 0) != 0.0f;
+        EXPECT_TRUE(nonzero);
+        for (uint32_t c = 0; c < 4; c++) {
+            uint32_t want = lower_harness::fbits(f.out_at(SGL_FS_OUT_COLOR + c, 0));
+            EXPECT_EQ(lower_harness::fbits(one.out(SGL_FS_OUT_COLOR + c)), want) << "component " << c;
+            for (int l = 0; l < L; l++)
+                EXPECT_EQ(lower_harness::fbits(x.out_at(SGL_FS_OUT_COLOR + c, l)), want) << "component " << c;
+        }
+    }
 }
 
 } // namespace
