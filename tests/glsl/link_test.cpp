@@ -473,3 +473,32 @@ TEST(Link, LoweredStagesUseTheLinkersSlots)
 }
 
 } // namespace
+
+namespace {
+
+// GLSL 1.20 §4.3, §6.1: a global and a function shared by two shader
+// objects of the vertex stage are one variable and one definition when
+// the program runs.
+TEST(Link, SharedGlobalsAndFunctionsRunAsOne)
+{
+    Link l;
+    l.vs("vec4 g;\nuniform float k;\nvoid set_g(float x);\n"
+         "void main() { set_g(k); gl_Position = g; }\n")
+        .vs("vec4 g;\nvoid set_g(float x) { g = vec4(x, 2.0 * x, 0.0, 1.0); }\n");
+    ASSERT_TRUE(l.link()) << l.text();
+    const sgl_glsl_uniform *k = l.uniform("k");
+    ASSERT_NE(k, nullptr);
+    const float three = 3.0f;
+    memcpy(&l.prog->block[k->offset], &three, 4);
+    const sgl_ir_program *vp = l.prog->ir[0];
+    ASSERT_NE(vp, nullptr);
+    std::vector<uint32_t> regs(vp->nregs);
+    ASSERT_TRUE(sgl_ir_run_single(vp, l.prog->block, l.prog->block_words, regs.data(), nullptr, nullptr, nullptr));
+    float x, y;
+    memcpy(&x, &regs[vp->output_reg[SGL_VARY_POSITION]], 4);
+    memcpy(&y, &regs[vp->output_reg[SGL_VARY_POSITION + 1]], 4);
+    EXPECT_EQ(x, 3.0f);
+    EXPECT_EQ(y, 6.0f);
+}
+
+} // namespace
