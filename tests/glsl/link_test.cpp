@@ -304,6 +304,13 @@ TEST(Link, VaryingsMatchAndPack)
               std::string::npos)
         << type.text();
 
+    // GLSL 1.20 §4.3.6: invariant on both sides or neither
+    Link inv;
+    inv.vs("#version 120\ninvariant varying vec4 v;\nvoid main() { gl_Position = gl_Vertex; v = gl_Vertex; }\n")
+        .fs("#version 120\nvarying vec4 v;\nvoid main() { gl_FragColor = v; }\n");
+    EXPECT_FALSE(inv.link());
+    EXPECT_NE(inv.text().find("varying `v' is invariant in the vertex shader only"), std::string::npos) << inv.text();
+
     // declared but unused by the fragment shader: no error, no slot
     Link unused;
     unused.vs(kPassVs).fs("varying vec4 v;\nvoid main() { gl_FragColor = vec4(1.0); }\n");
@@ -463,6 +470,35 @@ TEST(Link, LoweredStagesUseTheLinkersSlots)
     ASSERT_GT(fp->ninput_slots, (uint32_t)SGL_FS_IN_USER0 + 1);
     EXPECT_NE(fp->input_reg[SGL_FS_IN_USER0], SGL_IR_NOREG);
     EXPECT_NE(fp->input_reg[SGL_FS_IN_USER0 + 1], SGL_IR_NOREG);
+}
+
+} // namespace
+
+namespace {
+
+// GLSL 1.20 §4.3, §6.1: a global and a function shared by two shader
+// objects of the vertex stage are one variable and one definition when
+// the program runs.
+TEST(Link, SharedGlobalsAndFunctionsRunAsOne)
+{
+    Link l;
+    l.vs("vec4 g;\nuniform float k;\nvoid set_g(float x);\n"
+         "void main() { set_g(k); gl_Position = g; }\n")
+        .vs("vec4 g;\nvoid set_g(float x) { g = vec4(x, 2.0 * x, 0.0, 1.0); }\n");
+    ASSERT_TRUE(l.link()) << l.text();
+    const sgl_glsl_uniform *k = l.uniform("k");
+    ASSERT_NE(k, nullptr);
+    const float three = 3.0f;
+    memcpy(&l.prog->block[k->offset], &three, 4);
+    const sgl_ir_program *vp = l.prog->ir[0];
+    ASSERT_NE(vp, nullptr);
+    std::vector<uint32_t> regs(vp->nregs);
+    ASSERT_TRUE(sgl_ir_run_single(vp, l.prog->block, l.prog->block_words, regs.data(), nullptr, nullptr, nullptr));
+    float x, y;
+    memcpy(&x, &regs[vp->output_reg[SGL_VARY_POSITION]], 4);
+    memcpy(&y, &regs[vp->output_reg[SGL_VARY_POSITION + 1]], 4);
+    EXPECT_EQ(x, 3.0f);
+    EXPECT_EQ(y, 6.0f);
 }
 
 } // namespace
