@@ -27,6 +27,7 @@ typedef struct sgl_vertex_program {
     vp_input inputs[SGL_VS_IN_COUNT];
     int ninputs;
     const float *out[SGL_VARY_COUNT]; /* output slot values, NULL: not written (0) */
+    bool state_stale;           /* rewrite the built-in state before the next block */
     /* the queued block */
     int count;
     float obj[SGL_IR_LANES][4];
@@ -49,14 +50,20 @@ static const float *input_source(const sgl_context *ctx, uint32_t slot, int *com
     return &cur->tex[t / 4][t % 4];
 }
 
+static void release(sgl_vertex_program *vp)
+{
+    if (vp->exec) sgl_ir_exec_destroy(vp->exec);
+    vp->exec = NULL;
+    if (vp->program) sgl_glsl_program_unref(vp->program);
+    vp->program = NULL;
+}
+
 /* The execution for program p: created anew when p is not the one the
  * current execution was made for. */
 static bool bind_program(sgl_context *ctx, sgl_vertex_program *vp, sgl_glsl_program *p)
 {
     if (vp->program == p && vp->exec) return true;
-    if (vp->exec) sgl_ir_exec_destroy(vp->exec);
-    if (vp->program) sgl_glsl_program_unref(vp->program);
-    vp->program = NULL;
+    release(vp);
     vp->exec = sgl_ir_exec_create(p->ir[SGL_GLSL_STAGE_VERTEX]);
     if (!vp->exec) {
         sgl_error_why(ctx, GL_OUT_OF_MEMORY, "no memory for the vertex program's registers");
@@ -81,13 +88,30 @@ static bool bind_program(sgl_context *ctx, sgl_vertex_program *vp, sgl_glsl_prog
     return true;
 }
 
+/* The built-in state into the program's block, and the block into the
+ * execution when it changed. */
+static void refresh_uniforms(sgl_context *ctx, sgl_vertex_program *vp)
+{
+    sgl_glsl_program *p = vp->program;
+    sgl_shader_state_write(ctx, p);
+    if (vp->block_generation != p->block_generation) {
+        sgl_ir_exec_set_uniforms(vp->exec, p->block, p->block_words);
+        vp->block_generation = p->block_generation;
+    }
+    vp->state_stale = false;
+}
+
 /* The execution of the current executable's vertex stage, ready to run
  * (built-in state and uniforms current); NULL when there is none. */
 static sgl_vertex_program *prepare(sgl_context *ctx)
 {
     sgl_glsl_program *p = ctx->program.executable;
-    if (!p || !p->ir[SGL_GLSL_STAGE_VERTEX]) return NULL;
     sgl_vertex_program *vp = ctx->program.vertex;
+    if (!p || !p->ir[SGL_GLSL_STAGE_VERTEX]) {
+        /* a program no longer in use is not kept alive by its execution */
+        if (vp) release(vp);
+        return NULL;
+    }
     if (!vp) {
         vp = calloc(1, sizeof *vp);
         if (!vp) {
@@ -97,11 +121,7 @@ static sgl_vertex_program *prepare(sgl_context *ctx)
         ctx->program.vertex = vp;
     }
     if (!bind_program(ctx, vp, p)) return NULL;
-    sgl_shader_state_write(ctx, p);
-    if (vp->block_generation != p->block_generation) {
-        sgl_ir_exec_set_uniforms(vp->exec, p->block, p->block_words);
-        vp->block_generation = p->block_generation;
-    }
+    refresh_uniforms(ctx, vp);
     vp->count = 0;
     return vp;
 }
@@ -136,6 +156,7 @@ bool sgl_vertex_program_begin(sgl_context *ctx)
 void sgl_vertex_program_queue(sgl_context *ctx, const float obj[4])
 {
     sgl_vertex_program *vp = ctx->program.vertex;
+    if (vp->state_stale) refresh_uniforms(ctx, vp); /* only ever with an empty block */
     int k = vp->count++;
     memcpy(vp->obj[k], obj, sizeof vp->obj[k]);
     vp->edge[k] = ctx->current.edge;
@@ -202,6 +223,13 @@ void sgl_vertex_program_flush(sgl_context *ctx)
     for (int k = 0; k < n; k++) sgl_geom_vertex_processed(ctx, &vp->done[k]);
 }
 
+void sgl_vertex_program_state_changing(sgl_context *ctx)
+{
+    if (!ctx->assembly.inside || !ctx->program.vertex_running) return;
+    sgl_vertex_program_flush(ctx);
+    ctx->program.vertex->state_stale = true;
+}
+
 bool sgl_vertex_program_run_one(sgl_context *ctx, const float obj[4], sgl_vertex *out)
 {
     sgl_vertex_program *vp = prepare(ctx);
@@ -218,8 +246,7 @@ void sgl_vertex_program_free(sgl_context *ctx)
 {
     sgl_vertex_program *vp = ctx->program.vertex;
     if (!vp) return;
-    if (vp->exec) sgl_ir_exec_destroy(vp->exec);
-    if (vp->program) sgl_glsl_program_unref(vp->program);
+    release(vp);
     free(vp);
     ctx->program.vertex = NULL;
 }
