@@ -19,6 +19,7 @@ void sgl_fs_triangle_setup(const sgl_fs_state *s, const sgl_raster_prim *p, int6
     sgl_plane_frame fr;
     sgl_plane_frame_init(&fr, v0, v1, v2, snapped_area2);
     const float w[3] = {v0->win[3], v1->win[3], v2->win[3]};
+    t->s = s;
     t->perspective = !(w[0] == w[1] && w[1] == w[2]);
     t->front_facing = p->front_facing;
     t->quads = 0;
@@ -52,13 +53,23 @@ void sgl_fs_triangle_setup(const sgl_fs_state *s, const sgl_raster_prim *p, int6
 /* The pixels of the block the polygon stipple (§3.5.6) keeps. */
 static uint64_t stipple_mask(const sgl_context *ctx, int bx, int by)
 {
-    const GLubyte *pat = ctx->raster.polygon_stipple_pattern;
     uint64_t m = 0;
-    for (int lane = 0; lane < SGL_IR_LANES; lane++) {
-        int x = (bx + lane_x(lane)) & 31, y = (by + lane_y(lane)) & 31;
-        if ((pat[y * 4 + x / 8] >> (7 - x % 8)) & 1) m |= 1ull << lane;
-    }
+    for (int lane = 0; lane < SGL_IR_LANES; lane++)
+        if (sgl_fs_stipple_keeps(ctx, bx + lane_x(lane), by + lane_y(lane))) m |= 1ull << lane;
     return m;
+}
+
+void sgl_fs_triangle_eval(const void *prim, float x, float y, float *vals, sgl_fs_position_inputs *pi)
+{
+    const sgl_fs_triangle *t = prim;
+    const float w = t->w0 + t->dwdx * x + t->dwdy * y;
+    const float inv = t->perspective ? (w != 0.0f ? 1.0f / w : 0.0f) : 1.0f;
+    const int n = sgl_fs_varyings_of(t->s)->count;
+    for (int j = 0; j < n; j++)
+        vals[j] = t->constant[j] ? t->a0[j] : (t->a0[j] + t->dadx[j] * x + t->dady[j] * y) * inv;
+    pi->frag_z = t->z0 + t->dzdx * x + t->dzdy * y;
+    pi->frag_w = w;
+    pi->point_coord[0] = pi->point_coord[1] = 0.0f;
 }
 
 /* Runs the program on the quads collected so far. */
@@ -66,9 +77,10 @@ static void run_quads(sgl_context *ctx, sgl_fs_state *s, sgl_fs_triangle *t)
 {
     sgl_fs_lanes *l = &t->lanes;
     if (!l->covered) return;
-    for (int i = 4 * t->quads; i < SGL_IR_LANES; i++) l->x[i] = l->y[i] = 0; /* lanes not run */
+    /* Only the lanes of the quads collected are run (and read after). */
+    const int n = 4 * t->quads;
     float fx[SGL_IR_LANES], fy[SGL_IR_LANES], w[SGL_IR_LANES], inv[SGL_IR_LANES];
-    for (int i = 0; i < SGL_IR_LANES; i++) {
+    for (int i = 0; i < n; i++) {
         fx[i] = (float)l->x[i] + 0.5f;
         fy[i] = (float)l->y[i] + 0.5f;
         l->z[i] = sgl_clampf(t->z0 + t->dzdx * fx[i] + t->dzdy * fy[i], 0.0f, 1.0f);
@@ -79,24 +91,24 @@ static void run_quads(sgl_context *ctx, sgl_fs_state *s, sgl_fs_triangle *t)
     /* gl_FragCoord (GL 2.0 §3.11.2): the pixel centre, window z, 1/w_clip. */
     float *fc[4];
     for (int c = 0; c < 4; c++) fc[c] = sgl_fs_input(s, SGL_FS_IN_FRAG_COORD + (uint32_t)c);
-    if (fc[0]) memcpy(fc[0], fx, sizeof fx);
-    if (fc[1]) memcpy(fc[1], fy, sizeof fy);
-    if (fc[2]) memcpy(fc[2], l->z, sizeof l->z);
-    if (fc[3]) memcpy(fc[3], w, sizeof w);
+    if (fc[0]) memcpy(fc[0], fx, sizeof(float) * (size_t)n);
+    if (fc[1]) memcpy(fc[1], fy, sizeof(float) * (size_t)n);
+    if (fc[2]) memcpy(fc[2], l->z, sizeof(float) * (size_t)n);
+    if (fc[3]) memcpy(fc[3], w, sizeof(float) * (size_t)n);
     for (int c = 0; c < 2; c++) { /* gl_PointCoord outside point sprites */
         float *pc = sgl_fs_input(s, SGL_FS_IN_POINT_COORD + (uint32_t)c);
-        if (pc) memset(pc, 0, sizeof(float) * SGL_IR_LANES);
+        if (pc) memset(pc, 0, sizeof(float) * (size_t)n);
     }
     const sgl_fs_varyings *vy = sgl_fs_varyings_of(s);
     for (int j = 0; j < vy->count; j++) {
         float *in = sgl_fs_input(s, vy->slot[j]);
         const float a0 = t->a0[j], dadx = t->dadx[j], dady = t->dady[j];
         if (t->constant[j]) {
-            for (int i = 0; i < SGL_IR_LANES; i++) in[i] = a0;
+            for (int i = 0; i < n; i++) in[i] = a0;
         } else if (t->perspective) {
-            for (int i = 0; i < SGL_IR_LANES; i++) in[i] = (a0 + dadx * fx[i] + dady * fy[i]) * inv[i];
+            for (int i = 0; i < n; i++) in[i] = (a0 + dadx * fx[i] + dady * fy[i]) * inv[i];
         } else {
-            for (int i = 0; i < SGL_IR_LANES; i++) in[i] = a0 + dadx * fx[i] + dady * fy[i];
+            for (int i = 0; i < n; i++) in[i] = a0 + dadx * fx[i] + dady * fy[i];
         }
     }
     l->front_facing = t->front_facing;

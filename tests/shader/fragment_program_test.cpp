@@ -18,8 +18,11 @@
 #include <functional>
 #include <vector>
 
+// geom/'s inline code is C11 (_Static_assert is static_assert in C++)
+#define _Static_assert static_assert
 extern "C" {
 #include "fragment/fragment_program.h"
+#include "geom/vertex_program.h"
 #include "glsl/ir.h"
 #include "glsl/program.h"
 #include "state/context.h"
@@ -52,6 +55,13 @@ struct HandProgram {
     }
     ~HandProgram()
     {
+        // The stages' executions hold a reference to the program, which
+        // does not keep a hand-made one alive: they go first.
+        if (sgl_context *c = sgl_current_context()) {
+            if (c->program.executable == &p) c->program.executable = nullptr;
+            sgl_fs_free(c);
+            sgl_vertex_program_free(c);
+        }
         sgl_ir_program_free(p.ir[SGL_GLSL_STAGE_FRAGMENT]);
         sgl_ir_program_free(p.ir[SGL_GLSL_STAGE_VERTEX]);
     }
@@ -103,10 +113,12 @@ struct FragmentProgram : ::testing::Test {
     void TearDown() override { use(nullptr); }
     void use(HandProgram *hp)
     {
-        // The stand-in references (until glsl-link is merged) do not keep a
-        // hand-made program alive: drop the cached execution so that a new
-        // program at the same address is not taken for the old one.
+        // The stages' executions hold a reference to the program in use,
+        // which does not keep a hand-made program alive: drop them, so that
+        // none outlives its program and a new program at the same address
+        // is not taken for the old one.
         sgl_fs_free(ctx);
+        sgl_vertex_program_free(ctx);
         ctx->program.executable = hp ? &hp->p : nullptr;
     }
     int diff_count(const std::vector<uint8_t> &a, const std::vector<uint8_t> &b, int *first = nullptr)
@@ -590,6 +602,46 @@ TEST_F(FragmentProgram, LinesAndPointsRunTheProgram)
     };
     both(hp, smooth, fixed, shaded);
     EXPECT_EQ(0, std::memcmp(fixed.data(), shaded.data(), fixed.size()));
+}
+
+TEST_F(FragmentProgram, AntialiasedPolygonsRunTheProgram)
+{
+    HandProgram hp(copy_input(SGL_FS_IN_COLOR));
+    auto smooth = [] {
+        glEnable(GL_BLEND);
+        glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+        glEnable(GL_POLYGON_SMOOTH);
+        // one piece each: the data at each pixel's centroid, as fixed function
+        draw_triangles();
+        glDisable(GL_POLYGON_SMOOTH);
+        glDisable(GL_BLEND);
+    };
+    std::vector<uint8_t> fixed, shaded;
+    both(hp, smooth, fixed, shaded);
+    int partial = 0;
+    for (size_t i = 3; i < fixed.size(); i += 4) partial += fixed[i] > 0 && fixed[i] < 200;
+    EXPECT_GT(partial, 50);
+    EXPECT_EQ(0, std::memcmp(fixed.data(), shaded.data(), fixed.size()));
+    // a quad is one polygon: its diagonal shows no seam (coverage summed);
+    // one colour, so the largest part's data equal the mean
+    HandProgram white(constant_color(1, 1, 1, 1));
+    auto quad = [] {
+        glEnable(GL_BLEND);
+        glBlendFunc(GL_SRC_ALPHA, GL_ONE);
+        glEnable(GL_POLYGON_SMOOTH);
+        glBegin(GL_QUADS);
+        glColor3f(1, 1, 1);
+        glVertex2f(4.3f, 4.6f);
+        glVertex2f(50.2f, 8.1f);
+        glVertex2f(55.7f, 50.4f);
+        glVertex2f(7.9f, 40.3f);
+        glEnd();
+        glDisable(GL_POLYGON_SMOOTH);
+        glDisable(GL_BLEND);
+    };
+    both(white, quad, fixed, shaded);
+    EXPECT_EQ(0, std::memcmp(fixed.data(), shaded.data(), fixed.size()));
+    EXPECT_EQ(px(shaded, 30, 25)[0], 255);
 }
 
 TEST_F(FragmentProgram, LineDerivativesFollowTheLine)
