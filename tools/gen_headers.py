@@ -64,6 +64,7 @@ GL_EXTENSIONS = [
     "GL_ARB_point_parameters",
     "GL_ARB_point_sprite",
     "GL_ARB_shader_objects",
+    "GL_ARB_shading_language_100",
     "GL_ARB_shadow",
     "GL_ARB_texture_compression",
     "GL_ARB_texture_cube_map",

@@ -620,6 +620,12 @@ GLAPI void APIENTRY glGetShaderSourceARB (GLhandleARB obj, GLsizei maxLength, GL
 #endif
 #endif /* GL_ARB_shader_objects */
 
+/* ---- GL_ARB_shading_language_100 ---- */
+#ifndef GL_ARB_shading_language_100
+#define GL_ARB_shading_language_100 1
+#define GL_SHADING_LANGUAGE_VERSION_ARB 0x8B8C
+#endif /* GL_ARB_shading_language_100 */
+
 /* ---- GL_ARB_shadow ---- */
 #ifndef GL_ARB_shadow
 #define GL_ARB_shadow 1

@@ -24,8 +24,8 @@ SGL_EXPORT const GLubyte *GLAPIENTRY glGetString(GLenum name)
     case GL_RENDERER: return (const GLubyte *)SGL_GL_RENDERER_STRING;
     case GL_VERSION: return (const GLubyte *)SGL_GL_VERSION_STRING;
     case GL_EXTENSIONS: return (const GLubyte *)SGL_GL_EXTENSIONS_STRING;
-    /* GL_SHADING_LANGUAGE_VERSION exists from GL 2.0 on; while softgl does
-     * not report 2.0 it is not a valid name here. */
+    /* GL_ARB_shading_language_100's name (= GL 2.0's GL_SHADING_LANGUAGE_VERSION) */
+    case GL_SHADING_LANGUAGE_VERSION_ARB: return (const GLubyte *)SGL_GLSL_VERSION_STRING;
     default: sgl_error_why(ctx, GL_INVALID_ENUM, "name is not a string name"); return NULL;
     }
 }

@@ -13,11 +13,15 @@
  * separate specular colour, edge clamp, LOD control, DrawRangeElements,
  * antialiased points, lines and polygons: raster/coverage.c). The number
  * stays at 1.2 until every GL 1.3 feature is there (multisample is not). GL 2.0 is not
- * reported, so GL_SHADING_LANGUAGE_VERSION is not a valid glGetString name
- * (it is GL 2.0 state). */
+ * reported; the shading language comes with GL_ARB_shading_language_100,
+ * whose GL_SHADING_LANGUAGE_VERSION_ARB (the same enum as GL 2.0's name)
+ * glGetString answers. */
 #define SGL_GL_VERSION_STRING "1.2 softgl 0.1"
 #define SGL_GL_VERSION_MAJOR 1
 #define SGL_GL_VERSION_MINOR 2
+/* "<major>.<minor>": GLSL 1.10 and 1.20 compile, link and run (glsl/,
+ * geom/ and fragment/'s programs). */
+#define SGL_GLSL_VERSION_STRING "1.20"
 
 /* The one extension table: X(name) for every extension softgl implements
  * completely. Keep it honest: add a line only when every entry point and
@@ -75,15 +79,21 @@
  *   GL_EXT_texture_sRGB              the SRGB*, SLUMINANCE*, COMPRESSED_S* and sRGB S3TC formats,
  *                                    converted before filtering (texture/texture.c;
  *                                    tests/texture/texture_srgb_test.cpp, srgb_textures scene)
+ *   GL_ARB_shader_objects, _vertex_shader, _fragment_shader, _shading_language_100
+ *                                    every entry point under its ARB name (the GL 2.0 commands,
+ *                                    glGetObjectParameter*ARB, glGetInfoLogARB, glGetHandleARB ...),
+ *                                    GLSL 1.10/1.20 compiled (glsl/), linked (glsl/link*.c: uniforms,
+ *                                    attributes, varyings, the limits of api/impl_limits.h) and run
+ *                                    by the pipeline (geom/ vertex programs, fragment programs);
+ *                                    GL_SHADING_LANGUAGE_VERSION_ARB "1.20" (tests/glsl/link_test,
+ *                                    tests/api/shader_object_test)
  * The suffixed names of core commands are exported as the core functions
  * themselves (cmake/gen_alias_defsyms.cmake), for every extension that
  * tools/gen_headers.py lists. Not listed: GL_EXT_abgr (glReadPixels does
  * not take GL_ABGR_EXT), GL_EXT_texture_object (its names are not aliases
  * of the core ones in the registry), GL_MESA_window_pos (no glWindowPos4*),
  * GL_EXT_packed_depth_stencil (depth-stencil textures keep no stencil yet),
- * GL_ARB_framebuffer_object (docs/ARCHITECTURE.md), GL_ARB_vertex_shader
- * (listed in gen_headers.py for its glVertexAttrib*ARB names, which are the
- * GL 2.0 generic-attribute commands; the extension needs GLSL). */
+ * GL_ARB_framebuffer_object (docs/ARCHITECTURE.md). */
 #define SGL_EXTENSION_LIST(X)             \
     X("GL_ARB_transpose_matrix")          \
     X("GL_EXT_bgra")                      \
@@ -143,6 +153,11 @@
     X("GL_EXT_texture_compression_s3tc")  \
     X("GL_ARB_texture_non_power_of_two") \
     X("GL_EXT_texture_sRGB") \
+    /* GLSL (glsl/, api/gl_shader.c, gl_uniform.c; tests/glsl, tests/api): */ \
+    X("GL_ARB_shader_objects")            \
+    X("GL_ARB_vertex_shader")             \
+    X("GL_ARB_fragment_shader")           \
+    X("GL_ARB_shading_language_100")      \
     /* softgl's own (include/softgl/softgl.h; raster/hsr.h, tests/hsr): */ \
     X("GL_SOFTGL_hidden_surface")
 

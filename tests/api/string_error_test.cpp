@@ -82,18 +82,22 @@ TEST_F(StringErrorTest, ExtensionsAreWellFormedUniqueAndFromTheTable)
     SGL_EXTENSION_LIST(SGL_TEST_EXT)
 #undef SGL_TEST_EXT
     EXPECT_EQ(names, table);
-    // Nothing is claimed that depends on GL 2.0 / shaders.
-    EXPECT_EQ(names.count("GL_ARB_shading_language_100"), 0u);
-    EXPECT_EQ(names.count("GL_ARB_vertex_shader"), 0u);
+    // GLSL through the ARB extensions (GL_VERSION stays below 2.0).
+    EXPECT_EQ(names.count("GL_ARB_shader_objects"), 1u);
+    EXPECT_EQ(names.count("GL_ARB_vertex_shader"), 1u);
+    EXPECT_EQ(names.count("GL_ARB_fragment_shader"), 1u);
+    EXPECT_EQ(names.count("GL_ARB_shading_language_100"), 1u);
     EXPECT_EQ(glGetError(), (GLenum)GL_NO_ERROR);
 }
 
 TEST_F(StringErrorTest, BadNamesAreInvalidEnum)
 {
     const GLubyte *s = reinterpret_cast<const GLubyte *>("x");
-    // GL 2.0's name is not valid while 2.0 is not reported.
-    EXPECT_GL_ERROR_NO_CHANGE(GL_INVALID_ENUM, s = glGetString(GL_SHADING_LANGUAGE_VERSION));
-    EXPECT_EQ(s, nullptr);
+    // GL_ARB_shading_language_100: "1.20" (GLSL 1.20 §1.1's version)
+    s = glGetString(GL_SHADING_LANGUAGE_VERSION_ARB);
+    ASSERT_NE(s, nullptr);
+    EXPECT_STREQ(reinterpret_cast<const char *>(s), "1.20");
+    EXPECT_EQ(glGetError(), (GLenum)GL_NO_ERROR);
     s = reinterpret_cast<const GLubyte *>("x");
     EXPECT_GL_ERROR_NO_CHANGE(GL_INVALID_ENUM, s = glGetString(0));
     EXPECT_EQ(s, nullptr);
