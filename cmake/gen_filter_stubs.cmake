@@ -18,7 +18,15 @@
 # -DNM=<nm> -DLIB=<libsoftgl.so> -DOUT=<file.c> -DNAME=<libGL.so.1>
 # -DPREFIXES="gl;glX"  (a symbol matches if it starts with one of them and
 #                      is not claimed by a longer prefix not in the list)
+# -DNAMES_FILE=<file>  instead of prefixes: exactly the names listed there
+#                      (one a line, # comments) that libsoftgl defines; used
+#                      for libGLESv1_CM.so.1, whose ABI is a list
+#                      (src/api/gles1_exports.txt)
 cmake_policy(SET CMP0057 NEW)
+set(allowed "")
+if(NAMES_FILE)
+  file(STRINGS ${NAMES_FILE} allowed REGEX "^[A-Za-z_][A-Za-z0-9_]*$")
+endif()
 execute_process(COMMAND ${NM} -D --defined-only ${LIB}
                 OUTPUT_VARIABLE syms RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
@@ -32,6 +40,12 @@ foreach(line ${lines})
     continue()
   endif()
   set(sym ${CMAKE_MATCH_1})
+  if(NAMES_FILE)
+    if(sym IN_LIST allowed)
+      list(APPEND names ${sym})
+    endif()
+    continue()
+  endif()
   # The family of a symbol: its longest matching prefix.
   set(family "")
   foreach(f ${all_families})

@@ -12,6 +12,12 @@ find_path(SOFTGL_EGL_INCLUDE EGL/eglext.h)
 if(NOT SOFTGL_EGL_INCLUDE)
   message(FATAL_ERROR "EGL/egl.h and EGL/eglext.h not found: install Debian's libegl-dev (tools/setup-deps.sh)")
 endif()
+# So are the OpenGL ES 1.1 sources (api/gles1_*.c): Khronos' GLES/gl.h and
+# GLES/glext.h, whose prototypes check softgl's ES definitions.
+find_path(SOFTGL_GLES_INCLUDE GLES/glext.h)
+if(NOT SOFTGL_GLES_INCLUDE)
+  message(FATAL_ERROR "GLES/gl.h and GLES/glext.h not found: install Debian's libgles-dev (tools/setup-deps.sh)")
+endif()
 
 file(GLOB_RECURSE SOFTGL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c)
 file(GLOB SOFTGL_API_SOURCES_LOCAL CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/api/gl_*.c)
@@ -67,8 +73,11 @@ set_target_properties(softgl PROPERTIES
 
 # The drop-ins: name, SONAME version, and the symbol families each exports
 # (as Mesa's libraries do: libGL has GL and GLX, libOSMesa GL and OSMesa,
-# glvnd's libOpenGL GL only, libGLX GLX only, libEGL EGL only).
-set(SOFTGL_DROPINS "GL:1:gl,glX" "OSMesa:8:gl,OSMesa" "OpenGL:0:gl" "GLX:0:glX" "EGL:1:egl")
+# glvnd's libOpenGL GL only, libGLX GLX only, libEGL EGL only), and
+# libGLESv1_CM.so.1 the OpenGL ES 1.1 library ABI: the names listed in
+# api/gles1_exports.txt (family "list").
+set(SOFTGL_DROPINS "GL:1:gl,glX" "OSMesa:8:gl,OSMesa" "OpenGL:0:gl" "GLX:0:glX" "EGL:1:egl" "GLESv1_CM:1:list")
+set(SOFTGL_GLES1_EXPORTS ${CMAKE_CURRENT_SOURCE_DIR}/api/gles1_exports.txt)
 set(SOFTGL_DROPIN_TARGETS "")
 foreach(spec ${SOFTGL_DROPINS})
   string(REPLACE ":" ";" parts ${spec})
@@ -77,11 +86,17 @@ foreach(spec ${SOFTGL_DROPINS})
   list(GET parts 2 families)
   string(REPLACE "," ";" families "${families}")
   set(stub ${CMAKE_CURRENT_BINARY_DIR}/filter_${base}.c)
+  set(names_arg "")
+  set(names_dep "")
+  if(families STREQUAL "list")
+    set(names_arg -DNAMES_FILE=${SOFTGL_GLES1_EXPORTS})
+    set(names_dep ${SOFTGL_GLES1_EXPORTS})
+  endif()
   add_custom_command(OUTPUT ${stub}
     COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DLIB=$<TARGET_FILE:softgl>
-            -DOUT=${stub} -DNAME=lib${base}.so.${sover} "-DPREFIXES=${families}"
+            -DOUT=${stub} -DNAME=lib${base}.so.${sover} "-DPREFIXES=${families}" ${names_arg}
             -P ${PROJECT_SOURCE_DIR}/cmake/gen_filter_stubs.cmake
-    DEPENDS softgl ${PROJECT_SOURCE_DIR}/cmake/gen_filter_stubs.cmake
+    DEPENDS softgl ${PROJECT_SOURCE_DIR}/cmake/gen_filter_stubs.cmake ${names_dep}
     COMMENT "Filter stubs for lib${base}.so.${sover}"
     VERBATIM)
   set(target softgl_dropin_${base})

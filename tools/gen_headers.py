@@ -105,6 +105,25 @@ GL_EXTENSIONS = [
     "GL_EXT_texture_sRGB",
 ]
 
+# OpenGL ES 1.1 common profile (api/gles1.h): the registry's gles1 feature
+# (ES 1.0 and 1.1 in one) and the extensions an ES context advertises whose
+# commands are ES 1.1 core commands under OES names (their aliases in the
+# proc table) or, for GL_OES_point_size_array and GL_OES_query_matrix, new
+# ones. No header is generated for them: the ES sources compile against
+# Khronos' GLES/gl.h and GLES/glext.h (Debian's libgles-dev).
+GLES1_FEATURES = ["GL_VERSION_ES_CM_1_0"]
+GLES1_PROFILE = "common"
+GLES1_EXTENSIONS = [
+    "GL_OES_fixed_point",
+    "GL_OES_single_precision",
+    "GL_OES_point_size_array",
+    "GL_OES_query_matrix",
+]
+# What libGLESv1_CM.so.1 exports (src/api/gles1_exports.txt): the ES 1.1
+# commands, as the Khronos ES 1.1 library ABI has them, with
+# glPointSizePointerOES (ES 1.1 core under its OES name).
+GLES1_LIBRARY_EXTENSIONS = ["GL_OES_point_size_array"]
+
 GLX_FEATURES = [
     "GLX_VERSION_1_0", "GLX_VERSION_1_1", "GLX_VERSION_1_2",
     "GLX_VERSION_1_3", "GLX_VERSION_1_4",

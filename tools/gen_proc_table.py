@@ -78,7 +78,33 @@ def osmesa_functions():
     return names
 
 
-def collect(gl, glx):
+def gles1_commands(gles):
+    """The OpenGL ES 1.1 commands and, for the OES extensions of an ES
+    context, {OES name: ES 1.1 command it is} (the OES names of core
+    commands have no <alias> in the registry: the name without OES)."""
+    core = []
+    for fname in gh.GLES1_FEATURES:
+        core += gles.requirements(gles.feature(fname), gh.GLES1_PROFILE)[1]
+    extra, aliases = [], {}
+    for xname in gh.GLES1_EXTENSIONS:
+        for c in gles.requirements(gles.extension(xname), gh.GLES1_PROFILE)[1]:
+            if c.endswith("OES") and c[:-3] in core:
+                aliases[c] = c[:-3]
+            elif c not in core:
+                extra.append(c)
+    return core, extra, aliases
+
+
+def gles1_exports(gles):
+    """Sorted names libGLESv1_CM.so.1 exports."""
+    core, _, _ = gles1_commands(gles)
+    names = set(core)
+    for xname in gh.GLES1_LIBRARY_EXTENSIONS:
+        names |= set(gles.requirements(gles.extension(xname), gh.GLES1_PROFILE)[1])
+    return sorted(names)
+
+
+def collect(gl, glx, gles):
     """{name: alias-or-None} for every entry point of the table."""
     entries = {}
     for fname in gh.GL_FEATURES:
@@ -97,6 +123,12 @@ def collect(gl, glx):
     for xname in gh.GLX_EXTENSIONS:
         for c in glx.requirements(glx.extension(xname))[1]:
             entries.setdefault(c, None)
+    core, extra, aliases = gles1_commands(gles)
+    for c in core + extra:
+        entries.setdefault(c, None)
+    for name, alias in aliases.items():
+        if name not in entries or entries[name] is None:
+            entries[name] = alias
     for name, alias in EXTRA_ALIASES.items():
         if name in entries and alias in entries:
             entries[name] = alias
@@ -177,11 +209,20 @@ def main(argv):
     ap.add_argument("--gl-xml", default=gh.DEFAULT_GL_XML)
     ap.add_argument("--glx-xml", default=gh.DEFAULT_GLX_XML)
     ap.add_argument("--out", default=os.path.join(ROOT, "src", "api", "proc_table.c"))
+    ap.add_argument("--gles1-exports", default=None,
+                    help="also write the names libGLESv1_CM.so.1 exports (default: "
+                         "gles1_exports.txt beside --out)")
     args = ap.parse_args(argv)
     gl = gh.Registry(args.gl_xml, "gl")
     glx = gh.Registry(args.glx_xml, "glx")
-    entries = collect(gl, glx)
+    gles = gh.Registry(args.gl_xml, "gles1")
+    entries = collect(gl, glx, gles)
     write_table(entries, [gl, glx], args.out)
+    exports = args.gles1_exports or os.path.join(os.path.dirname(args.out), "gles1_exports.txt")
+    gh.emit(exports, "# GENERATED FILE, do not edit: tools/gen_proc_table.py from gl.xml's\n"
+                     "# gles1 feature (common profile) and GL_OES_point_size_array: the\n"
+                     "# exports of libGLESv1_CM.so.1 (cmake/gen_filter_stubs.cmake NAMES_FILE).\n" +
+            "".join(n + "\n" for n in gles1_exports(gles)))
     return 0
 
 

@@ -11,7 +11,7 @@ cd "$(dirname "$0")/.."
 what=${1:-build}
 
 build_pkgs=(cmake ninja-build gcc g++ make pkg-config python3 libpng-dev libx11-dev libxext-dev libegl-dev
-            libglvnd-dev)
+            libgles-dev libglvnd-dev)
 test_pkgs=(googletest libgtest-dev libosmesa6 libosmesa6-dev mesa-common-dev libgl1-mesa-dri
            libglu1-mesa libglu1-mesa-dev python3-pip valgrind)
 bench_pkgs=(libosmesa6 libosmesa6-dev mesa-common-dev libgl1-mesa-dri)

@@ -25,6 +25,7 @@
 #include "api/dlist_wrap.h"
 #include "api/buffer.h"
 #include "api/framebuffer_object.h"
+#include "api/gles1.h"
 #include "geom/geom.h"
 
 #include <stdlib.h>
@@ -35,7 +36,7 @@ static int type_bytes(GLenum type)
     switch (type) {
     case GL_BYTE: case GL_UNSIGNED_BYTE: return 1;
     case GL_SHORT: case GL_UNSIGNED_SHORT: return 2;
-    case GL_INT: case GL_UNSIGNED_INT: case GL_FLOAT: return 4;
+    case GL_INT: case GL_UNSIGNED_INT: case GL_FLOAT: case GL_FIXED: return 4;
     case GL_DOUBLE: return 8;
     default: return 0;
     }
@@ -71,6 +72,8 @@ static float fetch(GLenum type, const uint8_t *p, bool normalized)
     case GL_UNSIGNED_INT: { uint32_t v; memcpy(&v, p, 4); return normalized ? (float)(v / 4294967295.0) : (float)v; }
     case GL_FLOAT: { float v; memcpy(&v, p, 4); return v; }
     case GL_DOUBLE: { double v; memcpy(&v, p, 8); return (float)v; }
+    /* ES 1.1 §2.8: S15.16, never normalised (only an ES context makes such arrays). */
+    case GL_FIXED: { int32_t v; memcpy(&v, p, 4); return sgl_fixed_to_float(v); }
     default: return 0.0f;
     }
 }
@@ -99,6 +102,7 @@ typedef struct element_sink {
     void (*index)(sgl_context *ctx, float c);
     void (*vertex)(sgl_context *ctx, const float v[4]);
     void (*attrib)(sgl_context *ctx, GLuint index, const float v[4]); /* generic; 0 is a vertex */
+    void (*point_size)(sgl_context *ctx, float size); /* ES point size array; NULL: not recorded */
 } element_sink;
 
 static void draw_edge(sgl_context *ctx, bool flag) { ctx->current.edge = flag; }
@@ -110,10 +114,11 @@ static void draw_fogcoord(sgl_context *ctx, float f) { ctx->current.fogcoord = f
 static void draw_index(sgl_context *ctx, float c) { ctx->current.index = c; }
 static void draw_vertex(sgl_context *ctx, const float v[4]) { sgl_attrib_vertex(ctx, v[0], v[1], v[2], v[3]); }
 static void draw_attrib(sgl_context *ctx, GLuint i, const float v[4]) { sgl_attrib_generic(ctx, i, v[0], v[1], v[2], v[3]); }
+static void draw_point_size(sgl_context *ctx, float size) { ctx->current.point_size = size; }
 
 static const element_sink draw_sink = {
     sgl_geom_begin, sgl_geom_end, draw_edge, draw_texcoord, draw_color, draw_secondary,
-    draw_normal, draw_fogcoord, draw_index, draw_vertex, draw_attrib,
+    draw_normal, draw_fogcoord, draw_index, draw_vertex, draw_attrib, draw_point_size,
 };
 
 static void rec_begin(sgl_context *ctx, GLenum mode) { sgl_rec_glBegin(ctx, mode); }
@@ -134,6 +139,8 @@ static void rec_attrib(sgl_context *ctx, GLuint i, const float v[4]) { sgl_rec_g
 static const element_sink record_sink = {
     rec_begin, rec_end, rec_edge, rec_texcoord, rec_color, rec_secondary,
     rec_normal, rec_fogcoord, rec_index, rec_vertex, rec_attrib,
+    /* Only ES contexts have point size arrays, and no display lists. */
+    NULL,
 };
 
 static void array_element(sgl_context *ctx, const element_sink *sink, GLint i)
@@ -170,6 +177,10 @@ static void array_element(sgl_context *ctx, const element_sink *sink, GLint i)
     if (as->index.enabled) {
         fetch_vec(&as->index, i, false, v, d0001);
         sink->index(ctx, v[0]);
+    }
+    if (as->point_size.enabled && sink->point_size) {
+        fetch_vec(&as->point_size, i, false, v, d0001);
+        sink->point_size(ctx, v[0]);
     }
     /* GL 2.0 spec 2.8: the generic attributes 1.. next, then the vertex:
      * generic array 0 if enabled (it is a glVertexAttrib(0, ...), which is
@@ -244,11 +255,22 @@ static bool check_pointer(sgl_context *ctx, bool size_ok, bool type_ok, GLsizei 
     return true;
 }
 
+/* An ES context takes the types and sizes of ES 1.1 table 2.4 instead of
+ * the desktop ones (the caller's tok, sok). */
+static bool es_pointer(const sgl_context *ctx, GLenum array, GLint size, GLenum type, bool *tok, bool *sok)
+{
+    if (!sgl_is_gles1(ctx)) return false;
+    *tok = sgl_gles1_array_type_ok(array, size, type, sok);
+    return true;
+}
+
 SGL_EXPORT void GLAPIENTRY glVertexPointer(GLint size, GLenum type, GLsizei stride, const GLvoid *ptr)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     bool tok = type == GL_SHORT || type == GL_INT || type == GL_FLOAT || type == GL_DOUBLE;
-    if (!check_pointer(ctx, size >= 2 && size <= 4, tok, stride)) return;
+    bool sok = size >= 2 && size <= 4;
+    es_pointer(ctx, GL_VERTEX_ARRAY, size, type, &tok, &sok);
+    if (!check_pointer(ctx, sok, tok, stride)) return;
     set_pointer(ctx, &ctx->arrays.vertex, size, type, stride, ptr);
 }
 
@@ -256,22 +278,26 @@ SGL_EXPORT void GLAPIENTRY glNormalPointer(GLenum type, GLsizei stride, const GL
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     bool tok = type == GL_BYTE || type == GL_SHORT || type == GL_INT || type == GL_FLOAT || type == GL_DOUBLE;
-    if (!check_pointer(ctx, true, tok, stride)) return;
+    bool sok = true;
+    es_pointer(ctx, GL_NORMAL_ARRAY, 3, type, &tok, &sok);
+    if (!check_pointer(ctx, sok, tok, stride)) return;
     set_pointer(ctx, &ctx->arrays.normal, 3, type, stride, ptr);
 }
 
 SGL_EXPORT void GLAPIENTRY glColorPointer(GLint size, GLenum type, GLsizei stride, const GLvoid *ptr)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
-    bool tok = type_bytes(type) != 0;
-    if (!check_pointer(ctx, size == 3 || size == 4, tok, stride)) return;
+    bool tok = type_bytes(type) != 0 && type != GL_FIXED;
+    bool sok = size == 3 || size == 4;
+    es_pointer(ctx, GL_COLOR_ARRAY, size, type, &tok, &sok);
+    if (!check_pointer(ctx, sok, tok, stride)) return;
     set_pointer(ctx, &ctx->arrays.color, size, type, stride, ptr);
 }
 
 SGL_EXPORT void GLAPIENTRY glSecondaryColorPointer(GLint size, GLenum type, GLsizei stride, const GLvoid *ptr)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
-    bool tok = type_bytes(type) != 0;
+    bool tok = type_bytes(type) != 0 && type != GL_FIXED;
     if (!check_pointer(ctx, size == 3, tok, stride)) return;
     set_pointer(ctx, &ctx->arrays.secondary, size, type, stride, ptr);
 }
@@ -280,7 +306,9 @@ SGL_EXPORT void GLAPIENTRY glTexCoordPointer(GLint size, GLenum type, GLsizei st
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     bool tok = type == GL_SHORT || type == GL_INT || type == GL_FLOAT || type == GL_DOUBLE;
-    if (!check_pointer(ctx, size >= 1 && size <= 4, tok, stride)) return;
+    bool sok = size >= 1 && size <= 4;
+    es_pointer(ctx, GL_TEXTURE_COORD_ARRAY, size, type, &tok, &sok);
+    if (!check_pointer(ctx, sok, tok, stride)) return;
     set_pointer(ctx, &ctx->arrays.texcoord[ctx->arrays.client_active_texture], size, type, stride, ptr);
 }
 
@@ -298,6 +326,19 @@ SGL_EXPORT void GLAPIENTRY glIndexPointer(GLenum type, GLsizei stride, const GLv
                type == GL_DOUBLE;
     if (!check_pointer(ctx, true, tok, stride)) return;
     set_pointer(ctx, &ctx->arrays.index, 1, type, stride, ptr);
+}
+
+/* ES 1.1 §2.8 (OES_point_size_array): only an ES context has the array. */
+SGL_EXPORT void GLAPIENTRY glPointSizePointerOES(GLenum type, GLsizei stride, const GLvoid *ptr)
+{
+    SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    bool tok = false, sok = true;
+    if (!es_pointer(ctx, SGL_GL_POINT_SIZE_ARRAY_OES, 1, type, &tok, &sok)) {
+        sgl_error_why(ctx, GL_INVALID_OPERATION, "point size arrays are OpenGL ES 1.1 state");
+        return;
+    }
+    if (!check_pointer(ctx, sok, tok, stride)) return;
+    set_pointer(ctx, &ctx->arrays.point_size, 1, type, stride, ptr);
 }
 
 SGL_EXPORT void GLAPIENTRY glEdgeFlagPointer(GLsizei stride, const GLvoid *ptr)
@@ -321,6 +362,7 @@ static sgl_array *client_array(sgl_context *ctx, GLenum cap)
     case GL_INDEX_ARRAY: return &a->index;
     case GL_EDGE_FLAG_ARRAY: return &a->edgeflag;
     case GL_TEXTURE_COORD_ARRAY: return &a->texcoord[a->client_active_texture];
+    case SGL_GL_POINT_SIZE_ARRAY_OES: return sgl_is_gles1(ctx) ? &a->point_size : NULL;
     default: return NULL;
     }
 }

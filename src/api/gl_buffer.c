@@ -25,7 +25,7 @@ void sgl_buffer_set(sgl_context *ctx, sgl_buffer **slot, sgl_buffer *b)
 static void for_each_slot(sgl_array_state *as, void (*fn)(void *arg, sgl_buffer **slot), void *arg)
 {
     sgl_array *arrays[] = {&as->vertex, &as->normal, &as->color, &as->secondary,
-                           &as->fogcoord, &as->index, &as->edgeflag};
+                           &as->fogcoord, &as->index, &as->edgeflag, &as->point_size};
     for (size_t i = 0; i < SGL_ARRAY_SIZE(arrays); i++) fn(arg, &arrays[i]->buffer);
     for (int u = 0; u < SGL_MAX_TEXTURE_UNITS; u++) fn(arg, &as->texcoord[u].buffer);
     for (int i = 0; i < SGL_MAX_VERTEX_ATTRIBS; i++) fn(arg, &as->attrib[i].buffer);

@@ -4,6 +4,7 @@
  * 6.1.2 conversion of each value. */
 #include "api/get_table.h"
 #include "api/version.h"
+#include "api/gles1.h"
 
 SGL_EXPORT GLenum GLAPIENTRY glGetError(void)
 {
@@ -19,6 +20,11 @@ SGL_EXPORT GLenum GLAPIENTRY glGetError(void)
 SGL_EXPORT const GLubyte *GLAPIENTRY glGetString(GLenum name)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END_RET(ctx, NULL);
+    if (sgl_is_gles1(ctx) && name != GL_VENDOR && name != GL_RENDERER) {
+        const GLubyte *s = sgl_gles1_string(name);
+        if (!s) sgl_error_why(ctx, GL_INVALID_ENUM, "name is not a string name of OpenGL ES 1.1");
+        return s;
+    }
     switch (name) {
     case GL_VENDOR: return (const GLubyte *)SGL_GL_VENDOR_STRING;
     case GL_RENDERER: return (const GLubyte *)SGL_GL_RENDERER_STRING;
@@ -35,6 +41,7 @@ SGL_EXPORT const GLubyte *GLAPIENTRY glGetString(GLenum name)
 static bool lookup(GLenum pname, sgl_get_values *v)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END_RET(ctx, false);
+    if (sgl_is_gles1(ctx) && sgl_gles1_get_lookup(ctx, pname, v)) return true;
     if (!sgl_get_lookup(ctx, pname, v)) {
         sgl_error_why(ctx, GL_INVALID_ENUM, "pname is not a state variable");
         return false;
@@ -90,7 +97,13 @@ SGL_EXPORT void GLAPIENTRY glGetPointerv(GLenum pname, GLvoid **params)
     /* Table 6.31 (spec 5.2, 5.3) */
     case GL_FEEDBACK_BUFFER_POINTER: p = ctx->feedback.buffer; break;
     case GL_SELECTION_BUFFER_POINTER: p = ctx->select.buffer; break;
-    default: sgl_error_why(ctx, GL_INVALID_ENUM, "pname is not a pointer name"); return;
+    /* ES 1.1 table 6.6 (OES_point_size_array) */
+    case SGL_GL_POINT_SIZE_ARRAY_POINTER_OES:
+        if (!sgl_is_gles1(ctx)) goto bad;
+        p = a->point_size.pointer;
+        break;
+    default:
+    bad: sgl_error_why(ctx, GL_INVALID_ENUM, "pname is not a pointer name"); return;
     }
     *params = (GLvoid *)p;
 }

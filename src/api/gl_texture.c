@@ -13,6 +13,7 @@
 #include "api/pixel_format.h"
 #include "api/framebuffer_object.h"
 #include "api/dlist_wrap.h"
+#include "api/gles1.h"
 #include "state/context.h"
 #include "texture/texture.h"
 
@@ -399,6 +400,7 @@ static void tex_image(int dims, GLenum target, GLint level, GLint internalformat
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     tex_dest dst;
     if (!image_target(ctx, target, dims, true, &dst)) return;
+    if (sgl_is_gles1(ctx) && !sgl_gles1_tex_image_ok(ctx, internalformat, format, type)) return;
     sgl_tex_object *o = dst.o;
     bool proxy = dst.proxy;
     sgl_pixel_layout l;
@@ -592,6 +594,7 @@ static void copy_tex_image(int dims, GLenum target, GLint level, GLenum internal
     sgl_bins_flush(ctx);
     tex_dest dst;
     if (!image_target(ctx, target, dims, false, &dst)) return;
+    if (sgl_is_gles1(ctx) && !sgl_gles1_tex_image_ok(ctx, (GLint)internalformat, 0, 0)) return;
     if (!sgl_fbo_check_read(ctx)) return; /* EXT_framebuffer_object 4.4.4.4 */
     sgl_tex_object *o = dst.o;
     if (internalformat >= 1 && internalformat <= 4) {
@@ -757,6 +760,10 @@ static void compressed_tex_image(int dims, GLenum target, GLint level, GLenum in
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     tex_dest dst;
     if (!image_target(ctx, target, dims, true, &dst)) return;
+    if (dims == 2 && sgl_is_gles1(ctx) && sgl_gles1_is_paletted(internalformat)) {
+        sgl_gles1_compressed_paletted(ctx, target, level, internalformat, width, height, border, image_size, data);
+        return;
+    }
     if (dims != 2 || !sgl_tex_is_s3tc(internalformat)) {
         sgl_error_why(ctx, GL_INVALID_ENUM, "internalformat is not a specific compressed format of this target");
         return;
@@ -815,6 +822,11 @@ static void compressed_tex_sub_image(int dims, GLenum target, GLint level, GLint
     sgl_bins_flush(ctx);
     tex_dest dst;
     if (!image_target(ctx, target, dims, false, &dst)) return;
+    if (sgl_is_gles1(ctx) && sgl_gles1_is_paletted(format)) {
+        /* OES_compressed_paletted_texture: no sub-images of these. */
+        sgl_error_why(ctx, GL_INVALID_OPERATION, "paletted images cannot be modified");
+        return;
+    }
     if (!sgl_tex_is_s3tc(format)) {
         sgl_error_why(ctx, GL_INVALID_ENUM, "format is not a specific compressed format");
         return;

@@ -59,6 +59,8 @@ extern void glActiveStencilFaceEXT(void) SGL_WEAK_REF;
 extern void glActiveTexture(void) SGL_WEAK_REF;
 extern void glActiveTextureARB(void) SGL_WEAK_REF;
 extern void glAlphaFunc(void) SGL_WEAK_REF;
+extern void glAlphaFuncx(void) SGL_WEAK_REF;
+extern void glAlphaFuncxOES(void) SGL_WEAK_REF;
 extern void glAreTexturesResident(void) SGL_WEAK_REF;
 extern void glAreTexturesResidentEXT(void) SGL_WEAK_REF;
 extern void glArrayElement(void) SGL_WEAK_REF;
@@ -100,12 +102,22 @@ extern void glCheckFramebufferStatusEXT(void) SGL_WEAK_REF;
 extern void glClear(void) SGL_WEAK_REF;
 extern void glClearAccum(void) SGL_WEAK_REF;
 extern void glClearColor(void) SGL_WEAK_REF;
+extern void glClearColorx(void) SGL_WEAK_REF;
+extern void glClearColorxOES(void) SGL_WEAK_REF;
 extern void glClearDepth(void) SGL_WEAK_REF;
+extern void glClearDepthf(void) SGL_WEAK_REF;
+extern void glClearDepthfOES(void) SGL_WEAK_REF;
+extern void glClearDepthx(void) SGL_WEAK_REF;
+extern void glClearDepthxOES(void) SGL_WEAK_REF;
 extern void glClearIndex(void) SGL_WEAK_REF;
 extern void glClearStencil(void) SGL_WEAK_REF;
 extern void glClientActiveTexture(void) SGL_WEAK_REF;
 extern void glClientActiveTextureARB(void) SGL_WEAK_REF;
 extern void glClipPlane(void) SGL_WEAK_REF;
+extern void glClipPlanef(void) SGL_WEAK_REF;
+extern void glClipPlanefOES(void) SGL_WEAK_REF;
+extern void glClipPlanex(void) SGL_WEAK_REF;
+extern void glClipPlanexOES(void) SGL_WEAK_REF;
 extern void glColor3b(void) SGL_WEAK_REF;
 extern void glColor3bv(void) SGL_WEAK_REF;
 extern void glColor3d(void) SGL_WEAK_REF;
@@ -138,6 +150,8 @@ extern void glColor4ui(void) SGL_WEAK_REF;
 extern void glColor4uiv(void) SGL_WEAK_REF;
 extern void glColor4us(void) SGL_WEAK_REF;
 extern void glColor4usv(void) SGL_WEAK_REF;
+extern void glColor4x(void) SGL_WEAK_REF;
+extern void glColor4xOES(void) SGL_WEAK_REF;
 extern void glColorMask(void) SGL_WEAK_REF;
 extern void glColorMaterial(void) SGL_WEAK_REF;
 extern void glColorPointer(void) SGL_WEAK_REF;
@@ -202,6 +216,10 @@ extern void glDeleteTexturesEXT(void) SGL_WEAK_REF;
 extern void glDepthFunc(void) SGL_WEAK_REF;
 extern void glDepthMask(void) SGL_WEAK_REF;
 extern void glDepthRange(void) SGL_WEAK_REF;
+extern void glDepthRangef(void) SGL_WEAK_REF;
+extern void glDepthRangefOES(void) SGL_WEAK_REF;
+extern void glDepthRangex(void) SGL_WEAK_REF;
+extern void glDepthRangexOES(void) SGL_WEAK_REF;
 extern void glDetachObjectARB(void) SGL_WEAK_REF;
 extern void glDetachShader(void) SGL_WEAK_REF;
 extern void glDisable(void) SGL_WEAK_REF;
@@ -257,6 +275,10 @@ extern void glFogf(void) SGL_WEAK_REF;
 extern void glFogfv(void) SGL_WEAK_REF;
 extern void glFogi(void) SGL_WEAK_REF;
 extern void glFogiv(void) SGL_WEAK_REF;
+extern void glFogx(void) SGL_WEAK_REF;
+extern void glFogxOES(void) SGL_WEAK_REF;
+extern void glFogxv(void) SGL_WEAK_REF;
+extern void glFogxvOES(void) SGL_WEAK_REF;
 extern void glFramebufferRenderbuffer(void) SGL_WEAK_REF;
 extern void glFramebufferRenderbufferEXT(void) SGL_WEAK_REF;
 extern void glFramebufferTexture1D(void) SGL_WEAK_REF;
@@ -268,6 +290,10 @@ extern void glFramebufferTexture3DEXT(void) SGL_WEAK_REF;
 extern void glFramebufferTextureLayer(void) SGL_WEAK_REF;
 extern void glFrontFace(void) SGL_WEAK_REF;
 extern void glFrustum(void) SGL_WEAK_REF;
+extern void glFrustumf(void) SGL_WEAK_REF;
+extern void glFrustumfOES(void) SGL_WEAK_REF;
+extern void glFrustumx(void) SGL_WEAK_REF;
+extern void glFrustumxOES(void) SGL_WEAK_REF;
 extern void glGenBuffers(void) SGL_WEAK_REF;
 extern void glGenBuffersARB(void) SGL_WEAK_REF;
 extern void glGenFramebuffers(void) SGL_WEAK_REF;
@@ -297,6 +323,10 @@ extern void glGetBufferPointervARB(void) SGL_WEAK_REF;
 extern void glGetBufferSubData(void) SGL_WEAK_REF;
 extern void glGetBufferSubDataARB(void) SGL_WEAK_REF;
 extern void glGetClipPlane(void) SGL_WEAK_REF;
+extern void glGetClipPlanef(void) SGL_WEAK_REF;
+extern void glGetClipPlanefOES(void) SGL_WEAK_REF;
+extern void glGetClipPlanex(void) SGL_WEAK_REF;
+extern void glGetClipPlanexOES(void) SGL_WEAK_REF;
 extern void glGetColorTable(void) SGL_WEAK_REF;
 extern void glGetColorTableParameterfv(void) SGL_WEAK_REF;
 extern void glGetColorTableParameteriv(void) SGL_WEAK_REF;
@@ -307,6 +337,8 @@ extern void glGetConvolutionParameterfv(void) SGL_WEAK_REF;
 extern void glGetConvolutionParameteriv(void) SGL_WEAK_REF;
 extern void glGetDoublev(void) SGL_WEAK_REF;
 extern void glGetError(void) SGL_WEAK_REF;
+extern void glGetFixedv(void) SGL_WEAK_REF;
+extern void glGetFixedvOES(void) SGL_WEAK_REF;
 extern void glGetFloatv(void) SGL_WEAK_REF;
 extern void glGetFramebufferAttachmentParameteriv(void) SGL_WEAK_REF;
 extern void glGetFramebufferAttachmentParameterivEXT(void) SGL_WEAK_REF;
@@ -318,11 +350,15 @@ extern void glGetInfoLogARB(void) SGL_WEAK_REF;
 extern void glGetIntegerv(void) SGL_WEAK_REF;
 extern void glGetLightfv(void) SGL_WEAK_REF;
 extern void glGetLightiv(void) SGL_WEAK_REF;
+extern void glGetLightxv(void) SGL_WEAK_REF;
+extern void glGetLightxvOES(void) SGL_WEAK_REF;
 extern void glGetMapdv(void) SGL_WEAK_REF;
 extern void glGetMapfv(void) SGL_WEAK_REF;
 extern void glGetMapiv(void) SGL_WEAK_REF;
 extern void glGetMaterialfv(void) SGL_WEAK_REF;
 extern void glGetMaterialiv(void) SGL_WEAK_REF;
+extern void glGetMaterialxv(void) SGL_WEAK_REF;
+extern void glGetMaterialxvOES(void) SGL_WEAK_REF;
 extern void glGetMinmax(void) SGL_WEAK_REF;
 extern void glGetMinmaxParameterfv(void) SGL_WEAK_REF;
 extern void glGetMinmaxParameteriv(void) SGL_WEAK_REF;
@@ -351,6 +387,8 @@ extern void glGetShaderiv(void) SGL_WEAK_REF;
 extern void glGetString(void) SGL_WEAK_REF;
 extern void glGetTexEnvfv(void) SGL_WEAK_REF;
 extern void glGetTexEnviv(void) SGL_WEAK_REF;
+extern void glGetTexEnvxv(void) SGL_WEAK_REF;
+extern void glGetTexEnvxvOES(void) SGL_WEAK_REF;
 extern void glGetTexGendv(void) SGL_WEAK_REF;
 extern void glGetTexGenfv(void) SGL_WEAK_REF;
 extern void glGetTexGeniv(void) SGL_WEAK_REF;
@@ -359,6 +397,8 @@ extern void glGetTexLevelParameterfv(void) SGL_WEAK_REF;
 extern void glGetTexLevelParameteriv(void) SGL_WEAK_REF;
 extern void glGetTexParameterfv(void) SGL_WEAK_REF;
 extern void glGetTexParameteriv(void) SGL_WEAK_REF;
+extern void glGetTexParameterxv(void) SGL_WEAK_REF;
+extern void glGetTexParameterxvOES(void) SGL_WEAK_REF;
 extern void glGetUniformLocation(void) SGL_WEAK_REF;
 extern void glGetUniformLocationARB(void) SGL_WEAK_REF;
 extern void glGetUniformfv(void) SGL_WEAK_REF;
@@ -407,18 +447,30 @@ extern void glLightModelf(void) SGL_WEAK_REF;
 extern void glLightModelfv(void) SGL_WEAK_REF;
 extern void glLightModeli(void) SGL_WEAK_REF;
 extern void glLightModeliv(void) SGL_WEAK_REF;
+extern void glLightModelx(void) SGL_WEAK_REF;
+extern void glLightModelxOES(void) SGL_WEAK_REF;
+extern void glLightModelxv(void) SGL_WEAK_REF;
+extern void glLightModelxvOES(void) SGL_WEAK_REF;
 extern void glLightf(void) SGL_WEAK_REF;
 extern void glLightfv(void) SGL_WEAK_REF;
 extern void glLighti(void) SGL_WEAK_REF;
 extern void glLightiv(void) SGL_WEAK_REF;
+extern void glLightx(void) SGL_WEAK_REF;
+extern void glLightxOES(void) SGL_WEAK_REF;
+extern void glLightxv(void) SGL_WEAK_REF;
+extern void glLightxvOES(void) SGL_WEAK_REF;
 extern void glLineStipple(void) SGL_WEAK_REF;
 extern void glLineWidth(void) SGL_WEAK_REF;
+extern void glLineWidthx(void) SGL_WEAK_REF;
+extern void glLineWidthxOES(void) SGL_WEAK_REF;
 extern void glLinkProgram(void) SGL_WEAK_REF;
 extern void glLinkProgramARB(void) SGL_WEAK_REF;
 extern void glListBase(void) SGL_WEAK_REF;
 extern void glLoadIdentity(void) SGL_WEAK_REF;
 extern void glLoadMatrixd(void) SGL_WEAK_REF;
 extern void glLoadMatrixf(void) SGL_WEAK_REF;
+extern void glLoadMatrixx(void) SGL_WEAK_REF;
+extern void glLoadMatrixxOES(void) SGL_WEAK_REF;
 extern void glLoadName(void) SGL_WEAK_REF;
 extern void glLoadTransposeMatrixd(void) SGL_WEAK_REF;
 extern void glLoadTransposeMatrixdARB(void) SGL_WEAK_REF;
@@ -439,10 +491,16 @@ extern void glMaterialf(void) SGL_WEAK_REF;
 extern void glMaterialfv(void) SGL_WEAK_REF;
 extern void glMateriali(void) SGL_WEAK_REF;
 extern void glMaterialiv(void) SGL_WEAK_REF;
+extern void glMaterialx(void) SGL_WEAK_REF;
+extern void glMaterialxOES(void) SGL_WEAK_REF;
+extern void glMaterialxv(void) SGL_WEAK_REF;
+extern void glMaterialxvOES(void) SGL_WEAK_REF;
 extern void glMatrixMode(void) SGL_WEAK_REF;
 extern void glMinmax(void) SGL_WEAK_REF;
 extern void glMultMatrixd(void) SGL_WEAK_REF;
 extern void glMultMatrixf(void) SGL_WEAK_REF;
+extern void glMultMatrixx(void) SGL_WEAK_REF;
+extern void glMultMatrixxOES(void) SGL_WEAK_REF;
 extern void glMultTransposeMatrixd(void) SGL_WEAK_REF;
 extern void glMultTransposeMatrixdARB(void) SGL_WEAK_REF;
 extern void glMultTransposeMatrixf(void) SGL_WEAK_REF;
@@ -515,6 +573,8 @@ extern void glMultiTexCoord4s(void) SGL_WEAK_REF;
 extern void glMultiTexCoord4sARB(void) SGL_WEAK_REF;
 extern void glMultiTexCoord4sv(void) SGL_WEAK_REF;
 extern void glMultiTexCoord4svARB(void) SGL_WEAK_REF;
+extern void glMultiTexCoord4x(void) SGL_WEAK_REF;
+extern void glMultiTexCoord4xOES(void) SGL_WEAK_REF;
 extern void glNewList(void) SGL_WEAK_REF;
 extern void glNormal3b(void) SGL_WEAK_REF;
 extern void glNormal3bv(void) SGL_WEAK_REF;
@@ -526,8 +586,14 @@ extern void glNormal3i(void) SGL_WEAK_REF;
 extern void glNormal3iv(void) SGL_WEAK_REF;
 extern void glNormal3s(void) SGL_WEAK_REF;
 extern void glNormal3sv(void) SGL_WEAK_REF;
+extern void glNormal3x(void) SGL_WEAK_REF;
+extern void glNormal3xOES(void) SGL_WEAK_REF;
 extern void glNormalPointer(void) SGL_WEAK_REF;
 extern void glOrtho(void) SGL_WEAK_REF;
+extern void glOrthof(void) SGL_WEAK_REF;
+extern void glOrthofOES(void) SGL_WEAK_REF;
+extern void glOrthox(void) SGL_WEAK_REF;
+extern void glOrthoxOES(void) SGL_WEAK_REF;
 extern void glPassThrough(void) SGL_WEAK_REF;
 extern void glPixelMapfv(void) SGL_WEAK_REF;
 extern void glPixelMapuiv(void) SGL_WEAK_REF;
@@ -545,9 +611,18 @@ extern void glPointParameterfvARB(void) SGL_WEAK_REF;
 extern void glPointParameterfvEXT(void) SGL_WEAK_REF;
 extern void glPointParameteri(void) SGL_WEAK_REF;
 extern void glPointParameteriv(void) SGL_WEAK_REF;
+extern void glPointParameterx(void) SGL_WEAK_REF;
+extern void glPointParameterxOES(void) SGL_WEAK_REF;
+extern void glPointParameterxv(void) SGL_WEAK_REF;
+extern void glPointParameterxvOES(void) SGL_WEAK_REF;
 extern void glPointSize(void) SGL_WEAK_REF;
+extern void glPointSizePointerOES(void) SGL_WEAK_REF;
+extern void glPointSizex(void) SGL_WEAK_REF;
+extern void glPointSizexOES(void) SGL_WEAK_REF;
 extern void glPolygonMode(void) SGL_WEAK_REF;
 extern void glPolygonOffset(void) SGL_WEAK_REF;
+extern void glPolygonOffsetx(void) SGL_WEAK_REF;
+extern void glPolygonOffsetxOES(void) SGL_WEAK_REF;
 extern void glPolygonStipple(void) SGL_WEAK_REF;
 extern void glPopAttrib(void) SGL_WEAK_REF;
 extern void glPopClientAttrib(void) SGL_WEAK_REF;
@@ -559,6 +634,7 @@ extern void glPushAttrib(void) SGL_WEAK_REF;
 extern void glPushClientAttrib(void) SGL_WEAK_REF;
 extern void glPushMatrix(void) SGL_WEAK_REF;
 extern void glPushName(void) SGL_WEAK_REF;
+extern void glQueryMatrixxOES(void) SGL_WEAK_REF;
 extern void glRasterPos2d(void) SGL_WEAK_REF;
 extern void glRasterPos2dv(void) SGL_WEAK_REF;
 extern void glRasterPos2f(void) SGL_WEAK_REF;
@@ -601,9 +677,15 @@ extern void glResetHistogram(void) SGL_WEAK_REF;
 extern void glResetMinmax(void) SGL_WEAK_REF;
 extern void glRotated(void) SGL_WEAK_REF;
 extern void glRotatef(void) SGL_WEAK_REF;
+extern void glRotatex(void) SGL_WEAK_REF;
+extern void glRotatexOES(void) SGL_WEAK_REF;
 extern void glSampleCoverage(void) SGL_WEAK_REF;
+extern void glSampleCoveragex(void) SGL_WEAK_REF;
+extern void glSampleCoveragexOES(void) SGL_WEAK_REF;
 extern void glScaled(void) SGL_WEAK_REF;
 extern void glScalef(void) SGL_WEAK_REF;
+extern void glScalex(void) SGL_WEAK_REF;
+extern void glScalexOES(void) SGL_WEAK_REF;
 extern void glScissor(void) SGL_WEAK_REF;
 extern void glSecondaryColor3b(void) SGL_WEAK_REF;
 extern void glSecondaryColor3bEXT(void) SGL_WEAK_REF;
@@ -689,6 +771,10 @@ extern void glTexEnvf(void) SGL_WEAK_REF;
 extern void glTexEnvfv(void) SGL_WEAK_REF;
 extern void glTexEnvi(void) SGL_WEAK_REF;
 extern void glTexEnviv(void) SGL_WEAK_REF;
+extern void glTexEnvx(void) SGL_WEAK_REF;
+extern void glTexEnvxOES(void) SGL_WEAK_REF;
+extern void glTexEnvxv(void) SGL_WEAK_REF;
+extern void glTexEnvxvOES(void) SGL_WEAK_REF;
 extern void glTexGend(void) SGL_WEAK_REF;
 extern void glTexGendv(void) SGL_WEAK_REF;
 extern void glTexGenf(void) SGL_WEAK_REF;
@@ -703,6 +789,10 @@ extern void glTexParameterf(void) SGL_WEAK_REF;
 extern void glTexParameterfv(void) SGL_WEAK_REF;
 extern void glTexParameteri(void) SGL_WEAK_REF;
 extern void glTexParameteriv(void) SGL_WEAK_REF;
+extern void glTexParameterx(void) SGL_WEAK_REF;
+extern void glTexParameterxOES(void) SGL_WEAK_REF;
+extern void glTexParameterxv(void) SGL_WEAK_REF;
+extern void glTexParameterxvOES(void) SGL_WEAK_REF;
 extern void glTexSubImage1D(void) SGL_WEAK_REF;
 extern void glTexSubImage1DEXT(void) SGL_WEAK_REF;
 extern void glTexSubImage2D(void) SGL_WEAK_REF;
@@ -711,6 +801,8 @@ extern void glTexSubImage3D(void) SGL_WEAK_REF;
 extern void glTexSubImage3DEXT(void) SGL_WEAK_REF;
 extern void glTranslated(void) SGL_WEAK_REF;
 extern void glTranslatef(void) SGL_WEAK_REF;
+extern void glTranslatex(void) SGL_WEAK_REF;
+extern void glTranslatexOES(void) SGL_WEAK_REF;
 extern void glUniform1f(void) SGL_WEAK_REF;
 extern void glUniform1fARB(void) SGL_WEAK_REF;
 extern void glUniform1fv(void) SGL_WEAK_REF;
@@ -968,6 +1060,8 @@ static const struct sgl_proc sgl_procs[] = {
     {"glActiveTexture", glActiveTexture, NULL},
     {"glActiveTextureARB", glActiveTextureARB, glActiveTexture},
     {"glAlphaFunc", glAlphaFunc, NULL},
+    {"glAlphaFuncx", glAlphaFuncx, NULL},
+    {"glAlphaFuncxOES", glAlphaFuncxOES, glAlphaFuncx},
     {"glAreTexturesResident", glAreTexturesResident, NULL},
     {"glAreTexturesResidentEXT", glAreTexturesResidentEXT, NULL},
     {"glArrayElement", glArrayElement, NULL},
@@ -1009,12 +1103,22 @@ static const struct sgl_proc sgl_procs[] = {
     {"glClear", glClear, NULL},
     {"glClearAccum", glClearAccum, NULL},
     {"glClearColor", glClearColor, NULL},
+    {"glClearColorx", glClearColorx, NULL},
+    {"glClearColorxOES", glClearColorxOES, glClearColorx},
     {"glClearDepth", glClearDepth, NULL},
+    {"glClearDepthf", glClearDepthf, NULL},
+    {"glClearDepthfOES", glClearDepthfOES, glClearDepthf},
+    {"glClearDepthx", glClearDepthx, NULL},
+    {"glClearDepthxOES", glClearDepthxOES, glClearDepthx},
     {"glClearIndex", glClearIndex, NULL},
     {"glClearStencil", glClearStencil, NULL},
     {"glClientActiveTexture", glClientActiveTexture, NULL},
     {"glClientActiveTextureARB", glClientActiveTextureARB, glClientActiveTexture},
     {"glClipPlane", glClipPlane, NULL},
+    {"glClipPlanef", glClipPlanef, NULL},
+    {"glClipPlanefOES", glClipPlanefOES, glClipPlanef},
+    {"glClipPlanex", glClipPlanex, NULL},
+    {"glClipPlanexOES", glClipPlanexOES, glClipPlanex},
     {"glColor3b", glColor3b, NULL},
     {"glColor3bv", glColor3bv, NULL},
     {"glColor3d", glColor3d, NULL},
@@ -1047,6 +1151,8 @@ static const struct sgl_proc sgl_procs[] = {
     {"glColor4uiv", glColor4uiv, NULL},
     {"glColor4us", glColor4us, NULL},
     {"glColor4usv", glColor4usv, NULL},
+    {"glColor4x", glColor4x, NULL},
+    {"glColor4xOES", glColor4xOES, glColor4x},
     {"glColorMask", glColorMask, NULL},
     {"glColorMaterial", glColorMaterial, NULL},
     {"glColorPointer", glColorPointer, NULL},
@@ -1111,6 +1217,10 @@ static const struct sgl_proc sgl_procs[] = {
     {"glDepthFunc", glDepthFunc, NULL},
     {"glDepthMask", glDepthMask, NULL},
     {"glDepthRange", glDepthRange, NULL},
+    {"glDepthRangef", glDepthRangef, NULL},
+    {"glDepthRangefOES", glDepthRangefOES, glDepthRangef},
+    {"glDepthRangex", glDepthRangex, NULL},
+    {"glDepthRangexOES", glDepthRangexOES, glDepthRangex},
     {"glDetachObjectARB", glDetachObjectARB, glDetachShader},
     {"glDetachShader", glDetachShader, NULL},
     {"glDisable", glDisable, NULL},
@@ -1166,6 +1276,10 @@ static const struct sgl_proc sgl_procs[] = {
     {"glFogfv", glFogfv, NULL},
     {"glFogi", glFogi, NULL},
     {"glFogiv", glFogiv, NULL},
+    {"glFogx", glFogx, NULL},
+    {"glFogxOES", glFogxOES, glFogx},
+    {"glFogxv", glFogxv, NULL},
+    {"glFogxvOES", glFogxvOES, glFogxv},
     {"glFramebufferRenderbuffer", glFramebufferRenderbuffer, NULL},
     {"glFramebufferRenderbufferEXT", glFramebufferRenderbufferEXT, NULL},
     {"glFramebufferTexture1D", glFramebufferTexture1D, NULL},
@@ -1177,6 +1291,10 @@ static const struct sgl_proc sgl_procs[] = {
     {"glFramebufferTextureLayer", glFramebufferTextureLayer, NULL},
     {"glFrontFace", glFrontFace, NULL},
     {"glFrustum", glFrustum, NULL},
+    {"glFrustumf", glFrustumf, NULL},
+    {"glFrustumfOES", glFrustumfOES, glFrustumf},
+    {"glFrustumx", glFrustumx, NULL},
+    {"glFrustumxOES", glFrustumxOES, glFrustumx},
     {"glGenBuffers", glGenBuffers, NULL},
     {"glGenBuffersARB", glGenBuffersARB, glGenBuffers},
     {"glGenFramebuffers", glGenFramebuffers, NULL},
@@ -1206,6 +1324,10 @@ static const struct sgl_proc sgl_procs[] = {
     {"glGetBufferSubData", glGetBufferSubData, NULL},
     {"glGetBufferSubDataARB", glGetBufferSubDataARB, glGetBufferSubData},
     {"glGetClipPlane", glGetClipPlane, NULL},
+    {"glGetClipPlanef", glGetClipPlanef, NULL},
+    {"glGetClipPlanefOES", glGetClipPlanefOES, glGetClipPlanef},
+    {"glGetClipPlanex", glGetClipPlanex, NULL},
+    {"glGetClipPlanexOES", glGetClipPlanexOES, glGetClipPlanex},
     {"glGetColorTable", glGetColorTable, NULL},
     {"glGetColorTableParameterfv", glGetColorTableParameterfv, NULL},
     {"glGetColorTableParameteriv", glGetColorTableParameteriv, NULL},
@@ -1216,6 +1338,8 @@ static const struct sgl_proc sgl_procs[] = {
     {"glGetConvolutionParameteriv", glGetConvolutionParameteriv, NULL},
     {"glGetDoublev", glGetDoublev, NULL},
     {"glGetError", glGetError, NULL},
+    {"glGetFixedv", glGetFixedv, NULL},
+    {"glGetFixedvOES", glGetFixedvOES, glGetFixedv},
     {"glGetFloatv", glGetFloatv, NULL},
     {"glGetFramebufferAttachmentParameteriv", glGetFramebufferAttachmentParameteriv, NULL},
     {"glGetFramebufferAttachmentParameterivEXT", glGetFramebufferAttachmentParameterivEXT, NULL},
@@ -1227,11 +1351,15 @@ static const struct sgl_proc sgl_procs[] = {
     {"glGetIntegerv", glGetIntegerv, NULL},
     {"glGetLightfv", glGetLightfv, NULL},
     {"glGetLightiv", glGetLightiv, NULL},
+    {"glGetLightxv", glGetLightxv, NULL},
+    {"glGetLightxvOES", glGetLightxvOES, glGetLightxv},
     {"glGetMapdv", glGetMapdv, NULL},
     {"glGetMapfv", glGetMapfv, NULL},
     {"glGetMapiv", glGetMapiv, NULL},
     {"glGetMaterialfv", glGetMaterialfv, NULL},
     {"glGetMaterialiv", glGetMaterialiv, NULL},
+    {"glGetMaterialxv", glGetMaterialxv, NULL},
+    {"glGetMaterialxvOES", glGetMaterialxvOES, glGetMaterialxv},
     {"glGetMinmax", glGetMinmax, NULL},
     {"glGetMinmaxParameterfv", glGetMinmaxParameterfv, NULL},
     {"glGetMinmaxParameteriv", glGetMinmaxParameteriv, NULL},
@@ -1260,6 +1388,8 @@ static const struct sgl_proc sgl_procs[] = {
     {"glGetString", glGetString, NULL},
     {"glGetTexEnvfv", glGetTexEnvfv, NULL},
     {"glGetTexEnviv", glGetTexEnviv, NULL},
+    {"glGetTexEnvxv", glGetTexEnvxv, NULL},
+    {"glGetTexEnvxvOES", glGetTexEnvxvOES, glGetTexEnvxv},
     {"glGetTexGendv", glGetTexGendv, NULL},
     {"glGetTexGenfv", glGetTexGenfv, NULL},
     {"glGetTexGeniv", glGetTexGeniv, NULL},
@@ -1268,6 +1398,8 @@ static const struct sgl_proc sgl_procs[] = {
     {"glGetTexLevelParameteriv", glGetTexLevelParameteriv, NULL},
     {"glGetTexParameterfv", glGetTexParameterfv, NULL},
     {"glGetTexParameteriv", glGetTexParameteriv, NULL},
+    {"glGetTexParameterxv", glGetTexParameterxv, NULL},
+    {"glGetTexParameterxvOES", glGetTexParameterxvOES, glGetTexParameterxv},
     {"glGetUniformLocation", glGetUniformLocation, NULL},
     {"glGetUniformLocationARB", glGetUniformLocationARB, glGetUniformLocation},
     {"glGetUniformfv", glGetUniformfv, NULL},
@@ -1316,18 +1448,30 @@ static const struct sgl_proc sgl_procs[] = {
     {"glLightModelfv", glLightModelfv, NULL},
     {"glLightModeli", glLightModeli, NULL},
     {"glLightModeliv", glLightModeliv, NULL},
+    {"glLightModelx", glLightModelx, NULL},
+    {"glLightModelxOES", glLightModelxOES, glLightModelx},
+    {"glLightModelxv", glLightModelxv, NULL},
+    {"glLightModelxvOES", glLightModelxvOES, glLightModelxv},
     {"glLightf", glLightf, NULL},
     {"glLightfv", glLightfv, NULL},
     {"glLighti", glLighti, NULL},
     {"glLightiv", glLightiv, NULL},
+    {"glLightx", glLightx, NULL},
+    {"glLightxOES", glLightxOES, glLightx},
+    {"glLightxv", glLightxv, NULL},
+    {"glLightxvOES", glLightxvOES, glLightxv},
     {"glLineStipple", glLineStipple, NULL},
     {"glLineWidth", glLineWidth, NULL},
+    {"glLineWidthx", glLineWidthx, NULL},
+    {"glLineWidthxOES", glLineWidthxOES, glLineWidthx},
     {"glLinkProgram", glLinkProgram, NULL},
     {"glLinkProgramARB", glLinkProgramARB, glLinkProgram},
     {"glListBase", glListBase, NULL},
     {"glLoadIdentity", glLoadIdentity, NULL},
     {"glLoadMatrixd", glLoadMatrixd, NULL},
     {"glLoadMatrixf", glLoadMatrixf, NULL},
+    {"glLoadMatrixx", glLoadMatrixx, NULL},
+    {"glLoadMatrixxOES", glLoadMatrixxOES, glLoadMatrixx},
     {"glLoadName", glLoadName, NULL},
     {"glLoadTransposeMatrixd", glLoadTransposeMatrixd, NULL},
     {"glLoadTransposeMatrixdARB", glLoadTransposeMatrixdARB, glLoadTransposeMatrixd},
@@ -1348,10 +1492,16 @@ static const struct sgl_proc sgl_procs[] = {
     {"glMaterialfv", glMaterialfv, NULL},
     {"glMateriali", glMateriali, NULL},
     {"glMaterialiv", glMaterialiv, NULL},
+    {"glMaterialx", glMaterialx, NULL},
+    {"glMaterialxOES", glMaterialxOES, glMaterialx},
+    {"glMaterialxv", glMaterialxv, NULL},
+    {"glMaterialxvOES", glMaterialxvOES, glMaterialxv},
     {"glMatrixMode", glMatrixMode, NULL},
     {"glMinmax", glMinmax, NULL},
     {"glMultMatrixd", glMultMatrixd, NULL},
     {"glMultMatrixf", glMultMatrixf, NULL},
+    {"glMultMatrixx", glMultMatrixx, NULL},
+    {"glMultMatrixxOES", glMultMatrixxOES, glMultMatrixx},
     {"glMultTransposeMatrixd", glMultTransposeMatrixd, NULL},
     {"glMultTransposeMatrixdARB", glMultTransposeMatrixdARB, glMultTransposeMatrixd},
     {"glMultTransposeMatrixf", glMultTransposeMatrixf, NULL},
@@ -1424,6 +1574,8 @@ static const struct sgl_proc sgl_procs[] = {
     {"glMultiTexCoord4sARB", glMultiTexCoord4sARB, glMultiTexCoord4s},
     {"glMultiTexCoord4sv", glMultiTexCoord4sv, NULL},
     {"glMultiTexCoord4svARB", glMultiTexCoord4svARB, glMultiTexCoord4sv},
+    {"glMultiTexCoord4x", glMultiTexCoord4x, NULL},
+    {"glMultiTexCoord4xOES", glMultiTexCoord4xOES, glMultiTexCoord4x},
     {"glNewList", glNewList, NULL},
     {"glNormal3b", glNormal3b, NULL},
     {"glNormal3bv", glNormal3bv, NULL},
@@ -1435,8 +1587,14 @@ static const struct sgl_proc sgl_procs[] = {
     {"glNormal3iv", glNormal3iv, NULL},
     {"glNormal3s", glNormal3s, NULL},
     {"glNormal3sv", glNormal3sv, NULL},
+    {"glNormal3x", glNormal3x, NULL},
+    {"glNormal3xOES", glNormal3xOES, glNormal3x},
     {"glNormalPointer", glNormalPointer, NULL},
     {"glOrtho", glOrtho, NULL},
+    {"glOrthof", glOrthof, NULL},
+    {"glOrthofOES", glOrthofOES, glOrthof},
+    {"glOrthox", glOrthox, NULL},
+    {"glOrthoxOES", glOrthoxOES, glOrthox},
     {"glPassThrough", glPassThrough, NULL},
     {"glPixelMapfv", glPixelMapfv, NULL},
     {"glPixelMapuiv", glPixelMapuiv, NULL},
@@ -1454,9 +1612,18 @@ static const struct sgl_proc sgl_procs[] = {
     {"glPointParameterfvEXT", glPointParameterfvEXT, glPointParameterfv},
     {"glPointParameteri", glPointParameteri, NULL},
     {"glPointParameteriv", glPointParameteriv, NULL},
+    {"glPointParameterx", glPointParameterx, NULL},
+    {"glPointParameterxOES", glPointParameterxOES, glPointParameterx},
+    {"glPointParameterxv", glPointParameterxv, NULL},
+    {"glPointParameterxvOES", glPointParameterxvOES, glPointParameterxv},
     {"glPointSize", glPointSize, NULL},
+    {"glPointSizePointerOES", glPointSizePointerOES, NULL},
+    {"glPointSizex", glPointSizex, NULL},
+    {"glPointSizexOES", glPointSizexOES, glPointSizex},
     {"glPolygonMode", glPolygonMode, NULL},
     {"glPolygonOffset", glPolygonOffset, NULL},
+    {"glPolygonOffsetx", glPolygonOffsetx, NULL},
+    {"glPolygonOffsetxOES", glPolygonOffsetxOES, glPolygonOffsetx},
     {"glPolygonStipple", glPolygonStipple, NULL},
     {"glPopAttrib", glPopAttrib, NULL},
     {"glPopClientAttrib", glPopClientAttrib, NULL},
@@ -1468,6 +1635,7 @@ static const struct sgl_proc sgl_procs[] = {
     {"glPushClientAttrib", glPushClientAttrib, NULL},
     {"glPushMatrix", glPushMatrix, NULL},
     {"glPushName", glPushName, NULL},
+    {"glQueryMatrixxOES", glQueryMatrixxOES, NULL},
     {"glRasterPos2d", glRasterPos2d, NULL},
     {"glRasterPos2dv", glRasterPos2dv, NULL},
     {"glRasterPos2f", glRasterPos2f, NULL},
@@ -1510,9 +1678,15 @@ static const struct sgl_proc sgl_procs[] = {
     {"glResetMinmax", glResetMinmax, NULL},
     {"glRotated", glRotated, NULL},
     {"glRotatef", glRotatef, NULL},
+    {"glRotatex", glRotatex, NULL},
+    {"glRotatexOES", glRotatexOES, glRotatex},
     {"glSampleCoverage", glSampleCoverage, NULL},
+    {"glSampleCoveragex", glSampleCoveragex, NULL},
+    {"glSampleCoveragexOES", glSampleCoveragexOES, glSampleCoveragex},
     {"glScaled", glScaled, NULL},
     {"glScalef", glScalef, NULL},
+    {"glScalex", glScalex, NULL},
+    {"glScalexOES", glScalexOES, glScalex},
     {"glScissor", glScissor, NULL},
     {"glSecondaryColor3b", glSecondaryColor3b, NULL},
     {"glSecondaryColor3bEXT", glSecondaryColor3bEXT, glSecondaryColor3b},
@@ -1598,6 +1772,10 @@ static const struct sgl_proc sgl_procs[] = {
     {"glTexEnvfv", glTexEnvfv, NULL},
     {"glTexEnvi", glTexEnvi, NULL},
     {"glTexEnviv", glTexEnviv, NULL},
+    {"glTexEnvx", glTexEnvx, NULL},
+    {"glTexEnvxOES", glTexEnvxOES, glTexEnvx},
+    {"glTexEnvxv", glTexEnvxv, NULL},
+    {"glTexEnvxvOES", glTexEnvxvOES, glTexEnvxv},
     {"glTexGend", glTexGend, NULL},
     {"glTexGendv", glTexGendv, NULL},
     {"glTexGenf", glTexGenf, NULL},
@@ -1612,6 +1790,10 @@ static const struct sgl_proc sgl_procs[] = {
     {"glTexParameterfv", glTexParameterfv, NULL},
     {"glTexParameteri", glTexParameteri, NULL},
     {"glTexParameteriv", glTexParameteriv, NULL},
+    {"glTexParameterx", glTexParameterx, NULL},
+    {"glTexParameterxOES", glTexParameterxOES, glTexParameterx},
+    {"glTexParameterxv", glTexParameterxv, NULL},
+    {"glTexParameterxvOES", glTexParameterxvOES, glTexParameterxv},
     {"glTexSubImage1D", glTexSubImage1D, NULL},
     {"glTexSubImage1DEXT", glTexSubImage1DEXT, glTexSubImage1D},
     {"glTexSubImage2D", glTexSubImage2D, NULL},
@@ -1620,6 +1802,8 @@ static const struct sgl_proc sgl_procs[] = {
     {"glTexSubImage3DEXT", glTexSubImage3DEXT, glTexSubImage3D},
     {"glTranslated", glTranslated, NULL},
     {"glTranslatef", glTranslatef, NULL},
+    {"glTranslatex", glTranslatex, NULL},
+    {"glTranslatexOES", glTranslatexOES, glTranslatex},
     {"glUniform1f", glUniform1f, NULL},
     {"glUniform1fARB", glUniform1fARB, glUniform1f},
     {"glUniform1fv", glUniform1fv, NULL},

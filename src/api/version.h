@@ -151,4 +151,37 @@
 #define SGL_EXTENSION_STRING_ITEM(name) name " "
 #define SGL_GL_EXTENSIONS_STRING SGL_EXTENSION_LIST(SGL_EXTENSION_STRING_ITEM)
 
+/* An OpenGL ES 1.1 context (api/gles1.h): "OpenGL ES-CM 1.1 <vendor
+ * specific>" (ES 1.1 §6.1.5: the common profile says "CM"). */
+#define SGL_GLES1_VERSION_STRING "OpenGL ES-CM 1.1 softgl 0.1"
+
+/* Its extensions, as honest as the desktop table: every one's commands and
+ * enums work in an ES context (the OES names of ES 1.1 core commands are
+ * aliases of them in api/proc_table.c).
+ *   GL_OES_byte_coordinates, GL_OES_fixed_point, GL_OES_single_precision,
+ *   GL_OES_read_format, GL_OES_point_size_array, GL_OES_point_sprite,
+ *   GL_OES_compressed_paletted_texture, GL_OES_matrix_get, GL_OES_query_matrix
+ *                                    ES 1.1's own (api/gles1_*.c; tests/egl/gles1_*)
+ *   GL_OES_stencil_wrap, GL_OES_texture_mirrored_repeat, GL_OES_element_index_uint,
+ *   GL_EXT_texture_compression_dxt1, GL_EXT_blend_minmax, GL_EXT_multi_draw_arrays,
+ *   GL_EXT_texture_lod_bias          the desktop features of the same enums and commands */
+#define SGL_GLES1_EXTENSION_LIST(X)            \
+    X("GL_OES_byte_coordinates")              \
+    X("GL_OES_fixed_point")                   \
+    X("GL_OES_single_precision")              \
+    X("GL_OES_read_format")                   \
+    X("GL_OES_point_size_array")              \
+    X("GL_OES_point_sprite")                  \
+    X("GL_OES_compressed_paletted_texture")   \
+    X("GL_OES_matrix_get")                    \
+    X("GL_OES_query_matrix")                  \
+    X("GL_OES_stencil_wrap")                  \
+    X("GL_OES_texture_mirrored_repeat")       \
+    X("GL_OES_element_index_uint")            \
+    X("GL_EXT_texture_compression_dxt1")      \
+    X("GL_EXT_blend_minmax")                  \
+    X("GL_EXT_multi_draw_arrays")             \
+    X("GL_EXT_texture_lod_bias")
+#define SGL_GLES1_EXTENSIONS_STRING SGL_GLES1_EXTENSION_LIST(SGL_EXTENSION_STRING_ITEM)
+
 #endif

@@ -83,7 +83,8 @@ void sgl_geom_process_vertex_units(sgl_context *ctx, const float obj[4], sgl_ver
         sgl_mat4_transform(v->tex[u], &ts->m[ts->depth], cur->tex[u]);
     }
     v->fog = ctx->fog.enabled ? sgl_fog_vertex_coord(ctx, v->eye, cur->fogcoord) : 0.0f;
-    v->point_size = ctx->raster.point_size;
+    /* ES 1.1 §2.8: an enabled point size array sizes each vertex. */
+    v->point_size = ctx->arrays.point_size.enabled ? cur->point_size : ctx->raster.point_size;
     v->edge = cur->edge;
     v->clipmask = sgl_geom_clipmask(ctx, v);
 }

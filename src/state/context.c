@@ -147,6 +147,8 @@ sgl_context *sgl_context_create(void)
     ctx->arrays.fogcoord = (sgl_array){false, 1, GL_FLOAT, 0, NULL, NULL, false};
     ctx->arrays.index = (sgl_array){false, 1, GL_FLOAT, 0, NULL, NULL, false};
     ctx->arrays.edgeflag = (sgl_array){false, 1, GL_BOOL, 0, NULL, NULL, false};
+    /* ES 1.1 table 6.6: GL_FLOAT, stride 0 (only an ES context enables it). */
+    ctx->arrays.point_size = (sgl_array){false, 1, GL_FLOAT, 0, NULL, NULL, false};
     for (int u = 0; u < SGL_MAX_TEXTURE_UNITS; u++)
         ctx->arrays.texcoord[u] = (sgl_array){false, 4, GL_FLOAT, 0, NULL, NULL, false};
     /* GL 2.0 table 6.7: size 4, GL_FLOAT, stride 0, not normalized. */

@@ -55,6 +55,7 @@ typedef struct sgl_current {
     float fogcoord;
     float index;
     bool edge;
+    float point_size;          /* from the ES point size array, read only while it is enabled */
     /* GL_CURRENT_VERTEX_ATTRIB of the generic attributes (GL 2.0 spec 2.7),
      * initially (0, 0, 0, 1). [0] is unused: generic attribute 0 is the
      * vertex itself and has no current value. Nothing of fixed function
@@ -100,6 +101,10 @@ typedef struct sgl_array_state {
     /* Generic vertex attribute arrays (GL 2.0 spec 2.8, glVertexAttribPointer);
      * an enabled attrib[0] supplies the vertex in place of the vertex array. */
     sgl_array attrib[SGL_MAX_VERTEX_ATTRIBS];
+    /* OpenGL ES 1.1's point size array (GL_POINT_SIZE_ARRAY_OES,
+     * glPointSizePointerOES; api/gles1.h): an enabled one gives each
+     * vertex its size in place of GL_POINT_SIZE (current.point_size). */
+    sgl_array point_size;
     int client_active_texture; /* 0-based */
     /* GL_ARRAY_BUFFER_BINDING, GL_ELEMENT_ARRAY_BUFFER_BINDING (spec 2.9,
      * table 6.8: vertex-array client state); each holds a reference
@@ -224,8 +229,18 @@ typedef struct sgl_hints {
     GLenum texture_compression; /* GL_TEXTURE_COMPRESSION_HINT (GL 1.3) */
 } sgl_hints;
 
+/* The client API a context implements (EGL 1.5 §3.7: fixed at creation by
+ * the window system). Both run the one pipeline; an OpenGL ES 1.1 common
+ * profile context differs in its strings, its queries and the errors ES
+ * names for desktop-only enums (api/gles1.h, docs/GLES1.md). */
+typedef enum sgl_client_api {
+    SGL_API_OPENGL = 0,        /* desktop OpenGL, GL_VERSION api/version.h's */
+    SGL_API_GLES1,             /* OpenGL ES-CM 1.1 */
+} sgl_client_api;
+
 typedef struct sgl_context {
     GLenum error;              /* first error since the last glGetError (GL_NO_ERROR if none) */
+    sgl_client_api api;        /* set once, right after sgl_context_create */
 
     sgl_current current;
     sgl_transform_state transform;

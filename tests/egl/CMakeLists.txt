@@ -30,7 +30,29 @@ if(SOFTGL_MESA_EGL AND SOFTGL_MESA_GL)
   set_tests_properties(egl.x11 PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 LABELS "egl;glx")
 endif()
 
+# OpenGL ES 1.1 (api/gles1.h): a C client linked against glvnd's
+# libEGL.so.1 and libGLESv1_CM.so.1 (Debian's libegl1, libgles1), run on
+# softgl and on Mesa, headless (surfaceless platform) and on X11 pbuffers;
+# gles1_compare.py compares the two frames.
+find_library(SOFTGL_MESA_GLES1 NAMES libGLESv1_CM.so.1 GLESv1_CM)
 find_package(Python3 COMPONENTS Interpreter)
+if(SOFTGL_MESA_EGL AND SOFTGL_MESA_GLES1 AND Python3_Interpreter_FOUND)
+  add_executable(egl_gles1_client gles1_client.c)
+  target_link_libraries(egl_gles1_client PRIVATE ${SOFTGL_MESA_EGL} ${SOFTGL_MESA_GLES1})
+  add_dependencies(egl_gles1_client softgl_dropin_EGL softgl_dropin_GLESv1_CM)
+  add_test(NAME egl.gles1_surfaceless
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/gles1_compare.py $<TARGET_FILE:egl_gles1_client>
+            surfaceless ${SOFTGL_LIB_DIR} ${CMAKE_CURRENT_BINARY_DIR}/gles1_surfaceless)
+  set_tests_properties(egl.gles1_surfaceless PROPERTIES ENVIRONMENT "DISPLAY=" TIMEOUT 120 LABELS "egl;client")
+  add_test(NAME egl.gles1_x11
+    COMMAND ${CMAKE_SOURCE_DIR}/tests/glx/run_x.sh --wait --
+            ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/gles1_compare.py $<TARGET_FILE:egl_gles1_client>
+            x11 ${SOFTGL_LIB_DIR} ${CMAKE_CURRENT_BINARY_DIR}/gles1_x11)
+  set_tests_properties(egl.gles1_x11 PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 LABELS "egl;glx;client")
+else()
+  add_test(NAME egl.gles1_surfaceless COMMAND sh -c "echo 'libGLESv1_CM.so.1 (libgles1) was not found when configuring: tests/egl/DEPENDENCIES'; exit 1")
+endif()
+
 if(Python3_Interpreter_FOUND)
   add_test(NAME egl.pyopengl_headless
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/pyopengl_egl.py ${SOFTGL_LIB_DIR})

@@ -93,9 +93,10 @@ bool sgl_egl_config_attrib(const sgl_egl_config *c, EGLint attribute, EGLint *va
     case EGL_COLOR_BUFFER_TYPE: *value = EGL_RGB_BUFFER; return true;
     case EGL_CONFIG_CAVEAT: *value = EGL_NONE; return true;
     case EGL_CONFIG_ID: *value = c->id; return true;
-    /* OpenGL is the only client API (no OpenGL ES, no OpenVG). */
+    /* OpenGL and OpenGL ES 1.x on every config (no OpenGL ES 2/3, no
+     * OpenVG); EGL_CONFORMANT names the same APIs, as Mesa's configs do. */
     case EGL_CONFORMANT:
-    case EGL_RENDERABLE_TYPE: *value = EGL_OPENGL_BIT; return true;
+    case EGL_RENDERABLE_TYPE: *value = EGL_OPENGL_BIT | EGL_OPENGL_ES_BIT; return true;
     case EGL_LEVEL: *value = 0; return true;
     case EGL_MAX_PBUFFER_WIDTH:
     case EGL_MAX_PBUFFER_HEIGHT: *value = SGL_MAX_VIEWPORT; return true;
@@ -155,8 +156,8 @@ static const rule rules[] = {
     {EGL_NATIVE_RENDERABLE, EXACT, DONT_CARE},
     {EGL_NATIVE_VISUAL_ID, IGNORED, 0},
     {EGL_NATIVE_VISUAL_TYPE, EXACT, DONT_CARE},
-    /* "The default value of EGL_RENDERABLE_TYPE is EGL_OPENGL_ES_BIT": a
-     * request that does not name OpenGL matches none of softgl's configs. */
+    /* "The default value of EGL_RENDERABLE_TYPE is EGL_OPENGL_ES_BIT",
+     * which every config has (OpenGL ES 1.1). */
     {EGL_RENDERABLE_TYPE, MASK, EGL_OPENGL_ES_BIT},
     {EGL_SAMPLE_BUFFERS, AT_LEAST, 0},
     {EGL_SAMPLES, AT_LEAST, 0},

@@ -1,4 +1,5 @@
-/* EGL rendering contexts (EGL 1.5 §3.7): the client API (OpenGL only),
+/* EGL rendering contexts (EGL 1.5 §3.7): the client APIs (OpenGL, and
+ * OpenGL ES 1.1: an ES 1.1 common profile context of the same pipeline),
  * context creation with EGL_KHR_create_context's attributes (and EGL 1.5's
  * core names for them), EGL_KHR_no_config_context, make-current with its
  * error rules and EGL_KHR_surfaceless_context, current-state queries, the
@@ -15,9 +16,10 @@
 #pragma weak glFinish
 
 /* EGL 1.5 §3.7: the bound API starts as EGL_OPENGL_ES_API "unless OpenGL
- * ES is not supported by the implementation, in which case the initial
- * value is EGL_NONE" -- softgl's case. */
-static _Thread_local EGLenum bound_api = EGL_NONE;
+ * ES is not supported by the implementation" (it is: ES 1.1), and
+ * eglReleaseThread returns it to that value. */
+#define INITIAL_API EGL_OPENGL_ES_API
+static _Thread_local EGLenum bound_api = INITIAL_API;
 static _Thread_local sgl_egl_context *current;
 
 sgl_egl_context *sgl_egl_current_context(void) { return current; }
@@ -26,9 +28,9 @@ EGLenum sgl_egl_bound_api(void) { return bound_api; }
 SGL_EXPORT EGLBoolean EGLAPIENTRY eglBindAPI(EGLenum api)
 {
     /* "EGL_BAD_PARAMETER if api is not one of the accepted tokens, or if
-     * the specified client API is not supported": OpenGL ES and OpenVG are
-     * not (EGL_CLIENT_APIS is "OpenGL"). */
-    if (api != EGL_OPENGL_API) return sgl_egl_fail(EGL_BAD_PARAMETER, EGL_FALSE);
+     * the specified client API is not supported": OpenVG is not
+     * (EGL_CLIENT_APIS is "OpenGL OpenGL_ES"). */
+    if (api != EGL_OPENGL_API && api != EGL_OPENGL_ES_API) return sgl_egl_fail(EGL_BAD_PARAMETER, EGL_FALSE);
     bound_api = api;
     return sgl_egl_ok(EGL_TRUE);
 }
@@ -70,10 +72,11 @@ void sgl_egl_contexts_terminate(sgl_egl_display *d)
     while (d->contexts) context_destroy(d->contexts);
 }
 
-/* The context attributes (EGL 1.5 §3.7.1.1, EGL_KHR_create_context):
- * EGL_SUCCESS or the error the list calls for. */
+/* The context attributes (EGL 1.5 §3.7.1.1, EGL_KHR_create_context) of a
+ * context of c->api: EGL_SUCCESS or the error the list calls for. */
 static EGLint read_attribs(sgl_egl_context *c, const EGLint *attribs)
 {
+    bool es = c->api == EGL_OPENGL_ES_API;
     EGLint major = 1, minor = 0, flags = 0, profile = EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT;
     EGLint reset = EGL_NO_RESET_NOTIFICATION;
     for (const EGLint *a = attribs; a && a[0] != EGL_NONE; a += 2) {
@@ -87,11 +90,21 @@ static EGLint read_attribs(sgl_egl_context *c, const EGLint *attribs)
             if (v & ~(EGL_CONTEXT_OPENGL_DEBUG_BIT_KHR | EGL_CONTEXT_OPENGL_FORWARD_COMPATIBLE_BIT_KHR |
                       EGL_CONTEXT_OPENGL_ROBUST_ACCESS_BIT_KHR))
                 return EGL_BAD_ATTRIBUTE;
+            if (es && (v & EGL_CONTEXT_OPENGL_FORWARD_COMPATIBLE_BIT_KHR)) return EGL_BAD_ATTRIBUTE;
             flags = v;
             break;
-        case EGL_CONTEXT_OPENGL_PROFILE_MASK: profile = v; break;
-        case EGL_CONTEXT_OPENGL_DEBUG:
+        case EGL_CONTEXT_OPENGL_PROFILE_MASK:
+            /* §3.7.1.2: the profile and forward compatibility "are only
+             * meaningful for OpenGL contexts, and specifying [them] for
+             * other types of contexts, including OpenGL ES contexts, will
+             * generate an error". */
+            if (es) return EGL_BAD_ATTRIBUTE;
+            profile = v;
+            break;
         case EGL_CONTEXT_OPENGL_FORWARD_COMPATIBLE:
+            if (es) return EGL_BAD_ATTRIBUTE;
+            /* fall through */
+        case EGL_CONTEXT_OPENGL_DEBUG:
         case EGL_CONTEXT_OPENGL_ROBUST_ACCESS: {
             EGLint bit = a[0] == EGL_CONTEXT_OPENGL_DEBUG ? EGL_CONTEXT_OPENGL_DEBUG_BIT_KHR
                          : a[0] == EGL_CONTEXT_OPENGL_FORWARD_COMPATIBLE ? EGL_CONTEXT_OPENGL_FORWARD_COMPATIBLE_BIT_KHR
@@ -108,6 +121,26 @@ static EGLint read_attribs(sgl_egl_context *c, const EGLint *attribs)
             return EGL_BAD_ATTRIBUTE;
         }
     }
+    /* What softgl cannot give in either API: robust buffer access and
+     * reset notification (no GL_ARB_robustness / GL_EXT_robustness). */
+    if ((flags & EGL_CONTEXT_OPENGL_ROBUST_ACCESS_BIT_KHR) || reset != EGL_NO_RESET_NOTIFICATION) return EGL_BAD_MATCH;
+    if (es) {
+        /* §3.7.1: "EGL_BAD_CONFIG ... if config does not support the
+         * requested client API (this includes requesting creation of an
+         * OpenGL ES 1.x, 2.0 or 3.0 context when the EGL_RENDERABLE_TYPE
+         * attribute of config does not contain EGL_OPENGL_ES_BIT,
+         * EGL_OPENGL_ES2_BIT, or EGL_OPENGL_ES3_BIT respectively)": no
+         * config has the last two. Without a config, a version that is
+         * not defined or cannot be provided is EGL_BAD_MATCH. OpenGL ES
+         * 1.0 and 1.1 get an ES 1.1 context. */
+        if (c->config && (major == 2 || major == 3) && sgl_gles_version_defined(major, minor)) return EGL_BAD_CONFIG;
+        if (!sgl_gles_version_provided(major, minor)) return EGL_BAD_MATCH;
+        c->major = 1;
+        c->minor = 1;
+        c->flags = flags;
+        c->profile = 0;
+        return EGL_SUCCESS;
+    }
     /* "specify an OpenGL version and feature set that are not defined":
      * EGL_BAD_MATCH; forward-compatible contexts exist from 3.0 on. */
     if (!sgl_gl_version_defined(major, minor)) return EGL_BAD_MATCH;
@@ -116,11 +149,8 @@ static EGLint read_attribs(sgl_egl_context *c, const EGLint *attribs)
     if ((major > 3 || (major == 3 && minor >= 2)) && profile != EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT &&
         profile != EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT)
         return EGL_BAD_MATCH;
-    /* What softgl cannot give: 3.0 and later (softgl is the
-     * fixed-function pipeline), robust buffer access and reset
-     * notification (no GL_ARB_robustness). */
+    /* Nor a version above GL_VERSION (api/version.h). */
     if (!sgl_gl_version_provided(major, minor)) return EGL_BAD_MATCH;
-    if ((flags & EGL_CONTEXT_OPENGL_ROBUST_ACCESS_BIT_KHR) || reset != EGL_NO_RESET_NOTIFICATION) return EGL_BAD_MATCH;
     c->major = major;
     c->minor = minor;
     c->flags = flags;
@@ -138,7 +168,7 @@ SGL_EXPORT EGLContext EGLAPIENTRY eglCreateContext(EGLDisplay dpy, EGLConfig con
     sgl_egl_display *d = sgl_egl_display_check(dpy);
     if (!d) goto out;
     /* "If the current rendering API is EGL_NONE, EGL_BAD_MATCH" */
-    if (bound_api != EGL_OPENGL_API) {
+    if (bound_api != EGL_OPENGL_API && bound_api != EGL_OPENGL_ES_API) {
         sgl_egl_set_error(EGL_BAD_MATCH);
         goto out;
     }
@@ -149,8 +179,21 @@ SGL_EXPORT EGLContext EGLAPIENTRY eglCreateContext(EGLDisplay dpy, EGLConfig con
         sgl_egl_set_error(EGL_BAD_CONFIG);
         goto out;
     }
+    /* "EGL_BAD_CONFIG if config ... does not support the requested client
+     * API" (§3.7.1). */
+    EGLint renderable = 0;
+    if (cfg) sgl_egl_config_attrib(cfg, EGL_RENDERABLE_TYPE, &renderable);
+    if (cfg && !(renderable & (bound_api == EGL_OPENGL_API ? EGL_OPENGL_BIT : EGL_OPENGL_ES_BIT))) {
+        sgl_egl_set_error(EGL_BAD_CONFIG);
+        goto out;
+    }
+    /* "EGL_BAD_CONTEXT if share_context is neither EGL_NO_CONTEXT nor a
+     * valid context of the same client API type as the newly created
+     * context" (§3.7.1; state is shared only between contexts of one API,
+     * §2.4). */
     sgl_egl_context *share = NULL;
-    if (share_context != EGL_NO_CONTEXT && !(share = sgl_egl_context_check(d, share_context))) {
+    if (share_context != EGL_NO_CONTEXT &&
+        (!(share = sgl_egl_context_check(d, share_context)) || share->api != bound_api)) {
         sgl_egl_set_error(EGL_BAD_CONTEXT);
         goto out;
     }
@@ -159,6 +202,8 @@ SGL_EXPORT EGLContext EGLAPIENTRY eglCreateContext(EGLDisplay dpy, EGLConfig con
         sgl_egl_set_error(EGL_BAD_ALLOC);
         goto out;
     }
+    c->api = bound_api;
+    c->config = cfg;
     EGLint err = read_attribs(c, attrib_list);
     if (err == EGL_SUCCESS && !(c->gl = sgl_context_create())) err = EGL_BAD_ALLOC;
     if (err != EGL_SUCCESS) {
@@ -168,6 +213,7 @@ SGL_EXPORT EGLContext EGLAPIENTRY eglCreateContext(EGLDisplay dpy, EGLConfig con
     }
     c->disp = d;
     c->config = cfg;
+    c->gl->api = c->api == EGL_OPENGL_ES_API ? SGL_API_GLES1 : SGL_API_OPENGL;
     c->gl->winsys = c;
     c->gl->winsys_flush = flush_hook;
     /* Display lists and the other shared objects (§3.7.1.1). */
@@ -339,7 +385,7 @@ SGL_EXPORT EGLBoolean EGLAPIENTRY eglQueryContext(EGLDisplay dpy, EGLContext ctx
     }
     switch (attribute) {
     case EGL_CONFIG_ID: *value = c->config ? c->config->id : 0; break;
-    case EGL_CONTEXT_CLIENT_TYPE: *value = EGL_OPENGL_API; break;
+    case EGL_CONTEXT_CLIENT_TYPE: *value = (EGLint)c->api; break;
     case EGL_CONTEXT_CLIENT_VERSION: *value = c->major; break;
     case EGL_RENDER_BUFFER:
         /* §3.7.4: the buffer rendered to, EGL_NONE with no surface. */
@@ -368,9 +414,9 @@ SGL_EXPORT EGLBoolean EGLAPIENTRY eglWaitClient(void)
 
 SGL_EXPORT EGLBoolean EGLAPIENTRY eglWaitGL(void)
 {
-    /* "the same as ... eglWaitClient" for OpenGL ES, which has no
-     * contexts here; waiting for the current OpenGL context is what
-     * programs using it for OpenGL expect, and costs nothing. */
+    /* §3.8: eglWaitClient with OpenGL ES bound. OpenGL and OpenGL ES
+     * contexts share one binding here (one current context per thread),
+     * and waiting for whichever is current is what programs expect. */
     return eglWaitClient();
 }
 
@@ -392,7 +438,7 @@ SGL_EXPORT EGLBoolean EGLAPIENTRY eglReleaseThread(void)
      * back to its initial values. */
     sgl_egl_lock();
     release_current();
-    bound_api = EGL_NONE;
+    bound_api = INITIAL_API;
     sgl_egl_unlock();
     return sgl_egl_ok(EGL_TRUE);
 }

@@ -30,7 +30,7 @@ SGL_EXPORT const char *EGLAPIENTRY eglQueryString(EGLDisplay dpy, EGLint name)
     sgl_egl_unlock();
     if (!d) return NULL;
     switch (name) {
-    case EGL_CLIENT_APIS: return sgl_egl_ok("OpenGL");
+    case EGL_CLIENT_APIS: return sgl_egl_ok("OpenGL OpenGL_ES");
     case EGL_EXTENSIONS: return sgl_egl_ok(display_extensions);
     case EGL_VENDOR: return sgl_egl_ok("softgl");
     case EGL_VERSION: return sgl_egl_ok("1.5 softgl");
