@@ -101,7 +101,7 @@ TEST(EglHeadless, ClientExtensionsAndVersionWithoutDisplay)
 
 TEST_F(Egl, DisplayStrings)
 {
-    EXPECT_STREQ(eglQueryString(dpy, EGL_CLIENT_APIS), "OpenGL");
+    EXPECT_STREQ(eglQueryString(dpy, EGL_CLIENT_APIS), "OpenGL OpenGL_ES");
     EXPECT_STREQ(eglQueryString(dpy, EGL_VENDOR), "softgl");
     const char *ext = eglQueryString(dpy, EGL_EXTENSIONS);
     for (const char *e : {"EGL_KHR_create_context", "EGL_KHR_surfaceless_context", "EGL_KHR_fence_sync",
@@ -169,17 +169,24 @@ TEST(EglErrors, PerThread)
     expect_error(EGL_BAD_DISPLAY);
 }
 
-TEST_F(Egl, ClientApiIsOpenGLOnly)
+TEST_F(Egl, ClientApisAreOpenGLAndOpenGLES1)
 {
     std::thread t([&] {
-        // The initial API of a thread is EGL_NONE: OpenGL ES is not supported.
-        EXPECT_EQ(eglQueryAPI(), (EGLenum)EGL_NONE);
-        EXPECT_EQ(eglCreateContext(dpy, config, EGL_NO_CONTEXT, nullptr), EGL_NO_CONTEXT);
-        expect_error(EGL_BAD_MATCH);
+        // EGL 1.5 §3.7: a thread starts with EGL_OPENGL_ES_API bound, and
+        // a context made without attributes is OpenGL ES 1.x.
+        EXPECT_EQ(eglQueryAPI(), (EGLenum)EGL_OPENGL_ES_API);
+        EGLContext es = eglCreateContext(dpy, config, EGL_NO_CONTEXT, nullptr);
+        ASSERT_NE(es, EGL_NO_CONTEXT);
+        EGLint v = 0;
+        EXPECT_TRUE(eglQueryContext(dpy, es, EGL_CONTEXT_CLIENT_TYPE, &v));
+        EXPECT_EQ(v, EGL_OPENGL_ES_API);
+        EXPECT_TRUE(eglQueryContext(dpy, es, EGL_CONTEXT_CLIENT_VERSION, &v));
+        EXPECT_EQ(v, 1);
+        EXPECT_TRUE(eglDestroyContext(dpy, es));
+        EXPECT_TRUE(eglReleaseThread());
+        EXPECT_EQ(eglQueryAPI(), (EGLenum)EGL_OPENGL_ES_API);
     });
     t.join();
-    EXPECT_FALSE(eglBindAPI(EGL_OPENGL_ES_API));
-    expect_error(EGL_BAD_PARAMETER);
     EXPECT_FALSE(eglBindAPI(EGL_OPENVG_API));
     expect_error(EGL_BAD_PARAMETER);
     EXPECT_EQ(eglQueryAPI(), (EGLenum)EGL_OPENGL_API);
@@ -187,6 +194,59 @@ TEST_F(Egl, ClientApiIsOpenGLOnly)
     EGLint n = -1;
     EXPECT_TRUE(eglChooseConfig(dpy, es, nullptr, 0, &n));
     EXPECT_EQ(n, 0);
+}
+
+// EGL 1.5 §3.7.1 for OpenGL ES requests: the versions, the attributes
+// that are OpenGL's only, and sharing only within one client API.
+TEST_F(Egl, OpenGLESContextErrors)
+{
+    EGLContext c = eglCreateContext(dpy, config, EGL_NO_CONTEXT, nullptr); // OpenGL
+    ASSERT_NE(c, EGL_NO_CONTEXT);
+    ASSERT_TRUE(eglBindAPI(EGL_OPENGL_ES_API));
+    const EGLint es1[] = {EGL_CONTEXT_MAJOR_VERSION, 1, EGL_CONTEXT_MINOR_VERSION, 1, EGL_NONE};
+    EGLContext es = eglCreateContext(dpy, config, EGL_NO_CONTEXT, es1);
+    ASSERT_NE(es, EGL_NO_CONTEXT);
+    // ES 2 and 3 exist, but no config has their bits: EGL_BAD_CONFIG;
+    // without a config the version cannot be met: EGL_BAD_MATCH.
+    for (EGLint major : {2, 3}) {
+        const EGLint a[] = {EGL_CONTEXT_CLIENT_VERSION, major, EGL_NONE};
+        EXPECT_EQ(eglCreateContext(dpy, config, EGL_NO_CONTEXT, a), EGL_NO_CONTEXT);
+        expect_error(EGL_BAD_CONFIG);
+        EXPECT_EQ(eglCreateContext(dpy, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, a), EGL_NO_CONTEXT);
+        expect_error(EGL_BAD_MATCH);
+    }
+    for (EGLint minor : {2, 5}) {
+        const EGLint a[] = {EGL_CONTEXT_MAJOR_VERSION, 1, EGL_CONTEXT_MINOR_VERSION, minor, EGL_NONE};
+        EXPECT_EQ(eglCreateContext(dpy, config, EGL_NO_CONTEXT, a), EGL_NO_CONTEXT);
+        expect_error(EGL_BAD_MATCH);
+    }
+    const EGLint profile[] = {EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT, EGL_NONE};
+    EXPECT_EQ(eglCreateContext(dpy, config, EGL_NO_CONTEXT, profile), EGL_NO_CONTEXT);
+    expect_error(EGL_BAD_ATTRIBUTE);
+    const EGLint fwd[] = {EGL_CONTEXT_OPENGL_FORWARD_COMPATIBLE, EGL_TRUE, EGL_NONE};
+    EXPECT_EQ(eglCreateContext(dpy, config, EGL_NO_CONTEXT, fwd), EGL_NO_CONTEXT);
+    expect_error(EGL_BAD_ATTRIBUTE);
+    const EGLint debug[] = {EGL_CONTEXT_OPENGL_DEBUG, EGL_TRUE, EGL_NONE};
+    EGLContext dbg = eglCreateContext(dpy, config, es, debug);
+    EXPECT_NE(dbg, EGL_NO_CONTEXT); // ES 1.0 by default, sharing with an ES context
+    eglDestroyContext(dpy, dbg);
+    // Sharing across APIs (§2.4, §3.7.1): EGL_BAD_CONTEXT both ways.
+    ASSERT_TRUE(eglBindAPI(EGL_OPENGL_API));
+    EXPECT_EQ(eglCreateContext(dpy, config, es, nullptr), EGL_NO_CONTEXT);
+    expect_error(EGL_BAD_CONTEXT);
+    ASSERT_TRUE(eglBindAPI(EGL_OPENGL_ES_API));
+    EXPECT_EQ(eglCreateContext(dpy, config, c, nullptr), EGL_NO_CONTEXT);
+    expect_error(EGL_BAD_CONTEXT);
+    // The ES context draws: strings of OpenGL ES 1.1.
+    EGLSurface s = pbuffer(8, 8);
+    ASSERT_TRUE(eglMakeCurrent(dpy, s, s, es));
+    EXPECT_STREQ((const char *)glGetString(GL_VERSION), "OpenGL ES-CM 1.1 softgl 0.1");
+    EXPECT_EQ(glGetString(0x8B8C /* GL_SHADING_LANGUAGE_VERSION */), nullptr);
+    EXPECT_EQ(glGetError(), (GLenum)GL_INVALID_ENUM);
+    eglMakeCurrent(dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    eglDestroyContext(dpy, es);
+    eglDestroyContext(dpy, c);
+    eglBindAPI(EGL_OPENGL_API);
 }
 
 TEST_F(Egl, ConfigQueries)
@@ -385,7 +445,7 @@ TEST_F(Egl, MakeCurrentErrors)
         EXPECT_TRUE(eglMakeCurrent(dpy, s2, s2, c2));
         EXPECT_TRUE(eglReleaseThread());
         EXPECT_EQ(eglGetCurrentContext(), EGL_NO_CONTEXT);
-        EXPECT_EQ(eglQueryAPI(), (EGLenum)EGL_NONE);
+        EXPECT_EQ(eglQueryAPI(), (EGLenum)EGL_OPENGL_ES_API); // §3.11: back to the initial API
     });
     t.join();
 }

@@ -51,8 +51,8 @@ TEST(EglConfigs, HeadlessConfigsArePbufferOnly)
     for (int i = 0; i < cs.n; i++) {
         EXPECT_EQ(attr(&cs.c[i], EGL_CONFIG_ID), i + 1);
         EXPECT_EQ(attr(&cs.c[i], EGL_SURFACE_TYPE), EGL_PBUFFER_BIT);
-        EXPECT_EQ(attr(&cs.c[i], EGL_RENDERABLE_TYPE), EGL_OPENGL_BIT);
-        EXPECT_EQ(attr(&cs.c[i], EGL_CONFORMANT), EGL_OPENGL_BIT);
+        EXPECT_EQ(attr(&cs.c[i], EGL_RENDERABLE_TYPE), EGL_OPENGL_BIT | EGL_OPENGL_ES_BIT);
+        EXPECT_EQ(attr(&cs.c[i], EGL_CONFORMANT), EGL_OPENGL_BIT | EGL_OPENGL_ES_BIT);
         EXPECT_EQ(attr(&cs.c[i], EGL_NATIVE_VISUAL_ID), 0);
         EXPECT_EQ(attr(&cs.c[i], EGL_NATIVE_VISUAL_TYPE), EGL_NONE);
         EXPECT_EQ(attr(&cs.c[i], EGL_BUFFER_SIZE), attr(&cs.c[i], EGL_RED_SIZE) + attr(&cs.c[i], EGL_GREEN_SIZE) +
@@ -86,16 +86,22 @@ TEST(EglConfigs, X11ConfigsHaveVisualsForWindowLayouts)
     EXPECT_EQ(windows, 8);
 }
 
-TEST(EglChoose, DefaultRenderableTypeIsOpenGLESSoNothingMatches)
+TEST(EglChoose, DefaultRenderableTypeIsOpenGLESWhichEveryConfigHas)
 {
     Configs cs;
-    // Table 3.4: EGL_RENDERABLE_TYPE defaults to EGL_OPENGL_ES_BIT, and
-    // EGL_SURFACE_TYPE to EGL_WINDOW_BIT.
+    // Table 3.4: EGL_RENDERABLE_TYPE defaults to EGL_OPENGL_ES_BIT (every
+    // config has OpenGL ES 1.1), and EGL_SURFACE_TYPE to EGL_WINDOW_BIT
+    // (none headless).
     EXPECT_TRUE(cs.choose({}).empty());
+    EXPECT_EQ(cs.choose({EGL_SURFACE_TYPE, EGL_PBUFFER_BIT}).size(), 12u);
     EXPECT_TRUE(cs.choose({EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT}).empty()); // no windows headless
     EXPECT_EQ(cs.choose({EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_SURFACE_TYPE, EGL_PBUFFER_BIT}).size(), 12u);
+    EXPECT_EQ(cs.choose({EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT | EGL_OPENGL_ES_BIT, EGL_SURFACE_TYPE, EGL_PBUFFER_BIT}).size(),
+              12u);
+    // No OpenGL ES 2 or 3, no OpenVG.
     EXPECT_TRUE(cs.choose({EGL_RENDERABLE_TYPE, EGL_OPENGL_ES2_BIT, EGL_SURFACE_TYPE, EGL_PBUFFER_BIT}).empty());
-    EXPECT_TRUE(cs.choose({EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT | EGL_OPENGL_ES_BIT, EGL_SURFACE_TYPE, EGL_PBUFFER_BIT}).empty());
+    EXPECT_TRUE(cs.choose({EGL_RENDERABLE_TYPE, EGL_OPENGL_ES3_BIT_KHR, EGL_SURFACE_TYPE, EGL_PBUFFER_BIT}).empty());
+    EXPECT_TRUE(cs.choose({EGL_RENDERABLE_TYPE, EGL_OPENVG_BIT, EGL_SURFACE_TYPE, EGL_PBUFFER_BIT}).empty());
 }
 
 TEST(EglChoose, SortsSmallestSufficientFirst)
