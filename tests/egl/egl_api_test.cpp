@@ -226,6 +226,15 @@ TEST_F(Egl, OpenGLESContextErrors)
     const EGLint fwd[] = {EGL_CONTEXT_OPENGL_FORWARD_COMPATIBLE, EGL_TRUE, EGL_NONE};
     EXPECT_EQ(eglCreateContext(dpy, config, EGL_NO_CONTEXT, fwd), EGL_NO_CONTEXT);
     expect_error(EGL_BAD_ATTRIBUTE);
+    for (EGLint flag : {EGL_CONTEXT_OPENGL_FORWARD_COMPATIBLE_BIT_KHR, EGL_CONTEXT_OPENGL_ROBUST_ACCESS_BIT_KHR, 8}) {
+        const EGLint a[] = {EGL_CONTEXT_FLAGS_KHR, flag, EGL_NONE};
+        EXPECT_EQ(eglCreateContext(dpy, config, EGL_NO_CONTEXT, a), EGL_NO_CONTEXT);
+        expect_error(EGL_BAD_ATTRIBUTE);
+    }
+    const EGLint debug_flag[] = {EGL_CONTEXT_FLAGS_KHR, EGL_CONTEXT_OPENGL_DEBUG_BIT_KHR, EGL_NONE};
+    EGLContext dbgf = eglCreateContext(dpy, config, EGL_NO_CONTEXT, debug_flag);
+    EXPECT_NE(dbgf, EGL_NO_CONTEXT);
+    eglDestroyContext(dpy, dbgf);
     const EGLint debug[] = {EGL_CONTEXT_OPENGL_DEBUG, EGL_TRUE, EGL_NONE};
     EGLContext dbg = eglCreateContext(dpy, config, es, debug);
     EXPECT_NE(dbg, EGL_NO_CONTEXT); // ES 1.0 by default, sharing with an ES context

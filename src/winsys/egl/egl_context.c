@@ -90,7 +90,10 @@ static EGLint read_attribs(sgl_egl_context *c, const EGLint *attribs)
             if (v & ~(EGL_CONTEXT_OPENGL_DEBUG_BIT_KHR | EGL_CONTEXT_OPENGL_FORWARD_COMPATIBLE_BIT_KHR |
                       EGL_CONTEXT_OPENGL_ROBUST_ACCESS_BIT_KHR))
                 return EGL_BAD_ATTRIBUTE;
-            if (es && (v & EGL_CONTEXT_OPENGL_FORWARD_COMPATIBLE_BIT_KHR)) return EGL_BAD_ATTRIBUTE;
+            /* "Flags are only defined for OpenGL context creation"
+             * (EGL_KHR_create_context); EGL 1.5 §3.7.1.1 adds the debug
+             * bit for OpenGL ES, the only one an ES context may have. */
+            if (es && (v & ~EGL_CONTEXT_OPENGL_DEBUG_BIT_KHR)) return EGL_BAD_ATTRIBUTE;
             flags = v;
             break;
         case EGL_CONTEXT_OPENGL_PROFILE_MASK:
