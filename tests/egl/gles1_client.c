@@ -107,6 +107,50 @@ static void paletted_texture(void)
     check_gl(GL_INVALID_VALUE, "a paletted image of the wrong size");
 }
 
+/* Each of the ten paletted formats as a 4x2 image (8 indices, a palette
+ * whose entries are distinct bytes), drawn magnified in a strip of ten
+ * squares along the top of the frame. */
+static void paletted_formats(void)
+{
+    static const struct { GLenum format; int bits, entry; } f[] = {
+        {GL_PALETTE4_RGB8_OES, 4, 3},  {GL_PALETTE4_RGBA8_OES, 4, 4}, {GL_PALETTE4_R5_G6_B5_OES, 4, 2},
+        {GL_PALETTE4_RGBA4_OES, 4, 2}, {GL_PALETTE4_RGB5_A1_OES, 4, 2}, {GL_PALETTE8_RGB8_OES, 8, 3},
+        {GL_PALETTE8_RGBA8_OES, 8, 4}, {GL_PALETTE8_R5_G6_B5_OES, 8, 2}, {GL_PALETTE8_RGBA4_OES, 8, 2},
+        {GL_PALETTE8_RGB5_A1_OES, 8, 2},
+    };
+    static GLubyte data[256 * 4 + 8];
+    static const GLbyte tc[] = {0, 0, 1, 0, 0, 1, 1, 1};
+    glEnable(GL_TEXTURE_2D);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glTexEnvx(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+    glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+    glTexCoordPointer(2, GL_BYTE, 0, tc);
+    for (int i = 0; i < 10; i++) {
+        int entries = 1 << f[i].bits, palette = entries * f[i].entry;
+        for (int b = 0; b < palette; b++) data[b] = (GLubyte)(b * 37 + i * 11 + 5);
+        for (int t = 0; t < 8; t++) {
+            int k = (t * 5 + i) % entries;
+            if (f[i].bits == 8) data[palette + t] = (GLubyte)k;
+            else data[palette + t / 2] = (GLubyte)(t % 2 ? (data[palette + t / 2] & 0xf0) | k : k << 4);
+        }
+        int size = palette + (f[i].bits == 8 ? 8 : 4);
+        glCompressedTexImage2D(GL_TEXTURE_2D, 0, f[i].format, 4, 2, 0, size, data);
+        glTexParameterx(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTexParameterx(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        GLfloat x0 = -1.0f + 0.2f * (GLfloat)i, y0 = 0.92f;
+        const GLfloat q[] = {x0, y0, x0 + 0.18f, y0, x0, 1.0f, x0 + 0.18f, 1.0f};
+        glVertexPointer(2, GL_FLOAT, 0, q);
+        glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+    }
+    glDisableClientState(GL_TEXTURE_COORD_ARRAY);
+    glDisable(GL_BLEND);
+    glDisable(GL_TEXTURE_2D);
+    check_gl(GL_NO_ERROR, "the ten paletted formats");
+    glCompressedTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 1, 1, GL_PALETTE8_RGB8_OES, 1, data);
+    check_gl(GL_INVALID_OPERATION, "glCompressedTexSubImage2D of a paletted image");
+}
+
 static void draw(void)
 {
     glViewport(0, 0, W, H);
@@ -205,6 +249,8 @@ static void draw(void)
     glPointSizePointerOES(GL_FIXED, 0, sizes);
     glDrawArrays(GL_POINTS, 0, 3);
     glDisableClientState(GL_POINT_SIZE_ARRAY_OES);
+    glDisable(GL_DEPTH_TEST);
+    paletted_formats();
     glDisableClientState(GL_VERTEX_ARRAY);
     check_gl(GL_NO_ERROR, "drawing");
 }
@@ -292,9 +338,9 @@ int main(int argc, char **argv)
     glReadPixels(0, 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
     check_gl(GL_NO_ERROR, "glReadPixels");
     check(write_ppm(argv[2], rgba), "writing the frame");
-    /* What any ES 1.1 implementation draws: the clear colour in a corner,
-     * the clipped quad's cut corner, the lit quad's centre not clear. */
-    const GLubyte *corner = rgba + 4 * ((H - 1) * W + 2);
+    /* What any ES 1.1 implementation draws: the clear colour at the
+     * bottom centre, the lit quad's centre not clear. */
+    const GLubyte *corner = rgba + 4 * (2 * W + W / 2);
     check(abs(corner[0] - 26) <= 1 && abs(corner[1] - 51) <= 1 && abs(corner[2] - 77) <= 1, "clear colour");
     const GLubyte *centre = rgba + 4 * ((3 * H / 4) * W + 3 * W / 4);
     check(centre[0] > 100 && centre[2] < 100, "the lit quad");
