@@ -131,3 +131,18 @@ target_compile_definitions(abi_proc_table_test PRIVATE
 set_target_properties(abi_proc_table_test PROPERTIES ENABLE_EXPORTS ON)
 add_dependencies(abi_proc_table_test abi_proctab_all abi_proctab_few)
 gtest_discover_tests(abi_proc_table_test TEST_PREFIX abi.)
+
+# --- 4. libGLESv1_CM.so.1 ------------------------------------------------------
+# Its exports are the OpenGL ES 1.1 library ABI (src/api/gles1_exports.txt,
+# the same names as the system's glvnd libGLESv1_CM.so.1) and each resolves
+# in libsoftgl.so.0 (gles1_exports_test.py). The ES sources themselves are
+# compiled against Khronos' GLES/gl.h and GLES/glext.h in the library's own
+# build (src/CMakeLists.txt), which checks every ES prototype.
+find_library(SGL_SYSTEM_GLES1 NAMES libGLESv1_CM.so.1 GLESv1_CM)
+set(SGL_GLES1_SYSTEM_ARG "")
+if(SGL_SYSTEM_GLES1)
+  set(SGL_GLES1_SYSTEM_ARG ${SGL_SYSTEM_GLES1})
+endif()
+add_test(NAME abi.gles1_exports
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/gles1_exports_test.py ${CMAKE_NM}
+          ${SGL_ABI_ROOT}/src/api/gles1_exports.txt ${SOFTGL_LIB_DIR} ${SGL_GLES1_SYSTEM_ARG})

@@ -44,6 +44,16 @@ if(SOFTGL_MESA_EGL AND SOFTGL_MESA_GLES1 AND Python3_Interpreter_FOUND)
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/gles1_compare.py $<TARGET_FILE:egl_gles1_client>
             surfaceless ${SOFTGL_LIB_DIR} ${CMAKE_CURRENT_BINARY_DIR}/gles1_surfaceless)
   set_tests_properties(egl.gles1_surfaceless PROPERTIES ENVIRONMENT "DISPLAY=" TIMEOUT 120 LABELS "egl;client")
+  if(TARGET softgl_glvnd_EGL)
+    add_dependencies(egl_gles1_client softgl_glvnd_EGL)
+    # The same through glvnd: its libGLESv1_CM.so.1 finds the ES commands with
+    # the vendor library's GetProcAddress (glvnd/, libEGL_softgl.so.0).
+    add_test(NAME egl.gles1_glvnd
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/gles1_compare.py $<TARGET_FILE:egl_gles1_client>
+              surfaceless ${CMAKE_BINARY_DIR}/share/glvnd/egl_vendor.d/60_softgl.json
+              ${CMAKE_CURRENT_BINARY_DIR}/gles1_glvnd)
+    set_tests_properties(egl.gles1_glvnd PROPERTIES ENVIRONMENT "DISPLAY=" TIMEOUT 120 LABELS "egl;client")
+  endif()
   add_test(NAME egl.gles1_x11
     COMMAND ${CMAKE_SOURCE_DIR}/tests/glx/run_x.sh --wait --
             ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/gles1_compare.py $<TARGET_FILE:egl_gles1_client>

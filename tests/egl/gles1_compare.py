@@ -2,12 +2,15 @@
 """Run the OpenGL ES 1.1 client (gles1_client.c) on softgl and on Mesa and
 compare the frames.
 
-    gles1_compare.py CLIENT PLATFORM SOFTGL_LIB_DIR WORKDIR
+    gles1_compare.py CLIENT PLATFORM SOFTGL_LIB_DIR|VENDOR_JSON WORKDIR
 
 PLATFORM is surfaceless or x11 (then DISPLAY must name a server, e.g.
 under tests/glx/run_x.sh). The softgl run has SOFTGL_LIB_DIR first on
 LD_LIBRARY_PATH (softgl's libEGL.so.1 and libGLESv1_CM.so.1), the Mesa run
 has it removed; each must pass its own checks and say which renderer drew.
+Given a .json file instead of a directory, the softgl run goes through
+glvnd: __EGL_VENDOR_LIBRARY_FILENAMES names softgl's vendor library, and
+glvnd's own libEGL.so.1 and libGLESv1_CM.so.1 dispatch to it.
 The frames (96x96) may differ by at most TOL per channel in at most MAX
 pixels: both implementations rasterize with the same rules, so the
 measured difference today is 0 pixels above 1."""
@@ -40,7 +43,10 @@ def main():
     client, platform, libdir, work = sys.argv[1:5]
     os.makedirs(work, exist_ok=True)
     base = {k: v for k, v in os.environ.items() if k != "LD_LIBRARY_PATH"}
-    soft = dict(base, LD_LIBRARY_PATH=libdir)
+    if libdir.endswith(".json"):
+        soft = dict(base, __EGL_VENDOR_LIBRARY_FILENAMES=libdir)
+    else:
+        soft = dict(base, LD_LIBRARY_PATH=libdir)
     soft_ppm, mesa_ppm = os.path.join(work, "softgl.ppm"), os.path.join(work, "mesa.ppm")
     run(client, platform, soft_ppm, soft, "softgl", None)
     run(client, platform, mesa_ppm, base, "", "softgl")
