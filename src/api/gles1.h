@@ -5,9 +5,9 @@
  * desktop ones, and this layer adds only what ES has and desktop GL lacks
  * (docs/GLES1.md):
  *   gles1_fixed.c     the fixed-point (GLfixed, S15.16) commands, each
- *                     converting and calling the float command
+ *                     converting and calling the float command; glGetFixedv
  *   gles1_float.c     the single-precision forms desktop GL has only in
- *                     double (glClearDepthf, glOrthof ...), glGetFixedv
+ *                     double (glClearDepthf, glOrthof ...)
  *   gles1_state.c     the ES differences of shared commands: strings,
  *                     glGet state only ES has, array types, the texture
  *                     image rules, the point size array
