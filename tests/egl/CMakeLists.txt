@@ -40,6 +40,12 @@ if(SOFTGL_MESA_EGL AND SOFTGL_MESA_GLES1 AND Python3_Interpreter_FOUND)
   add_executable(egl_gles1_client gles1_client.c)
   target_link_libraries(egl_gles1_client PRIVATE ${SOFTGL_MESA_EGL} ${SOFTGL_MESA_GLES1})
   add_dependencies(egl_gles1_client softgl_dropin_EGL softgl_dropin_GLESv1_CM)
+  # The ES layer's state and errors, headless.
+  add_executable(egl_gles1_state_test gles1_state_test.cpp)
+  target_link_libraries(egl_gles1_state_test PRIVATE ${SOFTGL_MESA_EGL} ${SOFTGL_MESA_GLES1} GTest::gtest_main)
+  add_dependencies(egl_gles1_state_test softgl_dropin_EGL softgl_dropin_GLESv1_CM)
+  gtest_discover_tests(egl_gles1_state_test DISCOVERY_MODE PRE_TEST TEST_PREFIX egl.gles1.
+    PROPERTIES ENVIRONMENT "LD_LIBRARY_PATH=${SOFTGL_LIB_DIR};DISPLAY=;EGL_PLATFORM=" LABELS egl)
   add_test(NAME egl.gles1_surfaceless
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/gles1_compare.py $<TARGET_FILE:egl_gles1_client>
             surfaceless ${SOFTGL_LIB_DIR} ${CMAKE_CURRENT_BINARY_DIR}/gles1_surfaceless)
