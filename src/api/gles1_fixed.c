@@ -200,8 +200,13 @@ SGL_EXPORT void GL_APIENTRY glFogxv(GLenum pname, const GLfixed *params)
 /* ---- texturing (§3.7) ---- */
 
 /* Is a texture environment or parameter value an enum or boolean (passed
- * as it is) rather than a number? */
-static bool texenv_enum(GLenum pname) { return pname != GL_RGB_SCALE && pname != GL_ALPHA_SCALE && pname != GL_TEXTURE_ENV_COLOR; }
+ * as it is) rather than a number? The numbers of the environment: the
+ * scales, the colour, EXT_texture_lod_bias's bias. */
+static bool texenv_enum(GLenum pname)
+{
+    return pname != GL_RGB_SCALE && pname != GL_ALPHA_SCALE && pname != GL_TEXTURE_ENV_COLOR &&
+           pname != GL_TEXTURE_LOD_BIAS_EXT;
+}
 static bool texparam_enum(GLenum pname)
 {
     /* ES 1.1 table 3.10: filters, wraps and GENERATE_MIPMAP; the desktop

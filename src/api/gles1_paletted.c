@@ -60,8 +60,15 @@ void sgl_gles1_compressed_paletted(sgl_context *ctx, GLenum target, GLint level,
     if (!layout_of(internalformat, &l)) return; /* the caller asked sgl_gles1_is_paletted */
     /* "level must be zero or negative" and the border zero (INVALID_VALUE);
      * sizes are checked by glTexImage2D for each level. */
-    if (level > 0 || border != 0 || width < 0 || height < 0 || level < -30) {
+    if (level > 0 || border != 0 || width < 0 || height < 0) {
         sgl_error_why(ctx, GL_INVALID_VALUE, "a paletted image has level <= 0 and no border");
+        return;
+    }
+    /* -level more levels than the 1x1 one are not there to be given. */
+    int max_levels = 1;
+    while (max_levels < 31 && (width >> max_levels > 0 || height >> max_levels > 0)) max_levels++;
+    if (1 - (long)level > max_levels) {
+        sgl_error_why(ctx, GL_INVALID_VALUE, "-level is more mipmap levels than the image has");
         return;
     }
     const int levels = 1 - level;

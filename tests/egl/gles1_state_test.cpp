@@ -163,6 +163,10 @@ TEST_F(Gles1, EnumParametersAreNotConverted)
     GLfloat scale = 0;
     glGetTexEnvfv(GL_TEXTURE_ENV, GL_RGB_SCALE, &scale);
     EXPECT_EQ(scale, 2.0f);
+    glTexEnvx(GL_TEXTURE_FILTER_CONTROL_EXT, GL_TEXTURE_LOD_BIAS_EXT, FX(1.5)); // a number too
+    GLfloat bias = 0;
+    glGetTexEnvfv(GL_TEXTURE_FILTER_CONTROL_EXT, GL_TEXTURE_LOD_BIAS_EXT, &bias);
+    EXPECT_EQ(bias, 1.5f);
     glTexParameterx(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
     GLfixed mf = 0;
     glGetTexParameterxv(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, &mf);
@@ -293,6 +297,8 @@ TEST_F(Gles1, PalettedTextureErrorsAndTexels)
     expect_gl(GL_INVALID_VALUE); // border
     glCompressedTexImage2D(GL_TEXTURE_2D, -1, GL_PALETTE8_RGBA8_OES, 2, 1, 0, (GLsizei)d.size() + 1, d.data());
     expect_gl(GL_INVALID_VALUE); // size
+    glCompressedTexImage2D(GL_TEXTURE_2D, -2, GL_PALETTE8_RGBA8_OES, 2, 1, 0, (GLsizei)d.size() + 1, d.data());
+    expect_gl(GL_INVALID_VALUE); // a 2x1 image has 2 levels, not 3
     glCompressedTexImage2D(GL_TEXTURE_2D, -1, GL_PALETTE8_RGBA8_OES, 2, 1, 0, (GLsizei)d.size(), d.data());
     expect_gl(GL_NO_ERROR);
     // Draw the level-0 image over the pbuffer: left red, right green.
