@@ -58,6 +58,7 @@ GL_EXTENSIONS = [
     "GL_ARB_fragment_shader",
     "GL_ARB_framebuffer_object",
     "GL_ARB_imaging",
+    "GL_ARB_multisample",
     "GL_ARB_multitexture",
     "GL_ARB_occlusion_query",
     "GL_ARB_pixel_buffer_object",

@@ -5536,6 +5536,7 @@ void sgl_dlist_replay_node(struct sgl_context *ctx, const sgl_dlist_word *w)
         break;
     case SGL_OP_SampleCoverage:
         if (sgl_impl_glSampleCoverage) sgl_impl_glSampleCoverage((GLfloat)w[1].f, (GLboolean)w[2].u);
+        else if (sgl_impl_glSampleCoverageARB) sgl_impl_glSampleCoverageARB((GLfloat)w[1].f, (GLboolean)w[2].u);
         break;
     case SGL_OP_Scaled:
         if (sgl_impl_glScaled) sgl_impl_glScaled((GLdouble)w[1].d, (GLdouble)w[2].d, (GLdouble)w[3].d);

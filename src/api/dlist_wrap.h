@@ -856,6 +856,7 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glRotatef(GLfloat angle, GLfloat x, GLflo
 SGL_HIDDEN void sgl_rec_glRotatef(struct sgl_context *ctx, GLfloat angle, GLfloat x, GLfloat y, GLfloat z);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glSampleCoverage(GLfloat value, GLboolean invert);
 SGL_HIDDEN void sgl_rec_glSampleCoverage(struct sgl_context *ctx, GLfloat value, GLboolean invert);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glSampleCoverageARB(GLfloat value, GLboolean invert);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glScaled(GLdouble x, GLdouble y, GLdouble z);
 SGL_HIDDEN void sgl_rec_glScaled(struct sgl_context *ctx, GLdouble x, GLdouble y, GLdouble z);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glScalef(GLfloat x, GLfloat y, GLfloat z);
@@ -4896,6 +4897,14 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glWindowPos3svARB(const GLshort *v);
     sgl_rec_glSampleCoverage(sgl_c_, value, invert); \
     if (!sgl_c_->dlist.execute) return; } \
     sgl_impl_glSampleCoverage(value, invert); } \
+    SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glSampleCoverageARB \
+    SGL_EXPORT void GLAPIENTRY glSampleCoverageARB(GLfloat value, GLboolean invert) { \
+    struct sgl_context *sgl_c_ = sgl_current_context(); \
+    if (sgl_c_ && sgl_c_->dlist.compiling) { \
+    sgl_rec_glSampleCoverage(sgl_c_, value, invert); \
+    if (!sgl_c_->dlist.execute) return; } \
+    sgl_impl_glSampleCoverageARB(value, invert); } \
     SGL_HIDDEN void GLAPIENTRY
 #define SGL_WRAP_glScaled \
     SGL_EXPORT void GLAPIENTRY glScaled(GLdouble x, GLdouble y, GLdouble z) { \

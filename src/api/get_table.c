@@ -14,6 +14,7 @@
 #include "api/enable.h"
 #include "api/framebuffer_object.h"
 #include "api/impl_limits.h"
+#include "fb/sample_store.h"
 #include "api/shader_object.h"
 #include "api/texture_get.h"
 #include "api/version.h"
@@ -112,6 +113,13 @@ static void get_stack_depth(sgl_context *ctx, GLenum pname, sgl_get_values *out)
     }
     /* The depth counts the current matrix too: 1 initially (table 6.9). */
     out->v[0] = s->depth + 1;
+}
+
+/* GL_SAMPLE_BUFFERS and GL_SAMPLES of the draw framebuffer (fb/sample_store.h). */
+static void get_samples(sgl_context *ctx, GLenum pname, sgl_get_values *out)
+{
+    const bool ms = ctx->draw_fb && ctx->draw_fb->ms;
+    out->v[0] = !ms ? 0 : pname == GL_SAMPLE_BUFFERS ? 1 : SGL_SAMPLES;
 }
 
 static void get_texture_unit(sgl_context *ctx, GLenum pname, sgl_get_values *out)
@@ -317,9 +325,12 @@ static const entry table[] = {
     FLOATV(GL_POLYGON_OFFSET_FACTOR, 1, raster.offset_factor),
     FLOATV(GL_POLYGON_OFFSET_UNITS, 1, raster.offset_units),
 
-    /* Table 6.16-6.19: multisample (none) and texture units. */
-    CONST1(GL_SAMPLE_BUFFERS, SGL_GET_KIND_INT, 0),
-    CONST1(GL_SAMPLES, SGL_GET_KIND_INT, 0),
+    /* Table 6.16-6.19: multisample (the draw framebuffer's, table 6.35) and
+     * texture units. */
+    FN(GL_SAMPLE_BUFFERS, SGL_GET_KIND_INT, 1, get_samples),
+    FN(GL_SAMPLES, SGL_GET_KIND_INT, 1, get_samples),
+    FLOATV(GL_SAMPLE_COVERAGE_VALUE, 1, fragment.sample_coverage_value),
+    BOOLV(GL_SAMPLE_COVERAGE_INVERT, 1, fragment.sample_coverage_invert),
     FN(GL_ACTIVE_TEXTURE, SGL_GET_KIND_INT, 1, get_texture_unit),
 
     /* Table 6.20: pixel operations. */

@@ -5,6 +5,7 @@
  * accumulation buffer holds. */
 #include "fragment/fragment.h"
 #include "raster/bins.h"
+#include "fb/sample_store.h"
 #include "api/dlist_wrap.h"
 #include "api/framebuffer_object.h"
 
@@ -40,6 +41,8 @@ SGL_API(glAccum)(GLenum op, GLfloat value)
         const sgl_colorbuf *targets[SGL_FB_MAX_DRAW_BUFFERS + 1];
         int n = sgl_fb_draw_targets(fb, targets);
         for (int k = 0; k < n; k++) write_return(ctx, targets[k], r, value);
+        /* The returned colour covers every sample of the pixel. */
+        sgl_samples_broadcast(fb, r.x0, r.y0, r.x1, r.y1, SGL_SAMPLES_COLOR);
         return;
     }
     const sgl_framebuffer *rfb = ctx->read_fb;

@@ -208,6 +208,15 @@ static void restore(sgl_context *ctx, const struct sgl_attrib_frame *f)
         memcpy(o->color_mask, fo->color_mask, sizeof(o->color_mask));
         memcpy(o->clear_color, fo->clear_color, sizeof(o->clear_color));
     }
+    if (m & GL_MULTISAMPLE_BIT) {
+        /* Table 6.17: the enables and glSampleCoverage's state. */
+        o->multisample = fo->multisample;
+        o->sample_alpha_to_coverage = fo->sample_alpha_to_coverage;
+        o->sample_alpha_to_one = fo->sample_alpha_to_one;
+        o->sample_coverage = fo->sample_coverage;
+        o->sample_coverage_value = fo->sample_coverage_value;
+        o->sample_coverage_invert = fo->sample_coverage_invert;
+    }
     if (m & GL_HINT_BIT) ctx->hints = f->hints;
     if (m & GL_SCISSOR_BIT) {
         o->scissor_test = fo->scissor_test;

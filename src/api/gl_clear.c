@@ -6,6 +6,7 @@
 #include "api/framebuffer_object.h"
 #include "raster/bins.h"
 #include "raster/hsr.h"
+#include "fb/sample_store.h"
 
 #include <string.h>
 
@@ -49,6 +50,7 @@ static bool bin_clear(sgl_context *ctx, GLbitfield mask, sgl_rect r)
     c.rect = r;
     c.row_length = fb->width;
     if ((mask & GL_ACCUM_BUFFER_BIT) && fb->accum) return false;
+    if (fb->ms) return false; /* every sample is cleared too (clear_buffers) */
     if (mask & GL_COLOR_BUFFER_BIT) {
         if ((fb->draw_both && fb->double_buffered) || fb->more_draw_count) return false;
         if (fb->draw_index >= 0 && fb->color[fb->draw_index].base) {
@@ -74,6 +76,8 @@ static bool bin_clear(sgl_context *ctx, GLbitfield mask, sgl_rect r)
     if (!c.color && !c.depth && !c.stencil) return true;
     return sgl_bins_add_clear(ctx, &c);
 }
+
+static void clear_buffers(sgl_context *ctx, const sgl_framebuffer *fb, GLbitfield mask, sgl_rect r);
 
 SGL_API(glClear)(GLbitfield mask)
 {
@@ -102,7 +106,28 @@ SGL_API(glClear)(GLbitfield mask)
     }
     sgl_bins_flush(ctx); /* what was drawn before is cleared after it */
     const sgl_fragment_state *fs = &ctx->fragment;
+    clear_buffers(ctx, fb, mask, r);
+    /* Spec 4.2.3: with a multisample buffer, every sample of the selected
+     * buffers is cleared as well. */
+    for (int s = 0; fb->ms && s < SGL_SAMPLES; s++) {
+        sgl_framebuffer view;
+        sgl_samples_view(fb, s, &view);
+        clear_buffers(ctx, &view, mask, r);
+    }
+    if ((mask & GL_ACCUM_BUFFER_BIT) && fb->accum) {
+        for (int y = r.y0; y < r.y1; y++)
+            for (int x = r.x0; x < r.x1; x++)
+                memcpy(fb->accum + ((size_t)y * (size_t)fb->width + (size_t)x) * 4, fs->clear_accum,
+                       4 * sizeof(float));
+    }
+    if (depth_everywhere) sgl_hsr_depth_cleared(ctx, sgl_depth_from_float(fs->clear_depth, fb->depth_bits));
+}
 
+/* The colour, depth and stencil part of glClear on fb (a framebuffer, or
+ * one sample's view of it). */
+static void clear_buffers(sgl_context *ctx, const sgl_framebuffer *fb, GLbitfield mask, sgl_rect r)
+{
+    const sgl_fragment_state *fs = &ctx->fragment;
     if (mask & GL_COLOR_BUFFER_BIT) {
         /* Every draw buffer (GL 2.0 spec 4.2.3). */
         const sgl_colorbuf *targets[SGL_FB_MAX_DRAW_BUFFERS + 1];
@@ -124,10 +149,4 @@ SGL_API(glClear)(GLbitfield mask)
             for (int x = r.x0; x < r.x1; x++) row[x] = (uint8_t)((row[x] & ~wm) | (s & wm));
         }
     }
-    if ((mask & GL_ACCUM_BUFFER_BIT) && fb->accum) {
-        for (int y = r.y0; y < r.y1; y++)
-            for (int x = r.x0; x < r.x1; x++)
-                memcpy(fb->accum + ((size_t)y * (size_t)fb->width + (size_t)x) * 4, fs->clear_accum,
-                       4 * sizeof(float));
-    }    if (depth_everywhere) sgl_hsr_depth_cleared(ctx, sgl_depth_from_float(fs->clear_depth, fb->depth_bits));
 }

@@ -37,6 +37,10 @@ bool *sgl_enable_flag(sgl_context *ctx, GLenum cap)
     case GL_BLEND: return &ctx->fragment.blend;
     case GL_DITHER: return &ctx->fragment.dither;
     case GL_COLOR_LOGIC_OP: return &ctx->fragment.color_logic_op;
+    case GL_MULTISAMPLE: return &ctx->fragment.multisample;
+    case GL_SAMPLE_ALPHA_TO_COVERAGE: return &ctx->fragment.sample_alpha_to_coverage;
+    case GL_SAMPLE_ALPHA_TO_ONE: return &ctx->fragment.sample_alpha_to_one;
+    case GL_SAMPLE_COVERAGE: return &ctx->fragment.sample_coverage;
     case GL_TEXTURE_1D: return &ctx->texture_enabled[ctx->active_texture][0];
     case GL_TEXTURE_2D: return &ctx->texture_enabled[ctx->active_texture][1];
     case GL_TEXTURE_3D: return &ctx->texture_enabled[ctx->active_texture][2];

@@ -13,6 +13,7 @@
 #include "api/pixel_buffer.h"
 #include "api/pixel_format.h"
 #include "fragment/fragment.h"
+#include "fb/sample_store.h"
 #include "geom/feedback.h"
 
 #include <math.h>
@@ -244,6 +245,9 @@ static void stencil_row(sgl_context *ctx, int j, int w, const uint32_t *idx)
                 uint8_t *p = &fb->stencil[(size_t)y * (size_t)fb->width + (size_t)x];
                 *p = (uint8_t)((*p & ~mask) | (v & mask));
             }
+        /* Every sample of a multisample buffer gets the value (fb/sample_store.h). */
+        sgl_samples_broadcast(fb, SGL_MAX(x0, r.x0), SGL_MAX(y0, r.y0), SGL_MIN(x1, r.x1), SGL_MIN(y1, r.y1),
+                              SGL_SAMPLES_STENCIL);
     }
 }
 
@@ -265,6 +269,8 @@ static void depth_row(sgl_context *ctx, int j, int w, const float *z)
         for (int y = SGL_MAX(y0, r.y0); y < SGL_MIN(y1, r.y1); y++)
             for (int x = SGL_MAX(x0, r.x0); x < SGL_MIN(x1, r.x1); x++)
                 fb->depth[(size_t)y * (size_t)fb->width + (size_t)x] = v;
+        sgl_samples_broadcast(fb, SGL_MAX(x0, r.x0), SGL_MAX(y0, r.y0), SGL_MIN(x1, r.x1), SGL_MIN(y1, r.y1),
+                              SGL_SAMPLES_DEPTH);
     }
 }
 

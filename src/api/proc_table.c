@@ -602,6 +602,7 @@ extern void glResetMinmax(void) SGL_WEAK_REF;
 extern void glRotated(void) SGL_WEAK_REF;
 extern void glRotatef(void) SGL_WEAK_REF;
 extern void glSampleCoverage(void) SGL_WEAK_REF;
+extern void glSampleCoverageARB(void) SGL_WEAK_REF;
 extern void glScaled(void) SGL_WEAK_REF;
 extern void glScalef(void) SGL_WEAK_REF;
 extern void glScissor(void) SGL_WEAK_REF;
@@ -1511,6 +1512,7 @@ static const struct sgl_proc sgl_procs[] = {
     {"glRotated", glRotated, NULL},
     {"glRotatef", glRotatef, NULL},
     {"glSampleCoverage", glSampleCoverage, NULL},
+    {"glSampleCoverageARB", glSampleCoverageARB, glSampleCoverage},
     {"glScaled", glScaled, NULL},
     {"glScalef", glScalef, NULL},
     {"glScissor", glScissor, NULL},

@@ -2,6 +2,7 @@
  * buffers. Conversions follow GL 2.1 spec 2.14.9 (float -> unsigned
  * normalised: round(c * (2^b - 1))) and 3.6.4/4.3.2 for reading back. */
 #include "fb/framebuffer.h"
+#include "fb/sample_store.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -42,6 +43,7 @@ void sgl_framebuffer_free_ancillary(sgl_framebuffer *fb)
     free(fb->depth);
     free(fb->stencil);
     free(fb->accum);
+    sgl_samples_free(fb);
     fb->depth = NULL;
     fb->stencil = NULL;
     fb->accum = NULL;

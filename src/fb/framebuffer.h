@@ -53,6 +53,9 @@ typedef struct sgl_framebuffer {
     int accum_bits;
     float *accum;              /* RGBA float accumulation buffer, or NULL */
     int red_bits, green_bits, blue_bits, alpha_bits;
+    /* The multisample buffer (fb/sample_store.h): NULL when SAMPLE_BUFFERS
+     * is 0, the window system's choice otherwise. */
+    struct sgl_sample_store *ms;
 } sgl_framebuffer;
 
 /* Describe a colour buffer in caller-owned memory. bytes_per_row is the

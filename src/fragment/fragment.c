@@ -5,6 +5,7 @@
  * convention that smaller window z is nearer and glDepthFunc choosing the
  * comparison. */
 #include "fragment/fragment.h"
+#include "fragment/multisample.h"
 #include "api/query.h"
 #include "raster/bins.h"
 #include "geom/light.h"
@@ -189,7 +190,7 @@ static bool simple_state(const sgl_context *ctx, const sgl_frag_needs *needs, bo
     const sgl_framebuffer *fb = ctx->draw_fb;
     const sgl_fragment_state *fs = &ctx->fragment;
     /* An active occlusion query counts fragments in the general path. */
-    if (!fb || sgl_query_counting(ctx) || needs->spec || needs->fog || (needs->tex_units & ~tex_allowed) || fs->alpha_test ||
+    if (!fb || fb->ms || sgl_query_counting(ctx) || needs->spec || needs->fog || (needs->tex_units & ~tex_allowed) || fs->alpha_test ||
         ctx->raster.polygon_stipple ||
         (fs->stencil_test && fb->stencil) || (fs->blend && !allow_blend) || fs->color_logic_op || !fs->color_mask[0] ||
         !fs->color_mask[1] || !fs->color_mask[2] || !fs->color_mask[3] || fb->draw_both || fb->draw_index < 0 ||
@@ -236,6 +237,53 @@ static bool flush_simple(sgl_context *ctx, sgl_frag_batch *b, int n, const sgl_f
     return true;
 }
 
+/* The stencil and depth tests of one fragment at one pixel of fb, then
+ * its colour written to every draw target (spec 4.1.5-4.1.10). With a
+ * multisample buffer fb is one sample's view (fb/sample_store.h). */
+static void write_pixel(sgl_context *ctx, sgl_framebuffer *fb, const sgl_colorbuf *const *targets, int ntargets,
+                        int x, int y, float zf, const float c[4], int face)
+{
+    const sgl_fragment_state *fs = &ctx->fragment;
+    const bool depth_test = fs->depth_test && fb->depth;
+    const bool stencil_test = fs->stencil_test && fb->stencil;
+    size_t idx = (size_t)y * (size_t)fb->width + (size_t)x;
+    if (stencil_test) {
+        uint8_t *sp = &fb->stencil[idx];
+        uint8_t s = *sp;
+        uint8_t ref = (uint8_t)SGL_CLAMP(fs->stencil_ref[face], 0, 255);
+        uint8_t vm = (uint8_t)fs->stencil_value_mask[face];
+        uint8_t wm = (uint8_t)fs->stencil_writemask[face];
+        if (!compare(fs->stencil_func[face], ref & vm, s & vm)) {
+            uint8_t ns = stencil_op(fs->stencil_fail[face], s, ref);
+            *sp = (uint8_t)((s & ~wm) | (ns & wm));
+            return;
+        }
+        bool zpass = true;
+        if (depth_test) {
+            uint32_t z = sgl_depth_from_float(zf, fb->depth_bits);
+            zpass = compare(fs->depth_func, z, fb->depth[idx]);
+        }
+        uint8_t ns = stencil_op(zpass ? fs->stencil_zpass[face] : fs->stencil_zfail[face], s, ref);
+        *sp = (uint8_t)((s & ~wm) | (ns & wm));
+        if (!zpass) return;
+        if (depth_test && fs->depth_mask) fb->depth[idx] = sgl_depth_from_float(zf, fb->depth_bits);
+    } else if (depth_test) {
+        uint32_t z = sgl_depth_from_float(zf, fb->depth_bits);
+        if (!compare(fs->depth_func, z, fb->depth[idx])) return;
+        if (fs->depth_mask) fb->depth[idx] = z;
+    }
+    /* Passed the depth test, or reached it with the test off (spec
+     * 4.1.7): one sample for an active occlusion query. */
+    if (sgl_query_counting(ctx)) sgl_query_count(ctx);
+    if (!(fs->color_mask[0] || fs->color_mask[1] || fs->color_mask[2] || fs->color_mask[3])) return;
+    /* Every draw buffer gets the same colour (GL 2.0 spec 4.2.1, fixed
+     * function), each blended with its own destination. */
+    for (int k = 0; k < ntargets; k++) {
+        float ck[4] = {c[0], c[1], c[2], c[3]};
+        write_color(ctx, targets[k], x, y, ck);
+    }
+}
+
 void sgl_fragment_flush(sgl_context *ctx, sgl_frag_batch *b)
 {
     sgl_framebuffer *fb = ctx->draw_fb;
@@ -267,18 +315,17 @@ void sgl_fragment_flush(sgl_context *ctx, sgl_frag_batch *b)
         sgl_texture_shade(ctx, b, needs.tex_units);
         b->n = 0;
     }
-    const bool depth_test = fs->depth_test && fb->depth;
-    const bool stencil_test = fs->stencil_test && fb->stencil;
     /* Spec 4.1.5: the back set for back-facing polygons, the front set for
      * everything else (b->front_facing is true for points, lines, bitmaps
      * and pixel rectangles); EXT_stencil_two_side's back set while its test
      * is enabled. */
     const int face = b->front_facing ? SGL_STENCIL_FRONT
                                      : fs->stencil_two_side ? SGL_STENCIL_BACK_EXT : SGL_STENCIL_BACK;
-    const bool any_color_write = fs->color_mask[0] || fs->color_mask[1] || fs->color_mask[2] || fs->color_mask[3];
-    const bool counting = sgl_query_counting(ctx);
     const sgl_colorbuf *targets[SGL_FB_MAX_DRAW_BUFFERS + 1];
     const int ntargets = sgl_fb_draw_targets(fb, targets);
+    const bool ms = fb->ms != NULL;
+    sgl_ms_views views;
+    if (ms) sgl_ms_views_init(fb, &views);
 
     for (int i = 0; i < n; i++) {
         int x = b->x[i], y = b->y[i];
@@ -296,43 +343,22 @@ void sgl_fragment_flush(sgl_context *ctx, sgl_frag_batch *b)
          * rasterization: in RGBA mode the coverage multiplies alpha, before
          * any per-fragment test sees it. */
         if (b->antialiased) c[3] *= b->coverage[i];
+        /* Multisample fragment operations (spec 4.1.3), before the alpha test. */
+        unsigned mask = 0;
+        if (ms && !(mask = sgl_ms_fragment_mask(ctx, b, i, c))) continue;
         if (fs->alpha_test && !compare_f(fs->alpha_func, sgl_clampf(c[3], 0, 1), sgl_clampf(fs->alpha_ref, 0, 1)))
             continue;
-        size_t idx = (size_t)y * (size_t)fb->width + (size_t)x;
-        if (stencil_test) {
-            uint8_t *sp = &fb->stencil[idx];
-            uint8_t s = *sp;
-            uint8_t ref = (uint8_t)SGL_CLAMP(fs->stencil_ref[face], 0, 255);
-            uint8_t vm = (uint8_t)fs->stencil_value_mask[face];
-            uint8_t wm = (uint8_t)fs->stencil_writemask[face];
-            if (!compare(fs->stencil_func[face], ref & vm, s & vm)) {
-                uint8_t ns = stencil_op(fs->stencil_fail[face], s, ref);
-                *sp = (uint8_t)((s & ~wm) | (ns & wm));
-                continue;
-            }
-            bool zpass = true;
-            if (depth_test) {
-                uint32_t z = sgl_depth_from_float(b->z[i], fb->depth_bits);
-                zpass = compare(fs->depth_func, z, fb->depth[idx]);
-            }
-            uint8_t ns = stencil_op(zpass ? fs->stencil_zpass[face] : fs->stencil_zfail[face], s, ref);
-            *sp = (uint8_t)((s & ~wm) | (ns & wm));
-            if (!zpass) continue;
-            if (depth_test && fs->depth_mask) fb->depth[idx] = sgl_depth_from_float(b->z[i], fb->depth_bits);
-        } else if (depth_test) {
-            uint32_t z = sgl_depth_from_float(b->z[i], fb->depth_bits);
-            if (!compare(fs->depth_func, z, fb->depth[idx])) continue;
-            if (fs->depth_mask) fb->depth[idx] = z;
+        if (!ms) {
+            write_pixel(ctx, fb, targets, ntargets, x, y, b->z[i], c, face);
+            continue;
         }
-        /* Passed the depth test, or reached it with the test off (spec
-         * 4.1.7): one sample for an active occlusion query. */
-        if (counting) sgl_query_count(ctx);
-        if (!any_color_write) continue;
-        /* Every draw buffer gets the same colour (GL 2.0 spec 4.2.1, fixed
-         * function), each blended with its own destination. */
-        for (int k = 0; k < ntargets; k++) {
-            float ck[4] = {c[0], c[1], c[2], c[3]};
-            write_color(ctx, targets[k], x, y, ck);
-        }
+        /* Each covered sample is tested and written on its own (spec
+         * 3.2.1, 4.1.3), then the pixel's resolve is brought up to date. */
+        for (int s = 0; s < SGL_SAMPLES; s++)
+            if (mask & (1u << s))
+                write_pixel(ctx, &views.view[s], views.targets[s], views.ntargets, x, y, sgl_ms_sample_z(b, i, s),
+                            c, face);
+        for (int k = 0; k < ntargets; k++) sgl_samples_resolve_pixel(fb, targets[k], x, y);
+        sgl_samples_resolve_depth_stencil(fb, x, y);
     }
 }

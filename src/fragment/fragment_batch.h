@@ -26,6 +26,14 @@ typedef struct sgl_frag_batch {
     /* Coverage of an antialiased primitive's fragments (GL 2.1 spec 3.3.1,
      * 3.4.2, 3.5.3), in (0, 1]; read only when `antialiased` is set. */
     float coverage[SGL_FRAG_MAX];
+    /* Multisample rasterization (GL 2.1 spec 3.2.1, fb/sample_store.h):
+     * bit s of sample_mask[i] is set when fragment i covers sample s, and
+     * (dzdx, dzdy) is the window z plane's slope, so each sample is given
+     * the depth at its own position. Read only when `multisample` is set;
+     * otherwise a fragment covers every sample with its one z. */
+    uint8_t sample_mask[SGL_FRAG_MAX];
+    float dzdx, dzdy;
+    bool multisample;
     bool front_facing;
     bool polygon;                    /* from a polygon: the polygon stipple applies */
     bool antialiased;                /* coverage[] multiplies alpha (spec 3.12) */
@@ -42,6 +50,7 @@ static inline void sgl_frag_batch_move(sgl_frag_batch *b, int m, int i)
     memcpy(b->spec[m], b->spec[i], sizeof(b->spec[m]));
     b->fog[m] = b->fog[i];
     b->coverage[m] = b->coverage[i];
+    b->sample_mask[m] = b->sample_mask[i];
     for (int u = 0; u < SGL_FRAG_TEX_UNITS; u++) {
         memcpy(b->tex[u][m], b->tex[u][i], sizeof(b->tex[u][m]));
         memcpy(b->tex_deriv[u][m], b->tex_deriv[u][i], sizeof(b->tex_deriv[u][m]));

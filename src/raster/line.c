@@ -17,6 +17,7 @@
 #include "raster/coverage.h"
 #include "raster/hsr.h"
 #include "raster/interp.h"
+#include "raster/multisample.h"
 
 #include <math.h>
 
@@ -248,6 +249,14 @@ static void smooth_line(sgl_context *ctx, const sgl_raster_prim *p, unsigned *st
 void sgl_raster_line(sgl_context *ctx, const sgl_raster_prim *p, unsigned *stipple_counter)
 {
     if (ctx->hsr) sgl_hsr_flush(ctx); /* the polygons before it are drawn before it (raster/hsr.h) */
+    if (sgl_multisampling(ctx)) {
+        /* 3.4.4: line smoothing and stipple are not applied here. */
+        float w = ctx->raster.line_smooth ? sgl_clampf(ctx->raster.line_width, SGL_SMOOTH_LINE_WIDTH_MIN,
+                                                       SGL_SMOOTH_LINE_WIDTH_MAX)
+                                          : sgl_clampf(ctx->raster.line_width, SGL_LINE_WIDTH_MIN, SGL_LINE_WIDTH_MAX);
+        sgl_raster_ms_line(ctx, p, w);
+        return;
+    }
     if (ctx->raster.line_smooth) {
         const sgl_vertex *a = p->v[0], *b = p->v[1];
         if (!isfinite(a->win[0]) || !isfinite(a->win[1]) || !isfinite(b->win[0]) || !isfinite(b->win[1])) return;

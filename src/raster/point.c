@@ -5,6 +5,7 @@
 #include "raster/coverage.h"
 #include "raster/hsr.h"
 #include "raster/interp.h"
+#include "raster/multisample.h"
 
 #include <math.h>
 #include <string.h>
@@ -13,8 +14,7 @@
  * times 1/sqrt(a + b d + c d^2), clamped to [POINT_SIZE_MIN,
  * POINT_SIZE_MAX]. The eye coordinates are valid whenever the attenuation
  * is not (1, 0, 0): that makes ctx->need_eye true (sgl_update_derived). The
- * fade threshold only applies with multisampling, which softgl does not
- * have, so the derived size goes to rasterization as it is. */
+ * fade threshold only applies with multisampling (sgl_raster_point). */
 static bool attenuated(const sgl_context *ctx)
 {
     const float *a = ctx->raster.point_atten;
@@ -43,6 +43,11 @@ static float derived_point_size(const sgl_context *ctx, const sgl_vertex *v)
 typedef struct point_shape {
     long x0, x1, y0, y1;
     double disc_radius; /* 0: a square */
+    /* Multisample rasterization (3.3.3): > 0, the size of the region whose
+     * samples the fragments cover -- a circle, or a square for sprites. */
+    float ms_size;
+    bool ms_square;
+    float ms_fade; /* the fade factor (1: none) alpha is multiplied by */
 } point_shape;
 
 /* The fragments of a point, all with the point's attributes. `sprite`
@@ -67,10 +72,17 @@ static void emit_point(sgl_context *ctx, const sgl_raster_prim *p, const point_s
     const float inv = 1.0f / size;
     const float tsign = ctx->raster.point_sprite_origin == GL_LOWER_LEFT ? 1.0f : -1.0f;
     sgl_frag_batch *b = sgl_raster_batch_start(ctx, p->front_facing, false, smooth);
+    const bool ms = sh->ms_size > 0.0f;
+    b->multisample = ms;
+    if (ms && sh->ms_fade < 1.0f) b->antialiased = true;
+    b->dzdx = b->dzdy = 0.0f;
     float z = sgl_clampf(v->win[2] + p->z_offset, 0.0f, 1.0f);
     for (long py = ys; py < ye; py++) {
         for (long px = xs; px < xe; px++) {
             double a = 1.0;
+            unsigned mask = 0;
+            if (ms && !(mask = sgl_raster_ms_point_mask(x, y, sh->ms_size, sh->ms_square, (int)px, (int)py)))
+                continue;
             if (smooth) {
                 a = sgl_coverage_disc(x, y, sh->disc_radius, (double)px, (double)py, (double)px + 1.0,
                                       (double)py + 1.0);
@@ -80,7 +92,8 @@ static void emit_point(sgl_context *ctx, const sgl_raster_prim *p, const point_s
             b->x[i] = (int)px;
             b->y[i] = (int)py;
             b->z[i] = z;
-            b->coverage[i] = (float)SGL_MIN(a, 1.0);
+            b->coverage[i] = ms ? sh->ms_fade : (float)SGL_MIN(a, 1.0);
+            b->sample_mask[i] = (uint8_t)mask;
             sgl_interp_store(vals, count, NULL, 0, b, i);
             for (int u = 0; replace && u < SGL_MAX_TEXTURE_UNITS; u++) {
                 if (!(replace & (1u << u))) continue;
@@ -105,7 +118,29 @@ void sgl_raster_point(sgl_context *ctx, const sgl_raster_prim *p)
     const sgl_vertex *v = p->v[0];
     float x = v->win[0], y = v->win[1];
     if (!isfinite(x) || !isfinite(y)) return;
-    point_shape sh = {0, 0, 0, 0, 0.0};
+    point_shape sh = {0, 0, 0, 0, 0.0, 0.0f, false, 1.0f};
+    if (sgl_multisampling(ctx)) {
+        /* 3.3.3: whatever POINT_SMOOTH says, the samples inside the circle
+         * of diameter `size` (the square, for point sprites) are covered. */
+        const bool sprite = ctx->raster.point_sprite;
+        float size = sgl_clampf(derived_point_size(ctx, v), SGL_POINT_SIZE_MIN, SGL_POINT_SIZE_MAX);
+        /* GL 1.4 spec 3.3: below the fade threshold the point is drawn at
+         * the threshold size with alpha scaled by (size / threshold)^2. */
+        const float fade = ctx->raster.point_fade_threshold;
+        if (size < fade) {
+            sh.ms_fade = (size / fade) * (size / fade);
+            size = fade;
+        }
+        const float half = 0.5f * size;
+        sh.x0 = (long)floorf(x - half) - 1;
+        sh.y0 = (long)floorf(y - half) - 1;
+        sh.x1 = (long)ceilf(x + half) + 1;
+        sh.y1 = (long)ceilf(y + half) + 1;
+        sh.ms_size = size;
+        sh.ms_square = sprite;
+        emit_point(ctx, p, &sh, sprite, size);
+        return;
+    }
     if (ctx->raster.point_sprite) {
         /* GL 2.0 spec 3.3.1: a fragment for each pixel whose centre lies
          * inside the square of side `size` (the derived size, not rounded)

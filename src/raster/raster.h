@@ -33,6 +33,7 @@ static inline sgl_frag_batch *sgl_raster_batch_start(sgl_context *ctx, bool fron
     b->front_facing = front_facing;
     b->polygon = polygon;
     b->antialiased = antialiased;
+    b->multisample = false;
     return b;
 }
 

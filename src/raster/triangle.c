@@ -29,6 +29,7 @@
 #include "raster/interp.h"
 #include "raster/bins.h"
 #include "raster/hsr.h"
+#include "raster/multisample.h"
 
 #include <math.h>
 
@@ -146,7 +147,8 @@ void sgl_raster_triangle(sgl_context *ctx, const sgl_raster_prim *p)
      * antialiased polygon is not sorted (its coverage is only seen through
      * blending, which raster/hsr.h leaves to the z-buffer): the polygons
      * held before it are drawn first. */
-    if (ctx->raster.polygon_smooth) {
+    const bool multisample = sgl_multisampling(ctx); /* polygon smoothing is ignored (3.5.6) */
+    if (ctx->raster.polygon_smooth && !multisample) {
         if (ctx->hsr && !sgl_hsr_filtering(ctx)) sgl_hsr_flush(ctx);
     } else if (sgl_hsr_active(ctx) && sgl_hsr_collect(ctx, p)) {
         return;
@@ -161,6 +163,11 @@ void sgl_raster_triangle(sgl_context *ctx, const sgl_raster_prim *p)
     /* What the fragment stage needs, asked once per triangle. */
     const sgl_frag_needs needs = sgl_fragment_needs(ctx);
     sgl_interp ip;
+    if (multisample) {
+        setup_interp(p, &needs, area2, &ip);
+        sgl_raster_ms_triangle(ctx, p, &ip, X, Y, area2);
+        return;
+    }
     if (ctx->raster.polygon_smooth) {
         /* antialiased: raster/smooth_polygon.c */
         setup_interp(p, &needs, area2, &ip);

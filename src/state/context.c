@@ -192,6 +192,8 @@ sgl_context *sgl_context_create(void)
     f->draw_buffer = GL_FRONT;
     for (int i = 0; i < SGL_FB_MAX_DRAW_BUFFERS - 1; i++) f->draw_buffers_more[i] = GL_NONE;
     f->read_buffer = GL_FRONT;
+    f->multisample = true;
+    f->sample_coverage_value = 1.0f;
 
     init_lighting(&ctx->lighting);
     ctx->fog.mode = GL_EXP;

@@ -184,6 +184,14 @@ typedef struct sgl_fragment_state {
      * list, GL_NONE beyond it and after glDrawBuffer. */
     GLenum draw_buffers_more[SGL_FB_MAX_DRAW_BUFFERS - 1];
     GLenum read_buffer;
+    /* Multisample (GL 2.1 spec 3.2.1, 4.1.3; table 6.17, GL_MULTISAMPLE_BIT):
+     * GL_MULTISAMPLE (initially enabled), the three coverage enables and
+     * glSampleCoverage's value (clamped to [0,1]) and invert flag. They act
+     * only on a framebuffer with a multisample buffer (fb/sample_store.h). */
+    bool multisample;
+    bool sample_alpha_to_coverage, sample_alpha_to_one, sample_coverage;
+    float sample_coverage_value;
+    bool sample_coverage_invert;
 } sgl_fragment_state;
 
 /* ---- pixel storage modes (spec 3.6.1, 4.3.2) ---- */

@@ -3,6 +3,7 @@
  * functions over arrays: no display, so they are unit-tested as they are. */
 #include "winsys/egl/egl_internal.h"
 #include "state/context.h" /* SGL_MAX_VIEWPORT */
+#include "fb/sample_store.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -26,13 +27,13 @@ static const struct { EGLint depth, stencil; } ancillary[] = {
     {0, 0}, {16, 0}, {24, 0}, {24, 8},
 };
 
-static const sgl_glx_config *find_glx(const sgl_glx_config *g, int n, EGLint r, EGLint gr, EGLint b, EGLint a,
-                                      EGLint depth, EGLint stencil, bool double_buffer)
+static const sgl_glx_config *find_glx(const sgl_glx_config *g, int n, const sgl_egl_config *c, bool double_buffer)
 {
     for (int i = 0; i < n; i++)
-        if (g[i].visualid && g[i].visual_class == TrueColor && g[i].red_bits == r && g[i].green_bits == gr &&
-            g[i].blue_bits == b && g[i].alpha_bits == a && g[i].depth_bits == depth && g[i].stencil_bits == stencil &&
-            g[i].accum_bits == 0 && g[i].double_buffer == double_buffer)
+        if (g[i].visualid && g[i].visual_class == TrueColor && g[i].red_bits == c->red && g[i].green_bits == c->green &&
+            g[i].blue_bits == c->blue && g[i].alpha_bits == c->alpha && g[i].depth_bits == c->depth &&
+            g[i].stencil_bits == c->stencil && g[i].accum_bits == 0 && g[i].samples == c->samples &&
+            g[i].double_buffer == double_buffer)
             return &g[i];
     return NULL;
 }
@@ -40,6 +41,8 @@ static const sgl_glx_config *find_glx(const sgl_glx_config *g, int n, EGLint r, 
 int sgl_egl_configs_build(sgl_egl_config *out, int cap, const sgl_glx_config *glx_configs, int nglx)
 {
     int n = 0;
+    /* Each layout and ancillary pair without and with a multisample buffer. */
+    for (int samples = 0; samples <= SGL_SAMPLES; samples += SGL_SAMPLES)
     for (size_t l = 0; l < SGL_ARRAY_SIZE(layouts); l++)
         for (size_t a = 0; a < SGL_ARRAY_SIZE(ancillary); a++) {
             if (n >= cap) return n;
@@ -53,12 +56,13 @@ int sgl_egl_configs_build(sgl_egl_config *out, int cap, const sgl_glx_config *gl
             c->alpha = layouts[l].a;
             c->depth = ancillary[a].depth;
             c->stencil = ancillary[a].stencil;
+            c->samples = samples;
             c->surface_types = EGL_PBUFFER_BIT;
             c->native_visual_type = EGL_NONE;
             const sgl_glx_config *gd = NULL, *gs = NULL;
             if (glx_configs) {
-                gd = find_glx(glx_configs, nglx, c->red, c->green, c->blue, c->alpha, c->depth, c->stencil, true);
-                gs = find_glx(glx_configs, nglx, c->red, c->green, c->blue, c->alpha, c->depth, c->stencil, false);
+                gd = find_glx(glx_configs, nglx, c, true);
+                gs = find_glx(glx_configs, nglx, c, false);
             }
             if (gd && gs && gd->visualid == gs->visualid) {
                 /* Window surfaces keep their back buffer across a swap
@@ -108,8 +112,8 @@ bool sgl_egl_config_attrib(const sgl_egl_config *c, EGLint attribute, EGLint *va
     case EGL_NATIVE_RENDERABLE: *value = EGL_FALSE; return true;
     case EGL_NATIVE_VISUAL_ID: *value = c->native_visual_id; return true;
     case EGL_NATIVE_VISUAL_TYPE: *value = c->native_visual_type; return true;
-    case EGL_SAMPLE_BUFFERS:
-    case EGL_SAMPLES: *value = 0; return true;
+    case EGL_SAMPLE_BUFFERS: *value = c->samples ? 1 : 0; return true;
+    case EGL_SAMPLES: *value = c->samples; return true;
     case EGL_SURFACE_TYPE: *value = c->surface_types; return true;
     case EGL_TRANSPARENT_TYPE: *value = EGL_NONE; return true;
     case EGL_TRANSPARENT_RED_VALUE:
@@ -264,12 +268,13 @@ static int compare(const sgl_egl_config *a, const sgl_egl_config *b, const reque
      * configs. 3. More colour bits among the requested components first. */
     int ca = color_bits(a, rq), cb = color_bits(b, rq);
     if (ca != cb) return cb - ca;
-    /* 4. smaller EGL_BUFFER_SIZE, 5./6. fewer samples (none here), 7.
+    /* 4. smaller EGL_BUFFER_SIZE, 5./6. fewer sample buffers and samples, 7.
      * smaller EGL_DEPTH_SIZE, 8. smaller EGL_STENCIL_SIZE, 9. smaller alpha
      * mask (none), 10. EGL_NATIVE_VISUAL_TYPE (implementation-defined: not
      * used), 11. smaller EGL_CONFIG_ID. */
     int ba = a->red + a->green + a->blue + a->alpha, bb = b->red + b->green + b->blue + b->alpha;
     if (ba != bb) return ba - bb;
+    if (a->samples != b->samples) return a->samples - b->samples;
     if (a->depth != b->depth) return a->depth - b->depth;
     if (a->stencil != b->stencil) return a->stencil - b->stencil;
     return a->id - b->id;

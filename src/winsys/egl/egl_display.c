@@ -167,9 +167,9 @@ static bool init_x11(sgl_egl_display *d)
     if (screen >= ScreenCount(d->dpy)) return false;
     sgl_glx_display *g = sgl_glx_display_get(d->dpy);
     if (!g || !g->configs) return false;
-    d->configs = calloc(16, sizeof(*d->configs));
+    d->configs = calloc(SGL_EGL_MAX_CONFIGS, sizeof(*d->configs));
     if (!d->configs) return false;
-    d->nconfigs = sgl_egl_configs_build(d->configs, 16, g->configs[screen], g->nconfigs[screen]);
+    d->nconfigs = sgl_egl_configs_build(d->configs, SGL_EGL_MAX_CONFIGS, g->configs[screen], g->nconfigs[screen]);
     return true;
 }
 
@@ -198,12 +198,12 @@ SGL_EXPORT EGLBoolean EGLAPIENTRY eglInitialize(EGLDisplay dpy, EGLint *major, E
                     goto out;
                 }
             } else {
-                d->configs = calloc(16, sizeof(*d->configs));
+                d->configs = calloc(SGL_EGL_MAX_CONFIGS, sizeof(*d->configs));
                 if (!d->configs) {
                     sgl_egl_set_error(EGL_BAD_ALLOC);
                     goto out;
                 }
-                d->nconfigs = sgl_egl_configs_build(d->configs, 16, NULL, 0);
+                d->nconfigs = sgl_egl_configs_build(d->configs, SGL_EGL_MAX_CONFIGS, NULL, 0);
             }
         } else if (d->platform == EGL_PLATFORM_X11_KHR && !d->dpy) {
             /* Re-initialized after eglTerminate closed its own connection. */

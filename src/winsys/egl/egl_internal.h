@@ -34,6 +34,7 @@ typedef struct sgl_egl_config {
     sgl_pixel_format format;   /* pbuffer colour buffers */
     EGLint red, green, blue, alpha;
     EGLint depth, stencil;
+    EGLint samples;            /* EGL_SAMPLES: 0, or SGL_SAMPLES with a multisample buffer (fb/sample_store.h) */
     EGLint surface_types;      /* EGL_WINDOW_BIT | EGL_PIXMAP_BIT | EGL_PBUFFER_BIT | ... */
     EGLint native_visual_id;   /* X11: the visual of its windows and pixmaps; 0 without one */
     EGLint native_visual_type; /* TrueColor on X11, EGL_NONE elsewhere */
@@ -132,6 +133,9 @@ SGL_HIDDEN EGLDeviceEXT sgl_egl_the_device(void);
  * with the usual depth/stencil pairs. On X11 (glx_configs non-NULL) a
  * config whose layout a visual of the screen has can also make window and
  * pixmap surfaces of that visual. Returns the count written to out. */
+/* How many configs sgl_egl_configs_build makes at most: 3 layouts x 4
+ * ancillary pairs, without and with a multisample buffer. */
+#define SGL_EGL_MAX_CONFIGS 24
 SGL_HIDDEN int sgl_egl_configs_build(sgl_egl_config *out, int cap, const sgl_glx_config *glx_configs,
                                      int nglx);
 /* eglChooseConfig's matching (table 3.4) and sorting (§3.4.1.2): the

@@ -9,6 +9,7 @@
 #include "winsys/egl/egl_internal.h"
 #include "state/context.h"
 #include "raster/bins.h"
+#include "fb/sample_store.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -321,6 +322,12 @@ static bool pbuffer_alloc(sgl_egl_surface *s, int w, int h)
     fb->green_bits = c->green;
     fb->blue_bits = c->blue;
     fb->alpha_bits = c->alpha;
+    if (c->samples && !sgl_samples_alloc(fb)) {
+        sgl_framebuffer_free_ancillary(fb);
+        free(s->color_memory);
+        s->color_memory = NULL;
+        return false;
+    }
     s->fb = fb;
     return true;
 }

@@ -4,6 +4,7 @@
  * functions over arrays: no X connection, so they are unit-tested without
  * a display. */
 #include "winsys/glx/glx_internal.h"
+#include "fb/sample_store.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -76,8 +77,12 @@ int sgl_glx_configs_for_visual(sgl_glx_config *out, int cap, VisualID vid, int v
                                int screen, sgl_pixel_format format, int bits_per_pixel, const int rgba_bits[4])
 {
     int n = 0;
+    /* The multisample configs (GLX_SAMPLE_BUFFERS 1, GLX_SAMPLES 4) come
+     * after the others, each ancillary combination without accumulation
+     * buffer (as llvmpipe offers them). */
+    for (int samples = 0; samples <= SGL_SAMPLES; samples += SGL_SAMPLES)
     for (int db = 1; db >= 0; db--)
-        for (int accum = 0; accum <= 16; accum += 16)
+        for (int accum = 0; accum <= (samples ? 0 : 16); accum += 16)
             for (size_t a = 0; a < SGL_ARRAY_SIZE(ancillary); a++) {
                 if (n >= cap) return n;
                 sgl_glx_config *c = &out[n++];
@@ -96,6 +101,7 @@ int sgl_glx_configs_for_visual(sgl_glx_config *out, int cap, VisualID vid, int v
                 c->depth_bits = ancillary[a].depth;
                 c->stencil_bits = ancillary[a].stencil;
                 c->accum_bits = accum;
+                c->samples = samples;
                 /* The accumulation buffer is four floats per pixel kept in
                  * memory and walked per glAccum: slower and bigger than
                  * everything else, so it sorts last unless asked for. */
@@ -142,8 +148,8 @@ bool sgl_glx_config_attrib(const sgl_glx_config *c, int attribute, int *value)
     case GLX_MAX_PBUFFER_WIDTH:
     case GLX_MAX_PBUFFER_HEIGHT: *value = 16384; return true;
     case GLX_MAX_PBUFFER_PIXELS: *value = 16384 * 16384; return true;
-    case GLX_SAMPLE_BUFFERS:
-    case GLX_SAMPLES: *value = 0; return true;
+    case GLX_SAMPLE_BUFFERS: *value = c->samples ? 1 : 0; return true;
+    case GLX_SAMPLES: *value = c->samples; return true;
     case GLX_SCREEN: *value = c->screen; return true;
     default: return false;
     }
@@ -266,7 +272,7 @@ static bool matches(const sgl_glx_config *c, const request *r)
     }
     if (r->caveat != DONT_CARE && c->caveat != r->caveat) return false;
     if (r->transparent != DONT_CARE && r->transparent != GLX_NONE) return false;
-    if (!at_least(0, r->sample_buffers) || !at_least(0, r->samples)) return false;
+    if (!at_least(c->samples ? 1 : 0, r->sample_buffers) || !at_least(c->samples, r->samples)) return false;
     return true;
 }
 
@@ -304,6 +310,8 @@ static int compare(const void *pa, const void *pb)
     const request *r = sort_request;
     CMP(caveat_rank(x->caveat), caveat_rank(y->caveat));
     if (r->visual_syntax) {
+        /* ARB_multisample: fewer sample buffers and samples first. */
+        CMP(x->samples, y->samples);
         /* GLX 1.2 glXChooseVisual: for each size asked as 0 the smallest
          * is preferred, otherwise the largest of at least the minimum
          * (stencil: always the smallest). */
@@ -328,7 +336,8 @@ static int compare(const void *pa, const void *pb)
     CMP(x->red_bits + x->green_bits + x->blue_bits + x->alpha_bits,
         y->red_bits + y->green_bits + y->blue_bits + y->alpha_bits);
     CMP(x->double_buffer, y->double_buffer);
-    /* aux buffers, sample buffers, samples: always 0 here */
+    /* aux buffers (always 0), sample buffers, samples: smaller first */
+    CMP(x->samples, y->samples);
     CMP(y->depth_bits, x->depth_bits);
     CMP(x->stencil_bits, y->stencil_bits);
     CMP(y->accum_bits, x->accum_bits);

@@ -6,6 +6,7 @@
  * checked when made current and after every swap. */
 #include "winsys/glx/glx_internal.h"
 #include "raster/bins.h"
+#include "fb/sample_store.h"
 #include "common/env.h"
 
 #include <stdlib.h>
@@ -54,6 +55,11 @@ bool sgl_glx_drawable_resize(sgl_glx_drawable *dr, int width, int height)
     }
     dr->fb.width = width;
     dr->fb.height = height;
+    if (c->samples && !sgl_samples_alloc(&dr->fb)) {
+        free_buffers(dr);
+        dr->fb.width = dr->fb.height = 0;
+        return false;
+    }
     return true;
 }
 

@@ -39,6 +39,7 @@ typedef struct sgl_glx_config {
     int accum_bits;           /* per channel, red = green = blue = alpha */
     int caveat;               /* GLX_NONE or GLX_SLOW_CONFIG */
     int drawable_types;       /* GLX_WINDOW_BIT | GLX_PIXMAP_BIT | GLX_PBUFFER_BIT */
+    int samples;              /* GLX_SAMPLES: 0, or SGL_SAMPLES with a multisample buffer (fb/sample_store.h) */
 } sgl_glx_config;
 
 /* Everything softgl knows about one X connection. */
