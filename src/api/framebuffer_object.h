@@ -16,6 +16,7 @@
 #include "state/context.h"
 #include "api/get_table.h"
 #include "state/shared.h"
+#include "fb/sample_store.h"
 
 #define SGL_MAX_COLOR_ATTACHMENTS 8      /* GL_MAX_COLOR_ATTACHMENTS, as Mesa */
 #define SGL_MAX_RENDERBUFFER_SIZE 4096   /* = SGL_MAX_TEXTURE_SIZE */
@@ -35,6 +36,11 @@ typedef struct sgl_renderbuffer {
     void *color_mem;
     uint32_t *depth;           /* depth formats (and DEPTH24_STENCIL8) */
     uint8_t *stencil;          /* stencil formats (and DEPTH24_STENCIL8) */
+    /* GL_RENDERBUFFER_SAMPLES (EXT_framebuffer_multisample): 0, or
+     * SGL_SAMPLES with the samples in *ms beside the images above, which
+     * are kept resolved (fb/sample_store.h). */
+    int samples;
+    struct sgl_sample_store *ms;
 } sgl_renderbuffer;
 
 typedef struct sgl_fbo_attachment {
@@ -58,6 +64,8 @@ typedef struct sgl_fbo {
     sgl_colorbuf more_color[SGL_FB_MAX_DRAW_BUFFERS - 1];
     GLenum status;                     /* ARB completeness, recomputed by validation */
     sgl_framebuffer fb;                /* the view the pipeline draws into */
+    /* With multisample attachments: fb.ms points here, at their samples. */
+    struct sgl_sample_store ms_view;
     /* A depth texture at DEPTH_ATTACHMENT: texture/ keeps its texels as
      * floats, fragment/ tests integer depths, so the view draws into this
      * integer copy, loaded from the texture when the object is bound (or
@@ -104,6 +112,9 @@ SGL_HIDDEN void sgl_fbo_apply_buffers(sgl_context *ctx);
  * draw (or read) framebuffer object is not complete (EXT_fbo 4.4.4.4). */
 SGL_HIDDEN bool sgl_fbo_check_draw(sgl_context *ctx);
 SGL_HIDDEN bool sgl_fbo_check_read(sgl_context *ctx);
+/* sgl_fbo_check_read, and INVALID_OPERATION for a multisample framebuffer
+ * object: glReadPixels, glCopyPixels, glCopyTex(Sub)Image. */
+SGL_HIDDEN bool sgl_fbo_check_read_pixels(sgl_context *ctx);
 /* sgl_pixel_layout_init for glReadPixels and glDrawPixels with
  * EXT_packed_depth_stencil's DEPTH_STENCIL format (type UNSIGNED_INT_24_8
  * only: 24 bits of depth above 8 of stencil in one word) and that type. */

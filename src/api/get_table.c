@@ -460,6 +460,7 @@ static const entry table[] = {
     FN(GL_RENDERBUFFER_BINDING, SGL_GET_KIND_INT, 1, sgl_fbo_get),
     FN(GL_MAX_COLOR_ATTACHMENTS, SGL_GET_KIND_INT, 1, sgl_fbo_get),
     FN(GL_MAX_RENDERBUFFER_SIZE, SGL_GET_KIND_INT, 1, sgl_fbo_get),
+    CONST1(GL_MAX_SAMPLES, SGL_GET_KIND_INT, SGL_SAMPLES), /* EXT_framebuffer_multisample */
 
     /* Table 6.40-6.41: attribute stacks. */
     INTV(GL_ATTRIB_STACK_DEPTH, 1, attrib_depth),

@@ -68,6 +68,9 @@ static void rb_release(sgl_renderbuffer *rb)
     free(rb->color_mem);
     free(rb->depth);
     free(rb->stencil);
+    sgl_sample_store_free(rb->ms);
+    rb->ms = NULL;
+    rb->samples = 0;
     rb->color_mem = NULL;
     rb->depth = NULL;
     rb->stencil = NULL;
@@ -184,6 +187,7 @@ static GLenum fbo_status(const sgl_fbo *f)
     int minw = 0, minh = 0;
     bool any = false, dims_differ = false, formats_differ = false, unsupported = false;
     GLenum color_format = 0;
+    int first_samples = 0;
     for (int i = 0; i < SGL_ATT_COUNT; i++) {
         const sgl_fbo_attachment *a = &f->att[i];
         if (a->type == GL_NONE) continue;
@@ -218,6 +222,10 @@ static GLenum fbo_status(const sgl_fbo *f)
             minw = SGL_MIN(minw, w);
             minh = SGL_MIN(minh, h);
         }
+        /* EXT_framebuffer_multisample 4.4.4.2: one sample count for all. */
+        int samples = a->type == GL_RENDERBUFFER ? a->rb->samples : 0;
+        if (any && samples != first_samples) return GL_FRAMEBUFFER_INCOMPLETE_MULTISAMPLE;
+        first_samples = samples;
         any = true;
         if (i < SGL_MAX_COLOR_ATTACHMENTS) {
             GLenum fmt = att_format(a);
@@ -297,6 +305,37 @@ static void store_tex_depth(sgl_fbo *f)
     f->tex_depth_src = NULL; /* reload at the next binding */
 }
 
+/* With multisample renderbuffers (complete: all attachments have
+ * samples), the view's sample store borrows their samples: colour buffer
+ * 0 is the draw attachment's, 1 the read attachment's. The other draw
+ * buffers of glDrawBuffers are written only to their resolved images. */
+static void set_multisample_view(sgl_fbo *f, int d, int r)
+{
+    sgl_framebuffer *fb = &f->fb;
+    sgl_sample_store *v = &f->ms_view;
+    const sgl_renderbuffer *any = NULL;
+    for (int i = 0; i < SGL_ATT_COUNT && !any; i++)
+        if (f->att[i].type == GL_RENDERBUFFER && f->att[i].rb->ms) any = f->att[i].rb;
+    if (!any) return;
+    memset(v, 0, sizeof(*v));
+    v->borrowed = true;
+    v->width = fb->width;
+    v->height = fb->height;
+    const int which[2] = {fb->draw_index == 0 ? d : -1, fb->read_index == 1 ? r : -1};
+    for (int i = 0; i < 2; i++) {
+        if (which[i] < 0 || f->att[which[i]].type != GL_RENDERBUFFER) continue;
+        const sgl_sample_store *m = f->att[which[i]].rb->ms;
+        v->color_memory[i] = m->color_memory[0];
+        memcpy(v->color[i], m->color[0], sizeof(v->color[i]));
+    }
+    const sgl_fbo_attachment *da = &f->att[SGL_ATT_DEPTH], *sa = &f->att[SGL_ATT_STENCIL];
+    for (int s = 0; s < SGL_SAMPLES; s++) {
+        if (fb->depth && da->type == GL_RENDERBUFFER) v->depth[s] = da->rb->ms->depth[s];
+        if (fb->stencil && sa->type == GL_RENDERBUFFER) v->stencil[s] = sa->rb->ms->stencil[s];
+    }
+    fb->ms = v;
+}
+
 /* Rebuild f's status and its framebuffer view. */
 static void validate(sgl_fbo *f)
 {
@@ -352,6 +391,7 @@ static void validate(sgl_fbo *f)
         fb->stencil = sa->rb->stencil;
         fb->stencil_bits = 8;
     }
+    set_multisample_view(f, d, r);
 }
 
 /* Point ctx->draw_fb/read_fb at what is bound now. */
@@ -506,6 +546,18 @@ bool sgl_fbo_check_read(sgl_context *ctx)
 {
     if (sgl_fbo_read_bound(ctx) && !ctx->read_fb) {
         sgl_error_why(ctx, GL_INVALID_FRAMEBUFFER_OPERATION, "the read framebuffer object is not complete");
+        return false;
+    }
+    return true;
+}
+
+bool sgl_fbo_check_read_pixels(sgl_context *ctx)
+{
+    if (!sgl_fbo_check_read(ctx)) return false;
+    /* EXT_framebuffer_multisample 4.3.2: pixels are not read from a
+     * multisample framebuffer object (blit it to a single-sample one). */
+    if (sgl_fbo_read_bound(ctx) && ctx->read_fb->ms) {
+        sgl_error_why(ctx, GL_INVALID_OPERATION, "the read framebuffer object is multisampled");
         return false;
     }
     return true;
@@ -1098,8 +1150,8 @@ static void renderbuffer_storage(GLenum target, GLsizei samples, GLenum internal
         sgl_error_why(ctx, GL_INVALID_VALUE, "width or height is negative or above GL_MAX_RENDERBUFFER_SIZE");
         return;
     }
-    if (samples != 0) {
-        sgl_error_why(ctx, GL_INVALID_VALUE, "samples is above GL_MAX_SAMPLES (0: no multisampling)");
+    if (samples < 0 || samples > SGL_SAMPLES) {
+        sgl_error_why(ctx, GL_INVALID_VALUE, "samples is negative or above GL_MAX_SAMPLES (4)");
         return;
     }
     sgl_fbo_state *s = st(ctx);
@@ -1133,6 +1185,20 @@ static void renderbuffer_storage(GLenum target, GLsizei samples, GLenum internal
             ok = ok && rb->stencil;
             rb->bits[5] = 8;
         }
+        if (ok && samples > 0) {
+            /* EXT_framebuffer_multisample: at least `samples` samples --
+             * softgl's one count, SGL_SAMPLES -- beside the resolved image. */
+            sgl_framebuffer tmp;
+            memset(&tmp, 0, sizeof(tmp));
+            tmp.width = width;
+            tmp.height = height;
+            if (rb->color_mem) tmp.color[0] = rb->color;
+            tmp.depth = rb->depth;
+            tmp.stencil = rb->stencil;
+            ok = sgl_samples_alloc(&tmp);
+            rb->ms = tmp.ms;
+            rb->samples = ok ? SGL_SAMPLES : 0;
+        }
         if (!ok) {
             rb_release(rb);
             memset(rb->bits, 0, sizeof(rb->bits));
@@ -1154,8 +1220,8 @@ SGL_EXPORT void GLAPIENTRY glRenderbufferStorage(GLenum target, GLenum internalf
 {
     renderbuffer_storage(target, 0, internalformat, width, height);
 }
-/* ARB_framebuffer_object; GL_MAX_SAMPLES is 0 (no multisampling), so only
- * samples == 0 is accepted (GL 3.0 4.4.2.1: more is INVALID_VALUE). */
+/* ARB_framebuffer_object and EXT_framebuffer_multisample (GL 3.0 4.4.2.1:
+ * samples above GL_MAX_SAMPLES is INVALID_VALUE). */
 SGL_EXPORT void GLAPIENTRY glRenderbufferStorageMultisample(GLenum target, GLsizei samples, GLenum internalformat,
                                                             GLsizei width, GLsizei height)
 {
@@ -1181,6 +1247,7 @@ static void get_renderbuffer_parameter(GLenum target, GLenum pname, GLint *param
     case GL_RENDERBUFFER_ALPHA_SIZE: v = 6; break;
     case GL_RENDERBUFFER_DEPTH_SIZE: v = 7; break;
     case GL_RENDERBUFFER_STENCIL_SIZE: v = 8; break;
+    case GL_RENDERBUFFER_SAMPLES: v = 9; break;
     default:
         sgl_error_why(ctx, GL_INVALID_ENUM, "pname is not a renderbuffer parameter");
         return;
@@ -1193,6 +1260,7 @@ static void get_renderbuffer_parameter(GLenum target, GLenum pname, GLint *param
     case 0: *params = rb->width; break;
     case 1: *params = rb->height; break;
     case 2: *params = (GLint)rb->internal_format; break;
+    case 9: *params = rb->samples; break;
     default: *params = rb->width ? rb->bits[v - 3] : 0; break;
     }
 }
@@ -1258,6 +1326,13 @@ static void blit(sgl_context *ctx, GLint sx0, GLint sy0, GLint sx1, GLint sy1, G
         sgl_error_why(ctx, GL_INVALID_OPERATION, "the depth buffers' formats differ");
         return;
     }
+    /* GL 3.0 spec 4.3.3 (EXT_framebuffer_multisample): with samples on
+     * either side the rectangles must have the same size; a multisample
+     * source is read resolved. */
+    if ((src->ms || dst->ms) && (sx1 - sx0 != dx1 - dx0 || sy1 - sy0 != dy1 - dy0)) {
+        sgl_error_why(ctx, GL_INVALID_OPERATION, "a multisample blit must not scale or flip");
+        return;
+    }
     if (dx0 == dx1 || dy0 == dy1 || sx0 == sx1 || sy0 == sy1) return;
     /* Only the scissor test (and pixel ownership) apply to a blit. */
     sgl_rect r = sgl_fragment_bounds(ctx);
@@ -1312,6 +1387,9 @@ static void blit(sgl_context *ctx, GLint sx0, GLint sy0, GLint sx1, GLint sy1, G
             if (stencil) dst->stencil[di] = src->stencil[si];
         }
     }
+    /* Into a multisample framebuffer: every sample gets the value. */
+    sgl_samples_broadcast(dst, x0, y0, x1, y1, (color ? SGL_SAMPLES_COLOR : 0) | (depth ? SGL_SAMPLES_DEPTH : 0) |
+                                                   (stencil ? SGL_SAMPLES_STENCIL : 0));
 }
 
 SGL_API(glBlitFramebufferEXT)(GLint srcX0, GLint srcY0, GLint srcX1, GLint srcY1, GLint dstX0, GLint dstY0,

@@ -431,7 +431,7 @@ SGL_API(glCopyPixels)(GLint x, GLint y, GLsizei width, GLsizei height, GLenum ty
         sgl_error_why(ctx, GL_INVALID_VALUE, "width or height is negative");
         return;
     }
-    if (!sgl_fbo_check_draw(ctx) || !sgl_fbo_check_read(ctx)) return; /* EXT_framebuffer_object 4.4.4.4 */
+    if (!sgl_fbo_check_draw(ctx) || !sgl_fbo_check_read_pixels(ctx)) return; /* EXT_framebuffer_object 4.4.4.4 */
     sgl_framebuffer *rfb = ctx->read_fb, *dfb = ctx->draw_fb;
     /* GL_DEPTH_STENCIL (EXT_packed_depth_stencil) copies both. */
     bool cp_depth = type == GL_DEPTH || type == GL_DEPTH_STENCIL;

@@ -61,7 +61,7 @@ SGL_EXPORT void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei
         sgl_error_why(ctx, GL_INVALID_OPERATION, "type does not go with format, GL_BITMAP, or GL_COLOR_INDEX in RGBA mode");
         return;
     }
-    if (!sgl_fbo_check_read(ctx)) return; /* EXT_framebuffer_object 4.4.4.4 */
+    if (!sgl_fbo_check_read_pixels(ctx)) return; /* EXT_framebuffer_object 4.4.4.4 */
     sgl_framebuffer *fb = ctx->read_fb;
     if (!fb) return;
     if ((format == GL_DEPTH_COMPONENT && !fb->depth) || (format == GL_STENCIL_INDEX && !fb->stencil) ||

@@ -595,7 +595,7 @@ static void copy_tex_image(int dims, GLenum target, GLint level, GLenum internal
     sgl_bins_flush(ctx);
     tex_dest dst;
     if (!image_target(ctx, target, dims, false, &dst)) return;
-    if (!sgl_fbo_check_read(ctx)) return; /* EXT_framebuffer_object 4.4.4.4 */
+    if (!sgl_fbo_check_read_pixels(ctx)) return; /* EXT_framebuffer_object 4.4.4.4 */
     sgl_tex_object *o = dst.o;
     if (internalformat >= 1 && internalformat <= 4) {
         /* 3.8.2: CopyTexImage's internalformat "may not be specified as 1,
@@ -640,7 +640,7 @@ static void copy_tex_sub_image(int dims, GLenum target, GLint level, GLint xo, G
     sgl_bins_flush(ctx);
     tex_dest dst;
     if (!image_target(ctx, target, dims, false, &dst)) return;
-    if (!sgl_fbo_check_read(ctx)) return; /* EXT_framebuffer_object 4.4.4.4 */
+    if (!sgl_fbo_check_read_pixels(ctx)) return; /* EXT_framebuffer_object 4.4.4.4 */
     sgl_tex_image *img = check_sub(ctx, &dst, dims, level, xo, yo, zo, w, h, 1);
     if (!img) return;
     if (!copy_source_ok(ctx, img->base_format)) return;

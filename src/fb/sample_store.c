@@ -5,9 +5,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-static void store_free(sgl_sample_store *ms)
+void sgl_sample_store_free(sgl_sample_store *ms)
 {
-    if (!ms) return;
+    if (!ms || ms->borrowed) return;
     for (int i = 0; i < 2; i++) free(ms->color_memory[i]);
     for (int s = 0; s < SGL_SAMPLES; s++) {
         free(ms->depth[s]);
@@ -18,7 +18,7 @@ static void store_free(sgl_sample_store *ms)
 
 void sgl_samples_free(sgl_framebuffer *fb)
 {
-    store_free(fb->ms);
+    sgl_sample_store_free(fb->ms);
     fb->ms = NULL;
 }
 
@@ -58,10 +58,10 @@ bool sgl_samples_alloc(sgl_framebuffer *fb)
         }
     }
     if (!ok) {
-        store_free(ms);
+        sgl_sample_store_free(ms);
         return false;
     }
-    store_free(fb->ms);
+    sgl_sample_store_free(fb->ms);
     fb->ms = ms;
     return true;
 }
@@ -113,6 +113,14 @@ void sgl_samples_resolve_depth_stencil(const sgl_framebuffer *fb, int x, int y)
     const size_t i = (size_t)y * (size_t)fb->width + (size_t)x;
     if (fb->depth && fb->ms->depth[0]) fb->depth[i] = fb->ms->depth[0][i];
     if (fb->stencil && fb->ms->stencil[0]) fb->stencil[i] = fb->ms->stencil[0][i];
+}
+
+void sgl_samples_copy_color(const sgl_framebuffer *fb, int from, int to)
+{
+    const sgl_sample_store *ms = fb->ms;
+    if (!ms || !ms->color_memory[from] || !ms->color_memory[to]) return;
+    const size_t plane = (size_t)ms->color[from][0].stride * (size_t)(ms->height > 0 ? ms->height : 1);
+    memcpy(ms->color_memory[to], ms->color_memory[from], plane * SGL_SAMPLES);
 }
 
 void sgl_samples_broadcast(const sgl_framebuffer *fb, int x0, int y0, int x1, int y1, unsigned what)

@@ -21,6 +21,9 @@
 #define SGL_SAMPLES 4
 
 typedef struct sgl_sample_store {
+    /* A framebuffer object's view borrows its attachments' samples
+     * (api/gl_framebuffer.c): then nothing here is freed with it. */
+    bool borrowed;
     int width, height;
     uint8_t *color_memory[2];               /* front, back: SGL_SAMPLES planes each (NULL: no such buffer) */
     sgl_colorbuf color[2][SGL_SAMPLES];
@@ -34,6 +37,7 @@ typedef struct sgl_sample_store {
  * memory (fb then keeps its old sample store). */
 SGL_HIDDEN bool sgl_samples_alloc(sgl_framebuffer *fb);
 SGL_HIDDEN void sgl_samples_free(sgl_framebuffer *fb);
+SGL_HIDDEN void sgl_sample_store_free(sgl_sample_store *ms);
 
 /* fb as seen by sample s: every colour buffer, depth and stencil buffer
  * replaced by plane s (draw selection and sizes kept); the view has no
@@ -56,6 +60,10 @@ SGL_HIDDEN void sgl_samples_resolve_depth_stencil(const sgl_framebuffer *fb, int
  * every sample: for commands that write whole pixels directly (glDrawPixels
  * of depth or stencil, glAccum's return, a blit into a multisample
  * framebuffer), whose result covers every sample with one value. */
+/* Copy every sample of colour buffer `from` (SGL_FB_FRONT/BACK) into the
+ * samples of `to`: a swap that copies the back buffer to the front. */
+SGL_HIDDEN void sgl_samples_copy_color(const sgl_framebuffer *fb, int from, int to);
+
 enum { SGL_SAMPLES_COLOR = 1, SGL_SAMPLES_DEPTH = 2, SGL_SAMPLES_STENCIL = 4 };
 SGL_HIDDEN void sgl_samples_broadcast(const sgl_framebuffer *fb, int x0, int y0, int x1, int y1, unsigned what);
 

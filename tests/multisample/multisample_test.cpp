@@ -364,6 +364,59 @@ TEST_F(Multisample, CopiesReadTheResolve)
     glDeleteTextures(1, &tex);
 }
 
+// EXT_framebuffer_multisample / ARB_framebuffer_object: a multisample
+// renderbuffer is drawn with samples and read through glBlitFramebuffer
+// into a single-sample one (the resolve); the errors the extension names.
+TEST_F(Multisample, RenderbufferMultisampleAndBlitResolve)
+{
+    GLint max = 0;
+    glGetIntegerv(GL_MAX_SAMPLES, &max);
+    EXPECT_EQ(max, 4);
+    GLuint fbo[2], rb[3];
+    glGenFramebuffers(2, fbo);
+    glGenRenderbuffers(3, rb);
+    glBindRenderbuffer(GL_RENDERBUFFER, rb[0]);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, 5, GL_RGBA8, W, H);
+    EXPECT_EQ(glGetError(), (GLenum)GL_INVALID_VALUE);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, 2, GL_RGBA8, W, H);
+    GLint samples = 0;
+    glGetRenderbufferParameteriv(GL_RENDERBUFFER, GL_RENDERBUFFER_SAMPLES, &samples);
+    EXPECT_EQ(samples, 4); // at least what was asked: softgl's one count
+    glBindRenderbuffer(GL_RENDERBUFFER, rb[1]);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, W, H);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo[0]);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rb[0]);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, rb[1]);
+    EXPECT_EQ(glCheckFramebufferStatus(GL_FRAMEBUFFER), (GLenum)GL_FRAMEBUFFER_INCOMPLETE_MULTISAMPLE);
+    glBindRenderbuffer(GL_RENDERBUFFER, rb[1]);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, 4, GL_DEPTH_COMPONENT24, W, H);
+    ASSERT_EQ(glCheckFramebufferStatus(GL_FRAMEBUFFER), (GLenum)GL_FRAMEBUFFER_COMPLETE);
+    GLint sb = 0;
+    glGetIntegerv(GL_SAMPLE_BUFFERS, &sb);
+    EXPECT_EQ(sb, 1);
+    glClearColor(0, 0, 0, 0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glColor3f(1, 0, 0);
+    rect(4, 4, 4.5f, 5);
+    unsigned char p[4];
+    glReadPixels(4, 4, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, p);
+    EXPECT_EQ(glGetError(), (GLenum)GL_INVALID_OPERATION); // not from a multisample object
+    glBindRenderbuffer(GL_RENDERBUFFER, rb[2]);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, W, H);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo[1]);
+    glFramebufferRenderbuffer(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rb[2]);
+    glBlitFramebuffer(0, 0, W, H, 0, 0, 2 * W, 2 * H, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    EXPECT_EQ(glGetError(), (GLenum)GL_INVALID_OPERATION); // no scaling with samples
+    glBlitFramebuffer(0, 0, W, H, 0, 0, W, H, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    EXPECT_EQ(glGetError(), (GLenum)GL_NO_ERROR);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo[1]);
+    EXPECT_EQ(red(4, 4), 128);
+    EXPECT_EQ(red(5, 4), 0);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glDeleteFramebuffers(2, fbo);
+    glDeleteRenderbuffers(3, rb);
+}
+
 TEST(MultisampleConfigs, SortedAfterSingleSampleOfTheirSize)
 {
     EGLDisplay dpy = eglGetDisplay(EGL_DEFAULT_DISPLAY);

@@ -4,6 +4,7 @@
 #include "winsys/glx/glx_internal.h"
 #include "state/context.h"
 #include "common/env.h"
+#include "fb/sample_store.h"
 
 
 #include <errno.h>
@@ -65,6 +66,7 @@ void sgl_glx_drawable_swap(sgl_glx_drawable *dr)
     if (dr->img[0].image && dr->img[1].image)
         memcpy(dr->img[0].image->data, dr->img[1].image->data,
                (size_t)dr->img[1].image->bytes_per_line * (size_t)dr->fb.height);
+    sgl_samples_copy_color(&dr->fb, SGL_FB_BACK, SGL_FB_FRONT);
     /* A resized window gets buffers of its new size for the next frame. */
     sgl_glx_drawable_update_size(dr);
 }
