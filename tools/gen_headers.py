@@ -86,6 +86,7 @@ GL_EXTENSIONS = [
     "GL_EXT_draw_range_elements",
     "GL_EXT_fog_coord",
     "GL_EXT_framebuffer_blit",
+    "GL_EXT_framebuffer_multisample",
     "GL_EXT_framebuffer_object",
     "GL_EXT_multi_draw_arrays",
     "GL_EXT_packed_depth_stencil",

@@ -12,7 +12,7 @@
  * is implemented (3D textures, BGRA and packed pixels, rescale normal,
  * separate specular colour, edge clamp, LOD control, DrawRangeElements,
  * antialiased points, lines and polygons: raster/coverage.c). The number
- * stays at 1.2 until every GL 1.3 feature is there (multisample is not). GL 2.0 is not
+ * stays at 1.2 until the lead bumps it (multisample is built: GL_ARB_multisample). GL 2.0 is not
  * reported, so GL_SHADING_LANGUAGE_VERSION is not a valid glGetString name
  * (it is GL 2.0 state). */
 #define SGL_GL_VERSION_STRING "1.2 softgl 0.1"
@@ -72,6 +72,11 @@
  *                                    softgl reads/writes the bound buffer, range, mapping and
  *                                    alignment errors, display lists, the client attribute stack
  *                                    (api/pixel_buffer.c; tests/pixels/pbo_test.cpp, pbo_pixels scene)
+ *   GL_ARB_multisample               4 real samples per pixel in GLX/EGL configs with SAMPLE_BUFFERS 1
+ *                                    (colour, depth, stencil per sample; coverage at the sample points;
+ *                                    SAMPLE_ALPHA_TO_COVERAGE/ONE, glSampleCoverage{,ARB}; resolved on read)
+ *   GL_EXT_framebuffer_multisample   glRenderbufferStorageMultisample{,EXT} (GL_MAX_SAMPLES 4),
+ *                                    GL_RENDERBUFFER_SAMPLES, INCOMPLETE_MULTISAMPLE, blits resolving
  *   GL_EXT_texture_sRGB              the SRGB*, SLUMINANCE*, COMPRESSED_S* and sRGB S3TC formats,
  *                                    converted before filtering (texture/texture.c;
  *                                    tests/texture/texture_srgb_test.cpp, srgb_textures scene)
@@ -119,6 +124,9 @@
     /* Framebuffer objects (api/gl_framebuffer.c; tests/fbo, vs Mesa): */ \
     X("GL_EXT_framebuffer_object")        \
     X("GL_EXT_framebuffer_blit")          \
+    X("GL_EXT_framebuffer_multisample")   \
+    /* Multisample (fb/sample_store.h, fragment/ and raster/multisample.h; tests/multisample): */ \
+    X("GL_ARB_multisample")               \
     /* Texturing (texture/, api/gl_texture*.c; tests/texture vs Mesa): */ \
     X("GL_ARB_multitexture")              \
     X("GL_ARB_texture_env_add")           \

@@ -193,7 +193,7 @@ TEST_F(Egl, ConfigQueries)
 {
     EGLint n = 0;
     ASSERT_TRUE(eglGetConfigs(dpy, nullptr, 0, &n));
-    EXPECT_EQ(n, 12);
+    EXPECT_EQ(n, 24); // 12 single-sample configs and the same with 4 samples
     std::vector<EGLConfig> all(n);
     EGLint got = 0;
     ASSERT_TRUE(eglGetConfigs(dpy, all.data(), 3, &got));

@@ -47,9 +47,12 @@ EGLint attr(const sgl_egl_config *c, EGLint a)
 TEST(EglConfigs, HeadlessConfigsArePbufferOnly)
 {
     Configs cs;
-    ASSERT_EQ(cs.n, 12);
+    // 12 single-sample configs, then the same 12 with 4 samples.
+    ASSERT_EQ(cs.n, 24);
     for (int i = 0; i < cs.n; i++) {
         EXPECT_EQ(attr(&cs.c[i], EGL_CONFIG_ID), i + 1);
+        EXPECT_EQ(attr(&cs.c[i], EGL_SAMPLE_BUFFERS), i < 12 ? 0 : 1);
+        EXPECT_EQ(attr(&cs.c[i], EGL_SAMPLES), i < 12 ? 0 : 4);
         EXPECT_EQ(attr(&cs.c[i], EGL_SURFACE_TYPE), EGL_PBUFFER_BIT);
         EXPECT_EQ(attr(&cs.c[i], EGL_RENDERABLE_TYPE), EGL_OPENGL_BIT);
         EXPECT_EQ(attr(&cs.c[i], EGL_CONFORMANT), EGL_OPENGL_BIT);
@@ -83,7 +86,7 @@ TEST(EglConfigs, X11ConfigsHaveVisualsForWindowLayouts)
             EXPECT_EQ(attr(c, EGL_NATIVE_VISUAL_ID), 0);
         }
     }
-    EXPECT_EQ(windows, 8);
+    EXPECT_EQ(windows, 16); // 8 layouts with visuals, each without and with samples
 }
 
 TEST(EglChoose, DefaultRenderableTypeIsOpenGLESSoNothingMatches)
@@ -93,7 +96,7 @@ TEST(EglChoose, DefaultRenderableTypeIsOpenGLESSoNothingMatches)
     // EGL_SURFACE_TYPE to EGL_WINDOW_BIT.
     EXPECT_TRUE(cs.choose({}).empty());
     EXPECT_TRUE(cs.choose({EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT}).empty()); // no windows headless
-    EXPECT_EQ(cs.choose({EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_SURFACE_TYPE, EGL_PBUFFER_BIT}).size(), 12u);
+    EXPECT_EQ(cs.choose({EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_SURFACE_TYPE, EGL_PBUFFER_BIT}).size(), 24u);
     EXPECT_TRUE(cs.choose({EGL_RENDERABLE_TYPE, EGL_OPENGL_ES2_BIT, EGL_SURFACE_TYPE, EGL_PBUFFER_BIT}).empty());
     EXPECT_TRUE(cs.choose({EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT | EGL_OPENGL_ES_BIT, EGL_SURFACE_TYPE, EGL_PBUFFER_BIT}).empty());
 }
@@ -102,17 +105,24 @@ TEST(EglChoose, SortsSmallestSufficientFirst)
 {
     Configs cs;
     // No colour asked for: §3.4.1.2 rule 3 counts nothing, rule 4 puts the
-    // smallest buffer first (565), then smaller depth, then stencil.
+    // smallest buffer first (565), then fewer samples (rules 5, 6), then
+    // smaller depth, then stencil.
     auto all = cs.choose({EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_SURFACE_TYPE, EGL_PBUFFER_BIT});
-    ASSERT_EQ(all.size(), 12u);
+    ASSERT_EQ(all.size(), 24u);
     EXPECT_EQ(all[0]->red, 5);
     EXPECT_EQ(all[0]->depth, 0);
+    EXPECT_EQ(all[0]->samples, 0);
     EXPECT_EQ(all[1]->depth, 16);
     EXPECT_EQ(all[3]->stencil, 8);
-    EXPECT_EQ(all[4]->alpha, 0);
-    EXPECT_EQ(all[4]->red, 8);
-    EXPECT_EQ(all[11]->alpha, 8);
-    EXPECT_EQ(all[11]->stencil, 8);
+    EXPECT_EQ(all[4]->red, 5);
+    EXPECT_EQ(all[4]->samples, 4);
+    EXPECT_EQ(all[4]->depth, 0);
+    EXPECT_EQ(all[8]->alpha, 0);
+    EXPECT_EQ(all[8]->red, 8);
+    EXPECT_EQ(all[8]->samples, 0);
+    EXPECT_EQ(all[23]->alpha, 8);
+    EXPECT_EQ(all[23]->stencil, 8);
+    EXPECT_EQ(all[23]->samples, 4);
     for (size_t i = 1; i < all.size(); i++) {
         int bi = all[i]->red + all[i]->green + all[i]->blue + all[i]->alpha;
         int bp = all[i - 1]->red + all[i - 1]->green + all[i - 1]->blue + all[i - 1]->alpha;
@@ -126,15 +136,16 @@ TEST(EglChoose, MoreRequestedColourBitsFirst)
     // Asking for alpha counts alpha: 8888 configs beat nothing else, and
     // among configs with the same requested sum the smaller buffer wins.
     auto a = cs.choose({EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_ALPHA_SIZE, 1});
-    ASSERT_EQ(a.size(), 4u);
+    ASSERT_EQ(a.size(), 8u);
     for (auto *c : a) EXPECT_EQ(c->alpha, 8);
     auto r = cs.choose({EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RED_SIZE, 1});
-    ASSERT_EQ(r.size(), 12u);
+    ASSERT_EQ(r.size(), 24u);
     // Red counted: 8-bit red (8888 configs, 24-bit buffer first) before 5-bit.
     EXPECT_EQ(r[0]->red, 8);
     EXPECT_EQ(r[0]->alpha, 0);
-    EXPECT_EQ(r[4]->alpha, 8);
-    EXPECT_EQ(r[11]->red, 5);
+    EXPECT_EQ(r[8]->alpha, 8);
+    EXPECT_EQ(r[16]->red, 5);
+    EXPECT_EQ(r[23]->red, 5);
     // EGL_DONT_CARE is not counted.
     auto d = cs.choose({EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RED_SIZE, EGL_DONT_CARE});
     EXPECT_EQ(d[0]->red, 5);
@@ -147,20 +158,23 @@ TEST(EglChoose, AtLeastExactAndMask)
     ASSERT_FALSE(depth.empty());
     for (auto *c : depth) EXPECT_EQ(c->depth, 24);
     auto stencil = cs.choose({EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_STENCIL_SIZE, 1});
-    ASSERT_EQ(stencil.size(), 2u); // windows: XRGB and ARGB with 24/8
+    ASSERT_EQ(stencil.size(), 4u); // windows: XRGB and ARGB with 24/8, without and with samples
     auto win = cs.choose({EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_SURFACE_TYPE, EGL_WINDOW_BIT | EGL_PBUFFER_BIT});
-    EXPECT_EQ(win.size(), 8u);
-    EXPECT_TRUE(cs.choose({EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_SAMPLE_BUFFERS, 1}).empty());
+    EXPECT_EQ(win.size(), 16u);
+    auto ms = cs.choose({EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_SAMPLE_BUFFERS, 1});
+    EXPECT_EQ(ms.size(), 8u);
+    for (auto *c : ms) EXPECT_EQ(c->samples, 4);
+    EXPECT_TRUE(cs.choose({EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_SAMPLES, 5}).empty());
     EXPECT_TRUE(cs.choose({EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_LEVEL, 1}).empty());
     EXPECT_TRUE(cs.choose({EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_CONFIG_CAVEAT, EGL_SLOW_CONFIG}).empty());
-    EXPECT_EQ(cs.choose({EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_CONFIG_CAVEAT, EGL_NONE}).size(), 8u);
-    EXPECT_EQ(cs.choose({EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NATIVE_VISUAL_TYPE, TrueColor}).size(), 8u);
+    EXPECT_EQ(cs.choose({EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_CONFIG_CAVEAT, EGL_NONE}).size(), 16u);
+    EXPECT_EQ(cs.choose({EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NATIVE_VISUAL_TYPE, TrueColor}).size(), 16u);
     EXPECT_TRUE(cs.choose({EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_BIND_TO_TEXTURE_RGB, EGL_TRUE}).empty());
     // Ignored attributes (table 3.4): any value, even absurd ones, matches.
     EXPECT_EQ(cs.choose({EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NATIVE_VISUAL_ID, 0x7777,
-                         EGL_MAX_PBUFFER_WIDTH, 1 << 30}).size(), 8u);
+                         EGL_MAX_PBUFFER_WIDTH, 1 << 30}).size(), 16u);
     // Transparent values count only with a transparent type.
-    EXPECT_EQ(cs.choose({EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_TRANSPARENT_RED_VALUE, 7}).size(), 8u);
+    EXPECT_EQ(cs.choose({EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_TRANSPARENT_RED_VALUE, 7}).size(), 16u);
     EXPECT_TRUE(cs.choose({EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_TRANSPARENT_TYPE, EGL_TRANSPARENT_RGB}).empty());
 }
 
@@ -187,7 +201,7 @@ TEST(EglChoose, BadAttributesAndValues)
     cs.choose({EGL_RED_SIZE, -2}, EGL_BAD_ATTRIBUTE); // -1 is EGL_DONT_CARE
     cs.choose({EGL_TRANSPARENT_TYPE, EGL_WINDOW_BIT}, EGL_BAD_ATTRIBUTE);
     // EGL_DONT_CARE is fine elsewhere.
-    EXPECT_EQ(cs.choose({EGL_SURFACE_TYPE, EGL_DONT_CARE, EGL_RENDERABLE_TYPE, EGL_DONT_CARE}).size(), 12u);
+    EXPECT_EQ(cs.choose({EGL_SURFACE_TYPE, EGL_DONT_CARE, EGL_RENDERABLE_TYPE, EGL_DONT_CARE}).size(), 24u);
 }
 
 TEST(EglChoose, CountOnlyAndCapacity)
@@ -196,7 +210,7 @@ TEST(EglChoose, CountOnlyAndCapacity)
     std::vector<EGLint> a = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_NONE};
     int k = 0;
     EXPECT_EQ(sgl_egl_choose(cs.c, cs.n, a.data(), -1, nullptr, 0, &k), EGL_SUCCESS);
-    EXPECT_EQ(k, 12);
+    EXPECT_EQ(k, 24);
     const sgl_egl_config *out[3];
     EXPECT_EQ(sgl_egl_choose(cs.c, cs.n, a.data(), -1, out, 3, &k), EGL_SUCCESS);
     EXPECT_EQ(k, 3);
@@ -211,7 +225,7 @@ TEST(EglChoose, MatchNativePixmapUsesThePixmapDepth)
     const sgl_egl_config *out[32];
     int k = 0;
     ASSERT_EQ(sgl_egl_choose(cs.c, cs.n, a.data(), 32, out, 32, &k), EGL_SUCCESS);
-    EXPECT_EQ(k, 4);
+    EXPECT_EQ(k, 8); // the four ARGB ancillary pairs, without and with samples
     for (int i = 0; i < k; i++) EXPECT_EQ(out[i]->alpha, 8);
     ASSERT_EQ(sgl_egl_choose(cs.c, cs.n, a.data(), 0, out, 32, &k), EGL_SUCCESS); // not a pixmap
     EXPECT_EQ(k, 0);

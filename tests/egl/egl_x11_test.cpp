@@ -96,7 +96,7 @@ TEST_F(EglX11, DisplaysOfTheSameConnection)
     const EGLint a[] = {EGL_SURFACE_TYPE, EGL_WINDOW_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
     EGLint n = 0;
     EXPECT_TRUE(eglChooseConfig(d, a, nullptr, 0, &n));
-    EXPECT_EQ(n, 8);
+    EXPECT_EQ(n, 16); // 8 window layouts, without and with 4 samples
     eglTerminate(d);
     const EGLAttrib bad[] = {EGL_PLATFORM_X11_SCREEN_KHR, 5, EGL_NONE};
     EGLDisplay b = eglGetPlatformDisplay(EGL_PLATFORM_X11_KHR, x, bad);
@@ -243,7 +243,7 @@ TEST_F(EglX11, PixmapSurfaceAndCopyBuffers)
                         EGL_SURFACE_TYPE, EGL_PIXMAP_BIT, EGL_NONE};
     EGLint n = 0;
     EXPECT_TRUE(eglChooseConfig(dpy, m, nullptr, 0, &n));
-    EXPECT_EQ(n, 4);
+    EXPECT_EQ(n, 8); // 4 of the depth, without and with samples
     eglMakeCurrent(dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     XFreePixmap(x, pm);
     XFreePixmap(x, dst);

@@ -6,7 +6,7 @@
 /* Advertise only what is implemented in full (issue 5: sdl12-compat
  * changes behaviour on what is listed). */
 static const char extensions[] =
-    "GLX_ARB_create_context GLX_ARB_create_context_profile GLX_ARB_get_proc_address "
+    "GLX_ARB_create_context GLX_ARB_create_context_profile GLX_ARB_get_proc_address GLX_ARB_multisample "
     "GLX_EXT_swap_control GLX_EXT_visual_info GLX_MESA_swap_control GLX_SGI_swap_control";
 
 SGL_EXPORT Bool glXQueryExtension(Display *dpy, int *error_base, int *event_base)
