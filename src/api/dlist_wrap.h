@@ -846,6 +846,7 @@ SGL_IMPL_ATTR GLint GLAPIENTRY sgl_impl_glRenderMode(GLenum mode);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glRenderbufferStorage(GLenum target, GLenum internalformat, GLsizei width, GLsizei height);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glRenderbufferStorageEXT(GLenum target, GLenum internalformat, GLsizei width, GLsizei height);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glRenderbufferStorageMultisample(GLenum target, GLsizei samples, GLenum internalformat, GLsizei width, GLsizei height);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glRenderbufferStorageMultisampleEXT(GLenum target, GLsizei samples, GLenum internalformat, GLsizei width, GLsizei height);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glResetHistogram(GLenum target);
 SGL_HIDDEN void sgl_rec_glResetHistogram(struct sgl_context *ctx, GLenum target);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glResetMinmax(GLenum target);
@@ -4857,6 +4858,10 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glWindowPos3svARB(const GLshort *v);
 #define SGL_WRAP_glRenderbufferStorageMultisample \
     SGL_EXPORT void GLAPIENTRY glRenderbufferStorageMultisample(GLenum target, GLsizei samples, GLenum internalformat, GLsizei width, GLsizei height) { \
     sgl_impl_glRenderbufferStorageMultisample(target, samples, internalformat, width, height); } \
+    SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glRenderbufferStorageMultisampleEXT \
+    SGL_EXPORT void GLAPIENTRY glRenderbufferStorageMultisampleEXT(GLenum target, GLsizei samples, GLenum internalformat, GLsizei width, GLsizei height) { \
+    sgl_impl_glRenderbufferStorageMultisampleEXT(target, samples, internalformat, width, height); } \
     SGL_HIDDEN void GLAPIENTRY
 #define SGL_WRAP_glResetHistogram \
     SGL_EXPORT void GLAPIENTRY glResetHistogram(GLenum target) { \

@@ -1227,6 +1227,11 @@ SGL_EXPORT void GLAPIENTRY glRenderbufferStorageMultisample(GLenum target, GLsiz
 {
     renderbuffer_storage(target, samples, internalformat, width, height);
 }
+SGL_EXPORT void GLAPIENTRY glRenderbufferStorageMultisampleEXT(GLenum target, GLsizei samples, GLenum internalformat,
+                                                               GLsizei width, GLsizei height)
+{
+    renderbuffer_storage(target, samples, internalformat, width, height);
+}
 
 static void get_renderbuffer_parameter(GLenum target, GLenum pname, GLint *params)
 {

@@ -597,6 +597,7 @@ extern void glRenderMode(void) SGL_WEAK_REF;
 extern void glRenderbufferStorage(void) SGL_WEAK_REF;
 extern void glRenderbufferStorageEXT(void) SGL_WEAK_REF;
 extern void glRenderbufferStorageMultisample(void) SGL_WEAK_REF;
+extern void glRenderbufferStorageMultisampleEXT(void) SGL_WEAK_REF;
 extern void glResetHistogram(void) SGL_WEAK_REF;
 extern void glResetMinmax(void) SGL_WEAK_REF;
 extern void glRotated(void) SGL_WEAK_REF;
@@ -1507,6 +1508,7 @@ static const struct sgl_proc sgl_procs[] = {
     {"glRenderbufferStorage", glRenderbufferStorage, NULL},
     {"glRenderbufferStorageEXT", glRenderbufferStorageEXT, NULL},
     {"glRenderbufferStorageMultisample", glRenderbufferStorageMultisample, NULL},
+    {"glRenderbufferStorageMultisampleEXT", glRenderbufferStorageMultisampleEXT, NULL},
     {"glResetHistogram", glResetHistogram, NULL},
     {"glResetMinmax", glResetMinmax, NULL},
     {"glRotated", glRotated, NULL},
