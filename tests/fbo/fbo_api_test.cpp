@@ -751,10 +751,20 @@ TEST_F(FboTest, ArbEntryPointsLayerAndMultisample)
     EXPECT_EQ(glGetError(), (GLenum)GL_NO_ERROR);
     glGetRenderbufferParameteriv(GL_RENDERBUFFER, GL_RENDERBUFFER_WIDTH, &v);
     EXPECT_EQ(v, 4);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, 4, GL_RGBA8, 8, 8);
-    EXPECT_EQ(glGetError(), (GLenum)GL_INVALID_VALUE); // above GL_MAX_SAMPLES (0)
+    glGetRenderbufferParameteriv(GL_RENDERBUFFER, GL_RENDERBUFFER_SAMPLES, &v);
+    EXPECT_EQ(v, 0);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, 5, GL_RGBA8, 8, 8);
+    EXPECT_EQ(glGetError(), (GLenum)GL_INVALID_VALUE); // above GL_MAX_SAMPLES (4)
     glGetRenderbufferParameteriv(GL_RENDERBUFFER, GL_RENDERBUFFER_WIDTH, &v);
     EXPECT_EQ(v, 4);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, -1, GL_RGBA8, 8, 8);
+    EXPECT_EQ(glGetError(), (GLenum)GL_INVALID_VALUE);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, 4, GL_RGBA8, 8, 8);
+    EXPECT_EQ(glGetError(), (GLenum)GL_NO_ERROR);
+    glGetRenderbufferParameteriv(GL_RENDERBUFFER, GL_RENDERBUFFER_SAMPLES, &v);
+    EXPECT_EQ(v, 4);
+    glGetRenderbufferParameteriv(GL_RENDERBUFFER, GL_RENDERBUFFER_WIDTH, &v);
+    EXPECT_EQ(v, 8);
 }
 
 // ---- multiple render targets: glDrawBuffers (GL 2.0 spec 4.2.1) ----
