@@ -41,6 +41,8 @@ bool *sgl_enable_flag(sgl_context *ctx, GLenum cap)
     case GL_SAMPLE_ALPHA_TO_COVERAGE: return &ctx->fragment.sample_alpha_to_coverage;
     case GL_SAMPLE_ALPHA_TO_ONE: return &ctx->fragment.sample_alpha_to_one;
     case GL_SAMPLE_COVERAGE: return &ctx->fragment.sample_coverage;
+    case GL_VERTEX_PROGRAM_POINT_SIZE: return &ctx->program.vertex_point_size;
+    case GL_VERTEX_PROGRAM_TWO_SIDE: return &ctx->program.vertex_two_side;
     case GL_TEXTURE_1D: return &ctx->texture_enabled[ctx->active_texture][0];
     case GL_TEXTURE_2D: return &ctx->texture_enabled[ctx->active_texture][1];
     case GL_TEXTURE_3D: return &ctx->texture_enabled[ctx->active_texture][2];

@@ -372,8 +372,10 @@ static void validate(sgl_fbo *f)
     /* The other draw buffers of glDrawBuffers (GL 2.0 spec 4.2.1). */
     for (int k = 0; k < SGL_FB_MAX_DRAW_BUFFERS - 1; k++) {
         int dk = color_index(f->draw_buffers_more[k]);
-        if (dk >= 0 && att_colorbuf(&f->att[dk], &f->more_color[k], bits))
+        if (dk >= 0 && att_colorbuf(&f->att[dk], &f->more_color[k], bits)) {
+            fb->more_draw_buffer[fb->more_draw_count] = k + 1;
             fb->more_draw[fb->more_draw_count++] = &f->more_color[k];
+        }
     }
     const sgl_fbo_attachment *da = &f->att[SGL_ATT_DEPTH], *sa = &f->att[SGL_ATT_STENCIL];
     if (da->type == GL_RENDERBUFFER && da->rb->depth) {
@@ -836,7 +838,7 @@ static void framebuffer_texture(GLenum target, GLenum attachment, GLenum textarg
             sgl_error_why(ctx, GL_INVALID_ENUM, "textarget is not a texture image target");
             return;
         }
-        o = sgl_tex_lookup(ctx->tex, texture);
+        o = sgl_tex_lookup(ctx->shared, texture);
         if (!o || o->target == 0) {
             sgl_error_why(ctx, GL_INVALID_OPERATION, "texture names no texture object");
             return;
@@ -866,7 +868,7 @@ static void framebuffer_texture(GLenum target, GLenum attachment, GLenum textarg
         sgl_fbo_attachment *a = &f->att[i];
         att_clear(a);
         if (o) {
-            o->refcount++; /* the attachment keeps the object alive (fbo 4.4.2.3) */
+            sgl_tex_ref(o); /* the attachment keeps the object alive (fbo 4.4.2.3) */
             a->type = GL_TEXTURE;
             a->tex = o;
             a->textarget = textarget;

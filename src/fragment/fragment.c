@@ -240,8 +240,9 @@ static bool flush_simple(sgl_context *ctx, sgl_frag_batch *b, int n, const sgl_f
 /* The stencil and depth tests of one fragment at one pixel of fb, then
  * its colour written to every draw target (spec 4.1.5-4.1.10). With a
  * multisample buffer fb is one sample's view (fb/sample_store.h). */
-static void write_pixel(sgl_context *ctx, sgl_framebuffer *fb, const sgl_colorbuf *const *targets, int ntargets,
-                        int x, int y, float zf, const float c[4], int face)
+static void write_pixel(sgl_context *ctx, sgl_framebuffer *fb, const sgl_colorbuf *const *targets,
+                        const int *more_index, int ntargets, int x, int y, float zf, const float c[4], int face,
+                        const sgl_frag_batch *b, int i)
 {
     const sgl_fragment_state *fs = &ctx->fragment;
     const bool depth_test = fs->depth_test && fb->depth;
@@ -277,9 +278,12 @@ static void write_pixel(sgl_context *ctx, sgl_framebuffer *fb, const sgl_colorbu
     if (sgl_query_counting(ctx)) sgl_query_count(ctx);
     if (!(fs->color_mask[0] || fs->color_mask[1] || fs->color_mask[2] || fs->color_mask[3])) return;
     /* Every draw buffer gets the same colour (GL 2.0 spec 4.2.1, fixed
-     * function), each blended with its own destination. */
+     * function and gl_FragColor) or a fragment program's gl_FragData for
+     * it, each blended with its own destination. */
     for (int k = 0; k < ntargets; k++) {
-        float ck[4] = {c[0], c[1], c[2], c[3]};
+        const float *src = b->more_color && more_index[k] >= 0 ? b->more_color[more_index[k]][i] : c;
+        float ck[4] = {src[0], src[1], src[2], src[3]};
+        if (src != c && b->antialiased) ck[3] *= b->coverage[i];
         write_color(ctx, targets[k], x, y, ck);
     }
 }
@@ -293,7 +297,9 @@ void sgl_fragment_flush(sgl_context *ctx, sgl_frag_batch *b)
     /* Binned primitives submitted before these fragments come first. */
     sgl_bins_flush(ctx);
     const sgl_fragment_state *fs = &ctx->fragment;
-    const sgl_frag_needs needs = sgl_fragment_needs(ctx);
+    /* A fragment program's colour replaces texturing, colour sum and fog
+     * (GL 2.1 §3.11): the per-fragment operations start from it. */
+    const sgl_frag_needs needs = b->shaded ? (sgl_frag_needs){false, false, 0} : sgl_fragment_needs(ctx);
     if (b->polygon && ctx->raster.polygon_stipple) {
         /* Polygon stipple (spec 3.5.6): keep fragments whose bit at window
          * (x mod 32, y mod 32) is set; the rest are discarded first. */
@@ -322,7 +328,8 @@ void sgl_fragment_flush(sgl_context *ctx, sgl_frag_batch *b)
     const int face = b->front_facing ? SGL_STENCIL_FRONT
                                      : fs->stencil_two_side ? SGL_STENCIL_BACK_EXT : SGL_STENCIL_BACK;
     const sgl_colorbuf *targets[SGL_FB_MAX_DRAW_BUFFERS + 1];
-    const int ntargets = sgl_fb_draw_targets(fb, targets);
+    int more_index[SGL_FB_MAX_DRAW_BUFFERS + 1];
+    const int ntargets = sgl_fb_draw_targets_indexed(fb, targets, more_index);
     const bool ms = fb->ms != NULL;
     sgl_ms_views views;
     if (ms) sgl_ms_views_init(fb, &views);
@@ -349,15 +356,15 @@ void sgl_fragment_flush(sgl_context *ctx, sgl_frag_batch *b)
         if (fs->alpha_test && !compare_f(fs->alpha_func, sgl_clampf(c[3], 0, 1), sgl_clampf(fs->alpha_ref, 0, 1)))
             continue;
         if (!ms) {
-            write_pixel(ctx, fb, targets, ntargets, x, y, b->z[i], c, face);
+            write_pixel(ctx, fb, targets, more_index, ntargets, x, y, b->z[i], c, face, b, i);
             continue;
         }
         /* Each covered sample is tested and written on its own (spec
          * 3.2.1, 4.1.3), then the pixel's resolve is brought up to date. */
         for (int s = 0; s < SGL_SAMPLES; s++)
             if (mask & (1u << s))
-                write_pixel(ctx, &views.view[s], views.targets[s], views.ntargets, x, y, sgl_ms_sample_z(b, i, s),
-                            c, face);
+                write_pixel(ctx, &views.view[s], views.targets[s], views.more_index[s], views.ntargets, x, y,
+                            sgl_ms_sample_z(b, i, s), c, face, b, i);
         for (int k = 0; k < ntargets; k++) sgl_samples_resolve_pixel(fb, targets[k], x, y);
         sgl_samples_resolve_depth_stencil(fb, x, y);
     }

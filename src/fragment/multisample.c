@@ -18,7 +18,7 @@ void sgl_ms_views_init(const sgl_framebuffer *fb, sgl_ms_views *v)
 {
     for (int s = 0; s < SGL_SAMPLES; s++) {
         sgl_samples_view(fb, s, &v->view[s]);
-        v->ntargets = sgl_fb_draw_targets(&v->view[s], v->targets[s]);
+        v->ntargets = sgl_fb_draw_targets_indexed(&v->view[s], v->targets[s], v->more_index[s]);
     }
 }
 

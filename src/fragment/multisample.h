@@ -23,6 +23,7 @@ static inline bool sgl_multisampling(const sgl_context *ctx)
 typedef struct sgl_ms_views {
     sgl_framebuffer view[SGL_SAMPLES];
     const sgl_colorbuf *targets[SGL_SAMPLES][SGL_FB_MAX_DRAW_BUFFERS + 1];
+    int more_index[SGL_SAMPLES][SGL_FB_MAX_DRAW_BUFFERS + 1];
     int ntargets;
 } sgl_ms_views;
 SGL_HIDDEN void sgl_ms_views_init(const sgl_framebuffer *fb, sgl_ms_views *v);

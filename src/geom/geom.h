@@ -6,6 +6,7 @@
 
 #include "state/context.h"
 
+#include <stddef.h>
 #include <string.h>
 
 /* A triangle in clip space as it leaves primitive assembly. edge[i] is the
@@ -15,6 +16,16 @@ typedef struct sgl_triangle {
     const sgl_vertex *provoking;
     bool edge[3];
 } sgl_triangle;
+
+/* *d = *s without the user varyings no vertex program of this draw
+ * writes (all of them without one): vary[] is most of sgl_vertex, and the
+ * hot paths copy vertices a few times each. */
+static inline void sgl_vertex_copy(const sgl_context *ctx, sgl_vertex *d, const sgl_vertex *s)
+{
+    memcpy(d, s, offsetof(sgl_vertex, vary));
+    int n = ctx->program.vertex_varyings;
+    if (n) memcpy(d->vary, s->vary, (size_t)n * sizeof(float));
+}
 
 /* Called once at glBegin/draw-call time: freezes derived state. */
 SGL_HIDDEN void sgl_geom_begin(sgl_context *ctx, GLenum mode);
@@ -33,11 +44,14 @@ SGL_HIDDEN void sgl_geom_vertex_processed(sgl_context *ctx, const sgl_vertex *v)
 SGL_HIDDEN void sgl_geom_process_vertex_units(sgl_context *ctx, const float obj[4], sgl_vertex *out,
                                               unsigned tex_units);
 /* The units whose coordinates a vertex must carry: those with a texture
- * target enabled (nothing else reads them in GL_RENDER mode), and unit 0
- * in feedback mode (spec 5.3 returns its coordinates). */
+ * target enabled or that a fragment program reads (nothing else reads them
+ * in GL_RENDER mode), and unit 0 in feedback mode (spec 5.3 returns its
+ * coordinates). */
 static inline unsigned sgl_geom_tex_coord_units(const sgl_context *ctx)
 {
-    unsigned m = ctx->render_mode == GL_FEEDBACK ? 1u : 0u;
+    /* A fragment program reads gl_TexCoord[u] whether or not unit u has
+     * a target enabled (frozen at sgl_geom_begin). */
+    unsigned m = (ctx->render_mode == GL_FEEDBACK ? 1u : 0u) | ctx->program.fragment_tex_units;
     /* Per vertex: a unit's four enables read as one word. */
     _Static_assert(sizeof ctx->texture_enabled[0] == 4, "four bool enables per unit");
     for (int u = 0; u < SGL_MAX_TEXTURE_UNITS; u++) {

@@ -6,6 +6,7 @@
 #include "raster/hsr.h"
 #include "raster/interp.h"
 #include "raster/multisample.h"
+#include "raster/shade.h"
 
 #include <math.h>
 #include <string.h>
@@ -77,6 +78,13 @@ static void emit_point(sgl_context *ctx, const sgl_raster_prim *p, const point_s
     if (ms && sh->ms_fade < 1.0f) b->antialiased = true;
     b->dzdx = b->dzdy = 0.0f;
     float z = sgl_clampf(v->win[2] + p->z_offset, 0.0f, 1.0f);
+    sgl_fs_state *fs = sgl_fs_begin(ctx);
+    sgl_fs_point fs_point;
+    sgl_fs_scatter fs_queue;
+    if (fs) {
+        sgl_fs_point_setup(fs, ctx, p, sprite, size, &fs_point);
+        sgl_fs_scatter_begin(&fs_queue, ctx, fs, sgl_fs_point_eval, &fs_point, p->front_facing, smooth);
+    }
     for (long py = ys; py < ye; py++) {
         for (long px = xs; px < xe; px++) {
             double a = 1.0;
@@ -87,6 +95,10 @@ static void emit_point(sgl_context *ctx, const sgl_raster_prim *p, const point_s
                 a = sgl_coverage_disc(x, y, sh->disc_radius, (double)px, (double)py, (double)px + 1.0,
                                       (double)py + 1.0);
                 if (!(a > 0.0)) continue;
+            }
+            if (fs) {
+                sgl_fs_scatter_add(&fs_queue, (int)px, (int)py, z, (float)SGL_MIN(a, 1.0));
+                continue;
             }
             int i = b->n++;
             b->x[i] = (int)px;
@@ -109,6 +121,7 @@ static void emit_point(sgl_context *ctx, const sgl_raster_prim *p, const point_s
             if (b->n == SGL_FRAG_MAX) sgl_fragment_flush(ctx, b);
         }
     }
+    if (fs) sgl_fs_scatter_end(&fs_queue);
     sgl_fragment_flush(ctx, b);
 }
 
@@ -119,7 +132,7 @@ void sgl_raster_point(sgl_context *ctx, const sgl_raster_prim *p)
     float x = v->win[0], y = v->win[1];
     if (!isfinite(x) || !isfinite(y)) return;
     point_shape sh = {0, 0, 0, 0, 0.0, 0.0f, false, 1.0f};
-    if (sgl_multisampling(ctx)) {
+    if (sgl_multisampling(ctx) && !ctx->program.executable) { /* programs: not multisampled yet */
         /* 3.3.3: whatever POINT_SMOOTH says, the samples inside the circle
          * of diameter `size` (the square, for point sprites) are covered. */
         const bool sprite = ctx->raster.point_sprite;

@@ -34,6 +34,8 @@ static inline sgl_frag_batch *sgl_raster_batch_start(sgl_context *ctx, bool fron
     b->polygon = polygon;
     b->antialiased = antialiased;
     b->multisample = false;
+    b->shaded = false;
+    b->more_color = NULL;
     return b;
 }
 

@@ -1,10 +1,12 @@
 /* Context creation with the initial state of the GL 2.1 specification's
  * state tables (chapter 6.2), the current-context pointer and errors. */
 #include "state/context.h"
+#include "texture/texture_attrib.h"
 #include "state/shared.h"
 #include "raster/bins.h"
 #include "raster/raster.h"
 #include "raster/hsr.h"
+#include "fragment/fragment_program.h"
 #include "api/buffer.h"
 #include "api/eval.h"
 #include "api/framebuffer_object.h"
@@ -13,6 +15,7 @@
 #include "api/shader_object.h"
 #include "api/raster_pos.h"
 #include "texture/texture.h"
+#include "geom/vertex_program.h"
 #include "common/gl_debug.h"
 
 #include <stdlib.h>
@@ -208,6 +211,7 @@ sgl_context *sgl_context_create(void)
     ctx->hints.perspective_correction = ctx->hints.point_smooth = ctx->hints.line_smooth =
         ctx->hints.polygon_smooth = ctx->hints.fog = ctx->hints.generate_mipmap = GL_DONT_CARE;
     ctx->hints.texture_compression = GL_DONT_CARE;
+    ctx->hints.fragment_shader_derivative = GL_DONT_CARE;
 
     ctx->tex = sgl_texture_state_create();
     if (!ctx->tex) {
@@ -230,6 +234,7 @@ void sgl_context_destroy(sgl_context *ctx)
     sgl_bins_flush(ctx);
     sgl_bins_free(ctx);
     sgl_raster_smooth_polygon_free(ctx);
+    sgl_fs_free(ctx);
     sgl_hsr_free(ctx);
     sgl_dlist_free(ctx->dlist.building);
     sgl_eval_context_free(ctx);
@@ -237,8 +242,10 @@ void sgl_context_destroy(sgl_context *ctx)
     sgl_fbo_context_free(ctx);
     sgl_query_context_free(ctx);
     sgl_buffer_release_context(ctx); /* before the share group may go */
+    sgl_vertex_program_free(ctx); /* holds a reference to an executable */
     sgl_program_release_context(ctx);
     sgl_shared_unref(ctx->shared);
+    for (int i = 0; i < ctx->attrib_depth; i++) sgl_tex_attrib_free(ctx->attrib_stack[i].texture);
     sgl_texture_state_destroy(ctx->tex);
     free(ctx->assembly.held);
     free(ctx);

@@ -230,6 +230,7 @@ typedef struct sgl_hints {
     GLenum perspective_correction, point_smooth, line_smooth, polygon_smooth, fog;
     GLenum generate_mipmap;
     GLenum texture_compression; /* GL_TEXTURE_COMPRESSION_HINT (GL 1.3) */
+    GLenum fragment_shader_derivative; /* GL_FRAGMENT_SHADER_DERIVATIVE_HINT (GL 2.0) */
 } sgl_hints;
 
 typedef struct sgl_context {
@@ -248,6 +249,7 @@ typedef struct sgl_context {
     sgl_frag_batch frag_batch;  /* scratch: fragments on their way from raster/ to fragment/ */
     struct sgl_bins *bins;      /* deferred primitives (raster/bins.h); NULL until first used */
     struct sgl_smooth_polygon *smooth_polygon; /* raster/smooth_polygon.c; NULL until first used */
+    struct sgl_fs_state *fs;    /* fragment/fragment_program.c: the fragment program's execution; NULL until used */
     /* Hidden-surface method (GL_SOFTGL_hidden_surface, raster/hsr.h):
      * GL_ZBUFFER_SOFTGL, GL_DEPTH_SORT_SOFTGL or GL_SCANLINE_SOFTGL; the
      * batch of the other two (NULL until used); hsr_filtering while one of
@@ -294,6 +296,21 @@ typedef struct sgl_context {
          * program; a failed relink keeps it (spec 2.15.2). NULL: fixed
          * function. The pipeline reads only this. */
         struct sgl_glsl_program *executable;
+        /* GL_VERTEX_PROGRAM_POINT_SIZE (GL 2.0 spec 3.3: gl_PointSize is
+         * the point size) and GL_VERTEX_PROGRAM_TWO_SIDE (2.15.3: back
+         * faces take gl_BackColor), both GL_ENABLE_BIT state. */
+        bool vertex_point_size, vertex_two_side;
+        /* Frozen at sgl_geom_begin (geom/vertex_program.h): the vertices
+         * of this glBegin/glEnd or draw run the executable's vertex IR;
+         * the user varying floats they carry (0 without a vertex program);
+         * the texture units whose coordinates a fragment program reads
+         * (bit u: gl_TexCoord[u]), computed by fixed function then. */
+        bool vertex_running;
+        int vertex_varyings;
+        unsigned fragment_tex_units;
+        /* The vertex stage's execution (geom/vertex_program.c); NULL
+         * until a vertex program first runs. */
+        struct sgl_vertex_program *vertex;
     } program;
 
     void *winsys;              /* the window system's object that owns this context */
@@ -314,6 +331,7 @@ typedef struct sgl_context {
         struct sgl_display_list *building;    /* the list being compiled */
         size_t cap;                           /* its allocated words */
         bool out_of_memory;                   /* it could not grow: it stops growing */
+        size_t last_node;                     /* word offset of the node appended last */
         GLuint base;                          /* GL_LIST_BASE */
         int nesting;                          /* glCallList depth (GL_MAX_LIST_NESTING) */
     } dlist;
@@ -421,6 +439,8 @@ typedef struct sgl_context {
         struct sgl_rasterpos rasterpos;          /* GL_CURRENT_BIT */
         struct sgl_pixel_transfer pixel;         /* GL_PIXEL_MODE_BIT */
         GLuint list_base;                        /* GL_LIST_BIT */
+        struct sgl_tex_attrib *texture;          /* GL_TEXTURE_BIT: bindings, env, texgen, object
+                                                    parameters (texture/texture_attrib.h) */
     } attrib_stack[SGL_MAX_ATTRIB_STACK];
     int attrib_depth;              /* frames in use */
     struct sgl_client_attrib_frame {

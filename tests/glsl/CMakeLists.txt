@@ -68,3 +68,36 @@ target_compile_definitions(glsl_frontend_fuzz_tests PRIVATE
   SOFTGL_GLSL_EXPECTED="${CMAKE_CURRENT_SOURCE_DIR}/glslparser_expected.tsv")
 gtest_discover_tests(glsl_frontend_fuzz_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS glsl)
 # --- end glsl-front ---
+
+# --- glsl-lower: lowering the typed tree into the IR, run on 64 lanes and one
+# (lower_harness.h is the test linker the built-in library's tests share),
+# and every piglit shader that compiles lowered without a crash ---
+add_executable(glsl_lower_tests lower_test.cpp)
+target_link_libraries(glsl_lower_tests PRIVATE softgl_internal GTest::gtest_main)
+target_compile_options(glsl_lower_tests PRIVATE -ffp-contract=off)
+gtest_discover_tests(glsl_lower_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS glsl)
+add_executable(glsl_lower_corpus_tests lower_corpus_test.cpp)
+target_link_libraries(glsl_lower_corpus_tests PRIVATE softgl_internal GTest::gtest_main)
+gtest_discover_tests(glsl_lower_corpus_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "glsl;piglit")
+add_executable(glsl_lower_piglit_exec_tests lower_piglit_exec_test.cpp)
+target_link_libraries(glsl_lower_piglit_exec_tests PRIVATE softgl_internal GTest::gtest_main)
+gtest_discover_tests(glsl_lower_piglit_exec_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "glsl;piglit")
+# --- end glsl-lower ---
+
+# --- glsl-builtins: lowering's built-in functions (GLSL 1.20 §8) from GLSL
+# source, against builtin_math and the constant folder ---
+add_executable(glsl_lower_builtin_tests lower_builtin_test.cpp)
+target_link_libraries(glsl_lower_builtin_tests PRIVATE softgl_internal GTest::gtest_main)
+# the C references compute with builtin_math.h's inline functions
+target_compile_options(glsl_lower_builtin_tests PRIVATE -ffp-contract=off)
+# twice, like glsl_ir_tests: the interpreter's AVX2 copy and its SSE2 copy
+gtest_discover_tests(glsl_lower_builtin_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS glsl)
+gtest_discover_tests(glsl_lower_builtin_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX sse2.
+                     PROPERTIES LABELS glsl ENVIRONMENT SOFTGL_AVX2=0)
+# --- end glsl-builtins ---
+
+# --- glsl-link: the program linker's tables and errors from real shaders ---
+add_executable(glsl_link_tests link_test.cpp)
+target_link_libraries(glsl_link_tests PRIVATE softgl_internal GTest::gtest_main)
+gtest_discover_tests(glsl_link_tests DISCOVERY_TIMEOUT 60)
+# --- end glsl-link ---
