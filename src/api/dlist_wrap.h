@@ -846,6 +846,7 @@ SGL_IMPL_ATTR GLint GLAPIENTRY sgl_impl_glRenderMode(GLenum mode);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glRenderbufferStorage(GLenum target, GLenum internalformat, GLsizei width, GLsizei height);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glRenderbufferStorageEXT(GLenum target, GLenum internalformat, GLsizei width, GLsizei height);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glRenderbufferStorageMultisample(GLenum target, GLsizei samples, GLenum internalformat, GLsizei width, GLsizei height);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glRenderbufferStorageMultisampleEXT(GLenum target, GLsizei samples, GLenum internalformat, GLsizei width, GLsizei height);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glResetHistogram(GLenum target);
 SGL_HIDDEN void sgl_rec_glResetHistogram(struct sgl_context *ctx, GLenum target);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glResetMinmax(GLenum target);
@@ -856,6 +857,7 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glRotatef(GLfloat angle, GLfloat x, GLflo
 SGL_HIDDEN void sgl_rec_glRotatef(struct sgl_context *ctx, GLfloat angle, GLfloat x, GLfloat y, GLfloat z);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glSampleCoverage(GLfloat value, GLboolean invert);
 SGL_HIDDEN void sgl_rec_glSampleCoverage(struct sgl_context *ctx, GLfloat value, GLboolean invert);
+SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glSampleCoverageARB(GLfloat value, GLboolean invert);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glScaled(GLdouble x, GLdouble y, GLdouble z);
 SGL_HIDDEN void sgl_rec_glScaled(struct sgl_context *ctx, GLdouble x, GLdouble y, GLdouble z);
 SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glScalef(GLfloat x, GLfloat y, GLfloat z);
@@ -4857,6 +4859,10 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glWindowPos3svARB(const GLshort *v);
     SGL_EXPORT void GLAPIENTRY glRenderbufferStorageMultisample(GLenum target, GLsizei samples, GLenum internalformat, GLsizei width, GLsizei height) { \
     sgl_impl_glRenderbufferStorageMultisample(target, samples, internalformat, width, height); } \
     SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glRenderbufferStorageMultisampleEXT \
+    SGL_EXPORT void GLAPIENTRY glRenderbufferStorageMultisampleEXT(GLenum target, GLsizei samples, GLenum internalformat, GLsizei width, GLsizei height) { \
+    sgl_impl_glRenderbufferStorageMultisampleEXT(target, samples, internalformat, width, height); } \
+    SGL_HIDDEN void GLAPIENTRY
 #define SGL_WRAP_glResetHistogram \
     SGL_EXPORT void GLAPIENTRY glResetHistogram(GLenum target) { \
     struct sgl_context *sgl_c_ = sgl_current_context(); \
@@ -4896,6 +4902,14 @@ SGL_IMPL_ATTR void GLAPIENTRY sgl_impl_glWindowPos3svARB(const GLshort *v);
     sgl_rec_glSampleCoverage(sgl_c_, value, invert); \
     if (!sgl_c_->dlist.execute) return; } \
     sgl_impl_glSampleCoverage(value, invert); } \
+    SGL_HIDDEN void GLAPIENTRY
+#define SGL_WRAP_glSampleCoverageARB \
+    SGL_EXPORT void GLAPIENTRY glSampleCoverageARB(GLfloat value, GLboolean invert) { \
+    struct sgl_context *sgl_c_ = sgl_current_context(); \
+    if (sgl_c_ && sgl_c_->dlist.compiling) { \
+    sgl_rec_glSampleCoverage(sgl_c_, value, invert); \
+    if (!sgl_c_->dlist.execute) return; } \
+    sgl_impl_glSampleCoverageARB(value, invert); } \
     SGL_HIDDEN void GLAPIENTRY
 #define SGL_WRAP_glScaled \
     SGL_EXPORT void GLAPIENTRY glScaled(GLdouble x, GLdouble y, GLdouble z) { \

@@ -14,6 +14,7 @@
 #include "api/pixel_buffer.h"
 #include "api/pixel_format.h"
 #include "fragment/fragment.h"
+#include "fb/sample_store.h"
 #include "geom/feedback.h"
 
 #include <math.h>
@@ -260,6 +261,9 @@ static void stencil_row(sgl_context *ctx, int j, int w, const uint32_t *idx)
                 uint8_t *p = &fb->stencil[(size_t)y * (size_t)fb->width + (size_t)x];
                 *p = (uint8_t)((*p & ~mask) | (v & mask));
             }
+        /* Every sample of a multisample buffer gets the value (fb/sample_store.h). */
+        sgl_samples_broadcast(fb, SGL_MAX(x0, r.x0), SGL_MAX(y0, r.y0), SGL_MIN(x1, r.x1), SGL_MIN(y1, r.y1),
+                              SGL_SAMPLES_STENCIL);
     }
 }
 
@@ -281,6 +285,8 @@ static void depth_row(sgl_context *ctx, int j, int w, const float *z)
         for (int y = SGL_MAX(y0, r.y0); y < SGL_MIN(y1, r.y1); y++)
             for (int x = SGL_MAX(x0, r.x0); x < SGL_MIN(x1, r.x1); x++)
                 fb->depth[(size_t)y * (size_t)fb->width + (size_t)x] = v;
+        sgl_samples_broadcast(fb, SGL_MAX(x0, r.x0), SGL_MAX(y0, r.y0), SGL_MIN(x1, r.x1), SGL_MIN(y1, r.y1),
+                              SGL_SAMPLES_DEPTH);
     }
 }
 
@@ -445,7 +451,7 @@ SGL_API(glCopyPixels)(GLint x, GLint y, GLsizei width, GLsizei height, GLenum ty
         sgl_error_why(ctx, GL_INVALID_VALUE, "width or height is negative");
         return;
     }
-    if (!sgl_fbo_check_draw(ctx) || !sgl_fbo_check_read(ctx)) return; /* EXT_framebuffer_object 4.4.4.4 */
+    if (!sgl_fbo_check_draw(ctx) || !sgl_fbo_check_read_pixels(ctx)) return; /* EXT_framebuffer_object 4.4.4.4 */
     sgl_framebuffer *rfb = ctx->read_fb, *dfb = ctx->draw_fb;
     /* GL_DEPTH_STENCIL (EXT_packed_depth_stencil) copies both. */
     bool cp_depth = type == GL_DEPTH || type == GL_DEPTH_STENCIL;

@@ -673,6 +673,7 @@ extern void glRenderMode(void) SGL_WEAK_REF;
 extern void glRenderbufferStorage(void) SGL_WEAK_REF;
 extern void glRenderbufferStorageEXT(void) SGL_WEAK_REF;
 extern void glRenderbufferStorageMultisample(void) SGL_WEAK_REF;
+extern void glRenderbufferStorageMultisampleEXT(void) SGL_WEAK_REF;
 extern void glResetHistogram(void) SGL_WEAK_REF;
 extern void glResetMinmax(void) SGL_WEAK_REF;
 extern void glRotated(void) SGL_WEAK_REF;
@@ -680,6 +681,7 @@ extern void glRotatef(void) SGL_WEAK_REF;
 extern void glRotatex(void) SGL_WEAK_REF;
 extern void glRotatexOES(void) SGL_WEAK_REF;
 extern void glSampleCoverage(void) SGL_WEAK_REF;
+extern void glSampleCoverageARB(void) SGL_WEAK_REF;
 extern void glSampleCoveragex(void) SGL_WEAK_REF;
 extern void glSampleCoveragexOES(void) SGL_WEAK_REF;
 extern void glScaled(void) SGL_WEAK_REF;
@@ -1674,6 +1676,7 @@ static const struct sgl_proc sgl_procs[] = {
     {"glRenderbufferStorage", glRenderbufferStorage, NULL},
     {"glRenderbufferStorageEXT", glRenderbufferStorageEXT, NULL},
     {"glRenderbufferStorageMultisample", glRenderbufferStorageMultisample, NULL},
+    {"glRenderbufferStorageMultisampleEXT", glRenderbufferStorageMultisampleEXT, NULL},
     {"glResetHistogram", glResetHistogram, NULL},
     {"glResetMinmax", glResetMinmax, NULL},
     {"glRotated", glRotated, NULL},
@@ -1681,6 +1684,7 @@ static const struct sgl_proc sgl_procs[] = {
     {"glRotatex", glRotatex, NULL},
     {"glRotatexOES", glRotatexOES, glRotatex},
     {"glSampleCoverage", glSampleCoverage, NULL},
+    {"glSampleCoverageARB", glSampleCoverageARB, glSampleCoverage},
     {"glSampleCoveragex", glSampleCoveragex, NULL},
     {"glSampleCoveragexOES", glSampleCoveragexOES, glSampleCoveragex},
     {"glScaled", glScaled, NULL},
