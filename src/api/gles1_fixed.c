@@ -15,12 +15,6 @@
 
 #include <math.h>
 
-/* glSampleCoverage is multisampling's (issue 11), not yet in every
- * build: a weak reference, protected so that it can only be libsoftgl's
- * own (api/proc_table.c explains why), NULL while libsoftgl lacks it. */
-extern void GL_APIENTRY sgl_sample_coverage(GLfloat, GLboolean) __asm__("glSampleCoverage")
-    __attribute__((weak, visibility("protected")));
-
 #define X(v) sgl_fixed_to_float(v)
 #define FX(f) sgl_float_to_fixed(f)
 
@@ -169,9 +163,7 @@ SGL_EXPORT void GL_APIENTRY glClearDepthx(GLfixed depth) { glClearDepth(X(depth)
 
 SGL_EXPORT void GL_APIENTRY glSampleCoveragex(GLclampx value, GLboolean invert)
 {
-    /* glSampleCoverage is multisampling's (issue 11): called once
-     * libsoftgl has it. */
-    if (sgl_sample_coverage) sgl_sample_coverage(X(value), invert);
+    glSampleCoverage(X(value), invert);
 }
 
 SGL_EXPORT void GL_APIENTRY glPointParameterx(GLenum pname, GLfixed param) { glPointParameterf(pname, X(param)); }

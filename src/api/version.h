@@ -8,16 +8,23 @@
 #define SGL_GL_VENDOR_STRING "softgl"
 #define SGL_GL_RENDERER_STRING "softgl (software rasterizer)"
 
-/* "<major>.<minor> <vendor-specific>" (spec 6.1.11). Everything of GL 1.2
- * is implemented (3D textures, BGRA and packed pixels, rescale normal,
+/* "<major>.<minor> <vendor-specific>" (spec 6.1.11). OpenGL 2.1: every
+ * feature of GL 1.2 (3D textures, BGRA and packed pixels, rescale normal,
  * separate specular colour, edge clamp, LOD control, DrawRangeElements,
- * antialiased points, lines and polygons: raster/coverage.c). The number
- * stays at 1.2 until the lead bumps it (multisample is built: GL_ARB_multisample). GL 2.0 is not
- * reported, so GL_SHADING_LANGUAGE_VERSION is not a valid glGetString name
- * (it is GL 2.0 state). */
-#define SGL_GL_VERSION_STRING "1.2 softgl 0.1"
-#define SGL_GL_VERSION_MAJOR 1
-#define SGL_GL_VERSION_MINOR 2
+ * antialiased points, lines and polygons), 1.3 (multitexture, cube maps,
+ * compressed textures, multisample with real samples, transpose matrices,
+ * border clamp, combine/dot3 environments), 1.4 (window position, point
+ * parameters, separate blend functions, blend colour/equations, depth
+ * textures and shadows, stencil wrap, mipmap generation, secondary colour,
+ * fog coordinate, LOD bias, mirrored repeat), 1.5 (buffer objects,
+ * occlusion queries, shadow functions), 2.0 (GLSL programs, generic
+ * attributes, multiple draw buffers, non-power-of-two textures, point
+ * sprites, two-sided stencil, separate blend equations) and 2.1 (GLSL
+ * 1.20, pixel buffer objects, sRGB textures). docs/ARCHITECTURE.md says
+ * what each part's limits are. */
+#define SGL_GL_VERSION_STRING "2.1 softgl 0.1"
+#define SGL_GL_VERSION_MAJOR 2
+#define SGL_GL_VERSION_MINOR 1
 /* "<major>.<minor>": GLSL 1.10 and 1.20 compile, link and run (glsl/,
  * geom/ and fragment/'s programs). */
 #define SGL_GLSL_VERSION_STRING "1.20"

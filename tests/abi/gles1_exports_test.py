@@ -14,9 +14,7 @@
 import subprocess
 import sys
 
-PENDING = {
-    "glSampleCoverage": "multisampling (issue 11, the multisample branch); glSampleCoveragex calls it once it is there",
-}
+PENDING = {}
 
 
 def exports(nm, lib):

@@ -55,8 +55,9 @@ TEST_F(StringErrorTest, VendorRendererVersion)
     EXPECT_EQ(major, SGL_GL_VERSION_MAJOR);
     EXPECT_EQ(minor, SGL_GL_VERSION_MINOR);
     EXPECT_NE(std::strchr(version, ' '), nullptr);
-    // Until the whole of GL 2.1 is implemented, 2.x is not claimed.
-    EXPECT_LT(major, 2);
+    // OpenGL 2.1 (api/version.h lists what that takes), nothing later.
+    EXPECT_EQ(major, 2);
+    EXPECT_EQ(minor, 1);
     EXPECT_EQ(glGetError(), (GLenum)GL_NO_ERROR);
     // The pointers are stable (static strings).
     EXPECT_EQ(glGetString(GL_VERSION), glGetString(GL_VERSION));

@@ -305,10 +305,15 @@ TEST_F(Egl, CreateContextAttributes)
     EXPECT_TRUE(eglDestroyContext(dpy, ok));
     EXPECT_NE(make({EGL_CONTEXT_OPENGL_DEBUG, EGL_TRUE}), EGL_NO_CONTEXT);
 
-    // Versions above GL_VERSION's (1.2) are not provided.
-    EXPECT_EQ(make({EGL_CONTEXT_MAJOR_VERSION, 2, EGL_CONTEXT_MINOR_VERSION, 1}), EGL_NO_CONTEXT);
-    expect_error(EGL_BAD_MATCH);
-    EXPECT_EQ(make({EGL_CONTEXT_MAJOR_VERSION, 1, EGL_CONTEXT_MINOR_VERSION, 3}), EGL_NO_CONTEXT);
+    // Versions up to GL_VERSION's (2.1) are provided, later ones are not.
+    EGLContext c21 = make({EGL_CONTEXT_MAJOR_VERSION, 2, EGL_CONTEXT_MINOR_VERSION, 1});
+    EXPECT_NE(c21, EGL_NO_CONTEXT);
+    expect_error(EGL_SUCCESS);
+    EXPECT_TRUE(eglDestroyContext(dpy, c21));
+    EGLContext c13 = make({EGL_CONTEXT_MAJOR_VERSION, 1, EGL_CONTEXT_MINOR_VERSION, 3});
+    EXPECT_NE(c13, EGL_NO_CONTEXT);
+    EXPECT_TRUE(eglDestroyContext(dpy, c13));
+    EXPECT_EQ(make({EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 0}), EGL_NO_CONTEXT);
     expect_error(EGL_BAD_MATCH);
     EXPECT_EQ(make({EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3}), EGL_NO_CONTEXT);
     expect_error(EGL_BAD_MATCH);

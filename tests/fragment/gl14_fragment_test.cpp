@@ -122,9 +122,12 @@ TEST_F(Frag14, PointParameterErrorsChangeNothing)
     const GLfloat v[3] = {4, 4, 4};
     glPointParameterfv(GL_FOG, v);
     EXPECT_EQ(glGetError(), (GLenum)GL_INVALID_ENUM);
-    // POINT_SPRITE_COORD_ORIGIN is GL 2.0 state, not of this 1.x context.
+    // POINT_SPRITE_COORD_ORIGIN (GL 2.0 3.3.1) takes LOWER_LEFT or UPPER_LEFT only.
     glPointParameteri(GL_POINT_SPRITE_COORD_ORIGIN, GL_LOWER_LEFT);
-    EXPECT_EQ(glGetError(), (GLenum)GL_INVALID_ENUM);
+    EXPECT_EQ(glGetError(), (GLenum)GL_NO_ERROR);
+    glPointParameteri(GL_POINT_SPRITE_COORD_ORIGIN, GL_FRONT);
+    EXPECT_EQ(glGetError(), (GLenum)GL_INVALID_VALUE);
+    glPointParameteri(GL_POINT_SPRITE_COORD_ORIGIN, GL_UPPER_LEFT);
     glBegin(GL_POINTS);
     glPointParameterf(GL_POINT_SIZE_MIN, 4.0f);
     glEnd();

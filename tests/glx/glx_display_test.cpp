@@ -308,13 +308,13 @@ TEST_F(GlxTest, CreateContextAttribs)
     int fbattr[] = {GLX_DOUBLEBUFFER, True, None};
     GLXFBConfig *cs = glXChooseFBConfig(dpy, 0, fbattr, &n);
     ASSERT_GT(n, 0);
-    // Versions up to GL_VERSION's (1.2) are provided, later ones are not.
-    int compat12[] = {GLX_CONTEXT_MAJOR_VERSION_ARB, 1, GLX_CONTEXT_MINOR_VERSION_ARB, 2, None};
-    GLXContext c = create(dpy, cs[0], nullptr, True, compat12);
+    // Versions up to GL_VERSION's (2.1) are provided, later ones are not.
+    int compat21[] = {GLX_CONTEXT_MAJOR_VERSION_ARB, 2, GLX_CONTEXT_MINOR_VERSION_ARB, 1, None};
+    GLXContext c = create(dpy, cs[0], nullptr, True, compat21);
     EXPECT_NE(c, nullptr);
     EXPECT_EQ(g_errors, 0);
-    int compat21[] = {GLX_CONTEXT_MAJOR_VERSION_ARB, 2, GLX_CONTEXT_MINOR_VERSION_ARB, 1, None};
-    EXPECT_EQ(create(dpy, cs[0], nullptr, True, compat21), nullptr);
+    int compat30[] = {GLX_CONTEXT_MAJOR_VERSION_ARB, 3, GLX_CONTEXT_MINOR_VERSION_ARB, 0, None};
+    EXPECT_EQ(create(dpy, cs[0], nullptr, True, compat30), nullptr);
     EXPECT_EQ(g_last_error, error_base + 9);  // GLXBadFBConfig
     int core33[] = {GLX_CONTEXT_MAJOR_VERSION_ARB, 3, GLX_CONTEXT_MINOR_VERSION_ARB, 3,
                     GLX_CONTEXT_PROFILE_MASK_ARB, GLX_CONTEXT_CORE_PROFILE_BIT_ARB, None};
