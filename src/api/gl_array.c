@@ -28,6 +28,7 @@
 #include "api/framebuffer_object.h"
 #include "api/gles1.h"
 #include "geom/geom.h"
+#include "glsl/program.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -148,6 +149,14 @@ static const element_sink record_sink = {
     NULL,
 };
 
+/* A vertex program is in use: it reads its position from any attribute,
+ * and its vertices are drawn whether or not an array feeds attribute 0
+ * (as Mesa draws them; piglit pos-array). */
+static bool vertex_program_active(const sgl_context *ctx)
+{
+    return ctx->program.executable && ctx->program.executable->ir[SGL_GLSL_STAGE_VERTEX];
+}
+
 static void array_element(sgl_context *ctx, const element_sink *sink, GLint i)
 {
     const sgl_array_state *as = &ctx->arrays;
@@ -201,14 +210,17 @@ static void array_element(sgl_context *ctx, const element_sink *sink, GLint i)
     } else if (as->vertex.enabled) {
         fetch_vec(&as->vertex, i, false, v, d0001);
         sink->vertex(ctx, v);
+    } else if (vertex_program_active(ctx)) {
+        sink->vertex(ctx, d0001);
     }
 }
 
 /* Whether array elements make vertices: the vertex array or generic
- * array 0 is enabled (GL 2.0 spec 2.8). */
-static bool provokes_vertices(const sgl_array_state *as)
+ * array 0 is enabled (GL 2.0 spec 2.8), or a vertex program runs. */
+static bool provokes_vertices(const sgl_context *ctx)
 {
-    return as->vertex.enabled || as->attrib[0].enabled;
+    const sgl_array_state *as = &ctx->arrays;
+    return as->vertex.enabled || as->attrib[0].enabled || vertex_program_active(ctx);
 }
 
 void sgl_vertex_fetch_soa(const sgl_context *ctx, unsigned mask, const GLint *elements, int n, float *out)
@@ -533,7 +545,7 @@ static void restore_current(sgl_context *ctx, const saved_current *s)
  * recorded glBegin (api/gl_dlist.c). */
 static bool draws_nothing(sgl_context *ctx, const element_sink *sink, GLenum mode, GLsizei count)
 {
-    if (count != 0 && provokes_vertices(&ctx->arrays)) return false;
+    if (count != 0 && provokes_vertices(ctx)) return false;
     if (sink == &record_sink) {
         sink->begin(ctx, mode);
         sink->end(ctx);

@@ -140,8 +140,10 @@ void sgl_link_attributes(sgl_linker *L)
         location[i] = at;
         used |= ((1u << n) - 1) << at;
     }
-    /* then the rest, in declaration order, from generic attribute 1 (0 is
-     * gl_Vertex, whose glVertexAttrib provokes a vertex; used last) */
+    /* then the rest, in declaration order, each at the lowest free
+     * location: 0 too when gl_Vertex is not read, as Mesa assigns it, so
+     * a shader whose position is a user attribute draws from that array
+     * (generic attribute 0 provokes the vertex, GL 2.0 §2.8) */
     for (int i = 0; i < s->var_count; i++) {
         sgl_link_var *v = &s->vars[i];
         if (v->storage != SGL_GLSL_STORAGE_ATTRIBUTE || v->builtin || !v->read || bound_location(L, v) >= 0)
@@ -149,11 +151,9 @@ void sgl_link_attributes(sgl_linker *L)
         int n = attribute_slots(v->type);
         uint32_t mask = (1u << n) - 1;
         int at = -1;
-        for (int k = 1; k + n <= max && at < 0; k++)
+        for (int k = 0; k + n <= max && at < 0; k++)
             if (!(used & (mask << k)))
                 at = k;
-        if (at < 0 && !(used & mask))
-            at = 0;
         if (at < 0) {
             sgl_glsl_log_plain(L->log, "too many vertex attributes: `%s' does not fit in the %d generic locations",
                                v->name, max);

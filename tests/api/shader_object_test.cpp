@@ -494,7 +494,7 @@ TEST_F(LinkedPrograms, UniformLocationsByName)
     EXPECT_EQ(glGetUniformLocation(p, "gl_ModelViewMatrix"), -1);
     EXPECT_EQ(glGetUniformLocation(p, "nothing"), -1);
     EXPECT_ERR(GL_NO_ERROR);
-    EXPECT_GE(glGetAttribLocation(p, "pos"), 1);
+    EXPECT_EQ(glGetAttribLocation(p, "pos"), 0) << "the lowest free location: gl_Vertex is not read";
     EXPECT_EQ(glGetAttribLocation(p, "gl_Vertex"), -1);
     EXPECT_EQ(glGetAttribLocation(p, "nothing"), -1);
 }
@@ -680,9 +680,9 @@ TEST_F(LinkedPrograms, AttributeBindingsApplyAtLink)
     glLinkProgram(p);
     ASSERT_EQ(program_param(p, GL_LINK_STATUS), GL_TRUE) << log_of(p);
     EXPECT_EQ(glGetAttribLocation(p, "b"), 7);
-    EXPECT_EQ(glGetAttribLocation(p, "a"), 1);
+    EXPECT_EQ(glGetAttribLocation(p, "a"), 0); // the lowest free one
     glBindAttribLocation(p, 3, "a");
-    EXPECT_EQ(glGetAttribLocation(p, "a"), 1); // not before the relink
+    EXPECT_EQ(glGetAttribLocation(p, "a"), 0); // not before the relink
     glLinkProgram(p);
     EXPECT_EQ(glGetAttribLocation(p, "a"), 3);
     EXPECT_ERR(GL_NO_ERROR);
