@@ -141,7 +141,10 @@ static void collect(sgl_linker *L)
                     if (!g->init)
                         g->init = v->init;
                 }
-                L->uniforms[k].read[st] |= v->read;
+                /* A uniform with an initializer stays active unused, as
+                 * Mesa keeps it: glGetUniformLocation finds it and the API
+                 * can set it (piglit uniform-initializer *-set-by-api). */
+                L->uniforms[k].read[st] |= v->read || v->init != NULL;
                 v->uniform = k;
             }
         }

@@ -718,3 +718,26 @@ TEST_F(ShaderObjects, ShaderLimitsAndDerivativeHint)
 }
 
 } // namespace
+
+// A uniform with a GLSL 1.20 initializer stays active when the shader does
+// not read it (as Mesa keeps it): it has a location, the initial value,
+// and glUniform sets it. One without an initializer that is not read has
+// no location (GL 2.1 §2.15.3).
+TEST_F(LinkedPrograms, UnreadUniformWithAnInitializerIsActive)
+{
+    GLuint p = program("void main() { gl_Position = gl_Vertex; }\n",
+                       "#version 120\nuniform float kept = 2.5;\nuniform float dropped;\n"
+                       "void main() { gl_FragColor = vec4(1.0); }\n");
+    ASSERT_EQ(program_param(p, GL_LINK_STATUS), GL_TRUE) << log_of(p);
+    GLint loc = glGetUniformLocation(p, "kept");
+    ASSERT_GE(loc, 0);
+    EXPECT_EQ(glGetUniformLocation(p, "dropped"), -1);
+    GLfloat v = 0;
+    glGetUniformfv(p, loc, &v);
+    EXPECT_EQ(v, 2.5f);
+    glUseProgram(p);
+    glUniform1f(loc, -1.0f);
+    glGetUniformfv(p, loc, &v);
+    EXPECT_EQ(v, -1.0f);
+    EXPECT_ERR(GL_NO_ERROR);
+}

@@ -23,6 +23,25 @@ add_test(NAME piglit.gl21_data
           --out ${CMAKE_CURRENT_BINARY_DIR}/gl21_data)
 set_tests_properties(piglit.gl21_data PROPERTIES LABELS piglit SKIP_RETURN_CODE 77 RUN_SERIAL ON TIMEOUT 300)
 
+# Issue 9's shader tests: GLSL 1.10/1.20 execution (.shader_test files of
+# the quick_shader profile) and the GL 2.0/2.1 C tests; a minute together.
+add_test(NAME piglit.glsl_exec
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run_piglit.py
+          --profile quick_shader --timeout 30
+          --libdir ${SOFTGL_LIB_DIR}
+          --groups ${CMAKE_CURRENT_SOURCE_DIR}/groups_glsl_exec.txt
+          --expected ${CMAKE_CURRENT_SOURCE_DIR}/expected_glsl_exec.txt
+          --out ${CMAKE_CURRENT_BINARY_DIR}/glsl_exec)
+set_tests_properties(piglit.glsl_exec PROPERTIES LABELS piglit SKIP_RETURN_CODE 77 RUN_SERIAL ON TIMEOUT 600)
+add_test(NAME piglit.gl20
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run_piglit.py
+          --timeout 30
+          --libdir ${SOFTGL_LIB_DIR}
+          --groups ${CMAKE_CURRENT_SOURCE_DIR}/groups_gl20.txt
+          --expected ${CMAKE_CURRENT_SOURCE_DIR}/expected_gl20.txt
+          --out ${CMAKE_CURRENT_BINARY_DIR}/gl20)
+set_tests_properties(piglit.gl20 PROPERTIES LABELS piglit SKIP_RETURN_CODE 77 RUN_SERIAL ON TIMEOUT 300)
+
 # piglit's EGL tests (groups_egl.txt: every spec@egl* test) on softgl's
 # EGL, on the X11 platform under that Xvfb and on the surfaceless platform
 # with no X server (issue 12). Most of what Mesa passes and softgl does not

@@ -5,7 +5,8 @@
                   [--mesa] [--jobs N] [--timeout S] [--platform P]
 
 piglit (Debian package `piglit`) is the conformance suite Mesa is tested
-with. This runs the tests of its quick_gl profile whose names start with
+with. This runs the tests of its quick_gl profile (--profile: another, e.g.
+quick_shader for the .shader_test files) whose names start with
 one of the prefixes in --groups (one per line, '#' comments; "-NAME" leaves a
 test out), one test per
 process, on the GLX platform under a private Xvfb started with -noreset:
@@ -28,6 +29,7 @@ run instead (for that commit). Exit status: 0 all as expected, 1 otherwise,
 import argparse
 import bz2
 import gzip
+import html
 import json
 import os
 import re
@@ -39,18 +41,18 @@ import time
 
 
 
-def piglit_profile():
-    """quick_gl's test names, found where piglit is installed."""
+def piglit_profile(name):
+    """The profile's test list (quick_gl.xml.gz ...), found where piglit is installed."""
     exe = shutil.which("piglit")
     if not exe:
         return None
     for root in ("/usr/lib/x86_64-linux-gnu/piglit", "/usr/lib/piglit", "/usr/local/lib/piglit"):
-        p = os.path.join(root, "tests", "quick_gl.xml.gz")
+        p = os.path.join(root, "tests", name + ".xml.gz")
         if os.path.exists(p):
             return p
     out = subprocess.run(["dpkg", "-L", "piglit"], capture_output=True, text=True).stdout
     for line in out.splitlines():
-        if line.endswith("/tests/quick_gl.xml.gz"):
+        if line.endswith("/tests/" + name + ".xml.gz"):
             return line
     return None
 
@@ -66,7 +68,8 @@ def select_tests(profile, lines):
     prefixes = [l for l in lines if not l.startswith("-")]
     excluded = {l[1:].strip() for l in lines if l.startswith("-")}
     with gzip.open(profile, "rt") as f:
-        names = re.findall(r'<Test [^>]*name="([^"]*)"', f.read())
+        # XML attribute values: "&gt;" etc. are the characters themselves.
+        names = [html.unescape(n) for n in re.findall(r'<Test [^>]*name="([^"]*)"', f.read())]
     return [n for n in names if any(n.startswith(p) for p in prefixes) and n not in excluded]
 
 
@@ -106,10 +109,11 @@ def main(argv):
     ap.add_argument("--mesa", action="store_true")
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--timeout", type=int, default=60)
+    ap.add_argument("--profile", default="quick_gl", help="piglit profile: quick_gl, or quick_shader (the .shader_test files)")
     ap.add_argument("--platform", default="glx", choices=["glx", "x11_egl", "surfaceless_egl"])
     args = ap.parse_args(argv)
 
-    profile = piglit_profile()
+    profile = piglit_profile(args.profile)
     if not profile or not shutil.which("Xvfb"):
         print("SKIP: piglit or Xvfb is not installed (tools/setup-deps.sh test installs them)")
         return 77
@@ -139,7 +143,7 @@ def main(argv):
     results_dir = os.path.join(args.out, "results")
     start = time.time()
     try:
-        p = subprocess.run(["piglit", "run", "quick_gl", "-p", args.platform, "-o", "-l", "quiet",
+        p = subprocess.run(["piglit", "run", args.profile, "-p", args.platform, "-o", "-l", "quiet",
                             "-j", str(args.jobs), "--timeout", str(args.timeout),
                             "--test-list", listfile, results_dir],
                            env=env, capture_output=True, text=True)
