@@ -17,6 +17,7 @@ bool *sgl_enable_flag(sgl_context *ctx, GLenum cap)
     case GL_LIGHTING: return &ctx->lighting.enabled;
     case GL_COLOR_MATERIAL: return &ctx->lighting.color_material;
     case GL_FOG: return &ctx->fog.enabled;
+    case GL_COLOR_SUM: return &ctx->fog.color_sum;
     case GL_NORMALIZE: return &ctx->transform.normalize;
     case GL_RESCALE_NORMAL: return &ctx->transform.rescale_normal;
     case GL_CULL_FACE: return &ctx->raster.cull_face;

@@ -61,6 +61,10 @@ typedef struct sgl_fog_state {
     float density, start, end, index;
     float color[4];
     GLenum coord_src;          /* GL_FRAGMENT_DEPTH or GL_FOG_COORD */
+    /* GL_COLOR_SUM (GL 2.1 spec 3.9; EXT_secondary_color): the secondary
+     * colour is added without lighting too. Table 6.14 puts it in the
+     * fog group (and the enable group). */
+    bool color_sum;
 } sgl_fog_state;
 
 #endif

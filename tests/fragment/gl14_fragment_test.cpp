@@ -548,3 +548,34 @@ TEST_F(Frag14, OSMesaNegativeBufferSizesCreateNoContext)
 }
 
 }  // namespace
+
+// GL 2.1 spec 3.9 (EXT_secondary_color's COLOR_SUM): without lighting the
+// secondary colour is added only while GL_COLOR_SUM is enabled; the enable
+// is fog-group and enable-group state (table 6.14). piglit draw-batch.
+TEST_F(Frag14, ColorSumAddsTheSecondaryColourWithoutLighting)
+{
+    auto quad = [] {
+        glColor3f(0.5f, 0.0f, 0.0f);
+        glSecondaryColor3f(0.0f, 0.25f, 0.0f);
+        glRectf(0, 0, N, N);
+    };
+    EXPECT_FALSE(glIsEnabled(GL_COLOR_SUM));
+    quad();
+    glFinish();
+    EXPECT_EQ(px(5, 5)[1], 0) << "no sum while disabled";
+    glEnable(GL_COLOR_SUM);
+    EXPECT_TRUE(glIsEnabled(GL_COLOR_SUM));
+    quad();
+    glFinish();
+    EXPECT_NEAR(px(5, 5)[0], 128, 1);
+    EXPECT_NEAR(px(5, 5)[1], 64, 1);
+    glPushAttrib(GL_FOG_BIT);
+    glDisable(GL_COLOR_SUM);
+    glPopAttrib();
+    EXPECT_TRUE(glIsEnabled(GL_COLOR_SUM)) << "restored by GL_FOG_BIT";
+    glPushAttrib(GL_ENABLE_BIT);
+    glDisable(GL_COLOR_SUM);
+    glPopAttrib();
+    EXPECT_TRUE(glIsEnabled(GL_COLOR_SUM)) << "restored by GL_ENABLE_BIT";
+    EXPECT_EQ(glGetError(), (GLenum)GL_NO_ERROR);
+}
