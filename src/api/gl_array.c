@@ -28,7 +28,7 @@
 #include "api/framebuffer_object.h"
 #include "api/gles1.h"
 #include "geom/geom.h"
-#include "glsl/program.h"
+#include "geom/vertex_program.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -149,14 +149,6 @@ static const element_sink record_sink = {
     NULL,
 };
 
-/* A vertex program is in use: it reads its position from any attribute,
- * and its vertices are drawn whether or not an array feeds attribute 0
- * (as Mesa draws them; piglit pos-array). */
-static bool vertex_program_active(const sgl_context *ctx)
-{
-    return ctx->program.executable && ctx->program.executable->ir[SGL_GLSL_STAGE_VERTEX];
-}
-
 static void array_element(sgl_context *ctx, const element_sink *sink, GLint i)
 {
     const sgl_array_state *as = &ctx->arrays;
@@ -210,17 +202,20 @@ static void array_element(sgl_context *ctx, const element_sink *sink, GLint i)
     } else if (as->vertex.enabled) {
         fetch_vec(&as->vertex, i, false, v, d0001);
         sink->vertex(ctx, v);
-    } else if (vertex_program_active(ctx)) {
+    } else if (sgl_vertex_program_in_use(ctx)) {
         sink->vertex(ctx, d0001);
     }
 }
 
 /* Whether array elements make vertices: the vertex array or generic
- * array 0 is enabled (GL 2.0 spec 2.8), or a vertex program runs. */
+ * array 0 is enabled (GL 2.0 spec 2.8), or a vertex program runs -- it
+ * reads its position from any attribute, and its vertices are drawn
+ * whether or not an array feeds attribute 0 (as Mesa draws them; piglit
+ * pos-array). */
 static bool provokes_vertices(const sgl_context *ctx)
 {
     const sgl_array_state *as = &ctx->arrays;
-    return as->vertex.enabled || as->attrib[0].enabled || vertex_program_active(ctx);
+    return as->vertex.enabled || as->attrib[0].enabled || sgl_vertex_program_in_use(ctx);
 }
 
 void sgl_vertex_fetch_soa(const sgl_context *ctx, unsigned mask, const GLint *elements, int n, float *out)

@@ -6,7 +6,7 @@
  * comparison. */
 #include "fragment/fragment.h"
 #include "fragment/multisample.h"
-#include "glsl/program.h"
+#include "geom/vertex_program.h"
 #include "api/query.h"
 #include "raster/bins.h"
 #include "geom/light.h"
@@ -21,8 +21,7 @@ sgl_frag_needs sgl_fragment_needs(const sgl_context *ctx)
     /* 3.9: colour sum adds the secondary colour when GL_COLOR_SUM is on,
      * and always while fixed-function lighting is (its secondary colour
      * is zero unless the specular colour is separate). */
-    bool lit = ctx->lighting.enabled &&
-               !(ctx->program.executable && ctx->program.executable->ir[SGL_GLSL_STAGE_VERTEX]);
+    bool lit = ctx->lighting.enabled && !sgl_vertex_program_in_use(ctx);
     n.spec = ctx->fog.color_sum || (lit && ctx->lighting.color_control == GL_SEPARATE_SPECULAR_COLOR);
     n.fog = ctx->fog.enabled;
     n.tex_units = sgl_texture_active_units(ctx);

@@ -108,7 +108,7 @@ static sgl_vertex_program *prepare(sgl_context *ctx)
 {
     sgl_glsl_program *p = ctx->program.executable;
     sgl_vertex_program *vp = ctx->program.vertex;
-    if (!p || !p->ir[SGL_GLSL_STAGE_VERTEX]) {
+    if (!sgl_vertex_program_in_use(ctx)) {
         /* a program no longer in use is not kept alive by its execution */
         if (vp) release(vp);
         return NULL;

@@ -11,7 +11,15 @@
 #ifndef SGL_GEOM_VERTEX_PROGRAM_H
 #define SGL_GEOM_VERTEX_PROGRAM_H
 
+#include "glsl/program.h"
 #include "state/context.h"
+
+/* The executable in use has a vertex stage (asked before a draw begins;
+ * during one, ctx->program.vertex_running holds the frozen answer). */
+static inline bool sgl_vertex_program_in_use(const sgl_context *ctx)
+{
+    return ctx->program.executable && ctx->program.executable->ir[SGL_GLSL_STAGE_VERTEX];
+}
 
 /* At sgl_geom_begin: freezes ctx->program.vertex_running, vertex_varyings
  * and fragment_tex_units for the draw; with a vertex program, makes its
