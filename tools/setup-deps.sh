@@ -47,6 +47,31 @@ if [ "$what" = test ]; then
   done
 fi
 
+# Source distributions some tests run unmodified programs from
+# (tests/*/PIP_SOURCES: "name==version" per line), unpacked once into
+# ${XDG_CACHE_HOME:-$HOME/.cache}/softgl/sources/<name>-<version>; tests
+# that need one skip when it is not there. Downloading needs no root.
+if [ "$what" = test ]; then
+  src_cache=${XDG_CACHE_HOME:-$HOME/.cache}/softgl/sources
+  for f in tests/*/PIP_SOURCES; do
+    [ -f "$f" ] || continue
+    while read -r spec _; do
+      spec=${spec%%#*}
+      [ -n "$spec" ] || continue
+      dir="$src_cache/${spec%%==*}-${spec##*==}"
+      [ -d "$dir" ] && continue
+      mkdir -p "$src_cache"
+      tmp=$(mktemp -d)
+      if python3 -m pip download -q --no-deps --no-binary :all: -d "$tmp" "$spec"; then
+        tar xzf "$tmp"/*.tar.gz -C "$src_cache" || echo "setup-deps: could not unpack $spec" >&2
+      else
+        echo "setup-deps: could not download $spec (tests that run it will skip)" >&2
+      fi
+      rm -rf "$tmp"
+    done < "$f"
+  done
+fi
+
 if [ ${#missing[@]} -eq 0 ] && [ ${#pip_missing[@]} -eq 0 ]; then exit 0; fi
 if [ "$(id -u)" -ne 0 ]; then
   echo "softgl needs these; run as root (or with sudo):" >&2

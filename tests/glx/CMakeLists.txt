@@ -88,6 +88,49 @@ if(GLX_PYTHON3)
     -- ${GLX_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/red_triangle_glut.py)
 endif()
 
+# SDL2's testshader (libsdl2-tests): GLSL through the ARB shader-object
+# entry points it fetches with SDL_GL_GetProcAddress; a smooth triangle and
+# a quad through its first shader, run from its directory (it loads
+# icon.bmp), compared with Mesa pixel by pixel.
+set(GLX_SDL2_TESTS /usr/libexec/installed-tests/SDL2)
+if(EXISTS ${GLX_SDL2_TESTS}/testshader)
+  glx_test(glx.SDL2_testshader --softgl ${GLX_LIB} --need ${GLX_SDL2_TESTS}/testshader ${GLX_SHOT}
+    --shot "-o ${CMAKE_CURRENT_BINARY_DIR}/SDL2_testshader.ppm -t 15 -e 255,255,255,0,40000 -e 0,0,255,60,100 -e 255,0,0,60,100"
+    --compare 8,200
+    -- sh -c "cd ${GLX_SDL2_TESTS} && exec ./testshader")
+endif()
+
+# PyOpenGL-Demo 3.1.1's GLSL demos, unmodified (tests/glx/PIP_SOURCES;
+# tools/setup-deps.sh test unpacks them), on the system python3 with
+# python3-opengl; each is run from its own directory, as its README says.
+# shader_test.py: Lighthouse 3D's toon shader on a glutSolidSphere and cube,
+# five intensity steps of (1, 0.5, 0.5), compared with Mesa pixel by pixel.
+# torusShader.py: the Orange Book's brick shader on an animated torus (time
+# uniform, so the frame depends on when it is grabbed): brick and mortar
+# colours present. textureShader.py: a random texture through a colour
+# matrix uniform that drifts randomly: the textured quad is there.
+if(DEFINED ENV{XDG_CACHE_HOME})
+  set(GLX_PYDEMO_DIR "$ENV{XDG_CACHE_HOME}/softgl/sources/PyOpenGL-Demo-3.1.1/OpenGL_Demo")
+else()
+  set(GLX_PYDEMO_DIR "$ENV{HOME}/.cache/softgl/sources/PyOpenGL-Demo-3.1.1/OpenGL_Demo")
+endif()
+function(glx_pydemo name script)
+  get_filename_component(dir ${GLX_PYDEMO_DIR}/${script} DIRECTORY)
+  get_filename_component(file ${script} NAME)
+  glx_test(glx.pyopengl_demo_${name} --softgl ${GLX_LIB} --require-python-module OpenGL
+    --require-file ${GLX_PYDEMO_DIR}/${script} ${GLX_SHOT} ${ARGN}
+    -- ${GLX_PYTHON3} -c "import os, runpy, sys\nos.chdir('${dir}')\nsys.argv = ['${file}']\nrunpy.run_path('${file}', run_name='__main__')")
+endfunction()
+if(GLX_PYTHON3)
+  glx_pydemo(shader_test GLUT/shader_test.py
+    --shot "-o ${CMAKE_CURRENT_BINARY_DIR}/pydemo_shader_test.ppm -t 20 -e 255,128,128,8,500 -e 191,96,96,8,500 -e 128,64,64,8,500"
+    --compare 8,200)
+  glx_pydemo(torus_shader proesch/shaderProg/torusShader.py
+    --shot "-o ${CMAKE_CURRENT_BINARY_DIR}/pydemo_torus_shader.ppm -t 20 -e 77,77,77,2,30000 -e 200,60,40,60,2000 -e 150,150,150,60,400")
+  glx_pydemo(texture_shader proesch/shaderProg/textureShader.py
+    --shot "-o ${CMAKE_CURRENT_BINARY_DIR}/pydemo_texture_shader.ppm -t 20 -e 128,128,128,127,8000")
+endif()
+
 # glXUseXFont: the server's "fixed" font as display lists of glBitmap,
 # drawn with glCallLists; exactly Mesa's pixels.
 if(GLX_SYSTEM_GL_LIB)
