@@ -11,6 +11,7 @@ endif()
 option(SOFTGL_WERROR "Treat warnings as errors" OFF)
 option(SOFTGL_SANITIZE "Build with ASan+UBSan" OFF)
 option(SOFTGL_TESTS "Build the test suite" ON)
+option(SOFTGL_LONG_TESTS "Also register the long runs (all xscreensaver hacks)" OFF)
 # The Python wheel (pyproject.toml, scikit-build-core): install the runtime
 # libraries into the package folder, component "python" (cmake/python.cmake).
 option(SOFTGL_PYTHON "Install the libraries for the softgl Python package" OFF)

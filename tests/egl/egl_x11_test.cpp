@@ -209,6 +209,44 @@ TEST_F(EglX11, WindowOfAnotherDepthIsBadMatch)
     XDestroyWindow(x, win);
 }
 
+TEST_F(EglX11, ConfigWithAlphaOnADepth24Window)
+{
+    // The screen's default (depth-24) visual, as `xscreensaver -root` draws
+    // on the root window, with an 8888 config whose own visual is depth 32:
+    // rendered with alpha, the colour shown (Mesa accepts it too).
+    const EGLint a[] = {EGL_SURFACE_TYPE, EGL_WINDOW_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
+                        EGL_ALPHA_SIZE, 8, EGL_NONE};
+    EGLConfig alpha_config = nullptr;
+    EGLint n = 0;
+    ASSERT_TRUE(eglChooseConfig(dpy, a, &alpha_config, 1, &n));
+    ASSERT_EQ(n, 1);
+    EGLint vid = 0;
+    ASSERT_TRUE(eglGetConfigAttrib(dpy, alpha_config, EGL_NATIVE_VISUAL_ID, &vid));
+    Visual *def = DefaultVisual(x, DefaultScreen(x));
+    if ((VisualID)vid == XVisualIDFromVisual(def) || DefaultDepth(x, DefaultScreen(x)) != 24)
+        GTEST_SKIP() << "the default visual is the alpha config's own";
+    Window win = XCreateSimpleWindow(x, DefaultRootWindow(x), 0, 0, 32, 24, 0, 0, 0);
+    XMapWindow(x, win);
+    XSync(x, False);
+    EGLSurface s = eglCreateWindowSurface(dpy, alpha_config, win, nullptr);
+    ASSERT_NE(s, EGL_NO_SURFACE) << eglGetError();
+    EGLContext c = eglCreateContext(dpy, alpha_config, EGL_NO_CONTEXT, nullptr);
+    ASSERT_NE(c, EGL_NO_CONTEXT);
+    ASSERT_TRUE(eglMakeCurrent(dpy, s, s, c));
+    GLint alpha_bits = 0;
+    glGetIntegerv(GL_ALPHA_BITS, &alpha_bits);
+    EXPECT_EQ(alpha_bits, 8);
+    glViewport(0, 0, 32, 24);
+    draw_scene();
+    ASSERT_TRUE(eglSwapBuffers(dpy, s));
+    EXPECT_EQ(shown(win, 2, 21), 0x00ff00ul); // bottom left: green
+    EXPECT_EQ(shown(win, 29, 2), 0xff0000ul); // top right: red
+    EXPECT_TRUE(eglMakeCurrent(dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT));
+    eglDestroyContext(dpy, c);
+    eglDestroySurface(dpy, s);
+    XDestroyWindow(x, win);
+}
+
 TEST_F(EglX11, PixmapSurfaceAndCopyBuffers)
 {
     Pixmap pm = XCreatePixmap(x, RootWindow(x, vi.screen), 24, 24, (unsigned)vi.depth);

@@ -171,6 +171,18 @@ static bool has_surface_for(const sgl_egl_display *d, EGLNativeWindowType native
 }
 
 /* Window and pixmap surfaces: a GLX drawable of the config's visual. */
+/* The config g rendered as it is (buffers, alpha) and shown through the
+ * window's visual w of the same pixel layout but another X depth. */
+static sgl_glx_config presented_through(const sgl_glx_config *g, const sgl_glx_config *w)
+{
+    sgl_glx_config c = *g;
+    c.visualid = w->visualid;
+    c.visual_class = w->visual_class;
+    c.depth = w->depth;
+    c.bits_per_pixel = w->bits_per_pixel;
+    return c;
+}
+
 static EGLSurface create_native(EGLDisplay dpy, EGLConfig config, XID native, const EGLAttrib *attribs, EGLint type)
 {
     const EGLint bad_native = type == EGL_WINDOW_BIT ? EGL_BAD_NATIVE_WINDOW : EGL_BAD_NATIVE_PIXMAP;
@@ -204,24 +216,38 @@ static EGLSurface create_native(EGLDisplay dpy, EGLConfig config, XID native, co
         if (!ok || xerr) err = bad_native;
     }
     const sgl_glx_config *g = NULL;
+    sgl_glx_config window_config = {0};
     /* GLX's bookkeeping of the connection, looked up afresh: it goes with
      * the client's XCloseDisplay and comes back with the next use. */
     sgl_glx_display *glx = err == EGL_SUCCESS ? sgl_glx_display_get(d->dpy) : NULL;
     if (err == EGL_SUCCESS && !glx) err = EGL_BAD_ALLOC;
     if (err == EGL_SUCCESS) {
         g = type == EGL_PIXMAP_BIT || s->render_buffer == EGL_SINGLE_BUFFER ? &c->glx_single : &c->glx_double;
-        if ((int)depth != g->depth) err = EGL_BAD_MATCH;
+        /* A pixmap must have the config's depth. A window of another
+         * visual is taken when softgl stores that visual's pixels in the
+         * same layout and the window shows no more than the config has: a
+         * config with alpha on a depth-24 window (the root-visual window of
+         * `xscreensaver -root`, which Mesa also accepts) renders with alpha
+         * and presents the colour; a config without alpha on a depth-32
+         * window is EGL_BAD_MATCH (EGL 1.5 §3.5.1). */
+        if (type == EGL_PIXMAP_BIT && (int)depth != g->depth) err = EGL_BAD_MATCH;
         if (err == EGL_SUCCESS && type == EGL_WINDOW_BIT && XVisualIDFromVisual(wa.visual) != g->visualid) {
             const sgl_glx_config *wc = sgl_glx_config_for_visual(glx, XScreenNumberOfScreen(wa.screen),
                                                                  XVisualIDFromVisual(wa.visual));
-            if (!wc || wc->format != g->format) err = EGL_BAD_MATCH;
+            if (!wc || wc->format != g->format || wc->depth > g->depth) err = EGL_BAD_MATCH;
+            else if (wc->depth != g->depth) window_config = presented_through(g, wc);
         }
     }
     if (err == EGL_SUCCESS) {
+        const sgl_glx_config *dc = window_config.visualid ? &window_config : g;
         s->drawable = sgl_glx_drawable_create(glx, native, native,
-                                              type == EGL_WINDOW_BIT ? SGL_GLX_WINDOW : SGL_GLX_PIXMAP, g,
+                                              type == EGL_WINDOW_BIT ? SGL_GLX_WINDOW : SGL_GLX_PIXMAP, dc,
                                               (int)uw, (int)uh);
         if (!s->drawable) err = EGL_BAD_ALLOC;
+        else if (dc == &window_config) {
+            s->drawable->window_config = window_config;
+            s->drawable->config = &s->drawable->window_config;
+        }
     }
     if (err != EGL_SUCCESS) {
         free(s);

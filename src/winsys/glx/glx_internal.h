@@ -80,6 +80,10 @@ typedef struct sgl_glx_drawable {
     Drawable x_drawable;      /* X window/pixmap pixels go to (None for pbuffers) */
     sgl_glx_drawable_kind kind;
     const sgl_glx_config *config;
+    /* An EGL window of a visual other than its config's, in the same
+     * layout: the config with the window's visual and depth, which config
+     * then points to (egl_surface.c). */
+    sgl_glx_config window_config;
     bool implicit;            /* created by glXMakeCurrent on a bare Window */
     bool dead;                /* X resource vanished: render, never present */
     bool preserved;           /* pbuffer GLX_PRESERVED_CONTENTS */
