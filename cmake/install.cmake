@@ -101,6 +101,14 @@ file(RELATIVE_PATH SOFTGL_RUN_JSON /softgl-prefix/${CMAKE_INSTALL_BINDIR}
 configure_file(${PROJECT_SOURCE_DIR}/tools/softgl-run.in ${PROJECT_BINARY_DIR}/install/softgl-run @ONLY)
 install(PROGRAMS ${PROJECT_BINARY_DIR}/install/softgl-run DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
 
+# ---- softgl-inspect ----------------------------------------------------------
+# The pipeline inspector's page writer (Python 3, standard library only;
+# docs/INSPECTOR.md): beside softgl-run in the build tree and installed.
+configure_file(${PROJECT_SOURCE_DIR}/tools/softgl-inspect ${CMAKE_BINARY_DIR}/bin/softgl-inspect COPYONLY
+               FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE
+                                WORLD_READ WORLD_EXECUTE)
+install(PROGRAMS ${PROJECT_SOURCE_DIR}/tools/softgl-inspect DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
+
 # ---- Debian package --------------------------------------------------------
 # Everything under /opt/softgl: nothing in the loader's default path, no file
 # that Mesa's packages own (libgl1, libosmesa6, libglu1-mesa, mesa-common-dev

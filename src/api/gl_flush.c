@@ -5,6 +5,7 @@
 #include "state/context.h"
 #include "raster/bins.h"
 #include "raster/hsr.h"
+#include "trace/trace.h"
 
 SGL_EXPORT void GLAPIENTRY glFlush(void)
 {
@@ -19,5 +20,6 @@ SGL_EXPORT void GLAPIENTRY glFinish(void)
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     sgl_bins_flush(ctx);
     if (ctx->hsr) sgl_hsr_frame_end(ctx); /* SOFTGL_DEBUG's line of the frame */
+    if (sgl_trace_enabled) sgl_trace_frame_end(ctx); /* SOFTGL_TRACE's frame boundary */
     if (ctx->winsys_flush) ctx->winsys_flush(ctx);
 }

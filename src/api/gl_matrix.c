@@ -4,6 +4,7 @@
  * last in the program is applied to vertices first. */
 #include "state/context.h"
 #include "api/dlist_wrap.h"
+#include "trace/trace.h"
 
 #include <math.h>
 
@@ -12,6 +13,7 @@ static void mult_current(sgl_context *ctx, const sgl_mat4 *m)
     sgl_matrix_stack *s = sgl_current_matrix_stack(ctx);
     sgl_mat4_mul(&s->m[s->depth], &s->m[s->depth], m);
     sgl_invalidate(ctx);
+    if (sgl_trace_enabled) sgl_trace_matrix_op(s, m, false); /* the inspector's I·T·R·S */
 }
 
 static void load_current(sgl_context *ctx, const sgl_mat4 *m)
@@ -19,6 +21,7 @@ static void load_current(sgl_context *ctx, const sgl_mat4 *m)
     sgl_matrix_stack *s = sgl_current_matrix_stack(ctx);
     s->m[s->depth] = *m;
     sgl_invalidate(ctx);
+    if (sgl_trace_enabled) sgl_trace_matrix_op(s, m, true);
 }
 
 SGL_API(glMatrixMode)(GLenum mode)
@@ -180,6 +183,7 @@ SGL_API(glPushMatrix)(void)
     }
     s->m[s->depth + 1] = s->m[s->depth];
     s->depth++;
+    if (sgl_trace_enabled) sgl_trace_matrix_push(s);
 }
 
 SGL_API(glPopMatrix)(void)

@@ -11,6 +11,7 @@
 #include "raster/bins.h"
 #include "geom/light.h"
 #include "texture/texture.h"
+#include "trace/trace.h"
 
 #include <math.h>
 #include <string.h>
@@ -206,7 +207,8 @@ static bool simple_state(const sgl_context *ctx, const sgl_frag_needs *needs, bo
 
 bool sgl_fragment_binnable(const sgl_context *ctx, const sgl_frag_needs *needs)
 {
-    return simple_state(ctx, needs, true);
+    /* The traced pixel's fragments go through the general path (trace/). */
+    return !sgl_trace_pixel_active && simple_state(ctx, needs, true);
 }
 
 /* The common state (simple_state) in one tight loop; it computes exactly
@@ -244,8 +246,9 @@ static bool flush_simple(sgl_context *ctx, sgl_frag_batch *b, int n, const sgl_f
 
 /* The stencil and depth tests of one fragment at one pixel of fb, then
  * its colour written to every draw target (spec 4.1.5-4.1.10). With a
- * multisample buffer fb is one sample's view (fb/sample_store.h). */
-static void write_pixel(sgl_context *ctx, sgl_framebuffer *fb, const sgl_colorbuf *const *targets,
+ * multisample buffer fb is one sample's view (fb/sample_store.h). Returns
+ * the test that discarded it, or that it was written (the inspector's). */
+static sgl_frag_fate write_pixel(sgl_context *ctx, sgl_framebuffer *fb, const sgl_colorbuf *const *targets,
                         const int *more_index, int ntargets, int x, int y, float zf, const float c[4], int face,
                         const sgl_frag_batch *b, int i)
 {
@@ -262,7 +265,7 @@ static void write_pixel(sgl_context *ctx, sgl_framebuffer *fb, const sgl_colorbu
         if (!compare(fs->stencil_func[face], ref & vm, s & vm)) {
             uint8_t ns = stencil_op(fs->stencil_fail[face], s, ref);
             *sp = (uint8_t)((s & ~wm) | (ns & wm));
-            return;
+            return SGL_FRAG_STENCIL;
         }
         bool zpass = true;
         if (depth_test) {
@@ -271,17 +274,17 @@ static void write_pixel(sgl_context *ctx, sgl_framebuffer *fb, const sgl_colorbu
         }
         uint8_t ns = stencil_op(zpass ? fs->stencil_zpass[face] : fs->stencil_zfail[face], s, ref);
         *sp = (uint8_t)((s & ~wm) | (ns & wm));
-        if (!zpass) return;
+        if (!zpass) return SGL_FRAG_DEPTH;
         if (depth_test && fs->depth_mask) fb->depth[idx] = sgl_depth_from_float(zf, fb->depth_bits);
     } else if (depth_test) {
         uint32_t z = sgl_depth_from_float(zf, fb->depth_bits);
-        if (!compare(fs->depth_func, z, fb->depth[idx])) return;
+        if (!compare(fs->depth_func, z, fb->depth[idx])) return SGL_FRAG_DEPTH;
         if (fs->depth_mask) fb->depth[idx] = z;
     }
     /* Passed the depth test, or reached it with the test off (spec
      * 4.1.7): one sample for an active occlusion query. */
     if (sgl_query_counting(ctx)) sgl_query_count(ctx);
-    if (!(fs->color_mask[0] || fs->color_mask[1] || fs->color_mask[2] || fs->color_mask[3])) return;
+    if (!(fs->color_mask[0] || fs->color_mask[1] || fs->color_mask[2] || fs->color_mask[3])) return SGL_FRAG_MASKED;
     /* Every draw buffer gets the same colour (GL 2.0 spec 4.2.1, fixed
      * function and gl_FragColor) or a fragment program's gl_FragData for
      * it, each blended with its own destination. */
@@ -291,6 +294,7 @@ static void write_pixel(sgl_context *ctx, sgl_framebuffer *fb, const sgl_colorbu
         if (src != c && b->antialiased) ck[3] *= b->coverage[i];
         write_color(ctx, targets[k], x, y, ck);
     }
+    return SGL_FRAG_WRITTEN;
 }
 
 void sgl_fragment_flush(sgl_context *ctx, sgl_frag_batch *b)
@@ -305,6 +309,8 @@ void sgl_fragment_flush(sgl_context *ctx, sgl_frag_batch *b)
     /* A fragment program's colour replaces texturing, colour sum and fog
      * (GL 2.1 §3.11): the per-fragment operations start from it. */
     const sgl_frag_needs needs = b->shaded ? (sgl_frag_needs){false, false, 0} : sgl_fragment_needs(ctx);
+    /* The traced pixel's fragment (SOFTGL_TRACE_PIXEL): checked once per batch. */
+    int traced = __builtin_expect(sgl_trace_pixel_active, 0) ? sgl_trace_pixel_index(b, n) : -1;
     if (b->polygon && ctx->raster.polygon_stipple) {
         /* Polygon stipple (spec 3.5.6): keep fragments whose bit at window
          * (x mod 32, y mod 32) is set; the rest are discarded first. */
@@ -312,14 +318,18 @@ void sgl_fragment_flush(sgl_context *ctx, sgl_frag_batch *b)
         int m = 0;
         for (int i = 0; i < n; i++) {
             int x = b->x[i] & 31, y = b->y[i] & 31;
-            if (!((pat[y * 4 + x / 8] >> (7 - x % 8)) & 1)) continue;
+            if (!((pat[y * 4 + x / 8] >> (7 - x % 8)) & 1)) {
+                if (i == traced) sgl_trace_fragment(ctx, b, i, SGL_FRAG_STIPPLE), traced = -1;
+                continue;
+            }
+            if (i == traced) traced = m;
             if (m != i) sgl_frag_batch_move(b, m, i);
             m++;
         }
         n = m;
         if (n == 0) return;
     }
-    if (flush_simple(ctx, b, n, &needs)) return;
+    if (traced < 0 && flush_simple(ctx, b, n, &needs)) return;
     if (needs.tex_units) {
         /* The texture hook shades b->n fragments: hand it the count. */
         b->n = n;
@@ -357,18 +367,24 @@ void sgl_fragment_flush(sgl_context *ctx, sgl_frag_batch *b)
         if (b->antialiased) c[3] *= b->coverage[i];
         /* Multisample fragment operations (spec 4.1.3), before the alpha test. */
         unsigned mask = 0;
-        if (ms && !(mask = sgl_ms_fragment_mask(ctx, b, i, c))) continue;
-        if (fs->alpha_test && !compare_f(fs->alpha_func, sgl_clampf(c[3], 0, 1), sgl_clampf(fs->alpha_ref, 0, 1)))
+        if (ms && !(mask = sgl_ms_fragment_mask(ctx, b, i, c))) {
+            if (i == traced) sgl_trace_fragment(ctx, b, i, SGL_FRAG_COVERAGE);
             continue;
+        }
+        if (fs->alpha_test && !compare_f(fs->alpha_func, sgl_clampf(c[3], 0, 1), sgl_clampf(fs->alpha_ref, 0, 1))) {
+            if (i == traced) sgl_trace_fragment(ctx, b, i, SGL_FRAG_ALPHA);
+            continue;
+        }
         if (!ms) {
-            write_pixel(ctx, fb, targets, more_index, ntargets, x, y, b->z[i], c, face, b, i);
+            sgl_frag_fate fate = write_pixel(ctx, fb, targets, more_index, ntargets, x, y, b->z[i], c, face, b, i);
+            if (i == traced) sgl_trace_fragment(ctx, b, i, fate);
             continue;
         }
         /* Each covered sample is tested and written on its own (spec
          * 3.2.1, 4.1.3), then the pixel's resolve is brought up to date. */
         for (int s = 0; s < SGL_SAMPLES; s++)
             if (mask & (1u << s))
-                write_pixel(ctx, &views.view[s], views.targets[s], views.more_index[s], views.ntargets, x, y,
+                (void)write_pixel(ctx, &views.view[s], views.targets[s], views.more_index[s], views.ntargets, x, y,
                             sgl_ms_sample_z(b, i, s), c, face, b, i);
         for (int k = 0; k < ntargets; k++) sgl_samples_resolve_pixel(fb, targets[k], x, y);
         sgl_samples_resolve_depth_stencil(fb, x, y);

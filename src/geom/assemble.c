@@ -7,6 +7,7 @@
  * are kept, so arbitrarily long strips and polygons need no storage. */
 #include "geom/geom.h"
 #include "geom/vertex_program.h"
+#include "trace/trace.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -94,6 +95,7 @@ void sgl_geom_begin(sgl_context *ctx, GLenum mode)
     ctx->assembly.count = 0;
     ctx->assembly.stipple_counter = 0;
     ctx->assembly.held_clipped = false;
+    SGL_TRACE(sgl_trace_draw(ctx, mode));
 }
 
 static void assemble(sgl_context *ctx, const float *obj, const sgl_vertex *pre)

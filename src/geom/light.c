@@ -165,8 +165,12 @@ static inline float spec_power(float nh, float s)
     return powf(nh, s);
 }
 
-void sgl_light_vertex(const sgl_context *ctx, const float eye[4], const float eye_normal[3], const float color[4],
-                      sgl_vertex *out)
+/* The equation; `terms` (the inspector's, trace/) also receives each light's
+ * factors and contributions. Inlined twice: with terms NULL (every vertex),
+ * where the compiler drops those stores, and for sgl_light_vertex_terms. */
+static inline __attribute__((always_inline)) void light_vertex(const sgl_context *ctx, const float eye[4],
+                                                               const float eye_normal[3], const float color[4],
+                                                               sgl_vertex *out, sgl_light_term *terms)
 {
     const sgl_lighting_state *L = &ctx->lighting;
     const int nfaces = L->two_side ? 2 : 1;
@@ -204,6 +208,7 @@ void sgl_light_vertex(const sgl_context *ctx, const float eye[4], const float ey
 
     for (int i = 0; i < SGL_MAX_LIGHTS; i++) {
         const sgl_light *l = &L->light[i];
+        if (terms) terms[i] = (sgl_light_term){.enabled = l->enabled, .attenuation = 1.0f, .spot = 1.0f, .n_dot_h = -1.0f};
         if (!l->enabled) continue;
         sgl_light_derived tmp;
         const sgl_light_derived *d = &l->d;
@@ -230,6 +235,7 @@ void sgl_light_vertex(const sgl_context *ctx, const float eye[4], const float ey
             if (d->attenuated)
                 factor = 1.0f / (l->constant_attenuation + l->linear_attenuation * dist +
                                  l->quadratic_attenuation * d2);
+            if (terms) terms[i].attenuation = factor;
         } else {
             vp[0] = d->vp_inf[0];
             vp[1] = d->vp_inf[1];
@@ -244,13 +250,21 @@ void sgl_light_vertex(const sgl_context *ctx, const float eye[4], const float ey
         if (d->spot) {
             /* P_pli->V . s_dli = -VP_pli . s_dli (see the comment at the top). */
             float sd = -dot3(vp, d->spot_dir);
-            if (sd < d->cos_cutoff) continue; /* outside the cone: spot_i = 0 */
+            if (sd < d->cos_cutoff) { /* outside the cone: spot_i = 0 */
+                if (terms) terms[i].spot = 0.0f;
+                continue;
+            }
             if (sd < 0.0f) sd = 0.0f;
-            if (l->spot_exponent != 0.0f) factor *= powf(sd, l->spot_exponent);
+            if (l->spot_exponent != 0.0f) {
+                float spot = powf(sd, l->spot_exponent);
+                factor *= spot;
+                if (terms) terms[i].spot = spot;
+            }
         }
+        float ndotvp = dot3(n, vp);
+        if (terms) terms[i].n_dot_l = ndotvp;
         if (factor == 0.0f) continue;
 
-        float ndotvp = dot3(n, vp);
         /* The face whose normal (n for front, -n for back) sees the light gets
          * diffuse and specular; f_i = 0 for the other one. */
         int lit_face = -1;
@@ -287,6 +301,17 @@ void sgl_light_vertex(const sgl_context *ctx, const float eye[4], const float ey
                     spc[f][0] += p * ms[0] * l->specular[0];
                     spc[f][1] += p * ms[1] * l->specular[1];
                     spc[f][2] += p * ms[2] * l->specular[2];
+                    if (terms && f == 0) {
+                        terms[i].n_dot_h = nh;
+                        terms[i].spec_pow = p / factor;
+                        for (int k = 0; k < 3; k++) terms[i].specular[k] = p * ms[k] * l->specular[k];
+                    }
+                }
+            }
+            if (terms && f == 0) {
+                for (int k = 0; k < 3; k++) {
+                    terms[i].ambient[k] = factor * ma[k] * l->ambient[k];
+                    terms[i].diffuse[k] = f == lit_face ? factor * ndl * fm[f].diffuse[k] * l->diffuse[k] : 0.0f;
                 }
             }
             pri[f][0] += factor * a0;
@@ -318,6 +343,18 @@ void sgl_light_vertex(const sgl_context *ctx, const float eye[4], const float ey
         memcpy(out->color[1], out->color[0], sizeof(out->color[0]));
         memcpy(out->spec[1], out->spec[0], sizeof(out->spec[0]));
     }
+}
+
+void sgl_light_vertex(const sgl_context *ctx, const float eye[4], const float eye_normal[3], const float color[4],
+                      sgl_vertex *out)
+{
+    light_vertex(ctx, eye, eye_normal, color, out, NULL);
+}
+
+void sgl_light_vertex_terms(const sgl_context *ctx, const float eye[4], const float eye_normal[3],
+                            const float color[4], sgl_vertex *out, sgl_light_term terms[SGL_MAX_LIGHTS])
+{
+    light_vertex(ctx, eye, eye_normal, color, out, terms);
 }
 
 void sgl_lighting_track_color(sgl_context *ctx, const float color[4])

@@ -24,6 +24,22 @@ SGL_HIDDEN void sgl_eye_normal(const sgl_context *ctx, const float obj_normal[3]
 SGL_HIDDEN void sgl_light_vertex(const sgl_context *ctx, const float eye[4], const float eye_normal[3],
                                  const float color[4], sgl_vertex *out);
 
+/* One light's terms at one vertex, front face (the pipeline inspector,
+ * trace/): att_i and spot_i, n . VP_pli (unclamped), n . h_i and
+ * (n (.) h_i)^s (n_dot_h -1 when no specular term was computed), and the
+ * light's ambient, diffuse and specular contributions, att_i * spot_i
+ * included. A light outside its spot cone has spot 0 and nothing else. */
+typedef struct sgl_light_term {
+    bool enabled;
+    float attenuation, spot;
+    float n_dot_l, n_dot_h, spec_pow;
+    float ambient[3], diffuse[3], specular[3];
+} sgl_light_term;
+
+/* sgl_light_vertex, and each light's terms into terms[]. */
+SGL_HIDDEN void sgl_light_vertex_terms(const sgl_context *ctx, const float eye[4], const float eye_normal[3],
+                                       const float color[4], sgl_vertex *out, sgl_light_term terms[SGL_MAX_LIGHTS]);
+
 /* Copy color into the material properties selected by glColorMaterial, for
  * the selected faces (spec 2.14.3). Does nothing unless GL_COLOR_MATERIAL is
  * enabled. Called on every current-colour change and when tracking starts. */

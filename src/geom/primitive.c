@@ -7,6 +7,7 @@
 #include "geom/feedback.h"
 #include "geom/geom.h"
 #include "raster/raster.h"
+#include "trace/trace.h"
 
 #include <math.h>
 
@@ -57,6 +58,7 @@ static sgl_rect viewport_bounds(const sgl_context *ctx)
 
 void sgl_geom_point(sgl_context *ctx, const sgl_vertex *v)
 {
+    SGL_TRACE(sgl_trace_point(ctx, v));
     /* A point is clipped by its position only (spec 2.12). */
     if (v->clipmask) return;
     sgl_vertex w;
@@ -84,6 +86,7 @@ void sgl_geom_line(sgl_context *ctx, const sgl_vertex *a, const sgl_vertex *b, c
                    bool reset_stipple)
 {
     if (reset_stipple) ctx->assembly.stipple_counter = 0;
+    SGL_TRACE(sgl_trace_line(ctx, a, b));
     if ((a->clipmask & b->clipmask) || ((a->clipmask | b->clipmask) & SGL_CLIP_INVALID)) return;
     sgl_vertex va, vb;
     sgl_vertex_copy(ctx, &va, a);
@@ -127,6 +130,7 @@ static float polygon_offset(const sgl_context *ctx, const sgl_vertex *const *v, 
 void sgl_geom_triangle(sgl_context *ctx, const sgl_triangle *tri)
 {
     const sgl_vertex *const *in = tri->v;
+    SGL_TRACE(sgl_trace_triangle(ctx, in));
     unsigned and_mask = in[0]->clipmask & in[1]->clipmask & in[2]->clipmask;
     unsigned or_mask = in[0]->clipmask | in[1]->clipmask | in[2]->clipmask;
     if (and_mask || (or_mask & SGL_CLIP_INVALID)) return;
@@ -151,6 +155,7 @@ void sgl_geom_triangle(sgl_context *ctx, const sgl_triangle *tri)
         }
     }
     for (int i = 0; i < n; i++) sgl_geom_to_window(ctx, &verts[i]);
+    SGL_TRACE(sgl_trace_clipped(planes, verts, n));
 
     /* Facing from the signed area of the (clipped) polygon on the
      * rasterizer's sub-pixel grid, so that facing and coverage agree. */
@@ -159,10 +164,11 @@ void sgl_geom_triangle(sgl_context *ctx, const sgl_triangle *tri)
     if (area2 == 0) return;
     bool ccw = area2 > 0;
     bool front = ccw == (ctx->raster.front_face == GL_CCW);
-    if (ctx->raster.cull_face) {
-        GLenum cf = ctx->raster.cull_face_mode;
-        if (cf == GL_FRONT_AND_BACK || (cf == GL_FRONT && front) || (cf == GL_BACK && !front)) return;
-    }
+    const GLenum cf = ctx->raster.cull_face_mode;
+    const bool culled =
+        ctx->raster.cull_face && (cf == GL_FRONT_AND_BACK || (cf == GL_FRONT && front) || (cf == GL_BACK && !front));
+    SGL_TRACE(sgl_trace_facing(area2, front, culled));
+    if (culled) return;
     /* Back faces take the back colours with two-sided lighting (spec
      * 2.14.1) or, with a vertex program, in vertex program two-side mode
      * (GL 2.0 spec 2.15.3: gl_BackColor). */

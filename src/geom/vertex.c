@@ -8,6 +8,7 @@
 
 #include <math.h>
 #include "texture/texture.h"
+#include "trace/trace.h"
 
 #include <string.h>
 
@@ -87,6 +88,7 @@ void sgl_geom_process_vertex_units(sgl_context *ctx, const float obj[4], sgl_ver
     v->point_size = ctx->arrays.point_size.enabled ? cur->point_size : ctx->raster.point_size;
     v->edge = cur->edge;
     v->clipmask = sgl_geom_clipmask(ctx, v);
+    SGL_TRACE(sgl_trace_vertex(ctx, v));
 }
 
 void sgl_geom_to_window(const sgl_context *ctx, sgl_vertex *v)

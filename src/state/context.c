@@ -17,6 +17,7 @@
 #include "texture/texture.h"
 #include "geom/vertex_program.h"
 #include "common/gl_debug.h"
+#include "trace/trace.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -108,6 +109,7 @@ static void init_pixel_store(sgl_pixel_store *p)
 
 sgl_context *sgl_context_create(void)
 {
+    sgl_trace_init_from_env(); /* SOFTGL_TRACE, once per process */
     sgl_context *ctx = calloc(1, sizeof(*ctx));
     if (!ctx) return NULL;
     ctx->shared = sgl_shared_create();

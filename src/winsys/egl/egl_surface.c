@@ -8,6 +8,7 @@
  * destroyed while current lives until it is released (§3.5.5). */
 #include "winsys/egl/egl_internal.h"
 #include "state/context.h"
+#include "trace/trace.h"
 #include "raster/bins.h"
 #include "fb/sample_store.h"
 
@@ -510,6 +511,7 @@ SGL_EXPORT EGLBoolean EGLAPIENTRY eglSwapBuffers(EGLDisplay dpy, EGLSurface surf
     }
     /* "an implicit flush operation on the context bound to surface" */
     if (glFlush) glFlush();
+    if (sgl_trace_enabled) sgl_trace_frame_end(sgl_current_context()); /* SOFTGL_TRACE's frame boundary */
     if (s->drawable) {
         if (s->type == EGL_WINDOW_BIT && s->render_buffer == EGL_BACK_BUFFER) sgl_glx_drawable_swap(s->drawable);
         if (s->drawable->dead) {

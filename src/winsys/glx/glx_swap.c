@@ -5,6 +5,7 @@
 #include "state/context.h"
 #include "common/env.h"
 #include "fb/sample_store.h"
+#include "trace/trace.h"
 
 
 #include <errno.h>
@@ -51,6 +52,7 @@ SGL_EXPORT void glXSwapBuffers(Display *dpy, GLXDrawable drawable)
      * current to the calling thread. */
     if (cur && cur->draw == dr) {
         if (glFlush) glFlush();
+        if (sgl_trace_enabled) sgl_trace_frame_end(sgl_current_context()); /* SOFTGL_TRACE's frame boundary */
     }
     sgl_glx_drawable_swap(dr);
 }
