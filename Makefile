@@ -27,10 +27,13 @@ build: configure
 
 # The main job: render the course's examples to out/ (Part I listings on
 # softgl's GL) and out/part2/ (the Part II raster algorithms). Builds the
-# libraries and the two programs only, not the test suite.
+# libraries and the two programs only, not the test suite. The Part I run
+# also traces frame 2, the transformed-triangle figure (alpha = 30...330),
+# for the pipeline inspector's page (docs/INSPECTOR.md).
 course: configure
 	cmake --build $(BUILD) -j $(JOBS) --target softgl_runtime softgl_course softgl_course_part2
-	$(BUILD)/bin/softgl_course out
+	SOFTGL_TRACE=out/03_transformed_triangle.trace.json SOFTGL_TRACE_FRAMES=2 $(BUILD)/bin/softgl_course out
+	tools/softgl-inspect out/03_transformed_triangle.trace.json -o out/03_transformed_triangle_inspector.html
 	mkdir -p out/part2
 	$(BUILD)/bin/softgl_course_part2 out/part2
 

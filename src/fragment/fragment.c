@@ -382,10 +382,14 @@ void sgl_fragment_flush(sgl_context *ctx, sgl_frag_batch *b)
         }
         /* Each covered sample is tested and written on its own (spec
          * 3.2.1, 4.1.3), then the pixel's resolve is brought up to date. */
+        sgl_frag_fate best = SGL_FRAG_DEPTH;
         for (int s = 0; s < SGL_SAMPLES; s++)
-            if (mask & (1u << s))
-                (void)write_pixel(ctx, &views.view[s], views.targets[s], views.more_index[s], views.ntargets, x, y,
-                            sgl_ms_sample_z(b, i, s), c, face, b, i);
+            if (mask & (1u << s)) {
+                sgl_frag_fate fate = write_pixel(ctx, &views.view[s], views.targets[s], views.more_index[s],
+                                                 views.ntargets, x, y, sgl_ms_sample_z(b, i, s), c, face, b, i);
+                best = fate < best ? fate : best;
+            }
+        if (i == traced) sgl_trace_fragment(ctx, b, i, best);
         for (int k = 0; k < ntargets; k++) sgl_samples_resolve_pixel(fb, targets[k], x, y);
         sgl_samples_resolve_depth_stencil(fb, x, y);
     }

@@ -67,14 +67,15 @@ SGL_HIDDEN void sgl_trace_facing(int64_t area2, bool front, bool culled);
 
 /* fragment/ hook: index of the traced pixel's fragment in b (-1 none),
  * checked once per batch; then its fate. */
+/* Best outcome first: a multisampled fragment reports its best sample's. */
 typedef enum sgl_frag_fate {
     SGL_FRAG_WRITTEN,
+    SGL_FRAG_MASKED, /* passed, no colour channel written */
     SGL_FRAG_STIPPLE,
     SGL_FRAG_COVERAGE,
     SGL_FRAG_ALPHA,
     SGL_FRAG_STENCIL,
     SGL_FRAG_DEPTH,
-    SGL_FRAG_MASKED,
 } sgl_frag_fate;
 SGL_HIDDEN int sgl_trace_pixel_index(const sgl_frag_batch *b, int n);
 SGL_HIDDEN void sgl_trace_fragment(sgl_context *ctx, const sgl_frag_batch *b, int i, sgl_frag_fate fate);

@@ -8,6 +8,7 @@ the screenshot must show the frame (not a blank page).
 
 usage: inspector_page_test.py SOFTGL_COURSE SOFTGL_INSPECT OUT_DIR
 """
+import base64
 import json
 import os
 import shutil
@@ -87,10 +88,11 @@ def check_trace(t):
     return f
 
 
-def png_pixels(path):
-    """(width, height, rows of RGB(A) tuples) of an 8-bit RGB/RGBA PNG."""
-    with open(path, "rb") as fh:
-        data = fh.read()
+def png_pixels(path=None, data=None):
+    """(width, height, bytes per pixel, rows) of an 8-bit RGB/RGBA PNG."""
+    if data is None:
+        with open(path, "rb") as fh:
+            data = fh.read()
     if data[:8] != b"\x89PNG\r\n\x1a\n":
         fail("%s is not a PNG" % path)
     pos, idat, hdr = 8, b"", None
@@ -148,6 +150,12 @@ def main():
     w = [v["win"] for v in t["primitives"][0]["vertices"]]
     pixel = (int(sum(p[0] for p in w) / 3), int(sum(p[1] for p in w) / 3))
     f = check_trace(run_course(course, out, trace, pixel))
+    # The trace's image is the figure the course wrote, byte for byte (with
+    # the traced pixel's frame drawn unbinned).
+    traced = png_pixels(data=base64.b64decode(f["image"][len("data:image/png;base64,"):]))
+    written = png_pixels(os.path.join(out, "03_transformed_triangle.png"))
+    if traced[:3] != written[:3] or traced[3] != written[3]:
+        fail("the trace's image differs from out/03_transformed_triangle.png")
     hist = f["pixel"]
     if (hist["x"], hist["y"]) != pixel or not hist["fragments"]:
         fail("pixel history %s" % hist)
