@@ -99,6 +99,7 @@ void sgl_geom_line(sgl_context *ctx, const sgl_vertex *a, const sgl_vertex *b, c
     }
     sgl_geom_to_window(ctx, &va);
     sgl_geom_to_window(ctx, &vb);
+    SGL_TRACE(sgl_trace_line_drawn(&va, &vb));
     const sgl_vertex *flat = ctx->raster.shade_model == GL_FLAT ? provoking : NULL;
     /* Feedback/selection (spec 5.2-5.3): reported instead of rasterized. */
     if (ctx->render_mode != GL_RENDER) {

@@ -340,7 +340,8 @@ static sgl_trace_prim *new_prim(const sgl_context *ctx, int kind, const sgl_vert
         and_mask &= v[i]->clipmask;
         or_mask |= v[i]->clipmask;
     }
-    if (ctx->render_mode != GL_RENDER)
+    p->feedback = ctx->render_mode != GL_RENDER;
+    if (p->feedback)
         p->result = "reported to feedback/selection";
     else if (or_mask & SGL_CLIP_INVALID)
         p->result = "discarded: a coordinate is not finite";
@@ -349,6 +350,11 @@ static sgl_trace_prim *new_prim(const sgl_context *ctx, int kind, const sgl_vert
     else
         p->result = or_mask ? "clipped away" : "rasterized";
     return p;
+}
+
+static sgl_trace_prim *last_prim(void)
+{
+    return T.rec.nprims && !T.rec.truncated ? &T.rec.prims[T.rec.nprims - 1] : NULL;
 }
 
 void sgl_trace_point(sgl_context *ctx, const sgl_vertex *v)
@@ -368,16 +374,34 @@ void sgl_trace_line(sgl_context *ctx, const sgl_vertex *a, const sgl_vertex *b)
     pthread_mutex_unlock(&lock);
 }
 
+void sgl_trace_line_drawn(const sgl_vertex *a, const sgl_vertex *b)
+{
+    pthread_mutex_lock(&lock);
+    sgl_trace_prim *p = last_prim();
+    if (p && p->kind == 2) {
+        /* Clipped when an end moved (inside the guard band x/y are not
+         * clipped: the outcodes then only say where the ends are). */
+        unsigned planes = p->v[0].clipmask | p->v[1].clipmask;
+        const sgl_vertex *v[2] = {a, b};
+        if (memcmp(a->clip, p->v[0].clip, sizeof a->clip) || memcmp(b->clip, p->v[1].clip, sizeof b->clip)) {
+            p->planes = planes;
+            p->nclipped = 2;
+            for (int i = 0; i < 2; i++) {
+                memcpy(p->clipped[i][0], v[i]->clip, sizeof p->clipped[i][0]);
+                for (int k = 0; k < 3; k++) p->clipped[i][1][k] = v[i]->clip[k] / v[i]->clip[3];
+                memcpy(p->clipped[i][2], v[i]->win, sizeof p->clipped[i][2]);
+            }
+        }
+        if (!p->feedback) p->result = "rasterized";
+    }
+    pthread_mutex_unlock(&lock);
+}
+
 void sgl_trace_triangle(sgl_context *ctx, const sgl_vertex *const v[3])
 {
     pthread_mutex_lock(&lock);
     new_prim(ctx, 3, v, 3);
     pthread_mutex_unlock(&lock);
-}
-
-static sgl_trace_prim *last_prim(void)
-{
-    return T.rec.nprims && !T.rec.truncated ? &T.rec.prims[T.rec.nprims - 1] : NULL;
 }
 
 void sgl_trace_clipped(unsigned planes, const sgl_vertex *verts, int n)
@@ -408,7 +432,7 @@ void sgl_trace_facing(int64_t area2, bool front, bool culled)
         p->area2 = area2;
         p->front = front;
         p->culled = culled;
-        p->result = culled ? "culled" : "rasterized";
+        p->result = culled ? "culled" : p->feedback ? "reported to feedback/selection" : "rasterized";
     }
     pthread_mutex_unlock(&lock);
 }

@@ -58,6 +58,8 @@ SGL_HIDDEN void sgl_trace_draw(sgl_context *ctx, GLenum mode);
 SGL_HIDDEN void sgl_trace_vertex(sgl_context *ctx, const sgl_vertex *v);
 SGL_HIDDEN void sgl_trace_point(sgl_context *ctx, const sgl_vertex *v);
 SGL_HIDDEN void sgl_trace_line(sgl_context *ctx, const sgl_vertex *a, const sgl_vertex *b);
+/* The line as it is drawn: clipped, in window coordinates. */
+SGL_HIDDEN void sgl_trace_line_drawn(const sgl_vertex *a, const sgl_vertex *b);
 /* A triangle as assembled; then what clipping left (in window
  * coordinates, planes = the clip planes it was clipped against); then the
  * signed area (twice, on the sub-pixel grid), facing and the cull decision. */

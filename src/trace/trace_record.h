@@ -48,6 +48,7 @@ typedef struct sgl_trace_prim {
     int nclipped;    /* vertices after clipping; 0: none recorded */
     float clipped[SGL_CLIP_MAX_VERTS][3][4]; /* clip, ndc (xyz), win of each */
     bool have_area, front, culled;
+    bool feedback; /* drawn in GL_FEEDBACK or GL_SELECT mode */
     int64_t area2;
     const char *result;
 } sgl_trace_prim;

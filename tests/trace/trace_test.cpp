@@ -203,6 +203,11 @@ TEST(Trace, ClippingAndCulling)
     glVertex3f(20, 2, 0);
     glVertex3f(2, 20, 3);
     glEnd();
+    // A line through the far plane (z = -3 is z_ndc = 3): clipped, drawn.
+    glBegin(GL_LINES);
+    glVertex3f(2, 30, 0);
+    glVertex3f(30, 30, -3);
+    glEnd();
     // Entirely outside x <= w: rejected.
     glBegin(GL_TRIANGLES);
     glVertex2f(40, 2);
@@ -212,6 +217,11 @@ TEST(Trace, ClippingAndCulling)
     glFinish();
     std::string j = tf.finish();
     EXPECT_EQ(count(j, "\"kind\": \"triangle\""), 3);
+    EXPECT_EQ(count(j, "\"kind\": \"line\""), 1);
+    // The line's far end moves to z_ndc = 1, a third of the way: x = 2 + 28/3.
+    EXPECT_TRUE(contains(j, "\"clipping\": {\"planes\": [\"z<=w\"], \"vertices\": [{\"clip\": [-0.875, 0.875, 0, 1]"))
+        << j;
+    EXPECT_TRUE(contains(j, "\"win\": [11.33333")) << j;
     EXPECT_TRUE(contains(j, "\"facing\": \"back\", \"culled\": true, \"result\": \"culled\"")) << j;
     EXPECT_TRUE(contains(j, "\"signed_area\": -162,")) << j; // 18 x 18 / 2, clockwise
     EXPECT_TRUE(contains(j, "\"clipping\": {\"planes\": [\"z>=-w\"], \"vertices\": [")) << j;
