@@ -183,6 +183,10 @@ def main():
     # The script ran: the first primitive's detail is shown and its row selected.
     if 'class="detail shown" id="f%d-p0"' % FRAME not in dom or 'class="prim-row selected"' not in dom:
         fail("the page's script did not select the first primitive")
+    shown = dom[dom.index('id="f%d-p0"' % FRAME):]
+    shown = shown[:shown.find('<div class="detail"', 1)]
+    if "stack depth 1" not in shown or "I·P" not in shown:
+        fail("the selected primitive's detail lacks its draw's matrix stacks")
     if dom.count('class="prim-row') < 6:
         fail("fewer than 6 primitive rows in the DOM")
 
