@@ -164,6 +164,19 @@ def main():
     if not close(hist["final_color"], [0, 1, 0, 1]):
         fail("final colour %s (the green triangle expected)" % hist["final_color"])
 
+    # Not a trace, or not JSON: an error, and no page.
+    bad = os.path.join(out, "not_a_trace.json")
+    for text in ('{"frames": []}', '{"softgl_trace": 1, "frames": [', "nonsense",
+                 '{"softgl_trace": 1, "frames": [{"frame": 0}]}'):
+        with open(bad, "w") as fh:
+            fh.write(text)
+        bad_page = os.path.join(out, "bad.html")
+        if os.path.exists(bad_page):
+            os.remove(bad_page)
+        r = subprocess.run([sys.executable, inspect, bad, "-o", bad_page], capture_output=True, text=True)
+        if r.returncode != 1 or os.path.exists(bad_page) or "softgl-inspect:" not in r.stderr:
+            fail("softgl-inspect on %r: exit %d, %r" % (text, r.returncode, r.stderr))
+
     page = os.path.join(out, "report.html")
     subprocess.run([sys.executable, inspect, trace, "-o", page], check=True, timeout=60)
     html = open(page, encoding="utf-8").read()
