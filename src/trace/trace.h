@@ -92,7 +92,7 @@ SGL_HIDDEN const char *sgl_trace_matrix_composition(const sgl_matrix_stack *s);
 /* Name one factor: I, T(x,y,z), S(x,y,z), R(angle,x,y,z), else M. */
 SGL_HIDDEN void sgl_trace_matrix_name(const sgl_mat4 *m, char *out, size_t size);
 
-/* The frame's image as a PNG (uncompressed deflate blocks) in memory:
+/* The frame's image as a PNG (run-length deflate, trace_png.c) in memory:
  * rgba rows top-down. Returns malloc'ed bytes and their count in *size. */
 SGL_HIDDEN unsigned char *sgl_trace_png_encode(const unsigned char *rgba, int width, int height, size_t *size);
 
