@@ -19,7 +19,7 @@ SGL_EXPORT void GLAPIENTRY glFinish(void)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     sgl_bins_flush(ctx);
-    if (ctx->hsr) sgl_hsr_frame_end(ctx); /* SOFTGL_DEBUG's line of the frame */
     if (sgl_trace_enabled) sgl_trace_frame_end(ctx); /* SOFTGL_TRACE's frame boundary */
+    if (ctx->hsr) sgl_hsr_frame_end(ctx); /* SOFTGL_DEBUG's line of the frame */
     if (ctx->winsys_flush) ctx->winsys_flush(ctx);
 }
