@@ -11,7 +11,7 @@
 #include <string.h>
 
 #define MAX_FRAMES 100000      /* frames a list may name */
-#define MAX_PRIMS 200000       /* primitives recorded per frame (then "truncated") */
+#define MAX_PRIMS 200000       /* primitives recorded per frame (then "truncated"), ~350 bytes each */
 #define LIT_SEARCH 256         /* recent lit vertices a primitive's vertex is looked up in */
 
 sgl_trace *sgl_trace_active;
@@ -75,7 +75,7 @@ static bool parse_pixel(const char *s, int *x, int *y)
 
 static void reset_records(void)
 {
-    T.rec.ndraws = T.rec.nprims = T.rec.nlit = T.rec.nfrags = 0;
+    T.rec.ndraws = T.rec.nprims = T.rec.nlit = T.rec.nfrags = T.rec.nclipv = 0;
     T.rec.truncated = false;
 }
 
@@ -357,6 +357,21 @@ static sgl_trace_prim *last_prim(void)
     return T.rec.nprims && !T.rec.truncated ? &T.rec.prims[T.rec.nprims - 1] : NULL;
 }
 
+/* One more vertex of p's clipped polygon or line. */
+static void add_clipped(sgl_trace_prim *p, unsigned planes, const sgl_vertex *v)
+{
+    sgl_trace *t = &T.rec;
+    if (!grow((void **)&t->clipv, t->nclipv, &t->cap_clipv, sizeof *t->clipv)) return;
+    if (!p->nclipped) p->clipped = t->nclipv;
+    float(*c)[4] = t->clipv[t->nclipv++];
+    memcpy(c[0], v->clip, sizeof c[0]);
+    for (int k = 0; k < 3; k++) c[1][k] = v->clip[k] / v->clip[3];
+    c[1][3] = 1.0f;
+    memcpy(c[2], v->win, sizeof c[2]);
+    p->planes = planes;
+    p->nclipped++;
+}
+
 void sgl_trace_point(sgl_context *ctx, const sgl_vertex *v)
 {
     pthread_mutex_lock(&lock);
@@ -383,15 +398,8 @@ void sgl_trace_line_drawn(const sgl_vertex *a, const sgl_vertex *b)
          * clipped: the outcodes then only say where the ends are). */
         unsigned planes = p->v[0].clipmask | p->v[1].clipmask;
         const sgl_vertex *v[2] = {a, b};
-        if (memcmp(a->clip, p->v[0].clip, sizeof a->clip) || memcmp(b->clip, p->v[1].clip, sizeof b->clip)) {
-            p->planes = planes;
-            p->nclipped = 2;
-            for (int i = 0; i < 2; i++) {
-                memcpy(p->clipped[i][0], v[i]->clip, sizeof p->clipped[i][0]);
-                for (int k = 0; k < 3; k++) p->clipped[i][1][k] = v[i]->clip[k] / v[i]->clip[3];
-                memcpy(p->clipped[i][2], v[i]->win, sizeof p->clipped[i][2]);
-            }
-        }
+        if (memcmp(a->clip, p->v[0].clip, sizeof a->clip) || memcmp(b->clip, p->v[1].clip, sizeof b->clip))
+            for (int i = 0; i < 2; i++) add_clipped(p, planes, v[i]);
         if (!p->feedback) p->result = "rasterized";
     }
     pthread_mutex_unlock(&lock);
@@ -409,14 +417,8 @@ void sgl_trace_clipped(unsigned planes, const sgl_vertex *verts, int n)
     pthread_mutex_lock(&lock);
     sgl_trace_prim *p = last_prim();
     if (p) {
-        p->planes = planes;
-        p->nclipped = n < SGL_CLIP_MAX_VERTS ? n : SGL_CLIP_MAX_VERTS;
-        for (int i = 0; i < p->nclipped; i++) {
-            memcpy(p->clipped[i][0], verts[i].clip, sizeof p->clipped[i][0]);
-            for (int k = 0; k < 3; k++) p->clipped[i][1][k] = verts[i].clip[k] / verts[i].clip[3];
-            p->clipped[i][1][3] = 1.0f;
-            memcpy(p->clipped[i][2], verts[i].win, sizeof p->clipped[i][2]);
-        }
+        if (planes)
+            for (int i = 0; i < n; i++) add_clipped(p, planes, &verts[i]);
         /* Facing comes next; without it the area was zero. */
         p->result = "discarded: zero area";
     }

@@ -190,11 +190,11 @@ static void prim(FILE *f, const sgl_trace *t, const sgl_trace_prim *p, int id)
         fputs(", \"vertices\": [", f);
         for (int i = 0; i < p->nclipped; i++) {
             fputs(i ? ", {\"clip\": " : "{\"clip\": ", f);
-            vec(f, p->clipped[i][0], 4);
+            vec(f, t->clipv[p->clipped + i][0], 4);
             fputs(", \"ndc\": ", f);
-            vec(f, p->clipped[i][1], 3);
+            vec(f, t->clipv[p->clipped + i][1], 3);
             fputs(", \"win\": ", f);
-            vec(f, p->clipped[i][2], 3);
+            vec(f, t->clipv[p->clipped + i][2], 3);
             fputc('}', f);
         }
         fputs("]}", f);

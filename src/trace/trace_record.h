@@ -46,7 +46,7 @@ typedef struct sgl_trace_prim {
     sgl_trace_vertex_rec v[3];
     unsigned planes; /* clipped against (bits as clipmask) */
     int nclipped;    /* vertices after clipping; 0: none recorded */
-    float clipped[SGL_CLIP_MAX_VERTS][3][4]; /* clip, ndc (xyz), win of each */
+    int clipped;     /* the first of them in the frame's clipv[] */
     bool have_area, front, culled;
     bool feedback; /* drawn in GL_FEEDBACK or GL_SELECT mode */
     int64_t area2;
@@ -68,6 +68,8 @@ typedef struct sgl_trace {
     sgl_trace_prim *prims;
     int nprims, cap_prims;
     bool truncated;
+    float (*clipv)[3][4]; /* clipped vertices: clip, ndc (xyz), win */
+    int nclipv, cap_clipv;
     sgl_trace_lit *lit;
     int nlit, cap_lit;
     sgl_trace_frag *frags;
