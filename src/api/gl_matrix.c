@@ -11,17 +11,17 @@
 static void mult_current(sgl_context *ctx, const sgl_mat4 *m)
 {
     sgl_matrix_stack *s = sgl_current_matrix_stack(ctx);
+    if (sgl_trace_enabled) sgl_trace_matrix_op(s, m, false); /* the inspector's I·T·R·S */
     sgl_mat4_mul(&s->m[s->depth], &s->m[s->depth], m);
     sgl_invalidate(ctx);
-    if (sgl_trace_enabled) sgl_trace_matrix_op(s, m, false); /* the inspector's I·T·R·S */
 }
 
 static void load_current(sgl_context *ctx, const sgl_mat4 *m)
 {
     sgl_matrix_stack *s = sgl_current_matrix_stack(ctx);
+    if (sgl_trace_enabled) sgl_trace_matrix_op(s, m, true);
     s->m[s->depth] = *m;
     sgl_invalidate(ctx);
-    if (sgl_trace_enabled) sgl_trace_matrix_op(s, m, true);
 }
 
 SGL_API(glMatrixMode)(GLenum mode)

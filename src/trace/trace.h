@@ -83,11 +83,12 @@ SGL_HIDDEN int sgl_trace_pixel_index(const sgl_frag_batch *b, int n);
 SGL_HIDDEN void sgl_trace_fragment(sgl_context *ctx, const sgl_frag_batch *b, int i, sgl_frag_fate fate);
 
 /* api/gl_matrix.c hooks (while sgl_trace_enabled): the factor a load or
- * multiply applied to the current stack, and a push. */
+ * multiply is about to apply to the current stack level, and a push. */
 SGL_HIDDEN void sgl_trace_matrix_op(const sgl_matrix_stack *s, const sgl_mat4 *m, bool load);
 SGL_HIDDEN void sgl_trace_matrix_push(const sgl_matrix_stack *s);
 /* The composition of s's current matrix as text ("I·T(2,1,-7)·R(30,0,1,0)"),
- * "?" when unknown (loaded before tracing started). */
+ * "?" when unknown (set before tracing started, or by a command not
+ * followed). */
 SGL_HIDDEN const char *sgl_trace_matrix_composition(const sgl_matrix_stack *s);
 /* Name one factor: I, T(x,y,z), S(x,y,z), R(angle,x,y,z), else M. */
 SGL_HIDDEN void sgl_trace_matrix_name(const sgl_mat4 *m, char *out, size_t size);

@@ -17,6 +17,10 @@ typedef struct stack_history {
     const sgl_matrix_stack *stack; /* key; NULL: free */
     char text[SGL_MAX_MODELVIEW_STACK][HISTORY_TEXT];
     bool known[SGL_MAX_MODELVIEW_STACK];
+    /* The level's matrix after the last recorded factor: a text is only
+     * shown while the stack still holds it (not, say, for a new context's
+     * stack at a freed one's address). */
+    sgl_mat4 after[SGL_MAX_MODELVIEW_STACK];
 } stack_history;
 
 static stack_history histories[HISTORY_STACKS];
@@ -148,12 +152,17 @@ void sgl_trace_matrix_op(const sgl_matrix_stack *s, const sgl_mat4 *m, bool load
     sgl_trace_matrix_name(m, name, sizeof name);
     pthread_mutex_lock(&history_lock);
     stack_history *h = history_of(s, true);
-    char *t = h->text[s->depth];
-    if (load || !h->known[s->depth]) {
-        /* A load starts over; a multiply of a matrix loaded before tracing
-         * started shows what it is applied to as "?". */
-        snprintf(t, HISTORY_TEXT, "%s%s", load ? "" : "?\u00b7", name);
-        h->known[s->depth] = true;
+    const int d = s->depth;
+    char *t = h->text[d];
+    /* Called before the command changes the level. */
+    bool known = h->known[d] && !memcmp(&h->after[d], &s->m[d], sizeof s->m[d]);
+    if (load || !known) {
+        /* A load starts over; a multiply of a level whose factors are not
+         * known shows what it applies to: I, or "?". */
+        char before[128];
+        sgl_trace_matrix_name(&s->m[d], before, sizeof before);
+        snprintf(t, HISTORY_TEXT, "%s%s%s", load ? "" : strcmp(before, "I") ? "?" : "I", load ? "" : "\u00b7", name);
+        h->known[d] = true;
     } else {
         size_t len = strlen(t);
         if (len + strlen(name) + 4 < HISTORY_TEXT)
@@ -161,6 +170,10 @@ void sgl_trace_matrix_op(const sgl_matrix_stack *s, const sgl_mat4 *m, bool load
         else if (len + 4 < HISTORY_TEXT && strcmp(t + len - 3, "...") != 0)
             snprintf(t + len, HISTORY_TEXT - len, "...");
     }
+    if (load)
+        h->after[d] = *m;
+    else
+        sgl_mat4_mul(&h->after[d], &s->m[d], m); /* what mult_current computes next */
     pthread_mutex_unlock(&history_lock);
 }
 
@@ -172,6 +185,7 @@ void sgl_trace_matrix_push(const sgl_matrix_stack *s)
     if (h) {
         memcpy(h->text[s->depth], h->text[s->depth - 1], HISTORY_TEXT);
         h->known[s->depth] = h->known[s->depth - 1];
+        h->after[s->depth] = h->after[s->depth - 1];
     }
     pthread_mutex_unlock(&history_lock);
 }
@@ -182,9 +196,17 @@ const char *sgl_trace_matrix_composition(const sgl_matrix_stack *s)
     static _Thread_local char out[HISTORY_TEXT];
     pthread_mutex_lock(&history_lock);
     stack_history *h = history_of(s, false);
-    bool known = h && s->depth >= 0 && s->depth < SGL_MAX_MODELVIEW_STACK && h->known[s->depth];
-    /* A stack never loaded is the identity (its initial value). */
-    snprintf(out, sizeof out, "%s", known ? h->text[s->depth] : "I");
+    int d = s->depth;
+    bool known = h && d >= 0 && d < SGL_MAX_MODELVIEW_STACK && h->known[d] &&
+                 !memcmp(&h->after[d], &s->m[d], sizeof s->m[d]);
+    if (known) {
+        snprintf(out, sizeof out, "%s", h->text[d]);
+    } else {
+        /* No recorded factors: the identity (a stack's initial value), or unknown. */
+        char name[128];
+        sgl_trace_matrix_name(&s->m[d], name, sizeof name);
+        snprintf(out, sizeof out, "%s", strcmp(name, "I") ? "?" : "I");
+    }
     pthread_mutex_unlock(&history_lock);
     return out;
 }

@@ -182,6 +182,39 @@ TEST(Trace, TransformedTriangleStages)
     EXPECT_EQ(closed.substr(closed.size() - 4), "\n]}\n");
 }
 
+TEST(Trace, CompositionFollowsTheStack)
+{
+    TraceFile tf("stack");
+    Offscreen c(16, 16);
+    ASSERT_TRUE(c.ok());
+    glLoadIdentity();
+    glTranslatef(1, 2, 3);
+    glPushMatrix();
+    glScalef(2, 2, 2);
+    glBegin(GL_POINTS);
+    glVertex2f(1, 1);
+    glEnd();
+    glPopMatrix();
+    glBegin(GL_POINTS);
+    glVertex2f(1, 1);
+    glEnd();
+    // A stack never given a factor while tracing: its initial identity.
+    glMatrixMode(GL_TEXTURE);
+    glTranslatef(0.5f, 0, 0);
+    glBegin(GL_POINTS);
+    glVertex2f(1, 1);
+    glEnd();
+    glFinish();
+    std::string j = tf.finish();
+    EXPECT_TRUE(contains(j, "\"modelview\": {\"m\": [2, 0, 0, 0, 0, 2, 0, 0, 0, 0, 2, 0, 1, 2, 3, 1], \"depth\": 2, "
+                            "\"composition\": \"I\u00b7T(1,2,3)\u00b7S(2,2,2)\"}")) << j;
+    EXPECT_TRUE(contains(j, "\"depth\": 1, \"composition\": \"I\u00b7T(1,2,3)\"}"));
+    EXPECT_TRUE(contains(j, "\"texture0\": {\"m\": [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1], \"depth\": 1, "
+                            "\"composition\": \"I\"}"));
+    // Its first factor is applied to the identity: I·T.
+    EXPECT_TRUE(contains(j, "\"composition\": \"I\u00b7T(0.5,0,0)\"")) << j;
+}
+
 TEST(Trace, ClippingAndCulling)
 {
     TraceFile tf("clip");
