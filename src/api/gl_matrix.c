@@ -4,12 +4,14 @@
  * last in the program is applied to vertices first. */
 #include "state/context.h"
 #include "api/dlist_wrap.h"
+#include "trace/trace.h"
 
 #include <math.h>
 
 static void mult_current(sgl_context *ctx, const sgl_mat4 *m)
 {
     sgl_matrix_stack *s = sgl_current_matrix_stack(ctx);
+    if (sgl_trace_enabled) sgl_trace_matrix_op(s, m, false); /* the inspector's I·T·R·S */
     sgl_mat4_mul(&s->m[s->depth], &s->m[s->depth], m);
     sgl_invalidate(ctx);
 }
@@ -17,6 +19,7 @@ static void mult_current(sgl_context *ctx, const sgl_mat4 *m)
 static void load_current(sgl_context *ctx, const sgl_mat4 *m)
 {
     sgl_matrix_stack *s = sgl_current_matrix_stack(ctx);
+    if (sgl_trace_enabled) sgl_trace_matrix_op(s, m, true);
     s->m[s->depth] = *m;
     sgl_invalidate(ctx);
 }
@@ -180,6 +183,7 @@ SGL_API(glPushMatrix)(void)
     }
     s->m[s->depth + 1] = s->m[s->depth];
     s->depth++;
+    if (sgl_trace_enabled) sgl_trace_matrix_push(s);
 }
 
 SGL_API(glPopMatrix)(void)
