@@ -88,6 +88,18 @@ static bool reads_writable_global(const sgl_glsl_expr *e)
     return e->var->written || e->var->storage == SGL_GLSL_STORAGE_NONE;
 }
 
+/* An out/inout argument's run-time indices are read at the call (§6.1.1:
+ * the l-value is evaluated once, before the body): the copy-out must not
+ * see a body's writes to the index variable (f(i, v[i]) with i inout). */
+static void freeze_indices(sgl_lower *L, sgl_lower_lval *lv)
+{
+    for (int t = 0; t < lv->ndyn && !sgl_lower_failed(L); t++) {
+        sgl_ir_reg r = sgl_lower_temp(L, SGL_IR_INT);
+        sgl_ir_mov(L->b, r, lv->dyn[t].index);
+        lv->dyn[t].index = r;
+    }
+}
+
 static void user_call(sgl_lower *L, const sgl_glsl_expr *e, sgl_lower_value *out)
 {
     const sgl_glsl_function *fn = e->fn;
@@ -119,6 +131,7 @@ static void user_call(sgl_lower *L, const sgl_glsl_expr *e, sgl_lower_value *out
         if (st == SGL_GLSL_STORAGE_OUT || st == SGL_GLSL_STORAGE_INOUT) {
             if (!sgl_lower_access(L, e->args[i], &ref[i]))
                 return;
+            freeze_indices(L, &ref[i]);
             if (st == SGL_GLSL_STORAGE_INOUT)
                 sgl_lower_read(L, &ref[i], &in[i]);
         } else {

@@ -151,6 +151,27 @@ TEST(Lower, WhileAndDoWhileWithContinue)
     }
 }
 
+// GLSL 1.20 §6.1.1: an out argument's l-value, index included, is
+// evaluated at the call; the body's write to the index variable (i is
+// inout) must not move the copy-out to another element.
+TEST(Lower, OutArgumentIndexReadBeforeTheBody)
+{
+    Lanes t("varying float v;\n"
+            "void f(inout int i, out float x) { x = 4.0; i = 0; }\n"
+            "void main() { vec4 c = vec4(0.0); int i = int(v) - (int(v) / 3) * 3 + 1; f(i, c[i]);\n"
+            "  gl_FragColor = c; }",
+            [](int l) { return float(l); });
+    if (!t.f.ok) return;
+    t.run();
+    for (int l = 0; l < L; l++) {
+        int i = l % 3 + 1;
+        EXPECT_EQ(t.at(R, l), 0.0f) << l;
+        EXPECT_EQ(t.at(G, l), i == 1 ? 4.0f : 0.0f) << l;
+        EXPECT_EQ(t.at(B, l), i == 2 ? 4.0f : 0.0f) << l;
+        EXPECT_EQ(t.at(A, l), i == 3 ? 4.0f : 0.0f) << l;
+    }
+}
+
 TEST(Lower, FunctionsWithOutInoutAndEarlyReturn)
 {
     Lanes t("varying float v;\n"
