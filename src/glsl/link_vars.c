@@ -137,8 +137,16 @@ void sgl_link_gather_vars(sgl_linker *L, int stage)
         const sgl_glsl_unit *u = s->shaders[k]->unit;
         for (int i = 0; i < u->global_count; i++) {
             const sgl_glsl_var *var = u->globals[i].var;
-            if (var && !var->builtin)
-                merge(L, s, var, u->globals[i].init);
+            if (!var || var->builtin)
+                continue;
+            merge(L, s, var, u->globals[i].init);
+            /* 1.20 §4.6.1: after #pragma STDGL invariant(all) the shader's
+             * outputs are invariant (the vertex shader's varyings) */
+            if (u->invariant_all && stage == SGL_GLSL_STAGE_VERTEX && var->storage == SGL_GLSL_STORAGE_VARYING) {
+                sgl_link_var *v = sgl_link_find_var(s, var->name);
+                if (v)
+                    v->invariant = true;
+            }
         }
         for (int i = 0; i < u->builtin_var_count; i++)
             merge(L, s, u->builtin_vars[i], NULL);

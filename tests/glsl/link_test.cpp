@@ -311,6 +311,20 @@ TEST(Link, VaryingsMatchAndPack)
     EXPECT_FALSE(inv.link());
     EXPECT_NE(inv.text().find("varying `v' is invariant in the vertex shader only"), std::string::npos) << inv.text();
 
+    // §4.6.1: #pragma STDGL invariant(all) makes the vertex shader's varyings invariant
+    Link pragma_all;
+    pragma_all.vs("#version 120\n#pragma STDGL invariant(all)\nvarying vec4 v;\n"
+                  "void main() { gl_Position = gl_Vertex; v = gl_Vertex; }\n")
+        .fs("#version 120\ninvariant varying vec4 v;\nvoid main() { gl_FragColor = v; }\n");
+    EXPECT_TRUE(pragma_all.link()) << pragma_all.text();
+    Link pragma_fs_only;
+    pragma_fs_only.vs("#version 120\n#pragma STDGL invariant(all)\nvarying vec4 v;\n"
+                      "void main() { gl_Position = gl_Vertex; v = gl_Vertex; }\n")
+        .fs("#version 120\nvarying vec4 v;\nvoid main() { gl_FragColor = v; }\n");
+    EXPECT_FALSE(pragma_fs_only.link());
+    EXPECT_NE(pragma_fs_only.text().find("varying `v' is invariant in the vertex shader only"), std::string::npos)
+        << pragma_fs_only.text();
+
     // declared but unused by the fragment shader: no error, no slot
     Link unused;
     unused.vs(kPassVs).fs("varying vec4 v;\nvoid main() { gl_FragColor = vec4(1.0); }\n");
