@@ -84,8 +84,10 @@ static inline float sgl_glsl_ceil(float x)
 }
 static inline float sgl_glsl_fract(float x) { return x - sgl_glsl_floor(x); }          /* x - floor(x) */
 static inline float sgl_glsl_mod(float x, float y) { return x - y * sgl_glsl_floor(x / y); }   /* x - y * floor(x / y); y = 0: NaN */
-static inline float sgl_glsl_min(float x, float y) { return y < x ? y : x; }   /* y < x ? y : x (a NaN y gives x) */
-static inline float sgl_glsl_max(float x, float y) { return x < y ? y : x; }   /* x < y ? y : x (a NaN y gives x) */
+/* min/max with one NaN operand give the other (as C's fminf/fmaxf; GLSL
+ * leaves NaN undefined, applications count on it) */
+static inline float sgl_glsl_min(float x, float y) { return y < x || x != x ? y : x; }
+static inline float sgl_glsl_max(float x, float y) { return x < y || x != x ? y : x; }
 static inline float sgl_glsl_clamp(float x, float lo, float hi) { return sgl_glsl_min(sgl_glsl_max(x, lo), hi); } /* min(max(x, lo), hi) */
 static inline float sgl_glsl_mix(float x, float y, float a) { return x * (1.0f - a) + y * a; }     /* x * (1 - a) + y * a */
 static inline float sgl_glsl_step(float edge, float x) { return x < edge ? 0.0f : 1.0f; }          /* x < edge ? 0 : 1 */

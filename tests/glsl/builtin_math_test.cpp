@@ -80,8 +80,11 @@ TEST(GlslBuiltinMath, Common)
     EXPECT_TRUE(std::isnan(sgl_glsl_mod(1.0f, 0.0f)));
     EXPECT_EQ(sgl_glsl_min(1.0f, 2.0f), 1.0f);
     EXPECT_EQ(sgl_glsl_max(1.0f, 2.0f), 2.0f);
-    EXPECT_EQ(sgl_glsl_min(1.0f, NAN), 1.0f); // the comparison is false: x
+    EXPECT_EQ(sgl_glsl_min(1.0f, NAN), 1.0f); // one NaN: the other operand
     EXPECT_EQ(sgl_glsl_max(1.0f, NAN), 1.0f);
+    EXPECT_EQ(sgl_glsl_min(NAN, 1.0f), 1.0f);
+    EXPECT_EQ(sgl_glsl_max(NAN, -1.0f), -1.0f);
+    EXPECT_TRUE(std::isnan(sgl_glsl_max(NAN, NAN)));
     EXPECT_EQ(sgl_glsl_clamp(5.0f, 0.0f, 1.0f), 1.0f);
     EXPECT_EQ(sgl_glsl_clamp(-5.0f, 0.0f, 1.0f), 0.0f);
     EXPECT_EQ(sgl_glsl_clamp(0.5f, 2.0f, 1.0f), 1.0f); // min > max: min(max(x, lo), hi)
