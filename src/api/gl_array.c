@@ -203,7 +203,7 @@ static void array_element(sgl_context *ctx, const element_sink *sink, GLint i)
         fetch_vec(&as->vertex, i, false, v, d0001);
         sink->vertex(ctx, v);
     } else if (sgl_vertex_program_in_use(ctx)) {
-        sink->vertex(ctx, d0001);
+        sink->vertex(ctx, ctx->current.attrib[0]); /* the last glVertexAttrib(0, ...) */
     }
 }
 
@@ -228,7 +228,7 @@ void sgl_vertex_fetch_soa(const sgl_context *ctx, unsigned mask, const GLint *el
         const sgl_array *arr = as->attrib[a].enabled ? &as->attrib[a]
                                : a == 0 && as->vertex.enabled ? &as->vertex : NULL;
         if (!arr) {
-            const float *c = a == 0 ? d0001 : ctx->current.attrib[a];
+            const float *c = ctx->current.attrib[a];
             for (int k = 0; k < n; k++)
                 for (int ch = 0; ch < 4; ch++) dst[(size_t)ch * (size_t)n + (size_t)k] = c[ch];
             continue;

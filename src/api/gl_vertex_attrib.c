@@ -4,7 +4,8 @@
  * gl_array.c.
  *
  * Setting generic attribute 0 is a glVertex (compatibility aliasing, 2.7:
- * "setting generic vertex attribute zero specifies a vertex"); the others
+ * "setting generic vertex attribute zero specifies a vertex") that also
+ * sets a value for draws without an attribute-0 array; the others
  * only set their current value, which no fixed-function stage reads (2.7:
  * there is no aliasing between the other generic attributes and the
  * conventional ones). glVertexAttrib* are compiled into display lists
@@ -16,15 +17,14 @@
 
 void sgl_attrib_generic(sgl_context *ctx, GLuint index, float x, float y, float z, float w)
 {
-    if (index == 0) {
-        sgl_attrib_vertex(ctx, x, y, z, w);
-        return;
-    }
     float *c = ctx->current.attrib[index];
     c[0] = x;
     c[1] = y;
     c[2] = z;
     c[3] = w;
+    /* attribute 0 also keeps its last value, which a vertex program reads
+     * when no array feeds it (as Mesa does; piglit gl-2.0-vertex-const-attr) */
+    if (index == 0) sgl_attrib_vertex(ctx, x, y, z, w);
 }
 
 static bool index_ok(sgl_context *ctx, GLuint index)

@@ -232,6 +232,44 @@ TEST_F(VertexShader, BoundAttributesFromArraysAndCurrentValues)
     glDeleteProgram(p);
 }
 
+// An attribute bound to location 0 with no array takes the last
+// glVertexAttrib(0, ...) value while the position comes from generic
+// array 1 (as Mesa draws it; piglit gl-2.0-vertex-const-attr).
+TEST_F(VertexShader, ConstantAttributeZeroWithThePositionFromAnotherArray)
+{
+    GLuint p = glCreateProgram();
+    glAttachShader(p, compile(GL_VERTEX_SHADER, "attribute vec2 pos; attribute vec4 tint;\n"
+                                                "void main() { gl_Position = gl_ModelViewProjectionMatrix *\n"
+                                                "  vec4(pos, 0.0, 1.0); gl_FrontColor = tint; }"));
+    glBindAttribLocation(p, 0, "tint");
+    glBindAttribLocation(p, 1, "pos");
+    glLinkProgram(p);
+    GLint ok = 0;
+    glGetProgramiv(p, GL_LINK_STATUS, &ok);
+    ASSERT_TRUE(ok);
+    glUseProgram(p);
+    const float pos[] = {2, 2, 30, 2, 2, 30};
+    glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, 0, pos);
+    glEnableVertexAttribArray(1);
+    glVertexAttrib3f(0, 0.0f, 1.0f, 1.0f);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    std::vector<uint8_t> img = read();
+    const uint8_t *a = &img[(4 * W + 4) * 4];
+    EXPECT_EQ(a[0], 0);
+    EXPECT_EQ(a[1], 255);
+    EXPECT_EQ(a[2], 255);
+    glVertexAttrib2f(0, 1.0f, 0.0f); // z = 0, w = 1 (2.7)
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    img = read();
+    a = &img[(4 * W + 4) * 4];
+    EXPECT_EQ(a[0], 255);
+    EXPECT_EQ(a[1], 0);
+    EXPECT_EQ(a[2], 0);
+    glDisableVertexAttribArray(1);
+    EXPECT_EQ(glGetError(), GL_NO_ERROR);
+    glDeleteProgram(p);
+}
+
 TEST_F(VertexShader, UserVaryingsSurviveClipping)
 {
     // v = window x / 64 at each vertex; in an orthographic view the
