@@ -27,6 +27,7 @@
 #include "api/buffer.h"
 #include "api/framebuffer_object.h"
 #include "api/gles1.h"
+#include "api/shader_object.h"
 #include "geom/geom.h"
 #include "geom/vertex_program.h"
 
@@ -501,6 +502,7 @@ static bool check_draw(sgl_context *ctx, GLenum mode, GLsizei count, bool elemen
         return false;
     }
     if (!sgl_fbo_check_draw(ctx)) return false; /* EXT_framebuffer_object 4.4.4.4 */
+    if (!sgl_program_check_draw(ctx)) return false;
     if (sources_mapped(ctx, elements)) {
         sgl_error_why(ctx, GL_INVALID_OPERATION, SGL_WHY_MAPPED);
         return false;

@@ -4,6 +4,7 @@
  * c / (2^b - 1), signed c -> (2c + 1) / (2^b - 1). */
 #include "api/vertex_attrib.h"
 #include "api/framebuffer_object.h"
+#include "api/shader_object.h"
 #include "api/dlist_wrap.h"
 #include "geom/geom.h"
 #include "geom/light.h"
@@ -19,6 +20,7 @@ SGL_API(glBegin)(GLenum mode)
         return;
     }
     if (!sgl_fbo_check_draw(ctx)) return; /* EXT_framebuffer_object 4.4.4.4 */
+    if (!sgl_program_check_draw(ctx)) return;
     sgl_geom_begin(ctx, mode);
 }
 

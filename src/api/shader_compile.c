@@ -92,6 +92,14 @@ static bool samplers_conflict(const sgl_glsl_program *x, char *why, size_t n)
     return false;
 }
 
+bool sgl_program_check_draw(sgl_context *ctx)
+{
+    char why[128];
+    if (!ctx->program.executable || !samplers_conflict(ctx->program.executable, why, sizeof why)) return true;
+    sgl_error_why(ctx, GL_INVALID_OPERATION, "samplers of different types use one texture unit (spec 2.15.4)");
+    return false;
+}
+
 void sgl_program_validate(sgl_context *ctx, sgl_program_object *program)
 {
     (void)ctx;

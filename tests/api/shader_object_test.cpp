@@ -664,9 +664,18 @@ TEST_F(LinkedPrograms, ValidateChecksSamplerUnits)
     EXPECT_EQ(program_param(p, GL_VALIDATE_STATUS), GL_FALSE); // both on unit 0
     EXPECT_NE(log_of(p).find("texture unit 0"), std::string::npos) << log_of(p);
     glUseProgram(p);
+    // and glBegin and the draws are GL_INVALID_OPERATION, validated or not
+    glBegin(GL_POINTS);
+    EXPECT_ERR(GL_INVALID_OPERATION);
+    glDrawArrays(GL_POINTS, 0, 0);
+    EXPECT_ERR(GL_INVALID_OPERATION);
     glUniform1i(glGetUniformLocation(p, "b"), 1);
     glValidateProgram(p);
     EXPECT_EQ(program_param(p, GL_VALIDATE_STATUS), GL_TRUE);
+    glBegin(GL_POINTS);
+    glVertex2f(0.0f, 0.0f);
+    glEnd();
+    glDrawArrays(GL_POINTS, 0, 0);
     EXPECT_ERR(GL_NO_ERROR);
 }
 
