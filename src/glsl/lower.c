@@ -167,6 +167,9 @@ void sgl_lower_value_init(sgl_lower *L, sgl_lower_value *v, const sgl_glsl_type 
     v->n = (uint32_t)sgl_glsl_type_components(t);
     v->reg = sgl_lower_regs(L, v->n);
     v->sampler = -1;
+    v->samplers = NULL;
+    v->sampler_count = 0;
+    v->sampler_index = SGL_IR_NOREG;
 }
 
 void sgl_lower_const(sgl_lower *L, const sgl_glsl_const *c, sgl_lower_value *out)
@@ -190,6 +193,9 @@ void sgl_lower_copy(sgl_lower *L, const sgl_lower_value *v, sgl_lower_value *out
 {
     sgl_lower_value_init(L, out, v->type);
     out->sampler = v->sampler;
+    out->samplers = v->samplers;
+    out->sampler_count = v->sampler_count;
+    out->sampler_index = v->sampler_index;
     uint32_t n;
     uint8_t *ct = sgl_lower_flatten(L, v->type, &n);
     for (uint32_t k = 0; k < n && k < v->n; k++) {

@@ -26,6 +26,13 @@ typedef struct sgl_lower_value {
     uint32_t n;        /* sgl_glsl_type_components(type) */
     sgl_ir_reg *reg;   /* n registers; storage from sgl_lower_regs */
     int sampler;
+    /* A sampler picked from an array by a run-time index (a loop's
+     * counter; GLSL 1.20 asks for a constant one, Mesa unrolls): element
+     * j of samplers[0..sampler_count) where sampler_index is j. Count 0:
+     * `sampler` alone. */
+    const int *samplers;
+    uint32_t sampler_count;
+    sgl_ir_reg sampler_index;
 } sgl_lower_value;
 
 SGL_HIDDEN sgl_ir_builder *sgl_lower_builder(sgl_lower *L);

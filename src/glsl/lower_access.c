@@ -208,6 +208,25 @@ static void write_at(sgl_lower *L, const sgl_lower_lval *lv, int64_t p, int t, s
     }
 }
 
+/* The sampler at position p of an array indexed at run time (one index):
+ * every element's sampler, for the lookup to choose from. */
+static void dynamic_sampler(sgl_lower *L, const sgl_lower_lval *lv, uint32_t p, sgl_lower_value *out)
+{
+    if (lv->ndyn != 1) {
+        sgl_lower_error(L, "samplers indexed by more than one run-time index");
+        return;
+    }
+    const sgl_lower_dyn *d = &lv->dyn[0];
+    int *s = sgl_lower_alloc(L, d->count * sizeof *s);
+    for (uint32_t j = 0; j < d->count; j++) {
+        int64_t q = (int64_t)p + d->off[j];
+        s[j] = q >= 0 && q < (int64_t)lv->var->n ? (int)lv->var->reg[q] : out->sampler;
+    }
+    out->samplers = s;
+    out->sampler_count = d->count;
+    out->sampler_index = d->index;
+}
+
 void sgl_lower_read(sgl_lower *L, const sgl_lower_lval *lv, sgl_lower_value *out)
 {
     sgl_lower_value_init(L, out, lv->type);
@@ -217,8 +236,11 @@ void sgl_lower_read(sgl_lower *L, const sgl_lower_lval *lv, sgl_lower_value *out
         if (p < (int64_t)v->n && v->ctype[p] == SGL_LOWER_SAMPLER) {
             /* GLSL 1.20 indexes sampler arrays with constants only */
             out->reg[k] = var_reg(L, v, p);
-            if (out->sampler < 0)
+            if (out->sampler < 0) {
                 out->sampler = (int)out->reg[k];
+                if (lv->ndyn)
+                    dynamic_sampler(L, lv, p, out);
+            }
             continue;
         }
         out->reg[k] = read_at(L, lv, p, 0);

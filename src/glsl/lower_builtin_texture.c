@@ -80,7 +80,21 @@ bool sgl_lower_builtin_texture(sgl_lower *L, const sgl_glsl_function *fn, const 
     for (uint32_t i = 0; i < 3; i++)
         coord[i] = i < c->n ? c->reg[i] : SGL_IR_NOREG;
     sgl_ir_lod_kind kind = lod ? SGL_IR_LOD_EXPLICIT : has_lod_arg ? SGL_IR_LOD_BIAS : SGL_IR_LOD_IMPLICIT;
-    sgl_ir_tex(sgl_lower_builder(L), (uint32_t)s->sampler, bases[k].target, kind, coord,
-               proj ? c->reg[c->n - 1] : SGL_IR_NOREG, has_lod_arg ? args[2].reg[0] : SGL_IR_NOREG, result->reg);
+    sgl_ir_builder *b = sgl_lower_builder(L);
+    sgl_ir_reg q = proj ? c->reg[c->n - 1] : SGL_IR_NOREG, l = has_lod_arg ? args[2].reg[0] : SGL_IR_NOREG;
+    if (s->sampler_count < 2) {
+        sgl_ir_tex(b, (uint32_t)s->sampler, bases[k].target, kind, coord, q, l, result->reg);
+        return true;
+    }
+    /* a sampler array indexed at run time: every element's lookup, the
+     * indexed one selected (element 0 out of range) */
+    sgl_ir_tex(b, (uint32_t)s->samplers[0], bases[k].target, kind, coord, q, l, result->reg);
+    for (uint32_t j = 1; j < s->sampler_count; j++) {
+        sgl_ir_reg texel[4];
+        sgl_ir_tex(b, (uint32_t)s->samplers[j], bases[k].target, kind, coord, q, l, texel);
+        sgl_ir_reg pick = sgl_ir_op2(b, SGL_IR_IEQ, s->sampler_index, sgl_ir_const_i(b, (int32_t)j));
+        for (int ch = 0; ch < 4; ch++)
+            result->reg[ch] = sgl_ir_op3(b, SGL_IR_SELECT, pick, texel[ch], result->reg[ch]);
+    }
     return true;
 }

@@ -567,6 +567,28 @@ TEST(Lower, SamplerIndicesThroughStructsArraysAndParameters)
     }
 }
 
+// A sampler array indexed by a loop counter (or any run-time index): each
+// lane gets the lookup of the sampler its index names (piglit max-samplers).
+TEST(Lower, SamplerArrayIndexedAtRunTime)
+{
+    Frag f("#version 120\nvarying float v; uniform sampler2D s[3];\n"
+           "void main() { vec4 c = vec4(0.0); int k = int(v) - (int(v) / 3) * 3;\n"
+           "  for (int i = 0; i < 3; i++) if (i == k) c = texture2D(s[i], vec2(0.5, 0.0));\n"
+           "  gl_FragColor = c + texture2D(s[2 - k], vec2(0.25, 0.0)); }");
+    ASSERT_TRUE(f.ok) << f.s.log;
+    Exec x(f.s);
+    x.input_var("v", 0, [](int l) { return float(l); });
+    TexLog log;
+    sgl_ir_exec_set_sampler(x.e, log_tex, &log);
+    x.run();
+    int base = f.s.binding("s").sampler;
+    for (int l = 0; l < L; l++) {
+        int k = l % 3;
+        float want = float((base + k) * 100) + 0.5f + float((base + 2 - k) * 100) + 0.25f;
+        EXPECT_EQ(x.out_at(R, l), want) << l;
+    }
+}
+
 TEST(Lower, BuiltinCallsInsideInlinedLoops)
 {
     Lanes t("varying float v; float steps(float x) { float s = 0.0; for (int i = 0; i < 3; i++) s += floor(x * 0.5);\n"
