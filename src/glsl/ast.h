@@ -39,6 +39,8 @@ typedef struct sgl_glsl_var {
     bool written;                 /* assigned, or passed as out/inout */
     int max_index;                /* largest constant index used, -1 none (implicit size) */
     int size_limit;               /* unsized built-in arrays: the most they may hold (gl_TexCoord) */
+    int used_elements;            /* sized built-in arrays: 1 + the largest index used (the length for a
+                                   * run-time one); 0 unknown. The uniform list names only these. */
     int location;                 /* layout(location = N) of ARB_explicit_attrib_location, -1 none */
     const sgl_glsl_const *value;  /* const variables with a constant initializer */
     sgl_glsl_loc loc;

@@ -28,6 +28,7 @@ typedef struct sgl_link_var {
     bool read, written;
     bool invariant;                 /* declared invariant (varyings) */
     int max_index;                  /* largest constant index, -1 none */
+    int used_elements;              /* built-in arrays: elements used (sgl_glsl_var's), 0 unknown */
     int location;                   /* layout(location = N), -1 none */
     const sgl_glsl_const *init;     /* a uniform's initializer value */
     int uniform;                    /* UNIFORM: index in sgl_linker.uniforms */
@@ -41,6 +42,7 @@ typedef struct sgl_link_uniform {
     const sgl_glsl_type *type;
     bool builtin;
     bool read[2];                   /* per stage */
+    int used_elements;              /* built-in arrays of structs: the elements listed, 0 all */
     const sgl_glsl_const *init;
     uint32_t offset;                /* first block word */
     int sampler_base[2];            /* first sampler index per stage, -1 */

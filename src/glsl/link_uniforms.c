@@ -145,6 +145,8 @@ static void collect(sgl_linker *L)
                  * Mesa keeps it: glGetUniformLocation finds it and the API
                  * can set it (piglit uniform-initializer *-set-by-api). */
                 L->uniforms[k].read[st] |= v->read || v->init != NULL;
+                if (v->read && v->used_elements > L->uniforms[k].used_elements)
+                    L->uniforms[k].used_elements = v->used_elements;
                 v->uniform = k;
             }
         }
@@ -195,19 +197,21 @@ static void add_entry(sgl_linker *L, const char *name, const sgl_glsl_type *t, i
 
 /* The leaves of a uniform of type t at block word `offset`, named from
  * `name` (the buffer holds the prefix; leaves append to it). */
-static void add_leaves(sgl_linker *L, char *name, size_t cap, const sgl_glsl_type *t, uint32_t offset, bool builtin)
+static void add_leaves(sgl_linker *L, char *name, size_t cap, const sgl_glsl_type *t, uint32_t offset, bool builtin,
+                       int elements)
 {
     size_t len = strlen(name);
     if (t->base == SGL_GLSL_STRUCT) {
         for (int i = 0; i < t->field_count; i++) {
             snprintf(name + len, cap - len, ".%s", t->fields[i].name);
-            add_leaves(L, name, cap, t->fields[i].type, offset + (uint32_t)sgl_glsl_type_field_offset(t, i), builtin);
+            add_leaves(L, name, cap, t->fields[i].type, offset + (uint32_t)sgl_glsl_type_field_offset(t, i), builtin,
+                       0);
         }
     } else if (t->base == SGL_GLSL_ARRAY && t->elem->base == SGL_GLSL_STRUCT) {
         uint32_t n = (uint32_t)sgl_glsl_type_components(t->elem);
-        for (int i = 0; i < t->length; i++) {
+        for (int i = 0; i < t->length && (elements <= 0 || i < elements); i++) {
             snprintf(name + len, cap - len, "[%d]", i);
-            add_leaves(L, name, cap, t->elem, offset + (uint32_t)i * n, builtin);
+            add_leaves(L, name, cap, t->elem, offset + (uint32_t)i * n, builtin, 0);
         }
     } else if (t->base == SGL_GLSL_ARRAY) {
         snprintf(name + len, cap - len, "[0]");
@@ -359,7 +363,9 @@ void sgl_link_uniforms(sgl_linker *L)
             continue; /* not active: no location, not listed (GL 2.1 §2.15.3) */
         int first = p->uniform_count;
         snprintf(name, sizeof name, "%s", g->name);
-        add_leaves(L, name, sizeof name, g->type, g->offset, g->builtin);
+        /* the built-in state arrays of structs (gl_LightSource...): the
+         * elements used, as Mesa lists them (piglit getuniform-03) */
+        add_leaves(L, name, sizeof name, g->type, g->offset, g->builtin, g->builtin ? g->used_elements : 0);
         for (int st = 0; st < 2 && !L->oom; st++) {
             if (!g->read[st] || !sgl_glsl_type_contains_sampler(g->type))
                 continue;

@@ -128,6 +128,8 @@ static void merge(sgl_linker *L, sgl_link_stage *s, const sgl_glsl_var *var, con
     v->invariant |= var->invariant;
     if (var->max_index > v->max_index)
         v->max_index = var->max_index;
+    if (var->used_elements > v->used_elements)
+        v->used_elements = var->used_elements;
 }
 
 void sgl_link_gather_vars(sgl_linker *L, int stage)

@@ -390,6 +390,11 @@ sgl_glsl_expr *sgl_glsl_e_index(sgl_glsl_parser *p, sgl_glsl_expr *x, sgl_glsl_e
         return error_expr(p, loc);
     }
     sgl_glsl_var *v = x->kind == SGL_GLSL_EXPR_VAR ? x->var : NULL;
+    if (v && v->builtin && bound && t->base == SGL_GLSL_ARRAY) {
+        int used = i->value ? i->value->v[0].i + 1 : bound;
+        if (used > v->used_elements && used <= bound)
+            v->used_elements = used;
+    }
     if (i->value) {
         int k = i->value->v[0].i;
         if (k < 0) {

@@ -232,6 +232,15 @@ TEST(Link, StateUniformsAndFtransform)
     EXPECT_EQ(u->location, -1);
     EXPECT_EQ(u->gl_type, (GLenum)GL_FLOAT_MAT4);
     EXPECT_NE(l.uniform("color"), nullptr);
+    // the state arrays of structs list the elements used (as Mesa does),
+    // all of them for a run-time index; the block holds all eight
+    EXPECT_NE(l.uniform("gl_LightSource[1].diffuse"), nullptr);
+    EXPECT_NE(l.uniform("gl_LightSource[0].diffuse"), nullptr);
+    EXPECT_EQ(l.uniform("gl_LightSource[2].diffuse"), nullptr);
+    Link dyn;
+    dyn.vs("uniform int i;\nvoid main() { gl_Position = gl_LightSource[i].position; }\n").fs(kPassFs);
+    ASSERT_TRUE(dyn.link()) << dyn.text();
+    EXPECT_NE(dyn.uniform("gl_LightSource[7].position"), nullptr);
     // ftransform reads gl_Vertex: generic attribute 0
     EXPECT_EQ(l.prog->generic_attribs_read & 1u, 1u);
 }
