@@ -27,6 +27,8 @@ static float f_step(float e, float x) { return sgl_glsl_step(e, x); }
 static float f_clamp(float x, float lo, float hi) { return sgl_glsl_clamp(x, lo, hi); }
 static float f_mix(float x, float y, float a) { return sgl_glsl_mix(x, y, a); }
 static float f_smoothstep(float a, float b, float x) { return sgl_glsl_smoothstep(a, b, x); }
+/* §8.8: a constant does not change from fragment to fragment */
+static float f_derivative(float x) { (void)x; return 0.0f; }
 
 static const struct {
     const char *name;
@@ -37,6 +39,7 @@ static const struct {
     {"exp", sgl_glsl_exp}, {"log", sgl_glsl_ln}, {"exp2", sgl_glsl_exp2}, {"log2", sgl_glsl_log2},
     {"sqrt", f_sqrt}, {"inversesqrt", f_inversesqrt}, {"abs", f_abs}, {"sign", f_sign},
     {"floor", f_floor}, {"ceil", f_ceil}, {"fract", f_fract},
+    {"dFdx", f_derivative}, {"dFdy", f_derivative}, {"fwidth", f_derivative},
 };
 
 static const struct {

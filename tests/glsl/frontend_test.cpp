@@ -144,6 +144,13 @@ TEST(GlslFrontend, BuiltinCallsAreConstantIn120Only)
     EXPECT_FLOAT_EQ(c.global("x")->value->v[0].f, 10.5f);
     EXPECT_FLOAT_EQ(c.global("t")->value->v[1].f, 3.0f);
     EXPECT_FALSE(accepts(V, "const float x = pow(2.0, 3.0);\nvoid main() { gl_Position = vec4(x); }\n"));
+    // §8.8: a constant's derivatives are 0 (piglit glsl-const-builtin-derivatives)
+    Compiled d(F, "#version 120\nconst vec2 dx = dFdx(vec2(3.0, -1.0));\nconst float fw = fwidth(2.0) + dFdy(5.0);\n"
+                  "void main() { gl_FragColor = vec4(dx, fw, 1.0); }\n");
+    ASSERT_TRUE(d.ok()) << d.text();
+    EXPECT_EQ(d.global("dx")->value->v[0].f, 0.0f);
+    EXPECT_EQ(d.global("dx")->value->v[1].f, 0.0f);
+    EXPECT_EQ(d.global("fw")->value->v[0].f, 0.0f);
     // noise is not folded, as in Mesa (piglit const-builtin-noise1).
     EXPECT_FALSE(accepts(V, "#version 120\nconst float n = noise1(1.0);\nvoid main() { gl_Position = vec4(n); }\n"));
 }
