@@ -6,6 +6,7 @@
  * single-precision" asks for. */
 #include "glsl/builtin_math.h"
 
+#include <float.h>
 #include <math.h>
 
 float sgl_glsl_sin(float x) { return sinf(x); }
@@ -22,7 +23,16 @@ float sgl_glsl_atan2(float y, float x) { return atan2f(y, x); }
 /* §8.2: "Results are undefined if x < 0" -- powf would return a value for
  * an integral y; NaN is what the exp2(y * log2(x)) definition gives, and
  * what a GPU returns. */
-float sgl_glsl_pow(float x, float y) { return x < 0.0f ? NAN : powf(x, y); }
+float sgl_glsl_pow(float x, float y)
+{
+    if (x < 0.0f)
+        return NAN;
+    /* a denormal result is flushed to 0, as GPUs and llvmpipe do (GLSL
+     * leaves denormals to the implementation; piglit
+     * fs-underflow-pow-compare-zero expects 2^-150 to be 0) */
+    float r = powf(x, y);
+    return r > 0.0f && r < FLT_MIN ? 0.0f : r;
+}
 float sgl_glsl_exp(float x) { return expf(x); }
 float sgl_glsl_ln(float x) { return logf(x); }
 float sgl_glsl_exp2(float x) { return exp2f(x); }

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <climits>
+#include <cfloat>
 #include <cmath>
 #include <cstring>
 
@@ -47,6 +48,8 @@ TEST(GlslBuiltinMath, Exponential)
     EXPECT_EQ(sgl_glsl_pow(0.0f, 0.0f), 1.0f);
     EXPECT_EQ(sgl_glsl_pow(0.0f, 2.0f), 0.0f);
     EXPECT_EQ(sgl_glsl_pow(0.0f, -1.0f), INFINITY);
+    EXPECT_EQ(sgl_glsl_pow(2.0f, -149.0f), 0.0f); // a denormal result is flushed to 0
+    EXPECT_EQ(sgl_glsl_pow(2.0f, -126.0f), FLT_MIN); // the smallest normal stays
     EXPECT_FLOAT_EQ(sgl_glsl_exp(1.0f), 2.7182818f);
     EXPECT_FLOAT_EQ(sgl_glsl_ln(2.7182818f), 1.0f);
     EXPECT_EQ(sgl_glsl_ln(0.0f), -INFINITY);
