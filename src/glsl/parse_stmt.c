@@ -2,6 +2,7 @@
  * scopes, selection, iteration with its condition rules, jumps. */
 #include <string.h>
 
+#include "glsl/const_value.h"
 #include "glsl/parser.h"
 
 static sgl_glsl_stmt *new_stmt(sgl_glsl_parser *p, sgl_glsl_stmt_kind kind, sgl_glsl_loc loc)
@@ -18,6 +19,29 @@ static sgl_glsl_expr *condition(sgl_glsl_parser *p, sgl_glsl_expr *e, const char
     if (e->type->base != SGL_GLSL_ERROR && e->type != sgl_glsl_type_scalar(SGL_GLSL_BOOL))
         sgl_glsl_p_error(p, e->loc, "the condition of %s must be a scalar boolean", what);
     return e;
+}
+
+/* The value of an if's condition when it is known without being a
+ * constant expression: pow(x, 0.0) and pow(1.0, x) are 1 for any x (§8.2
+ * leaves x < 0 undefined), compared with constants (piglit
+ * glsl-const-folding-01). */
+static const sgl_glsl_const *known_value(sgl_glsl_parser *p, const sgl_glsl_expr *e)
+{
+    if (e->value)
+        return e->value;
+    if (e->kind == SGL_GLSL_EXPR_CALL && e->fn && e->fn->builtin && !strcmp(e->fn->name, "pow") &&
+        e->arg_count == 2 && e->type == sgl_glsl_type_scalar(SGL_GLSL_FLOAT)) {
+        const sgl_glsl_const *x = e->args[0]->value, *y = e->args[1]->value;
+        bool pure = (x || e->args[0]->kind == SGL_GLSL_EXPR_VAR) && (y || e->args[1]->kind == SGL_GLSL_EXPR_VAR);
+        if (pure && ((y && y->v[0].f == 0.0f) || (x && x->v[0].f == 1.0f)))
+            return sgl_glsl_const_float(p->a, 1.0f);
+    }
+    if (e->kind == SGL_GLSL_EXPR_BINARY) {
+        const sgl_glsl_const *x = known_value(p, e->args[0]), *y = x ? known_value(p, e->args[1]) : NULL;
+        if (x && y)
+            return sgl_glsl_const_binary(p->a, e->op, e->type, x, y);
+    }
+    return NULL;
 }
 
 sgl_glsl_stmt *sgl_glsl_p_compound(sgl_glsl_parser *p, bool new_scope)
@@ -97,9 +121,21 @@ static sgl_glsl_stmt *statement(sgl_glsl_parser *p)
         sgl_glsl_p_expect(p, T_LPAREN);
         s->cond = condition(p, sgl_glsl_p_expression(p), "if");
         sgl_glsl_p_expect(p, T_RPAREN);
+        /* a known condition: lowering takes one branch, and the calls in
+         * the other need no definition */
+        const sgl_glsl_const *known =
+            s->cond->type == sgl_glsl_type_scalar(SGL_GLSL_BOOL) ? known_value(p, s->cond) : NULL;
+        if (known)
+            s->cond->value = known;
+        int dead_then = known && !known->v[0].b, dead_else = known && known->v[0].b;
+        p->dead_code += dead_then;
         s->then = sub_statement(p);
-        if (sgl_glsl_p_accept(p, T_ELSE))
+        p->dead_code -= dead_then;
+        if (sgl_glsl_p_accept(p, T_ELSE)) {
+            p->dead_code += dead_else;
             s->otherwise = sub_statement(p);
+            p->dead_code -= dead_else;
+        }
         return s;
     case T_WHILE:
         sgl_glsl_p_next(p);

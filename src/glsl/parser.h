@@ -38,6 +38,7 @@ typedef struct sgl_glsl_parser {
     sgl_glsl_function *fn;     /* the function whose body is parsed */
     bool fn_has_return;        /* fn's body has a return statement */
     int loop_depth;
+    int dead_code;             /* inside a branch a known condition never takes: calls are not noted */
     sgl_glsl_unit *unit;
     sgl_glsl_ptrvec globals;   /* sgl_glsl_global * */
     sgl_glsl_ptrvec functions;

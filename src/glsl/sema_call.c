@@ -152,6 +152,8 @@ static int fit(const sgl_glsl_parser *p, const sgl_glsl_function *fn, sgl_glsl_e
 
 static void note_call(sgl_glsl_parser *p, sgl_glsl_function *callee, sgl_glsl_loc loc)
 {
+    if (p->dead_code)
+        return; /* never run nor lowered: no definition needed */
     if (!callee->called) {
         callee->called = true;
         callee->first_call_loc = loc;

@@ -380,6 +380,18 @@ TEST(Link, StagesAndFunctionsAcrossShaders)
     EXPECT_NE(undefined.text().find("error: function `f' is called but never defined"), std::string::npos)
         << undefined.text();
 
+    // a branch a known condition never takes needs no definitions (as Mesa
+    // folds it; pow(x, 0.0) is 1 for any x), one that may run does
+    Link dead;
+    dead.vs(kPassVs).fs("#version 120\nvoid missing();\nuniform float v;\n"
+                        "void main() { gl_FragColor = vec4(1.0); if (false) missing();\n"
+                        "  else if (pow(v, 0.0) != 1.0 || sqrt(4.0) != 2.0) missing(); }\n");
+    EXPECT_TRUE(dead.link()) << dead.text();
+    Link live;
+    live.vs(kPassVs).fs("void missing();\nuniform float v;\n"
+                        "void main() { gl_FragColor = vec4(1.0); if (pow(v, 1.0) != 1.0) missing(); }\n");
+    EXPECT_FALSE(live.link());
+
     Link two_mains;
     two_mains.fs(kPassFs).fs(kPassFs);
     EXPECT_FALSE(two_mains.link());
