@@ -286,6 +286,9 @@ sgl_lower_var *sgl_lower_wrap_value(sgl_lower *L, const sgl_lower_value *val)
     sgl_lower_var *v = new_var(L, val->type, SGL_LOWER_VAR_REGS);
     for (uint32_t k = 0; k < v->n && k < val->n; k++)
         v->reg[k] = val->reg[k];
+    v->samplers = val->samplers;
+    v->sampler_count = val->sampler_count;
+    v->sampler_index = val->sampler_index;
     return v;
 }
 

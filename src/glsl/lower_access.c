@@ -238,8 +238,13 @@ void sgl_lower_read(sgl_lower *L, const sgl_lower_lval *lv, sgl_lower_value *out
             out->reg[k] = var_reg(L, v, p);
             if (out->sampler < 0) {
                 out->sampler = (int)out->reg[k];
-                if (lv->ndyn)
+                if (lv->ndyn) {
                     dynamic_sampler(L, lv, p, out);
+                } else if (v->sampler_count) {
+                    out->samplers = v->samplers;
+                    out->sampler_count = v->sampler_count;
+                    out->sampler_index = v->sampler_index;
+                }
             }
             continue;
         }
@@ -293,6 +298,9 @@ void sgl_lower_write(sgl_lower *L, const sgl_lower_lval *lv, const sgl_lower_val
         uint32_t p = lv->pos[k];
         if (p < (int64_t)v->n && v->ctype[p] == SGL_LOWER_SAMPLER) {
             v->reg[p] = val->reg[k]; /* a sampler parameter takes its argument's index */
+            v->samplers = val->samplers;
+            v->sampler_count = val->sampler_count;
+            v->sampler_index = val->sampler_index;
             continue;
         }
         write_at(L, lv, p, 0, SGL_IR_NOREG, val->reg[k]);

@@ -33,6 +33,11 @@ typedef struct sgl_lower_var {
     bool output;             /* SLOTS: output slots (writable) */
     sgl_glsl_binding bind;
     const char *name;        /* globals: matched by name across the stage's shaders */
+    /* a sampler parameter given an array element picked at run time
+     * (sgl_lower_value's samplers, sampler_count, sampler_index) */
+    const int *samplers;
+    uint32_t sampler_count;
+    sgl_ir_reg sampler_index;
 } sgl_lower_var;
 
 /* A run-time index into an access: element j of `count` lies off[j]

@@ -572,9 +572,10 @@ TEST(Lower, SamplerIndicesThroughStructsArraysAndParameters)
 TEST(Lower, SamplerArrayIndexedAtRunTime)
 {
     Frag f("#version 120\nvarying float v; uniform sampler2D s[3];\n"
+           "vec4 look(sampler2D x, float c) { return texture2D(x, vec2(c, 0.0)); }\n"
            "void main() { vec4 c = vec4(0.0); int k = int(v) - (int(v) / 3) * 3;\n"
            "  for (int i = 0; i < 3; i++) if (i == k) c = texture2D(s[i], vec2(0.5, 0.0));\n"
-           "  gl_FragColor = c + texture2D(s[2 - k], vec2(0.25, 0.0)); }");
+           "  gl_FragColor = vec4(c.x + texture2D(s[2 - k], vec2(0.25, 0.0)).x, look(s[k], 0.125).x, 0.0, 1.0); }");
     ASSERT_TRUE(f.ok) << f.s.log;
     Exec x(f.s);
     x.input_var("v", 0, [](int l) { return float(l); });
@@ -586,6 +587,7 @@ TEST(Lower, SamplerArrayIndexedAtRunTime)
         int k = l % 3;
         float want = float((base + k) * 100) + 0.5f + float((base + 2 - k) * 100) + 0.25f;
         EXPECT_EQ(x.out_at(R, l), want) << l;
+        EXPECT_EQ(x.out_at(G, l), float((base + k) * 100) + 0.125f) << l; // through a parameter
     }
 }
 
