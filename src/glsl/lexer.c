@@ -52,8 +52,8 @@ static const keyword reserved[] = {
     {"fvec2", T_RESERVED, 110}, {"fvec3", T_RESERVED, 110}, {"fvec4", T_RESERVED, 110},
     {"sampler3DRect", T_RESERVED, 110}, {"sizeof", T_RESERVED, 110}, {"cast", T_RESERVED, 110},
     {"namespace", T_RESERVED, 110}, {"using", T_RESERVED, 110},
-    {"lowp", T_RESERVED, 110}, {"mediump", T_RESERVED, 110}, {"highp", T_RESERVED, 110},
-    {"precision", T_RESERVED, 110},
+    {"lowp", T_RESERVED, 120}, {"mediump", T_RESERVED, 120}, {"highp", T_RESERVED, 120},
+    {"precision", T_RESERVED, 120},
 };
 
 static const char *const spellings[] = {

@@ -155,6 +155,15 @@ TEST(GlslFrontend, BuiltinCallsAreConstantIn120Only)
     EXPECT_FALSE(accepts(V, "#version 120\nconst float n = noise1(1.0);\nvoid main() { gl_Position = vec4(n); }\n"));
 }
 
+// §3.6: 1.20 reserves lowp, mediump, highp and precision; in 1.10 they are
+// ordinary names (piglit glsl-precision-110).
+TEST(GlslFrontend, PrecisionWordsAreReservedFrom120)
+{
+    EXPECT_TRUE(accepts(F, "void main() { float lowp = 1.0; float precision = lowp; gl_FragColor = vec4(precision); }\n"));
+    EXPECT_FALSE(accepts(F, "#version 120\nvoid main() { float lowp = 1.0; gl_FragColor = vec4(lowp); }\n"));
+    EXPECT_FALSE(accepts(F, "#version 120\nvoid main() { float highp = 1.0; gl_FragColor = vec4(highp); }\n"));
+}
+
 TEST(GlslFrontend, ArraySizes)
 {
     EXPECT_TRUE(accepts(V, "#version 120\nfloat a[int(sqrt(16.0))];\n"
