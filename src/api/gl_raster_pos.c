@@ -6,6 +6,7 @@
  * glCopyPixels draw at it (api/gl_pixels.c). */
 #include "api/dlist_wrap.h"
 #include "api/raster_pos.h"
+#include "api/shader_object.h"
 #include "geom/feedback.h"
 #include "geom/geom.h"
 #include "geom/vertex_program.h"
@@ -66,6 +67,7 @@ static void raster_pos_from(sgl_context *ctx, sgl_vertex *v, float distance)
 static void raster_pos(float x, float y, float z, float w)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    if (!sgl_program_check_draw(ctx)) return; /* spec 2.15.4: as glBegin */
     sgl_update_derived(ctx);
     const float obj[4] = {x, y, z, w};
     sgl_vertex v;

@@ -85,7 +85,7 @@ SGL_HIDDEN bool sgl_program_active_variable(const sgl_program_object *p, GLenum 
 SGL_HIDDEN void sgl_shader_compile(sgl_shader_object *shader);
 SGL_HIDDEN void sgl_program_link(sgl_program_object *program);
 SGL_HIDDEN void sgl_program_validate(sgl_context *ctx, sgl_program_object *program);
-/* glBegin and the draws: GL_INVALID_OPERATION (false) when the program in
+/* glBegin, the draws and glRasterPos: GL_INVALID_OPERATION (false) when the program in
  * use has samplers of different types on one texture unit (GL 2.0 spec
  * 2.15.4 "Validation"). */
 SGL_HIDDEN bool sgl_program_check_draw(sgl_context *ctx);

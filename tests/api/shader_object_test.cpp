@@ -669,6 +669,8 @@ TEST_F(LinkedPrograms, ValidateChecksSamplerUnits)
     EXPECT_ERR(GL_INVALID_OPERATION);
     glDrawArrays(GL_POINTS, 0, 0);
     EXPECT_ERR(GL_INVALID_OPERATION);
+    glRasterPos2f(0.0f, 0.0f);
+    EXPECT_ERR(GL_INVALID_OPERATION);
     glUniform1i(glGetUniformLocation(p, "b"), 1);
     glValidateProgram(p);
     EXPECT_EQ(program_param(p, GL_VALIDATE_STATUS), GL_TRUE);
