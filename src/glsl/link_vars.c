@@ -128,6 +128,8 @@ static void merge(sgl_linker *L, sgl_link_stage *s, const sgl_glsl_var *var, con
     v->invariant |= var->invariant;
     if (var->max_index > v->max_index)
         v->max_index = var->max_index;
+    if (var->used_elements > v->used_elements)
+        v->used_elements = var->used_elements;
 }
 
 void sgl_link_gather_vars(sgl_linker *L, int stage)
@@ -137,8 +139,16 @@ void sgl_link_gather_vars(sgl_linker *L, int stage)
         const sgl_glsl_unit *u = s->shaders[k]->unit;
         for (int i = 0; i < u->global_count; i++) {
             const sgl_glsl_var *var = u->globals[i].var;
-            if (var && !var->builtin)
-                merge(L, s, var, u->globals[i].init);
+            if (!var || var->builtin)
+                continue;
+            merge(L, s, var, u->globals[i].init);
+            /* 1.20 §4.6.1: after #pragma STDGL invariant(all) the shader's
+             * outputs are invariant (the vertex shader's varyings) */
+            if (u->invariant_all && stage == SGL_GLSL_STAGE_VERTEX && var->storage == SGL_GLSL_STORAGE_VARYING) {
+                sgl_link_var *v = sgl_link_find_var(s, var->name);
+                if (v)
+                    v->invariant = true;
+            }
         }
         for (int i = 0; i < u->builtin_var_count; i++)
             merge(L, s, u->builtin_vars[i], NULL);

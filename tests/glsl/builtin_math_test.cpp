@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <climits>
+#include <cfloat>
 #include <cmath>
 #include <cstring>
 
@@ -47,6 +48,8 @@ TEST(GlslBuiltinMath, Exponential)
     EXPECT_EQ(sgl_glsl_pow(0.0f, 0.0f), 1.0f);
     EXPECT_EQ(sgl_glsl_pow(0.0f, 2.0f), 0.0f);
     EXPECT_EQ(sgl_glsl_pow(0.0f, -1.0f), INFINITY);
+    EXPECT_EQ(sgl_glsl_pow(2.0f, -149.0f), 0.0f); // a denormal result is flushed to 0
+    EXPECT_EQ(sgl_glsl_pow(2.0f, -126.0f), FLT_MIN); // the smallest normal stays
     EXPECT_FLOAT_EQ(sgl_glsl_exp(1.0f), 2.7182818f);
     EXPECT_FLOAT_EQ(sgl_glsl_ln(2.7182818f), 1.0f);
     EXPECT_EQ(sgl_glsl_ln(0.0f), -INFINITY);
@@ -80,8 +83,11 @@ TEST(GlslBuiltinMath, Common)
     EXPECT_TRUE(std::isnan(sgl_glsl_mod(1.0f, 0.0f)));
     EXPECT_EQ(sgl_glsl_min(1.0f, 2.0f), 1.0f);
     EXPECT_EQ(sgl_glsl_max(1.0f, 2.0f), 2.0f);
-    EXPECT_EQ(sgl_glsl_min(1.0f, NAN), 1.0f); // the comparison is false: x
+    EXPECT_EQ(sgl_glsl_min(1.0f, NAN), 1.0f); // one NaN: the other operand
     EXPECT_EQ(sgl_glsl_max(1.0f, NAN), 1.0f);
+    EXPECT_EQ(sgl_glsl_min(NAN, 1.0f), 1.0f);
+    EXPECT_EQ(sgl_glsl_max(NAN, -1.0f), -1.0f);
+    EXPECT_TRUE(std::isnan(sgl_glsl_max(NAN, NAN)));
     EXPECT_EQ(sgl_glsl_clamp(5.0f, 0.0f, 1.0f), 1.0f);
     EXPECT_EQ(sgl_glsl_clamp(-5.0f, 0.0f, 1.0f), 0.0f);
     EXPECT_EQ(sgl_glsl_clamp(0.5f, 2.0f, 1.0f), 1.0f); // min > max: min(max(x, lo), hi)

@@ -232,6 +232,15 @@ TEST(Link, StateUniformsAndFtransform)
     EXPECT_EQ(u->location, -1);
     EXPECT_EQ(u->gl_type, (GLenum)GL_FLOAT_MAT4);
     EXPECT_NE(l.uniform("color"), nullptr);
+    // the state arrays of structs list the elements used (as Mesa does),
+    // all of them for a run-time index; the block holds all eight
+    EXPECT_NE(l.uniform("gl_LightSource[1].diffuse"), nullptr);
+    EXPECT_NE(l.uniform("gl_LightSource[0].diffuse"), nullptr);
+    EXPECT_EQ(l.uniform("gl_LightSource[2].diffuse"), nullptr);
+    Link dyn;
+    dyn.vs("uniform int i;\nvoid main() { gl_Position = gl_LightSource[i].position; }\n").fs(kPassFs);
+    ASSERT_TRUE(dyn.link()) << dyn.text();
+    EXPECT_NE(dyn.uniform("gl_LightSource[7].position"), nullptr);
     // ftransform reads gl_Vertex: generic attribute 0
     EXPECT_EQ(l.prog->generic_attribs_read & 1u, 1u);
 }
@@ -311,6 +320,20 @@ TEST(Link, VaryingsMatchAndPack)
     EXPECT_FALSE(inv.link());
     EXPECT_NE(inv.text().find("varying `v' is invariant in the vertex shader only"), std::string::npos) << inv.text();
 
+    // §4.6.1: #pragma STDGL invariant(all) makes the vertex shader's varyings invariant
+    Link pragma_all;
+    pragma_all.vs("#version 120\n#pragma STDGL invariant(all)\nvarying vec4 v;\n"
+                  "void main() { gl_Position = gl_Vertex; v = gl_Vertex; }\n")
+        .fs("#version 120\ninvariant varying vec4 v;\nvoid main() { gl_FragColor = v; }\n");
+    EXPECT_TRUE(pragma_all.link()) << pragma_all.text();
+    Link pragma_fs_only;
+    pragma_fs_only.vs("#version 120\n#pragma STDGL invariant(all)\nvarying vec4 v;\n"
+                      "void main() { gl_Position = gl_Vertex; v = gl_Vertex; }\n")
+        .fs("#version 120\nvarying vec4 v;\nvoid main() { gl_FragColor = v; }\n");
+    EXPECT_FALSE(pragma_fs_only.link());
+    EXPECT_NE(pragma_fs_only.text().find("varying `v' is invariant in the vertex shader only"), std::string::npos)
+        << pragma_fs_only.text();
+
     // declared but unused by the fragment shader: no error, no slot
     Link unused;
     unused.vs(kPassVs).fs("varying vec4 v;\nvoid main() { gl_FragColor = vec4(1.0); }\n");
@@ -356,6 +379,18 @@ TEST(Link, StagesAndFunctionsAcrossShaders)
     EXPECT_FALSE(undefined.link());
     EXPECT_NE(undefined.text().find("error: function `f' is called but never defined"), std::string::npos)
         << undefined.text();
+
+    // a branch a known condition never takes needs no definitions (as Mesa
+    // folds it; pow(x, 0.0) is 1 for any x), one that may run does
+    Link dead;
+    dead.vs(kPassVs).fs("#version 120\nvoid missing();\nuniform float v;\n"
+                        "void main() { gl_FragColor = vec4(1.0); if (false) missing();\n"
+                        "  else if (pow(v, 0.0) != 1.0 || sqrt(4.0) != 2.0) missing(); }\n");
+    EXPECT_TRUE(dead.link()) << dead.text();
+    Link live;
+    live.vs(kPassVs).fs("void missing();\nuniform float v;\n"
+                        "void main() { gl_FragColor = vec4(1.0); if (pow(v, 1.0) != 1.0) missing(); }\n");
+    EXPECT_FALSE(live.link());
 
     Link two_mains;
     two_mains.fs(kPassFs).fs(kPassFs);

@@ -151,6 +151,27 @@ TEST(Lower, WhileAndDoWhileWithContinue)
     }
 }
 
+// GLSL 1.20 §6.1.1: an out argument's l-value, index included, is
+// evaluated at the call; the body's write to the index variable (i is
+// inout) must not move the copy-out to another element.
+TEST(Lower, OutArgumentIndexReadBeforeTheBody)
+{
+    Lanes t("varying float v;\n"
+            "void f(inout int i, out float x) { x = 4.0; i = 0; }\n"
+            "void main() { vec4 c = vec4(0.0); int i = int(v) - (int(v) / 3) * 3 + 1; f(i, c[i]);\n"
+            "  gl_FragColor = c; }",
+            [](int l) { return float(l); });
+    if (!t.f.ok) return;
+    t.run();
+    for (int l = 0; l < L; l++) {
+        int i = l % 3 + 1;
+        EXPECT_EQ(t.at(R, l), 0.0f) << l;
+        EXPECT_EQ(t.at(G, l), i == 1 ? 4.0f : 0.0f) << l;
+        EXPECT_EQ(t.at(B, l), i == 2 ? 4.0f : 0.0f) << l;
+        EXPECT_EQ(t.at(A, l), i == 3 ? 4.0f : 0.0f) << l;
+    }
+}
+
 TEST(Lower, FunctionsWithOutInoutAndEarlyReturn)
 {
     Lanes t("varying float v;\n"
@@ -543,6 +564,30 @@ TEST(Lower, SamplerIndicesThroughStructsArraysAndParameters)
         EXPECT_EQ(x.out_at(G, l), float(as * 100 + l)) << l;
         EXPECT_EQ(x.out_at(B, l), float(as * 100) + 2.0f) << l;
         EXPECT_EQ(x.out_at(A, l), 6.0f) << l;
+    }
+}
+
+// A sampler array indexed by a loop counter (or any run-time index): each
+// lane gets the lookup of the sampler its index names (piglit max-samplers).
+TEST(Lower, SamplerArrayIndexedAtRunTime)
+{
+    Frag f("#version 120\nvarying float v; uniform sampler2D s[3];\n"
+           "vec4 look(sampler2D x, float c) { return texture2D(x, vec2(c, 0.0)); }\n"
+           "void main() { vec4 c = vec4(0.0); int k = int(v) - (int(v) / 3) * 3;\n"
+           "  for (int i = 0; i < 3; i++) if (i == k) c = texture2D(s[i], vec2(0.5, 0.0));\n"
+           "  gl_FragColor = vec4(c.x + texture2D(s[2 - k], vec2(0.25, 0.0)).x, look(s[k], 0.125).x, 0.0, 1.0); }");
+    ASSERT_TRUE(f.ok) << f.s.log;
+    Exec x(f.s);
+    x.input_var("v", 0, [](int l) { return float(l); });
+    TexLog log;
+    sgl_ir_exec_set_sampler(x.e, log_tex, &log);
+    x.run();
+    int base = f.s.binding("s").sampler;
+    for (int l = 0; l < L; l++) {
+        int k = l % 3;
+        float want = float((base + k) * 100) + 0.5f + float((base + 2 - k) * 100) + 0.25f;
+        EXPECT_EQ(x.out_at(R, l), want) << l;
+        EXPECT_EQ(x.out_at(G, l), float((base + k) * 100) + 0.125f) << l; // through a parameter
     }
 }
 
