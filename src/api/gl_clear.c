@@ -5,6 +5,7 @@
 #include "api/dlist_wrap.h"
 #include "api/framebuffer_object.h"
 #include "raster/bins.h"
+#include "export/export.h"
 #include "raster/hsr.h"
 #include "fb/sample_store.h"
 
@@ -94,6 +95,7 @@ SGL_API(glClear)(GLbitfield mask)
     if (r.x0 >= r.x1 || r.y0 >= r.y1) return;
     /* A pending hidden-surface batch was drawn before the clear. */
     if (ctx->hsr) sgl_hsr_flush(ctx);
+    if (ctx->export_rec) sgl_export_clear(ctx, mask); /* SOFTGL_EXPORT (export/export.h) */
     /* After the clear, hidden-surface methods that replace the depth test
      * know what every depth is (raster/hsr.h). */
     bool depth_everywhere = sgl_hsr_active(ctx) && (mask & GL_DEPTH_BUFFER_BIT) && fb->depth &&

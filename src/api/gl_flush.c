@@ -4,6 +4,7 @@
  * single-buffered drawables. */
 #include "state/context.h"
 #include "raster/bins.h"
+#include "export/export.h"
 #include "raster/hsr.h"
 
 SGL_EXPORT void GLAPIENTRY glFlush(void)
@@ -11,6 +12,7 @@ SGL_EXPORT void GLAPIENTRY glFlush(void)
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     sgl_bins_flush(ctx);
     if (ctx->hsr) sgl_hsr_frame_end(ctx); /* SOFTGL_DEBUG's line of the frame */
+    if (ctx->export_rec && ctx->fragment.draw_buffer == GL_FRONT) sgl_export_frame_end(ctx); /* single-buffered frame */
     if (ctx->winsys_flush) ctx->winsys_flush(ctx);
 }
 
@@ -19,5 +21,6 @@ SGL_EXPORT void GLAPIENTRY glFinish(void)
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     sgl_bins_flush(ctx);
     if (ctx->hsr) sgl_hsr_frame_end(ctx); /* SOFTGL_DEBUG's line of the frame */
+    if (ctx->export_rec) sgl_export_frame_end(ctx); /* SOFTGL_EXPORT's page (export/export.h) */
     if (ctx->winsys_flush) ctx->winsys_flush(ctx);
 }

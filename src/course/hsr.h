@@ -21,6 +21,8 @@
 typedef struct sgl_hsr_cuts {
     const struct sgl_hsr_cut *cut; /* the run's cutting planes */
     int first;                     /* this piece's chain in it, -1: the whole face */
+    const softgl_vec3 *v;          /* the piece as a polygon (the face cut by those planes) */
+    int n;
 } sgl_hsr_cuts;
 
 /* Does the piece keep the point (x, y, z) of its face? */

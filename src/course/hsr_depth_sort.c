@@ -229,7 +229,7 @@ bool sgl_hsr_cuts_keep(const sgl_hsr_cuts *cuts, double x, double y, double z)
 
 static int paint(const ds *d, const piece *p, sgl_hsr_paint_fn fn, void *user)
 {
-    sgl_hsr_cuts cuts = {d->clips, p->clip};
+    sgl_hsr_cuts cuts = {d->clips, p->clip, p->v, p->n};
     return fn(user, p->face, &cuts);
 }
 

@@ -15,6 +15,7 @@
 #include "api/impl_limits.h"
 #include "geom/clip.h" /* sgl_clip_lerp: one vertex interpolation for the whole pipeline */
 #include "raster/coverage.h"
+#include "export/export.h"
 #include "raster/hsr.h"
 #include "raster/interp.h"
 #include "raster/multisample.h"
@@ -276,6 +277,7 @@ static void smooth_line(sgl_context *ctx, const sgl_raster_prim *p, unsigned *st
 
 void sgl_raster_line(sgl_context *ctx, const sgl_raster_prim *p, unsigned *stipple_counter)
 {
+    if (ctx->export_rec) sgl_export_line(ctx, p); /* SOFTGL_EXPORT (export/export.h) */
     if (ctx->hsr) sgl_hsr_flush(ctx); /* the polygons before it are drawn before it (raster/hsr.h) */
     if (sgl_multisampling(ctx) && !ctx->program.executable) { /* programs: not multisampled yet */
         /* 3.4.4: line smoothing and stipple are not applied here. */

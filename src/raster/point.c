@@ -3,6 +3,7 @@
  * Antialiased: the circle, with coverage (3.3.1). */
 #include "api/impl_limits.h"
 #include "raster/coverage.h"
+#include "export/export.h"
 #include "raster/hsr.h"
 #include "raster/interp.h"
 #include "raster/multisample.h"
@@ -127,6 +128,7 @@ static void emit_point(sgl_context *ctx, const sgl_raster_prim *p, const point_s
 
 void sgl_raster_point(sgl_context *ctx, const sgl_raster_prim *p)
 {
+    if (ctx->export_rec) sgl_export_point(ctx, p); /* SOFTGL_EXPORT (export/export.h) */
     if (ctx->hsr) sgl_hsr_flush(ctx); /* the polygons before it are drawn before it (raster/hsr.h) */
     const sgl_vertex *v = p->v[0];
     float x = v->win[0], y = v->win[1];

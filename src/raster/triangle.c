@@ -28,6 +28,7 @@
  * above. */
 #include "raster/interp.h"
 #include "raster/bins.h"
+#include "export/export.h"
 #include "raster/hsr.h"
 #include "raster/multisample.h"
 #include "raster/shade.h"
@@ -161,6 +162,7 @@ static void shade_blocks(sgl_context *ctx, sgl_fs_state *fs, const sgl_raster_pr
 
 void sgl_raster_triangle(sgl_context *ctx, const sgl_raster_prim *p)
 {
+    if (ctx->export_rec) sgl_export_triangle(ctx, p); /* SOFTGL_EXPORT (export/export.h) */
     sgl_fs_state *fs = sgl_fs_begin(ctx);
     /* Depth sort and scan-line take the triangle into their batch; an
      * antialiased polygon is not sorted (its coverage is only seen through

@@ -5,6 +5,7 @@
 #include "state/shared.h"
 #include "raster/bins.h"
 #include "raster/raster.h"
+#include "export/export.h"
 #include "raster/hsr.h"
 #include "fragment/fragment_program.h"
 #include "api/buffer.h"
@@ -224,6 +225,7 @@ sgl_context *sgl_context_create(void)
     sgl_raster_pos_init(ctx);
     sgl_eval_context_init(ctx); /* evaluators, feedback, selection (api/gl_eval.c) */
     ctx->hsr_method = sgl_hsr_default_method();
+    ctx->export_rec = sgl_export_create();
     ctx->derived_dirty = true;
     return ctx;
 }
@@ -238,6 +240,7 @@ void sgl_context_destroy(sgl_context *ctx)
     sgl_raster_smooth_polygon_free(ctx);
     sgl_fs_free(ctx);
     sgl_hsr_free(ctx);
+    sgl_export_free(ctx->export_rec);
     sgl_dlist_free(ctx->dlist.building);
     sgl_eval_context_free(ctx);
     /* Before the texture objects: attachments hold references to them. */

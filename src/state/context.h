@@ -272,6 +272,7 @@ typedef struct sgl_context {
     GLenum hsr_method;
     struct sgl_hsr *hsr;
     bool hsr_filtering;
+    struct sgl_export *export_rec; /* SOFTGL_EXPORT's recorder (export/export.h); NULL when unset */
     int active_texture;        /* 0-based, glActiveTexture */
     bool texture_enabled[SGL_MAX_TEXTURE_UNITS][4];   /* 1D, 2D, 3D, cube map enables (glEnable) */
     /* ==== BEGIN texture state — owned by texture/ (texture/texture_state.h) ====

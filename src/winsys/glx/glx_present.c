@@ -5,6 +5,7 @@
  * converted per frame. */
 #include "winsys/glx/glx_internal.h"
 #include "raster/bins.h"
+#include "export/export.h"
 #include "raster/hsr.h"
 #include "common/env.h"
 
@@ -119,6 +120,7 @@ void sgl_glx_present(sgl_glx_drawable *dr, int which)
     sgl_bins_flush_current(); /* what is shown is complete (raster/bins.h) */
     sgl_context *cur = sgl_current_context();
     if (cur && cur->hsr) sgl_hsr_frame_end(cur); /* SOFTGL_DEBUG's line of the frame */
+    if (cur && cur->export_rec) sgl_export_frame_end(cur); /* SOFTGL_EXPORT's page (export/export.h) */
     if (dr->dead || !dr->disp || dr->kind == SGL_GLX_PBUFFER || dr->x_drawable == None) return;
     sgl_glx_image *img = &dr->img[which];
     if (!img->image) return;

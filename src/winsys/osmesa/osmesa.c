@@ -11,6 +11,7 @@
 
 #include "api/proc_table.h"
 #include "common/gl_debug.h"
+#include "export/export.h"
 #include "state/context.h"
 #include "winsys/context_version.h"
 
@@ -261,6 +262,7 @@ SGL_EXPORT GLboolean GLAPIENTRY OSMesaGetColorBuffer(OSMesaContext c, GLint *wid
     *height = c->height;
     *format = (GLint)c->format;
     sgl_bins_flush(c->gl); /* the caller reads it now */
+    if (c->gl->export_rec) sgl_export_frame_end(c->gl); /* SOFTGL_EXPORT's page (export/export.h) */
     *buffer = c->buffer;
     return GL_TRUE;
 }
