@@ -25,6 +25,7 @@ typedef struct _cairo_surface cairo_surface_t;
 typedef struct _cairo_pattern cairo_pattern_t;
 
 #define CAIRO_LINE_CAP_BUTT 0
+#define CAIRO_LINE_JOIN_BEVEL 2
 #define CAIRO_SVG_UNIT_PX 3 /* cairo_svg_unit_t (cairo 1.16) */
 
 static struct cairo_api {
@@ -55,6 +56,7 @@ static struct cairo_api {
     void (*paint)(cairo_t *);
     void (*set_line_width)(cairo_t *, double);
     void (*set_line_cap)(cairo_t *, int);
+    void (*set_line_join)(cairo_t *, int);
     void (*set_dash)(cairo_t *, const double *, int, double);
     cairo_pattern_t *(*pattern_create_mesh)(void);
     void (*mesh_begin_patch)(cairo_pattern_t *);
@@ -103,6 +105,7 @@ static void load_cairo(void)
         SYM(paint, "cairo_paint"),
         SYM(set_line_width, "cairo_set_line_width"),
         SYM(set_line_cap, "cairo_set_line_cap"),
+        SYM(set_line_join, "cairo_set_line_join"),
         SYM(set_dash, "cairo_set_dash"),
         SYM(pattern_create_mesh, "cairo_pattern_create_mesh"),
         SYM(mesh_begin_patch, "cairo_mesh_pattern_begin_patch"),
@@ -151,7 +154,8 @@ static void rgba(const writer *w, const float *c) { cr_api.set_source_rgba(w->cr
 
 /* Fill the current path, and stroke it half a pixel wide with the same
  * source: viewers antialias each shape on its own, so two shapes that share
- * an edge would let the background show through it (a seam) otherwise. */
+ * an edge would let the background show through it (a seam) otherwise.
+ * The joins are bevelled: a thin piece's mitre would stick out. */
 static void fill_sealed(const writer *w)
 {
     cr_api.fill_preserve(w->cr);
@@ -380,6 +384,7 @@ int sgl_export_write(const char *path, const sgl_export_page *page, sgl_export_s
     if (format == FORMAT_EPS) cr_api.ps_surface_set_eps(s, 1);
     cairo_t *cr = cr_api.create(s);
     writer w = {cr, page, format != FORMAT_SVG, st};
+    cr_api.set_line_join(cr, CAIRO_LINE_JOIN_BEVEL); /* a sliver's seal (fill_sealed) must not grow a miter spike */
     if (page->cleared) {
         rgba(&w, page->clear);
         cr_api.rectangle(cr, 0, 0, page->width, page->height);

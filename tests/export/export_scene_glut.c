@@ -4,7 +4,9 @@
  * overlay drawn without the depth test. It reads its own back buffer with
  * glReadPixels just before glutSwapBuffers, writes it as a binary PPM to
  * argv[1], and exits after that one frame: the raster frame that
- * tests/export compares the exported vector page with. */
+ * tests/export compares the exported vector page with.
+ * bench/export/scene_gl2ps.c builds the same scene with gl2ps (defining
+ * EXPORT_SCENE_DRAW_ONLY: draw_scene alone). */
 #include <GL/freeglut.h>
 
 #include <stdio.h>
@@ -13,6 +15,9 @@
 #define W 320
 #define H 240
 
+static void draw_scene(void);
+
+#ifndef EXPORT_SCENE_DRAW_ONLY
 static const char *ppm_path;
 
 static void write_frame(void)
@@ -29,6 +34,32 @@ static void write_frame(void)
 }
 
 static void display(void)
+{
+    draw_scene();
+    write_frame();
+    glutSwapBuffers();
+    exit(0);
+}
+
+int main(int argc, char **argv)
+{
+    glutInit(&argc, argv);
+    if (argc < 2) {
+        fprintf(stderr, "usage: %s frame.ppm\n", argv[0]);
+        return 2;
+    }
+    ppm_path = argv[1];
+    glutInitDisplayMode(GLUT_RGB | GLUT_DEPTH | GLUT_DOUBLE);
+    glutInitWindowPosition(0, 0);
+    glutInitWindowSize(W, H);
+    glutCreateWindow("export scene");
+    glutDisplayFunc(display);
+    glutMainLoop();
+    return 0;
+}
+#endif
+
+static void draw_scene(void)
 {
     glClearColor(0.1f, 0.1f, 0.3f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -102,25 +133,4 @@ static void display(void)
     glLoadIdentity();
     glColor3f(0.95f, 0.95f, 0.2f);
     glRectf(8, 8, 72, 28);
-
-    write_frame();
-    glutSwapBuffers();
-    exit(0);
-}
-
-int main(int argc, char **argv)
-{
-    glutInit(&argc, argv);
-    if (argc < 2) {
-        fprintf(stderr, "usage: %s frame.ppm\n", argv[0]);
-        return 2;
-    }
-    ppm_path = argv[1];
-    glutInitDisplayMode(GLUT_RGB | GLUT_DEPTH | GLUT_DOUBLE);
-    glutInitWindowPosition(0, 0);
-    glutInitWindowSize(W, H);
-    glutCreateWindow("export scene");
-    glutDisplayFunc(display);
-    glutMainLoop();
-    return 0;
 }
