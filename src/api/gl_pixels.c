@@ -6,6 +6,7 @@
  * (3.6.5 "Final conversion") — that go through the normal per-fragment
  * operations (fragment/). Stencil indices are written to the stencil
  * buffer directly, through the stencil writemask (4.3.1). */
+#include "export/export.h"
 #include "api/dlist_wrap.h"
 #include "raster/bins.h"
 #include "raster/raster.h"
@@ -181,6 +182,7 @@ static void sink_init(frag_sink *s, sgl_context *ctx)
     s->bounds = sgl_fragment_bounds(ctx);
     s->tex_units = sgl_fragment_needs(ctx).tex_units;
     s->fs = sgl_fs_begin(ctx);
+    if (ctx->export_rec) sgl_export_image_begin(ctx); /* SOFTGL_EXPORT: the rectangle as an image */
     if (s->fs) {
         sgl_fs_raster_pos_setup(s->fs, ctx, &s->fs_inputs);
         sgl_fs_scatter_begin(&s->fs_queue, ctx, s->fs, sgl_fs_point_eval, &s->fs_inputs, true, false);
@@ -190,6 +192,7 @@ static void sink_init(frag_sink *s, sgl_context *ctx)
 static void sink_emit(frag_sink *s, int x, int y, float z, const float color[4])
 {
     if (x < s->bounds.x0 || x >= s->bounds.x1 || y < s->bounds.y0 || y >= s->bounds.y1) return;
+    if (s->ctx->export_rec) sgl_export_image_pixel(s->ctx, x, y, color);
     if (s->fs) {
         sgl_fs_raster_pos_color(&s->fs_inputs, color);
         sgl_fs_scatter_add(&s->fs_queue, x, y, z, 1.0f);
@@ -222,6 +225,7 @@ static void sink_done(frag_sink *s)
 {
     if (s->fs) sgl_fs_scatter_end(&s->fs_queue);
     if (s->b->n) sgl_fragment_flush(s->ctx, s->b);
+    if (s->ctx->export_rec) sgl_export_image_end(s->ctx);
 }
 
 /* One source row j of w groups: colours (NULL for depth rows), depths

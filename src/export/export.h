@@ -23,6 +23,11 @@ SGL_HIDDEN void sgl_export_free(struct sgl_export *e);
 SGL_HIDDEN void sgl_export_triangle(sgl_context *ctx, const sgl_raster_prim *p);
 SGL_HIDDEN void sgl_export_line(sgl_context *ctx, const sgl_raster_prim *p);
 SGL_HIDDEN void sgl_export_point(sgl_context *ctx, const sgl_raster_prim *p);
+/* A pixel rectangle's fragments (glBitmap, glDrawPixels, glCopyPixels:
+ * api/gl_pixels.c), each at most once, between begin and end: an image. */
+SGL_HIDDEN void sgl_export_image_begin(sgl_context *ctx);
+SGL_HIDDEN void sgl_export_image_pixel(sgl_context *ctx, int x, int y, const float rgba[4]);
+SGL_HIDDEN void sgl_export_image_end(sgl_context *ctx);
 /* glClear with this mask (after its own checks). */
 SGL_HIDDEN void sgl_export_clear(sgl_context *ctx, GLbitfield mask);
 /* A frame ends: write the page if anything was drawn or cleared since the
@@ -40,10 +45,17 @@ typedef struct sgl_export_vertex {
     float rgba[4];
 } sgl_export_vertex;
 
-enum { SGL_EXPORT_POLYGON, SGL_EXPORT_LINE, SGL_EXPORT_POINT };
+enum { SGL_EXPORT_POLYGON, SGL_EXPORT_LINE, SGL_EXPORT_POINT, SGL_EXPORT_IMAGE };
+
+/* An image: the window pixels [x, x + w) x [y, y + h), rows bottom up,
+ * 8-bit RGBA, alpha 0 where the rectangle drew no fragment. */
+typedef struct sgl_export_image {
+    int x, y, w, h;
+    unsigned char *rgba;
+} sgl_export_image;
 
 /* One thing to paint, in painting order: a convex polygon (smooth when its
- * vertex colours differ), a line segment, a point. */
+ * vertex colours differ), a line segment, a point, an image. */
 typedef struct sgl_export_op {
     int kind;
     int first, n;        /* vertices in the page's array */
@@ -51,6 +63,7 @@ typedef struct sgl_export_op {
     float width;         /* line width, point size (pixels) */
     GLushort stipple;    /* line stipple pattern, 0xffff when off */
     int stipple_factor;
+    const sgl_export_image *image;
 } sgl_export_op;
 
 typedef struct sgl_export_page {
@@ -64,7 +77,7 @@ typedef struct sgl_export_page {
 } sgl_export_page;
 
 typedef struct sgl_export_stats {
-    long polygons, shaded, pieces, lines, points;
+    long polygons, shaded, pieces, lines, points, images;
 } sgl_export_stats;
 
 /* Write the page to path (format from its extension). 0, or -1 with a

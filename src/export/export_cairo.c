@@ -15,6 +15,7 @@
 #include <dlfcn.h>
 #include <math.h>
 #include <pthread.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -24,6 +25,8 @@ typedef struct _cairo cairo_t;
 typedef struct _cairo_surface cairo_surface_t;
 typedef struct _cairo_pattern cairo_pattern_t;
 
+#define CAIRO_FORMAT_ARGB32 0
+#define CAIRO_FILTER_NEAREST 3
 #define CAIRO_LINE_CAP_BUTT 0
 #define CAIRO_LINE_JOIN_BEVEL 2
 #define CAIRO_SVG_UNIT_PX 3 /* cairo_svg_unit_t (cairo 1.16) */
@@ -65,6 +68,14 @@ static struct cairo_api {
     void (*mesh_line_to)(cairo_pattern_t *, double, double);
     void (*mesh_set_corner_color_rgba)(cairo_pattern_t *, unsigned, double, double, double, double);
     void (*pattern_destroy)(cairo_pattern_t *);
+    cairo_surface_t *(*image_surface_create)(int, int, int);
+    unsigned char *(*image_surface_get_data)(cairo_surface_t *);
+    int (*image_surface_get_stride)(cairo_surface_t *);
+    void (*surface_flush)(cairo_surface_t *);
+    void (*surface_mark_dirty)(cairo_surface_t *);
+    void (*set_source_surface)(cairo_t *, cairo_surface_t *, double, double);
+    cairo_pattern_t *(*get_source)(cairo_t *);
+    void (*pattern_set_filter)(cairo_pattern_t *, int);
 } cr_api;
 
 static pthread_once_t cr_once = PTHREAD_ONCE_INIT;
@@ -114,6 +125,14 @@ static void load_cairo(void)
         SYM(mesh_line_to, "cairo_mesh_pattern_line_to"),
         SYM(mesh_set_corner_color_rgba, "cairo_mesh_pattern_set_corner_color_rgba"),
         SYM(pattern_destroy, "cairo_pattern_destroy"),
+        SYM(image_surface_create, "cairo_image_surface_create"),
+        SYM(image_surface_get_data, "cairo_image_surface_get_data"),
+        SYM(image_surface_get_stride, "cairo_image_surface_get_stride"),
+        SYM(surface_flush, "cairo_surface_flush"),
+        SYM(surface_mark_dirty, "cairo_surface_mark_dirty"),
+        SYM(set_source_surface, "cairo_set_source_surface"),
+        SYM(get_source, "cairo_get_source"),
+        SYM(pattern_set_filter, "cairo_pattern_set_filter"),
 #undef SYM
     };
     for (size_t i = 0; i < sizeof syms / sizeof syms[0]; i++) {
@@ -354,6 +373,40 @@ static void draw_point(const writer *w, const sgl_export_op *op)
     cr_api.fill(w->cr);
 }
 
+/* A pixel rectangle: an embedded image (SVG: a PNG in the file), painted
+ * pixel for pixel (nearest filter). cairo's pixels are premultiplied
+ * native-endian ARGB words, rows top down. */
+static void draw_image(const writer *w, const sgl_export_op *op)
+{
+    const sgl_export_image *im = op->image;
+    cairo_surface_t *s = cr_api.image_surface_create(CAIRO_FORMAT_ARGB32, im->w, im->h);
+    if (cr_api.surface_status(s)) {
+        cr_api.surface_destroy(s);
+        return;
+    }
+    cr_api.surface_flush(s);
+    unsigned char *data = cr_api.image_surface_get_data(s);
+    int stride = cr_api.image_surface_get_stride(s);
+    for (int j = 0; j < im->h; j++) {
+        const unsigned char *src = im->rgba + 4 * (size_t)j * (size_t)im->w;
+        uint32_t *dst = (uint32_t *)(data + (size_t)(im->h - 1 - j) * (size_t)stride);
+        for (int i = 0; i < im->w; i++) {
+            const unsigned char *p = src + 4 * i;
+            unsigned a = p[3];
+            dst[i] = (uint32_t)a << 24 | (uint32_t)((p[0] * a + 127) / 255) << 16 |
+                     (uint32_t)((p[1] * a + 127) / 255) << 8 | (uint32_t)((p[2] * a + 127) / 255);
+        }
+    }
+    cr_api.surface_mark_dirty(s);
+    /* the image's top left corner on the page */
+    cr_api.set_source_surface(w->cr, s, px(w, im->x), py(w, im->y + im->h));
+    cr_api.pattern_set_filter(cr_api.get_source(w->cr), CAIRO_FILTER_NEAREST);
+    cr_api.rectangle(w->cr, px(w, im->x), py(w, im->y + im->h), im->w, im->h);
+    cr_api.fill(w->cr);
+    cr_api.surface_destroy(s);
+    w->st->images++;
+}
+
 int sgl_export_write(const char *path, const sgl_export_page *page, sgl_export_stats *st, const char **why)
 {
     int format = format_of(path);
@@ -394,6 +447,7 @@ int sgl_export_write(const char *path, const sgl_export_page *page, sgl_export_s
         const sgl_export_op *op = &page->ops[i];
         if (op->kind == SGL_EXPORT_POLYGON) draw_polygon(&w, op);
         else if (op->kind == SGL_EXPORT_LINE) draw_line(&w, op);
+        else if (op->kind == SGL_EXPORT_IMAGE) draw_image(&w, op);
         else draw_point(&w, op);
     }
     int status = cr_api.status(cr);

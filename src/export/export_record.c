@@ -30,7 +30,13 @@ typedef struct item {
     int stipple_factor;
     int nv;
     sgl_export_vertex v[3];
+    sgl_export_image *image; /* SGL_EXPORT_IMAGE: owned */
 } item;
+
+typedef struct image_pixel {
+    int x, y;
+    unsigned char rgba[4];
+} image_pixel;
 
 typedef struct sgl_export {
     char *path;      /* SOFTGL_EXPORT, %d for the frame number */
@@ -42,6 +48,10 @@ typedef struct sgl_export {
     float clear[4];
     item *items;
     int nitems, items_cap;
+    /* the pixel rectangle being drawn */
+    image_pixel *pixels;
+    int npixels, pixels_cap;
+    bool in_image;
     /* the page being built */
     sgl_export_op *ops;
     int nops, ops_cap;
@@ -60,6 +70,16 @@ static bool grow(void **p, int *cap, int need, size_t elem)
     *p = g;
     *cap = c;
     return true;
+}
+
+static void forget_items(sgl_export *e)
+{
+    for (int i = 0; i < e->nitems; i++) {
+        if (!e->items[i].image) continue;
+        free(e->items[i].image->rgba);
+        free(e->items[i].image);
+    }
+    e->nitems = 0;
 }
 
 sgl_export *sgl_export_create(void)
@@ -84,8 +104,10 @@ sgl_export *sgl_export_create(void)
 void sgl_export_free(sgl_export *e)
 {
     if (!e) return;
+    forget_items(e);
     free(e->path);
     free(e->items);
+    free(e->pixels);
     free(e->ops);
     free(e->verts);
     free(e);
@@ -165,12 +187,65 @@ void sgl_export_point(sgl_context *ctx, const sgl_raster_prim *p)
     it->smooth = ctx->raster.point_smooth;
 }
 
+void sgl_export_image_begin(sgl_context *ctx)
+{
+    sgl_export *e = ctx->export_rec;
+    e->in_image = true;
+    e->npixels = 0;
+}
+
+void sgl_export_image_pixel(sgl_context *ctx, int x, int y, const float rgba[4])
+{
+    sgl_export *e = ctx->export_rec;
+    if (!e->in_image) return;
+    if (!grow((void **)&e->pixels, &e->pixels_cap, e->npixels + 1, sizeof *e->pixels)) {
+        e->failed = true;
+        return;
+    }
+    image_pixel *p = &e->pixels[e->npixels++];
+    p->x = x;
+    p->y = y;
+    for (int c = 0; c < 4; c++) p->rgba[c] = (unsigned char)lrintf(clamp01(rgba[c]) * 255.0f);
+    if (!ctx->fragment.blend) p->rgba[3] = 255;
+}
+
+/* The rectangle's fragments as an image of their bounding box. */
+void sgl_export_image_end(sgl_context *ctx)
+{
+    sgl_export *e = ctx->export_rec;
+    if (!e->in_image) return;
+    e->in_image = false;
+    if (e->npixels == 0) return;
+    int x0 = e->pixels[0].x, x1 = x0, y0 = e->pixels[0].y, y1 = y0;
+    for (int i = 1; i < e->npixels; i++) {
+        const image_pixel *p = &e->pixels[i];
+        x0 = p->x < x0 ? p->x : x0, x1 = p->x > x1 ? p->x : x1;
+        y0 = p->y < y0 ? p->y : y0, y1 = p->y > y1 ? p->y : y1;
+    }
+    sgl_export_image *img = malloc(sizeof *img);
+    unsigned char *rgba = img ? calloc((size_t)(x1 - x0 + 1) * (size_t)(y1 - y0 + 1), 4) : NULL;
+    item *it = rgba ? new_item(ctx, SGL_EXPORT_IMAGE) : NULL;
+    if (!it) {
+        free(rgba);
+        free(img);
+        e->failed = true;
+        return;
+    }
+    *img = (sgl_export_image){x0, y0, x1 - x0 + 1, y1 - y0 + 1, rgba};
+    for (int i = 0; i < e->npixels; i++) {
+        const image_pixel *p = &e->pixels[i];
+        memcpy(rgba + 4 * ((size_t)(p->y - y0) * (size_t)img->w + (size_t)(p->x - x0)), p->rgba, 4);
+    }
+    it->image = img;
+    it->depth_tested = false; /* painted in submission order (its depth is not compared) */
+}
+
 void sgl_export_clear(sgl_context *ctx, GLbitfield mask)
 {
     sgl_export *e = ctx->export_rec;
     if ((mask & GL_COLOR_BUFFER_BIT) && !ctx->fragment.scissor_test) {
         /* everything before is painted over */
-        e->nitems = 0;
+        forget_items(e);
         e->cleared = true;
         for (int c = 0; c < 4; c++) e->clear[c] = clamp01(ctx->fragment.clear_color[c]);
         e->dirty = true;
@@ -200,6 +275,7 @@ static bool emit(sgl_export *e, int kind, const sgl_export_vertex *v, int n, con
     op->stipple = it->stipple;
     op->stipple_factor = it->stipple_factor;
     op->smooth = it->smooth;
+    op->image = it->image;
     if (kind == SGL_EXPORT_POLYGON) {
         op->smooth = false;
         for (int i = 1; i < n; i++)
@@ -396,7 +472,7 @@ void sgl_export_frame_end(sgl_context *ctx)
     build_page(e);
     char *path = frame_path(e);
     const char *why = "out of memory";
-    sgl_export_stats st = {0, 0, 0, 0, 0};
+    sgl_export_stats st = {0, 0, 0, 0, 0, 0};
     const int *vp = ctx->transform.viewport;
     sgl_export_page page = {vp[0], vp[1], vp[2], vp[3], e->cleared, {0, 0, 0, 0}, e->ops, e->nops, e->verts,
                             e->tolerance};
@@ -407,11 +483,11 @@ void sgl_export_frame_end(sgl_context *ctx)
         fprintf(stderr, "softgl: SOFTGL_EXPORT: frame %ld not written to %s: %s\n", e->frame, path ? path : e->path,
                 why);
     else if (e->debug)
-        fprintf(stderr, "softgl: export %s: %ld polygons (%ld smooth, as %ld pieces), %ld lines, %ld points\n", path,
-                st.polygons, st.shaded, st.pieces, st.lines, st.points);
+        fprintf(stderr, "softgl: export %s: %ld polygons (%ld smooth, as %ld pieces), %ld lines, %ld points, %ld images\n",
+                path, st.polygons, st.shaded, st.pieces, st.lines, st.points, st.images);
     free(path);
     e->frame++;
-    e->nitems = 0;
+    forget_items(e);
     e->dirty = false;
     e->failed = false;
 }

@@ -1,7 +1,8 @@
 /* An ordinary freeglut program (nothing in it knows of SOFTGL_EXPORT): a
  * 320x240 frame with smooth-shaded polygons that pierce each other, a flat
  * lit-looking solid behind them, wide and stippled lines, points, and a 2D
- * overlay drawn without the depth test. It reads its own back buffer with
+ * overlay drawn without the depth test: a rectangle, bitmap text
+ * (glutBitmapString: glBitmap) and a glDrawPixels image. It reads its own back buffer with
  * glReadPixels just before glutSwapBuffers, writes it as a binary PPM to
  * argv[1], and exits after that one frame: the raster frame that
  * tests/export compares the exported vector page with.
@@ -133,4 +134,19 @@ static void draw_scene(void)
     glLoadIdentity();
     glColor3f(0.95f, 0.95f, 0.2f);
     glRectf(8, 8, 72, 28);
+    /* bitmap text and a pixel rectangle (glBitmap, glDrawPixels) */
+    glColor3f(1.0f, 1.0f, 1.0f);
+    glRasterPos2i(80, 12);
+    glutBitmapString(GLUT_BITMAP_HELVETICA_12, (const unsigned char *)"softgl export");
+    static unsigned char checker[16 * 16 * 3];
+    for (int j = 0; j < 16; j++)
+        for (int i = 0; i < 16; i++) {
+            unsigned char *c = checker + 3 * (j * 16 + i);
+            c[0] = ((i / 4 + j / 4) & 1) ? 255 : 40;
+            c[1] = (unsigned char)(i * 16);
+            c[2] = (unsigned char)(j * 16);
+        }
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glRasterPos2i(292, 8);
+    glDrawPixels(16, 16, GL_RGB, GL_UNSIGNED_BYTE, checker);
 }
