@@ -6,9 +6,7 @@
 # a channel, measured (docs/EXPORT.md) and rounded up; they are the edges,
 # which the page's rasterizer antialiases and softgl does not.
 find_library(EXPORT_GLUT_LIB glut)
-if(NOT EXPORT_GLUT_LIB)
-  return()
-endif()
+if(EXPORT_GLUT_LIB)
 add_executable(export_scene_glut export_scene_glut.c)
 target_link_libraries(export_scene_glut PRIVATE ${EXPORT_GLUT_LIB} ${SOFTGL_MESA_GL})
 
@@ -23,3 +21,11 @@ endfunction()
 export_test(freeglut_svg svg 8 3000)
 export_test(freeglut_pdf pdf 8 2000)
 export_test(freeglut_eps eps 8 0)
+endif()
+
+# In-process: OSMesa contexts of the static library (glFinish and
+# OSMesaGetColorBuffer end frames; the pages read back as text).
+add_executable(export_tests export_test.cpp)
+target_link_libraries(export_tests PRIVATE softgl_internal GTest::gtest_main)
+target_include_directories(export_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/common)
+gtest_discover_tests(export_tests TEST_PREFIX export. DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,227 @@
+// SOFTGL_EXPORT in-process (export/export.h): pages written at glFinish and
+// OSMesaGetColorBuffer on an OSMesa context of the static library, read
+// back as text. The order of the paths in an SVG is the painting order.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <unistd.h>
+
+#include "offscreen.h"
+
+namespace {
+
+std::string dir()
+{
+    static std::string d;
+    if (d.empty()) {
+        char tmpl[] = "/tmp/softgl_export_test.XXXXXX";
+        const char *p = mkdtemp(tmpl);
+        d = p ? p : "/tmp";
+    }
+    return d;
+}
+
+std::string slurp(const std::string &path)
+{
+    std::ifstream f(path, std::ios::binary);
+    std::stringstream s;
+    s << f.rdbuf();
+    return s.str();
+}
+
+bool exists(const std::string &path) { return access(path.c_str(), F_OK) == 0; }
+
+// Contexts read SOFTGL_EXPORT when they are created.
+struct ExportTo {
+    explicit ExportTo(const std::string &path) { setenv("SOFTGL_EXPORT", path.c_str(), 1); }
+    ~ExportTo() { unsetenv("SOFTGL_EXPORT"); }
+};
+
+void quad(float x0, float y0, float x1, float y1, float z)
+{
+    glBegin(GL_QUADS);
+    glVertex3f(x0, y0, z);
+    glVertex3f(x1, y0, z);
+    glVertex3f(x1, y1, z);
+    glVertex3f(x0, y1, z);
+    glEnd();
+}
+
+const char *kRed = "fill:rgb(100%,0%,0%)";
+const char *kBlue = "fill:rgb(0%,0%,100%)";
+
+size_t count(const std::string &s, const std::string &what)
+{
+    size_t n = 0;
+    for (size_t p = s.find(what); p != std::string::npos; p = s.find(what, p + 1)) n++;
+    return n;
+}
+
+} // namespace
+
+// glOrtho(-1, 1) in depth: z = 0.5 is nearer than z = -0.5.
+TEST(Export, DepthTestedPolygonsArePaintedFarthestFirst)
+{
+    std::string path = dir() + "/order.svg";
+    ExportTo e(path);
+    Offscreen o(64, 64);
+    ASSERT_TRUE(o.ok());
+    glEnable(GL_DEPTH_TEST);
+    glColor3f(0, 0, 1);
+    quad(8, 8, 40, 40, 0.5f); // near, submitted first
+    glColor3f(1, 0, 0);
+    quad(24, 24, 56, 56, -0.5f); // far, submitted second
+    glFinish();
+    ASSERT_TRUE(o.at(32, 32)[2] == 255 && o.at(32, 32)[0] == 0); // the raster: blue in front
+    std::string svg = slurp(path);
+    size_t red = svg.find(kRed), blue = svg.find(kBlue);
+    ASSERT_NE(red, std::string::npos);
+    ASSERT_NE(blue, std::string::npos);
+    EXPECT_LT(red, blue) << "the far red quad must be painted before the near blue one";
+    EXPECT_NE(svg.find("width=\"64px\" height=\"64px\""), std::string::npos) << "the viewport is the page";
+}
+
+TEST(Export, WithoutTheDepthTestSubmissionOrderIsKept)
+{
+    std::string path = dir() + "/nodepth.svg";
+    ExportTo e(path);
+    Offscreen o(64, 64);
+    ASSERT_TRUE(o.ok());
+    glColor3f(0, 0, 1);
+    quad(8, 8, 40, 40, 0.5f);
+    glColor3f(1, 0, 0);
+    quad(24, 24, 56, 56, -0.5f);
+    glFinish();
+    std::string svg = slurp(path);
+    size_t red = svg.find(kRed), blue = svg.find(kBlue);
+    ASSERT_NE(red, std::string::npos);
+    ASSERT_NE(blue, std::string::npos);
+    EXPECT_LT(blue, red);
+}
+
+TEST(Export, PiercingPolygonsAreCutIntoPieces)
+{
+    std::string path = dir() + "/pierce.svg";
+    ExportTo e(path);
+    Offscreen o(64, 64);
+    ASSERT_TRUE(o.ok());
+    glEnable(GL_DEPTH_TEST);
+    glBegin(GL_TRIANGLES);
+    glColor3f(1, 0, 0); // leans from far (left) to near (right)
+    glVertex3f(4, 10, -0.8f);
+    glVertex3f(60, 10, 0.8f);
+    glVertex3f(32, 60, 0.0f);
+    glColor3f(0, 0, 1); // the other way
+    glVertex3f(4, 54, 0.8f);
+    glVertex3f(32, 4, 0.0f);
+    glVertex3f(60, 54, -0.8f);
+    glEnd();
+    glFinish();
+    std::string svg = slurp(path);
+    // each triangle is one path unless the depth sort cut it
+    EXPECT_GT(count(svg, kRed) + count(svg, kBlue), 2u);
+    EXPECT_GE(count(svg, kRed), 1u);
+    EXPECT_GE(count(svg, kBlue), 1u);
+}
+
+TEST(Export, FramesAreNumberedAndEmptyFramesSkipped)
+{
+    std::string pattern = dir() + "/frame%d.svg";
+    ExportTo e(pattern);
+    Offscreen o(32, 32);
+    ASSERT_TRUE(o.ok());
+    glColor3f(1, 0, 0);
+    quad(0, 0, 16, 16, 0);
+    glFinish(); // frame 0
+    glColor3f(0, 0, 1);
+    quad(16, 16, 32, 32, 0);
+    glFinish(); // frame 1: only what was drawn since frame 0 (no clear)
+    glFinish(); // nothing drawn: no frame
+    EXPECT_NE(slurp(dir() + "/frame0.svg").find(kRed), std::string::npos);
+    std::string f1 = slurp(dir() + "/frame1.svg");
+    EXPECT_NE(f1.find(kBlue), std::string::npos);
+    EXPECT_EQ(f1.find(kRed), std::string::npos);
+    EXPECT_FALSE(exists(dir() + "/frame2.svg"));
+    EXPECT_FALSE(exists(dir() + "/frame1.svg.part"));
+}
+
+TEST(Export, OSMesaGetColorBufferEndsTheFrame)
+{
+    std::string path = dir() + "/osmesa.pdf";
+    ExportTo e(path);
+    Offscreen o(32, 32);
+    ASSERT_TRUE(o.ok());
+    glBegin(GL_TRIANGLES); // smooth: a mesh pattern in the PDF
+    glColor3f(1, 0, 0);
+    glVertex2f(2, 2);
+    glColor3f(0, 1, 0);
+    glVertex2f(30, 2);
+    glColor3f(0, 0, 1);
+    glVertex2f(16, 30);
+    glEnd();
+    EXPECT_FALSE(exists(path));
+    GLint w, h, format;
+    void *buf;
+    ASSERT_TRUE(OSMesaGetColorBuffer(o.ctx, &w, &h, &format, &buf));
+    std::string pdf = slurp(path);
+    EXPECT_EQ(pdf.rfind("%PDF-", 0), 0u);
+    EXPECT_NE(pdf.find("/ShadingType"), std::string::npos) << "a Gouraud mesh, not flat pieces";
+}
+
+TEST(Export, SmoothSvgIsCutWithinTheTolerance)
+{
+    std::string path = dir() + "/smooth.svg";
+    ExportTo e(path);
+    Offscreen o(64, 64);
+    ASSERT_TRUE(o.ok());
+    glBegin(GL_TRIANGLES);
+    glColor3f(0, 0, 0);
+    glVertex2f(0, 0);
+    glColor3f(1, 0, 0);
+    glVertex2f(64, 0);
+    glColor3f(0, 0, 0);
+    glVertex2f(0, 64);
+    glEnd();
+    glFinish();
+    std::string svg = slurp(path);
+    // red from 0 to 255: every piece's red spans at most 1.5 x 4/255, so at
+    // least 255 / 6 pieces; their fill colours step through the range
+    std::regex fill("fill:rgb\\(([0-9.]+)%,0%,0%\\)");
+    int pieces = 0;
+    double lo = 100, hi = 0;
+    for (auto it = std::sregex_iterator(svg.begin(), svg.end(), fill); it != std::sregex_iterator(); ++it) {
+        double r = std::stod((*it)[1]);
+        lo = std::min(lo, r), hi = std::max(hi, r);
+        pieces++;
+    }
+    EXPECT_GE(pieces, 255 / 6);
+    EXPECT_LT(lo, 5.0);
+    EXPECT_GT(hi, 95.0);
+}
+
+TEST(Export, UnknownFormatWritesNothing)
+{
+    std::string path = dir() + "/frame.png";
+    ExportTo e(path);
+    Offscreen o(16, 16);
+    ASSERT_TRUE(o.ok());
+    quad(0, 0, 8, 8, 0);
+    glFinish();
+    EXPECT_FALSE(exists(path));
+    EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+}
+
+TEST(Export, UnsetMeansNoRecorder)
+{
+    unsetenv("SOFTGL_EXPORT");
+    Offscreen o(16, 16);
+    ASSERT_TRUE(o.ok());
+    quad(0, 0, 8, 8, 0);
+    glFinish();
+    EXPECT_EQ(o.at(4, 4)[0], 255); // drawn as always
+}
