@@ -146,7 +146,7 @@ static item *new_item(sgl_context *ctx, int kind)
 
 void sgl_export_triangle(sgl_context *ctx, const sgl_raster_prim *p)
 {
-    if (sgl_hsr_filtering(ctx)) return; /* a SOFTGL_HSR batch drawn again: recorded when it was submitted */
+    if (sgl_hsr_replaying(ctx)) return; /* a SOFTGL_HSR batch drawn: recorded when it was submitted */
     item *it = new_item(ctx, SGL_EXPORT_POLYGON);
     if (!it) return;
     it->nv = 3;
@@ -247,7 +247,8 @@ void sgl_export_clear(sgl_context *ctx, GLbitfield mask)
         /* everything before is painted over */
         forget_items(e);
         e->cleared = true;
-        for (int c = 0; c < 4; c++) e->clear[c] = clamp01(ctx->fragment.clear_color[c]);
+        for (int c = 0; c < 3; c++) e->clear[c] = clamp01(ctx->fragment.clear_color[c]);
+        e->clear[3] = 1.0f; /* the window shows the frame opaque whatever its alpha */
         e->dirty = true;
     }
     if (mask & GL_DEPTH_BUFFER_BIT) {

@@ -178,6 +178,8 @@ bool sgl_hsr_collect(sgl_context *ctx, const sgl_raster_prim *p)
     return true;
 }
 
+bool sgl_hsr_replaying(const sgl_context *ctx) { return ctx->hsr && ctx->hsr->drawing; }
+
 void sgl_hsr_depth_cleared(sgl_context *ctx, uint32_t value)
 {
     sgl_hsr *h = get(ctx);

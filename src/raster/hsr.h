@@ -81,6 +81,10 @@ SGL_HIDDEN void sgl_hsr_depth_cleared(sgl_context *ctx, uint32_t value);
 SGL_HIDDEN void sgl_hsr_frame_end(sgl_context *ctx);
 SGL_HIDDEN void sgl_hsr_free(sgl_context *ctx);
 
+/* Is a held batch being drawn (its triangles come to the rasterizer a
+ * second time: SOFTGL_EXPORT recorded them when they were submitted)? */
+SGL_HIDDEN bool sgl_hsr_replaying(const sgl_context *ctx);
+
 /* While a sorted batch is drawn, fragments go through this filter before
  * fragment/ (raster/triangle.c): only the fragments the method gives the
  * triangle stay. */

@@ -13,6 +13,8 @@
 
 #include "offscreen.h"
 
+#include <softgl/softgl.h>
+
 namespace {
 
 std::string dir()
@@ -224,4 +226,32 @@ TEST(Export, UnsetMeansNoRecorder)
     quad(0, 0, 8, 8, 0);
     glFinish();
     EXPECT_EQ(o.at(4, 4)[0], 255); // drawn as always
+}
+
+// With SOFTGL_HSR's methods the batch reaches the rasterizer again when it
+// is drawn (sorted, or by the z-buffer as a fallback): recorded once.
+TEST(Export, HiddenSurfaceBatchesAreRecordedOnce)
+{
+    for (bool fallback : {false, true}) {
+        std::string path = dir() + (fallback ? "/hsr_fallback.svg" : "/hsr_sorted.svg");
+        ExportTo e(path);
+        Offscreen o(64, 64);
+        ASSERT_TRUE(o.ok());
+        softglHiddenSurface(GL_DEPTH_SORT_SOFTGL);
+        glEnable(GL_DEPTH_TEST);
+        if (fallback) {
+            glEnable(GL_BLEND); // blending: drawn by the z-buffer (docs/HIDDEN_SURFACE.md)
+            glBlendFunc(GL_ONE, GL_ZERO);
+        }
+        glColor3f(0, 0, 1);
+        quad(8, 8, 40, 40, 0.5f);
+        glColor3f(1, 0, 0);
+        quad(24, 24, 56, 56, -0.5f);
+        glFinish();
+        EXPECT_EQ(o.at(32, 32)[2], 255);
+        std::string svg = slurp(path);
+        EXPECT_EQ(count(svg, kRed), 2u) << path; // each quad's two triangles, once
+        EXPECT_EQ(count(svg, kBlue), 2u) << path;
+        EXPECT_LT(svg.find(kRed), svg.find(kBlue)) << path;
+    }
 }
