@@ -1,7 +1,8 @@
 /* softgl's main job: the course's Part I listings (course-notes.txt),
  * rendered offscreen through the OSMesa API to PNG files under out/.
  * Each figure is a GL program exactly as the notes write it; figures with
- * several panels draw each panel into its own viewport of one image. */
+ * several panels draw each panel into its own viewport of one image.
+ * 05_primitives is also written as a vector page, 05_primitives.svg. */
 #include <GL/osmesa.h>
 #include <GL/gl.h>
 #include <GL/glu.h>
@@ -33,6 +34,24 @@ static int canvas_open(canvas *c, int width, int height)
         return -1;
     }
     return 0;
+}
+
+/* canvas_open, and with softgl the figure also as a vector page next to
+ * its PNG (SOFTGL_EXPORT, docs/EXPORT.md): the variable is read when the
+ * context is created and the page written at canvas_save's glFinish. A
+ * SOFTGL_EXPORT of the caller's is left alone. The page's smooth polygons
+ * are cut with a colour tolerance of 16/255 unless the caller says. */
+static int canvas_open_with_page(canvas *c, int width, int height, const char *dir, const char *page)
+{
+    char path[4096];
+    snprintf(path, sizeof path, "%s/%s", dir, page);
+    bool set = !getenv("SOFTGL_EXPORT"), tolerance = !getenv("SOFTGL_EXPORT_TOLERANCE");
+    if (set) setenv("SOFTGL_EXPORT", path, 1);
+    if (set && tolerance) setenv("SOFTGL_EXPORT_TOLERANCE", "16", 1); /* 0.8 MB rather than 13 */
+    int rc = canvas_open(c, width, height);
+    if (set) unsetenv("SOFTGL_EXPORT");
+    if (set && tolerance) unsetenv("SOFTGL_EXPORT_TOLERANCE");
+    return rc;
 }
 
 static int canvas_save(canvas *c, const char *dir, const char *name)
@@ -199,7 +218,7 @@ static int figure_primitives(const char *dir)
     static const GLenum modes[10] = {GL_POINTS, GL_LINES, GL_LINE_STRIP, GL_LINE_LOOP, GL_TRIANGLES,
                                      GL_TRIANGLE_STRIP, GL_TRIANGLE_FAN, GL_QUADS, GL_QUAD_STRIP, GL_POLYGON};
     canvas c;
-    if (canvas_open(&c, 1000, 400)) return -1;
+    if (canvas_open_with_page(&c, 1000, 400, dir, "05_primitives.svg")) return -1;
     glClearColor(1, 1, 1, 1);
     glClear(GL_COLOR_BUFFER_BIT);
     glPointSize(6);

@@ -62,6 +62,8 @@ static struct cairo_api {
     void (*set_line_join)(cairo_t *, int);
     void (*set_dash)(cairo_t *, const double *, int, double);
     cairo_pattern_t *(*pattern_create_mesh)(void);
+    cairo_pattern_t *(*pattern_create_linear)(double, double, double, double);
+    void (*pattern_add_color_stop_rgba)(cairo_pattern_t *, double, double, double, double, double);
     void (*mesh_begin_patch)(cairo_pattern_t *);
     void (*mesh_end_patch)(cairo_pattern_t *);
     void (*mesh_move_to)(cairo_pattern_t *, double, double);
@@ -119,6 +121,8 @@ static void load_cairo(void)
         SYM(set_line_join, "cairo_set_line_join"),
         SYM(set_dash, "cairo_set_dash"),
         SYM(pattern_create_mesh, "cairo_pattern_create_mesh"),
+        SYM(pattern_create_linear, "cairo_pattern_create_linear"),
+        SYM(pattern_add_color_stop_rgba, "cairo_pattern_add_color_stop_rgba"),
         SYM(mesh_begin_patch, "cairo_mesh_pattern_begin_patch"),
         SYM(mesh_end_patch, "cairo_mesh_pattern_end_patch"),
         SYM(mesh_move_to, "cairo_mesh_pattern_move_to"),
@@ -348,18 +352,31 @@ static void draw_line(const writer *w, const sgl_export_op *op)
 {
     const sgl_export_vertex *v = w->page->verts + op->first;
     w->st->lines++;
-    rgba(w, v[0].rgba);
+    /* a smooth segment: its colours as a linear gradient along it */
+    cairo_pattern_t *gradient = NULL;
+    if (memcmp(v[0].rgba, v[1].rgba, sizeof v[0].rgba) != 0) {
+        gradient = cr_api.pattern_create_linear(px(w, v[0].x), py(w, v[0].y), px(w, v[1].x), py(w, v[1].y));
+        for (int i = 0; i < 2; i++)
+            cr_api.pattern_add_color_stop_rgba(gradient, i, v[i].rgba[0], v[i].rgba[1], v[i].rgba[2], v[i].rgba[3]);
+        cr_api.set_source(w->cr, gradient);
+    } else {
+        rgba(w, v[0].rgba);
+    }
     cr_api.set_line_width(w->cr, op->width);
     cr_api.set_line_cap(w->cr, CAIRO_LINE_CAP_BUTT);
     double dash[18];
     if (op->stipple != 0xffff) {
-        if (op->stipple == 0) return; /* no fragment */
+        if (op->stipple == 0) { /* no fragment */
+            if (gradient) cr_api.pattern_destroy(gradient);
+            return;
+        }
         cr_api.set_dash(w->cr, dash, stipple_dashes(op->stipple, op->stipple_factor, dash), 0.0);
     }
     cr_api.move_to(w->cr, px(w, v[0].x), py(w, v[0].y));
     cr_api.line_to(w->cr, px(w, v[1].x), py(w, v[1].y));
     cr_api.stroke(w->cr);
     if (op->stipple != 0xffff) cr_api.set_dash(w->cr, NULL, 0, 0.0);
+    if (gradient) cr_api.pattern_destroy(gradient);
 }
 
 static void draw_point(const writer *w, const sgl_export_op *op)

@@ -44,6 +44,8 @@ typedef struct sgl_export {
     bool debug;
     long frame;
     bool dirty;      /* drawn or cleared since the last page */
+    int page[4];     /* x0, y0, x1, y1: the viewports primitives were drawn in since the last page */
+    bool have_page;
     bool cleared;
     float clear[4];
     item *items;
@@ -127,9 +129,27 @@ static sgl_export_vertex page_vertex(const sgl_context *ctx, const sgl_vertex *v
     return o;
 }
 
+/* The page is the viewport; a frame drawn in several (panels) gets the box
+ * around them all. */
+static void page_add_viewport(sgl_export *e, const int *vp)
+{
+    int b[4] = {vp[0], vp[1], vp[0] + vp[2], vp[1] + vp[3]};
+    if (b[2] <= b[0] || b[3] <= b[1]) return;
+    if (!e->have_page) {
+        memcpy(e->page, b, sizeof b);
+        e->have_page = true;
+        return;
+    }
+    e->page[0] = b[0] < e->page[0] ? b[0] : e->page[0];
+    e->page[1] = b[1] < e->page[1] ? b[1] : e->page[1];
+    e->page[2] = b[2] > e->page[2] ? b[2] : e->page[2];
+    e->page[3] = b[3] > e->page[3] ? b[3] : e->page[3];
+}
+
 static item *new_item(sgl_context *ctx, int kind)
 {
     sgl_export *e = ctx->export_rec;
+    if (kind >= 0) page_add_viewport(e, ctx->transform.viewport);
     if (!grow((void **)&e->items, &e->items_cap, e->nitems + 1, sizeof *e->items)) {
         e->failed = true;
         return NULL;
@@ -161,11 +181,8 @@ void sgl_export_line(sgl_context *ctx, const sgl_raster_prim *p)
     item *it = new_item(ctx, SGL_EXPORT_LINE);
     if (!it) return;
     it->nv = 2;
-    /* one colour a segment: the provoking one when flat, else the mean */
-    float colour[4];
-    for (int c = 0; c < 4; c++)
-        colour[c] = p->flat ? p->flat->color[0][c] : 0.5f * (p->v[0]->color[0][c] + p->v[1]->color[0][c]);
-    for (int i = 0; i < 2; i++) it->v[i] = page_vertex(ctx, p->v[i], colour, p->z_offset);
+    for (int i = 0; i < 2; i++)
+        it->v[i] = page_vertex(ctx, p->v[i], (p->flat ? p->flat : p->v[i])->color[0], p->z_offset);
     it->width = ctx->raster.line_width >= 1.0f ? ctx->raster.line_width : 1.0f;
     if (ctx->raster.line_stipple) {
         it->stipple = ctx->raster.line_stipple_pattern;
@@ -474,7 +491,8 @@ void sgl_export_frame_end(sgl_context *ctx)
     char *path = frame_path(e);
     const char *why = "out of memory";
     sgl_export_stats st = {0, 0, 0, 0, 0, 0};
-    const int *vp = ctx->transform.viewport;
+    if (!e->have_page) page_add_viewport(e, ctx->transform.viewport);
+    const int vp[4] = {e->page[0], e->page[1], e->page[2] - e->page[0], e->page[3] - e->page[1]};
     sgl_export_page page = {vp[0], vp[1], vp[2], vp[3], e->cleared, {0, 0, 0, 0}, e->ops, e->nops, e->verts,
                             e->tolerance};
     memcpy(page.clear, e->clear, sizeof page.clear);
@@ -491,4 +509,5 @@ void sgl_export_frame_end(sgl_context *ctx)
     forget_items(e);
     e->dirty = false;
     e->failed = false;
+    e->have_page = false;
 }
