@@ -255,3 +255,23 @@ TEST(Export, HiddenSurfaceBatchesAreRecordedOnce)
         EXPECT_LT(svg.find(kRed), svg.find(kBlue)) << path;
     }
 }
+
+// The page is the viewport; panels drawn in several viewports share one page
+// around them all.
+TEST(Export, PageIsTheBoxAroundTheViewports)
+{
+    std::string path = dir() + "/panels.svg";
+    ExportTo e(path);
+    Offscreen o(100, 50);
+    ASSERT_TRUE(o.ok());
+    glViewport(10, 10, 20, 20);
+    quad(0, 0, 100, 50, 0);
+    glFinish();
+    EXPECT_NE(slurp(path).find("width=\"20px\" height=\"20px\""), std::string::npos);
+    glViewport(0, 0, 50, 50);
+    quad(0, 0, 100, 50, 0);
+    glViewport(50, 0, 50, 50);
+    quad(0, 0, 100, 50, 0);
+    glFinish();
+    EXPECT_NE(slurp(path).find("width=\"100px\" height=\"50px\""), std::string::npos);
+}
