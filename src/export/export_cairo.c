@@ -210,6 +210,31 @@ static sgl_export_vertex mix(const sgl_export_vertex *a, const sgl_export_vertex
     return m;
 }
 
+/* Under two pixels across (the longest edge): the frame samples such a
+ * piece about twice at most, and a page of tiny smooth triangles (a dense
+ * mesh) would otherwise be cut into hundreds of thousands of paths. The
+ * tolerance holds for larger pieces only. */
+static bool sub_pixel(const sgl_export_vertex *a, const sgl_export_vertex *b, const sgl_export_vertex *c)
+{
+    double e = fmax(hypot(a->x - b->x, a->y - b->y), fmax(hypot(b->x - c->x, b->y - c->y), hypot(c->x - a->x, c->y - a->y)));
+    return e < 2.0;
+}
+
+/* The edge to halve (0: ab, 1: bc, 2: ca): the longest of those whose
+ * error d is over the limit, so pieces stay well shaped and end under a
+ * pixel (sub_pixel) rather than as long slivers. */
+static int edge_to_split(const sgl_export_vertex *a, const sgl_export_vertex *b, const sgl_export_vertex *c,
+                         const double d[3], double limit)
+{
+    const double len[3] = {hypot(a->x - b->x, a->y - b->y), hypot(b->x - c->x, b->y - c->y),
+                           hypot(c->x - a->x, c->y - a->y)};
+    int best = -1;
+    for (int i = 0; i < 3; i++)
+        if (d[i] > limit && (best < 0 || len[i] > len[best])) best = i;
+    if (best < 0) best = d[0] >= d[1] && d[0] >= d[2] ? 0 : d[1] >= d[2] ? 1 : 2;
+    return best;
+}
+
 static double colour_distance(const sgl_export_vertex *a, const sgl_export_vertex *b)
 {
     double d = 0.0;
@@ -221,14 +246,14 @@ static double colour_distance(const sgl_export_vertex *a, const sgl_export_verte
  * differ by at most 1.5 tolerance in every channel is filled with its
  * centroid's colour: the colour is (nearly) affine over it, so no point is
  * farther than 2/3 of that spread, the tolerance, from the centroid's.
- * Otherwise it is halved across the edge whose ends differ most (24 halvings
- * at most on a path). */
+ * Otherwise it is halved (edge_to_split; 24 halvings at most on a path),
+ * unless it is under two pixels across. */
 static void subdivide(const writer *w, const sgl_export_vertex *a, const sgl_export_vertex *b,
                       const sgl_export_vertex *c, int depth)
 {
     double dab = colour_distance(a, b), dbc = colour_distance(b, c), dca = colour_distance(c, a);
     double spread = fmax(dab, fmax(dbc, dca));
-    if (spread <= 1.5 * w->page->tolerance || depth >= 24) {
+    if (spread <= 1.5 * w->page->tolerance || depth >= 24 || sub_pixel(a, b, c)) {
         double s = a->q + b->q + c->q;
         float colour[4];
         for (int k = 0; k < 4; k++)
@@ -236,11 +261,13 @@ static void subdivide(const writer *w, const sgl_export_vertex *a, const sgl_exp
         flat_triangle(w, a, b, c, colour);
         return;
     }
-    if (dab >= dbc && dab >= dca) {
+    const double d[3] = {dab, dbc, dca};
+    int edge = edge_to_split(a, b, c, d, 1.5 * w->page->tolerance);
+    if (edge == 0) {
         sgl_export_vertex m = mix(a, b);
         subdivide(w, a, &m, c, depth + 1);
         subdivide(w, &m, b, c, depth + 1);
-    } else if (dbc >= dca) {
+    } else if (edge == 1) {
         sgl_export_vertex m = mix(b, c);
         subdivide(w, a, b, &m, depth + 1);
         subdivide(w, a, &m, c, depth + 1);
@@ -264,13 +291,13 @@ static double perspective_error(const sgl_export_vertex *a, const sgl_export_ver
 /* PDF, PS: a smooth triangle as Gouraud patches of the mesh. Cairo (and
  * the formats) interpolate a patch's colours linearly on the page; the
  * rasterizer interpolates them with perspective (3.5.1), so a triangle is
- * halved across the edge where the two differ most until they differ by
- * at most the tolerance at every edge's middle (12 halvings at most). */
+ * halved (edge_to_split) until the two differ by at most the tolerance at
+ * every edge's middle, or it is under two pixels (12 halvings at most). */
 static void mesh_subdivide(const writer *w, cairo_pattern_t *mesh, const sgl_export_vertex *a,
                            const sgl_export_vertex *b, const sgl_export_vertex *c, int depth)
 {
     double eab = perspective_error(a, b), ebc = perspective_error(b, c), eca = perspective_error(c, a);
-    if (fmax(eab, fmax(ebc, eca)) <= w->page->tolerance || depth >= 12) {
+    if (fmax(eab, fmax(ebc, eca)) <= w->page->tolerance || depth >= 12 || sub_pixel(a, b, c)) {
         const sgl_export_vertex *t[3] = {a, b, c};
         cr_api.mesh_begin_patch(mesh);
         cr_api.mesh_move_to(mesh, px(w, a->x), py(w, a->y));
@@ -282,11 +309,13 @@ static void mesh_subdivide(const writer *w, cairo_pattern_t *mesh, const sgl_exp
         w->st->pieces++;
         return;
     }
-    if (eab >= ebc && eab >= eca) {
+    const double d[3] = {eab, ebc, eca};
+    int edge = edge_to_split(a, b, c, d, w->page->tolerance);
+    if (edge == 0) {
         sgl_export_vertex m = mix(a, b);
         mesh_subdivide(w, mesh, a, &m, c, depth + 1);
         mesh_subdivide(w, mesh, &m, b, c, depth + 1);
-    } else if (ebc >= eca) {
+    } else if (edge == 1) {
         sgl_export_vertex m = mix(b, c);
         mesh_subdivide(w, mesh, a, b, &m, depth + 1);
         mesh_subdivide(w, mesh, a, &m, c, depth + 1);

@@ -17,6 +17,7 @@
 #include "raster/hsr.h"
 
 #include <math.h>
+#include <stdatomic.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -42,7 +43,6 @@ typedef struct sgl_export {
     char *path;      /* SOFTGL_EXPORT, %d for the frame number */
     double tolerance;
     bool debug;
-    long frame;
     bool dirty;      /* drawn or cleared since the last page */
     int page[4];     /* x0, y0, x1, y1: the viewports primitives were drawn in since the last page */
     bool have_page;
@@ -463,8 +463,12 @@ static void build_page(sgl_export *e)
     }
 }
 
+/* Pages of every context of the process are numbered in one sequence, so
+ * two contexts never write the same file. */
+static atomic_long next_frame;
+
 /* SOFTGL_EXPORT with each "%d" replaced by the frame number. */
-static char *frame_path(const sgl_export *e)
+static char *frame_path(const sgl_export *e, long frame)
 {
     size_t len = strlen(e->path), n = 0;
     for (size_t i = 0; i + 1 < len; i++) n += e->path[i] == '%' && e->path[i + 1] == 'd';
@@ -473,7 +477,7 @@ static char *frame_path(const sgl_export *e)
     char *o = out;
     for (size_t i = 0; i < len; i++) {
         if (e->path[i] == '%' && i + 1 < len && e->path[i + 1] == 'd') {
-            o += sprintf(o, "%ld", e->frame);
+            o += sprintf(o, "%ld", frame);
             i++;
         } else {
             *o++ = e->path[i];
@@ -488,7 +492,8 @@ void sgl_export_frame_end(sgl_context *ctx)
     sgl_export *e = ctx->export_rec;
     if (!e->dirty) return;
     build_page(e);
-    char *path = frame_path(e);
+    long frame = atomic_fetch_add(&next_frame, 1);
+    char *path = frame_path(e, frame);
     const char *why = "out of memory";
     sgl_export_stats st = {0, 0, 0, 0, 0, 0};
     if (!e->have_page) page_add_viewport(e, ctx->transform.viewport);
@@ -499,13 +504,12 @@ void sgl_export_frame_end(sgl_context *ctx)
     int rc = path && !e->failed && vp[2] > 0 && vp[3] > 0 ? sgl_export_write(path, &page, &st, &why) : -1;
     if (rc < 0 && vp[2] <= 0) why = "empty viewport";
     if (rc < 0)
-        fprintf(stderr, "softgl: SOFTGL_EXPORT: frame %ld not written to %s: %s\n", e->frame, path ? path : e->path,
+        fprintf(stderr, "softgl: SOFTGL_EXPORT: frame %ld not written to %s: %s\n", frame, path ? path : e->path,
                 why);
     else if (e->debug)
         fprintf(stderr, "softgl: export %s: %ld polygons (%ld smooth, as %ld pieces), %ld lines, %ld points, %ld images\n",
                 path, st.polygons, st.shaded, st.pieces, st.lines, st.points, st.images);
     free(path);
-    e->frame++;
     forget_items(e);
     e->dirty = false;
     e->failed = false;

@@ -17,7 +17,7 @@ function(export_test name format tol max)
             ${CMAKE_CURRENT_BINARY_DIR}/${name} ${format} ${tol} ${max})
   set_tests_properties(export.${name} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 LABELS glx)
 endfunction()
-# 320x240 = 76800 pixels; measured 2046 (SVG) and 1429 (PDF: pdftoppm resamples the bitmap text).
+# 320x240 = 76800 pixels; measured 1955 (SVG) and 1429 (PDF: pdftoppm resamples the bitmap text).
 export_test(freeglut_svg svg 8 3000)
 export_test(freeglut_pdf pdf 8 2000)
 export_test(freeglut_eps eps 8 0)

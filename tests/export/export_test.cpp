@@ -10,6 +10,10 @@
 #include <sstream>
 #include <string>
 #include <unistd.h>
+#include <algorithm>
+#include <vector>
+#include <dirent.h>
+#include <sys/stat.h>
 
 #include "offscreen.h"
 
@@ -131,25 +135,41 @@ TEST(Export, PiercingPolygonsAreCutIntoPieces)
     EXPECT_GE(count(svg, kBlue), 1u);
 }
 
+// Pages are numbered in one sequence for the whole process (every context's).
 TEST(Export, FramesAreNumberedAndEmptyFramesSkipped)
 {
-    std::string pattern = dir() + "/frame%d.svg";
-    ExportTo e(pattern);
+    std::string sub = dir() + "/numbered";
+    mkdir(sub.c_str(), 0777);
+    ExportTo e(sub + "/frame%d.svg");
     Offscreen o(32, 32);
     ASSERT_TRUE(o.ok());
     glColor3f(1, 0, 0);
     quad(0, 0, 16, 16, 0);
-    glFinish(); // frame 0
+    glFinish(); // frame n
     glColor3f(0, 0, 1);
     quad(16, 16, 32, 32, 0);
-    glFinish(); // frame 1: only what was drawn since frame 0 (no clear)
+    glFinish(); // frame n + 1: only what was drawn since frame n (no clear)
     glFinish(); // nothing drawn: no frame
-    EXPECT_NE(slurp(dir() + "/frame0.svg").find(kRed), std::string::npos);
-    std::string f1 = slurp(dir() + "/frame1.svg");
+    std::vector<long> numbers;
+    DIR *d = opendir(sub.c_str());
+    ASSERT_NE(d, nullptr);
+    while (struct dirent *ent = readdir(d)) {
+        long n;
+        char tail[16];
+        if (std::sscanf(ent->d_name, "frame%ld.%15s", &n, tail) == 2) {
+            EXPECT_STREQ(tail, "svg") << ent->d_name; // no .svg.part left
+            numbers.push_back(n);
+        }
+    }
+    closedir(d);
+    std::sort(numbers.begin(), numbers.end());
+    ASSERT_EQ(numbers.size(), 2u);
+    EXPECT_EQ(numbers[1], numbers[0] + 1);
+    std::string f0 = slurp(sub + "/frame" + std::to_string(numbers[0]) + ".svg");
+    std::string f1 = slurp(sub + "/frame" + std::to_string(numbers[1]) + ".svg");
+    EXPECT_NE(f0.find(kRed), std::string::npos);
     EXPECT_NE(f1.find(kBlue), std::string::npos);
     EXPECT_EQ(f1.find(kRed), std::string::npos);
-    EXPECT_FALSE(exists(dir() + "/frame2.svg"));
-    EXPECT_FALSE(exists(dir() + "/frame1.svg.part"));
 }
 
 TEST(Export, OSMesaGetColorBufferEndsTheFrame)
