@@ -295,3 +295,38 @@ TEST(Export, PageIsTheBoxAroundTheViewports)
     glFinish();
     EXPECT_NE(slurp(path).find("width=\"100px\" height=\"50px\""), std::string::npos);
 }
+
+// glDrawPixels (zoomed) and glBitmap: images of the fragments they made.
+TEST(Export, PixelRectanglesAreImages)
+{
+    std::string path = dir() + "/pixels.svg";
+    ExportTo e(path);
+    Offscreen o(32, 32);
+    ASSERT_TRUE(o.ok());
+    static const GLubyte rgb[2][3][3] = {{{255, 0, 0}, {0, 255, 0}, {0, 0, 255}}, {{255, 255, 0}, {0, 255, 255}, {255, 0, 255}}};
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glRasterPos2i(4, 4);
+    glPixelZoom(2, 2);
+    glDrawPixels(3, 2, GL_RGB, GL_UNSIGNED_BYTE, rgb);
+    glPixelZoom(1, 1);
+    static const GLubyte bits[2] = {0xf0, 0x90}; // a 4x2 bitmap: rows "1001", "1111" bottom up
+    glColor3f(1, 1, 1);
+    glRasterPos2i(20, 20);
+    glBitmap(4, 2, 0, 0, 0, 0, bits);
+    glFinish();
+    std::string svg = slurp(path);
+    EXPECT_EQ(count(svg, "<image"), 2u);
+    EXPECT_NE(svg.find("width=\"6\" height=\"4\""), std::string::npos) << "3x2 pixels zoomed twice";
+    EXPECT_NE(svg.find("width=\"4\" height=\"2\""), std::string::npos) << "the bitmap's box";
+}
+
+// The pages are read by the tests above and then removed.
+namespace {
+struct RemovePages : ::testing::Environment {
+    void TearDown() override
+    {
+        if (dir() != "/tmp") std::system(("rm -rf '" + dir() + "'").c_str());
+    }
+};
+const auto *remove_pages = ::testing::AddGlobalTestEnvironment(new RemovePages);
+} // namespace
