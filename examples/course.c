@@ -47,7 +47,7 @@ static int canvas_open_with_page(canvas *c, int width, int height, const char *d
     snprintf(path, sizeof path, "%s/%s", dir, page);
     bool set = !getenv("SOFTGL_EXPORT"), tolerance = !getenv("SOFTGL_EXPORT_TOLERANCE");
     if (set) setenv("SOFTGL_EXPORT", path, 1);
-    if (set && tolerance) setenv("SOFTGL_EXPORT_TOLERANCE", "16", 1); /* 0.8 MB rather than 13 */
+    if (set && tolerance) setenv("SOFTGL_EXPORT_TOLERANCE", "16", 1); /* a 1.6 MB page */
     int rc = canvas_open(c, width, height);
     if (set) unsetenv("SOFTGL_EXPORT");
     if (set && tolerance) unsetenv("SOFTGL_EXPORT_TOLERANCE");
