@@ -993,7 +993,7 @@ struct DirectCall {
     }
     sgl_lower_value value(const sgl_glsl_type *t, int sampler = -1)
     {
-        sgl_lower_value v{t, (uint32_t)sgl_glsl_type_components(t), nullptr, sampler};
+        sgl_lower_value v{t, (uint32_t)sgl_glsl_type_components(t), nullptr, sampler, nullptr, 0, {}};
         if (t->base == SGL_GLSL_SAMPLER) v.n = 0;
         v.reg = sgl_lower_regs(&L, v.n);
         for (uint32_t i = 0; i < v.n; i++) v.reg[i] = sgl_ir_temp(L.b, sgl_lower_ir_type(t->base));
