@@ -60,6 +60,8 @@ static bool compare(GLenum func, uint32_t a, uint32_t b)
     }
 }
 
+bool sgl_fragment_compare(GLenum func, uint32_t a, uint32_t b) { return compare(func, a, b); }
+
 static bool compare_f(GLenum func, float a, float b)
 {
     switch (func) {
@@ -116,20 +118,15 @@ void sgl_fragment_blend_constant(const sgl_fragment_state *fs, float cc[4])
     for (int i = 0; i < 4; i++) cc[i] = (float)sgl_float_to_unorm8(fs->blend_color[i]) * (1.0f / 255.0f);
 }
 
-static void blend(const sgl_fragment_state *fs, float c[4], const float d[4])
+void sgl_fragment_blend_with(const GLenum src[2], const GLenum dst[2], const GLenum eq[2], const float cc[4],
+                             float c[4], const float d[4])
 {
-    /* Spec 4.1.8. The constant colour is used at the colour buffer's
-     * precision (8 bits), as llvmpipe's blend does (measured: tests/ref
-     * blend_constant_color). */
-    float out[4], cc[4];
-    sgl_fragment_blend_constant(fs, cc);
+    float out[4];
     for (int i = 0; i < 4; i++) {
-        GLenum sf = i < 3 ? fs->blend_src_rgb : fs->blend_src_alpha;
-        GLenum df = i < 3 ? fs->blend_dst_rgb : fs->blend_dst_alpha;
-        GLenum eq = i < 3 ? fs->blend_eq_rgb : fs->blend_eq_alpha;
-        float s = c[i] * blend_factor(sf, c, d, cc, i);
-        float t = d[i] * blend_factor(df, c, d, cc, i);
-        switch (eq) {
+        const int a = i == 3;
+        float s = c[i] * blend_factor(src[a], c, d, cc, i);
+        float t = d[i] * blend_factor(dst[a], c, d, cc, i);
+        switch (eq[a]) {
         case GL_FUNC_SUBTRACT: out[i] = s - t; break;
         case GL_FUNC_REVERSE_SUBTRACT: out[i] = t - s; break;
         case GL_MIN: out[i] = SGL_MIN(c[i], d[i]); break;
@@ -138,6 +135,19 @@ static void blend(const sgl_fragment_state *fs, float c[4], const float d[4])
         }
     }
     for (int i = 0; i < 4; i++) c[i] = sgl_clampf(out[i], 0.0f, 1.0f);
+}
+
+static void blend(const sgl_fragment_state *fs, float c[4], const float d[4])
+{
+    /* Spec 4.1.8. The constant colour is used at the colour buffer's
+     * precision (8 bits), as llvmpipe's blend does (measured: tests/ref
+     * blend_constant_color). */
+    float cc[4];
+    sgl_fragment_blend_constant(fs, cc);
+    const GLenum src[2] = {fs->blend_src_rgb, fs->blend_src_alpha};
+    const GLenum dst[2] = {fs->blend_dst_rgb, fs->blend_dst_alpha};
+    const GLenum eq[2] = {fs->blend_eq_rgb, fs->blend_eq_alpha};
+    sgl_fragment_blend_with(src, dst, eq, cc, c, d);
 }
 
 static uint8_t logic_op(GLenum op, uint8_t s, uint8_t d)

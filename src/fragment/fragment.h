@@ -29,6 +29,13 @@ SGL_HIDDEN void sgl_fragment_flush(sgl_context *ctx, sgl_frag_batch *b);
  * texturing on unit 0 only). */
 SGL_HIDDEN bool sgl_fragment_binnable(const sgl_context *ctx, const sgl_frag_needs *needs);
 
+/* The depth (and stencil) comparison `func` of a against b (spec 4.1.6). */
+SGL_HIDDEN bool sgl_fragment_compare(GLenum func, uint32_t a, uint32_t b);
+/* Blending (spec 4.1.8) of source c with destination d, in place: factors
+ * and equations [0] RGB, [1] alpha, constant colour cc; clamped. */
+SGL_HIDDEN void sgl_fragment_blend_with(const GLenum src[2], const GLenum dst[2], const GLenum eq[2], const float cc[4],
+                                        float c[4], const float d[4]);
+
 /* The blend constant colour as blending uses it: at the colour buffer's
  * 8-bit precision, as llvmpipe's blend does. */
 SGL_HIDDEN void sgl_fragment_blend_constant(const sgl_fragment_state *fs, float cc[4]);

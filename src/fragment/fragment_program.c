@@ -79,6 +79,8 @@ const sgl_fs_varyings *sgl_fs_varyings_of(const sgl_fs_state *s) { return &s->va
 
 float *sgl_fs_input(sgl_fs_state *s, uint32_t slot) { return sgl_ir_exec_input(s->exec, slot); }
 
+sgl_ir_exec *sgl_fs_exec(sgl_fs_state *s) { return s->exec; }
+
 static inline float clamp01(float v) { return sgl_clampf(v, 0.0f, 1.0f); }
 
 /* Lane `lane` of the four output slots from `slot` as a clamped colour;

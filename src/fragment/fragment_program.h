@@ -39,6 +39,9 @@ SGL_HIDDEN const sgl_fs_varyings *sgl_fs_varyings_of(const sgl_fs_state *s);
  * does not read it (for the bool gl_FrontFacing, 0/1 as int32_t). */
 SGL_HIDDEN float *sgl_fs_input(sgl_fs_state *s, uint32_t slot);
 
+/* The execution the inputs go into (for raster/shade.h's fill). */
+SGL_HIDDEN sgl_ir_exec *sgl_fs_exec(sgl_fs_state *s);
+
 /* One run's lanes: window position (of the fragments; helpers' are not
  * used), depth as the fixed-function path would use it (clamped to
  * [0,1]), coverage of an antialiased primitive. */

@@ -49,6 +49,24 @@ typedef struct sgl_fs_triangle {
     sgl_fs_lanes lanes;
 } sgl_fs_triangle;
 
+/* A triangle's planes as the input fill reads them: sgl_fs_triangle's,
+ * or a binned copy (raster/bin_shade.h). constant: bit j of varying j. */
+typedef struct sgl_fs_planes {
+    bool perspective;
+    float w0, dwdx, dwdy, z0, dzdx, dzdy;
+    const float *a0, *dadx, *dady;
+    uint64_t constant[2];
+} sgl_fs_planes;
+_Static_assert(SGL_FS_IN_COUNT <= 128, "sgl_fs_planes.constant holds a bit per varying");
+
+/* Fill execution e's inputs for the first n lanes of l (positions set):
+ * gl_FragCoord, gl_PointCoord (0), the varyings of vy; l->z (clamped) and
+ * l->coverage (1) too. Every lane computes what run_quads always has. */
+SGL_HIDDEN void sgl_fs_planes_fill(const sgl_fs_planes *pl, const sgl_fs_varyings *vy, sgl_ir_exec *e,
+                                   sgl_fs_lanes *l, int n);
+/* The view of t's planes. */
+SGL_HIDDEN void sgl_fs_triangle_planes(const sgl_fs_triangle *t, sgl_fs_planes *pl);
+
 SGL_HIDDEN void sgl_fs_triangle_setup(const sgl_fs_state *s, const sgl_raster_prim *p, int64_t snapped_area2,
                                       sgl_fs_triangle *t);
 /* The covered pixels (bit sgl_ir_lane(x - bx, y - by)) of the 8x8 block

@@ -72,13 +72,26 @@ void sgl_fs_triangle_eval(const void *prim, float x, float y, float *vals, sgl_f
     pi->point_coord[0] = pi->point_coord[1] = 0.0f;
 }
 
-/* Runs the program on the quads collected so far. */
-static void run_quads(sgl_context *ctx, sgl_fs_state *s, sgl_fs_triangle *t)
+void sgl_fs_triangle_planes(const sgl_fs_triangle *t, sgl_fs_planes *pl)
 {
-    sgl_fs_lanes *l = &t->lanes;
-    if (!l->covered) return;
-    /* Only the lanes of the quads collected are run (and read after). */
-    const int n = 4 * t->quads;
+    pl->perspective = t->perspective;
+    pl->w0 = t->w0;
+    pl->dwdx = t->dwdx;
+    pl->dwdy = t->dwdy;
+    pl->z0 = t->z0;
+    pl->dzdx = t->dzdx;
+    pl->dzdy = t->dzdy;
+    pl->a0 = t->a0;
+    pl->dadx = t->dadx;
+    pl->dady = t->dady;
+    pl->constant[0] = pl->constant[1] = 0;
+    const int n = sgl_fs_varyings_of(t->s)->count;
+    for (int j = 0; j < n; j++)
+        if (t->constant[j]) pl->constant[j >> 6] |= 1ull << (j & 63);
+}
+
+void sgl_fs_planes_fill(const sgl_fs_planes *t, const sgl_fs_varyings *vy, sgl_ir_exec *e, sgl_fs_lanes *l, int n)
+{
     float fx[SGL_IR_LANES], fy[SGL_IR_LANES], w[SGL_IR_LANES], inv[SGL_IR_LANES];
     for (int i = 0; i < n; i++) {
         fx[i] = (float)l->x[i] + 0.5f;
@@ -90,20 +103,19 @@ static void run_quads(sgl_context *ctx, sgl_fs_state *s, sgl_fs_triangle *t)
     }
     /* gl_FragCoord (GL 2.0 §3.11.2): the pixel centre, window z, 1/w_clip. */
     float *fc[4];
-    for (int c = 0; c < 4; c++) fc[c] = sgl_fs_input(s, SGL_FS_IN_FRAG_COORD + (uint32_t)c);
+    for (int c = 0; c < 4; c++) fc[c] = sgl_ir_exec_input(e, SGL_FS_IN_FRAG_COORD + (uint32_t)c);
     if (fc[0]) memcpy(fc[0], fx, sizeof(float) * (size_t)n);
     if (fc[1]) memcpy(fc[1], fy, sizeof(float) * (size_t)n);
     if (fc[2]) memcpy(fc[2], l->z, sizeof(float) * (size_t)n);
     if (fc[3]) memcpy(fc[3], w, sizeof(float) * (size_t)n);
     for (int c = 0; c < 2; c++) { /* gl_PointCoord outside point sprites */
-        float *pc = sgl_fs_input(s, SGL_FS_IN_POINT_COORD + (uint32_t)c);
+        float *pc = sgl_ir_exec_input(e, SGL_FS_IN_POINT_COORD + (uint32_t)c);
         if (pc) memset(pc, 0, sizeof(float) * (size_t)n);
     }
-    const sgl_fs_varyings *vy = sgl_fs_varyings_of(s);
     for (int j = 0; j < vy->count; j++) {
-        float *in = sgl_fs_input(s, vy->slot[j]);
+        float *in = sgl_ir_exec_input(e, vy->slot[j]);
         const float a0 = t->a0[j], dadx = t->dadx[j], dady = t->dady[j];
-        if (t->constant[j]) {
+        if ((t->constant[j >> 6] >> (j & 63)) & 1) {
             for (int i = 0; i < n; i++) in[i] = a0;
         } else if (t->perspective) {
             for (int i = 0; i < n; i++) in[i] = (a0 + dadx * fx[i] + dady * fy[i]) * inv[i];
@@ -111,6 +123,17 @@ static void run_quads(sgl_context *ctx, sgl_fs_state *s, sgl_fs_triangle *t)
             for (int i = 0; i < n; i++) in[i] = a0 + dadx * fx[i] + dady * fy[i];
         }
     }
+}
+
+/* Runs the program on the quads collected so far. */
+static void run_quads(sgl_context *ctx, sgl_fs_state *s, sgl_fs_triangle *t)
+{
+    sgl_fs_lanes *l = &t->lanes;
+    if (!l->covered) return;
+    /* Only the lanes of the quads collected are run (and read after). */
+    sgl_fs_planes pl;
+    sgl_fs_triangle_planes(t, &pl);
+    sgl_fs_planes_fill(&pl, sgl_fs_varyings_of(s), sgl_fs_exec(s), l, 4 * t->quads);
     l->front_facing = t->front_facing;
     l->antialiased = false;
     sgl_fs_shade(ctx, s, l);
