@@ -9,6 +9,7 @@
  * running scene (helping with its remaining tiles) before it runs the
  * current one. Each tile still sees every command in submission order. */
 #include "raster/bins.h"
+#include "raster/bin_shade.h"
 #include "raster/hsr.h"
 #include "raster/workers.h"
 
@@ -22,11 +23,13 @@
 #define MAX_TRIANGLES 8192
 #define MAX_CLEARS 256
 #define MAX_TARGETS 64
+#define MAX_PROGRAMS 64
 /* Below this many pixels of estimated work a scene runs on the calling
  * thread alone: waking the pool costs more than it saves. */
 #define PARALLEL_MIN_PIXELS 16384
 
 #define CMD_CLEAR 0x80000000u
+#define CMD_SHADED 0x40000000u /* a fragment-program triangle (raster/bin_shade.h) */
 
 typedef struct tile_list {
     uint32_t *cmd;
@@ -44,6 +47,12 @@ typedef struct scene {
     uint32_t nclears;
     sgl_bin_target targets[MAX_TARGETS];
     int ntargets;
+    sgl_bin_shaded *shaded;
+    uint32_t nshaded, cap_shaded;
+    float *planes;              /* the shaded triangles' input planes */
+    uint32_t nplanes, cap_planes;
+    sgl_bin_program *programs[MAX_PROGRAMS];
+    int nprograms;
     int64_t work;               /* pixels, estimated from the commands' boxes */
     bool empty;
 } scene;
@@ -60,7 +69,7 @@ struct sgl_bins {
     run_job job;                /* the running scene's */
 };
 
-static void run_tile(const scene *b, int t)
+static void run_tile(const scene *b, int t, int band)
 {
     const tile_list *l = &b->tiles[t];
     if (l->n == 0) return;
@@ -72,6 +81,8 @@ static void run_tile(const scene *b, int t)
         uint32_t c = l->cmd[i];
         if (c & CMD_CLEAR)
             sgl_tile_clear(&b->clears[c & ~CMD_CLEAR], r);
+        else if (c & CMD_SHADED)
+            sgl_tile_shaded(&b->shaded[c & ~CMD_SHADED], b->planes, r, band);
         else
             sgl_tile_triangle(&b->tris[c], r);
     }
@@ -81,14 +92,13 @@ static void run_tile(const scene *b, int t)
  * run by exactly one thread, its commands in order. */
 static void run_tiles(void *arg, int band, int bands)
 {
-    (void)band;
     (void)bands;
     run_job *j = arg;
     const int n = j->sc->tiles_x * j->sc->tiles_y;
     for (;;) {
         int t = atomic_fetch_add_explicit(&j->next, 1, memory_order_relaxed);
         if (t >= n) break;
-        run_tile(j->sc, t);
+        run_tile(j->sc, t, band);
     }
 }
 
@@ -98,6 +108,10 @@ static void reset(scene *b)
     b->ntris = 0;
     b->nclears = 0;
     b->ntargets = 0;
+    for (int i = 0; i < b->nprograms; i++) sgl_bin_program_destroy(b->programs[i]);
+    b->nprograms = 0;
+    b->nshaded = 0;
+    b->nplanes = 0;
     b->work = 0;
     b->empty = true;
 }
@@ -148,9 +162,12 @@ void sgl_bins_free(sgl_context *ctx)
     finish_running(b);
     for (int k = 0; k < 2; k++) {
         scene *sc = &b->s[k];
+        reset(sc); /* the program snapshots */
         for (int t = 0; t < sc->tile_capacity; t++) free(sc->tiles[t].cmd);
         free(sc->tiles);
         free(sc->tris);
+        free(sc->shaded);
+        free(sc->planes);
     }
     free(b);
     ctx->bins = NULL;
@@ -351,4 +368,61 @@ bool sgl_bins_add_clear(sgl_context *ctx, const sgl_bin_clear *clear)
     b->clears[id] = *clear;
     b->nclears++;
     return true;
+}
+
+/* Grow *p (elements of size `size`, capacity *cap) to hold `need`; false on
+ * out of memory. */
+static bool reserve(void **p, uint32_t *cap, uint32_t need, size_t size, uint32_t first)
+{
+    if (need <= *cap) return true;
+    uint32_t c = *cap ? *cap : first;
+    while (c < need) c *= 2;
+    void *n = realloc(*p, (size_t)c * size);
+    if (!n) return false;
+    *p = n;
+    *cap = c;
+    return true;
+}
+
+sgl_bin_shaded *sgl_bins_add_shaded(sgl_context *ctx, const sgl_bin_target *target, sgl_fs_state *s, int x0,
+                                    int y0, int x1, int y1, int nfloats, float **planes)
+{
+    scene *b = scene_for_draw(ctx);
+    if (!b) return NULL;
+    /* Room for the record and both snapshots first, so neither interning
+     * below moves to the other scene. */
+    if (b->nshaded == MAX_TRIANGLES || b->ntargets == MAX_TARGETS || b->nprograms == MAX_PROGRAMS)
+        b = scene_full(ctx);
+    const sgl_bin_target *tg = intern_target(ctx, &b, target);
+    sgl_bin_program *prog = b->nprograms ? b->programs[b->nprograms - 1] : NULL;
+    if (!prog || !sgl_bin_program_is_current(prog, ctx)) {
+        prog = sgl_bin_program_create(ctx, s);
+        if (!prog) {
+            sgl_bins_flush(ctx);
+            return NULL;
+        }
+        b->programs[b->nprograms++] = prog;
+    }
+    if (!reserve((void **)&b->shaded, &b->cap_shaded, b->nshaded + 1, sizeof *b->shaded, 256) ||
+        !reserve((void **)&b->planes, &b->cap_planes, b->nplanes + (uint32_t)nfloats, sizeof *b->planes, 4096)) {
+        sgl_bins_flush(ctx);
+        return NULL;
+    }
+    const uint32_t id = CMD_SHADED | b->nshaded;
+    if (!bin_box(b, id, x0, y0, x1, y1, true)) {
+        unbin_box(b, id, x0, y0, x1, y1);
+        sgl_bins_flush(ctx);
+        return NULL;
+    }
+    sgl_bin_shaded *t = &b->shaded[b->nshaded++];
+    t->x0 = x0;
+    t->y0 = y0;
+    t->x1 = x1;
+    t->y1 = y1;
+    t->target = tg;
+    t->program = prog;
+    t->pool = b->nplanes;
+    *planes = b->planes + b->nplanes;
+    b->nplanes += (uint32_t)nfloats;
+    return t;
 }

@@ -28,11 +28,13 @@
  * above. */
 #include "raster/interp.h"
 #include "raster/bins.h"
+#include "raster/bin_shade.h"
 #include "raster/hsr.h"
 #include "raster/multisample.h"
 #include "raster/shade.h"
 
 #include <math.h>
+#include <string.h>
 
 int64_t sgl_raster_snap(float window_coord)
 {
@@ -159,6 +161,44 @@ static void shade_blocks(sgl_context *ctx, sgl_fs_state *fs, const sgl_raster_pr
     sgl_fs_triangle_end(ctx, fs, &t);
 }
 
+/* The tile kernels' edge functions: e_i(px, py) = dx*(py*S - y0) - dy*(px*S - x0) - bias. */
+static void bin_edges(const edge e[3], int64_t a[3], int64_t b[3], int64_t c[3])
+{
+    for (int i = 0; i < 3; i++) {
+        a[i] = -e[i].dy * SGL_SUBPIXEL_ONE;
+        b[i] = e[i].dx * SGL_SUBPIXEL_ONE;
+        c[i] = e[i].dy * e[i].x0 - e[i].dx * e[i].y0 - e[i].bias;
+    }
+}
+
+/* With a fragment program: the triangle binned for the tile kernels
+ * (raster/bin_shade.h) when the state allows; false when it must be
+ * shaded here. */
+static bool bin_shaded(sgl_context *ctx, sgl_fs_state *fs, const sgl_raster_prim *p, const edge e[3], int64_t area2,
+                       int64_t row0, int64_t row1, int64_t col0, int64_t col1)
+{
+    const sgl_frag_needs none = {false, false, 0}; /* the program replaces texturing, colour sum, fog */
+    sgl_bin_target target;
+    if (sgl_hsr_filtering(ctx) || !sgl_fragment_binnable(ctx, &none) || !sgl_bin_shade_supported(ctx) ||
+        !sgl_bins_target(ctx, &none, &target))
+        return false;
+    sgl_fs_triangle ft;
+    sgl_fs_triangle_setup(fs, p, area2, &ft);
+    const int n = sgl_fs_varyings_of(fs)->count;
+    float *planes;
+    sgl_bin_shaded *t =
+        sgl_bins_add_shaded(ctx, &target, fs, (int)col0, (int)row0, (int)col1, (int)row1, 3 * n, &planes);
+    if (!t) return false;
+    bin_edges(e, t->a, t->b, t->c);
+    t->front_facing = p->front_facing;
+    sgl_fs_triangle_planes(&ft, &t->planes);
+    t->planes.a0 = t->planes.dadx = t->planes.dady = NULL; /* in the pool */
+    memcpy(planes, ft.a0, sizeof(float) * (size_t)n);
+    memcpy(planes + n, ft.dadx, sizeof(float) * (size_t)n);
+    memcpy(planes + 2 * n, ft.dady, sizeof(float) * (size_t)n);
+    return true;
+}
+
 void sgl_raster_triangle(sgl_context *ctx, const sgl_raster_prim *p)
 {
     sgl_fs_state *fs = sgl_fs_begin(ctx);
@@ -217,6 +257,7 @@ void sgl_raster_triangle(sgl_context *ctx, const sgl_raster_prim *p)
     int64_t col1 = SGL_MIN(floor_div(xmax, SGL_SUBPIXEL_ONE), (int64_t)r.x1 - 1);
     if (row0 > row1 || col0 > col1) return;
     if (fs) {
+        if (bin_shaded(ctx, fs, p, e, area2, row0, row1, col0, col1)) return;
         shade_blocks(ctx, fs, p, e, area2, row0, row1, col0, col1);
         return;
     }

@@ -21,11 +21,13 @@ target_include_directories(shader_fragment_glsl_tests PRIVATE ${CMAKE_SOURCE_DIR
 gtest_discover_tests(shader_fragment_glsl_tests DISCOVERY_TIMEOUT 60)
 
 # The rasterizer threads change nothing with shaders either: the scene of
-# shader_threads_scene.c byte-identical with 1 and 4 threads.
+# shader_threads_scene.c (its shaded triangles binned, raster/bin_shade.h)
+# byte-identical with 1, 2, 4 and 8 threads, and with fragment/'s general
+# path on the calling thread.
 add_executable(shader_threads_scene shader_threads_scene.c)
 target_link_libraries(shader_threads_scene PRIVATE softgl_internal)
 add_test(NAME shader.threads_identical
-         COMMAND sh -c "SOFTGL_THREADS=1 \"$1\" \"$2.t1\" && SOFTGL_THREADS=4 \"$1\" \"$2.t4\" && cmp \"$2.t1\" \"$2.t4\""
+         COMMAND sh -c "for t in 1 2 4 8; do SOFTGL_THREADS=$t \"$1\" \"$2.t$t\" || exit 1; done && SOFTGL_THREADS=1 \"$1\" \"$2.general\" general && for f in t2 t4 t8 general; do cmp \"$2.t1\" \"$2.$f\" || exit 1; done"
                  sh $<TARGET_FILE:shader_threads_scene> ${CMAKE_CURRENT_BINARY_DIR}/shader_threads_scene.raw)
 
 # The GLSL built-in functions from source through glLinkProgram and both

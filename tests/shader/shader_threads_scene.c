@@ -1,9 +1,14 @@
 /* A scene for shader.threads_identical: fixed-function triangles (binned,
- * drawn by the rasterizer threads) interleaved with GLSL-shaded triangles,
- * lines and points (drawn by the calling thread after the bins before them
- * are flushed), textured and blended, depth-tested. Writes the colour and
- * depth buffers to argv[1]; the test renders it with SOFTGL_THREADS=1 and
- * 4 and compares the files byte for byte. */
+ * drawn by the rasterizer threads) interleaved with GLSL-shaded triangles
+ * (binned too when the program samples no texture: raster/bin_shade.h;
+ * with a uniform changed between draws that do not flush, gl_FrontFacing,
+ * gl_FragCoord, gl_FragDepth and discard), lines and points (drawn by the
+ * calling thread after the bins before them are flushed), textured and
+ * blended, depth-tested. Writes the colour and depth buffers to argv[1];
+ * the test renders it with SOFTGL_THREADS=1, 2, 4 and 8 and compares the
+ * files byte for byte, and with argv[2] "general" (everything inside an
+ * occlusion query, which keeps every fragment on fragment/'s path on the
+ * calling thread) against the binned rendering. */
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/gl.h>
 #include <GL/glext.h>
@@ -11,6 +16,7 @@
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #define W 301
 #define H 207
@@ -56,7 +62,8 @@ static GLuint program(const char *fs_src)
 
 int main(int argc, char **argv)
 {
-    if (argc != 2) return 2;
+    if (argc != 2 && argc != 3) return 2;
+    const int general = argc == 3 && !strcmp(argv[2], "general");
     static uint8_t px[W * H * 4];
     OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, NULL);
     if (!ctx || !OSMesaMakeCurrent(ctx, px, GL_UNSIGNED_BYTE, W, H)) return 1;
@@ -80,6 +87,21 @@ int main(int argc, char **argv)
                            "    gl_FragColor = vec4(t.rgb * gl_Color.rgb, gl_Color.a);\n"
                            "}\n");
     GLuint plain = program("void main() { gl_FragColor = gl_Color.bgra; }");
+    GLuint tinted = program("uniform vec4 tint;\n"
+                            "void main() {\n"
+                            "    float r = length(fract(gl_FragCoord.xy * 0.03) - 0.5);\n"
+                            "    if (r > 0.45) discard;\n"
+                            "    vec4 c = gl_Color * tint + vec4(gl_FrontFacing ? 0.0 : 0.3);\n"
+                            "    for (int i = 0; i < 3; i++) if (c.r > 0.5) c.rg = c.gr * 0.9;\n"
+                            "    gl_FragColor = c;\n"
+                            "    gl_FragDepth = gl_FragCoord.z * 0.5 + r * 0.2;\n"
+                            "}\n");
+    GLint tint = glGetUniformLocation(tinted, "tint");
+    GLuint query = 0;
+    if (general) {
+        glGenQueries(1, &query);
+        glBeginQuery(GL_SAMPLES_PASSED, query);
+    }
     glEnable(GL_DEPTH_TEST);
     for (int round = 0; round < 4; round++) {
         triangles(3000, 10); /* fixed function: binned */
@@ -103,8 +125,19 @@ int main(int argc, char **argv)
             glVertex3f(rnd() * W, rnd() * H, rnd() - 0.5f);
         }
         glEnd();
+        /* one program, its uniform changed between draws: each binned
+         * triangle keeps the value it was drawn with */
+        glUseProgram(tinted);
+        glEnable(GL_BLEND);
+        glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+        for (int k = 0; k < 4; k++) {
+            glUniform4f(tint, rnd(), rnd(), rnd(), 0.5f + 0.5f * rnd());
+            triangles(40, 60);
+        }
+        glDisable(GL_BLEND);
         glUseProgram(0);
     }
+    if (general) glEndQuery(GL_SAMPLES_PASSED);
     glFinish();
     static uint32_t depth[W * H];
     glReadPixels(0, 0, W, H, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, depth);

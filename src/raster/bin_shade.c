@@ -1,0 +1,213 @@
+/* Shaded triangles in the tiles (raster/bin_shade.h): the program
+ * snapshot, and the tile kernel that walks a triangle's part of a tile in
+ * 8x8 blocks, packs the covered quads 16 to a run (as shade_triangle.c
+ * does), runs the program and sends the fragments it kept through the
+ * per-fragment operations of the record's target, with fragment/'s
+ * arithmetic (spec 4.1.6 depth test, 4.1.8 blending). */
+#include "raster/bin_shade.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+#define BLOCK 8
+
+bool sgl_bin_shade_supported(const sgl_context *ctx)
+{
+    const sgl_glsl_program *p = ctx->program.executable;
+    if (!p || !p->ir[SGL_GLSL_STAGE_FRAGMENT]) return false;
+    /* Texture objects and bindings are read when the program samples:
+     * such programs stay on the calling thread. */
+    for (int i = 0; i < p->sampler_count; i++)
+        if (p->samplers[i].stage == SGL_GLSL_STAGE_FRAGMENT) return false;
+    return true;
+}
+
+sgl_bin_program *sgl_bin_program_create(const sgl_context *ctx, sgl_fs_state *s)
+{
+    sgl_glsl_program *p = ctx->program.executable;
+    sgl_bin_program *bp = calloc(1, sizeof *bp);
+    if (!bp) return NULL;
+    bp->uniforms = malloc((p->block_words ? p->block_words : 1) * sizeof *bp->uniforms);
+    if (!bp->uniforms) {
+        free(bp);
+        return NULL;
+    }
+    if (p->block_words) memcpy(bp->uniforms, p->block, p->block_words * sizeof *bp->uniforms);
+    bp->uniform_words = p->block_words;
+    bp->block_generation = p->block_generation;
+    bp->program = sgl_glsl_program_ref(p);
+    bp->varyings = *sgl_fs_varyings_of(s);
+    const sgl_ir_program *ir = p->ir[SGL_GLSL_STAGE_FRAGMENT];
+    /* gl_FragColor when the program writes it, else gl_FragData[0]
+     * (fragment_program.c's choice for draw buffer 0) */
+    bp->color_slot = SGL_FS_OUT_DATA0;
+    for (uint32_t c = 0; c < 4; c++)
+        if (SGL_FS_OUT_COLOR + c < ir->noutput_slots && ir->output_reg[SGL_FS_OUT_COLOR + c] != SGL_IR_NOREG)
+            bp->color_slot = SGL_FS_OUT_COLOR;
+    bp->writes_depth = p->fragment_writes_depth;
+    return bp;
+}
+
+bool sgl_bin_program_is_current(const sgl_bin_program *bp, const sgl_context *ctx)
+{
+    const sgl_glsl_program *p = ctx->program.executable;
+    return bp->program == p && bp->block_generation == p->block_generation;
+}
+
+void sgl_bin_program_destroy(sgl_bin_program *bp)
+{
+    if (!bp) return;
+    for (int i = 0; i < SGL_BIN_MAX_BANDS; i++) sgl_ir_exec_destroy(bp->exec[i]);
+    sgl_glsl_program_unref(bp->program);
+    free(bp->uniforms);
+    free(bp);
+}
+
+/* Band's execution context for bp, made on first use (no sampler: the
+ * program samples nothing). NULL on out of memory. */
+static sgl_ir_exec *band_exec(sgl_bin_program *bp, int band)
+{
+    sgl_ir_exec *e = bp->exec[band];
+    if (e) return e;
+    e = sgl_ir_exec_create(bp->program->ir[SGL_GLSL_STAGE_FRAGMENT]);
+    if (!e) return NULL;
+    sgl_ir_exec_set_uniforms(e, bp->uniforms, bp->uniform_words);
+    bp->exec[band] = e;
+    return e;
+}
+
+static inline float clamp01(float v) { return sgl_clampf(v, 0.0f, 1.0f); }
+
+/* One fragment through the target's operations: what fragment/ does for
+ * it in the state sgl_fragment_binnable accepts. */
+static inline void write_fragment(const sgl_bin_target *tg, int x, int y, float z, float c[4])
+{
+    if (tg->depth) {
+        uint32_t *dp = tg->depth + (size_t)y * (size_t)tg->depth_width + (size_t)x;
+        const uint32_t zq = (uint32_t)((double)z * tg->depth_max + 0.5); /* sgl_depth_from_float, z in [0,1] */
+        if (!sgl_fragment_compare(tg->depth_func, zq, *dp)) return;
+        if (tg->depth_write) *dp = zq;
+    }
+    uint32_t *p = (uint32_t *)(void *)(tg->color + (ptrdiff_t)y * tg->color_stride + (ptrdiff_t)x * 4);
+    uint32_t old;
+    memcpy(&old, p, 4);
+    if (tg->blend) {
+        float d[4];
+        for (int k = 0; k < 4; k++) d[k] = (float)((old >> tg->shift[k]) & 255u) * (1.0f / 255.0f);
+        sgl_fragment_blend_with(tg->blend_src, tg->blend_dst, tg->blend_eq, tg->blend_color, c, d);
+    }
+    uint32_t px = 0;
+    for (int k = 0; k < 4; k++) px |= (uint32_t)sgl_float_to_unorm8(c[k]) << tg->shift[k];
+    memcpy(p, &px, 4);
+}
+
+typedef struct shade_run {
+    const sgl_bin_shaded *t;
+    sgl_bin_program *bp;
+    sgl_ir_exec *e;
+    sgl_fs_planes planes;
+    int quads;
+    sgl_fs_lanes lanes;
+} shade_run;
+
+/* Run the program on the quads collected, then the fragments it kept. */
+static void run_quads(shade_run *r)
+{
+    sgl_fs_lanes *l = &r->lanes;
+    if (!l->covered) return;
+    sgl_ir_exec *e = r->e;
+    sgl_fs_planes_fill(&r->planes, &r->bp->varyings, e, l, 4 * r->quads);
+    int32_t *facing = (int32_t *)sgl_ir_exec_input(e, SGL_FS_IN_FRONT_FACING);
+    if (facing)
+        for (int i = 0; i < SGL_IR_LANES; i++) facing[i] = r->t->front_facing ? 1 : 0;
+    const uint64_t live = sgl_ir_exec_run(e, sgl_fs_quad_mask(l->covered)) & l->covered;
+    const float *out[4];
+    for (uint32_t c = 0; c < 4; c++) out[c] = sgl_ir_exec_output(e, r->bp->color_slot + c);
+    const float *depth = r->bp->writes_depth ? sgl_ir_exec_output(e, SGL_FS_OUT_DEPTH) : NULL;
+    for (uint64_t m = live; m; m &= m - 1) {
+        const int lane = __builtin_ctzll(m);
+        float c[4];
+        /* §3.11.6: clamped; components never written read 0 */
+        for (int k = 0; k < 4; k++) c[k] = out[k] ? clamp01(out[k][lane]) : 0.0f;
+        write_fragment(r->t->target, l->x[lane], l->y[lane], depth ? clamp01(depth[lane]) : l->z[lane], c);
+    }
+    l->covered = 0;
+    r->quads = 0;
+}
+
+/* Position of lane `lane` in its 8x8 block (the inverse of sgl_ir_lane). */
+static inline int lane_x(int lane) { return ((lane >> 2) & 3) * 2 + (lane & 1); }
+static inline int lane_y(int lane) { return (lane >> 4) * 2 + ((lane >> 1) & 1); }
+
+static void add_block(shade_run *r, int bx, int by, uint64_t covered)
+{
+    sgl_fs_lanes *l = &r->lanes;
+    for (int q = 0; q < SGL_IR_QUADS; q++) {
+        const uint64_t quad = (covered >> (4 * q)) & 0xF;
+        if (!quad) continue;
+        for (int k = 0; k < 4; k++) {
+            const int src = 4 * q + k, dst = 4 * r->quads + k;
+            l->x[dst] = bx + lane_x(src);
+            l->y[dst] = by + lane_y(src);
+        }
+        l->covered |= quad << (4 * r->quads);
+        if (++r->quads == SGL_IR_QUADS) run_quads(r);
+    }
+}
+
+/* The covered pixels of block (bx, by) inside [x0,x1] x [y0,y1]: bit
+ * sgl_ir_lane of each pixel whose edge functions are all >= 0 (the fill
+ * convention of raster/triangle.c). */
+static uint64_t block_coverage(const sgl_bin_shaded *t, int bx, int by, int x0, int y0, int x1, int y1)
+{
+    const int c0 = SGL_MAX(bx, x0), c1 = SGL_MIN(bx + BLOCK - 1, x1);
+    const int r0 = SGL_MAX(by, y0), r1 = SGL_MIN(by + BLOCK - 1, y1);
+    /* Whole block inside all three edges (linear: its corners bound them). */
+    bool full = true;
+    for (int i = 0; i < 3 && full; i++) {
+        const int64_t a = t->a[i], b = t->b[i];
+        const int64_t e = t->c[i] + a * c0 + b * r0;
+        const int64_t lo = e + SGL_MIN(a * (c1 - c0), 0) + SGL_MIN(b * (r1 - r0), 0);
+        full = lo >= 0;
+    }
+    uint64_t m = 0;
+    for (int y = r0; y <= r1; y++) {
+        int64_t e0 = t->c[0] + t->a[0] * c0 + t->b[0] * y;
+        int64_t e1 = t->c[1] + t->a[1] * c0 + t->b[1] * y;
+        int64_t e2 = t->c[2] + t->a[2] * c0 + t->b[2] * y;
+        for (int x = c0; x <= c1; x++) {
+            if (full || (e0 | e1 | e2) >= 0) m |= 1ull << sgl_ir_lane(x - bx, y - by);
+            e0 += t->a[0];
+            e1 += t->a[1];
+            e2 += t->a[2];
+        }
+    }
+    return m;
+}
+
+void sgl_tile_shaded(const sgl_bin_shaded *t, const float *pool, sgl_rect tile, int band)
+{
+    const int x0 = SGL_MAX(t->x0, tile.x0), x1 = SGL_MIN(t->x1, tile.x1 - 1);
+    const int y0 = SGL_MAX(t->y0, tile.y0), y1 = SGL_MIN(t->y1, tile.y1 - 1);
+    if (x0 > x1 || y0 > y1) return;
+    shade_run r;
+    r.t = t;
+    r.bp = t->program;
+    r.e = band_exec(t->program, band);
+    if (!r.e) return; /* out of memory in this thread: the triangle's part of the tile is lost */
+    const int n = t->program->varyings.count;
+    r.planes = t->planes;
+    r.planes.a0 = pool + t->pool;
+    r.planes.dadx = pool + t->pool + n;
+    r.planes.dady = pool + t->pool + 2 * n;
+    r.quads = 0;
+    r.lanes.covered = 0;
+    r.lanes.front_facing = t->front_facing;
+    r.lanes.antialiased = false;
+    for (int by = y0 & ~(BLOCK - 1); by <= y1; by += BLOCK)
+        for (int bx = x0 & ~(BLOCK - 1); bx <= x1; bx += BLOCK) {
+            const uint64_t covered = block_coverage(t, bx, by, x0, y0, x1, y1);
+            if (covered) add_block(&r, bx, by, covered);
+        }
+    run_quads(&r);
+}
