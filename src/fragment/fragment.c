@@ -46,21 +46,7 @@ uint32_t sgl_depth_from_float(double z, int bits)
     return (uint32_t)(z * max + 0.5);
 }
 
-static bool compare(GLenum func, uint32_t a, uint32_t b)
-{
-    switch (func) {
-    case GL_NEVER: return false;
-    case GL_LESS: return a < b;
-    case GL_EQUAL: return a == b;
-    case GL_LEQUAL: return a <= b;
-    case GL_GREATER: return a > b;
-    case GL_NOTEQUAL: return a != b;
-    case GL_GEQUAL: return a >= b;
-    default: return true; /* GL_ALWAYS */
-    }
-}
-
-bool sgl_fragment_compare(GLenum func, uint32_t a, uint32_t b) { return compare(func, a, b); }
+static bool compare(GLenum func, uint32_t a, uint32_t b) { return sgl_fragment_compare(func, a, b); }
 
 static bool compare_f(GLenum func, float a, float b)
 {

@@ -29,8 +29,21 @@ SGL_HIDDEN void sgl_fragment_flush(sgl_context *ctx, sgl_frag_batch *b);
  * texturing on unit 0 only). */
 SGL_HIDDEN bool sgl_fragment_binnable(const sgl_context *ctx, const sgl_frag_needs *needs);
 
-/* The depth (and stencil) comparison `func` of a against b (spec 4.1.6). */
-SGL_HIDDEN bool sgl_fragment_compare(GLenum func, uint32_t a, uint32_t b);
+/* The depth (and stencil) comparison `func` of a against b (spec 4.1.5,
+ * 4.1.6). */
+static inline bool sgl_fragment_compare(GLenum func, uint32_t a, uint32_t b)
+{
+    switch (func) {
+    case GL_NEVER: return false;
+    case GL_LESS: return a < b;
+    case GL_EQUAL: return a == b;
+    case GL_LEQUAL: return a <= b;
+    case GL_GREATER: return a > b;
+    case GL_NOTEQUAL: return a != b;
+    case GL_GEQUAL: return a >= b;
+    default: return true; /* GL_ALWAYS */
+    }
+}
 /* Blending (spec 4.1.8) of source c with destination d, in place: factors
  * and equations [0] RGB, [1] alpha, constant colour cc; clamped. */
 SGL_HIDDEN void sgl_fragment_blend_with(const GLenum src[2], const GLenum dst[2], const GLenum eq[2], const float cc[4],

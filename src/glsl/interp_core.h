@@ -45,6 +45,14 @@ KINLINE uint64_t KNAME(bool_bits)(const int32_t *c, uint64_t mask)
     return m & mask;
 }
 
+/* Whether every lane of v holds the same value (inactive lanes included). */
+KINLINE bool KNAME(same_in_all_lanes)(const int32_t *v)
+{
+    int32_t diff = 0;
+    for (int l = 0; l < KL; l++) diff |= v[l] ^ v[0];
+    return diff == 0;
+}
+
 /* Per-lane operation macros, by result type (F float, I int/bool) and
  * number of sources: d, a, b, c are the instruction's registers, decoded
  * only as far as the operation has operands. */
@@ -192,6 +200,14 @@ static uint64_t KTARGET KNAME(run)(const sgl_ir_program *p, KNAME(lanes) *R, con
             _Alignas(64) int32_t t[KL];
             const int32_t n = in->imm, stride = in->aux;
             K_OPS1;
+            if (KNAME(same_in_all_lanes)(a->i)) {
+                /* one element for every lane (a constant or uniform index):
+                 * that register, not a gather */
+                const int32_t k = a->i[0] < 0 ? 0 : a->i[0] >= n ? n - 1 : a->i[0];
+                const KNAME(lanes) *src = &R[in->src[1] + (uint32_t)(k * stride)];
+                K_ILOOP(src->i[l]);
+                break;
+            }
             for (int l = 0; l < KL; l++) {
                 int32_t k = a->i[l] < 0 ? 0 : a->i[l] >= n ? n - 1 : a->i[l];
                 t[l] = R[in->src[1] + (uint32_t)(k * stride)].i[l];
@@ -212,6 +228,14 @@ static uint64_t KTARGET KNAME(run)(const sgl_ir_program *p, KNAME(lanes) *R, con
             _Alignas(64) int32_t t[KL];
             const int32_t n = in->imm, stride = in->aux;
             K_OPS1;
+            if (KNAME(same_in_all_lanes)(a->i)) {
+                /* the usual case (gl_LightSource[i] with i constant or
+                 * uniform): one word broadcast */
+                const int32_t k = a->i[0] < 0 ? 0 : a->i[0] >= n ? n - 1 : a->i[0];
+                const int32_t v = (int32_t)uniforms[in->src[1] + (uint32_t)(k * stride)];
+                K_ILOOP(v);
+                break;
+            }
             for (int l = 0; l < KL; l++) {
                 int32_t k = a->i[l] < 0 ? 0 : a->i[l] >= n ? n - 1 : a->i[l];
                 t[l] = (int32_t)uniforms[in->src[1] + (uint32_t)(k * stride)];

@@ -78,29 +78,6 @@ static sgl_ir_exec *band_exec(sgl_bin_program *bp, int band)
 
 static inline float clamp01(float v) { return sgl_clampf(v, 0.0f, 1.0f); }
 
-/* One fragment through the target's operations: what fragment/ does for
- * it in the state sgl_fragment_binnable accepts. */
-static inline void write_fragment(const sgl_bin_target *tg, int x, int y, float z, float c[4])
-{
-    if (tg->depth) {
-        uint32_t *dp = tg->depth + (size_t)y * (size_t)tg->depth_width + (size_t)x;
-        const uint32_t zq = (uint32_t)((double)z * tg->depth_max + 0.5); /* sgl_depth_from_float, z in [0,1] */
-        if (!sgl_fragment_compare(tg->depth_func, zq, *dp)) return;
-        if (tg->depth_write) *dp = zq;
-    }
-    uint32_t *p = (uint32_t *)(void *)(tg->color + (ptrdiff_t)y * tg->color_stride + (ptrdiff_t)x * 4);
-    uint32_t old;
-    memcpy(&old, p, 4);
-    if (tg->blend) {
-        float d[4];
-        for (int k = 0; k < 4; k++) d[k] = (float)((old >> tg->shift[k]) & 255u) * (1.0f / 255.0f);
-        sgl_fragment_blend_with(tg->blend_src, tg->blend_dst, tg->blend_eq, tg->blend_color, c, d);
-    }
-    uint32_t px = 0;
-    for (int k = 0; k < 4; k++) px |= (uint32_t)sgl_float_to_unorm8(c[k]) << tg->shift[k];
-    memcpy(p, &px, 4);
-}
-
 typedef struct shade_run {
     const sgl_bin_shaded *t;
     sgl_bin_program *bp;
@@ -109,6 +86,69 @@ typedef struct shade_run {
     int quads;
     sgl_fs_lanes lanes;
 } shade_run;
+
+/* The fragments `live` of a run through the target's operations: what
+ * fragment/ does for them in the state sgl_fragment_binnable accepts.
+ * Colours (clamped, §3.11.6; components never written read 0), depths
+ * and, without blending, the packed pixels are computed for every lane of
+ * the run in loops that vectorise; the tests and stores per fragment. */
+static void write_fragments(const shade_run *r, uint64_t live)
+{
+    const sgl_bin_target *tg = r->t->target;
+    const sgl_bin_program *bp = r->bp;
+    const sgl_fs_lanes *l = &r->lanes;
+    const int n = 4 * r->quads;
+    _Alignas(32) float c[4][SGL_IR_LANES];
+    _Alignas(32) uint32_t px[SGL_IR_LANES], zq[SGL_IR_LANES];
+    for (uint32_t k = 0; k < 4; k++) {
+        const float *o = sgl_ir_exec_output(r->e, bp->color_slot + k);
+        if (o)
+            for (int i = 0; i < n; i++) c[k][i] = clamp01(o[i]);
+        else
+            for (int i = 0; i < n; i++) c[k][i] = 0.0f;
+    }
+    if (tg->depth) {
+        /* sgl_depth_from_float of z in [0,1] */
+        const float *d = bp->writes_depth ? sgl_ir_exec_output(r->e, SGL_FS_OUT_DEPTH) : NULL;
+        _Alignas(32) float z[SGL_IR_LANES];
+        if (d)
+            for (int i = 0; i < n; i++) z[i] = clamp01(d[i]);
+        else
+            memcpy(z, l->z, sizeof(float) * (size_t)n);
+        const double zmax = tg->depth_max;
+        if (zmax < 2147483647.0)
+            for (int i = 0; i < n; i++) zq[i] = (uint32_t)(int32_t)((double)z[i] * zmax + 0.5);
+        else
+            for (int i = 0; i < n; i++) zq[i] = (uint32_t)((double)z[i] * zmax + 0.5);
+    }
+    const int s0 = tg->shift[0], s1 = tg->shift[1], s2 = tg->shift[2], s3 = tg->shift[3];
+    if (!tg->blend)
+        for (int i = 0; i < n; i++)
+            px[i] = (uint32_t)sgl_float_to_unorm8(c[0][i]) << s0 | (uint32_t)sgl_float_to_unorm8(c[1][i]) << s1 |
+                    (uint32_t)sgl_float_to_unorm8(c[2][i]) << s2 | (uint32_t)sgl_float_to_unorm8(c[3][i]) << s3;
+    for (uint64_t m = live; m; m &= m - 1) {
+        const int i = __builtin_ctzll(m), x = l->x[i], y = l->y[i];
+        if (tg->depth) {
+            uint32_t *dp = tg->depth + (size_t)y * (size_t)tg->depth_width + (size_t)x;
+            if (!sgl_fragment_compare(tg->depth_func, zq[i], *dp)) continue;
+            if (tg->depth_write) *dp = zq[i];
+        }
+        uint8_t *p = tg->color + (ptrdiff_t)y * tg->color_stride + (ptrdiff_t)x * 4;
+        if (tg->blend) {
+            uint32_t old;
+            memcpy(&old, p, 4);
+            float s[4], d[4];
+            for (int k = 0; k < 4; k++) {
+                s[k] = c[k][i];
+                d[k] = (float)((old >> tg->shift[k]) & 255u) * (1.0f / 255.0f);
+            }
+            sgl_fragment_blend_with(tg->blend_src, tg->blend_dst, tg->blend_eq, tg->blend_color, s, d);
+            px[i] = 0;
+            for (int k = 0; k < 4; k++) px[i] |= (uint32_t)sgl_float_to_unorm8(s[k]) << tg->shift[k];
+        }
+        memcpy(p, &px[i], 4);
+    }
+}
 
 /* Run the program on the quads collected, then the fragments it kept. */
 static void run_quads(shade_run *r)
@@ -121,16 +161,7 @@ static void run_quads(shade_run *r)
     if (facing)
         for (int i = 0; i < SGL_IR_LANES; i++) facing[i] = r->t->front_facing ? 1 : 0;
     const uint64_t live = sgl_ir_exec_run(e, sgl_fs_quad_mask(l->covered)) & l->covered;
-    const float *out[4];
-    for (uint32_t c = 0; c < 4; c++) out[c] = sgl_ir_exec_output(e, r->bp->color_slot + c);
-    const float *depth = r->bp->writes_depth ? sgl_ir_exec_output(e, SGL_FS_OUT_DEPTH) : NULL;
-    for (uint64_t m = live; m; m &= m - 1) {
-        const int lane = __builtin_ctzll(m);
-        float c[4];
-        /* §3.11.6: clamped; components never written read 0 */
-        for (int k = 0; k < 4; k++) c[k] = out[k] ? clamp01(out[k][lane]) : 0.0f;
-        write_fragment(r->t->target, l->x[lane], l->y[lane], depth ? clamp01(depth[lane]) : l->z[lane], c);
-    }
+    if (live) write_fragments(r, live);
     l->covered = 0;
     r->quads = 0;
 }
