@@ -11,7 +11,8 @@
  * Writes: while the mask is the whole entry mask ("full"), d[l] = v in
  * every lane; otherwise a bitwise blend with the lane mask lm (0 or ~0 per
  * lane), d = (v & lm) | (d & ~lm), which vectorizes where a branch would
- * not. */
+ * not. The C library's functions (S1, S2) are called for the lanes of
+ * the mask only, full or not: no other lane is read after a run. */
 
 typedef union KNAME(lanes) {
     float f[KL];
@@ -53,6 +54,14 @@ KINLINE bool KNAME(same_in_all_lanes)(const int32_t *v)
     return diff == 0;
 }
 
+/* Whether register r (lanes v) holds one value for every lane: a constant
+ * or uniform, or a temp that happens to. */
+KINLINE bool KNAME(uniform_reg)(const sgl_ir_program *p, sgl_ir_reg r, const int32_t *v)
+{
+    const uint8_t c = p->reg_class[r];
+    return c == SGL_IR_CONST || c == SGL_IR_UNIFORM || KNAME(same_in_all_lanes)(v);
+}
+
 /* Per-lane operation macros, by result type (F float, I int/bool) and
  * number of sources: d, a, b, c are the instruction's registers, decoded
  * only as far as the operation has operands. */
@@ -75,6 +84,20 @@ KINLINE bool KNAME(same_in_all_lanes)(const int32_t *v)
 #define I1(EXPR) do { K_OPS1; K_ILOOP(EXPR); } while (0)
 #define I2(EXPR) do { K_OPS2; K_ILOOP(EXPR); } while (0)
 #define I3(EXPR) do { K_OPS3; K_ILOOP(EXPR); } while (0)
+/* The C library's functions: one call per lane of the mask only (a run's
+ * lanes past its quads are never read, and calls do not vectorise), which
+ * writes no other lane, full or not. */
+#define K_SLOOP(EXPR)                                                           \
+    if (mask == K_ALL_LANES)                                                    \
+        for (int l = 0; l < KL; l++) d->f[l] = (EXPR);                          \
+    else                                                                        \
+        for (uint64_t m_ = mask; m_; m_ &= m_ - 1) {                            \
+            const int l = __builtin_ctzll(m_);                                  \
+            d->f[l] = (EXPR);                                                   \
+        }
+#define K_ALL_LANES (KL == 64 ? ~0ull : (1ull << (KL & 63)) - 1)
+#define S1(FN) do { K_OPS1; K_SLOOP(FN(AF)); } while (0)
+#define S2(FN) do { K_OPS2; K_SLOOP(FN(AF, BF)); } while (0)
 #define AF (a->f[l])
 #define BF (b->f[l])
 #define CF (c->f[l])
@@ -136,18 +159,18 @@ static uint64_t KTARGET KNAME(run)(const sgl_ir_program *p, KNAME(lanes) *R, con
         case SGL_IR_FINVSQRT: F1(sgl_glsl_inversesqrt(AF)); break;
         case SGL_IR_FRADIANS: F1(sgl_glsl_radians(AF)); break;
         case SGL_IR_FDEGREES: F1(sgl_glsl_degrees(AF)); break;
-        case SGL_IR_FSIN: F1(sgl_glsl_sin(AF)); break;
-        case SGL_IR_FCOS: F1(sgl_glsl_cos(AF)); break;
-        case SGL_IR_FTAN: F1(sgl_glsl_tan(AF)); break;
-        case SGL_IR_FASIN: F1(sgl_glsl_asin(AF)); break;
-        case SGL_IR_FACOS: F1(sgl_glsl_acos(AF)); break;
-        case SGL_IR_FATAN: F1(sgl_glsl_atan(AF)); break;
-        case SGL_IR_FATAN2: F2(sgl_glsl_atan2(AF, BF)); break;
-        case SGL_IR_FPOW: F2(sgl_glsl_pow(AF, BF)); break;
-        case SGL_IR_FEXP: F1(sgl_glsl_exp(AF)); break;
-        case SGL_IR_FLOG: F1(sgl_glsl_ln(AF)); break;
-        case SGL_IR_FEXP2: F1(sgl_glsl_exp2(AF)); break;
-        case SGL_IR_FLOG2: F1(sgl_glsl_log2(AF)); break;
+        case SGL_IR_FSIN: S1(sgl_glsl_sin); break;
+        case SGL_IR_FCOS: S1(sgl_glsl_cos); break;
+        case SGL_IR_FTAN: S1(sgl_glsl_tan); break;
+        case SGL_IR_FASIN: S1(sgl_glsl_asin); break;
+        case SGL_IR_FACOS: S1(sgl_glsl_acos); break;
+        case SGL_IR_FATAN: S1(sgl_glsl_atan); break;
+        case SGL_IR_FATAN2: S2(sgl_glsl_atan2); break;
+        case SGL_IR_FPOW: S2(sgl_glsl_pow); break;
+        case SGL_IR_FEXP: S1(sgl_glsl_exp); break;
+        case SGL_IR_FLOG: S1(sgl_glsl_ln); break;
+        case SGL_IR_FEXP2: S1(sgl_glsl_exp2); break;
+        case SGL_IR_FLOG2: S1(sgl_glsl_log2); break;
         /* wrapping: in unsigned, where C defines overflow */
         case SGL_IR_IADD: I2((int32_t)((uint32_t)AI + (uint32_t)BI)); break;
         case SGL_IR_ISUB: I2((int32_t)((uint32_t)AI - (uint32_t)BI)); break;
@@ -200,7 +223,7 @@ static uint64_t KTARGET KNAME(run)(const sgl_ir_program *p, KNAME(lanes) *R, con
             _Alignas(64) int32_t t[KL];
             const int32_t n = in->imm, stride = in->aux;
             K_OPS1;
-            if (KNAME(same_in_all_lanes)(a->i)) {
+            if (KNAME(uniform_reg)(p, in->src[0], a->i)) {
                 /* one element for every lane (a constant or uniform index):
                  * that register, not a gather */
                 const int32_t k = a->i[0] < 0 ? 0 : a->i[0] >= n ? n - 1 : a->i[0];
@@ -228,7 +251,7 @@ static uint64_t KTARGET KNAME(run)(const sgl_ir_program *p, KNAME(lanes) *R, con
             _Alignas(64) int32_t t[KL];
             const int32_t n = in->imm, stride = in->aux;
             K_OPS1;
-            if (KNAME(same_in_all_lanes)(a->i)) {
+            if (KNAME(uniform_reg)(p, in->src[0], a->i)) {
                 /* the usual case (gl_LightSource[i] with i constant or
                  * uniform): one word broadcast */
                 const int32_t k = a->i[0] < 0 ? 0 : a->i[0] >= n ? n - 1 : a->i[0];
@@ -377,6 +400,10 @@ static uint64_t KTARGET KNAME(run)(const sgl_ir_program *p, KNAME(lanes) *R, con
 #undef I1
 #undef I2
 #undef I3
+#undef S1
+#undef S2
+#undef K_SLOOP
+#undef K_ALL_LANES
 #undef AF
 #undef BF
 #undef CF
