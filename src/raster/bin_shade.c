@@ -78,52 +78,42 @@ static sgl_ir_exec *band_exec(sgl_bin_program *bp, int band)
 
 static inline float clamp01(float v) { return sgl_clampf(v, 0.0f, 1.0f); }
 
-typedef struct shade_run {
-    const sgl_bin_shaded *t;
-    sgl_bin_program *bp;
-    sgl_ir_exec *e;
-    sgl_fs_planes planes;
-    int quads;
-    sgl_fs_lanes lanes;
-} shade_run;
-
-/* The fragments `live` of a run through the target's operations: what
- * fragment/ does for them in the state sgl_fragment_binnable accepts.
- * Colours (clamped, §3.11.6; components never written read 0), depths
- * and, without blending, the packed pixels are computed for every lane of
- * the run in loops that vectorise; the tests and stores per fragment. */
-static void write_fragments(const shade_run *r, uint64_t live)
+/* The fragments `live` of lanes lo .. hi-1 (one triangle's) through its
+ * target's operations: what fragment/ does for them in the state
+ * sgl_fragment_binnable accepts. Colours (clamped, §3.11.6; components
+ * never written read 0), depths and, without blending, the packed pixels
+ * are computed for every lane of the range in loops that vectorise; the
+ * tests and stores per fragment, in lane order. */
+static void write_fragments(const sgl_tile_shader *ts, const sgl_bin_target *tg, uint64_t live, int lo, int hi)
 {
-    const sgl_bin_target *tg = r->t->target;
-    const sgl_bin_program *bp = r->bp;
-    const sgl_fs_lanes *l = &r->lanes;
-    const int n = 4 * r->quads;
+    const sgl_bin_program *bp = ts->bp;
+    const sgl_fs_lanes *l = &ts->lanes;
     _Alignas(32) float c[4][SGL_IR_LANES];
     _Alignas(32) uint32_t px[SGL_IR_LANES], zq[SGL_IR_LANES];
     for (uint32_t k = 0; k < 4; k++) {
-        const float *o = sgl_ir_exec_output(r->e, bp->color_slot + k);
+        const float *o = sgl_ir_exec_output(ts->e, bp->color_slot + k);
         if (o)
-            for (int i = 0; i < n; i++) c[k][i] = clamp01(o[i]);
+            for (int i = lo; i < hi; i++) c[k][i] = clamp01(o[i]);
         else
-            for (int i = 0; i < n; i++) c[k][i] = 0.0f;
+            for (int i = lo; i < hi; i++) c[k][i] = 0.0f;
     }
     if (tg->depth) {
         /* sgl_depth_from_float of z in [0,1] */
-        const float *d = bp->writes_depth ? sgl_ir_exec_output(r->e, SGL_FS_OUT_DEPTH) : NULL;
+        const float *d = bp->writes_depth ? sgl_ir_exec_output(ts->e, SGL_FS_OUT_DEPTH) : NULL;
         _Alignas(32) float z[SGL_IR_LANES];
         if (d)
-            for (int i = 0; i < n; i++) z[i] = clamp01(d[i]);
+            for (int i = lo; i < hi; i++) z[i] = clamp01(d[i]);
         else
-            memcpy(z, l->z, sizeof(float) * (size_t)n);
+            for (int i = lo; i < hi; i++) z[i] = l->z[i];
         const double zmax = tg->depth_max;
         if (zmax < 2147483647.0)
-            for (int i = 0; i < n; i++) zq[i] = (uint32_t)(int32_t)((double)z[i] * zmax + 0.5);
+            for (int i = lo; i < hi; i++) zq[i] = (uint32_t)(int32_t)((double)z[i] * zmax + 0.5);
         else
-            for (int i = 0; i < n; i++) zq[i] = (uint32_t)((double)z[i] * zmax + 0.5);
+            for (int i = lo; i < hi; i++) zq[i] = (uint32_t)((double)z[i] * zmax + 0.5);
     }
     const int s0 = tg->shift[0], s1 = tg->shift[1], s2 = tg->shift[2], s3 = tg->shift[3];
     if (!tg->blend)
-        for (int i = 0; i < n; i++)
+        for (int i = lo; i < hi; i++)
             px[i] = (uint32_t)sgl_float_to_unorm8(c[0][i]) << s0 | (uint32_t)sgl_float_to_unorm8(c[1][i]) << s1 |
                     (uint32_t)sgl_float_to_unorm8(c[2][i]) << s2 | (uint32_t)sgl_float_to_unorm8(c[3][i]) << s3;
     for (uint64_t m = live; m; m &= m - 1) {
@@ -137,52 +127,92 @@ static void write_fragments(const shade_run *r, uint64_t live)
         if (tg->blend) {
             uint32_t old;
             memcpy(&old, p, 4);
-            float s[4], d[4];
+            float sc[4], d[4];
             for (int k = 0; k < 4; k++) {
-                s[k] = c[k][i];
+                sc[k] = c[k][i];
                 d[k] = (float)((old >> tg->shift[k]) & 255u) * (1.0f / 255.0f);
             }
-            sgl_fragment_blend_with(tg->blend_src, tg->blend_dst, tg->blend_eq, tg->blend_color, s, d);
+            sgl_fragment_blend_with(tg->blend_src, tg->blend_dst, tg->blend_eq, tg->blend_color, sc, d);
             px[i] = 0;
-            for (int k = 0; k < 4; k++) px[i] |= (uint32_t)sgl_float_to_unorm8(s[k]) << tg->shift[k];
+            for (int k = 0; k < 4; k++) px[i] |= (uint32_t)sgl_float_to_unorm8(sc[k]) << tg->shift[k];
         }
         memcpy(p, &px[i], 4);
     }
 }
 
-/* Run the program on the quads collected, then the fragments it kept. */
-static void run_quads(shade_run *r)
+/* The lanes of quads [q0, q1) as a mask. */
+static inline uint64_t quad_range(int q0, int q1)
 {
-    sgl_fs_lanes *l = &r->lanes;
+    const uint64_t hi = q1 == SGL_IR_QUADS ? ~0ull : (1ull << (4 * q1)) - 1;
+    return hi & ~((1ull << (4 * q0)) - 1);
+}
+
+void sgl_tile_shader_begin(sgl_tile_shader *ts, const float *pool, int band)
+{
+    ts->bp = NULL;
+    ts->e = NULL;
+    ts->pool = pool;
+    ts->band = band;
+    ts->quads = 0;
+    ts->lanes.covered = 0;
+}
+
+/* The planes of triangle t's inputs. */
+static void tri_planes(const sgl_tile_shader *ts, const sgl_bin_shaded *t, sgl_fs_planes *pl)
+{
+    const int n = ts->bp->varyings.count;
+    *pl = t->planes;
+    pl->a0 = ts->pool + t->pool;
+    pl->dadx = ts->pool + t->pool + n;
+    pl->dady = ts->pool + t->pool + 2 * n;
+}
+
+void sgl_tile_shader_flush(sgl_tile_shader *ts)
+{
+    sgl_fs_lanes *l = &ts->lanes;
     if (!l->covered) return;
-    sgl_ir_exec *e = r->e;
-    sgl_fs_planes_fill(&r->planes, &r->bp->varyings, e, l, 4 * r->quads);
+    sgl_ir_exec *e = ts->e;
     int32_t *facing = (int32_t *)sgl_ir_exec_input(e, SGL_FS_IN_FRONT_FACING);
-    if (facing)
-        for (int i = 0; i < SGL_IR_LANES; i++) facing[i] = r->t->front_facing ? 1 : 0;
+    /* Each triangle's quads are consecutive: its inputs from its planes. */
+    for (int q0 = 0, q1; q0 < ts->quads; q0 = q1) {
+        const sgl_bin_shaded *t = ts->quad_tri[q0];
+        for (q1 = q0 + 1; q1 < ts->quads && ts->quad_tri[q1] == t; q1++) {}
+        sgl_fs_planes pl;
+        tri_planes(ts, t, &pl);
+        sgl_fs_planes_fill(&pl, &ts->bp->varyings, e, l, 4 * q0, 4 * q1);
+        if (facing)
+            for (int i = 4 * q0; i < 4 * q1; i++) facing[i] = t->front_facing ? 1 : 0;
+    }
     const uint64_t live = sgl_ir_exec_run(e, sgl_fs_quad_mask(l->covered)) & l->covered;
-    if (live) write_fragments(r, live);
+    /* The fragments in lane order: triangle by triangle, as submitted. */
+    for (int q0 = 0, q1; live && q0 < ts->quads; q0 = q1) {
+        const sgl_bin_shaded *t = ts->quad_tri[q0];
+        for (q1 = q0 + 1; q1 < ts->quads && ts->quad_tri[q1] == t; q1++) {}
+        const uint64_t m = live & quad_range(q0, q1);
+        if (m) write_fragments(ts, t->target, m, 4 * q0, 4 * q1);
+    }
     l->covered = 0;
-    r->quads = 0;
+    ts->quads = 0;
 }
 
 /* Position of lane `lane` in its 8x8 block (the inverse of sgl_ir_lane). */
 static inline int lane_x(int lane) { return ((lane >> 2) & 3) * 2 + (lane & 1); }
 static inline int lane_y(int lane) { return (lane >> 4) * 2 + ((lane >> 1) & 1); }
 
-static void add_block(shade_run *r, int bx, int by, uint64_t covered)
+static void add_block(sgl_tile_shader *ts, const sgl_bin_shaded *t, int bx, int by, uint64_t covered)
 {
-    sgl_fs_lanes *l = &r->lanes;
+    sgl_fs_lanes *l = &ts->lanes;
     for (int q = 0; q < SGL_IR_QUADS; q++) {
         const uint64_t quad = (covered >> (4 * q)) & 0xF;
         if (!quad) continue;
         for (int k = 0; k < 4; k++) {
-            const int src = 4 * q + k, dst = 4 * r->quads + k;
+            const int src = 4 * q + k, dst = 4 * ts->quads + k;
             l->x[dst] = bx + lane_x(src);
             l->y[dst] = by + lane_y(src);
         }
-        l->covered |= quad << (4 * r->quads);
-        if (++r->quads == SGL_IR_QUADS) run_quads(r);
+        l->covered |= quad << (4 * ts->quads);
+        ts->quad_tri[ts->quads] = t;
+        if (++ts->quads == SGL_IR_QUADS) sgl_tile_shader_flush(ts);
     }
 }
 
@@ -216,29 +246,21 @@ static uint64_t block_coverage(const sgl_bin_shaded *t, int bx, int by, int x0, 
     return m;
 }
 
-void sgl_tile_shaded(const sgl_bin_shaded *t, const float *pool, sgl_rect tile, int band)
+void sgl_tile_shaded(sgl_tile_shader *ts, const sgl_bin_shaded *t, sgl_rect tile)
 {
     const int x0 = SGL_MAX(t->x0, tile.x0), x1 = SGL_MIN(t->x1, tile.x1 - 1);
     const int y0 = SGL_MAX(t->y0, tile.y0), y1 = SGL_MIN(t->y1, tile.y1 - 1);
     if (x0 > x1 || y0 > y1) return;
-    shade_run r;
-    r.t = t;
-    r.bp = t->program;
-    r.e = band_exec(t->program, band);
-    if (!r.e) return; /* out of memory in this thread: the triangle's part of the tile is lost */
-    const int n = t->program->varyings.count;
-    r.planes = t->planes;
-    r.planes.a0 = pool + t->pool;
-    r.planes.dadx = pool + t->pool + n;
-    r.planes.dady = pool + t->pool + 2 * n;
-    r.quads = 0;
-    r.lanes.covered = 0;
-    r.lanes.front_facing = t->front_facing;
-    r.lanes.antialiased = false;
+    if (ts->bp != t->program) {
+        /* another program or uniforms: the quads so far run first */
+        sgl_tile_shader_flush(ts);
+        ts->bp = t->program;
+        ts->e = band_exec(t->program, ts->band);
+    }
+    if (!ts->e) return; /* out of memory in this thread: the triangle's part of the tile is lost */
     for (int by = y0 & ~(BLOCK - 1); by <= y1; by += BLOCK)
         for (int bx = x0 & ~(BLOCK - 1); bx <= x1; bx += BLOCK) {
             const uint64_t covered = block_coverage(t, bx, by, x0, y0, x1, y1);
-            if (covered) add_block(&r, bx, by, covered);
+            if (covered) add_block(ts, t, bx, by, covered);
         }
-    run_quads(&r);
 }

@@ -57,8 +57,25 @@ SGL_HIDDEN void sgl_bin_program_destroy(sgl_bin_program *bp);
 SGL_HIDDEN sgl_bin_shaded *sgl_bins_add_shaded(sgl_context *ctx, const sgl_bin_target *target, sgl_fs_state *s,
                                                int x0, int y0, int x1, int y1, int nfloats, float **planes);
 
-/* The tile kernel: the part of t inside tile rectangle `tile`, shaded by
- * participant `band`; pool is the scene's plane pool. */
-SGL_HIDDEN void sgl_tile_shaded(const sgl_bin_shaded *t, const float *pool, sgl_rect tile, int band);
+/* The tile kernel. The quads of consecutive shaded commands of a tile
+ * with the same snapshot share runs of the program (16 quads, any
+ * triangles'), so small triangles do not each pay for 64 lanes; their
+ * fragments then go through the per-fragment operations in submission
+ * order. raster/bins.c's tile loop: sgl_tile_shader_begin (pool: the
+ * scene's plane pool, band: the participant), sgl_tile_shaded for each
+ * shaded command (the part of t inside tile rectangle `tile`), and
+ * sgl_tile_shader_flush before any other command and at the tile's end. */
+typedef struct sgl_tile_shader {
+    sgl_bin_program *bp;           /* of the quads collected */
+    sgl_ir_exec *e;                /* band's execution of bp */
+    const float *pool;
+    int band;
+    int quads;
+    const sgl_bin_shaded *quad_tri[SGL_IR_QUADS]; /* each quad's triangle */
+    sgl_fs_lanes lanes;
+} sgl_tile_shader;
+SGL_HIDDEN void sgl_tile_shader_begin(sgl_tile_shader *ts, const float *pool, int band);
+SGL_HIDDEN void sgl_tile_shaded(sgl_tile_shader *ts, const sgl_bin_shaded *t, sgl_rect tile);
+SGL_HIDDEN void sgl_tile_shader_flush(sgl_tile_shader *ts);
 
 #endif

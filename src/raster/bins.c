@@ -77,15 +77,21 @@ static void run_tile(const scene *b, int t, int band)
     sgl_rect r = {tx << SGL_TILE_SHIFT, ty << SGL_TILE_SHIFT, 0, 0};
     r.x1 = SGL_MIN(r.x0 + SGL_TILE_SIZE, b->width);
     r.y1 = SGL_MIN(r.y0 + SGL_TILE_SIZE, b->height);
+    sgl_tile_shader ts; /* shaded commands' quads, run together (raster/bin_shade.h) */
+    sgl_tile_shader_begin(&ts, b->planes, band);
     for (uint32_t i = 0; i < l->n; i++) {
         uint32_t c = l->cmd[i];
+        if (c & CMD_SHADED) {
+            sgl_tile_shaded(&ts, &b->shaded[c & ~CMD_SHADED], r);
+            continue;
+        }
+        sgl_tile_shader_flush(&ts);
         if (c & CMD_CLEAR)
             sgl_tile_clear(&b->clears[c & ~CMD_CLEAR], r);
-        else if (c & CMD_SHADED)
-            sgl_tile_shaded(&b->shaded[c & ~CMD_SHADED], b->planes, r, band);
         else
             sgl_tile_triangle(&b->tris[c], r);
     }
+    sgl_tile_shader_flush(&ts);
 }
 
 /* Each participant takes the next tile from a shared counter: a tile is

@@ -59,11 +59,11 @@ typedef struct sgl_fs_planes {
 } sgl_fs_planes;
 _Static_assert(SGL_FS_IN_COUNT <= 128, "sgl_fs_planes.constant holds a bit per varying");
 
-/* Fill execution e's inputs for the first n lanes of l (positions set):
+/* Fill execution e's inputs for lanes lo .. hi-1 of l (positions set):
  * gl_FragCoord, gl_PointCoord (0), the varyings of vy; l->z (clamped) and
  * l->coverage (1) too. Every lane computes what run_quads always has. */
 SGL_HIDDEN void sgl_fs_planes_fill(const sgl_fs_planes *pl, const sgl_fs_varyings *vy, sgl_ir_exec *e,
-                                   sgl_fs_lanes *l, int n);
+                                   sgl_fs_lanes *l, int lo, int hi);
 /* The view of t's planes. */
 SGL_HIDDEN void sgl_fs_triangle_planes(const sgl_fs_triangle *t, sgl_fs_planes *pl);
 

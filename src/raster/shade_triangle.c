@@ -90,10 +90,11 @@ void sgl_fs_triangle_planes(const sgl_fs_triangle *t, sgl_fs_planes *pl)
         if (t->constant[j]) pl->constant[j >> 6] |= 1ull << (j & 63);
 }
 
-void sgl_fs_planes_fill(const sgl_fs_planes *t, const sgl_fs_varyings *vy, sgl_ir_exec *e, sgl_fs_lanes *l, int n)
+void sgl_fs_planes_fill(const sgl_fs_planes *t, const sgl_fs_varyings *vy, sgl_ir_exec *e, sgl_fs_lanes *l, int lo,
+                        int hi)
 {
     float fx[SGL_IR_LANES], fy[SGL_IR_LANES], w[SGL_IR_LANES], inv[SGL_IR_LANES];
-    for (int i = 0; i < n; i++) {
+    for (int i = lo; i < hi; i++) {
         fx[i] = (float)l->x[i] + 0.5f;
         fy[i] = (float)l->y[i] + 0.5f;
         l->z[i] = sgl_clampf(t->z0 + t->dzdx * fx[i] + t->dzdy * fy[i], 0.0f, 1.0f);
@@ -102,25 +103,26 @@ void sgl_fs_planes_fill(const sgl_fs_planes *t, const sgl_fs_varyings *vy, sgl_i
         inv[i] = w[i] != 0.0f ? 1.0f / w[i] : 0.0f;
     }
     /* gl_FragCoord (GL 2.0 §3.11.2): the pixel centre, window z, 1/w_clip. */
+    const size_t bytes = sizeof(float) * (size_t)(hi - lo);
     float *fc[4];
     for (int c = 0; c < 4; c++) fc[c] = sgl_ir_exec_input(e, SGL_FS_IN_FRAG_COORD + (uint32_t)c);
-    if (fc[0]) memcpy(fc[0], fx, sizeof(float) * (size_t)n);
-    if (fc[1]) memcpy(fc[1], fy, sizeof(float) * (size_t)n);
-    if (fc[2]) memcpy(fc[2], l->z, sizeof(float) * (size_t)n);
-    if (fc[3]) memcpy(fc[3], w, sizeof(float) * (size_t)n);
+    if (fc[0]) memcpy(fc[0] + lo, fx + lo, bytes);
+    if (fc[1]) memcpy(fc[1] + lo, fy + lo, bytes);
+    if (fc[2]) memcpy(fc[2] + lo, l->z + lo, bytes);
+    if (fc[3]) memcpy(fc[3] + lo, w + lo, bytes);
     for (int c = 0; c < 2; c++) { /* gl_PointCoord outside point sprites */
         float *pc = sgl_ir_exec_input(e, SGL_FS_IN_POINT_COORD + (uint32_t)c);
-        if (pc) memset(pc, 0, sizeof(float) * (size_t)n);
+        if (pc) memset(pc + lo, 0, bytes);
     }
     for (int j = 0; j < vy->count; j++) {
         float *in = sgl_ir_exec_input(e, vy->slot[j]);
         const float a0 = t->a0[j], dadx = t->dadx[j], dady = t->dady[j];
         if ((t->constant[j >> 6] >> (j & 63)) & 1) {
-            for (int i = 0; i < n; i++) in[i] = a0;
+            for (int i = lo; i < hi; i++) in[i] = a0;
         } else if (t->perspective) {
-            for (int i = 0; i < n; i++) in[i] = (a0 + dadx * fx[i] + dady * fy[i]) * inv[i];
+            for (int i = lo; i < hi; i++) in[i] = (a0 + dadx * fx[i] + dady * fy[i]) * inv[i];
         } else {
-            for (int i = 0; i < n; i++) in[i] = a0 + dadx * fx[i] + dady * fy[i];
+            for (int i = lo; i < hi; i++) in[i] = a0 + dadx * fx[i] + dady * fy[i];
         }
     }
 }
@@ -133,7 +135,7 @@ static void run_quads(sgl_context *ctx, sgl_fs_state *s, sgl_fs_triangle *t)
     /* Only the lanes of the quads collected are run (and read after). */
     sgl_fs_planes pl;
     sgl_fs_triangle_planes(t, &pl);
-    sgl_fs_planes_fill(&pl, sgl_fs_varyings_of(s), sgl_fs_exec(s), l, 4 * t->quads);
+    sgl_fs_planes_fill(&pl, sgl_fs_varyings_of(s), sgl_fs_exec(s), l, 0, 4 * t->quads);
     l->front_facing = t->front_facing;
     l->antialiased = false;
     sgl_fs_shade(ctx, s, l);
