@@ -78,6 +78,36 @@ static sgl_ir_exec *band_exec(sgl_bin_program *bp, int band)
 
 static inline float clamp01(float v) { return sgl_clampf(v, 0.0f, 1.0f); }
 
+/* The depth test (func: the target's, a constant where inlined), depth
+ * write, blending and store of each fragment of `live`, in lane order. */
+static inline __attribute__((always_inline)) void store_fragments(const sgl_bin_target *tg, const sgl_fs_lanes *l,
+                                                                   float (*c)[SGL_IR_LANES], uint32_t *px,
+                                                                   const uint32_t *zq, uint64_t live, GLenum func)
+{
+    for (uint64_t m = live; m; m &= m - 1) {
+        const int i = __builtin_ctzll(m), x = l->x[i], y = l->y[i];
+        if (tg->depth) {
+            uint32_t *dp = tg->depth + (size_t)y * (size_t)tg->depth_width + (size_t)x;
+            if (!sgl_fragment_compare(func, zq[i], *dp)) continue;
+            if (tg->depth_write) *dp = zq[i];
+        }
+        uint8_t *p = tg->color + (ptrdiff_t)y * tg->color_stride + (ptrdiff_t)x * 4;
+        if (tg->blend) {
+            uint32_t old;
+            memcpy(&old, p, 4);
+            float sc[4], d[4];
+            for (int k = 0; k < 4; k++) {
+                sc[k] = c[k][i];
+                d[k] = (float)((old >> tg->shift[k]) & 255u) * (1.0f / 255.0f);
+            }
+            sgl_fragment_blend_with(tg->blend_src, tg->blend_dst, tg->blend_eq, tg->blend_color, sc, d);
+            px[i] = 0;
+            for (int k = 0; k < 4; k++) px[i] |= (uint32_t)sgl_float_to_unorm8(sc[k]) << tg->shift[k];
+        }
+        memcpy(p, &px[i], 4);
+    }
+}
+
 /* The fragments `live` of lanes lo .. hi-1 (one triangle's) through its
  * target's operations: what fragment/ does for them in the state
  * sgl_fragment_binnable accepts. Colours (clamped, §3.11.6; components
@@ -113,30 +143,13 @@ static void write_fragments(const sgl_tile_shader *ts, const sgl_bin_target *tg,
     }
     const int s0 = tg->shift[0], s1 = tg->shift[1], s2 = tg->shift[2], s3 = tg->shift[3];
     if (!tg->blend)
-        for (int i = lo; i < hi; i++)
-            px[i] = (uint32_t)sgl_float_to_unorm8(c[0][i]) << s0 | (uint32_t)sgl_float_to_unorm8(c[1][i]) << s1 |
-                    (uint32_t)sgl_float_to_unorm8(c[2][i]) << s2 | (uint32_t)sgl_float_to_unorm8(c[3][i]) << s3;
-    for (uint64_t m = live; m; m &= m - 1) {
-        const int i = __builtin_ctzll(m), x = l->x[i], y = l->y[i];
-        if (tg->depth) {
-            uint32_t *dp = tg->depth + (size_t)y * (size_t)tg->depth_width + (size_t)x;
-            if (!sgl_fragment_compare(tg->depth_func, zq[i], *dp)) continue;
-            if (tg->depth_write) *dp = zq[i];
-        }
-        uint8_t *p = tg->color + (ptrdiff_t)y * tg->color_stride + (ptrdiff_t)x * 4;
-        if (tg->blend) {
-            uint32_t old;
-            memcpy(&old, p, 4);
-            float sc[4], d[4];
-            for (int k = 0; k < 4; k++) {
-                sc[k] = c[k][i];
-                d[k] = (float)((old >> tg->shift[k]) & 255u) * (1.0f / 255.0f);
-            }
-            sgl_fragment_blend_with(tg->blend_src, tg->blend_dst, tg->blend_eq, tg->blend_color, sc, d);
-            px[i] = 0;
-            for (int k = 0; k < 4; k++) px[i] |= (uint32_t)sgl_float_to_unorm8(sc[k]) << tg->shift[k];
-        }
-        memcpy(p, &px[i], 4);
+        for (int i = lo; i < hi; i++) /* sgl_float_to_unorm8 of each channel */
+            px[i] = sgl_float_to_unorm(c[0][i], 255.0f) << s0 | sgl_float_to_unorm(c[1][i], 255.0f) << s1 |
+                    sgl_float_to_unorm(c[2][i], 255.0f) << s2 | sgl_float_to_unorm(c[3][i], 255.0f) << s3;
+    switch (tg->depth ? tg->depth_func : GL_ALWAYS) {
+    case GL_LESS: store_fragments(tg, l, c, px, zq, live, GL_LESS); break;
+    case GL_LEQUAL: store_fragments(tg, l, c, px, zq, live, GL_LEQUAL); break;
+    default: store_fragments(tg, l, c, px, zq, live, tg->depth ? tg->depth_func : GL_ALWAYS); break;
     }
 }
 
@@ -231,6 +244,7 @@ static uint64_t block_coverage(const sgl_bin_shaded *t, int bx, int by, int x0, 
         const int64_t lo = e + SGL_MIN(a * (c1 - c0), 0) + SGL_MIN(b * (r1 - r0), 0);
         full = lo >= 0;
     }
+    if (full && c0 == bx && r0 == by && c1 == bx + BLOCK - 1 && r1 == by + BLOCK - 1) return ~0ull;
     uint64_t m = 0;
     for (int y = r0; y <= r1; y++) {
         int64_t e0 = t->c[0] + t->a[0] * c0 + t->b[0] * y;

@@ -94,12 +94,17 @@ void sgl_fs_planes_fill(const sgl_fs_planes *t, const sgl_fs_varyings *vy, sgl_i
                         int hi)
 {
     float fx[SGL_IR_LANES], fy[SGL_IR_LANES], w[SGL_IR_LANES], inv[SGL_IR_LANES];
+    /* the planes in locals: the stores to l below cannot change them, so
+     * the loops vectorise */
+    const float z0 = t->z0, dzdx = t->dzdx, dzdy = t->dzdy, w0 = t->w0, dwdx = t->dwdx, dwdy = t->dwdy;
     for (int i = lo; i < hi; i++) {
         fx[i] = (float)l->x[i] + 0.5f;
         fy[i] = (float)l->y[i] + 0.5f;
-        l->z[i] = sgl_clampf(t->z0 + t->dzdx * fx[i] + t->dzdy * fy[i], 0.0f, 1.0f);
+    }
+    for (int i = lo; i < hi; i++) {
+        l->z[i] = sgl_clampf(z0 + dzdx * fx[i] + dzdy * fy[i], 0.0f, 1.0f);
         l->coverage[i] = 1.0f;
-        w[i] = t->w0 + t->dwdx * fx[i] + t->dwdy * fy[i];
+        w[i] = w0 + dwdx * fx[i] + dwdy * fy[i];
         inv[i] = w[i] != 0.0f ? 1.0f / w[i] : 0.0f;
     }
     /* gl_FragCoord (GL 2.0 §3.11.2): the pixel centre, window z, 1/w_clip. */
