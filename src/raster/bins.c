@@ -78,20 +78,23 @@ static void run_tile(const scene *b, int t, int band)
     r.x1 = SGL_MIN(r.x0 + SGL_TILE_SIZE, b->width);
     r.y1 = SGL_MIN(r.y0 + SGL_TILE_SIZE, b->height);
     sgl_tile_shader ts; /* shaded commands' quads, run together (raster/bin_shade.h) */
-    sgl_tile_shader_begin(&ts, b->planes, band);
+    bool shading = false;
     for (uint32_t i = 0; i < l->n; i++) {
         uint32_t c = l->cmd[i];
         if (c & CMD_SHADED) {
+            if (!shading) sgl_tile_shader_begin(&ts, b->planes, band);
             sgl_tile_shaded(&ts, &b->shaded[c & ~CMD_SHADED], r);
+            shading = true;
             continue;
         }
-        sgl_tile_shader_flush(&ts);
+        if (shading) sgl_tile_shader_flush(&ts);
+        shading = false;
         if (c & CMD_CLEAR)
             sgl_tile_clear(&b->clears[c & ~CMD_CLEAR], r);
         else
             sgl_tile_triangle(&b->tris[c], r);
     }
-    sgl_tile_shader_flush(&ts);
+    if (shading) sgl_tile_shader_flush(&ts);
 }
 
 /* Each participant takes the next tile from a shared counter: a tile is
