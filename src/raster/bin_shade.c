@@ -77,6 +77,15 @@ static sgl_ir_exec *band_exec(sgl_bin_program *bp, int band)
 }
 
 static inline float clamp01(float v) { return sgl_clampf(v, 0.0f, 1.0f); }
+/* sgl_float_to_unorm8 of a c already in [0,1] (its clamp is then the
+ * identity): the same rounding, without the selects that keep the packing
+ * loop from vectorising. */
+static inline uint32_t unit_to_unorm8(float c)
+{
+    float v = c * 255.0f;
+    v = (v + 12582912.0f) - 12582912.0f;
+    return (uint32_t)(int32_t)v;
+}
 
 /* The depth test (func: the target's, a constant where inlined), depth
  * write, blending and store of each fragment of `live`, in lane order. */
@@ -143,9 +152,9 @@ static void write_fragments(const sgl_tile_shader *ts, const sgl_bin_target *tg,
     }
     const int s0 = tg->shift[0], s1 = tg->shift[1], s2 = tg->shift[2], s3 = tg->shift[3];
     if (!tg->blend)
-        for (int i = lo; i < hi; i++) /* sgl_float_to_unorm8 of each channel */
-            px[i] = sgl_float_to_unorm(c[0][i], 255.0f) << s0 | sgl_float_to_unorm(c[1][i], 255.0f) << s1 |
-                    sgl_float_to_unorm(c[2][i], 255.0f) << s2 | sgl_float_to_unorm(c[3][i], 255.0f) << s3;
+        for (int i = lo; i < hi; i++)
+            px[i] = unit_to_unorm8(c[0][i]) << s0 | unit_to_unorm8(c[1][i]) << s1 | unit_to_unorm8(c[2][i]) << s2 |
+                    unit_to_unorm8(c[3][i]) << s3;
     switch (tg->depth ? tg->depth_func : GL_ALWAYS) {
     case GL_LESS: store_fragments(tg, l, c, px, zq, live, GL_LESS); break;
     case GL_LEQUAL: store_fragments(tg, l, c, px, zq, live, GL_LEQUAL); break;

@@ -104,9 +104,13 @@ void sgl_fs_planes_fill(const sgl_fs_planes *t, const sgl_fs_varyings *vy, sgl_i
     for (int i = lo; i < hi; i++) {
         l->z[i] = sgl_clampf(z0 + dzdx * fx[i] + dzdy * fy[i], 0.0f, 1.0f);
         l->coverage[i] = 1.0f;
-        w[i] = w0 + dwdx * fx[i] + dwdy * fy[i];
-        inv[i] = w[i] != 0.0f ? 1.0f / w[i] : 0.0f;
     }
+    /* 1/w for every lane, then 0 where w is 0: two loops that vectorise */
+    for (int i = lo; i < hi; i++) {
+        w[i] = w0 + dwdx * fx[i] + dwdy * fy[i];
+        inv[i] = 1.0f / w[i];
+    }
+    for (int i = lo; i < hi; i++) inv[i] = w[i] != 0.0f ? inv[i] : 0.0f;
     /* gl_FragCoord (GL 2.0 §3.11.2): the pixel centre, window z, 1/w_clip. */
     const size_t bytes = sizeof(float) * (size_t)(hi - lo);
     float *fc[4];
