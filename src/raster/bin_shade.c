@@ -67,6 +67,7 @@ void sgl_bin_program_destroy(sgl_bin_program *bp)
  * program samples nothing). NULL on out of memory. */
 static sgl_ir_exec *band_exec(sgl_bin_program *bp, int band)
 {
+    if (band < 0 || band >= SGL_BIN_MAX_BANDS) return NULL; /* more participants than workers.c starts */
     sgl_ir_exec *e = bp->exec[band];
     if (e) return e;
     e = sgl_ir_exec_create(bp->program->ir[SGL_GLSL_STAGE_FRAGMENT]);
@@ -224,6 +225,18 @@ static inline int lane_y(int lane) { return (lane >> 4) * 2 + ((lane >> 1) & 1);
 static void add_block(sgl_tile_shader *ts, const sgl_bin_shaded *t, int bx, int by, uint64_t covered)
 {
     sgl_fs_lanes *l = &ts->lanes;
+    if (covered == ~0ull && ts->quads == 0) {
+        /* a whole block into an empty run: its lanes as they are */
+        for (int i = 0; i < SGL_IR_LANES; i++) {
+            l->x[i] = bx + lane_x(i);
+            l->y[i] = by + lane_y(i);
+        }
+        for (int q = 0; q < SGL_IR_QUADS; q++) ts->quad_tri[q] = t;
+        l->covered = ~0ull;
+        ts->quads = SGL_IR_QUADS;
+        sgl_tile_shader_flush(ts);
+        return;
+    }
     for (int q = 0; q < SGL_IR_QUADS; q++) {
         const uint64_t quad = (covered >> (4 * q)) & 0xF;
         if (!quad) continue;
