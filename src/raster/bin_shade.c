@@ -5,6 +5,7 @@
  * per-fragment operations of the record's target, with fragment/'s
  * arithmetic (spec 4.1.6 depth test, 4.1.8 blending). */
 #include "raster/bin_shade.h"
+#include "texture/shader_sample.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -14,12 +15,7 @@
 bool sgl_bin_shade_supported(const sgl_context *ctx)
 {
     const sgl_glsl_program *p = ctx->program.executable;
-    if (!p || !p->ir[SGL_GLSL_STAGE_FRAGMENT]) return false;
-    /* Texture objects and bindings are read when the program samples:
-     * such programs stay on the calling thread. */
-    for (int i = 0; i < p->sampler_count; i++)
-        if (p->samplers[i].stage == SGL_GLSL_STAGE_FRAGMENT) return false;
-    return true;
+    return p && p->ir[SGL_GLSL_STAGE_FRAGMENT];
 }
 
 sgl_bin_program *sgl_bin_program_create(const sgl_context *ctx, sgl_fs_state *s)
@@ -45,26 +41,61 @@ sgl_bin_program *sgl_bin_program_create(const sgl_context *ctx, sgl_fs_state *s)
         if (SGL_FS_OUT_COLOR + c < ir->noutput_slots && ir->output_reg[SGL_FS_OUT_COLOR + c] != SGL_IR_NOREG)
             bp->color_slot = SGL_FS_OUT_COLOR;
     bp->writes_depth = p->fragment_writes_depth;
+    if (p->sampler_count) {
+        bp->sampler_object = calloc((size_t)p->sampler_count, sizeof *bp->sampler_object);
+        bp->sampler_unit_bias = calloc((size_t)p->sampler_count, sizeof *bp->sampler_unit_bias);
+        if (!bp->sampler_object || !bp->sampler_unit_bias) {
+            sgl_bin_program_destroy(bp);
+            return NULL;
+        }
+        bp->sampler_count = p->sampler_count;
+        /* the bindings now (completeness is computed here, on this thread) */
+        const sgl_shader_sampling now = {.ctx = ctx, .program = p, .stage = SGL_GLSL_STAGE_FRAGMENT};
+        for (int i = 0; i < p->sampler_count; i++)
+            bp->sampler_object[i] = sgl_shader_sampler_object(&now, (uint32_t)i, &bp->sampler_unit_bias[i]);
+    }
     return bp;
+}
+
+/* The IR's texture callback for a snapshot: the objects resolved when it
+ * was taken. */
+static void sample_snapshot(void *user, const sgl_ir_tex_request *rq, float *const out[4])
+{
+    const sgl_bin_program *bp = user;
+    const bool known = rq->sampler < (uint32_t)bp->sampler_count;
+    sgl_shader_sample_object(known ? bp->sampler_object[rq->sampler] : NULL,
+                             known ? bp->sampler_unit_bias[rq->sampler] : 0.0f, rq, out);
 }
 
 bool sgl_bin_program_is_current(const sgl_bin_program *bp, const sgl_context *ctx)
 {
     const sgl_glsl_program *p = ctx->program.executable;
-    return bp->program == p && bp->block_generation == p->block_generation;
+    if (bp->program != p || bp->block_generation != p->block_generation) return false;
+    /* the same objects bound to the samplers' units (glBindTexture does
+     * not flush) */
+    const sgl_shader_sampling now = {.ctx = ctx, .program = p, .stage = SGL_GLSL_STAGE_FRAGMENT};
+    for (int i = 0; i < bp->sampler_count; i++) {
+        float bias = 0.0f;
+        if (sgl_shader_sampler_object(&now, (uint32_t)i, &bias) != bp->sampler_object[i] ||
+            bias != bp->sampler_unit_bias[i])
+            return false;
+    }
+    return true;
 }
 
 void sgl_bin_program_destroy(sgl_bin_program *bp)
 {
     if (!bp) return;
     for (int i = 0; i < SGL_BIN_MAX_BANDS; i++) sgl_ir_exec_destroy(bp->exec[i]);
-    sgl_glsl_program_unref(bp->program);
+    if (bp->program) sgl_glsl_program_unref(bp->program);
+    free(bp->sampler_object);
+    free(bp->sampler_unit_bias);
     free(bp->uniforms);
     free(bp);
 }
 
-/* Band's execution context for bp, made on first use (no sampler: the
- * program samples nothing). NULL on out of memory. */
+/* Band's execution context for bp, made on first use. NULL on out of
+ * memory. */
 static sgl_ir_exec *band_exec(sgl_bin_program *bp, int band)
 {
     if (band < 0 || band >= SGL_BIN_MAX_BANDS) return NULL; /* more participants than workers.c starts */
@@ -73,6 +104,7 @@ static sgl_ir_exec *band_exec(sgl_bin_program *bp, int band)
     e = sgl_ir_exec_create(bp->program->ir[SGL_GLSL_STAGE_FRAGMENT]);
     if (!e) return NULL;
     sgl_ir_exec_set_uniforms(e, bp->uniforms, bp->uniform_words);
+    sgl_ir_exec_set_sampler(e, sample_snapshot, bp);
     bp->exec[band] = e;
     return e;
 }

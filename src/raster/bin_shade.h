@@ -2,11 +2,13 @@
  * GLSL fragment program are binned like fixed-function ones (raster/
  * bins.h) when the per-fragment operations after the program are the tile
  * kernels' (sgl_fragment_binnable: depth test, blending, one 8-bit colour
- * buffer) and the program samples no texture. The record holds the edge
+ * buffer). The record holds the edge
  * functions, the input planes (raster/shade.h sgl_fs_planes, the varyings'
  * in the scene's plane pool) and a pointer to an immutable snapshot of the
- * program: its IR, referenced, and a copy of its uniform block taken when
- * binned (uniforms may change before the bins run). Each participant of a
+ * program: its IR, referenced, a copy of its uniform block taken when
+ * binned (uniforms may change before the bins run) and the texture object
+ * each sampler reads then (bindings may change too; the objects' contents
+ * do not without a flush). Each participant of a
  * scene's run (raster/workers.h band) shades with an execution context of
  * its own, made from the snapshot on first use: the same program, uniforms
  * and inputs in every lane whichever thread runs a tile, so the image is
@@ -28,6 +30,12 @@ typedef struct sgl_bin_program {
     sgl_fs_varyings varyings;
     uint32_t color_slot;           /* SGL_FS_OUT_COLOR (gl_FragColor) or SGL_FS_OUT_DATA0 */
     bool writes_depth;
+    /* per sampler index: the texture object it reads, resolved when
+     * binned (NULL: (0, 0, 0, 1)), and its unit's LOD bias; every change
+     * to an object's images or parameters flushes the bins first */
+    const struct sgl_tex_object **sampler_object;
+    float *sampler_unit_bias;
+    int sampler_count;
     sgl_ir_exec *exec[SGL_BIN_MAX_BANDS]; /* band i's, made by band i */
 } sgl_bin_program;
 

@@ -24,7 +24,7 @@ static int sampler_target(sgl_glsl_sampler_dim dim)
  * returns (0, 0, 0, 1): an out-of-range unit, no target for the sampler
  * type, or an incomplete texture (§3.8.10). *unit_bias: the unit's LOD
  * bias (GL_TEXTURE_LOD_BIAS of GL_TEXTURE_FILTER_CONTROL). */
-static sgl_tex_object *sampler_object(const sgl_shader_sampling *s, uint32_t index, float *unit_bias)
+const struct sgl_tex_object *sgl_shader_sampler_object(const sgl_shader_sampling *s, uint32_t index, float *unit_bias)
 {
     const sgl_glsl_program *p = s->program;
     if (!p || index >= (uint32_t)p->sampler_count || !s->ctx->tex) return NULL;
@@ -43,7 +43,13 @@ void sgl_shader_sample(void *user, const sgl_ir_tex_request *rq, float *const ou
 {
     const sgl_shader_sampling *s = user;
     float unit_bias = 0.0f;
-    const sgl_tex_object *o = sampler_object(s, rq->sampler, &unit_bias);
+    const sgl_tex_object *o = sgl_shader_sampler_object(s, rq->sampler, &unit_bias);
+    sgl_shader_sample_object(o, unit_bias, rq, out);
+}
+
+void sgl_shader_sample_object(const struct sgl_tex_object *o, float unit_bias, const sgl_ir_tex_request *rq,
+                              float *const out[4])
+{
     /* §3.8.8: the object's and the unit's biases, then the shader's. */
     const float fixed_bias = o ? o->lod_bias + unit_bias : 0.0f;
     const bool derivatives = rq->lod_kind != SGL_IR_LOD_EXPLICIT && rq->ddx[0] != NULL;

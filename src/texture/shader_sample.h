@@ -24,5 +24,14 @@ typedef struct sgl_shader_sampling {
 
 /* user: an sgl_shader_sampling. */
 SGL_HIDDEN void sgl_shader_sample(void *user, const sgl_ir_tex_request *rq, float *const out[4]);
+/* Its two halves, for a caller that resolves the samplers once and
+ * samples later (raster/bin_shade.c, from the tile workers): the complete
+ * texture object sampler `index` reads now, and its unit's LOD bias (NULL:
+ * lookups return (0, 0, 0, 1)); and the lookups of rq from such an object,
+ * which only read it. */
+SGL_HIDDEN const struct sgl_tex_object *sgl_shader_sampler_object(const sgl_shader_sampling *s, uint32_t index,
+                                                                  float *unit_bias);
+SGL_HIDDEN void sgl_shader_sample_object(const struct sgl_tex_object *o, float unit_bias, const sgl_ir_tex_request *rq,
+                                         float *const out[4]);
 
 #endif

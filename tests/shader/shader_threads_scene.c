@@ -80,6 +80,16 @@ int main(int argc, char **argv)
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 32, 32, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    /* a second texture, bound between shaded draws (which does not flush
+     * the bins: the binned triangles keep the object they were drawn with) */
+    GLuint tex2;
+    for (int i = 0; i < 32 * 32 * 4; i++) texels[i] = (uint8_t)(rnd() * 255.0f);
+    glGenTextures(1, &tex2);
+    glBindTexture(GL_TEXTURE_2D, tex2);
+    glTexParameteri(GL_TEXTURE_2D, GL_GENERATE_MIPMAP, GL_TRUE);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 16, 16, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST_MIPMAP_LINEAR);
+    glBindTexture(GL_TEXTURE_2D, tex);
     GLuint swirl = program("uniform sampler2D s;\n"
                            "void main() {\n"
                            "    vec4 t = texture2D(s, gl_TexCoord[0].st + 0.1 * sin(gl_FragCoord.yx * 0.05));\n"
@@ -107,6 +117,9 @@ int main(int argc, char **argv)
         triangles(3000, 10); /* fixed function: binned */
         glUseProgram(round & 1 ? swirl : plain);
         triangles(300, 30);
+        glBindTexture(GL_TEXTURE_2D, tex2);
+        triangles(100, 30);
+        glBindTexture(GL_TEXTURE_2D, tex);
         glEnable(GL_BLEND);
         glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
         triangles(100, 50);
