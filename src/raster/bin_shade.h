@@ -2,17 +2,17 @@
  * GLSL fragment program are binned like fixed-function ones (raster/
  * bins.h) when the per-fragment operations after the program are the tile
  * kernels' (sgl_fragment_binnable: depth test, blending, one 8-bit colour
- * buffer). The record holds the edge
- * functions, the input planes (raster/shade.h sgl_fs_planes, the varyings'
- * in the scene's plane pool) and a pointer to an immutable snapshot of the
- * program: its IR, referenced, a copy of its uniform block taken when
- * binned (uniforms may change before the bins run) and the texture object
- * each sampler reads then (bindings may change too; the objects' contents
- * do not without a flush). Each participant of a
- * scene's run (raster/workers.h band) shades with an execution context of
- * its own, made from the snapshot on first use: the same program, uniforms
- * and inputs in every lane whichever thread runs a tile, so the image is
- * identical for any SOFTGL_THREADS, and the same as fragment/'s path. */
+ * buffer). The record holds the edge functions, the input planes
+ * (raster/shade.h sgl_fs_planes, the varyings' in the scene's plane pool)
+ * and a pointer to an immutable snapshot of the program: its IR,
+ * referenced, a copy of its uniform block taken when binned (uniforms may
+ * change before the bins run) and the texture object each sampler reads
+ * then (bindings may change too; the objects' contents do not without a
+ * flush). Each participant of a scene's run (raster/workers.h band) shades
+ * with an execution context of its own, made from the snapshot on first
+ * use: the same program, uniforms and inputs in every lane whichever
+ * thread runs a tile, so the image is identical for any SOFTGL_THREADS,
+ * and the same as fragment/'s path. */
 #ifndef SGL_BIN_SHADE_H
 #define SGL_BIN_SHADE_H
 
