@@ -25,6 +25,9 @@
 #define BLOCK 8
 
 enum depth_kind { DEPTH_OFF, DEPTH_LESS, DEPTH_LEQUAL, DEPTH_OTHER };
+/* What the state adds to the primary colour, fixed in a kernel: nothing,
+ * blending, or whatever the target says (texturing, blending). */
+enum shade_kind { SHADE_PLAIN, SHADE_BLEND, SHADE_ANY };
 
 typedef void (*block_fn)(const sgl_bin_tri *t, int px0, int r0, int rows, int n, const unsigned *cover);
 
@@ -51,7 +54,7 @@ typedef void (*block_fn)(const sgl_bin_tri *t, int px0, int r0, int rows, int n,
 #undef KTARGET
 #endif
 
-static const block_fn (*kernel_table(void))[2][2]
+static const block_fn (*kernel_table(void))[4][2][2]
 {
 #ifdef SGL_TILE_AVX2
     if (sgl_cpu_use_avx2()) return kernels_avx2;
@@ -66,7 +69,8 @@ static block_fn select_kernel(const sgl_bin_tri *t)
     /* Flat colours need no 1/w, texture coordinates do. */
     const bool p = t->perspective && (!t->flat || tg->textured);
     int k = !tg->depth ? 0 : tg->depth_func == GL_LESS ? 1 : tg->depth_func == GL_LEQUAL ? 2 : 3;
-    return kernel_table()[k][tg->depth && tg->depth_write][p];
+    const enum shade_kind sk = tg->textured ? SHADE_ANY : tg->blend ? SHADE_BLEND : SHADE_PLAIN;
+    return kernel_table()[sk][k][tg->depth && tg->depth_write][p];
 }
 
 /* Where rectangle [c0,c1] x [r0,r1] lies against the three edges: some

@@ -70,16 +70,23 @@ KINLINE VF KNAME(vmax)(VF a, VF b)
  * does (the sum with 2^23 + 2^22 rounds in the FPU's mode). */
 KINLINE VI KNAME(to_bytes)(VF c)
 {
+#if KW == 8
+    /* cvtps2dq rounds in the same mode, to the same integer */
+    return (VI)_mm256_cvtps_epi32((__m256)(c * 255.0f));
+#elif defined(__SSE2__)
+    return (VI)_mm_cvtps_epi32((__m128)(c * 255.0f));
+#else
     const VF k = (VF){0} + 12582912.0f;
     return __builtin_convertvector((c * 255.0f + k) - k, VI);
+#endif
 }
 
 /* Window z in [0,1] to the depth buffer's integers exactly as
  * sgl_depth_from_float computes them (in double: z * (2^bits - 1) + 0.5,
  * truncated), so every path stores the same value for the same z. */
-KINLINE VU KNAME(depth_quantize)(VF z, double zmax)
+KINLINE VU KNAME(depth_quantize)(VF z, double zmax, bool zsmall)
 {
-    if (zmax < 2147483647.0) {
+    if (zsmall) { /* zmax < 2^31 - 1: the lanes' results fit int32 */
 #if KW == 8
         const __m256d m = _mm256_set1_pd(zmax), h = _mm256_set1_pd(0.5);
         __m256d lo = _mm256_add_pd(_mm256_mul_pd(_mm256_cvtps_pd(_mm256_castps256_ps128((__m256)z)), m), h);
@@ -163,10 +170,17 @@ KINLINE void KNAME(blend)(const sgl_bin_target *tg, VF *c, VU old)
     for (int k = 0; k < 4; k++) c[k] = KNAME(clamp01)(out[k]);
 }
 
+/* Any lane of mask m (every lane all ones or all zeros) set. */
 KINLINE bool KNAME(any_lane)(VI m)
 {
+#if KW == 8
+    return !_mm256_testz_si256((__m256i)m, (__m256i)m);
+#elif defined(__SSE2__)
+    return _mm_movemask_ps((__m128)m) != 0;
+#else
     VI z = {0};
     return memcmp(&m, &z, sizeof m) != 0;
+#endif
 }
 
 /* floorf per lane for |x| < 2^30 (texture.c's floor_small). */
@@ -316,46 +330,70 @@ KINLINE void KNAME(store_lanes)(uint32_t *p, int n, VU v)
 
 /* Shade the pixels of rows r0 .. r0+rows-1, columns px0 .. px0+n-1 (n <= 8)
  * whose bits are set in cover[row]: depth test and write, interpolate,
- * blend, pack and store. */
+ * blend, pack and store. `sk` fixes at compile time what the state adds to
+ * the primary colour (SHADE_ANY asks the target). */
 KINLINE void KNAME(shade_block)(const sgl_bin_tri *t, int px0, int r0, int rows, int n, const unsigned *cover,
-                                enum depth_kind dk, bool zwrite, bool persp)
+                                enum depth_kind dk, bool zwrite, bool persp, enum shade_kind sk)
 {
     enum { PARTS = BLOCK / KW };
     const sgl_bin_target *tg = t->target;
+    const bool textured = sk == SHADE_ANY && tg->textured;
+    const bool blend = sk == SHADE_BLEND || (sk == SHADE_ANY && tg->blend);
+    /* Without texturing a flat triangle's kernel has no 1/w (select_kernel),
+     * so its colour is the plane c = flat + 0 * x + 0 * y, clamped: the
+     * same value by the smooth code. */
+    const bool flat = sk == SHADE_ANY && t->flat;
+    const bool fold_flat = sk != SHADE_ANY && t->flat;
+    const bool zsmall = tg->depth_max < 2147483647.0;
     const int parts = (n + KW - 1) / KW;
     int nh[PARTS];
     /* The planes' x terms per lane, added first: v0 + dvdx * x + dvdy * y
      * in fragment/'s (raster/interp.c's) order, so the sums round alike. */
     VF zx[PARTS], wx[PARTS], cx[4][PARTS], tx[3][PARTS];
+    float dcdy[4];
+    for (int k = 0; k < 4; k++) dcdy[k] = fold_flat ? 0.0f : t->dcdy[k];
     for (int h = 0; h < PARTS; h++) {
         nh[h] = n - KW * h;
         const VF xs = ((float)px0 + 0.5f) + KNAME(lane_index)[h];
         zx[h] = t->z0 + t->dzdx * xs;
-        wx[h] = t->w0 + t->dwdx * xs;
-        for (int k = 0; k < 4; k++) cx[k][h] = t->c0[k] + t->dcdx[k] * xs;
-        for (int k = 0; k < 3; k++) tx[k][h] = t->t0[k] + t->dtdx[k] * xs;
+        if (persp) wx[h] = t->w0 + t->dwdx * xs;
+        for (int k = 0; k < 4; k++)
+            cx[k][h] = fold_flat ? KNAME(clamp01)((VF){0} + t->flat_color[k]) : t->c0[k] + t->dcdx[k] * xs;
+        if (textured)
+            for (int k = 0; k < 3; k++) tx[k][h] = t->t0[k] + t->dtdx[k] * xs;
     }
     VF flat_c[4];
-    for (int k = 0; k < 4; k++) flat_c[k] = KNAME(clamp01)((VF){0} + t->flat_color[k]);
+    if (flat)
+        for (int k = 0; k < 4; k++) flat_c[k] = KNAME(clamp01)((VF){0} + t->flat_color[k]);
     for (int r = 0; r < rows; r++) {
-        if (!cover[r]) continue;
+        const unsigned cov = cover[r];
+        if (!cov) continue;
         const int py = r0 + r;
         const float fy = (float)py + 0.5f;
         uint32_t *zrow = dk != DEPTH_OFF ? tg->depth + (size_t)py * (size_t)tg->depth_width + (size_t)px0 : NULL;
         uint32_t *crow = (uint32_t *)(void *)(tg->color + (ptrdiff_t)py * tg->color_stride + (ptrdiff_t)px0 * 4);
-        const float zy = t->dzdy * fy, wy = t->dwdy * fy;
-        float cy[4], ty[3];
-        for (int k = 0; k < 4; k++) cy[k] = t->dcdy[k] * fy;
-        for (int k = 0; k < 3; k++) ty[k] = t->dtdy[k] * fy;
+        const float zy = t->dzdy * fy, wy = persp ? t->dwdy * fy : 0.0f;
+        float cy[4], ty[3] = {0};
+        for (int k = 0; k < 4; k++) cy[k] = dcdy[k] * fy;
+        if (textured)
+            for (int k = 0; k < 3; k++) ty[k] = t->dtdy[k] * fy;
         for (int h = 0; h < parts; h++) {
-            VI pass = (((VI){0} + (int32_t)cover[r]) & KNAME(lane_bit)[h]) != 0;
-            if (!KNAME(any_lane)(pass)) continue;
+            const VI bit = KNAME(lane_bit)[h];
+            VI pass = (((VI){0} + (int32_t)cov) & bit) == bit;
+            if (PARTS > 1 && !KNAME(any_lane)(pass)) continue;
+            const bool whole = nh[h] >= KW;
             if (dk != DEPTH_OFF) {
-                const VU zq = KNAME(depth_quantize)(KNAME(clamp01)(zx[h] + zy), tg->depth_max);
-                const VU old = KNAME(load_lanes)(zrow + KW * h, nh[h]);
+                const VU zq = KNAME(depth_quantize)(KNAME(clamp01)(zx[h] + zy), tg->depth_max, zsmall);
+                const VU old = whole ? KNAME(load_lanes)(zrow + KW * h, KW) : KNAME(load_lanes)(zrow + KW * h, nh[h]);
                 pass &= KNAME(depth_pass)(dk, tg->depth_func, zq, old);
                 if (!KNAME(any_lane)(pass)) continue;
-                if (zwrite) KNAME(store_lanes)(zrow + KW * h, nh[h], (VU)(((VI)zq & pass) | ((VI)old & ~pass)));
+                if (zwrite) {
+                    const VU z = (VU)(((VI)zq & pass) | ((VI)old & ~pass));
+                    if (whole)
+                        KNAME(store_lanes)(zrow + KW * h, KW, z);
+                    else
+                        KNAME(store_lanes)(zrow + KW * h, nh[h], z);
+                }
             }
             VF c[4], inv = {0};
             if (persp) {
@@ -363,7 +401,7 @@ KINLINE void KNAME(shade_block)(const sgl_bin_tri *t, int px0, int r0, int rows,
                 inv = (VF)((VI)(1.0f / w) & (VI)(w != zero));
             }
             for (int k = 0; k < 4; k++) {
-                if (t->flat) {
+                if (flat) {
                     c[k] = flat_c[k];
                 } else {
                     c[k] = cx[k][h] + cy[k];
@@ -371,44 +409,54 @@ KINLINE void KNAME(shade_block)(const sgl_bin_tri *t, int px0, int r0, int rows,
                     c[k] = KNAME(clamp01)(c[k]);
                 }
             }
-            if (tg->textured) KNAME(texture)(tg, tx, ty, h, inv, persp, pass, c);
-            const VU old = KNAME(load_lanes)(crow + KW * h, nh[h]);
-            if (tg->blend) KNAME(blend)(tg, c, old);
+            if (textured) KNAME(texture)(tg, tx, ty, h, inv, persp, pass, c);
+            const VU old = whole ? KNAME(load_lanes)(crow + KW * h, KW) : KNAME(load_lanes)(crow + KW * h, nh[h]);
+            if (blend) KNAME(blend)(tg, c, old);
             VU px = {0};
             for (int k = 0; k < 4; k++) px |= (VU)KNAME(to_bytes)(c[k]) << tg->shift[k];
-            KNAME(store_lanes)(crow + KW * h, nh[h], (VU)(((VI)px & pass) | ((VI)old & ~pass)));
+            const VU out = (VU)(((VI)px & pass) | ((VI)old & ~pass));
+            if (whole)
+                KNAME(store_lanes)(crow + KW * h, KW, out);
+            else
+                KNAME(store_lanes)(crow + KW * h, nh[h], out);
         }
     }
 }
 
-#define BLOCK_KERNEL(NAME, DK, ZW, PERSP)                                                                        \
+#define BLOCK_KERNEL(NAME, DK, ZW, PERSP, SK)                                                                    \
     static KTARGET void KNAME(NAME)(const sgl_bin_tri *t, int px0, int r0, int rows, int n, const unsigned *cover) \
     {                                                                                                           \
-        KNAME(shade_block)(t, px0, r0, rows, n, cover, DK, ZW, PERSP);                                          \
+        KNAME(shade_block)(t, px0, r0, rows, n, cover, DK, ZW, PERSP, SK);                                      \
     }
-BLOCK_KERNEL(off_l, DEPTH_OFF, false, false)
-BLOCK_KERNEL(off_p, DEPTH_OFF, false, true)
-BLOCK_KERNEL(less_w_l, DEPTH_LESS, true, false)
-BLOCK_KERNEL(less_w_p, DEPTH_LESS, true, true)
-BLOCK_KERNEL(less_l, DEPTH_LESS, false, false)
-BLOCK_KERNEL(less_p, DEPTH_LESS, false, true)
-BLOCK_KERNEL(lequal_w_l, DEPTH_LEQUAL, true, false)
-BLOCK_KERNEL(lequal_w_p, DEPTH_LEQUAL, true, true)
-BLOCK_KERNEL(lequal_l, DEPTH_LEQUAL, false, false)
-BLOCK_KERNEL(lequal_p, DEPTH_LEQUAL, false, true)
-BLOCK_KERNEL(other_w_l, DEPTH_OTHER, true, false)
-BLOCK_KERNEL(other_w_p, DEPTH_OTHER, true, true)
-BLOCK_KERNEL(other_l, DEPTH_OTHER, false, false)
-BLOCK_KERNEL(other_p, DEPTH_OTHER, false, true)
+#define BLOCK_KERNELS(NAME, SK)                                                                                  \
+    BLOCK_KERNEL(NAME##_off_l, DEPTH_OFF, false, false, SK)                                                     \
+    BLOCK_KERNEL(NAME##_off_p, DEPTH_OFF, false, true, SK)                                                      \
+    BLOCK_KERNEL(NAME##_less_w_l, DEPTH_LESS, true, false, SK)                                                  \
+    BLOCK_KERNEL(NAME##_less_w_p, DEPTH_LESS, true, true, SK)                                                   \
+    BLOCK_KERNEL(NAME##_less_l, DEPTH_LESS, false, false, SK)                                                   \
+    BLOCK_KERNEL(NAME##_less_p, DEPTH_LESS, false, true, SK)                                                    \
+    BLOCK_KERNEL(NAME##_lequal_w_l, DEPTH_LEQUAL, true, false, SK)                                              \
+    BLOCK_KERNEL(NAME##_lequal_w_p, DEPTH_LEQUAL, true, true, SK)                                               \
+    BLOCK_KERNEL(NAME##_lequal_l, DEPTH_LEQUAL, false, false, SK)                                               \
+    BLOCK_KERNEL(NAME##_lequal_p, DEPTH_LEQUAL, false, true, SK)                                                \
+    BLOCK_KERNEL(NAME##_other_w_l, DEPTH_OTHER, true, false, SK)                                                \
+    BLOCK_KERNEL(NAME##_other_w_p, DEPTH_OTHER, true, true, SK)                                                 \
+    BLOCK_KERNEL(NAME##_other_l, DEPTH_OTHER, false, false, SK)                                                 \
+    BLOCK_KERNEL(NAME##_other_p, DEPTH_OTHER, false, true, SK)
+BLOCK_KERNELS(plain, SHADE_PLAIN)
+BLOCK_KERNELS(blend, SHADE_BLEND)
+BLOCK_KERNELS(any, SHADE_ANY)
+#undef BLOCK_KERNELS
 #undef BLOCK_KERNEL
 
-/* [depth: off, LESS, LEQUAL, other][depth write][perspective] */
-static const block_fn KNAME(kernels)[4][2][2] = {
-    {{KNAME(off_l), KNAME(off_p)}, {KNAME(off_l), KNAME(off_p)}},
-    {{KNAME(less_l), KNAME(less_p)}, {KNAME(less_w_l), KNAME(less_w_p)}},
-    {{KNAME(lequal_l), KNAME(lequal_p)}, {KNAME(lequal_w_l), KNAME(lequal_w_p)}},
-    {{KNAME(other_l), KNAME(other_p)}, {KNAME(other_w_l), KNAME(other_w_p)}},
-};
+/* [shade kind][depth: off, LESS, LEQUAL, other][depth write][perspective] */
+#define KERNEL_ROWS(NAME)                                                                                        \
+    {{{KNAME(NAME##_off_l), KNAME(NAME##_off_p)}, {KNAME(NAME##_off_l), KNAME(NAME##_off_p)}},                   \
+     {{KNAME(NAME##_less_l), KNAME(NAME##_less_p)}, {KNAME(NAME##_less_w_l), KNAME(NAME##_less_w_p)}},           \
+     {{KNAME(NAME##_lequal_l), KNAME(NAME##_lequal_p)}, {KNAME(NAME##_lequal_w_l), KNAME(NAME##_lequal_w_p)}},   \
+     {{KNAME(NAME##_other_l), KNAME(NAME##_other_p)}, {KNAME(NAME##_other_w_l), KNAME(NAME##_other_w_p)}}}
+static const block_fn KNAME(kernels)[3][4][2][2] = {KERNEL_ROWS(plain), KERNEL_ROWS(blend), KERNEL_ROWS(any)};
+#undef KERNEL_ROWS
 
 #undef VF
 #undef VI
