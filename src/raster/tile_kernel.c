@@ -26,8 +26,9 @@
 
 enum depth_kind { DEPTH_OFF, DEPTH_LESS, DEPTH_LEQUAL, DEPTH_OTHER };
 /* What the state adds to the primary colour, fixed in a kernel: nothing,
- * blending, or whatever the target says (texturing, blending). */
-enum shade_kind { SHADE_PLAIN, SHADE_BLEND, SHADE_ANY };
+ * blending, "over" blending (SRC_ALPHA, ONE_MINUS_SRC_ALPHA, FUNC_ADD), or
+ * whatever the target says (texturing, blending). */
+enum shade_kind { SHADE_PLAIN, SHADE_BLEND, SHADE_OVER, SHADE_ANY };
 
 typedef void (*block_fn)(const sgl_bin_tri *t, int px0, int r0, int rows, int n, const unsigned *cover);
 
@@ -62,6 +63,15 @@ static const block_fn (*kernel_table(void))[4][2][2]
     return kernels_w4;
 }
 
+static bool blend_over(const sgl_bin_target *tg)
+{
+    for (int a = 0; a < 2; a++)
+        if (tg->blend_src[a] != GL_SRC_ALPHA || tg->blend_dst[a] != GL_ONE_MINUS_SRC_ALPHA ||
+            tg->blend_eq[a] != GL_FUNC_ADD)
+            return false;
+    return true;
+}
+
 /* The kernel for a triangle's state, chosen once per triangle and tile. */
 static block_fn select_kernel(const sgl_bin_tri *t)
 {
@@ -69,7 +79,12 @@ static block_fn select_kernel(const sgl_bin_tri *t)
     /* Flat colours need no 1/w, texture coordinates do. */
     const bool p = t->perspective && (!t->flat || tg->textured);
     int k = !tg->depth ? 0 : tg->depth_func == GL_LESS ? 1 : tg->depth_func == GL_LEQUAL ? 2 : 3;
-    const enum shade_kind sk = tg->textured ? SHADE_ANY : tg->blend ? SHADE_BLEND : SHADE_PLAIN;
+    /* Only SHADE_ANY kernels handle depth buffers of 31 bits or more. */
+    const bool deep = tg->depth && tg->depth_max >= 2147483647.0;
+    const enum shade_kind sk = tg->textured || deep ? SHADE_ANY
+                               : !tg->blend         ? SHADE_PLAIN
+                               : blend_over(tg)     ? SHADE_OVER
+                                                    : SHADE_BLEND;
     return kernel_table()[sk][k][tg->depth && tg->depth_write][p];
 }
 

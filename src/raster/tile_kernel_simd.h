@@ -150,11 +150,19 @@ KINLINE VF KNAME(blend_factor)(GLenum f, int i, const VF *s, const VF *d, const 
     }
 }
 
-/* Blend the source colours c[] with the stored pixels `old` in place. */
-KINLINE void KNAME(blend)(const sgl_bin_target *tg, VF *c, VU old)
+/* Blend the source colours c[] with the stored pixels `old` in place.
+ * `over`: the factors and equations are known to be SRC_ALPHA,
+ * ONE_MINUS_SRC_ALPHA, FUNC_ADD for RGB and alpha (the same expressions,
+ * without the per-vector dispatch). */
+KINLINE void KNAME(blend)(const sgl_bin_target *tg, const int *shift, bool over, VF *c, VU old)
 {
     VF d[4], out[4];
-    for (int k = 0; k < 4; k++) d[k] = __builtin_convertvector((VI)((old >> tg->shift[k]) & 255u), VF) * (1.0f / 255.0f);
+    for (int k = 0; k < 4; k++) d[k] = __builtin_convertvector((VI)((old >> shift[k]) & 255u), VF) * (1.0f / 255.0f);
+    if (over) {
+        const VF one = (VF){0} + 1.0f, sa = c[3], da = one - c[3];
+        for (int k = 0; k < 4; k++) c[k] = KNAME(clamp01)(c[k] * sa + d[k] * da);
+        return;
+    }
     for (int k = 0; k < 4; k++) {
         const int a = k == 3;
         const VF s = c[k] * KNAME(blend_factor)(tg->blend_src[a], k, c, d, tg->blend_color);
@@ -338,14 +346,21 @@ KINLINE void KNAME(shade_block)(const sgl_bin_tri *t, int px0, int r0, int rows,
     enum { PARTS = BLOCK / KW };
     const sgl_bin_target *tg = t->target;
     const bool textured = sk == SHADE_ANY && tg->textured;
-    const bool blend = sk == SHADE_BLEND || (sk == SHADE_ANY && tg->blend);
+    const bool blend = sk == SHADE_BLEND || sk == SHADE_OVER || (sk == SHADE_ANY && tg->blend);
     /* Without texturing a flat triangle's kernel has no 1/w (select_kernel),
      * so its colour is the plane c = flat + 0 * x + 0 * y, clamped: the
      * same value by the smooth code. */
     const bool flat = sk == SHADE_ANY && t->flat;
     const bool fold_flat = sk != SHADE_ANY && t->flat;
-    const bool zsmall = tg->depth_max < 2147483647.0;
-    const int parts = (n + KW - 1) / KW;
+    /* The target's integers in locals: the pixel stores (uint32_t) may
+     * alias them, which would reload them for every vector. */
+    const double zmax = tg->depth_max;
+    const bool zsmall = sk != SHADE_ANY || zmax < 2147483647.0; /* select_kernel */
+    const GLenum zfunc = tg->depth_func;
+    const size_t zwidth = (size_t)tg->depth_width;
+    int shift[4];
+    for (int k = 0; k < 4; k++) shift[k] = tg->shift[k];
+    const int parts = PARTS == 1 ? 1 : (n + KW - 1) / KW;
     int nh[PARTS];
     /* The planes' x terms per lane, added first: v0 + dvdx * x + dvdy * y
      * in fragment/'s (raster/interp.c's) order, so the sums round alike. */
@@ -370,7 +385,7 @@ KINLINE void KNAME(shade_block)(const sgl_bin_tri *t, int px0, int r0, int rows,
         if (!cov) continue;
         const int py = r0 + r;
         const float fy = (float)py + 0.5f;
-        uint32_t *zrow = dk != DEPTH_OFF ? tg->depth + (size_t)py * (size_t)tg->depth_width + (size_t)px0 : NULL;
+        uint32_t *zrow = dk != DEPTH_OFF ? tg->depth + (size_t)py * zwidth + (size_t)px0 : NULL;
         uint32_t *crow = (uint32_t *)(void *)(tg->color + (ptrdiff_t)py * tg->color_stride + (ptrdiff_t)px0 * 4);
         const float zy = t->dzdy * fy, wy = persp ? t->dwdy * fy : 0.0f;
         float cy[4], ty[3] = {0};
@@ -383,9 +398,9 @@ KINLINE void KNAME(shade_block)(const sgl_bin_tri *t, int px0, int r0, int rows,
             if (PARTS > 1 && !KNAME(any_lane)(pass)) continue;
             const bool whole = nh[h] >= KW;
             if (dk != DEPTH_OFF) {
-                const VU zq = KNAME(depth_quantize)(KNAME(clamp01)(zx[h] + zy), tg->depth_max, zsmall);
+                const VU zq = KNAME(depth_quantize)(KNAME(clamp01)(zx[h] + zy), zmax, zsmall);
                 const VU old = whole ? KNAME(load_lanes)(zrow + KW * h, KW) : KNAME(load_lanes)(zrow + KW * h, nh[h]);
-                pass &= KNAME(depth_pass)(dk, tg->depth_func, zq, old);
+                pass &= KNAME(depth_pass)(dk, zfunc, zq, old);
                 if (!KNAME(any_lane)(pass)) continue;
                 if (zwrite) {
                     const VU z = (VU)(((VI)zq & pass) | ((VI)old & ~pass));
@@ -411,9 +426,9 @@ KINLINE void KNAME(shade_block)(const sgl_bin_tri *t, int px0, int r0, int rows,
             }
             if (textured) KNAME(texture)(tg, tx, ty, h, inv, persp, pass, c);
             const VU old = whole ? KNAME(load_lanes)(crow + KW * h, KW) : KNAME(load_lanes)(crow + KW * h, nh[h]);
-            if (blend) KNAME(blend)(tg, c, old);
+            if (blend) KNAME(blend)(tg, shift, sk == SHADE_OVER, c, old);
             VU px = {0};
-            for (int k = 0; k < 4; k++) px |= (VU)KNAME(to_bytes)(c[k]) << tg->shift[k];
+            for (int k = 0; k < 4; k++) px |= (VU)KNAME(to_bytes)(c[k]) << shift[k];
             const VU out = (VU)(((VI)px & pass) | ((VI)old & ~pass));
             if (whole)
                 KNAME(store_lanes)(crow + KW * h, KW, out);
@@ -445,6 +460,7 @@ KINLINE void KNAME(shade_block)(const sgl_bin_tri *t, int px0, int r0, int rows,
     BLOCK_KERNEL(NAME##_other_p, DEPTH_OTHER, false, true, SK)
 BLOCK_KERNELS(plain, SHADE_PLAIN)
 BLOCK_KERNELS(blend, SHADE_BLEND)
+BLOCK_KERNELS(over, SHADE_OVER)
 BLOCK_KERNELS(any, SHADE_ANY)
 #undef BLOCK_KERNELS
 #undef BLOCK_KERNEL
@@ -455,7 +471,8 @@ BLOCK_KERNELS(any, SHADE_ANY)
      {{KNAME(NAME##_less_l), KNAME(NAME##_less_p)}, {KNAME(NAME##_less_w_l), KNAME(NAME##_less_w_p)}},           \
      {{KNAME(NAME##_lequal_l), KNAME(NAME##_lequal_p)}, {KNAME(NAME##_lequal_w_l), KNAME(NAME##_lequal_w_p)}},   \
      {{KNAME(NAME##_other_l), KNAME(NAME##_other_p)}, {KNAME(NAME##_other_w_l), KNAME(NAME##_other_w_p)}}}
-static const block_fn KNAME(kernels)[3][4][2][2] = {KERNEL_ROWS(plain), KERNEL_ROWS(blend), KERNEL_ROWS(any)};
+static const block_fn KNAME(kernels)[4][4][2][2] = {KERNEL_ROWS(plain), KERNEL_ROWS(blend), KERNEL_ROWS(over),
+                                                    KERNEL_ROWS(any)};
 #undef KERNEL_ROWS
 
 #undef VF
