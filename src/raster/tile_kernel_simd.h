@@ -246,11 +246,15 @@ KINLINE void KNAME(fetch)(const sgl_texture_lookup *lk, VI i, VI j, VI m, VF *ch
     uint32_t border;
     memcpy(&border, lk->border, 4);
     VU t;
+#if KW == 8
+    t = (VU)_mm256_i32gather_epi32((const int *)(const void *)lk->texels, (__m256i)idx, 4);
+#else
     for (int l = 0; l < KW; l++) {
         uint32_t v;
         memcpy(&v, lk->texels + 4 * (size_t)(uint32_t)idx[l], 4);
         t[l] = v;
     }
+#endif
     t = (VU)(((VI)t & ~out) | ((VI)((VU){0} + border) & out));
     for (int k = 0; k < 4; k++) ch[k] = __builtin_convertvector((VI)((t >> (8 * k)) & 255u), VF);
 }
