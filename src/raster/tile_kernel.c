@@ -55,7 +55,7 @@ typedef void (*block_fn)(const sgl_bin_tri *t, int px0, int r0, int rows, int n,
 #undef KTARGET
 #endif
 
-static const block_fn (*kernel_table(void))[4][2][2]
+static const block_fn (*kernel_table(void))[4][4][2][2]
 {
 #ifdef SGL_TILE_AVX2
     if (sgl_cpu_use_avx2()) return kernels_avx2;
@@ -72,8 +72,9 @@ static bool blend_over(const sgl_bin_target *tg)
     return true;
 }
 
-/* The kernel for a triangle's state, chosen once per triangle and tile. */
-static block_fn select_kernel(const sgl_bin_tri *t)
+/* The kernel for a triangle's state, chosen once per triangle and tile:
+ * the wide one for a rectangle every pixel of which is covered. */
+static block_fn select_kernel(const sgl_bin_tri *t, bool wide)
 {
     const sgl_bin_target *tg = t->target;
     /* Flat colours need no 1/w, texture coordinates do. */
@@ -85,7 +86,7 @@ static block_fn select_kernel(const sgl_bin_tri *t)
                                : !tg->blend         ? SHADE_PLAIN
                                : blend_over(tg)     ? SHADE_OVER
                                                     : SHADE_BLEND;
-    return kernel_table()[sk][k][tg->depth && tg->depth_write][p];
+    return kernel_table()[wide][sk][k][tg->depth && tg->depth_write][p];
 }
 
 /* Where rectangle [c0,c1] x [r0,r1] lies against the three edges: some
@@ -112,17 +113,21 @@ void sgl_tile_triangle(const sgl_bin_tri *t, sgl_rect tile)
     const int x0 = SGL_MAX(t->x0, tile.x0), x1 = SGL_MIN(t->x1, tile.x1 - 1);
     const int y0 = SGL_MAX(t->y0, tile.y0), y1 = SGL_MIN(t->y1, tile.y1 - 1);
     if (x0 > x1 || y0 > y1) return;
-    const block_fn kernel = select_kernel(t);
     int64_t e[3];
     bool tile_full, out;
     /* The same test for the whole part of the tile first: inside a large
-     * triangle no block needs its own. */
+     * triangle no block needs its own, and all its rows are run at once. */
     if (x1 - x0 >= BLOCK || y1 - y0 >= BLOCK) {
         classify(t, x0, y0, x1, y1, e, &tile_full, &out);
         if (out) return;
+        if (tile_full) {
+            select_kernel(t, true)(t, x0, y0, y1 - y0 + 1, x1 - x0 + 1, NULL);
+            return;
+        }
     } else {
         tile_full = false; /* one or a few blocks: they test themselves */
     }
+    const block_fn kernel = select_kernel(t, false);
     unsigned cover[BLOCK];
     for (int by = y0 & ~(BLOCK - 1); by <= y1; by += BLOCK) {
         const int r0 = SGL_MAX(by, y0), r1 = SGL_MIN(by + BLOCK - 1, y1), rows = r1 - r0 + 1;

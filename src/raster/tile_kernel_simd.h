@@ -291,12 +291,12 @@ KINLINE VI KNAME(sample_direct)(const sgl_texture_lookup *lk, VF s, VF t, VI wan
 /* Texture the colours c[] (sgl_texture_shade for unit 0's lookup): the
  * coordinates interpolated as raster/interp.c does, divided by q, one
  * texel lookup per covered lane, then GL_MODULATE or GL_REPLACE (3.8.13). */
-KINLINE void KNAME(texture)(const sgl_bin_target *tg, const VF (*tx)[BLOCK / KW], const float *ty, int h, VF inv,
-                            bool persp, VI pass, VF *c)
+KINLINE void KNAME(texture)(const sgl_bin_target *tg, const VF *tx, const float *ty, VF inv, bool persp, VI pass,
+                            VF *c)
 {
     VF tc[3];
     for (int k = 0; k < 3; k++) {
-        tc[k] = tx[k][h] + ty[k];
+        tc[k] = tx[k] + ty[k];
         if (persp) tc[k] *= inv;
     }
     const VF zero = {0};
@@ -340,14 +340,20 @@ KINLINE void KNAME(store_lanes)(uint32_t *p, int n, VU v)
 }
 
 
-/* Shade the pixels of rows r0 .. r0+rows-1, columns px0 .. px0+n-1 (n <= 8)
- * whose bits are set in cover[row]: depth test and write, interpolate,
- * blend, pack and store. `sk` fixes at compile time what the state adds to
- * the primary colour (SHADE_ANY asks the target). */
-KINLINE void KNAME(shade_block)(const sgl_bin_tri *t, int px0, int r0, int rows, int n, const unsigned *cover,
-                                enum depth_kind dk, bool zwrite, bool persp, enum shade_kind sk)
+/* The planes' x terms of one vector of a row. */
+typedef struct KNAME(xterms) {
+    VF z, w, c[4], t[3];
+} KNAME(xterms);
+
+/* Shade the pixels of rows r0 .. r0+rows-1, columns px0 .. px0+n-1
+ * (n <= KW * maxparts) whose bits are set in cover[row], or all of them
+ * when cover is NULL: depth test and write, interpolate, blend, pack and
+ * store. `sk` fixes at compile time what the state adds to the primary
+ * colour (SHADE_ANY asks the target); xt has room for maxparts vectors. */
+KINLINE void KNAME(shade_rows)(const sgl_bin_tri *t, int px0, int r0, int rows, int n, const unsigned *cover,
+                               enum depth_kind dk, bool zwrite, bool persp, enum shade_kind sk, int maxparts,
+                               KNAME(xterms) *xt)
 {
-    enum { PARTS = BLOCK / KW };
     const sgl_bin_target *tg = t->target;
     const bool textured = sk == SHADE_ANY && tg->textured;
     const bool blend = sk == SHADE_BLEND || sk == SHADE_OVER || (sk == SHADE_ANY && tg->blend);
@@ -364,29 +370,26 @@ KINLINE void KNAME(shade_block)(const sgl_bin_tri *t, int px0, int r0, int rows,
     const size_t zwidth = (size_t)tg->depth_width;
     int shift[4];
     for (int k = 0; k < 4; k++) shift[k] = tg->shift[k];
-    const int parts = PARTS == 1 ? 1 : (n + KW - 1) / KW;
-    int nh[PARTS];
+    const int parts = maxparts == 1 ? 1 : (n + KW - 1) / KW;
     /* The planes' x terms per lane, added first: v0 + dvdx * x + dvdy * y
      * in fragment/'s (raster/interp.c's) order, so the sums round alike. */
-    VF zx[PARTS], wx[PARTS], cx[4][PARTS], tx[3][PARTS];
     float dcdy[4];
     for (int k = 0; k < 4; k++) dcdy[k] = fold_flat ? 0.0f : t->dcdy[k];
-    for (int h = 0; h < PARTS; h++) {
-        nh[h] = n - KW * h;
-        const VF xs = ((float)px0 + 0.5f) + KNAME(lane_index)[h];
-        zx[h] = t->z0 + t->dzdx * xs;
-        if (persp) wx[h] = t->w0 + t->dwdx * xs;
+    for (int h = 0; h < parts; h++) {
+        const VF xs = ((float)(px0 + KW * h) + 0.5f) + KNAME(lane_index)[0];
+        xt[h].z = t->z0 + t->dzdx * xs;
+        if (persp) xt[h].w = t->w0 + t->dwdx * xs;
         for (int k = 0; k < 4; k++)
-            cx[k][h] = fold_flat ? KNAME(clamp01)((VF){0} + t->flat_color[k]) : t->c0[k] + t->dcdx[k] * xs;
+            xt[h].c[k] = fold_flat ? KNAME(clamp01)((VF){0} + t->flat_color[k]) : t->c0[k] + t->dcdx[k] * xs;
         if (textured)
-            for (int k = 0; k < 3; k++) tx[k][h] = t->t0[k] + t->dtdx[k] * xs;
+            for (int k = 0; k < 3; k++) xt[h].t[k] = t->t0[k] + t->dtdx[k] * xs;
     }
     VF flat_c[4];
     if (flat)
         for (int k = 0; k < 4; k++) flat_c[k] = KNAME(clamp01)((VF){0} + t->flat_color[k]);
     for (int r = 0; r < rows; r++) {
-        const unsigned cov = cover[r];
-        if (!cov) continue;
+        const unsigned cov = cover ? cover[r] : 0;
+        if (cover && !cov) continue;
         const int py = r0 + r;
         const float fy = (float)py + 0.5f;
         uint32_t *zrow = dk != DEPTH_OFF ? tg->depth + (size_t)py * zwidth + (size_t)px0 : NULL;
@@ -397,13 +400,19 @@ KINLINE void KNAME(shade_block)(const sgl_bin_tri *t, int px0, int r0, int rows,
         if (textured)
             for (int k = 0; k < 3; k++) ty[k] = t->dtdy[k] * fy;
         for (int h = 0; h < parts; h++) {
-            const VI bit = KNAME(lane_bit)[h];
-            VI pass = (((VI){0} + (int32_t)cov) & bit) == bit;
-            if (PARTS > 1 && !KNAME(any_lane)(pass)) continue;
-            const bool whole = nh[h] >= KW;
+            const int nl = n - KW * h; /* lanes in the row */
+            const bool whole = nl >= KW;
+            VI pass;
+            if (cover) {
+                const VI bit = KNAME(lane_bit)[h];
+                pass = (((VI){0} + (int32_t)cov) & bit) == bit;
+                if (maxparts > 1 && !KNAME(any_lane)(pass)) continue;
+            } else {
+                pass = whole ? (VI){0} - 1 : (VI)(KNAME(lane_index)[0] < (VF){0} + (float)nl);
+            }
             if (dk != DEPTH_OFF) {
-                const VU zq = KNAME(depth_quantize)(KNAME(clamp01)(zx[h] + zy), zmax, zsmall);
-                const VU old = whole ? KNAME(load_lanes)(zrow + KW * h, KW) : KNAME(load_lanes)(zrow + KW * h, nh[h]);
+                const VU zq = KNAME(depth_quantize)(KNAME(clamp01)(xt[h].z + zy), zmax, zsmall);
+                const VU old = whole ? KNAME(load_lanes)(zrow + KW * h, KW) : KNAME(load_lanes)(zrow + KW * h, nl);
                 pass &= KNAME(depth_pass)(dk, zfunc, zq, old);
                 if (!KNAME(any_lane)(pass)) continue;
                 if (zwrite) {
@@ -411,25 +420,25 @@ KINLINE void KNAME(shade_block)(const sgl_bin_tri *t, int px0, int r0, int rows,
                     if (whole)
                         KNAME(store_lanes)(zrow + KW * h, KW, z);
                     else
-                        KNAME(store_lanes)(zrow + KW * h, nh[h], z);
+                        KNAME(store_lanes)(zrow + KW * h, nl, z);
                 }
             }
             VF c[4], inv = {0};
             if (persp) {
-                const VF w = wx[h] + wy, zero = {0};
+                const VF w = xt[h].w + wy, zero = {0};
                 inv = (VF)((VI)(1.0f / w) & (VI)(w != zero));
             }
             for (int k = 0; k < 4; k++) {
                 if (flat) {
                     c[k] = flat_c[k];
                 } else {
-                    c[k] = cx[k][h] + cy[k];
+                    c[k] = xt[h].c[k] + cy[k];
                     if (persp) c[k] *= inv;
                     c[k] = KNAME(clamp01)(c[k]);
                 }
             }
-            if (textured) KNAME(texture)(tg, tx, ty, h, inv, persp, pass, c);
-            const VU old = whole ? KNAME(load_lanes)(crow + KW * h, KW) : KNAME(load_lanes)(crow + KW * h, nh[h]);
+            if (textured) KNAME(texture)(tg, xt[h].t, ty, inv, persp, pass, c);
+            const VU old = whole ? KNAME(load_lanes)(crow + KW * h, KW) : KNAME(load_lanes)(crow + KW * h, nl);
             if (blend) KNAME(blend)(tg, shift, sk == SHADE_OVER, c, old);
             VU px = {0};
             for (int k = 0; k < 4; k++) px |= (VU)KNAME(to_bytes)(c[k]) << shift[k];
@@ -437,15 +446,25 @@ KINLINE void KNAME(shade_block)(const sgl_bin_tri *t, int px0, int r0, int rows,
             if (whole)
                 KNAME(store_lanes)(crow + KW * h, KW, out);
             else
-                KNAME(store_lanes)(crow + KW * h, nh[h], out);
+                KNAME(store_lanes)(crow + KW * h, nl, out);
         }
     }
 }
 
+/* A block kernel (columns within one 8x8 block, coverage per row) and a
+ * wide one (up to a tile's width, every pixel covered). */
 #define BLOCK_KERNEL(NAME, DK, ZW, PERSP, SK)                                                                    \
     static KTARGET void KNAME(NAME)(const sgl_bin_tri *t, int px0, int r0, int rows, int n, const unsigned *cover) \
     {                                                                                                           \
-        KNAME(shade_block)(t, px0, r0, rows, n, cover, DK, ZW, PERSP, SK);                                      \
+        KNAME(xterms) xt[BLOCK / KW];                                                                           \
+        KNAME(shade_rows)(t, px0, r0, rows, n, cover, DK, ZW, PERSP, SK, BLOCK / KW, xt);                       \
+    }                                                                                                           \
+    static KTARGET void KNAME(NAME##_wide)(const sgl_bin_tri *t, int px0, int r0, int rows, int n,              \
+                                           const unsigned *cover)                                               \
+    {                                                                                                           \
+        (void)cover;                                                                                            \
+        KNAME(xterms) xt[SGL_TILE_SIZE / KW];                                                                   \
+        KNAME(shade_rows)(t, px0, r0, rows, n, NULL, DK, ZW, PERSP, SK, SGL_TILE_SIZE / KW, xt);                \
     }
 #define BLOCK_KERNELS(NAME, SK)                                                                                  \
     BLOCK_KERNEL(NAME##_off_l, DEPTH_OFF, false, false, SK)                                                     \
@@ -469,14 +488,16 @@ BLOCK_KERNELS(any, SHADE_ANY)
 #undef BLOCK_KERNELS
 #undef BLOCK_KERNEL
 
-/* [shade kind][depth: off, LESS, LEQUAL, other][depth write][perspective] */
-#define KERNEL_ROWS(NAME)                                                                                        \
-    {{{KNAME(NAME##_off_l), KNAME(NAME##_off_p)}, {KNAME(NAME##_off_l), KNAME(NAME##_off_p)}},                   \
-     {{KNAME(NAME##_less_l), KNAME(NAME##_less_p)}, {KNAME(NAME##_less_w_l), KNAME(NAME##_less_w_p)}},           \
-     {{KNAME(NAME##_lequal_l), KNAME(NAME##_lequal_p)}, {KNAME(NAME##_lequal_w_l), KNAME(NAME##_lequal_w_p)}},   \
-     {{KNAME(NAME##_other_l), KNAME(NAME##_other_p)}, {KNAME(NAME##_other_w_l), KNAME(NAME##_other_w_p)}}}
-static const block_fn KNAME(kernels)[4][4][2][2] = {KERNEL_ROWS(plain), KERNEL_ROWS(blend), KERNEL_ROWS(over),
-                                                    KERNEL_ROWS(any)};
+/* [wide][shade kind][depth: off, LESS, LEQUAL, other][depth write][perspective] */
+#define KERNEL_ROWS(NAME, W)                                                                                     \
+    {{{KNAME(NAME##_off_l##W), KNAME(NAME##_off_p##W)}, {KNAME(NAME##_off_l##W), KNAME(NAME##_off_p##W)}},       \
+     {{KNAME(NAME##_less_l##W), KNAME(NAME##_less_p##W)}, {KNAME(NAME##_less_w_l##W), KNAME(NAME##_less_w_p##W)}}, \
+     {{KNAME(NAME##_lequal_l##W), KNAME(NAME##_lequal_p##W)},                                                    \
+      {KNAME(NAME##_lequal_w_l##W), KNAME(NAME##_lequal_w_p##W)}},                                               \
+     {{KNAME(NAME##_other_l##W), KNAME(NAME##_other_p##W)}, {KNAME(NAME##_other_w_l##W), KNAME(NAME##_other_w_p##W)}}}
+static const block_fn KNAME(kernels)[2][4][4][2][2] = {
+    {KERNEL_ROWS(plain, ), KERNEL_ROWS(blend, ), KERNEL_ROWS(over, ), KERNEL_ROWS(any, )},
+    {KERNEL_ROWS(plain, _wide), KERNEL_ROWS(blend, _wide), KERNEL_ROWS(over, _wide), KERNEL_ROWS(any, _wide)}};
 #undef KERNEL_ROWS
 
 #undef VF
