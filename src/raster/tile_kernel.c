@@ -55,7 +55,7 @@ typedef void (*block_fn)(const sgl_bin_tri *t, int px0, int r0, int rows, int n,
 #undef KTARGET
 #endif
 
-static const block_fn (*kernel_table(void))[4][4][2][2]
+static const block_fn (*kernel_table(void))[4][2][2][2]
 {
 #ifdef SGL_TILE_AVX2
     if (sgl_cpu_use_avx2()) return kernels_avx2;
@@ -72,9 +72,10 @@ static bool blend_over(const sgl_bin_target *tg)
     return true;
 }
 
-/* The kernel for a triangle's state, chosen once per triangle and tile:
- * the wide one for a rectangle every pixel of which is covered. */
-static block_fn select_kernel(const sgl_bin_tri *t, bool wide)
+/* The kernels for a triangle's state, chosen once per triangle and tile:
+ * [0] for a block with coverage per row, [1] the wide one for a rectangle
+ * every pixel of which is covered. */
+static const block_fn *select_kernels(const sgl_bin_tri *t)
 {
     const sgl_bin_target *tg = t->target;
     /* Flat colours need no 1/w, texture coordinates do. */
@@ -86,7 +87,7 @@ static block_fn select_kernel(const sgl_bin_tri *t, bool wide)
                                : !tg->blend         ? SHADE_PLAIN
                                : blend_over(tg)     ? SHADE_OVER
                                                     : SHADE_BLEND;
-    return kernel_table()[wide][sk][k][tg->depth && tg->depth_write][p];
+    return kernel_table()[sk][k][tg->depth && tg->depth_write][p];
 }
 
 /* Where rectangle [c0,c1] x [r0,r1] lies against the three edges: some
@@ -121,47 +122,50 @@ void sgl_tile_triangle(const sgl_bin_tri *t, sgl_rect tile)
         classify(t, x0, y0, x1, y1, e, &tile_full, &out);
         if (out) return;
         if (tile_full) {
-            select_kernel(t, true)(t, x0, y0, y1 - y0 + 1, x1 - x0 + 1, NULL);
+            select_kernels(t)[1](t, x0, y0, y1 - y0 + 1, x1 - x0 + 1, NULL);
             return;
         }
-    } else {
-        tile_full = false; /* one or a few blocks: they test themselves */
     }
-    const block_fn kernel = select_kernel(t, false);
+    /* Runs of whole blocks along a block row go to the wide kernel in
+     * one call (a triangle writes each pixel once, so the order of its
+     * blocks does not matter). */
+    const block_fn *kernels = select_kernels(t), kernel = kernels[0], wide = kernels[1];
     unsigned cover[BLOCK];
     for (int by = y0 & ~(BLOCK - 1); by <= y1; by += BLOCK) {
         const int r0 = SGL_MAX(by, y0), r1 = SGL_MIN(by + BLOCK - 1, y1), rows = r1 - r0 + 1;
+        int run0 = 0, run1 = -1; /* columns of the pending run of whole blocks */
         for (int bx = x0 & ~(BLOCK - 1); bx <= x1; bx += BLOCK) {
             const int c0 = SGL_MAX(bx, x0), c1 = SGL_MIN(bx + BLOCK - 1, x1);
             const int n = c1 - c0 + 1;
-            bool full = tile_full;
-            if (!full) {
-                classify(t, c0, r0, c1, r1, e, &full, &out);
-                if (out) continue;
-            }
+            bool full;
+            classify(t, c0, r0, c1, r1, e, &full, &out);
             if (full) {
-                for (int r = 0; r < rows; r++) cover[r] = (1u << n) - 1;
-            } else {
-                unsigned any = 0;
-                for (int r = 0; r < rows; r++) {
-                    int64_t e0 = e[0], e1 = e[1], e2 = e[2];
-                    unsigned m = 0;
-                    for (int i = 0; i < n; i++) {
-                        m |= (unsigned)((e0 | e1 | e2) >= 0) << i;
-                        e0 += t->a[0];
-                        e1 += t->a[1];
-                        e2 += t->a[2];
-                    }
-                    cover[r] = m;
-                    any |= m;
-                    e[0] += t->b[0];
-                    e[1] += t->b[1];
-                    e[2] += t->b[2];
-                }
-                if (!any) continue;
+                if (run1 < run0) run0 = c0;
+                run1 = c1;
+                continue;
             }
-            kernel(t, c0, r0, rows, n, cover);
+            if (run1 >= run0) wide(t, run0, r0, rows, run1 - run0 + 1, NULL);
+            run1 = run0 - 1;
+            if (out) continue;
+            unsigned any = 0;
+            for (int r = 0; r < rows; r++) {
+                int64_t e0 = e[0], e1 = e[1], e2 = e[2];
+                unsigned m = 0;
+                for (int i = 0; i < n; i++) {
+                    m |= (unsigned)((e0 | e1 | e2) >= 0) << i;
+                    e0 += t->a[0];
+                    e1 += t->a[1];
+                    e2 += t->a[2];
+                }
+                cover[r] = m;
+                any |= m;
+                e[0] += t->b[0];
+                e[1] += t->b[1];
+                e[2] += t->b[2];
+            }
+            if (any) kernel(t, c0, r0, rows, n, cover);
         }
+        if (run1 >= run0) wide(t, run0, r0, rows, run1 - run0 + 1, NULL);
     }
 }
 

@@ -488,16 +488,19 @@ BLOCK_KERNELS(any, SHADE_ANY)
 #undef BLOCK_KERNELS
 #undef BLOCK_KERNEL
 
-/* [wide][shade kind][depth: off, LESS, LEQUAL, other][depth write][perspective] */
-#define KERNEL_ROWS(NAME, W)                                                                                     \
-    {{{KNAME(NAME##_off_l##W), KNAME(NAME##_off_p##W)}, {KNAME(NAME##_off_l##W), KNAME(NAME##_off_p##W)}},       \
-     {{KNAME(NAME##_less_l##W), KNAME(NAME##_less_p##W)}, {KNAME(NAME##_less_w_l##W), KNAME(NAME##_less_w_p##W)}}, \
-     {{KNAME(NAME##_lequal_l##W), KNAME(NAME##_lequal_p##W)},                                                    \
-      {KNAME(NAME##_lequal_w_l##W), KNAME(NAME##_lequal_w_p##W)}},                                               \
-     {{KNAME(NAME##_other_l##W), KNAME(NAME##_other_p##W)}, {KNAME(NAME##_other_w_l##W), KNAME(NAME##_other_w_p##W)}}}
-static const block_fn KNAME(kernels)[2][4][4][2][2] = {
-    {KERNEL_ROWS(plain, ), KERNEL_ROWS(blend, ), KERNEL_ROWS(over, ), KERNEL_ROWS(any, )},
-    {KERNEL_ROWS(plain, _wide), KERNEL_ROWS(blend, _wide), KERNEL_ROWS(over, _wide), KERNEL_ROWS(any, _wide)}};
+/* [shade kind][depth: off, LESS, LEQUAL, other][depth write][perspective][wide] */
+#define KERNEL_PAIR(NAME) {KNAME(NAME), KNAME(NAME##_wide)}
+#define KERNEL_ROWS(NAME)                                                                                        \
+    {{{KERNEL_PAIR(NAME##_off_l), KERNEL_PAIR(NAME##_off_p)}, {KERNEL_PAIR(NAME##_off_l), KERNEL_PAIR(NAME##_off_p)}}, \
+     {{KERNEL_PAIR(NAME##_less_l), KERNEL_PAIR(NAME##_less_p)},                                                  \
+      {KERNEL_PAIR(NAME##_less_w_l), KERNEL_PAIR(NAME##_less_w_p)}},                                             \
+     {{KERNEL_PAIR(NAME##_lequal_l), KERNEL_PAIR(NAME##_lequal_p)},                                              \
+      {KERNEL_PAIR(NAME##_lequal_w_l), KERNEL_PAIR(NAME##_lequal_w_p)}},                                         \
+     {{KERNEL_PAIR(NAME##_other_l), KERNEL_PAIR(NAME##_other_p)},                                                \
+      {KERNEL_PAIR(NAME##_other_w_l), KERNEL_PAIR(NAME##_other_w_p)}}}
+static const block_fn KNAME(kernels)[4][4][2][2][2] = {KERNEL_ROWS(plain), KERNEL_ROWS(blend), KERNEL_ROWS(over),
+                                                       KERNEL_ROWS(any)};
+#undef KERNEL_PAIR
 #undef KERNEL_ROWS
 
 #undef VF
