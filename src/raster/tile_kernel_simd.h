@@ -238,13 +238,13 @@ KINLINE void KNAME(wrap_lanes)(GLenum wrap, bool linear, VF s, int n, VI *i0, VI
 }
 
 /* The texels at (i, j) of the lanes in m (others read texel (0, 0)), or
- * the border colour outside the image, as four channel vectors. */
-KINLINE void KNAME(fetch)(const sgl_texture_lookup *lk, VI i, VI j, VI m, VF *ch)
+ * the border colour outside the image, as four channel vectors. `inside`:
+ * the indices are known to be inside (both wraps GL_REPEAT). */
+KINLINE void KNAME(fetch)(const sgl_texture_lookup *lk, VI i, VI j, VI m, bool inside, VF *ch)
 {
-    const VI out = ((VU)i >= (VU){0} + (uint32_t)lk->width) | ((VU)j >= (VU){0} + (uint32_t)lk->height);
+    VI out = {0};
+    if (!inside) out = ((VU)i >= (VU){0} + (uint32_t)lk->width) | ((VU)j >= (VU){0} + (uint32_t)lk->height);
     const VI idx = (j * lk->row_texels + i) & ~out & m;
-    uint32_t border;
-    memcpy(&border, lk->border, 4);
     VU t;
 #if KW == 8
     t = (VU)_mm256_i32gather_epi32((const int *)(const void *)lk->texels, (__m256i)idx, 4);
@@ -255,8 +255,13 @@ KINLINE void KNAME(fetch)(const sgl_texture_lookup *lk, VI i, VI j, VI m, VF *ch
         t[l] = v;
     }
 #endif
-    t = (VU)(((VI)t & ~out) | ((VI)((VU){0} + border) & out));
-    for (int k = 0; k < 4; k++) ch[k] = __builtin_convertvector((VI)((t >> (8 * k)) & 255u), VF);
+    if (!inside) {
+        uint32_t border;
+        memcpy(&border, lk->border, 4);
+        t = (VU)(((VI)t & ~out) | ((VI)((VU){0} + border) & out));
+    }
+    for (int k = 0; k < 3; k++) ch[k] = __builtin_convertvector((VI)((t >> (8 * k)) & 255u), VF);
+    ch[3] = __builtin_convertvector((VI)(t >> 24), VF);
 }
 
 /* sample_linear_2d_fast / sample_nearest for every lane of `want` at once:
@@ -268,16 +273,17 @@ KINLINE VI KNAME(sample_direct)(const sgl_texture_lookup *lk, VF s, VF t, VI wan
     KNAME(wrap_lanes)(lk->wrap_s, lk->linear, s, lk->width, &i0, &i1, &a, &ok);
     KNAME(wrap_lanes)(lk->wrap_t, lk->linear, t, lk->height, &j0, &j1, &b, &ok);
     const float inv255 = 1.0f / 255.0f;
+    const bool inside = lk->wrap_s == GL_REPEAT && lk->wrap_t == GL_REPEAT;
     if (!lk->linear) {
-        KNAME(fetch)(lk, i0, j0, ok, tv);
+        KNAME(fetch)(lk, i0, j0, ok, inside, tv);
         for (int k = 0; k < 4; k++) tv[k] *= inv255;
         return ok;
     }
     VF t00[4], t01[4], t10[4], t11[4];
-    KNAME(fetch)(lk, i0, j0, ok, t00);
-    KNAME(fetch)(lk, i1, j0, ok, t01);
-    KNAME(fetch)(lk, i0, j1, ok, t10);
-    KNAME(fetch)(lk, i1, j1, ok, t11);
+    KNAME(fetch)(lk, i0, j0, ok, inside, t00);
+    KNAME(fetch)(lk, i1, j0, ok, inside, t01);
+    KNAME(fetch)(lk, i0, j1, ok, inside, t10);
+    KNAME(fetch)(lk, i1, j1, ok, inside, t11);
     const VF one = (VF){0} + 1.0f;
     const VF w00 = (one - b) * (one - a), w01 = (one - b) * a, w10 = b * (one - a), w11 = b * a;
     for (int k = 0; k < 4; k++) {
