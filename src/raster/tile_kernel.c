@@ -30,7 +30,9 @@ enum depth_kind { DEPTH_OFF, DEPTH_LESS, DEPTH_LEQUAL, DEPTH_OTHER };
  * whatever the target says (texturing, blending). */
 enum shade_kind { SHADE_PLAIN, SHADE_BLEND, SHADE_OVER, SHADE_ANY };
 
-typedef void (*block_fn)(const sgl_bin_tri *t, int px0, int r0, int rows, int n, const unsigned *cover);
+/* e: the edge functions at (px0, r0) of a block whose pixels are tested
+ * one by one; NULL: every pixel of the rectangle is covered. */
+typedef void (*block_fn)(const sgl_bin_tri *t, int px0, int r0, int rows, int n, const int64_t *e);
 
 /* The baseline kernels: 4 lanes (SSE2 on x86-64, NEON, or plain C). */
 #define KW 4
@@ -114,6 +116,7 @@ void sgl_tile_triangle(const sgl_bin_tri *t, sgl_rect tile)
     const int x0 = SGL_MAX(t->x0, tile.x0), x1 = SGL_MIN(t->x1, tile.x1 - 1);
     const int y0 = SGL_MAX(t->y0, tile.y0), y1 = SGL_MIN(t->y1, tile.y1 - 1);
     if (x0 > x1 || y0 > y1) return;
+    const block_fn *kernels = select_kernels(t), kernel = kernels[0], wide = kernels[1];
     int64_t e[3];
     bool tile_full, out;
     /* The same test for the whole part of the tile first: inside a large
@@ -122,21 +125,18 @@ void sgl_tile_triangle(const sgl_bin_tri *t, sgl_rect tile)
         classify(t, x0, y0, x1, y1, e, &tile_full, &out);
         if (out) return;
         if (tile_full) {
-            select_kernels(t)[1](t, x0, y0, y1 - y0 + 1, x1 - x0 + 1, NULL);
+            wide(t, x0, y0, y1 - y0 + 1, x1 - x0 + 1, NULL);
             return;
         }
     }
     /* Runs of whole blocks along a block row go to the wide kernel in
      * one call (a triangle writes each pixel once, so the order of its
      * blocks does not matter). */
-    const block_fn *kernels = select_kernels(t), kernel = kernels[0], wide = kernels[1];
-    unsigned cover[BLOCK];
     for (int by = y0 & ~(BLOCK - 1); by <= y1; by += BLOCK) {
         const int r0 = SGL_MAX(by, y0), r1 = SGL_MIN(by + BLOCK - 1, y1), rows = r1 - r0 + 1;
         int run0 = 0, run1 = -1; /* columns of the pending run of whole blocks */
         for (int bx = x0 & ~(BLOCK - 1); bx <= x1; bx += BLOCK) {
             const int c0 = SGL_MAX(bx, x0), c1 = SGL_MIN(bx + BLOCK - 1, x1);
-            const int n = c1 - c0 + 1;
             bool full;
             classify(t, c0, r0, c1, r1, e, &full, &out);
             if (full) {
@@ -146,24 +146,7 @@ void sgl_tile_triangle(const sgl_bin_tri *t, sgl_rect tile)
             }
             if (run1 >= run0) wide(t, run0, r0, rows, run1 - run0 + 1, NULL);
             run1 = run0 - 1;
-            if (out) continue;
-            unsigned any = 0;
-            for (int r = 0; r < rows; r++) {
-                int64_t e0 = e[0], e1 = e[1], e2 = e[2];
-                unsigned m = 0;
-                for (int i = 0; i < n; i++) {
-                    m |= (unsigned)((e0 | e1 | e2) >= 0) << i;
-                    e0 += t->a[0];
-                    e1 += t->a[1];
-                    e2 += t->a[2];
-                }
-                cover[r] = m;
-                any |= m;
-                e[0] += t->b[0];
-                e[1] += t->b[1];
-                e[2] += t->b[2];
-            }
-            if (any) kernel(t, c0, r0, rows, n, cover);
+            if (!out) kernel(t, c0, r0, rows, c1 - c0 + 1, e);
         }
         if (run1 >= run0) wide(t, run0, r0, rows, run1 - run0 + 1, NULL);
     }

@@ -346,17 +346,50 @@ KINLINE void KNAME(store_lanes)(uint32_t *p, int n, VU v)
 }
 
 
+/* Block coverage: the three edge functions at a row's 8 pixels, 4 lanes of
+ * 64 bits per vector (the values need more than 32 bits). A pixel is
+ * covered when all three are >= 0, the integer rule of raster/triangle.c. */
+typedef int64_t KNAME(vq) __attribute__((vector_size(32)));
+#define VQ KNAME(vq)
+
+/* Bit i set when lane i of v is negative (its sign bit). */
+KINLINE unsigned KNAME(sign_bits)(VQ v)
+{
+#if KW == 8
+    return (unsigned)_mm256_movemask_pd((__m256d)v);
+#elif defined(__SSE2__)
+    __m128i lo, hi;
+    memcpy(&lo, &v, 16);
+    memcpy(&hi, (const char *)&v + 16, 16);
+    return (unsigned)(_mm_movemask_pd((__m128d)lo) | _mm_movemask_pd((__m128d)hi) << 2);
+#else
+    unsigned m = 0;
+    for (int i = 0; i < 4; i++) m |= (unsigned)(v[i] < 0) << i;
+    return m;
+#endif
+}
+
+/* The covered pixels of the row whose edge values at its 8 columns are
+ * ev[edge][half] (lanes past n are cleared). */
+KINLINE unsigned KNAME(row_cover)(const VQ (*ev)[2], int n)
+{
+    const unsigned out =
+        KNAME(sign_bits)(ev[0][0] | ev[1][0] | ev[2][0]) | KNAME(sign_bits)(ev[0][1] | ev[1][1] | ev[2][1]) << 4;
+    return ~out & ((1u << n) - 1);
+}
+
 /* The planes' x terms of one vector of a row. */
 typedef struct KNAME(xterms) {
     VF z, w, c[4], t[3];
 } KNAME(xterms);
 
 /* Shade the pixels of rows r0 .. r0+rows-1, columns px0 .. px0+n-1
- * (n <= KW * maxparts) whose bits are set in cover[row], or all of them
- * when cover is NULL: depth test and write, interpolate, blend, pack and
- * store. `sk` fixes at compile time what the state adds to the primary
- * colour (SHADE_ANY asks the target); xt has room for maxparts vectors. */
-KINLINE void KNAME(shade_rows)(const sgl_bin_tri *t, int px0, int r0, int rows, int n, const unsigned *cover,
+ * (n <= KW * maxparts) inside the triangle, whose edge functions at
+ * (px0, r0) are e[] (then n <= 8), or all of them when e is NULL: depth
+ * test and write, interpolate, blend, pack and store. `sk` fixes at
+ * compile time what the state adds to the primary colour (SHADE_ANY asks
+ * the target); xt has room for maxparts vectors. */
+KINLINE void KNAME(shade_rows)(const sgl_bin_tri *t, int px0, int r0, int rows, int n, const int64_t *e,
                                enum depth_kind dk, bool zwrite, bool persp, enum shade_kind sk, int maxparts,
                                KNAME(xterms) *xt)
 {
@@ -376,6 +409,24 @@ KINLINE void KNAME(shade_rows)(const sgl_bin_tri *t, int px0, int r0, int rows, 
     const size_t zwidth = (size_t)tg->depth_width;
     int shift[4];
     for (int k = 0; k < 4; k++) shift[k] = tg->shift[k];
+    unsigned cover[BLOCK];
+    if (e) {
+        /* Coverage first: a block the corner test keeps may have none. */
+        VQ ev[3][2];
+        unsigned any = 0;
+        for (int i = 0; i < 3; i++) {
+            const int64_t a = t->a[i], a2 = a + a;
+            ev[i][0] = e[i] + (VQ){0, a, a2, a2 + a};
+            ev[i][1] = ev[i][0] + (a2 + a2);
+        }
+        for (int r = 0; r < rows; r++) {
+            cover[r] = KNAME(row_cover)((const VQ(*)[2])ev, n);
+            any |= cover[r];
+            for (int i = 0; i < 3; i++)
+                for (int h = 0; h < 2; h++) ev[i][h] += t->b[i];
+        }
+        if (!any) return;
+    }
     const int parts = maxparts == 1 ? 1 : (n + KW - 1) / KW;
     /* The planes' x terms per lane, added first: v0 + dvdx * x + dvdy * y
      * in fragment/'s (raster/interp.c's) order, so the sums round alike. */
@@ -394,8 +445,8 @@ KINLINE void KNAME(shade_rows)(const sgl_bin_tri *t, int px0, int r0, int rows, 
     if (flat)
         for (int k = 0; k < 4; k++) flat_c[k] = KNAME(clamp01)((VF){0} + t->flat_color[k]);
     for (int r = 0; r < rows; r++) {
-        const unsigned cov = cover ? cover[r] : 0;
-        if (cover && !cov) continue;
+        const unsigned cov = e ? cover[r] : 0;
+        if (e && !cov) continue;
         const int py = r0 + r;
         const float fy = (float)py + 0.5f;
         uint32_t *zrow = dk != DEPTH_OFF ? tg->depth + (size_t)py * zwidth + (size_t)px0 : NULL;
@@ -409,7 +460,7 @@ KINLINE void KNAME(shade_rows)(const sgl_bin_tri *t, int px0, int r0, int rows, 
             const int nl = n - KW * h; /* lanes in the row */
             const bool whole = nl >= KW;
             VI pass;
-            if (cover) {
+            if (e) {
                 const VI bit = KNAME(lane_bit)[h];
                 pass = (((VI){0} + (int32_t)cov) & bit) == bit;
                 if (maxparts > 1 && !KNAME(any_lane)(pass)) continue;
@@ -460,15 +511,15 @@ KINLINE void KNAME(shade_rows)(const sgl_bin_tri *t, int px0, int r0, int rows, 
 /* A block kernel (columns within one 8x8 block, coverage per row) and a
  * wide one (up to a tile's width, every pixel covered). */
 #define BLOCK_KERNEL(NAME, DK, ZW, PERSP, SK)                                                                    \
-    static KTARGET void KNAME(NAME)(const sgl_bin_tri *t, int px0, int r0, int rows, int n, const unsigned *cover) \
+    static KTARGET void KNAME(NAME)(const sgl_bin_tri *t, int px0, int r0, int rows, int n, const int64_t *e)   \
     {                                                                                                           \
         KNAME(xterms) xt[BLOCK / KW];                                                                           \
-        KNAME(shade_rows)(t, px0, r0, rows, n, cover, DK, ZW, PERSP, SK, BLOCK / KW, xt);                       \
+        KNAME(shade_rows)(t, px0, r0, rows, n, e, DK, ZW, PERSP, SK, BLOCK / KW, xt);                           \
     }                                                                                                           \
     static KTARGET void KNAME(NAME##_wide)(const sgl_bin_tri *t, int px0, int r0, int rows, int n,              \
-                                           const unsigned *cover)                                               \
+                                           const int64_t *e)                                                    \
     {                                                                                                           \
-        (void)cover;                                                                                            \
+        (void)e;                                                                                                \
         KNAME(xterms) xt[SGL_TILE_SIZE / KW];                                                                   \
         KNAME(shade_rows)(t, px0, r0, rows, n, NULL, DK, ZW, PERSP, SK, SGL_TILE_SIZE / KW, xt);                \
     }
@@ -512,4 +563,5 @@ static const block_fn KNAME(kernels)[4][4][2][2][2] = {KERNEL_ROWS(plain), KERNE
 #undef VF
 #undef VI
 #undef VU
+#undef VQ
 #undef KINLINE
