@@ -25,8 +25,14 @@
 #define BLOCK 8
 
 enum depth_kind { DEPTH_OFF, DEPTH_LESS, DEPTH_LEQUAL, DEPTH_OTHER };
+/* What the state adds to the primary colour, fixed in a kernel: nothing,
+ * blending, "over" blending (SRC_ALPHA, ONE_MINUS_SRC_ALPHA, FUNC_ADD), or
+ * whatever the target says (texturing, blending). */
+enum shade_kind { SHADE_PLAIN, SHADE_BLEND, SHADE_OVER, SHADE_ANY };
 
-typedef void (*block_fn)(const sgl_bin_tri *t, int px0, int r0, int rows, int n, const unsigned *cover);
+/* e: the edge functions at (px0, r0) of a block whose pixels are tested
+ * one by one; NULL: every pixel of the rectangle is covered. */
+typedef void (*block_fn)(const sgl_bin_tri *t, int px0, int r0, int rows, int n, const int64_t *e);
 
 /* The baseline kernels: 4 lanes (SSE2 on x86-64, NEON, or plain C). */
 #define KW 4
@@ -51,7 +57,7 @@ typedef void (*block_fn)(const sgl_bin_tri *t, int px0, int r0, int rows, int n,
 #undef KTARGET
 #endif
 
-static const block_fn (*kernel_table(void))[2][2]
+static const block_fn (*kernel_table(void))[4][2][2][2]
 {
 #ifdef SGL_TILE_AVX2
     if (sgl_cpu_use_avx2()) return kernels_avx2;
@@ -59,14 +65,31 @@ static const block_fn (*kernel_table(void))[2][2]
     return kernels_w4;
 }
 
-/* The kernel for a triangle's state, chosen once per triangle and tile. */
-static block_fn select_kernel(const sgl_bin_tri *t)
+static bool blend_over(const sgl_bin_target *tg)
+{
+    for (int a = 0; a < 2; a++)
+        if (tg->blend_src[a] != GL_SRC_ALPHA || tg->blend_dst[a] != GL_ONE_MINUS_SRC_ALPHA ||
+            tg->blend_eq[a] != GL_FUNC_ADD)
+            return false;
+    return true;
+}
+
+/* The kernels for a triangle's state, chosen once per triangle and tile:
+ * [0] for a block with coverage per row, [1] the wide one for a rectangle
+ * every pixel of which is covered. */
+static const block_fn *select_kernels(const sgl_bin_tri *t)
 {
     const sgl_bin_target *tg = t->target;
     /* Flat colours need no 1/w, texture coordinates do. */
     const bool p = t->perspective && (!t->flat || tg->textured);
     int k = !tg->depth ? 0 : tg->depth_func == GL_LESS ? 1 : tg->depth_func == GL_LEQUAL ? 2 : 3;
-    return kernel_table()[k][tg->depth && tg->depth_write][p];
+    /* Only SHADE_ANY kernels handle depth buffers of 31 bits or more. */
+    const bool deep = tg->depth && tg->depth_max >= 2147483647.0;
+    const enum shade_kind sk = tg->textured || deep ? SHADE_ANY
+                               : !tg->blend         ? SHADE_PLAIN
+                               : blend_over(tg)     ? SHADE_OVER
+                                                    : SHADE_BLEND;
+    return kernel_table()[sk][k][tg->depth && tg->depth_write][p];
 }
 
 /* Where rectangle [c0,c1] x [r0,r1] lies against the three edges: some
@@ -93,51 +116,39 @@ void sgl_tile_triangle(const sgl_bin_tri *t, sgl_rect tile)
     const int x0 = SGL_MAX(t->x0, tile.x0), x1 = SGL_MIN(t->x1, tile.x1 - 1);
     const int y0 = SGL_MAX(t->y0, tile.y0), y1 = SGL_MIN(t->y1, tile.y1 - 1);
     if (x0 > x1 || y0 > y1) return;
-    const block_fn kernel = select_kernel(t);
+    const block_fn *kernels = select_kernels(t), kernel = kernels[0], wide = kernels[1];
     int64_t e[3];
     bool tile_full, out;
     /* The same test for the whole part of the tile first: inside a large
-     * triangle no block needs its own. */
+     * triangle no block needs its own, and all its rows are run at once. */
     if (x1 - x0 >= BLOCK || y1 - y0 >= BLOCK) {
         classify(t, x0, y0, x1, y1, e, &tile_full, &out);
         if (out) return;
-    } else {
-        tile_full = false; /* one or a few blocks: they test themselves */
+        if (tile_full) {
+            wide(t, x0, y0, y1 - y0 + 1, x1 - x0 + 1, NULL);
+            return;
+        }
     }
-    unsigned cover[BLOCK];
+    /* Runs of whole blocks along a block row go to the wide kernel in
+     * one call (a triangle writes each pixel once, so the order of its
+     * blocks does not matter). */
     for (int by = y0 & ~(BLOCK - 1); by <= y1; by += BLOCK) {
         const int r0 = SGL_MAX(by, y0), r1 = SGL_MIN(by + BLOCK - 1, y1), rows = r1 - r0 + 1;
+        int run0 = 0, run1 = -1; /* columns of the pending run of whole blocks */
         for (int bx = x0 & ~(BLOCK - 1); bx <= x1; bx += BLOCK) {
             const int c0 = SGL_MAX(bx, x0), c1 = SGL_MIN(bx + BLOCK - 1, x1);
-            const int n = c1 - c0 + 1;
-            bool full = tile_full;
-            if (!full) {
-                classify(t, c0, r0, c1, r1, e, &full, &out);
-                if (out) continue;
-            }
+            bool full;
+            classify(t, c0, r0, c1, r1, e, &full, &out);
             if (full) {
-                for (int r = 0; r < rows; r++) cover[r] = (1u << n) - 1;
-            } else {
-                unsigned any = 0;
-                for (int r = 0; r < rows; r++) {
-                    int64_t e0 = e[0], e1 = e[1], e2 = e[2];
-                    unsigned m = 0;
-                    for (int i = 0; i < n; i++) {
-                        m |= (unsigned)((e0 | e1 | e2) >= 0) << i;
-                        e0 += t->a[0];
-                        e1 += t->a[1];
-                        e2 += t->a[2];
-                    }
-                    cover[r] = m;
-                    any |= m;
-                    e[0] += t->b[0];
-                    e[1] += t->b[1];
-                    e[2] += t->b[2];
-                }
-                if (!any) continue;
+                if (run1 < run0) run0 = c0;
+                run1 = c1;
+                continue;
             }
-            kernel(t, c0, r0, rows, n, cover);
+            if (run1 >= run0) wide(t, run0, r0, rows, run1 - run0 + 1, NULL);
+            run1 = run0 - 1;
+            if (!out) kernel(t, c0, r0, rows, c1 - c0 + 1, e);
         }
+        if (run1 >= run0) wide(t, run0, r0, rows, run1 - run0 + 1, NULL);
     }
 }
 
