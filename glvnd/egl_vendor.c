@@ -123,7 +123,7 @@ static EGLDisplay get_platform_display(EGLenum platform, void *native, const EGL
     return get ? get(platform, native, attribs) : EGL_NO_DISPLAY;
 }
 
-/* softgl's client APIs: OpenGL and OpenGL ES (1.1, docs/GLES1.md). */
+/* softgl's client APIs: OpenGL and OpenGL ES (1.1 and 2.0, docs/GLES1.md, docs/GLES2.md). */
 static EGLBoolean get_supports_api(EGLenum api) { return api == EGL_OPENGL_API || api == EGL_OPENGL_ES_API; }
 
 static const char *get_vendor_string(int name)

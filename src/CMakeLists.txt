@@ -75,9 +75,12 @@ set_target_properties(softgl PROPERTIES
 # (as Mesa's libraries do: libGL has GL and GLX, libOSMesa GL and OSMesa,
 # glvnd's libOpenGL GL only, libGLX GLX only, libEGL EGL only), and
 # libGLESv1_CM.so.1 the OpenGL ES 1.1 library ABI: the names listed in
-# api/gles1_exports.txt (family "list").
-set(SOFTGL_DROPINS "GL:1:gl,glX" "OSMesa:8:gl,OSMesa" "OpenGL:0:gl" "GLX:0:glX" "EGL:1:egl" "GLESv1_CM:1:list")
+# api/gles1_exports.txt (family "list"), libGLESv2.so.2 the OpenGL ES 2.0
+# one, api/gles2_exports.txt.
+set(SOFTGL_DROPINS "GL:1:gl,glX" "OSMesa:8:gl,OSMesa" "OpenGL:0:gl" "GLX:0:glX" "EGL:1:egl" "GLESv1_CM:1:list"
+    "GLESv2:2:list")
 set(SOFTGL_GLES1_EXPORTS ${CMAKE_CURRENT_SOURCE_DIR}/api/gles1_exports.txt)
+set(SOFTGL_GLES2_EXPORTS ${CMAKE_CURRENT_SOURCE_DIR}/api/gles2_exports.txt)
 set(SOFTGL_DROPIN_TARGETS "")
 foreach(spec ${SOFTGL_DROPINS})
   string(REPLACE ":" ";" parts ${spec})
@@ -89,8 +92,12 @@ foreach(spec ${SOFTGL_DROPINS})
   set(names_arg "")
   set(names_dep "")
   if(families STREQUAL "list")
-    set(names_arg -DNAMES_FILE=${SOFTGL_GLES1_EXPORTS})
-    set(names_dep ${SOFTGL_GLES1_EXPORTS})
+    set(names_file ${SOFTGL_GLES1_EXPORTS})
+    if(base STREQUAL "GLESv2")
+      set(names_file ${SOFTGL_GLES2_EXPORTS})
+    endif()
+    set(names_arg -DNAMES_FILE=${names_file})
+    set(names_dep ${names_file})
   endif()
   add_custom_command(OUTPUT ${stub}
     COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DLIB=$<TARGET_FILE:softgl>

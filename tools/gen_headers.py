@@ -127,6 +127,13 @@ GLES1_EXTENSIONS = [
 # glPointSizePointerOES (ES 1.1 core under its OES name).
 GLES1_LIBRARY_EXTENSIONS = ["GL_OES_point_size_array"]
 
+# OpenGL ES 2.0 (api/gles2.h): the registry's gles2 feature 2.0, whose
+# commands are libGLESv2.so.2's exports (src/api/gles2_exports.txt) and,
+# those desktop GL 2.1 lacks (glShaderBinary ...), entries of the proc
+# table. The ES sources compile against Khronos' GLES2/gl2.h.
+GLES2_FEATURES = ["GL_ES_VERSION_2_0"]
+GLES2_PROFILE = "common"
+
 GLX_FEATURES = [
     "GLX_VERSION_1_0", "GLX_VERSION_1_1", "GLX_VERSION_1_2",
     "GLX_VERSION_1_3", "GLX_VERSION_1_4",

@@ -104,7 +104,15 @@ def gles1_exports(gles):
     return sorted(names)
 
 
-def collect(gl, glx, gles):
+def gles2_commands(gles2):
+    """The OpenGL ES 2.0 commands (sorted): libGLESv2.so.2's exports."""
+    names = set()
+    for fname in gh.GLES2_FEATURES:
+        names |= set(gles2.requirements(gles2.feature(fname), gh.GLES2_PROFILE)[1])
+    return sorted(names)
+
+
+def collect(gl, glx, gles, gles2):
     """{name: alias-or-None} for every entry point of the table."""
     entries = {}
     for fname in gh.GL_FEATURES:
@@ -129,6 +137,8 @@ def collect(gl, glx, gles):
     for name, alias in aliases.items():
         if name not in entries or entries[name] is None:
             entries[name] = alias
+    for c in gles2_commands(gles2):
+        entries.setdefault(c, None)
     for name, alias in EXTRA_ALIASES.items():
         if name in entries and alias in entries:
             entries[name] = alias
@@ -209,6 +219,9 @@ def main(argv):
     ap.add_argument("--gl-xml", default=gh.DEFAULT_GL_XML)
     ap.add_argument("--glx-xml", default=gh.DEFAULT_GLX_XML)
     ap.add_argument("--out", default=os.path.join(ROOT, "src", "api", "proc_table.c"))
+    ap.add_argument("--gles2-exports", default=None,
+                    help="also write the names libGLESv2.so.2 exports (default: "
+                         "gles2_exports.txt beside --out)")
     ap.add_argument("--gles1-exports", default=None,
                     help="also write the names libGLESv1_CM.so.1 exports (default: "
                          "gles1_exports.txt beside --out)")
@@ -216,13 +229,19 @@ def main(argv):
     gl = gh.Registry(args.gl_xml, "gl")
     glx = gh.Registry(args.glx_xml, "glx")
     gles = gh.Registry(args.gl_xml, "gles1")
-    entries = collect(gl, glx, gles)
+    gles2 = gh.Registry(args.gl_xml, "gles2")
+    entries = collect(gl, glx, gles, gles2)
     write_table(entries, [gl, glx], args.out)
     exports = args.gles1_exports or os.path.join(os.path.dirname(args.out), "gles1_exports.txt")
     gh.emit(exports, "# GENERATED FILE, do not edit: tools/gen_proc_table.py from gl.xml's\n"
                      "# gles1 feature (common profile) and GL_OES_point_size_array: the\n"
                      "# exports of libGLESv1_CM.so.1 (cmake/gen_filter_stubs.cmake NAMES_FILE).\n" +
             "".join(n + "\n" for n in gles1_exports(gles)))
+    exports2 = args.gles2_exports or os.path.join(os.path.dirname(args.out), "gles2_exports.txt")
+    gh.emit(exports2, "# GENERATED FILE, do not edit: tools/gen_proc_table.py from gl.xml's\n"
+                      "# gles2 feature GL_ES_VERSION_2_0: the exports of libGLESv2.so.2\n"
+                      "# (cmake/gen_filter_stubs.cmake NAMES_FILE).\n" +
+            "".join(n + "\n" for n in gles2_commands(gles2)))
     return 0
 
 

@@ -5,6 +5,7 @@
 #include "api/get_table.h"
 #include "api/version.h"
 #include "api/gles1.h"
+#include "api/gles2.h"
 
 SGL_EXPORT GLenum GLAPIENTRY glGetError(void)
 {
@@ -25,6 +26,11 @@ SGL_EXPORT const GLubyte *GLAPIENTRY glGetString(GLenum name)
         if (!s) sgl_error_why(ctx, GL_INVALID_ENUM, "name is not a string name of OpenGL ES 1.1");
         return s;
     }
+    if (sgl_is_gles2(ctx) && name != GL_VENDOR && name != GL_RENDERER) {
+        const GLubyte *s = sgl_gles2_string(name);
+        if (!s) sgl_error_why(ctx, GL_INVALID_ENUM, "name is not a string name of OpenGL ES 2.0");
+        return s;
+    }
     switch (name) {
     case GL_VENDOR: return (const GLubyte *)SGL_GL_VENDOR_STRING;
     case GL_RENDERER: return (const GLubyte *)SGL_GL_RENDERER_STRING;
@@ -42,6 +48,7 @@ static bool lookup(GLenum pname, sgl_get_values *v)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END_RET(ctx, false);
     if (sgl_is_gles1(ctx) && sgl_gles1_get_lookup(ctx, pname, v)) return true;
+    if (sgl_is_gles2(ctx) && sgl_gles2_get_lookup(ctx, pname, v)) return true;
     if (!sgl_get_lookup(ctx, pname, v)) {
         sgl_error_why(ctx, GL_INVALID_ENUM, "pname is not a state variable");
         return false;

@@ -9,6 +9,7 @@
  * list, as Mesa gives them): a name that is neither a shader nor a program
  * is GL_INVALID_VALUE; the name of the other kind of object is
  * GL_INVALID_OPERATION. */
+#include "api/gles2.h"
 #include "api/shader_object.h"
 #include "api/dlist_wrap.h"
 #include "api/get_table.h"
@@ -279,7 +280,7 @@ SGL_EXPORT void GLAPIENTRY glCompileShader(GLuint shader)
     sgl_shader_object *s = lookup_shader(ctx, shader);
     /* Compiling under the share group's lock keeps another thread from
      * replacing the source meanwhile; compilation touches no other object. */
-    if (s) sgl_shader_compile(s);
+    if (s) sgl_shader_compile(s, sgl_is_gles2(ctx));
     sgl_shader_objects_unlock(ctx);
 }
 

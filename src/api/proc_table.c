@@ -381,6 +381,7 @@ extern void glGetRenderbufferParameteriv(void) SGL_WEAK_REF;
 extern void glGetRenderbufferParameterivEXT(void) SGL_WEAK_REF;
 extern void glGetSeparableFilter(void) SGL_WEAK_REF;
 extern void glGetShaderInfoLog(void) SGL_WEAK_REF;
+extern void glGetShaderPrecisionFormat(void) SGL_WEAK_REF;
 extern void glGetShaderSource(void) SGL_WEAK_REF;
 extern void glGetShaderSourceARB(void) SGL_WEAK_REF;
 extern void glGetShaderiv(void) SGL_WEAK_REF;
@@ -669,6 +670,7 @@ extern void glRecti(void) SGL_WEAK_REF;
 extern void glRectiv(void) SGL_WEAK_REF;
 extern void glRects(void) SGL_WEAK_REF;
 extern void glRectsv(void) SGL_WEAK_REF;
+extern void glReleaseShaderCompiler(void) SGL_WEAK_REF;
 extern void glRenderMode(void) SGL_WEAK_REF;
 extern void glRenderbufferStorage(void) SGL_WEAK_REF;
 extern void glRenderbufferStorageEXT(void) SGL_WEAK_REF;
@@ -726,6 +728,7 @@ extern void glSecondaryColorPointerEXT(void) SGL_WEAK_REF;
 extern void glSelectBuffer(void) SGL_WEAK_REF;
 extern void glSeparableFilter2D(void) SGL_WEAK_REF;
 extern void glShadeModel(void) SGL_WEAK_REF;
+extern void glShaderBinary(void) SGL_WEAK_REF;
 extern void glShaderSource(void) SGL_WEAK_REF;
 extern void glShaderSourceARB(void) SGL_WEAK_REF;
 extern void glStencilFunc(void) SGL_WEAK_REF;
@@ -1384,6 +1387,7 @@ static const struct sgl_proc sgl_procs[] = {
     {"glGetRenderbufferParameterivEXT", glGetRenderbufferParameterivEXT, NULL},
     {"glGetSeparableFilter", glGetSeparableFilter, NULL},
     {"glGetShaderInfoLog", glGetShaderInfoLog, NULL},
+    {"glGetShaderPrecisionFormat", glGetShaderPrecisionFormat, NULL},
     {"glGetShaderSource", glGetShaderSource, NULL},
     {"glGetShaderSourceARB", glGetShaderSourceARB, glGetShaderSource},
     {"glGetShaderiv", glGetShaderiv, NULL},
@@ -1672,6 +1676,7 @@ static const struct sgl_proc sgl_procs[] = {
     {"glRectiv", glRectiv, NULL},
     {"glRects", glRects, NULL},
     {"glRectsv", glRectsv, NULL},
+    {"glReleaseShaderCompiler", glReleaseShaderCompiler, NULL},
     {"glRenderMode", glRenderMode, NULL},
     {"glRenderbufferStorage", glRenderbufferStorage, NULL},
     {"glRenderbufferStorageEXT", glRenderbufferStorageEXT, NULL},
@@ -1729,6 +1734,7 @@ static const struct sgl_proc sgl_procs[] = {
     {"glSelectBuffer", glSelectBuffer, NULL},
     {"glSeparableFilter2D", glSeparableFilter2D, NULL},
     {"glShadeModel", glShadeModel, NULL},
+    {"glShaderBinary", glShaderBinary, NULL},
     {"glShaderSource", glShaderSource, NULL},
     {"glShaderSourceARB", glShaderSourceARB, glShaderSource},
     {"glStencilFunc", glStencilFunc, NULL},

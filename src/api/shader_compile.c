@@ -17,7 +17,7 @@ void sgl_shader_compiled_free(void *compiled) { sgl_glsl_shader_free(compiled); 
 
 void sgl_program_linked_free(sgl_glsl_program *linked) { sgl_glsl_program_unref(linked); }
 
-void sgl_shader_compile(sgl_shader_object *shader)
+void sgl_shader_compile(sgl_shader_object *shader, bool es)
 {
     sgl_shader_compiled_free(shader->compiled);
     shader->compiled = NULL;
@@ -28,7 +28,8 @@ void sgl_shader_compile(sgl_shader_object *shader)
     sgl_glsl_log log = {0};
     const char *src = shader->source ? shader->source : "";
     sgl_glsl_stage stage = shader->type == GL_VERTEX_SHADER ? SGL_GLSL_STAGE_VERTEX : SGL_GLSL_STAGE_FRAGMENT;
-    sgl_glsl_shader *compiled = sgl_glsl_compile(stage, &src, NULL, 1, NULL, &log);
+    sgl_glsl_compile_options options = {.es = es};
+    sgl_glsl_shader *compiled = sgl_glsl_compile(stage, &src, NULL, 1, &options, &log);
     if (compiled && compiled->compiled) {
         shader->compile_status = true;
         shader->compiled = compiled;

@@ -213,4 +213,26 @@
     X("GL_EXT_texture_lod_bias")
 #define SGL_GLES1_EXTENSIONS_STRING SGL_GLES1_EXTENSION_LIST(SGL_EXTENSION_STRING_ITEM)
 
+/* An OpenGL ES 2.0 context (api/gles2.h): "OpenGL ES N.M <vendor
+ * specific>" and "OpenGL ES GLSL ES N.M <vendor specific>" (ES 2.0
+ * §6.1.5; Mesa says "OpenGL ES 2.0 Mesa 22.3.6", "OpenGL ES GLSL ES
+ * 1.0.16"). */
+#define SGL_GLES2_VERSION_STRING "OpenGL ES 2.0 softgl 0.1"
+#define SGL_GLES2_GLSL_VERSION_STRING "OpenGL ES GLSL ES 1.00 softgl 0.1"
+
+/* Its extensions: desktop features of the same enums and commands.
+ *   GL_OES_element_index_uint   glDrawElements of GL_UNSIGNED_INT
+ *   GL_OES_texture_npot         GL 2.0's non-power-of-two textures, every wrap and filter
+ *   GL_OES_rgb8_rgba8, GL_OES_depth24   renderbuffers of GL_RGB8/GL_RGBA8, GL_DEPTH_COMPONENT24
+ *   GL_EXT_blend_minmax         GL_MIN/GL_MAX
+ *   GL_OES_EGL_sync             EGL fence syncs of this context (winsys/egl/egl_sync.c) */
+#define SGL_GLES2_EXTENSION_LIST(X)            \
+    X("GL_OES_element_index_uint")            \
+    X("GL_OES_texture_npot")                  \
+    X("GL_OES_rgb8_rgba8")                    \
+    X("GL_OES_depth24")                       \
+    X("GL_EXT_blend_minmax")                  \
+    X("GL_OES_EGL_sync")
+#define SGL_GLES2_EXTENSIONS_STRING SGL_GLES2_EXTENSION_LIST(SGL_EXTENSION_STRING_ITEM)
+
 #endif

@@ -99,17 +99,24 @@ static const char *const fragment_only[] = {
 
 #define COUNT(a) (sizeof(a) / sizeof((a)[0]))
 
+/* One declaration of the version (GLSL ES 1.00 has a subset: builtin_es.c). */
+static void declare(sgl_glsl_strbuf *b, const char *decl, int version)
+{
+    if (version != 100 || sgl_glsl_builtin_es_has_function(decl))
+        sgl_glsl_strbuf_template(b, decl, version);
+}
+
 void sgl_glsl_builtin_functions(sgl_glsl_strbuf *b, int version, int stage)
 {
     for (size_t i = 0; i < COUNT(common); i++)
-        sgl_glsl_strbuf_template(b, common[i], version);
+        declare(b, common[i], version);
     if (version >= 120)
         for (size_t i = 0; i < COUNT(since_120); i++)
-            sgl_glsl_strbuf_template(b, since_120[i], version);
+            declare(b, since_120[i], version);
     if (stage == 0)
         for (size_t i = 0; i < COUNT(vertex_only); i++)
-            sgl_glsl_strbuf_template(b, vertex_only[i], version);
+            declare(b, vertex_only[i], version);
     else
         for (size_t i = 0; i < COUNT(fragment_only); i++)
-            sgl_glsl_strbuf_template(b, fragment_only[i], version);
+            declare(b, fragment_only[i], version);
 }

@@ -5,6 +5,7 @@
 #ifndef SGL_GLSL_BUILTIN_TEXT_H
 #define SGL_GLSL_BUILTIN_TEXT_H
 
+#include <stdbool.h>
 #include <stddef.h>
 
 #include "common.h"
@@ -40,5 +41,11 @@ SGL_HIDDEN void sgl_glsl_strbuf_template(sgl_glsl_strbuf *b, const char *t, int 
 SGL_HIDDEN void sgl_glsl_builtin_functions(sgl_glsl_strbuf *b, int version, int stage);
 /* §7 variables and constants. */
 SGL_HIDDEN void sgl_glsl_builtin_variables(sgl_glsl_strbuf *b, int version, int stage, const sgl_glsl_limits *l);
+
+/* GLSL ES 1.00 (version 100, builtin_es.c): its §7 variables and
+ * constants, appended to b; whether a 1.10 function declaration of
+ * builtin_funcs.c is an ES 1.00 one too (§8). */
+SGL_HIDDEN void sgl_glsl_builtin_es_variables(sgl_glsl_strbuf *b, int stage, const sgl_glsl_limits *l);
+SGL_HIDDEN bool sgl_glsl_builtin_es_has_function(const char *declaration);
 
 #endif

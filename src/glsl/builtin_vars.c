@@ -118,6 +118,10 @@ static const char fragment[] =
 
 void sgl_glsl_builtin_variables(sgl_glsl_strbuf *b, int version, int stage, const sgl_glsl_limits *l)
 {
+    if (version == 100) {
+        sgl_glsl_builtin_es_variables(b, stage, l);
+        return;
+    }
     constants(b, l);
     sgl_glsl_strbuf_template(b, state, version);
     sgl_glsl_strbuf_template(b, stage == 0 ? vertex : fragment, version);

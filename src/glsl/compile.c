@@ -36,7 +36,7 @@ typedef struct prelude {
 
 static pthread_mutex_t prelude_lock = PTHREAD_MUTEX_INITIALIZER;
 static sgl_glsl_arena prelude_arena;
-static prelude preludes[2][2];
+static prelude preludes[3][2]; /* [1.10, 1.20, ES 1.00][vertex, fragment] */
 
 static bool lex_prelude(sgl_glsl_arena *a, int version, int stage, const sgl_glsl_limits *limits,
                         sgl_glsl_lex_result *lx, sgl_glsl_log *log)
@@ -56,7 +56,7 @@ static bool declare_builtins(sgl_glsl_parser *p, const sgl_glsl_limits *limits, 
     sgl_glsl_lex_result lx;
     bool ok;
     if (default_limits) {
-        prelude *c = &preludes[p->version >= 120][p->stage == SGL_GLSL_STAGE_FRAGMENT];
+        prelude *c = &preludes[p->version == 100 ? 2 : p->version >= 120][p->stage == SGL_GLSL_STAGE_FRAGMENT];
         pthread_mutex_lock(&prelude_lock);
         if (!c->ready)
             c->ready = lex_prelude(&prelude_arena, p->version, p->stage, limits, &c->lx, log);
@@ -131,17 +131,18 @@ sgl_glsl_shader *sgl_glsl_compile(sgl_glsl_stage stage, const char *const *strin
     sh->limits = options && options->limits ? *options->limits : sgl_glsl_default_limits();
     int errors_before = log->errors;
 
-    sgl_glsl_pp_options ppo = {.stage = stage, .max_version = 120};
+    sgl_glsl_pp_options ppo = {.stage = stage, .max_version = 120, .es = options && options->es};
     if (options && options->extensions) {
         ppo.extensions = options->extensions;
         ppo.extension_count = options->extension_count;
-    } else {
+    } else if (!ppo.es) {
+        /* (GLSL ES 1.00 shaders have none of these desktop extensions) */
         ppo.extensions = sgl_glsl_supported_extensions(&ppo.extension_count);
     }
     sgl_glsl_pp_output pp;
     memset(&pp, 0, sizeof pp);
     bool ok = sgl_glsl_preprocess(strings, lengths, count, &ppo, &pp, log);
-    sh->version = pp.version ? pp.version : 110;
+    sh->version = pp.version ? pp.version : ppo.es ? 100 : 110;
     if (ok && pp.text) {
         sgl_glsl_parser *p = calloc(1, sizeof *p);
         if (!p) {

@@ -30,12 +30,15 @@ typedef struct sgl_glsl_compile_options {
      * (sgl_glsl_supported_extensions). */
     const char *const *extensions;
     int extension_count;
+    /* GLSL ES 1.00 (the shaders of an OpenGL ES 2.0 context): version 100
+     * and its keywords, precision qualifiers and built-ins. */
+    bool es;
 } sgl_glsl_compile_options;
 
 typedef struct sgl_glsl_shader {
     sgl_glsl_stage stage;
     bool compiled;        /* GL_COMPILE_STATUS */
-    int version;          /* 110 or 120 (#version, §3.3) */
+    int version;          /* 110 or 120 (#version, §3.3); 100: GLSL ES 1.00 */
     sgl_glsl_unit *unit;  /* the typed tree; NULL when not compiled */
     sgl_glsl_limits limits;
     sgl_glsl_arena arena;

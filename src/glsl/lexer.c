@@ -56,6 +56,16 @@ static const keyword reserved[] = {
     {"precision", T_RESERVED, 110},
 };
 
+/* GLSL ES 1.00 §3.7: its keywords that 1.10 lacks, and the 1.10 keywords
+ * it reserves; otherwise it has 1.10's lists. */
+static const keyword es_keywords[] = {
+    {"invariant", T_INVARIANT, 100}, {"precision", T_PRECISION, 100},
+    {"lowp", T_PRECISION_QUAL, 100}, {"mediump", T_PRECISION_QUAL, 100}, {"highp", T_PRECISION_QUAL, 100},
+    {"sampler1D", T_RESERVED, 100}, {"sampler3D", T_RESERVED, 100}, {"sampler1DShadow", T_RESERVED, 100},
+    {"sampler2DShadow", T_RESERVED, 100}, {"sampler2DRect", T_RESERVED, 100},
+    {"sampler2DRectShadow", T_RESERVED, 100}, {"flat", T_RESERVED, 100}, {"superp", T_RESERVED, 100},
+};
+
 static const char *const spellings[] = {
     [T_EOF] = "end of file", [T_IDENT] = "identifier", [T_INTCONST] = "integer constant",
     [T_FLOATCONST] = "floating-point constant", [T_BOOLCONST] = "boolean constant",
@@ -64,7 +74,8 @@ static const char *const spellings[] = {
     [T_INVARIANT] = "invariant", [T_BREAK] = "break", [T_CONTINUE] = "continue", [T_DO] = "do",
     [T_FOR] = "for", [T_WHILE] = "while", [T_IF] = "if", [T_ELSE] = "else", [T_IN] = "in",
     [T_OUT] = "out", [T_INOUT] = "inout", [T_DISCARD] = "discard", [T_RETURN] = "return",
-    [T_STRUCT] = "struct", [T_RESERVED] = "reserved word", [T_LPAREN] = "(", [T_RPAREN] = ")",
+    [T_STRUCT] = "struct", [T_PRECISION] = "precision", [T_PRECISION_QUAL] = "precision qualifier",
+    [T_RESERVED] = "reserved word", [T_LPAREN] = "(", [T_RPAREN] = ")",
     [T_LBRACKET] = "[", [T_RBRACKET] = "]", [T_LBRACE] = "{", [T_RBRACE] = "}", [T_DOT] = ".",
     [T_COMMA] = ",", [T_SEMICOLON] = ";", [T_COLON] = ":", [T_QUESTION] = "?", [T_ASSIGN] = "=",
     [T_PLUS] = "+", [T_MINUS] = "-", [T_STAR] = "*", [T_SLASH] = "/", [T_PERCENT] = "%",
@@ -224,6 +235,25 @@ static void lex_number(lexer *lx, int version)
     lx->p = q;
 }
 
+/* The kind of a word: a keyword or reserved word of version, else an
+ * identifier (the first character first: most words are no keyword). */
+static sgl_glsl_tok lookup_word(const char *word, int version)
+{
+    if (version == 100) {
+        for (size_t i = 0; i < sizeof es_keywords / sizeof es_keywords[0]; i++)
+            if (word[0] == es_keywords[i].word[0] && !strcmp(word, es_keywords[i].word))
+                return es_keywords[i].kind;
+        version = 110;
+    }
+    for (size_t i = 0; i < sizeof keywords / sizeof keywords[0]; i++)
+        if (word[0] == keywords[i].word[0] && version >= keywords[i].min_version && !strcmp(word, keywords[i].word))
+            return keywords[i].kind;
+    for (size_t i = 0; i < sizeof reserved / sizeof reserved[0]; i++)
+        if (word[0] == reserved[i].word[0] && version >= reserved[i].min_version && !strcmp(word, reserved[i].word))
+            return T_RESERVED;
+    return T_IDENT;
+}
+
 bool sgl_glsl_lex(sgl_glsl_arena *a, const char *text, int version, const sgl_glsl_line_origin *origin,
                   int line_count, sgl_glsl_lex_result *out, sgl_glsl_log *log)
 {
@@ -273,21 +303,7 @@ bool sgl_glsl_lex(sgl_glsl_arena *a, const char *text, int version, const sgl_gl
                 lx.p++;
             size_t n = (size_t)(lx.p - start);
             char *word = sgl_glsl_strdup(a, start, n);
-            sgl_glsl_tok kind = T_IDENT;
-            /* (the first character first: most words are no keyword) */
-            for (size_t i = 0; i < sizeof keywords / sizeof keywords[0]; i++)
-                if (word[0] == keywords[i].word[0] && version >= keywords[i].min_version &&
-                    !strcmp(word, keywords[i].word)) {
-                    kind = keywords[i].kind;
-                    break;
-                }
-            if (kind == T_IDENT)
-                for (size_t i = 0; i < sizeof reserved / sizeof reserved[0]; i++)
-                    if (word[0] == reserved[i].word[0] && version >= reserved[i].min_version &&
-                        !strcmp(word, reserved[i].word)) {
-                        kind = T_RESERVED;
-                        break;
-                    }
+            sgl_glsl_tok kind = lookup_word(word, version);
             sgl_glsl_token *t = push(&lx, kind, start);
             t->text = word;
             if (kind == T_BOOLCONST)

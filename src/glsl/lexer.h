@@ -3,7 +3,10 @@
  * depend on the version (§3.6): 1.20 adds centroid, invariant and the
  * non-square matrix types; both reserve the words of the list in §3.6.
  * sampler2DRect/sampler2DRectShadow are keywords by default, as Mesa treats
- * ARB_texture_rectangle as always on in desktop GLSL. */
+ * ARB_texture_rectangle as always on in desktop GLSL. Version 100 is GLSL
+ * ES 1.00 (§3.7): 1.10's keywords with invariant, precision and the
+ * precision qualifiers, and the 1D, 3D, shadow and rectangle sampler types
+ * reserved. */
 #ifndef SGL_GLSL_LEXER_H
 #define SGL_GLSL_LEXER_H
 
@@ -25,6 +28,8 @@ typedef enum sgl_glsl_tok {
     T_ATTRIBUTE, T_CONST, T_UNIFORM, T_VARYING, T_CENTROID, T_INVARIANT,
     T_BREAK, T_CONTINUE, T_DO, T_FOR, T_WHILE, T_IF, T_ELSE,
     T_IN, T_OUT, T_INOUT, T_DISCARD, T_RETURN, T_STRUCT,
+    T_PRECISION,      /* GLSL ES 1.00 only: "precision" (§4.5.3) */
+    T_PRECISION_QUAL, /* GLSL ES 1.00 only: lowp, mediump, highp (§4.5.2) */
     T_RESERVED,  /* a word reserved for future use (§3.6): always an error */
     /* punctuation */
     T_LPAREN, T_RPAREN, T_LBRACKET, T_RBRACKET, T_LBRACE, T_RBRACE, T_DOT, T_COMMA, T_SEMICOLON,
@@ -56,7 +61,7 @@ typedef struct sgl_glsl_lex_result {
     int count;
 } sgl_glsl_lex_result;
 
-/* Lexes text for GLSL version (110 or 120). origin maps text lines to
+/* Lexes text for GLSL version (110 or 120; 100 for GLSL ES 1.00). origin maps text lines to
  * source/line for messages (NULL: line as is, source 0). Errors go to log;
  * returns false when there was one. */
 SGL_HIDDEN bool sgl_glsl_lex(sgl_glsl_arena *a, const char *text, int version,

@@ -199,6 +199,8 @@ void sgl_glsl_p_external_declaration(sgl_glsl_parser *p)
         sgl_glsl_p_invariant_redeclaration(p);
         return;
     }
+    if (sgl_glsl_p_precision_statement(p))
+        return;
     if (!sgl_glsl_p_at_declaration(p))
         sgl_glsl_p_syntax_error(p, t);
     sgl_glsl_quals q = sgl_glsl_p_qualifiers(p);

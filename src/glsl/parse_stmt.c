@@ -201,6 +201,8 @@ static sgl_glsl_stmt *statement(sgl_glsl_parser *p)
     default:
         break;
     }
+    if (sgl_glsl_p_precision_statement(p))
+        return new_stmt(p, SGL_GLSL_STMT_BLOCK, t->loc); /* declares nothing (GLSL ES 1.00 §4.5.3) */
     if (sgl_glsl_p_at_declaration(p))
         return sgl_glsl_p_local_declaration(p);
     s = new_stmt(p, SGL_GLSL_STMT_EXPR, t->loc);

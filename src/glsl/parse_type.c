@@ -114,6 +114,7 @@ static const sgl_glsl_type *struct_specifier(sgl_glsl_parser *p, bool member)
 
 const sgl_glsl_type *sgl_glsl_p_type_specifier(sgl_glsl_parser *p, bool *unsized)
 {
+    sgl_glsl_p_skip_precision_qualifier(p);
     const sgl_glsl_token *t = sgl_glsl_p_peek(p, 0);
     const sgl_glsl_type *type;
     *unsized = false;
@@ -167,7 +168,8 @@ static int skip_brackets(const sgl_glsl_parser *p, int ahead)
 bool sgl_glsl_p_at_declaration(const sgl_glsl_parser *p)
 {
     const sgl_glsl_token *t = sgl_glsl_p_peek(p, 0);
-    if (sgl_glsl_p_is_qualifier(t->kind) || t->kind == T_STRUCT || sgl_glsl_p_at_layout(p))
+    if (sgl_glsl_p_is_qualifier(t->kind) || t->kind == T_STRUCT || t->kind == T_PRECISION_QUAL ||
+        sgl_glsl_p_at_layout(p))
         return true;
     if (!sgl_glsl_p_type_name(p, t))
         return false;

@@ -29,7 +29,7 @@ typedef struct sgl_glsl_parser {
     sgl_glsl_log *log;
     const sgl_glsl_token *toks;
     int pos, count;
-    int version;               /* 110, 120 */
+    int version;               /* 110, 120; 100 for GLSL ES 1.00 */
     int stage;                 /* sgl_glsl_stage */
     bool builtins;             /* parsing the built-in declarations: gl_ names allowed */
     sgl_glsl_symtab syms;
@@ -51,6 +51,11 @@ typedef struct sgl_glsl_parser {
     const sgl_glsl_extension_directive *ext;
     int ext_count;
 } sgl_glsl_parser;
+
+/* GLSL ES 1.00 §4.5 (parse_precision.c): an optional lowp/mediump/highp
+ * before a type; "precision Q type;" (false if not at one). */
+SGL_HIDDEN void sgl_glsl_p_skip_precision_qualifier(sgl_glsl_parser *p);
+SGL_HIDDEN bool sgl_glsl_p_precision_statement(sgl_glsl_parser *p);
 
 /* tokens */
 SGL_HIDDEN const sgl_glsl_token *sgl_glsl_p_peek(const sgl_glsl_parser *p, int ahead);

@@ -432,11 +432,19 @@ static void directive_version(sgl_pp *p, const sgl_pp_token_list *toks)
         return;
     }
     const sgl_pp_token *num = &toks->v[2];
-    if (v == 100) {
+    /* GLSL ES 1.00 §3.4: "#version 100" (the language of OpenGL ES 2.0
+     * contexts, the only one they take); desktop contexts take 1.10 and
+     * 1.20. */
+    if (p->opt->es && v != 100) {
+        sgl_pp_error(p, num->pos, "GLSL " TOK_FMT " is not supported; the supported version is GLSL ES 1.00 (100)",
+                     TOK_ARG(num));
+        return;
+    }
+    if (v == 100 && !p->opt->es) {
         sgl_pp_error(p, num->pos, "GLSL ES 1.00 is not supported; supported versions are 1.10 and 1.20");
         return;
     }
-    if (v != 110 && !(v == 120 && p->opt->max_version >= 120)) {
+    if (!p->opt->es && v != 110 && !(v == 120 && p->opt->max_version >= 120)) {
         sgl_pp_error(p, num->pos, "GLSL " TOK_FMT " is not supported; supported versions are 1.10%s", TOK_ARG(num),
                      p->opt->max_version >= 120 ? " and 1.20" : "");
         return;

@@ -260,6 +260,8 @@ static bool define_builtins(sgl_pp *p)
     /* GLSL 1.20 §3.3: __LINE__, __FILE__, __VERSION__; GL_ES only in ES. */
     bool ok = define_builtin(p, "__LINE__", SGL_PP_LINE) && define_builtin(p, "__FILE__", SGL_PP_FILE) &&
               define_builtin(p, "__VERSION__", SGL_PP_VERSION);
+    if (ok && p->opt->es)
+        ok = define_builtin(p, "GL_ES", SGL_PP_EXTENSION);
     /* "each extension ... has a macro of its name defined to 1" (§3.3). */
     for (int i = 0; ok && i < p->opt->extension_count; i++)
         if (p->opt->extensions[i])
@@ -301,11 +303,11 @@ static void run(sgl_pp *p)
 bool sgl_glsl_preprocess(const char *const *strings, const int *lengths, int count,
                          const sgl_glsl_pp_options *options, sgl_glsl_pp_output *out, sgl_glsl_log *log)
 {
-    static const sgl_glsl_pp_options defaults = {SGL_GLSL_STAGE_VERTEX, NULL, 0, 120};
+    static const sgl_glsl_pp_options defaults = {SGL_GLSL_STAGE_VERTEX, NULL, 0, 120, false};
     if (!options)
         options = &defaults;
     memset(out, 0, sizeof *out);
-    out->version = 110;
+    out->version = options->es ? 100 : 110;
     int errors_before = log->errors;
     sgl_pp p = {.opt = options, .log = log, .out = out, .line_delta = 1};
     static const sgl_glsl_loc nowhere = {0, 1, 0};

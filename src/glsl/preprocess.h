@@ -64,13 +64,16 @@ typedef struct sgl_glsl_pp_options {
     const char *const *extensions;
     int extension_count;
     int max_version; /* highest #version accepted (120 for softgl) */
+    /* GLSL ES 1.00 (an OpenGL ES 2.0 context's shaders): #version 100
+     * only, also the default, and GL_ES defined to 1 (GLSL ES 1.00 §3.4). */
+    bool es;
 } sgl_glsl_pp_options;
 
 typedef struct sgl_glsl_pp_output {
     char *text;                  /* NUL-terminated */
     int line_count;
     sgl_glsl_line_origin *origin; /* line_count entries */
-    int version;                 /* 110 when absent */
+    int version;                 /* 110 when absent (100 with options->es) */
     bool version_explicit;
     int version_out_line;        /* 0 when absent */
     sgl_glsl_extension_directive *extensions;

@@ -239,12 +239,15 @@ typedef struct sgl_hints {
 } sgl_hints;
 
 /* The client API a context implements (EGL 1.5 §3.7: fixed at creation by
- * the window system). Both run the one pipeline; an OpenGL ES 1.1 common
+ * the window system). All run the one pipeline; an OpenGL ES 1.1 common
  * profile context differs in its strings, its queries and the errors ES
- * names for desktop-only enums (api/gles1.h, docs/GLES1.md). */
+ * names for desktop-only enums (api/gles1.h, docs/GLES1.md), an OpenGL ES
+ * 2.0 one in its strings, queries and shading language (api/gles2.h,
+ * docs/GLES2.md). */
 typedef enum sgl_client_api {
     SGL_API_OPENGL = 0,        /* desktop OpenGL, GL_VERSION api/version.h's */
     SGL_API_GLES1,             /* OpenGL ES-CM 1.1 */
+    SGL_API_GLES2,             /* OpenGL ES 2.0 (api/gles2.h) */
 } sgl_client_api;
 
 typedef struct sgl_context {

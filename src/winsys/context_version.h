@@ -37,8 +37,9 @@ static inline bool sgl_gl_version_provided(int major, int minor)
 /* The OpenGL ES versions that were ever defined (1.0, 1.1, 2.0, 3.0-3.2)
  * and those softgl provides: an OpenGL ES 1.1 common profile context
  * (api/gles1.h), which is also what a 1.0 request gets (ES 1.1 is
- * backwards compatible with 1.0). There is no OpenGL ES 2 or 3 here: a
- * request for one is EGL_BAD_MATCH (EGL 1.5 §3.7.1.1). */
+ * backwards compatible with 1.0), and OpenGL ES 2.0 (api/gles2.h). There
+ * is no OpenGL ES 3 here: a request for one is EGL_BAD_MATCH (EGL 1.5
+ * §3.7.1.1). */
 static inline bool sgl_gles_version_defined(int major, int minor)
 {
     switch (major) {
@@ -51,7 +52,7 @@ static inline bool sgl_gles_version_defined(int major, int minor)
 
 static inline bool sgl_gles_version_provided(int major, int minor)
 {
-    return sgl_gles_version_defined(major, minor) && major == 1;
+    return sgl_gles_version_defined(major, minor) && (major == 1 || major == 2);
 }
 
 #endif

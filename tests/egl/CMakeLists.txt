@@ -69,6 +69,30 @@ else()
   add_test(NAME egl.gles1_surfaceless COMMAND sh -c "echo 'libGLESv1_CM.so.1 (libgles1) was not found when configuring: tests/egl/DEPENDENCIES'; exit 1")
 endif()
 
+# OpenGL ES 2.0 (api/gles2.h): a C client linked against glvnd's
+# libEGL.so.1 and libGLESv2.so.2 (Debian's libegl1, libgles2) drawing with
+# GLSL ES 1.00 shaders, compared with Mesa the same way, headless.
+find_library(SOFTGL_MESA_GLES2 NAMES libGLESv2.so.2 GLESv2)
+if(SOFTGL_MESA_EGL AND SOFTGL_MESA_GLES2 AND Python3_Interpreter_FOUND)
+  add_executable(egl_gles2_client gles2_client.c)
+  target_link_libraries(egl_gles2_client PRIVATE ${SOFTGL_MESA_EGL} ${SOFTGL_MESA_GLES2})
+  add_dependencies(egl_gles2_client softgl_dropin_EGL softgl_dropin_GLESv2)
+  add_test(NAME egl.gles2_surfaceless
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/gles1_compare.py $<TARGET_FILE:egl_gles2_client>
+            surfaceless ${SOFTGL_LIB_DIR} ${CMAKE_CURRENT_BINARY_DIR}/gles2_surfaceless)
+  set_tests_properties(egl.gles2_surfaceless PROPERTIES ENVIRONMENT "DISPLAY=" TIMEOUT 120 LABELS "egl;client")
+  if(TARGET softgl_glvnd_EGL)
+    add_dependencies(egl_gles2_client softgl_glvnd_EGL)
+    add_test(NAME egl.gles2_glvnd
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/gles1_compare.py $<TARGET_FILE:egl_gles2_client>
+              surfaceless ${CMAKE_BINARY_DIR}/share/glvnd/egl_vendor.d/60_softgl.json
+              ${CMAKE_CURRENT_BINARY_DIR}/gles2_glvnd)
+    set_tests_properties(egl.gles2_glvnd PROPERTIES ENVIRONMENT "DISPLAY=" TIMEOUT 120 LABELS "egl;client")
+  endif()
+else()
+  add_test(NAME egl.gles2_surfaceless COMMAND sh -c "echo 'libGLESv2.so.2 (libgles2) was not found when configuring: tests/egl/DEPENDENCIES'; exit 1")
+endif()
+
 if(Python3_Interpreter_FOUND)
   add_test(NAME egl.pyopengl_headless
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/pyopengl_egl.py ${SOFTGL_LIB_DIR})

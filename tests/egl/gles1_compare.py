@@ -1,16 +1,16 @@
 #!/usr/bin/env python3
-"""Run the OpenGL ES 1.1 client (gles1_client.c) on softgl and on Mesa and
-compare the frames.
+"""Run an OpenGL ES client (gles1_client.c: ES 1.1, gles2_client.c: ES 2.0)
+on softgl and on Mesa and compare the frames.
 
     gles1_compare.py CLIENT PLATFORM SOFTGL_LIB_DIR|VENDOR_JSON WORKDIR
 
 PLATFORM is surfaceless or x11 (then DISPLAY must name a server, e.g.
 under tests/glx/run_x.sh). The softgl run has SOFTGL_LIB_DIR first on
-LD_LIBRARY_PATH (softgl's libEGL.so.1 and libGLESv1_CM.so.1), the Mesa run
+LD_LIBRARY_PATH (softgl's libEGL.so.1 and libGLESv1_CM.so.1 / libGLESv2.so.2), the Mesa run
 has it removed; each must pass its own checks and say which renderer drew.
 Given a .json file instead of a directory, the softgl run goes through
 glvnd: __EGL_VENDOR_LIBRARY_FILENAMES names softgl's vendor library, and
-glvnd's own libEGL.so.1 and libGLESv1_CM.so.1 dispatch to it.
+glvnd's own libEGL.so.1 and libGLES*.so dispatch to it.
 The frames (96x96) may differ by at most TOL per channel in at most MAX
 pixels: both implementations rasterize with the same rules, so the
 measured difference today is 0 pixels above 1."""
@@ -54,7 +54,7 @@ def main():
     w2, h2, b = load_ppm(mesa_ppm)
     assert (w, h) == (w2, h2)
     off = sum(1 for i in range(w * h) if max(abs(a[3 * i + c] - b[3 * i + c]) for c in range(3)) > TOL)
-    print("gles1 %s: %d of %d pixels differ from Mesa by more than %d" % (platform, off, w * h, TOL))
+    print("%s %s: %d of %d pixels differ from Mesa by more than %d" % (os.path.basename(client), platform, off, w * h, TOL))
     if off > MAX:
         raise SystemExit("FAIL: more than %d pixels differ" % MAX)
 

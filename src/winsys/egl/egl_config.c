@@ -97,10 +97,10 @@ bool sgl_egl_config_attrib(const sgl_egl_config *c, EGLint attribute, EGLint *va
     case EGL_COLOR_BUFFER_TYPE: *value = EGL_RGB_BUFFER; return true;
     case EGL_CONFIG_CAVEAT: *value = EGL_NONE; return true;
     case EGL_CONFIG_ID: *value = c->id; return true;
-    /* OpenGL and OpenGL ES 1.x on every config (no OpenGL ES 2/3, no
+    /* OpenGL, OpenGL ES 1.x and 2.0 on every config (no OpenGL ES 3, no
      * OpenVG); EGL_CONFORMANT names the same APIs, as Mesa's configs do. */
     case EGL_CONFORMANT:
-    case EGL_RENDERABLE_TYPE: *value = EGL_OPENGL_BIT | EGL_OPENGL_ES_BIT; return true;
+    case EGL_RENDERABLE_TYPE: *value = EGL_OPENGL_BIT | EGL_OPENGL_ES_BIT | EGL_OPENGL_ES2_BIT; return true;
     case EGL_LEVEL: *value = 0; return true;
     case EGL_MAX_PBUFFER_WIDTH:
     case EGL_MAX_PBUFFER_HEIGHT: *value = SGL_MAX_VIEWPORT; return true;

@@ -133,13 +133,13 @@ static EGLint read_attribs(sgl_egl_context *c, const EGLint *attribs)
          * OpenGL ES 1.x, 2.0 or 3.0 context when the EGL_RENDERABLE_TYPE
          * attribute of config does not contain EGL_OPENGL_ES_BIT,
          * EGL_OPENGL_ES2_BIT, or EGL_OPENGL_ES3_BIT respectively)": no
-         * config has the last two. Without a config, a version that is
-         * not defined or cannot be provided is EGL_BAD_MATCH. OpenGL ES
-         * 1.0 and 1.1 get an ES 1.1 context. */
-        if (c->config && (major == 2 || major == 3) && sgl_gles_version_defined(major, minor)) return EGL_BAD_CONFIG;
+         * config has the ES3 bit. Without a config, a version that is not
+         * defined or cannot be provided is EGL_BAD_MATCH. OpenGL ES 1.0
+         * and 1.1 get an ES 1.1 context, 2.0 an ES 2.0 one (api/gles2.h). */
+        if (c->config && major == 3 && sgl_gles_version_defined(major, minor)) return EGL_BAD_CONFIG;
         if (!sgl_gles_version_provided(major, minor)) return EGL_BAD_MATCH;
-        c->major = 1;
-        c->minor = 1;
+        c->major = major;
+        c->minor = major == 1 ? 1 : 0;
         c->flags = flags;
         c->profile = 0;
         return EGL_SUCCESS;
@@ -216,7 +216,7 @@ SGL_EXPORT EGLContext EGLAPIENTRY eglCreateContext(EGLDisplay dpy, EGLConfig con
     }
     c->disp = d;
     c->config = cfg;
-    c->gl->api = c->api == EGL_OPENGL_ES_API ? SGL_API_GLES1 : SGL_API_OPENGL;
+    c->gl->api = c->api != EGL_OPENGL_ES_API ? SGL_API_OPENGL : c->major == 2 ? SGL_API_GLES2 : SGL_API_GLES1;
     c->gl->winsys = c;
     c->gl->winsys_flush = flush_hook;
     /* Display lists and the other shared objects (§3.7.1.1). */

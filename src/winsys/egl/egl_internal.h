@@ -89,7 +89,7 @@ struct sgl_egl_context {
     sgl_egl_display *disp;
     struct sgl_context *gl;
     const sgl_egl_config *config;
-    EGLenum api;               /* EGL_OPENGL_API or EGL_OPENGL_ES_API (OpenGL ES 1.1) */
+    EGLenum api;               /* EGL_OPENGL_API or EGL_OPENGL_ES_API (OpenGL ES 1.1 or 2.0) */
     EGLint major, minor, flags, profile;
     bool destroyed;            /* eglDestroyContext while current: freed at release */
     bool current;              /* current to some thread */
