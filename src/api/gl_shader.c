@@ -384,6 +384,13 @@ SGL_EXPORT void GLAPIENTRY glAttachShader(GLuint program, GLuint shader)
         sgl_error_why(ctx, GL_INVALID_OPERATION, "the shader is already attached to the program");
         goto out;
     }
+    /* OpenGL ES 2.0 §2.10.3: one shader object per stage ("INVALID_OPERATION
+     * ... if a shader of the same type is already attached"). */
+    for (int i = 0; sgl_is_gles2(ctx) && i < p->shader_count; i++)
+        if (p->shaders[i]->type == s->type) {
+            sgl_error_why(ctx, GL_INVALID_OPERATION, "a shader of the same type is already attached (OpenGL ES)");
+            goto out;
+        }
     if (p->shader_count == p->shader_cap) {
         int cap = p->shader_cap ? p->shader_cap * 2 : 4;
         sgl_shader_object **grown = realloc(p->shaders, (size_t)cap * sizeof *grown);
@@ -448,7 +455,7 @@ SGL_EXPORT void GLAPIENTRY glLinkProgram(GLuint program)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     sgl_program_object *p = sgl_program_lookup(ctx, program);
-    if (p) sgl_program_link(p);
+    if (p) sgl_program_link(p, sgl_is_gles2(ctx));
     /* Spec 2.15.2: relinking the program in use installs the new
      * executable; a failed relink leaves the old one running. */
     if (p && p == ctx->program.current && p->link_status) sgl_program_install_executable(ctx, p);

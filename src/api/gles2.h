@@ -27,4 +27,10 @@ SGL_HIDDEN const GLubyte *sgl_gles2_string(GLenum name);
 struct sgl_get_values;
 SGL_HIDDEN bool sgl_gles2_get_lookup(sgl_context *ctx, GLenum pname, struct sgl_get_values *out);
 
+/* Makes a new context an ES 2.0 one (api = SGL_API_GLES2) and sets the
+ * state ES 2.0 fixes where GL 2.1 has a switch: points are always point
+ * sprites with gl_PointCoord, sized by gl_PointSize (ES 2.0 §3.3; there is
+ * no GL_POINT_SPRITE or GL_VERTEX_PROGRAM_POINT_SIZE to enable). */
+SGL_HIDDEN void sgl_gles2_init_context(sgl_context *ctx);
+
 #endif

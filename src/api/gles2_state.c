@@ -8,6 +8,13 @@
 
 #include <GLES2/gl2.h>
 
+void sgl_gles2_init_context(sgl_context *ctx)
+{
+    ctx->api = SGL_API_GLES2;
+    ctx->raster.point_sprite = true;
+    ctx->program.vertex_point_size = true;
+}
+
 const GLubyte *sgl_gles2_string(GLenum name)
 {
     /* ES 2.0 §6.1.5: VENDOR, RENDERER, VERSION, SHADING_LANGUAGE_VERSION,

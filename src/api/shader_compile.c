@@ -41,7 +41,7 @@ void sgl_shader_compile(sgl_shader_object *shader, bool es)
     sgl_glsl_log_free(&log);
 }
 
-void sgl_program_link(sgl_program_object *program)
+void sgl_program_link(sgl_program_object *program, bool es)
 {
     sgl_program_linked_free(program->linked);
     program->linked = NULL;
@@ -63,6 +63,13 @@ void sgl_program_link(sgl_program_object *program)
             sgl_glsl_log_plain(&log, "shader %u is not compiled", s->name);
         shaders[i] = s->compiled;
     }
+    /* OpenGL ES 2.0 §2.10.3: linking fails unless the program has both a
+     * vertex and a fragment shader (there is no fixed function). */
+    bool stage_present[2] = {false, false};
+    for (int i = 0; i < program->shader_count; i++)
+        stage_present[program->shaders[i]->type == GL_FRAGMENT_SHADER] = true;
+    if (es && !(stage_present[0] && stage_present[1]))
+        sgl_glsl_log_plain(&log, "an OpenGL ES program needs both a vertex and a fragment shader");
     for (int i = 0; i < program->binding_count; i++) {
         bindings[i].name = program->bindings[i].name;
         bindings[i].index = program->bindings[i].index;

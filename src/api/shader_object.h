@@ -84,7 +84,7 @@ SGL_HIDDEN bool sgl_program_active_variable(const sgl_program_object *p, GLenum 
  * compiled/linked forms, freeing what was there. es: the shader is an
  * OpenGL ES 2.0 context's, in GLSL ES 1.00 (api/gles2.h). */
 SGL_HIDDEN void sgl_shader_compile(sgl_shader_object *shader, bool es);
-SGL_HIDDEN void sgl_program_link(sgl_program_object *program);
+SGL_HIDDEN void sgl_program_link(sgl_program_object *program, bool es);
 SGL_HIDDEN void sgl_program_validate(sgl_context *ctx, sgl_program_object *program);
 SGL_HIDDEN void sgl_shader_compiled_free(void *compiled);
 SGL_HIDDEN void sgl_program_linked_free(struct sgl_glsl_program *linked);

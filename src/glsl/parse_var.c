@@ -327,6 +327,10 @@ void sgl_glsl_p_invariant_redeclaration(sgl_glsl_parser *p)
                                             v->storage == SGL_GLSL_STORAGE_NONE)));
         if (!v)
             sgl_glsl_p_error(p, name->loc, "`%s' undeclared", name->text);
+        else if (p->version == 100 && !strcmp(name->text, "gl_FrontFacing"))
+            /* GLSL ES 1.00 §4.6.4: "It is an error to declare
+             * gl_FrontFacing as invariant." */
+            sgl_glsl_p_error(p, name->loc, "gl_FrontFacing cannot be declared invariant");
         else if (!output)
             sgl_glsl_p_error(p, name->loc, "`%s' is not a varying and cannot be invariant", name->text);
         else if (v->read || v->written)

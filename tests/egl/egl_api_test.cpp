@@ -190,9 +190,15 @@ TEST_F(Egl, ClientApisAreOpenGLAndOpenGLES1)
     EXPECT_FALSE(eglBindAPI(EGL_OPENVG_API));
     expect_error(EGL_BAD_PARAMETER);
     EXPECT_EQ(eglQueryAPI(), (EGLenum)EGL_OPENGL_API);
+    // OpenGL ES 2.0 on every config (api/gles2.h), no ES 3.
     const EGLint es[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_ES2_BIT, EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_NONE};
-    EGLint n = -1;
+    EGLint n = -1, all = -1;
     EXPECT_TRUE(eglChooseConfig(dpy, es, nullptr, 0, &n));
+    const EGLint pbuffers[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_NONE};
+    EXPECT_TRUE(eglChooseConfig(dpy, pbuffers, nullptr, 0, &all));
+    EXPECT_EQ(n, all);
+    const EGLint es3[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_ES3_BIT_KHR, EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_NONE};
+    EXPECT_TRUE(eglChooseConfig(dpy, es3, nullptr, 0, &n));
     EXPECT_EQ(n, 0);
 }
 
@@ -206,15 +212,26 @@ TEST_F(Egl, OpenGLESContextErrors)
     const EGLint es1[] = {EGL_CONTEXT_MAJOR_VERSION, 1, EGL_CONTEXT_MINOR_VERSION, 1, EGL_NONE};
     EGLContext es = eglCreateContext(dpy, config, EGL_NO_CONTEXT, es1);
     ASSERT_NE(es, EGL_NO_CONTEXT);
-    // ES 2 and 3 exist, but no config has their bits: EGL_BAD_CONFIG;
-    // without a config the version cannot be met: EGL_BAD_MATCH.
-    for (EGLint major : {2, 3}) {
-        const EGLint a[] = {EGL_CONTEXT_CLIENT_VERSION, major, EGL_NONE};
-        EXPECT_EQ(eglCreateContext(dpy, config, EGL_NO_CONTEXT, a), EGL_NO_CONTEXT);
-        expect_error(EGL_BAD_CONFIG);
-        EXPECT_EQ(eglCreateContext(dpy, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, a), EGL_NO_CONTEXT);
-        expect_error(EGL_BAD_MATCH);
+    // ES 2.0 with a config or without one (api/gles2.h); ES 3 exists, but
+    // no config has its bit: EGL_BAD_CONFIG; without a config the version
+    // cannot be met: EGL_BAD_MATCH; ES 2.1 does not exist.
+    const EGLint es2[] = {EGL_CONTEXT_CLIENT_VERSION, 2, EGL_NONE};
+    for (EGLConfig cfg : {config, (EGLConfig)EGL_NO_CONFIG_KHR}) {
+        EGLContext c2 = eglCreateContext(dpy, cfg, EGL_NO_CONTEXT, es2);
+        EXPECT_NE(c2, EGL_NO_CONTEXT);
+        EGLint v = 0;
+        EXPECT_TRUE(eglQueryContext(dpy, c2, EGL_CONTEXT_CLIENT_VERSION, &v));
+        EXPECT_EQ(v, 2);
+        EXPECT_TRUE(eglDestroyContext(dpy, c2));
     }
+    const EGLint es21[] = {EGL_CONTEXT_MAJOR_VERSION, 2, EGL_CONTEXT_MINOR_VERSION, 1, EGL_NONE};
+    EXPECT_EQ(eglCreateContext(dpy, config, EGL_NO_CONTEXT, es21), EGL_NO_CONTEXT);
+    expect_error(EGL_BAD_MATCH);
+    const EGLint es3[] = {EGL_CONTEXT_CLIENT_VERSION, 3, EGL_NONE};
+    EXPECT_EQ(eglCreateContext(dpy, config, EGL_NO_CONTEXT, es3), EGL_NO_CONTEXT);
+    expect_error(EGL_BAD_CONFIG);
+    EXPECT_EQ(eglCreateContext(dpy, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, es3), EGL_NO_CONTEXT);
+    expect_error(EGL_BAD_MATCH);
     for (EGLint minor : {2, 5}) {
         const EGLint a[] = {EGL_CONTEXT_MAJOR_VERSION, 1, EGL_CONTEXT_MINOR_VERSION, minor, EGL_NONE};
         EXPECT_EQ(eglCreateContext(dpy, config, EGL_NO_CONTEXT, a), EGL_NO_CONTEXT);

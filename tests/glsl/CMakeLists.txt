@@ -101,3 +101,8 @@ add_executable(glsl_link_tests link_test.cpp)
 target_link_libraries(glsl_link_tests PRIVATE softgl_internal GTest::gtest_main)
 gtest_discover_tests(glsl_link_tests DISCOVERY_TIMEOUT 60)
 # --- end glsl-link ---
+
+# GLSL ES 1.00 (an OpenGL ES 2.0 context's shaders, docs/GLES2.md).
+add_executable(glsl_es_tests glsl_es_test.cpp)
+target_link_libraries(glsl_es_tests PRIVATE softgl_internal GTest::gtest_main)
+gtest_discover_tests(glsl_es_tests DISCOVERY_TIMEOUT 60)

@@ -31,6 +31,7 @@ struct Opts {
     std::vector<const char *> extensions;
     int max_version = 120;
     sgl_glsl_stage stage = SGL_GLSL_STAGE_VERTEX;
+    bool es = false;
 };
 
 void run_pp(Pp &r, const std::vector<std::string> &sources, const Opts &o = Opts())
@@ -43,6 +44,7 @@ void run_pp(Pp &r, const std::vector<std::string> &sources, const Opts &o = Opts
     opt.extensions = o.extensions.data();
     opt.extension_count = (int)o.extensions.size();
     opt.max_version = o.max_version;
+    opt.es = o.es;
     r.ok = sgl_glsl_preprocess(strings.data(), nullptr, (int)strings.size(), &opt, &r.out, &r.log);
 }
 
@@ -607,6 +609,21 @@ TEST(GlslPreprocess, OnlySupportedVersionsAreAccepted)
     PP(es, {"#version 100\n"});
     EXPECT_EQ(es.log_text(),
               "0:1(10): preprocessor error: GLSL ES 1.00 is not supported; supported versions are 1.10 and 1.20\n");
+    // An OpenGL ES 2.0 context's shaders: GLSL ES 1.00 only, the default
+    // too, with GL_ES defined (GLSL ES 1.00 §3.4).
+    Opts es_opts;
+    es_opts.es = true;
+    PP(es100, {"#version 100\n#if GL_ES == 1 && __VERSION__ == 100\nyes\n#endif\n"}, es_opts);
+    EXPECT_TRUE(es100.ok) << es100.log_text();
+    EXPECT_EQ(es100.out.version, 100);
+    EXPECT_NE(es100.text().find("yes"), std::string::npos);
+    PP(es_default, {"void main() {}\n"}, es_opts);
+    EXPECT_EQ(es_default.out.version, 100);
+    PP(es120, {"#version 120\n"}, es_opts);
+    EXPECT_EQ(es120.log_text(), "0:1(10): preprocessor error: GLSL 120 is not supported; the supported version is "
+                                "GLSL ES 1.00 (100)\n");
+    PP(desktop_gl_es, {"#ifdef GL_ES\nyes\n#endif\n"});
+    EXPECT_EQ(desktop_gl_es.text().find("yes"), std::string::npos);
     PP(v130, {"#version 130\n"});
     EXPECT_EQ(v130.log_text(),
               "0:1(10): preprocessor error: GLSL 130 is not supported; supported versions are 1.10 and 1.20\n");

@@ -56,3 +56,13 @@ foreach(platform x11 surfaceless)
             --out ${CMAKE_CURRENT_BINARY_DIR}/egl_${platform})
   set_tests_properties(piglit.egl_${platform} PROPERTIES LABELS "piglit;egl" SKIP_RETURN_CODE 77 TIMEOUT 300)
 endforeach()
+
+# piglit's OpenGL ES 2.0 tests (groups_gles2.txt) through softgl's EGL on
+# the X11 platform: ES 2.0 contexts and GLSL ES 1.00 (docs/GLES2.md).
+add_test(NAME piglit.gles2
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run_piglit.py
+          --libdir ${SOFTGL_LIB_DIR} --platform x11_egl
+          --groups ${CMAKE_CURRENT_SOURCE_DIR}/groups_gles2.txt
+          --expected ${CMAKE_CURRENT_SOURCE_DIR}/expected_gles2.txt
+          --out ${CMAKE_CURRENT_BINARY_DIR}/gles2)
+set_tests_properties(piglit.gles2 PROPERTIES LABELS "piglit;egl" SKIP_RETURN_CODE 77 TIMEOUT 300)

@@ -7,6 +7,7 @@
  * softgl context; the thread's current one is softgl's thread-local one. */
 #include "winsys/egl/egl_internal.h"
 #include "api/draw_buffer.h"
+#include "api/gles2.h"
 #include "state/context.h"
 #include "winsys/context_version.h"
 
@@ -216,7 +217,8 @@ SGL_EXPORT EGLContext EGLAPIENTRY eglCreateContext(EGLDisplay dpy, EGLConfig con
     }
     c->disp = d;
     c->config = cfg;
-    c->gl->api = c->api != EGL_OPENGL_ES_API ? SGL_API_OPENGL : c->major == 2 ? SGL_API_GLES2 : SGL_API_GLES1;
+    c->gl->api = c->api == EGL_OPENGL_ES_API ? SGL_API_GLES1 : SGL_API_OPENGL;
+    if (c->api == EGL_OPENGL_ES_API && c->major == 2) sgl_gles2_init_context(c->gl);
     c->gl->winsys = c;
     c->gl->winsys_flush = flush_hook;
     /* Display lists and the other shared objects (§3.7.1.1). */
