@@ -146,3 +146,16 @@ endif()
 add_test(NAME abi.gles1_exports
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/gles1_exports_test.py ${CMAKE_NM}
           ${SGL_ABI_ROOT}/src/api/gles1_exports.txt ${SOFTGL_LIB_DIR} ${SGL_GLES1_SYSTEM_ARG})
+
+# --- 5. libGLESv2.so.2 ---------------------------------------------------------
+# Its exports are the OpenGL ES 2.0 commands (src/api/gles2_exports.txt, all
+# in the system's glvnd libGLESv2.so.2, which has ES 3.x too), each defined
+# in libsoftgl.so.0 (gles2_exports_test.py, docs/GLES2.md).
+find_library(SGL_SYSTEM_GLES2 NAMES libGLESv2.so.2 GLESv2)
+set(SGL_GLES2_SYSTEM_ARG "")
+if(SGL_SYSTEM_GLES2)
+  set(SGL_GLES2_SYSTEM_ARG ${SGL_SYSTEM_GLES2})
+endif()
+add_test(NAME abi.gles2_exports
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/gles2_exports_test.py ${CMAKE_NM}
+          ${SGL_ABI_ROOT}/src/api/gles2_exports.txt ${SOFTGL_LIB_DIR} ${SGL_GLES2_SYSTEM_ARG})

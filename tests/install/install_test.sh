@@ -49,7 +49,7 @@ case "${1:-}" in
     rm -rf "$prefix"
     cmake --install "$build" --prefix "$prefix" >/dev/null
     for f in lib/libsoftgl.so.0 lib/libGL.so.1 lib/libGL.so lib/libOSMesa.so.8 lib/libOSMesa.so \
-             lib/libGLX.so.0 lib/libOpenGL.so.0 lib/libEGL.so.1 lib/libEGL.so lib/libGLESv1_CM.so.1 lib/libGLU.so.1 lib/libGLU.so \
+             lib/libGLX.so.0 lib/libOpenGL.so.0 lib/libEGL.so.1 lib/libEGL.so lib/libGLESv1_CM.so.1 lib/libGLESv2.so.2 lib/libGLU.so.1 lib/libGLU.so \
              include/GL/gl.h include/GL/glext.h include/GL/glx.h include/GL/osmesa.h include/GL/glu.h \
              include/softgl/course.h bin/softgl-run \
              lib/glvnd/libGLX_softgl.so.0 lib/glvnd/libEGL_softgl.so.0 share/glvnd/egl_vendor.d/60_softgl.json \
@@ -59,10 +59,10 @@ case "${1:-}" in
     done
     # Real library versioned; drop-ins with their standard SONAME, filters on it.
     ls "$prefix"/lib/libsoftgl.so.0.* >/dev/null 2>&1 || fail "libsoftgl.so.0.N missing"
-    for l in libGL.so.1 libOSMesa.so.8 libGLX.so.0 libOpenGL.so.0 libEGL.so.1 libGLESv1_CM.so.1 libGLU.so.1; do
+    for l in libGL.so.1 libOSMesa.so.8 libGLX.so.0 libOpenGL.so.0 libEGL.so.1 libGLESv1_CM.so.1 libGLESv2.so.2 libGLU.so.1; do
       grep -q "(SONAME).*\[$l\]" <<<"$(readelf -d "$prefix/lib/$l")" || fail "$l has another SONAME"
     done
-    for l in libGL.so.1 libOSMesa.so.8 libGLX.so.0 libOpenGL.so.0 libEGL.so.1 libGLESv1_CM.so.1; do
+    for l in libGL.so.1 libOSMesa.so.8 libGLX.so.0 libOpenGL.so.0 libEGL.so.1 libGLESv1_CM.so.1 libGLESv2.so.2; do
       grep -q '(FILTER).*\[libsoftgl.so.0\]' <<<"$(readelf -d "$prefix/lib/$l")" || fail "$l is not a filter on libsoftgl.so.0"
       # Only GL/GLX/OSMesa/EGL entry points are exported from the drop-ins.
       other=$(nm -D --defined-only "$prefix/lib/$l" | awk '$2 == "T" {print $3}' | grep -Ev '^(gl|glX|OSMesa|egl)[A-Z]' || true)
