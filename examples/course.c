@@ -2,7 +2,10 @@
  * rendered offscreen through the OSMesa API to PNG files under out/.
  * Each figure is a GL program exactly as the notes write it; figures with
  * several panels draw each panel into its own viewport of one image.
- * 05_primitives is also written as a vector page, 05_primitives.svg. */
+ * 05_primitives is also written as a vector page, 05_primitives.svg.
+ * 08_hsr draws one scene with each hidden-surface method of
+ * GL_SOFTGL_hidden_surface (docs/HIDDEN_SURFACE.md) and marks where they
+ * differ from the z-buffer. */
 #include <GL/osmesa.h>
 #include <GL/gl.h>
 #include <GL/glu.h>
@@ -10,11 +13,16 @@
 #include <errno.h>
 #include <math.h>
 #include <stdbool.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 
+#include <softgl/softgl.h>
+
+#include "hsr_diff.h"
+#include "hsr_scenes.h"
 #include "png_out.h"
 
 typedef struct canvas {
@@ -350,6 +358,71 @@ static int figure_quadrics(const char *dir)
     return canvas_save(&c, dir, "07_quadrics.png");
 }
 
+/* One frame of the hidden-surface figure: colour and 24-bit depth. */
+typedef struct hsr_frame {
+    uint8_t *rgba;
+    uint32_t *depth;
+} hsr_frame;
+
+/* Draws tests/hsr's lit spheres and tori (depth-tested, none touching
+ * another) with `method` and saves the image; the frame is read back first. */
+static int hsr_draw(const char *dir, const char *name, GLenum method, int w, int h, hsr_frame *f)
+{
+    canvas c;
+    if (canvas_open(&c, w, h)) return -1;
+    softglHiddenSurface(method);
+    hsr_scene_solids(w, h, 32);
+    f->rgba = malloc((size_t)w * (size_t)h * 4);
+    f->depth = malloc((size_t)w * (size_t)h * sizeof *f->depth);
+    if (f->rgba && f->depth) {
+        glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, f->rgba);
+        glReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, f->depth);
+        for (size_t i = 0; i < (size_t)w * (size_t)h; i++) f->depth[i] >>= 8; /* the 24 bits, replicated into 32 */
+    }
+    int rc = canvas_save(&c, dir, name);
+    return f->rgba && f->depth ? rc : -1;
+}
+
+/* "Hidden surface removal": one scene with the z-buffer, depth sort and
+ * scan-line, and the pixels where the two others differ from the z-buffer
+ * (the z-buffer's image in grey, red where depth sort differs, blue where
+ * scan-line does, magenta where both), with one line of counts. */
+static int figure_hidden_surface(const char *dir)
+{
+    enum { W = 640, H = 480 };
+    static const GLenum methods[3] = {GL_ZBUFFER_SOFTGL, GL_DEPTH_SORT_SOFTGL, GL_SCANLINE_SOFTGL};
+    static const char *names[3] = {"08_hsr_zbuffer.png", "08_hsr_depth_sort.png", "08_hsr_scanline.png"};
+    hsr_frame f[3] = {{NULL, NULL}, {NULL, NULL}, {NULL, NULL}};
+    uint8_t *differs[2] = {malloc(W * H), malloc(W * H)}, *marks = malloc(W * H * 4);
+    int rc = differs[0] && differs[1] && marks ? 0 : -1;
+    for (int m = 0; m < 3 && rc == 0; m++) rc = hsr_draw(dir, names[m], methods[m], W, H, &f[m]);
+    if (rc == 0) {
+        hsr_diff d[2];
+        for (int m = 0; m < 2; m++)
+            d[m] = hsr_compare(f[0].rgba, f[0].depth, f[m + 1].rgba, f[m + 1].depth, W * H, 16, differs[m]);
+        for (size_t i = 0; i < W * H; i++) {
+            const uint8_t *p = &f[0].rgba[4 * i];
+            uint8_t grey = (uint8_t)(64 + (p[0] * 30 + p[1] * 59 + p[2] * 11) / 200);
+            uint8_t *q = &marks[4 * i];
+            q[0] = differs[0][i] ? 255 : differs[1][i] ? 0 : grey;
+            q[1] = differs[0][i] || differs[1][i] ? 0 : grey;
+            q[2] = differs[1][i] ? 255 : differs[0][i] ? 0 : grey;
+            q[3] = 255;
+        }
+        char path[4096];
+        snprintf(path, sizeof path, "%s/08_hsr_differences.png", dir);
+        rc = png_write_rgba_bottom_up(path, marks, W, H);
+        if (rc == 0) printf("%s\n", path);
+        else fprintf(stderr, "softgl_course: cannot write %s\n", path);
+        printf("hsr: pixels differing from the z-buffer: depth_sort %d (%d at equal depth, %d near, %d wrong), "
+               "scanline %d (%d at equal depth, %d near, %d wrong)\n",
+               d[0].colour, d[0].equal, d[0].near, d[0].wrong, d[1].colour, d[1].equal, d[1].near, d[1].wrong);
+    }
+    for (int m = 0; m < 3; m++) free(f[m].rgba), free(f[m].depth);
+    free(differs[0]), free(differs[1]), free(marks);
+    return rc;
+}
+
 int main(int argc, char **argv)
 {
     const char *dir = argc > 1 ? argv[1] : "out";
@@ -365,5 +438,6 @@ int main(int argc, char **argv)
     failures += figure_primitives(dir) != 0;
     failures += figure_lighting(dir) != 0;
     failures += figure_quadrics(dir) != 0;
+    failures += figure_hidden_surface(dir) != 0;
     return failures ? 1 : 0;
 }

@@ -1,7 +1,7 @@
 # Hidden-surface removal inside the pipeline (raster/hsr.h): depth sort
 # and scan-line against the z-buffer on the same scenes, through the public
 # API on an OSMesa context of the static library (no Mesa involved).
-add_library(hsr_scenes STATIC hsr_scenes.c)
+add_library(hsr_scenes STATIC hsr_scenes.c hsr_diff.c)
 target_include_directories(hsr_scenes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/include)
 target_link_libraries(hsr_scenes PUBLIC m)
 
@@ -22,4 +22,12 @@ if(NOT SOFTGL_SANITIZE AND EXISTS ${CMAKE_SOURCE_DIR}/tests/ref/CMakeLists.txt A
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/ref_scenes_hsr.py $<TARGET_FILE:sgl_scene>
             ${SOFTGL_LIB_DIR} ${CMAKE_BINARY_DIR}/hsr-out)
   set_tests_properties(hsr.ref_scenes PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+endif()
+
+# The main job's hidden-surface figure (examples/course.c): the same
+# scene's images under each method equal, and no fallback.
+if(TARGET softgl_course)
+  add_test(NAME hsr.course_figure
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/course_figure.sh $<TARGET_FILE:softgl_course>
+                   ${CMAKE_CURRENT_BINARY_DIR}/course_figure_out)
 endif()

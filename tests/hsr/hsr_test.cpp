@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "offscreen.h"
+#include "hsr_diff.h"
 #include "hsr_scenes.h"
 
 #include <softgl/softgl.h>
@@ -55,28 +56,12 @@ Frame render(GLenum method, int w, int h, const std::function<void()> &scene)
 }
 
 // Pixels whose colour differs from the z-buffer's, split by how far apart
-// the depths written there are (in units of the 24-bit buffer): equal (two
-// surfaces at the same depth at that pixel centre: the methods break the
-// tie differently), within `near` units (surfaces meeting there: the
-// methods decide on depths a rounding apart), or more (a wrong order).
-struct Diff {
-    int colour = 0, equal = 0, near = 0, wrong = 0;
-    uint32_t worst = 0;
-};
+// the depths written there are (hsr_diff.h).
+using Diff = hsr_diff;
 
 Diff compare(const Frame &zb, const Frame &m, uint32_t near)
 {
-    Diff d;
-    for (size_t i = 0; i < zb.depth.size(); i++) {
-        if (!memcmp(&zb.rgba[4 * i], &m.rgba[4 * i], 3)) continue;
-        d.colour++;
-        uint32_t a = zb.depth[i], b = m.depth[i], du = a > b ? a - b : b - a;
-        if (du == 0) d.equal++;
-        else if (du <= near) d.near++;
-        else d.wrong++;
-        if (du > d.worst) d.worst = du;
-    }
-    return d;
+    return hsr_compare(zb.rgba.data(), zb.depth.data(), m.rgba.data(), m.depth.data(), zb.depth.size(), near, nullptr);
 }
 
 void report(const char *scene, const char *method, const Frame &f, const Diff &d)
