@@ -31,6 +31,7 @@ typedef struct sgl_renderbuffer {
     bool created;              /* bound once: glIsRenderbuffer is true */
     GLenum internal_format;    /* GL_RENDERBUFFER_INTERNAL_FORMAT (GL_RGBA initially) */
     int width, height;
+    bool unsupported;          /* ALPHA/LUMINANCE/INTENSITY formats: no storage, UNSUPPORTED when attached */
     int bits[6];               /* R, G, B, A, depth, stencil as stored */
     sgl_colorbuf color;        /* colour formats: base == NULL otherwise */
     void *color_mem;
@@ -74,6 +75,11 @@ typedef struct sgl_fbo {
     uint32_t *tex_depth;
     size_t tex_depth_cap;              /* values allocated */
     const void *tex_depth_src;         /* the texel memory tex_depth was loaded from (NULL: reload) */
+    /* The same for the stencil indices of a depth-stencil texture at
+     * STENCIL_ATTACHMENT (fragment/ wants width x height bytes). */
+    uint8_t *tex_stencil;
+    size_t tex_stencil_cap;
+    const void *tex_stencil_src;
 } sgl_fbo;
 
 /* ctx->fbo: the context's objects and bindings. */

@@ -21,13 +21,16 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* ARB_framebuffer_object's rules (GL 3.0 4.4.4) instead of EXT's: no
- * INCOMPLETE_DIMENSIONS/FORMATS/DRAW_BUFFER/READ_BUFFER; attachments of
- * different sizes make a framebuffer as large as the smallest. Mesa applies
- * these rules to the EXT entry points as well (they are the same objects);
- * softgl follows EXT's until ARB_framebuffer_object is advertised. */
+/* ARB_framebuffer_object's rules (GL 3.0 4.4.4), advertised, instead of
+ * EXT's: no INCOMPLETE_DIMENSIONS/FORMATS; attachments of different sizes
+ * make a framebuffer as large as the smallest, and DEPTH_STENCIL_ATTACHMENT
+ * exists. Mesa applies these rules to the EXT entry points as well (they
+ * are the same objects), and so does softgl. Like Mesa (which has
+ * ARB_ES2_compatibility, GL 4.1 4.4.4.2) softgl also drops
+ * INCOMPLETE_DRAW_BUFFER and READ_BUFFER: a draw or read buffer naming an
+ * empty attachment point draws or reads nothing. */
 #ifndef SGL_FBO_ARB_RULES
-#define SGL_FBO_ARB_RULES 0
+#define SGL_FBO_ARB_RULES 1
 #endif
 
 /* ---- helpers ---- */
@@ -60,7 +63,7 @@ static sgl_tex_image *att_image(const sgl_fbo_attachment *a)
 
 /* What an internal format can be attached as (fbo 4.4.4: colour-,
  * depth- and stencil-renderable formats). */
-enum { K_NONE = 0, K_COLOR = 1, K_DEPTH = 2, K_STENCIL = 4, K_DS = K_DEPTH | K_STENCIL };
+enum { K_NONE = 0, K_COLOR = 1, K_DEPTH = 2, K_STENCIL = 4, K_DS = K_DEPTH | K_STENCIL, K_UNSUPPORTED_COLOR = 8 };
 
 static void rb_release(sgl_renderbuffer *rb)
 {
@@ -87,6 +90,7 @@ static void rb_unref(sgl_renderbuffer *rb)
 
 static int rb_kind(const sgl_renderbuffer *rb)
 {
+    if (rb->unsupported) return K_UNSUPPORTED_COLOR;
     return (rb->color.base ? K_COLOR : 0) | (rb->depth ? K_DEPTH : 0) | (rb->stencil ? K_STENCIL : 0);
 }
 
@@ -95,7 +99,7 @@ static int tex_kind(const sgl_tex_image *img)
     switch (img->base_format) {
     case GL_RGB:
     case GL_RGBA: return K_COLOR;
-    case GL_DEPTH_COMPONENT: return K_DEPTH;
+    case GL_DEPTH_COMPONENT: return img->stencil ? K_DS : K_DEPTH;
     default: return K_NONE; /* ALPHA, LUMINANCE, INTENSITY: not colour-renderable in EXT_fbo */
     }
 }
@@ -212,6 +216,10 @@ static GLenum fbo_status(const sgl_fbo *f)
         }
         int w = att_width(a), h = att_height(a);
         if (w <= 0 || h <= 0) return GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT;
+        if (kind == K_UNSUPPORTED_COLOR && i < SGL_MAX_COLOR_ATTACHMENTS) {
+            unsupported = true;
+            kind = K_COLOR;
+        }
         int need = i < SGL_MAX_COLOR_ATTACHMENTS ? K_COLOR : i == SGL_ATT_DEPTH ? K_DEPTH : K_STENCIL;
         if (!(kind & need)) return GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT;
         if (!any) {
@@ -236,8 +244,11 @@ static GLenum fbo_status(const sgl_fbo *f)
     if (!any) return GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT;
 #if SGL_FBO_ARB_RULES
     (void)formats_differ;
+    (void)dims_differ;
     /* fragment/ indexes depth and stencil with the framebuffer's width as
-     * the row length: they must be exactly as wide as the smallest image. */
+     * the row length: they must be exactly as wide as the smallest image
+     * (otherwise UNSUPPORTED, which GL 3.0 4.4.4.2 allows for any
+     * implementation-dependent combination). */
     for (int i = SGL_ATT_DEPTH; i <= SGL_ATT_STENCIL; i++)
         if (f->att[i].type != GL_NONE && att_width(&f->att[i]) != minw) unsupported = true;
 #else
@@ -290,7 +301,38 @@ static void load_tex_depth(sgl_fbo *f, const sgl_tex_image *img)
     f->tex_depth_src = img->data;
 }
 
-/* Store what was drawn into f->tex_depth back into the depth texture. */
+/* The depth-stencil texture image at f's stencil attachment point, or NULL. */
+static sgl_tex_image *stencil_tex_image(const sgl_fbo *f)
+{
+    sgl_tex_image *img = att_image(&f->att[SGL_ATT_STENCIL]);
+    return img && img->data && img->stencil ? img : NULL;
+}
+
+/* Copy the texture's stencil indices into f->tex_stencil. */
+static void load_tex_stencil(sgl_fbo *f, const sgl_tex_image *img)
+{
+    size_t n = (size_t)img->width * (size_t)img->height;
+    if (n > f->tex_stencil_cap) {
+        uint8_t *p = realloc(f->tex_stencil, n);
+        if (!p) return;
+        f->tex_stencil = p;
+        f->tex_stencil_cap = n;
+    }
+    for (int j = 0; j < img->height; j++)
+        memcpy(f->tex_stencil + (size_t)j * (size_t)img->width, sgl_tex_stencil_texel(img, 0, j, 0),
+               (size_t)img->width);
+    f->tex_stencil_src = img->stencil;
+}
+
+/* The copies must be loaded from the textures again (at the next validation). */
+static void forget_tex_copies(sgl_fbo *f)
+{
+    f->tex_depth_src = NULL;
+    f->tex_stencil_src = NULL;
+}
+
+/* Store what was drawn into f->tex_depth and f->tex_stencil back into the
+ * depth (and depth-stencil) textures. */
 static void store_tex_depth(sgl_fbo *f)
 {
     sgl_bins_flush_current(); /* binned drawing may write this memory */
@@ -302,7 +344,12 @@ static void store_tex_depth(sgl_fbo *f)
                 sgl_tex_store_depth(img, sgl_tex_texel(img, i, j, 0),
                                     (float)(f->tex_depth[(size_t)j * (size_t)img->width + (size_t)i] / max));
     }
-    f->tex_depth_src = NULL; /* reload at the next binding */
+    sgl_tex_image *simg = stencil_tex_image(f);
+    if (simg && f->tex_stencil && f->tex_stencil_src == simg->stencil)
+        for (int j = 0; j < simg->height; j++)
+            memcpy(sgl_tex_stencil_texel(simg, 0, j, 0), f->tex_stencil + (size_t)j * (size_t)simg->width,
+                   (size_t)simg->width);
+    forget_tex_copies(f); /* reload at the next binding */
 }
 
 /* With multisample renderbuffers (complete: all attachments have
@@ -392,6 +439,13 @@ static void validate(sgl_fbo *f)
     if (sa->type == GL_RENDERBUFFER && sa->rb->stencil) {
         fb->stencil = sa->rb->stencil;
         fb->stencil_bits = 8;
+    } else if (stencil_tex_image(f)) {
+        const sgl_tex_image *img = stencil_tex_image(f);
+        if (f->tex_stencil_src != img->stencil) load_tex_stencil(f, img);
+        if (f->tex_stencil_src == img->stencil) {
+            fb->stencil = f->tex_stencil;
+            fb->stencil_bits = 8;
+        }
     }
     set_multisample_view(f, d, r);
 }
@@ -425,6 +479,7 @@ static void fbo_free(sgl_fbo *f)
     sgl_bins_flush_current(); /* binned drawing may write this memory */
     for (int i = 0; i < SGL_ATT_COUNT; i++) att_clear(&f->att[i]);
     free(f->tex_depth);
+    free(f->tex_stencil);
     free(f);
 }
 
@@ -475,8 +530,8 @@ void sgl_fbo_texture_storage_changed(const sgl_tex_image *img)
     bool d = uses_image(s->draw, img), r = uses_image(s->read, img);
     /* A new image: the integer depth copy must be loaded from it again
      * (its memory may even sit where the old one was). */
-    if (d) s->draw->tex_depth_src = NULL;
-    if (r) s->read->tex_depth_src = NULL;
+    if (d) forget_tex_copies(s->draw);
+    if (r) forget_tex_copies(s->read);
     if (d || r) refresh(ctx);
 }
 
@@ -662,13 +717,13 @@ static void bind_fbo(sgl_context *ctx, bool draw, bool read, sgl_fbo *f)
             memcpy(s->winsys_draw_buffers_more, more, sizeof(s->winsys_draw_buffers_more));
         }
         /* The texture may have changed while f was not bound. */
-        if (f && f != s->read) f->tex_depth_src = NULL;
+        if (f && f != s->read) forget_tex_copies(f);
         s->draw = f;
         ctx->fragment.draw_buffer = f ? f->draw_buffer : s->winsys_draw_buffer;
         memcpy(more, f ? f->draw_buffers_more : s->winsys_draw_buffers_more, sizeof(ctx->fragment.draw_buffers_more));
     }
     if (read && s->read != f) {
-        if (f && f != s->draw) f->tex_depth_src = NULL;
+        if (f && f != s->draw) forget_tex_copies(f);
         if (s->read) s->read->read_buffer = ctx->fragment.read_buffer;
         else s->winsys_read_buffer = ctx->fragment.read_buffer;
         s->read = f;
@@ -861,7 +916,7 @@ static void framebuffer_texture(GLenum target, GLenum attachment, GLenum textarg
             return;
         }
     }
-    if ((p == SGL_ATT_DEPTH || q == SGL_ATT_DEPTH) && f == st(ctx)->draw) store_tex_depth(f);
+    if ((p >= SGL_ATT_DEPTH || q >= SGL_ATT_DEPTH) && f == st(ctx)->draw) store_tex_depth(f);
     for (int k = 0; k < 2; k++) {
         int i = k ? q : p;
         if (i < 0) continue;
@@ -938,7 +993,7 @@ static void framebuffer_renderbuffer(GLenum target, GLenum attachment, GLenum rb
             return;
         }
     }
-    if ((p == SGL_ATT_DEPTH || q == SGL_ATT_DEPTH) && f == st(ctx)->draw) store_tex_depth(f);
+    if ((p >= SGL_ATT_DEPTH || q >= SGL_ATT_DEPTH) && f == st(ctx)->draw) store_tex_depth(f);
     for (int k = 0; k < 2; k++) {
         int i = k ? q : p;
         if (i < 0) continue;
@@ -964,9 +1019,94 @@ SGL_EXPORT void GLAPIENTRY glFramebufferRenderbuffer(GLenum target, GLenum attac
     framebuffer_renderbuffer(target, attachment, rbtarget, renderbuffer);
 }
 
+/* The format queries of glGetFramebufferAttachmentParameteriv (GL 3.0
+ * 6.1.13, ARB_framebuffer_object) for an attached image at point p. */
+static GLint att_format_query(const sgl_fbo_attachment *a, int p, GLenum pname)
+{
+    int bits[6] = {0, 0, 0, 0, 0, 0};
+    bool srgb = false;
+    if (a->type == GL_RENDERBUFFER) {
+        memcpy(bits, a->rb->bits, sizeof(bits));
+    } else {
+        const sgl_tex_image *img = att_image(a);
+        if (img && img->width > 0) {
+            if (img->base_format == GL_DEPTH_COMPONENT) {
+                bits[4] = img->depth_bits;
+                bits[5] = img->stencil ? 8 : 0;
+            } else {
+                for (int i = 0; i < 4; i++) bits[i] = img->bits[i];
+                if (img->base_format == GL_RGB) bits[3] = 0;
+                srgb = img->srgb;
+            }
+        }
+    }
+    switch (pname) {
+    case GL_FRAMEBUFFER_ATTACHMENT_COLOR_ENCODING: return srgb ? GL_SRGB : GL_LINEAR;
+    case GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE:
+        /* Every stored format is unsigned normalised; stencil is an index. */
+        return p == SGL_ATT_STENCIL ? GL_INDEX : GL_UNSIGNED_NORMALIZED;
+    case GL_FRAMEBUFFER_ATTACHMENT_RED_SIZE: return bits[0];
+    case GL_FRAMEBUFFER_ATTACHMENT_GREEN_SIZE: return bits[1];
+    case GL_FRAMEBUFFER_ATTACHMENT_BLUE_SIZE: return bits[2];
+    case GL_FRAMEBUFFER_ATTACHMENT_ALPHA_SIZE: return bits[3];
+    case GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE: return bits[4];
+    default: return bits[5];
+    }
+}
+
+/* glGetFramebufferAttachmentParameteriv with framebuffer 0 bound (GL 3.0
+ * 6.1.13): its colour buffers, depth and stencil are FRAMEBUFFER_DEFAULT
+ * images (NONE when the window system gave none). */
+static void get_default_attachment_parameter(sgl_context *ctx, const sgl_framebuffer *fb, GLenum attachment,
+                                             GLenum pname, GLint *params)
+{
+    bool there;
+    switch (attachment) {
+    case GL_FRONT_LEFT: there = fb != NULL; break;
+    case GL_BACK_LEFT: there = fb && fb->double_buffered; break;
+    case GL_FRONT_RIGHT: case GL_BACK_RIGHT: there = false; break; /* no stereo */
+    case GL_DEPTH: there = fb && fb->depth_bits > 0; break;
+    case GL_STENCIL: there = fb && fb->stencil_bits > 0; break;
+    default:
+        sgl_error_why(ctx, GL_INVALID_ENUM, "attachment is not a buffer of the default framebuffer");
+        return;
+    }
+    if (pname == GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE) {
+        *params = there ? GL_FRAMEBUFFER_DEFAULT : GL_NONE;
+        return;
+    }
+    if (!there) {
+        if (pname == GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME) *params = 0;
+        else sgl_error_why(ctx, GL_INVALID_OPERATION, "the default framebuffer has no such buffer");
+        return;
+    }
+    const bool color = attachment != GL_DEPTH && attachment != GL_STENCIL;
+    switch (pname) {
+    case GL_FRAMEBUFFER_ATTACHMENT_RED_SIZE: *params = color ? fb->red_bits : 0; break;
+    case GL_FRAMEBUFFER_ATTACHMENT_GREEN_SIZE: *params = color ? fb->green_bits : 0; break;
+    case GL_FRAMEBUFFER_ATTACHMENT_BLUE_SIZE: *params = color ? fb->blue_bits : 0; break;
+    case GL_FRAMEBUFFER_ATTACHMENT_ALPHA_SIZE: *params = color ? fb->alpha_bits : 0; break;
+    case GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE: *params = attachment == GL_DEPTH ? fb->depth_bits : 0; break;
+    case GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE: *params = attachment == GL_STENCIL ? fb->stencil_bits : 0; break;
+    case GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE:
+        *params = attachment == GL_STENCIL ? GL_INDEX : GL_UNSIGNED_NORMALIZED;
+        break;
+    case GL_FRAMEBUFFER_ATTACHMENT_COLOR_ENCODING: *params = GL_LINEAR; break;
+    default:
+        sgl_error_why(ctx, GL_INVALID_ENUM, "pname is not a parameter of this buffer");
+        break;
+    }
+}
+
 static void get_attachment_parameter(GLenum target, GLenum attachment, GLenum pname, GLint *params)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
+    if (fb_target_ok(target) && !bound_to(ctx, target)) {
+        const sgl_fbo_state *s = st(ctx);
+        get_default_attachment_parameter(ctx, target == GL_READ_FRAMEBUFFER ? s->winsys_read : s->winsys_draw,
+                                         attachment, pname, params);
+        return;
+    }
     sgl_fbo *f = target_fbo(ctx, target);
     if (!f) return;
     int p, q;
@@ -982,8 +1122,24 @@ static void get_attachment_parameter(GLenum target, GLenum attachment, GLenum pn
     switch (pname) {
     case GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE: *params = (GLint)a->type; return;
     case GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME:
+        /* GL 3.0 6.1.13: zero with no image attached. */
+        *params = a->type == GL_NONE ? 0 : (GLint)(a->type == GL_RENDERBUFFER ? a->rb->name : a->tex->name);
+        return;
+    case GL_FRAMEBUFFER_ATTACHMENT_COLOR_ENCODING:
+    case GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE:
+    case GL_FRAMEBUFFER_ATTACHMENT_RED_SIZE:
+    case GL_FRAMEBUFFER_ATTACHMENT_GREEN_SIZE:
+    case GL_FRAMEBUFFER_ATTACHMENT_BLUE_SIZE:
+    case GL_FRAMEBUFFER_ATTACHMENT_ALPHA_SIZE:
+    case GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE:
+    case GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE:
         if (a->type == GL_NONE) break;
-        *params = (GLint)(a->type == GL_RENDERBUFFER ? a->rb->name : a->tex->name);
+        /* GL 3.0 6.1.13: DEPTH_STENCIL_ATTACHMENT has no single type. */
+        if (q >= 0 && pname == GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE) {
+            sgl_error_why(ctx, GL_INVALID_OPERATION, "DEPTH_STENCIL_ATTACHMENT has no single component type");
+            return;
+        }
+        *params = att_format_query(a, p, pname);
         return;
     case GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_LEVEL:
         if (a->type != GL_TEXTURE) break;
@@ -1001,7 +1157,10 @@ static void get_attachment_parameter(GLenum target, GLenum attachment, GLenum pn
         return;
     default: break;
     }
-    sgl_error_why(ctx, GL_INVALID_ENUM, "pname is not a parameter of this attachment");
+    /* GL 3.0 6.1.13: with no image attached every pname but the type and
+     * name is INVALID_OPERATION; otherwise an unknown one INVALID_ENUM. */
+    if (a->type == GL_NONE) sgl_error_why(ctx, GL_INVALID_OPERATION, "no image is attached there");
+    else sgl_error_why(ctx, GL_INVALID_ENUM, "pname is not a parameter of this attachment");
 }
 
 SGL_EXPORT void GLAPIENTRY glGetFramebufferAttachmentParameterivEXT(GLenum target, GLenum attachment, GLenum pname,
@@ -1130,6 +1289,16 @@ static int rb_format(GLenum f, sgl_pixel_format *fmt, int *depth_bits)
         return K_STENCIL;
     case GL_DEPTH_STENCIL:
     case GL_DEPTH24_STENCIL8: *depth_bits = 24; return K_DS;
+    /* ARB_framebuffer_object's colour-renderable ALPHA, LUMINANCE,
+     * LUMINANCE_ALPHA and INTENSITY: accepted, but softgl has no colour
+     * buffer of those formats, so a framebuffer with one is UNSUPPORTED
+     * (GL 3.0 4.4.4.2 leaves that to the implementation). */
+    case GL_ALPHA: case GL_ALPHA4: case GL_ALPHA8: case GL_ALPHA12: case GL_ALPHA16:
+    case GL_LUMINANCE: case GL_LUMINANCE4: case GL_LUMINANCE8: case GL_LUMINANCE12: case GL_LUMINANCE16:
+    case GL_LUMINANCE_ALPHA: case GL_LUMINANCE4_ALPHA4: case GL_LUMINANCE6_ALPHA2: case GL_LUMINANCE8_ALPHA8:
+    case GL_LUMINANCE12_ALPHA4: case GL_LUMINANCE12_ALPHA12: case GL_LUMINANCE16_ALPHA16:
+    case GL_INTENSITY: case GL_INTENSITY4: case GL_INTENSITY8: case GL_INTENSITY12: case GL_INTENSITY16:
+        return K_UNSUPPORTED_COLOR;
     default: return K_NONE;
     }
 }
@@ -1166,6 +1335,7 @@ static void renderbuffer_storage(GLenum target, GLsizei samples, GLenum internal
     memset(rb->bits, 0, sizeof(rb->bits));
     rb->width = rb->height = 0;
     rb->internal_format = internalformat;
+    rb->unsupported = kind == K_UNSUPPORTED_COLOR;
     size_t n = (size_t)width * (size_t)height;
     bool ok = true;
     if (n > 0) {

@@ -355,6 +355,19 @@ static void unpack_depth_row(const sgl_pixel_layout *l, bool swap, const uint8_t
     }
 }
 
+/* The stencil indices of a row of GL_UNSIGNED_INT_24_8 (the low 8 bits). */
+static void unpack_stencil_row(bool swap, const uint8_t *src, int w, uint8_t *out)
+{
+    for (int i = 0; i < w; i++) {
+        uint8_t b[4];
+        memcpy(b, src + 4 * (size_t)i, 4);
+        if (swap) sgl_pixel_swap_bytes(b, 4);
+        uint32_t v;
+        memcpy(&v, b, 4);
+        out[i] = (uint8_t)(v & 0xffu);
+    }
+}
+
 /* Unpack a w x h x d block of client pixels into img at (x0, y0, z0). */
 static void unpack_into(sgl_context *ctx, const sgl_pixel_layout *l, const void *pixels, sgl_tex_image *img, int x0,
                         int y0, int z0, int w, int h, int d)
@@ -378,6 +391,8 @@ static void unpack_into(sgl_context *ctx, const sgl_pixel_layout *l, const void 
                 float *z = &row[0][0];
                 unpack_depth_row(l, ps->swap_bytes, src, w, z);
                 for (int i = 0; i < w; i++) sgl_tex_store_depth(img, dst + 4 * i, z[i]);
+                if (img->stencil && l->format == GL_DEPTH_STENCIL) unpack_stencil_row(ps->swap_bytes, src, w,
+                                                                     sgl_tex_stencil_texel(img, x0, y0 + j, z0 + k));
                 continue;
             }
             sgl_pixel_unpack_rgba(l, ps->swap_bytes, src, w, row);
@@ -570,9 +585,13 @@ static void copy_into(sgl_context *ctx, sgl_tex_image *img, int x0, int y0, int 
             for (int i = 0; i < w; i++) {
                 int sx = x + i, sy = y + j;
                 float z = 0.0f;
-                if (sx >= 0 && sy >= 0 && sx < fb->width && sy < fb->height)
-                    z = (float)(fb->depth[(size_t)sy * (size_t)fb->width + (size_t)sx] / zmax);
+                bool in = sx >= 0 && sy >= 0 && sx < fb->width && sy < fb->height;
+                if (in) z = (float)(fb->depth[(size_t)sy * (size_t)fb->width + (size_t)sx] / zmax);
                 sgl_tex_store_depth(img, sgl_tex_texel(img, x0 + i, y0 + j, z0), z);
+                /* A depth-stencil texture takes the stencil buffer too (GL 3.0 3.8.2). */
+                if (img->stencil)
+                    *sgl_tex_stencil_texel(img, x0 + i, y0 + j, z0) =
+                        in && fb->stencil ? fb->stencil[(size_t)sy * (size_t)fb->width + (size_t)sx] : 0;
             }
         return;
     }
@@ -710,6 +729,11 @@ SGL_API(glGetTexImage)(GLenum target, GLint level, GLenum format, GLenum type, G
         sgl_error_why(ctx, GL_INVALID_OPERATION, "DEPTH_COMPONENT is the format of depth textures only");
         return;
     }
+    if (img->width > 0 && format == GL_DEPTH_STENCIL && !img->stencil) {
+        /* GL 3.0 6.1.4: DEPTH_STENCIL data from depth-stencil images only. */
+        sgl_error_why(ctx, GL_INVALID_OPERATION, "DEPTH_STENCIL is the format of depth-stencil textures only");
+        return;
+    }
     /* The whole image, border included (6.1.4). */
     int w = img->width + 2 * img->bx, h = img->height + 2 * img->by, d = img->depth + 2 * img->bz;
     /* 6.1.4: into the pack buffer when one is bound (4.3.5's checks). */
@@ -732,8 +756,9 @@ SGL_API(glGetTexImage)(GLenum target, GLint level, GLenum format, GLenum type, G
                     uint8_t *p = out + (size_t)i * l.group_bytes;
                     float z = sgl_tex_depth_texel(src + 4 * i);
                     if (format == GL_DEPTH_STENCIL) {
-                        /* Depth in the upper 24 bits, stencil (none) 0. */
+                        /* Depth in the upper 24 bits, stencil in the low 8. */
                         uint32_t v = (uint32_t)((double)z * 16777215.0 + 0.5) << 8;
+                        v |= *sgl_tex_stencil_texel(img, i - img->bx, j - img->by, k - img->bz);
                         memcpy(p, &v, 4);
                     } else {
                         sgl_pixel_store_value(p, type, z, false, 0);

@@ -235,6 +235,8 @@ static bool get_level_parameter(sgl_context *ctx, GLenum target, GLint level, GL
     case GL_TEXTURE_LUMINANCE_SIZE: *out = there && (base == GL_LUMINANCE || base == GL_LUMINANCE_ALPHA) ? 8 : 0; break;
     case GL_TEXTURE_INTENSITY_SIZE: *out = there && base == GL_INTENSITY ? 8 : 0; break;
     case GL_TEXTURE_DEPTH_SIZE: *out = there ? img->depth_bits : 0; break;
+    /* EXT_packed_depth_stencil / ARB_framebuffer_object. */
+    case GL_TEXTURE_STENCIL_SIZE: *out = there && sgl_tex_is_depth_stencil(img->internal_format) ? 8 : 0; break;
     /* Only S3TC images are stored compressed (the generic COMPRESSED_*
      * formats are kept uncompressed, 3.8.1). */
     case GL_TEXTURE_COMPRESSED: *out = there && sgl_tex_is_s3tc(img->internal_format); break;

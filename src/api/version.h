@@ -87,6 +87,14 @@
  *                                    SAMPLE_ALPHA_TO_COVERAGE/ONE, glSampleCoverage{,ARB}; resolved on read)
  *   GL_EXT_framebuffer_multisample   glRenderbufferStorageMultisample{,EXT} (GL_MAX_SAMPLES 4),
  *                                    GL_RENDERBUFFER_SAMPLES, INCOMPLETE_MULTISAMPLE, blits resolving
+ *   GL_EXT_packed_depth_stencil      DEPTH_STENCIL/UNSIGNED_INT_24_8 pixels (Draw/Read/CopyPixels, Tex
+ *                                    and GetTexImage), DEPTH24_STENCIL8 renderbuffers and textures (the
+ *                                    texture keeps its stencil beside the depths), GL_TEXTURE_STENCIL_SIZE
+ *   GL_ARB_framebuffer_object        the unsuffixed framebuffer commands, GL 3.0 4.4 completeness (mixed
+ *                                    sizes and formats; UNSUPPORTED when a depth/stencil image is wider
+ *                                    than the smallest one), DEPTH_STENCIL_ATTACHMENT, separate READ/DRAW
+ *                                    bindings, glFramebufferTextureLayer (3D textures), the attachment's
+ *                                    size/type/encoding queries, glBlitFramebuffer, glGenerateMipmap
  *   GL_EXT_texture_sRGB              the SRGB*, SLUMINANCE*, COMPRESSED_S* and sRGB S3TC formats,
  *                                    converted before filtering (texture/texture.c;
  *                                    tests/texture/texture_srgb_test.cpp, srgb_textures scene)
@@ -103,8 +111,8 @@
  * tools/gen_headers.py lists. Not listed: GL_EXT_abgr (glReadPixels does
  * not take GL_ABGR_EXT), GL_EXT_texture_object (its names are not aliases
  * of the core ones in the registry), GL_MESA_window_pos (no glWindowPos4*),
- * GL_EXT_packed_depth_stencil (depth-stencil textures keep no stencil yet),
- * GL_ARB_framebuffer_object (docs/ARCHITECTURE.md). */
+ * GL_ARB_texture_rg, GL_EXT_texture_integer and the float formats (no
+ * such texel storage). */
 #define SGL_EXTENSION_LIST(X)             \
     X("GL_ARB_transpose_matrix")          \
     X("GL_EXT_bgra")                      \
@@ -141,6 +149,8 @@
     X("GL_EXT_framebuffer_object")        \
     X("GL_EXT_framebuffer_blit")          \
     X("GL_EXT_framebuffer_multisample")   \
+    X("GL_EXT_packed_depth_stencil")      \
+    X("GL_ARB_framebuffer_object")        \
     /* Multisample (fb/sample_store.h, fragment/ and raster/multisample.h; tests/multisample): */ \
     X("GL_ARB_multisample")               \
     /* Texturing (texture/, api/gl_texture*.c; tests/texture vs Mesa): */ \

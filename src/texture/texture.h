@@ -134,6 +134,14 @@ static inline float sgl_tex_depth_texel(const uint8_t *t)
     memcpy(&z, t, sizeof z);
     return z;
 }
+/* Is f a depth-stencil internal format (EXT_packed_depth_stencil)? */
+static inline bool sgl_tex_is_depth_stencil(GLenum f) { return f == GL_DEPTH_STENCIL || f == GL_DEPTH24_STENCIL8; }
+/* The stencil index of texel (i, j, k) of a depth-stencil image. */
+static inline uint8_t *sgl_tex_stencil_texel(const sgl_tex_image *img, int i, int j, int k)
+{
+    return img->stencil + ((size_t)(k + img->bz) * (size_t)img->image_texels +
+                           (size_t)(j + img->by) * (size_t)img->row_texels + (size_t)(i + img->bx));
+}
 /* Store depth z (clamped, quantised to img's depth_bits) as texel t. */
 SGL_HIDDEN void sgl_tex_store_depth(const sgl_tex_image *img, uint8_t *t, float z);
 /* ---- S3TC (texture/s3tc.c, EXT_texture_compression_s3tc) ---- */

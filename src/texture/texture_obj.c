@@ -214,7 +214,7 @@ GLenum sgl_tex_base_format(GLint f)
     case GL_RGBA12: case GL_RGBA16:
         return GL_RGBA;
     case GL_DEPTH_COMPONENT: case GL_DEPTH_COMPONENT16: case GL_DEPTH_COMPONENT24: case GL_DEPTH_COMPONENT32:
-    case GL_DEPTH24_STENCIL8: /* EXT_packed_depth_stencil's, as a depth texture (its stencil is not kept) */
+    case GL_DEPTH_STENCIL: case GL_DEPTH24_STENCIL8: /* EXT_packed_depth_stencil: depth, stencil beside it */
         return GL_DEPTH_COMPONENT;
     /* Generic compressed formats (GL 1.3, 3.8.1, table 3.17): softgl keeps
      * them uncompressed, as the spec allows. */
@@ -345,6 +345,7 @@ void sgl_tex_image_free(sgl_tex_image *img)
     sgl_bins_flush_current(); /* binned drawing may write this memory */
     free(img->blocks);
     free(img->data);
+    free(img->stencil);
     memset(img, 0, sizeof(*img));
     sgl_fbo_texture_storage_changed(img); /* a framebuffer object may view it */
 }
@@ -368,6 +369,17 @@ bool sgl_tex_image_alloc(sgl_tex_image *img, int dims, int w, int h, int d, int 
         free(data);
         return false;
     }
+    /* A depth-stencil image keeps its stencil indices beside the depths. */
+    void *stencil = NULL;
+    if (data && sgl_tex_is_depth_stencil(internal_format)) {
+        size_t b = (size_t)border;
+        size_t n = ((size_t)w + 2 * b) * ((size_t)h + (dims >= 2 ? 2 * b : 0)) * ((size_t)d + (dims >= 3 ? 2 * b : 0));
+        if (!(stencil = calloc(n, 1))) {
+            free(data);
+            free(blocks);
+            return false;
+        }
+    }
     sgl_tex_image_free(img);
     if (w == 0 || h == 0 || d == 0) return true; /* a zero-sized image: the level is "not there" */
     img->width = w;
@@ -390,6 +402,7 @@ bool sgl_tex_image_alloc(sgl_tex_image *img, int dims, int w, int h, int d, int 
     img->image_texels = img->row_texels * (h + 2 * img->by);
     if (proxy) return true;
     img->data = data;
+    img->stencil = stencil;
     img->blocks = blocks;
     img->blocks_size = blocks ? blocks_size : 0;
     sgl_fbo_texture_storage_changed(img);

@@ -43,6 +43,11 @@ typedef struct sgl_tex_image {
     int row_texels;            /* width + 2 bx */
     int image_texels;          /* (width + 2 bx) * (height + 2 by) */
     uint8_t *data;             /* NULL for proxies */
+    /* DEPTH_STENCIL images (EXT_packed_depth_stencil: internal formats
+     * DEPTH_STENCIL, DEPTH24_STENCIL8): base format DEPTH_COMPONENT, the
+     * depths in data, and one stencil index per texel (border included,
+     * image_texels per slice) here. NULL for other formats. */
+    uint8_t *stencil;
     /* S3TC images (EXT_texture_compression_s3tc): the compressed blocks as
      * given or made (texture/s3tc.c); data holds them decoded. NULL else. */
     uint8_t *blocks;

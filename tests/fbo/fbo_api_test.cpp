@@ -182,25 +182,37 @@ TEST_F(FboTest, Completeness)
     glFramebufferRenderbufferEXT(GL_FRAMEBUFFER_EXT, GL_DEPTH_ATTACHMENT_EXT, GL_RENDERBUFFER_EXT, d);
     EXPECT_EQ(status(), (GLenum)GL_FRAMEBUFFER_COMPLETE_EXT);
     EXPECT_EQ(geti(GL_DEPTH_BITS), 24);
-    // Sizes differ.
+    // Sizes differ: ARB_framebuffer_object's rules (as Mesa applies them to
+    // the EXT names too) make it as large as the smallest image.
     glRenderbufferStorageEXT(GL_RENDERBUFFER_EXT, GL_DEPTH_COMPONENT16, 8, 16);
-    EXPECT_EQ(status(), (GLenum)GL_FRAMEBUFFER_INCOMPLETE_DIMENSIONS_EXT);
+    EXPECT_EQ(status(), (GLenum)GL_FRAMEBUFFER_COMPLETE_EXT);
+    ASSERT_NE(ctx->draw_fb, nullptr);
+    EXPECT_EQ(ctx->draw_fb->width, 8);
+    // A depth image wider than the smallest image: not drawable by softgl.
+    glRenderbufferStorageEXT(GL_RENDERBUFFER_EXT, GL_DEPTH_COMPONENT16, 32, 16);
+    EXPECT_EQ(status(), (GLenum)GL_FRAMEBUFFER_UNSUPPORTED_EXT);
     glRenderbufferStorageEXT(GL_RENDERBUFFER_EXT, GL_DEPTH_COMPONENT16, 16, 16);
     EXPECT_EQ(status(), (GLenum)GL_FRAMEBUFFER_COMPLETE_EXT);
     EXPECT_EQ(geti(GL_DEPTH_BITS), 16);
-    // Colour formats differ.
+    // Colour formats differ: complete under ARB rules.
     GLuint c1 = make_rb(GL_RGB8, 16, 16);
     glFramebufferRenderbufferEXT(GL_FRAMEBUFFER_EXT, GL_COLOR_ATTACHMENT1_EXT, GL_RENDERBUFFER_EXT, c1);
-    EXPECT_EQ(status(), (GLenum)GL_FRAMEBUFFER_INCOMPLETE_FORMATS_EXT);
+    EXPECT_EQ(status(), (GLenum)GL_FRAMEBUFFER_COMPLETE_EXT);
+    // ALPHA/LUMINANCE/INTENSITY renderbuffers are accepted, and UNSUPPORTED.
+    glRenderbufferStorageEXT(GL_RENDERBUFFER_EXT, GL_LUMINANCE8, 16, 16);
+    EXPECT_EQ(glGetError(), (GLenum)GL_NO_ERROR);
+    EXPECT_EQ(status(), (GLenum)GL_FRAMEBUFFER_UNSUPPORTED_EXT);
     glRenderbufferStorageEXT(GL_RENDERBUFFER_EXT, GL_RGBA8, 16, 16);
     EXPECT_EQ(status(), (GLenum)GL_FRAMEBUFFER_COMPLETE_EXT);
-    // Draw buffer naming an empty attachment point.
+    // Draw and read buffers naming an empty attachment point: complete (as
+    // Mesa, GL 4.1 4.4.4.2), nothing drawn there.
     glDrawBuffer(GL_COLOR_ATTACHMENT2_EXT);
     EXPECT_EQ(glGetError(), (GLenum)GL_NO_ERROR);
-    EXPECT_EQ(status(), (GLenum)GL_FRAMEBUFFER_INCOMPLETE_DRAW_BUFFER_EXT);
+    EXPECT_EQ(status(), (GLenum)GL_FRAMEBUFFER_COMPLETE_EXT);
+    EXPECT_EQ(ctx->draw_fb->draw_index, -1);
     glDrawBuffer(GL_COLOR_ATTACHMENT1_EXT);
     glReadBuffer(GL_COLOR_ATTACHMENT3_EXT);
-    EXPECT_EQ(status(), (GLenum)GL_FRAMEBUFFER_INCOMPLETE_READ_BUFFER_EXT);
+    EXPECT_EQ(status(), (GLenum)GL_FRAMEBUFFER_COMPLETE_EXT);
     glReadBuffer(GL_COLOR_ATTACHMENT0_EXT);
     EXPECT_EQ(status(), (GLenum)GL_FRAMEBUFFER_COMPLETE_EXT);
     // A luminance texture is not colour-renderable.
@@ -214,14 +226,13 @@ TEST_F(FboTest, Completeness)
     EXPECT_EQ(glGetError(), (GLenum)GL_NO_ERROR);
 }
 
-TEST_F(FboTest, DepthOnlyNeedsDrawAndReadBufferNone)
+TEST_F(FboTest, DepthOnlyIsComplete)
 {
     make_fbo();
     GLuint d = make_rb(GL_DEPTH_COMPONENT24, 8, 8);
     glFramebufferRenderbufferEXT(GL_FRAMEBUFFER_EXT, GL_DEPTH_ATTACHMENT_EXT, GL_RENDERBUFFER_EXT, d);
-    EXPECT_EQ(status(), (GLenum)GL_FRAMEBUFFER_INCOMPLETE_DRAW_BUFFER_EXT);
+    EXPECT_EQ(status(), (GLenum)GL_FRAMEBUFFER_COMPLETE_EXT);
     glDrawBuffer(GL_NONE);
-    EXPECT_EQ(status(), (GLenum)GL_FRAMEBUFFER_INCOMPLETE_READ_BUFFER_EXT);
     glReadBuffer(GL_NONE); // accepted with a framebuffer object bound
     EXPECT_EQ(glGetError(), (GLenum)GL_NO_ERROR);
     EXPECT_EQ(status(), (GLenum)GL_FRAMEBUFFER_COMPLETE_EXT);
@@ -273,7 +284,7 @@ TEST_F(FboTest, ErrorsChangeNothing)
     glRenderbufferStorageEXT(GL_RENDERBUFFER_EXT, GL_RGBA8, 4, 4);
     EXPECT_EQ(glGetError(), (GLenum)GL_INVALID_OPERATION); // renderbuffer 0 bound
     GLuint rb = make_rb(GL_RGBA8, 4, 4);
-    glRenderbufferStorageEXT(GL_RENDERBUFFER_EXT, GL_LUMINANCE8, 4, 4);
+    glRenderbufferStorageEXT(GL_RENDERBUFFER_EXT, GL_COMPRESSED_RGB, 4, 4);
     EXPECT_EQ(glGetError(), (GLenum)GL_INVALID_ENUM);
     glRenderbufferStorageEXT(GL_RENDERBUFFER_EXT, GL_RGBA8, SGL_MAX_RENDERBUFFER_SIZE + 1, 4);
     EXPECT_EQ(glGetError(), (GLenum)GL_INVALID_VALUE);
@@ -295,9 +306,10 @@ TEST_F(FboTest, ErrorsChangeNothing)
     glCheckFramebufferStatusEXT(GL_TEXTURE_2D);
     EXPECT_EQ(glGetError(), (GLenum)GL_INVALID_ENUM);
     glBindFramebufferEXT(GL_FRAMEBUFFER_EXT, 0);
+    // Framebuffer 0 has FRONT_LEFT, BACK_LEFT, DEPTH, STENCIL (GL 3.0 6.1.13), no attachment points.
     glGetFramebufferAttachmentParameterivEXT(GL_FRAMEBUFFER_EXT, GL_COLOR_ATTACHMENT0_EXT,
                                              GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE_EXT, &type);
-    EXPECT_EQ(glGetError(), (GLenum)GL_INVALID_OPERATION);
+    EXPECT_EQ(glGetError(), (GLenum)GL_INVALID_ENUM);
     glGenerateMipmapEXT(GL_PROXY_TEXTURE_2D);
     EXPECT_EQ(glGetError(), (GLenum)GL_INVALID_ENUM);
     // Not allowed between glBegin and glEnd (spec 2.6.3).
@@ -343,7 +355,20 @@ TEST_F(FboTest, AttachmentQueries)
     q(GL_DEPTH_ATTACHMENT_EXT, GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_LEVEL_EXT);
     EXPECT_EQ(glGetError(), (GLenum)GL_INVALID_ENUM); // not a texture
     q(GL_COLOR_ATTACHMENT1_EXT, GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_LEVEL_EXT);
-    EXPECT_EQ(glGetError(), (GLenum)GL_INVALID_ENUM); // nothing attached
+    EXPECT_EQ(glGetError(), (GLenum)GL_INVALID_OPERATION); // nothing attached (GL 3.0 6.1.13)
+    EXPECT_EQ(q(GL_COLOR_ATTACHMENT1_EXT, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME_EXT), 0);
+    // The image's component sizes and types (ARB_framebuffer_object).
+    EXPECT_EQ(q(GL_COLOR_ATTACHMENT0_EXT, GL_FRAMEBUFFER_ATTACHMENT_RED_SIZE), 8);
+    EXPECT_EQ(q(GL_COLOR_ATTACHMENT0_EXT, GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE), 0);
+    EXPECT_EQ(q(GL_COLOR_ATTACHMENT0_EXT, GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE), GL_UNSIGNED_NORMALIZED);
+    EXPECT_EQ(q(GL_COLOR_ATTACHMENT0_EXT, GL_FRAMEBUFFER_ATTACHMENT_COLOR_ENCODING), GL_LINEAR);
+    EXPECT_EQ(q(GL_DEPTH_ATTACHMENT_EXT, GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE), 24);
+    EXPECT_EQ(q(GL_STENCIL_ATTACHMENT_EXT, GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE), 8);
+    EXPECT_EQ(q(GL_STENCIL_ATTACHMENT_EXT, GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE), GL_INDEX);
+    EXPECT_EQ(q(GL_DEPTH_STENCIL_ATTACHMENT, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME), (GLint)rb);
+    EXPECT_EQ(glGetError(), (GLenum)GL_NO_ERROR);
+    q(GL_DEPTH_STENCIL_ATTACHMENT, GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE);
+    EXPECT_EQ(glGetError(), (GLenum)GL_INVALID_OPERATION);
     EXPECT_EQ(q(GL_COLOR_ATTACHMENT1_EXT, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE_EXT), GL_NONE);
     EXPECT_EQ(status(), (GLenum)GL_FRAMEBUFFER_COMPLETE_EXT);
     EXPECT_EQ(geti(GL_STENCIL_BITS), 8);
@@ -665,6 +690,77 @@ TEST_F(FboTest, DepthTextureAttachment)
     EXPECT_EQ(glGetError(), (GLenum)GL_NO_ERROR);
 }
 
+// EXT_packed_depth_stencil textures keep their stencil indices: given by
+// glTexImage2D, drawn through DEPTH_STENCIL_ATTACHMENT, read back by
+// glGetTexImage as UNSIGNED_INT_24_8.
+TEST_F(FboTest, DepthStencilTextureKeepsStencil)
+{
+    GLuint f = make_fbo();
+    GLuint c = make_rb(GL_RGBA8, 4, 4);
+    glFramebufferRenderbufferEXT(GL_FRAMEBUFFER_EXT, GL_COLOR_ATTACHMENT0_EXT, GL_RENDERBUFFER_EXT, c);
+    GLuint t;
+    glGenTextures(1, &t);
+    glBindTexture(GL_TEXTURE_2D, t);
+    std::vector<GLuint> init(4 * 4);
+    for (int i = 0; i < 16; i++) init[i] = (0x800000u << 8) | (GLuint)(10 + i); // depth 0.5, stencil 10+i
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH24_STENCIL8, 4, 4, 0, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, init.data());
+    ASSERT_EQ(glGetError(), (GLenum)GL_NO_ERROR);
+    GLint v = -1;
+    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_STENCIL_SIZE, &v);
+    EXPECT_EQ(v, 8);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_TEXTURE_2D, t, 0);
+    ASSERT_EQ(status(), (GLenum)GL_FRAMEBUFFER_COMPLETE);
+    EXPECT_EQ(geti(GL_STENCIL_BITS), 8);
+    GLint type = -1;
+    glGetFramebufferAttachmentParameteriv(GL_FRAMEBUFFER, GL_STENCIL_ATTACHMENT,
+                                          GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE, &type);
+    EXPECT_EQ(type, 8);
+    // The texture's stencil is what the framebuffer holds.
+    GLubyte st = 0;
+    glReadPixels(1, 2, 1, 1, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, &st);
+    EXPECT_EQ(st, 10 + 2 * 4 + 1);
+    // Drawn stencil goes back into the texture when it stops being drawn to.
+    glClearStencil(0x5a);
+    glScissor(0, 0, 2, 4);
+    glEnable(GL_SCISSOR_TEST);
+    glClear(GL_STENCIL_BUFFER_BIT);
+    glDisable(GL_SCISSOR_TEST);
+    glBindFramebufferEXT(GL_FRAMEBUFFER_EXT, 0);
+    std::vector<GLuint> back(16, 0);
+    glBindTexture(GL_TEXTURE_2D, t);
+    glGetTexImage(GL_TEXTURE_2D, 0, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, back.data());
+    EXPECT_EQ(back[0] & 0xff, 0x5au);
+    EXPECT_EQ(back[3] & 0xff, 13u); // outside the scissor: kept
+    EXPECT_EQ(back[3] >> 8, 0x800000u);
+    // DEPTH_STENCIL data from a depth-only texture is INVALID_OPERATION (GL 3.0 6.1.4).
+    GLuint d = make_tex(GL_RGBA, 1, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, 1, 1, 0, GL_DEPTH_COMPONENT, GL_FLOAT, nullptr);
+    glGetTexImage(GL_TEXTURE_2D, 0, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, back.data());
+    EXPECT_EQ(glGetError(), (GLenum)GL_INVALID_OPERATION);
+    (void)f;
+    (void)d;
+}
+
+// Framebuffer 0's buffers answer glGetFramebufferAttachmentParameteriv as
+// FRAMEBUFFER_DEFAULT images (GL 3.0 6.1.13).
+TEST_F(FboTest, DefaultFramebufferAttachmentQueries)
+{
+    GLint v = -1;
+    auto q = [&](GLenum att, GLenum pname) {
+        v = -1;
+        glGetFramebufferAttachmentParameteriv(GL_FRAMEBUFFER, att, pname, &v);
+        return v;
+    };
+    EXPECT_EQ(q(GL_BACK_LEFT, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE), GL_FRAMEBUFFER_DEFAULT);
+    EXPECT_EQ(q(GL_BACK_LEFT, GL_FRAMEBUFFER_ATTACHMENT_RED_SIZE), 8);
+    EXPECT_EQ(q(GL_DEPTH, GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE), 24);
+    EXPECT_EQ(q(GL_STENCIL, GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE), 8);
+    EXPECT_EQ(q(GL_FRONT_RIGHT, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE), GL_NONE);
+    EXPECT_EQ(glGetError(), (GLenum)GL_NO_ERROR);
+    q(GL_FRONT_RIGHT, GL_FRAMEBUFFER_ATTACHMENT_RED_SIZE);
+    EXPECT_EQ(glGetError(), (GLenum)GL_INVALID_OPERATION);
+}
+
 TEST_F(FboTest, DepthStencilPixelsRoundTripAndTransfer)
 {
     make_fbo();
@@ -875,10 +971,11 @@ TEST_F(FboTest, DrawBuffersFboEveryListedAttachment)
     const GLenum far[1] = {GL_COLOR_ATTACHMENT8};
     glDrawBuffers(1, far);
     EXPECT_EQ(glGetError(), (GLenum)GL_INVALID_OPERATION);
-    // A listed attachment point with no image: incomplete (EXT rules).
+    // A listed attachment point with no image: complete, nothing drawn there.
     const GLenum missing[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT5};
     glDrawBuffers(2, missing);
-    EXPECT_EQ(status(), (GLenum)GL_FRAMEBUFFER_INCOMPLETE_DRAW_BUFFER_EXT);
+    EXPECT_EQ(status(), (GLenum)GL_FRAMEBUFFER_COMPLETE_EXT);
+    EXPECT_EQ(ctx->draw_fb->more_draw_count, 0);
     // Each framebuffer keeps its own list.
     glDrawBuffers(3, bufs);
     glBindFramebufferEXT(GL_FRAMEBUFFER_EXT, 0);

@@ -590,7 +590,7 @@ TEST_F(TexCD, PackedDepthStencilDataForDepthTextures)
 {
     // GL_DEPTH_STENCIL / GL_UNSIGNED_INT_24_8 data: the depth in the upper
     // 24 bits is what a depth texture keeps (EXT_packed_depth_stencil's
-    // texture part; its stencil is dropped).
+    // texture part; a depth-only texture drops the stencil).
     const GLuint px[2] = {(0x400000u << 8) | 0x7f, (0xffffffu << 8)};
     GLuint t;
     glGenTextures(1, &t);
@@ -602,8 +602,12 @@ TEST_F(TexCD, PackedDepthStencilDataForDepthTextures)
     EXPECT_NEAR(z[0], 0.25f, 1e-6);
     EXPECT_NEAR(z[1], 1.0f, 1e-6);
     GLuint back[2] = {0, 0};
+    // GL 3.0 6.1.4: DEPTH_STENCIL data only from a depth-stencil texture.
     glGetTexImage(GL_TEXTURE_2D, 0, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, back);
-    EXPECT_EQ(back[0], 0x400000u << 8);
+    EXPECT_EQ(err(), (GLenum)GL_INVALID_OPERATION);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH24_STENCIL8, 2, 1, 0, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, px);
+    glGetTexImage(GL_TEXTURE_2D, 0, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, back);
+    EXPECT_EQ(back[0], (0x400000u << 8) | 0x7f); // a depth-stencil texture keeps both
     EXPECT_EQ(back[1], 0xffffffu << 8);
     glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH24_STENCIL8, 2, 1, 0, GL_DEPTH_COMPONENT, GL_FLOAT, z);
     EXPECT_EQ(err(), (GLenum)GL_NO_ERROR);
