@@ -102,6 +102,9 @@ SGL_HIDDEN void sgl_fbo_winsys_bound(sgl_context *ctx, sgl_framebuffer *draw, sg
 /* A texture image's storage was (re)allocated or freed (texture/): views
  * of it in the current context's bound framebuffer objects are rebuilt. */
 SGL_HIDDEN void sgl_fbo_texture_storage_changed(const struct sgl_tex_image *img);
+/* glDeleteTextures deleted o: detach it from the context's bound
+ * framebuffer objects (fbo 4.4.2.3; other objects keep it). */
+SGL_HIDDEN void sgl_fbo_texture_deleted(sgl_context *ctx, const struct sgl_tex_object *o);
 /* Is an application framebuffer object bound for drawing / reading? */
 SGL_HIDDEN bool sgl_fbo_draw_bound(const sgl_context *ctx);
 SGL_HIDDEN bool sgl_fbo_read_bound(const sgl_context *ctx);

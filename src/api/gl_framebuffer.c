@@ -535,6 +535,25 @@ void sgl_fbo_texture_storage_changed(const sgl_tex_image *img)
     if (d || r) refresh(ctx);
 }
 
+static void detach_tex(sgl_fbo *f, const sgl_tex_object *o)
+{
+    if (!f) return;
+    for (int i = 0; i < SGL_ATT_COUNT; i++)
+        if (f->att[i].type == GL_TEXTURE && f->att[i].tex == o) {
+            if (i >= SGL_ATT_DEPTH) store_tex_depth(f);
+            att_clear(&f->att[i]);
+        }
+}
+
+void sgl_fbo_texture_deleted(sgl_context *ctx, const sgl_tex_object *o)
+{
+    sgl_fbo_state *s = ctx->fbo;
+    if (!s || (!s->draw && !s->read)) return;
+    detach_tex(s->draw, o);
+    detach_tex(s->read, o);
+    refresh(ctx);
+}
+
 bool sgl_fbo_draw_bound(const sgl_context *ctx) { return ctx->fbo && ctx->fbo->draw; }
 bool sgl_fbo_read_bound(const sgl_context *ctx) { return ctx->fbo && ctx->fbo->read; }
 

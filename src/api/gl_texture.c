@@ -66,6 +66,8 @@ SGL_API(glDeleteTextures)(GLsizei n, const GLuint *textures)
                     sgl_tex_ref(ts->default_obj[t]);
                     sgl_tex_unref(o);
                 }
+        /* fbo 4.4.2.3: and it is detached from the bound framebuffers. */
+        sgl_fbo_texture_deleted(ctx, o);
         sgl_tex_unref(o);
     }
 }

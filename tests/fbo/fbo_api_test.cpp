@@ -418,13 +418,16 @@ TEST_F(FboTest, DeleteWhileBound)
     EXPECT_EQ(ctx->draw_fb, &win);
     EXPECT_EQ(ctx->read_fb, &win);
     EXPECT_EQ(geti(GL_DRAW_BUFFER), GL_BACK);
-    // A texture deleted while attached stays alive for the attachment.
+    // A texture deleted while attached to an unbound framebuffer stays
+    // alive for the attachment (fbo 4.4.2.3 detaches it only from the bound one).
     GLuint g = make_fbo();
     GLuint t = make_tex(GL_RGBA, 4, 4);
     glFramebufferTexture2DEXT(GL_FRAMEBUFFER_EXT, GL_COLOR_ATTACHMENT0_EXT, GL_TEXTURE_2D, t, 0);
+    glBindFramebufferEXT(GL_FRAMEBUFFER_EXT, 0);
     glDeleteTextures(1, &t);
+    glBindFramebufferEXT(GL_FRAMEBUFFER_EXT, g);
+    EXPECT_EQ(status(), (GLenum)GL_FRAMEBUFFER_COMPLETE_EXT);
     glClear(GL_COLOR_BUFFER_BIT);
-    (void)g;
     EXPECT_EQ(glGetError(), (GLenum)GL_NO_ERROR);
 }
 
@@ -732,6 +735,19 @@ TEST_F(FboTest, DepthStencilTextureKeepsStencil)
     EXPECT_EQ(back[0] & 0xff, 0x5au);
     EXPECT_EQ(back[3] & 0xff, 13u); // outside the scissor: kept
     EXPECT_EQ(back[3] >> 8, 0x800000u);
+    // The unsized DEPTH_STENCIL format, attached to both points at once.
+    GLuint u;
+    glGenTextures(1, &u);
+    glBindTexture(GL_TEXTURE_2D, u);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_STENCIL, 20, 20, 0, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, nullptr);
+    EXPECT_EQ(glGetError(), (GLenum)GL_NO_ERROR);
+    // Deleting an attached texture detaches it from the bound framebuffer.
+    glBindFramebuffer(GL_FRAMEBUFFER, f);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_TEXTURE_2D, u, 0);
+    glFramebufferRenderbufferEXT(GL_FRAMEBUFFER_EXT, GL_COLOR_ATTACHMENT0_EXT, GL_RENDERBUFFER_EXT, 0);
+    EXPECT_EQ(status(), (GLenum)GL_FRAMEBUFFER_COMPLETE);
+    glDeleteTextures(1, &u);
+    EXPECT_EQ(status(), (GLenum)GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT);
     // DEPTH_STENCIL data from a depth-only texture is INVALID_OPERATION (GL 3.0 6.1.4).
     GLuint d = make_tex(GL_RGBA, 1, 1);
     glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, 1, 1, 0, GL_DEPTH_COMPONENT, GL_FLOAT, nullptr);
