@@ -25,10 +25,9 @@
  * EXT's: no INCOMPLETE_DIMENSIONS/FORMATS; attachments of different sizes
  * make a framebuffer as large as the smallest, and DEPTH_STENCIL_ATTACHMENT
  * exists. Mesa applies these rules to the EXT entry points as well (they
- * are the same objects), and so does softgl. Like Mesa (which has
- * ARB_ES2_compatibility, GL 4.1 4.4.4.2) softgl also drops
- * INCOMPLETE_DRAW_BUFFER and READ_BUFFER: a draw or read buffer naming an
- * empty attachment point draws or reads nothing. */
+ * are the same objects), and so does softgl. INCOMPLETE_DRAW_BUFFER and
+ * READ_BUFFER stay: GL 3.0 has them, only ARB_ES2_compatibility (GL 4.1),
+ * which Mesa has and softgl has not, drops them. */
 #ifndef SGL_FBO_ARB_RULES
 #define SGL_FBO_ARB_RULES 1
 #endif
@@ -254,6 +253,7 @@ static GLenum fbo_status(const sgl_fbo *f)
 #else
     if (dims_differ) return GL_FRAMEBUFFER_INCOMPLETE_DIMENSIONS_EXT;
     if (formats_differ) return GL_FRAMEBUFFER_INCOMPLETE_FORMATS_EXT;
+#endif
     int d = color_index(f->draw_buffer), r = color_index(f->read_buffer);
     if (f->draw_buffer != GL_NONE && (d < 0 || f->att[d].type == GL_NONE))
         return GL_FRAMEBUFFER_INCOMPLETE_DRAW_BUFFER;
@@ -264,7 +264,6 @@ static GLenum fbo_status(const sgl_fbo *f)
     }
     if (f->read_buffer != GL_NONE && (r < 0 || f->att[r].type == GL_NONE))
         return GL_FRAMEBUFFER_INCOMPLETE_READ_BUFFER;
-#endif
     /* Two different stencil-holding images at DEPTH and STENCIL are fine:
      * the view keeps separate depth and stencil pointers. */
     if (unsupported) return GL_FRAMEBUFFER_UNSUPPORTED;

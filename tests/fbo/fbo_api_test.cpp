@@ -204,15 +204,14 @@ TEST_F(FboTest, Completeness)
     EXPECT_EQ(status(), (GLenum)GL_FRAMEBUFFER_UNSUPPORTED_EXT);
     glRenderbufferStorageEXT(GL_RENDERBUFFER_EXT, GL_RGBA8, 16, 16);
     EXPECT_EQ(status(), (GLenum)GL_FRAMEBUFFER_COMPLETE_EXT);
-    // Draw and read buffers naming an empty attachment point: complete (as
-    // Mesa, GL 4.1 4.4.4.2), nothing drawn there.
+    // Draw buffer naming an empty attachment point (GL 3.0 keeps these two
+    // rules; only ARB_ES2_compatibility drops them).
     glDrawBuffer(GL_COLOR_ATTACHMENT2_EXT);
     EXPECT_EQ(glGetError(), (GLenum)GL_NO_ERROR);
-    EXPECT_EQ(status(), (GLenum)GL_FRAMEBUFFER_COMPLETE_EXT);
-    EXPECT_EQ(ctx->draw_fb->draw_index, -1);
+    EXPECT_EQ(status(), (GLenum)GL_FRAMEBUFFER_INCOMPLETE_DRAW_BUFFER_EXT);
     glDrawBuffer(GL_COLOR_ATTACHMENT1_EXT);
     glReadBuffer(GL_COLOR_ATTACHMENT3_EXT);
-    EXPECT_EQ(status(), (GLenum)GL_FRAMEBUFFER_COMPLETE_EXT);
+    EXPECT_EQ(status(), (GLenum)GL_FRAMEBUFFER_INCOMPLETE_READ_BUFFER_EXT);
     glReadBuffer(GL_COLOR_ATTACHMENT0_EXT);
     EXPECT_EQ(status(), (GLenum)GL_FRAMEBUFFER_COMPLETE_EXT);
     // A luminance texture is not colour-renderable.
@@ -226,13 +225,14 @@ TEST_F(FboTest, Completeness)
     EXPECT_EQ(glGetError(), (GLenum)GL_NO_ERROR);
 }
 
-TEST_F(FboTest, DepthOnlyIsComplete)
+TEST_F(FboTest, DepthOnlyNeedsDrawAndReadBufferNone)
 {
     make_fbo();
     GLuint d = make_rb(GL_DEPTH_COMPONENT24, 8, 8);
     glFramebufferRenderbufferEXT(GL_FRAMEBUFFER_EXT, GL_DEPTH_ATTACHMENT_EXT, GL_RENDERBUFFER_EXT, d);
-    EXPECT_EQ(status(), (GLenum)GL_FRAMEBUFFER_COMPLETE_EXT);
+    EXPECT_EQ(status(), (GLenum)GL_FRAMEBUFFER_INCOMPLETE_DRAW_BUFFER_EXT);
     glDrawBuffer(GL_NONE);
+    EXPECT_EQ(status(), (GLenum)GL_FRAMEBUFFER_INCOMPLETE_READ_BUFFER_EXT);
     glReadBuffer(GL_NONE); // accepted with a framebuffer object bound
     EXPECT_EQ(glGetError(), (GLenum)GL_NO_ERROR);
     EXPECT_EQ(status(), (GLenum)GL_FRAMEBUFFER_COMPLETE_EXT);
@@ -745,6 +745,8 @@ TEST_F(FboTest, DepthStencilTextureKeepsStencil)
     glBindFramebuffer(GL_FRAMEBUFFER, f);
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_TEXTURE_2D, u, 0);
     glFramebufferRenderbufferEXT(GL_FRAMEBUFFER_EXT, GL_COLOR_ATTACHMENT0_EXT, GL_RENDERBUFFER_EXT, 0);
+    glDrawBuffer(GL_NONE);
+    glReadBuffer(GL_NONE);
     EXPECT_EQ(status(), (GLenum)GL_FRAMEBUFFER_COMPLETE);
     glDeleteTextures(1, &u);
     EXPECT_EQ(status(), (GLenum)GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT);
@@ -987,11 +989,10 @@ TEST_F(FboTest, DrawBuffersFboEveryListedAttachment)
     const GLenum far[1] = {GL_COLOR_ATTACHMENT8};
     glDrawBuffers(1, far);
     EXPECT_EQ(glGetError(), (GLenum)GL_INVALID_OPERATION);
-    // A listed attachment point with no image: complete, nothing drawn there.
+    // A listed attachment point with no image: incomplete (GL 3.0 4.4.4.2).
     const GLenum missing[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT5};
     glDrawBuffers(2, missing);
-    EXPECT_EQ(status(), (GLenum)GL_FRAMEBUFFER_COMPLETE_EXT);
-    EXPECT_EQ(ctx->draw_fb->more_draw_count, 0);
+    EXPECT_EQ(status(), (GLenum)GL_FRAMEBUFFER_INCOMPLETE_DRAW_BUFFER_EXT);
     // Each framebuffer keeps its own list.
     glDrawBuffers(3, bufs);
     glBindFramebufferEXT(GL_FRAMEBUFFER_EXT, 0);
