@@ -102,6 +102,10 @@ SGL_HIDDEN void sgl_fbo_winsys_bound(sgl_context *ctx, sgl_framebuffer *draw, sg
 /* A texture image's storage was (re)allocated or freed (texture/): views
  * of it in the current context's bound framebuffer objects are rebuilt. */
 SGL_HIDDEN void sgl_fbo_texture_storage_changed(const struct sgl_tex_image *img);
+/* img's texels are about to be written (glTex(Sub)Image, glCopyTex(Sub)Image):
+ * what the bound draw framebuffer drew into its copies of img's texture
+ * (sgl_fbo.tex_depth/tex_stencil) is stored into it first. */
+SGL_HIDDEN void sgl_fbo_texture_sync(const struct sgl_tex_image *img);
 /* glDeleteTextures deleted o: detach it from the context's bound
  * framebuffer objects (fbo 4.4.2.3; other objects keep it). */
 SGL_HIDDEN void sgl_fbo_texture_deleted(sgl_context *ctx, const struct sgl_tex_object *o);

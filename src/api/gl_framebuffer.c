@@ -331,8 +331,8 @@ static void forget_tex_copies(sgl_fbo *f)
 }
 
 /* Store what was drawn into f->tex_depth and f->tex_stencil back into the
- * depth (and depth-stencil) textures. */
-static void store_tex_depth(sgl_fbo *f)
+ * depth (and depth-stencil) textures; the copies stay valid. */
+static void store_tex_copies(sgl_fbo *f)
 {
     sgl_bins_flush_current(); /* binned drawing may write this memory */
     sgl_tex_image *img = depth_tex_image(f);
@@ -348,7 +348,13 @@ static void store_tex_depth(sgl_fbo *f)
         for (int j = 0; j < simg->height; j++)
             memcpy(sgl_tex_stencil_texel(simg, 0, j, 0), f->tex_stencil + (size_t)j * (size_t)simg->width,
                    (size_t)simg->width);
-    forget_tex_copies(f); /* reload at the next binding */
+}
+
+/* store_tex_copies, then reload them at the next binding. */
+static void store_tex_depth(sgl_fbo *f)
+{
+    store_tex_copies(f);
+    forget_tex_copies(f);
 }
 
 /* With multisample renderbuffers (complete: all attachments have
@@ -551,6 +557,12 @@ void sgl_fbo_texture_deleted(sgl_context *ctx, const sgl_tex_object *o)
     detach_tex(s->draw, o);
     detach_tex(s->read, o);
     refresh(ctx);
+}
+
+void sgl_fbo_texture_sync(const sgl_tex_image *img)
+{
+    sgl_context *ctx = sgl_current_context();
+    if (ctx && ctx->fbo && uses_image(ctx->fbo->draw, img)) store_tex_copies(ctx->fbo->draw);
 }
 
 bool sgl_fbo_draw_bound(const sgl_context *ctx) { return ctx->fbo && ctx->fbo->draw; }

@@ -375,6 +375,7 @@ static void unpack_into(sgl_context *ctx, const sgl_pixel_layout *l, const void 
                         int y0, int z0, int w, int h, int d)
 {
     if (!pixels || w <= 0 || h <= 0 || d <= 0) return;
+    sgl_fbo_texture_sync(img); /* a framebuffer object's drawing into img lands first */
     const sgl_pixel_store *ps = &ctx->unpack;
     sgl_pixel_addr a = sgl_pixel_address(ps, l, w, h);
     const bool depth = img->base_format == GL_DEPTH_COMPONENT;
@@ -401,6 +402,7 @@ static void unpack_into(sgl_context *ctx, const sgl_pixel_layout *l, const void 
             for (int i = 0; i < w; i++) sgl_tex_store_texel(img, dst + 4 * i, row[i]);
         }
     free(row);
+    sgl_fbo_texture_storage_changed(img); /* views of img see the new texels */
 }
 
 static void image_changed(sgl_tex_object *o, int face, int level)
@@ -576,10 +578,20 @@ static bool copy_source_ok(sgl_context *ctx, GLenum base)
  * (3.8.2, "Alternate texture image specification commands"): colours, or
  * the depth buffer's values for a depth texture. Pixels outside the
  * framebuffer are undefined; they read as zero here. */
+static void copy_pixels_into(sgl_tex_image *img, const sgl_framebuffer *fb, int x0, int y0, int z0, int x, int y,
+                             int w, int h);
 static void copy_into(sgl_context *ctx, sgl_tex_image *img, int x0, int y0, int z0, int x, int y, int w, int h)
 {
     const sgl_framebuffer *fb = ctx->read_fb;
     if (!fb) return;
+    sgl_fbo_texture_sync(img);
+    copy_pixels_into(img, fb, x0, y0, z0, x, y, w, h);
+    sgl_fbo_texture_storage_changed(img);
+}
+
+static void copy_pixels_into(sgl_tex_image *img, const sgl_framebuffer *fb, int x0, int y0, int z0, int x, int y,
+                             int w, int h)
+{
     if (img->base_format == GL_DEPTH_COMPONENT) {
         if (!fb->depth) return;
         double zmax = fb->depth_bits >= 32 ? 4294967295.0 : (double)((1ull << fb->depth_bits) - 1);
@@ -741,6 +753,7 @@ SGL_API(glGetTexImage)(GLenum target, GLint level, GLenum format, GLenum type, G
     /* 6.1.4: into the pack buffer when one is bound (4.3.5's checks). */
     if (img->data && !sgl_pbo_pack_image(ctx, pixels, &l, w, h, d, &pixels)) return;
     if (!img->data || !pixels) return;
+    sgl_fbo_texture_sync(img); /* what a bound framebuffer object drew into it */
     const sgl_pixel_store *ps = &ctx->pack;
     sgl_pixel_addr a = sgl_pixel_address(ps, &l, w, h);
     float (*row)[4] = malloc(sizeof(float[4]) * (size_t)w);

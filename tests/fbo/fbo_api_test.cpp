@@ -684,6 +684,18 @@ TEST_F(FboTest, DepthTextureAttachment)
     glBindFramebufferEXT(GL_FRAMEBUFFER_EXT, f);
     glReadPixels(1, 4, 1, 1, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, &z);
     EXPECT_NEAR(z / 4294967295.0, 0.5, 1e-6);
+    // Writing the texture while it is attached to the bound framebuffer:
+    // what was drawn lands in it first, the framebuffer sees the new texels.
+    glClearDepth(0.75);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    const float quarter = 0.25f;
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 1, 1, GL_DEPTH_COMPONENT, GL_FLOAT, &quarter);
+    glReadPixels(0, 0, 1, 1, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, &z);
+    EXPECT_NEAR(z / 4294967295.0, 0.25, 1e-6);
+    glReadPixels(5, 5, 1, 1, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, &z);
+    EXPECT_NEAR(z / 4294967295.0, 0.75, 1e-6);
+    glGetTexImage(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT, GL_FLOAT, back.data());
+    EXPECT_NEAR(back[5 * 8 + 5], 0.75f, 1e-5);
     // Deleting the framebuffer keeps what it drew in the texture.
     glClearDepth(0.125);
     glClear(GL_DEPTH_BUFFER_BIT);
