@@ -843,7 +843,12 @@ static GLenum check_framebuffer_status(GLenum target)
         return 0;
     }
     sgl_fbo *f = bound_to(ctx, target);
-    if (!f) return GL_FRAMEBUFFER_COMPLETE; /* the window-system framebuffer is always complete */
+    if (!f) {
+        /* The window system's framebuffer is complete; GL 3.0 4.4.4.2:
+         * UNDEFINED when there is none (a surfaceless context). */
+        const sgl_framebuffer *w = target == GL_READ_FRAMEBUFFER ? st(ctx)->winsys_read : st(ctx)->winsys_draw;
+        return w ? GL_FRAMEBUFFER_COMPLETE : GL_FRAMEBUFFER_UNDEFINED;
+    }
     /* Texture parameters (the base level, completeness) may have changed
      * since the last validation: redo it for what is bound. */
     refresh(ctx);

@@ -771,6 +771,21 @@ TEST_F(FboTest, DepthStencilTextureKeepsStencil)
     (void)d;
 }
 
+// Without a window-system framebuffer, framebuffer 0 is UNDEFINED (GL 3.0 4.4.4.2).
+TEST_F(FboTest, NoDefaultFramebufferIsUndefined)
+{
+    EXPECT_EQ(status(), (GLenum)GL_FRAMEBUFFER_COMPLETE);
+    sgl_context_bind_framebuffer(ctx, nullptr, nullptr);
+    EXPECT_EQ(glCheckFramebufferStatus(GL_DRAW_FRAMEBUFFER), (GLenum)GL_FRAMEBUFFER_UNDEFINED);
+    EXPECT_EQ(glCheckFramebufferStatus(GL_READ_FRAMEBUFFER), (GLenum)GL_FRAMEBUFFER_UNDEFINED);
+    GLuint f = make_fbo(); // an object is complete or not on its own
+    GLuint c = make_rb(GL_RGBA8, 4, 4);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, c);
+    EXPECT_EQ(status(), (GLenum)GL_FRAMEBUFFER_COMPLETE);
+    (void)f;
+    EXPECT_EQ(glGetError(), (GLenum)GL_NO_ERROR);
+}
+
 // Framebuffer 0's buffers answer glGetFramebufferAttachmentParameteriv as
 // FRAMEBUFFER_DEFAULT images (GL 3.0 6.1.13).
 TEST_F(FboTest, DefaultFramebufferAttachmentQueries)
