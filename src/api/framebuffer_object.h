@@ -80,6 +80,9 @@ typedef struct sgl_fbo {
     uint8_t *tex_stencil;
     size_t tex_stencil_cap;
     const void *tex_stencil_src;
+    /* A renderbuffer's depth or stencil wider than the framebuffer is drawn
+     * through these copies as well: its copy_w x copy_h corner. */
+    int copy_w, copy_h;
 } sgl_fbo;
 
 /* ctx->fbo: the context's objects and bindings. */

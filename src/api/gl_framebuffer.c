@@ -245,11 +245,14 @@ static GLenum fbo_status(const sgl_fbo *f)
     (void)formats_differ;
     (void)dims_differ;
     /* fragment/ indexes depth and stencil with the framebuffer's width as
-     * the row length: they must be exactly as wide as the smallest image
-     * (otherwise UNSUPPORTED, which GL 3.0 4.4.4.2 allows for any
-     * implementation-dependent combination). */
+     * the row length: a wider single-sample renderbuffer is drawn through a
+     * copy (load_rb_copy); a wider texture or multisample renderbuffer is
+     * UNSUPPORTED (GL 3.0 4.4.4.2 allows it for any implementation-dependent
+     * combination). */
     for (int i = SGL_ATT_DEPTH; i <= SGL_ATT_STENCIL; i++)
-        if (f->att[i].type != GL_NONE && att_width(&f->att[i]) != minw) unsupported = true;
+        if (f->att[i].type != GL_NONE && att_width(&f->att[i]) != minw &&
+            (f->att[i].type != GL_RENDERBUFFER || f->att[i].rb->ms))
+            unsupported = true;
 #else
     if (dims_differ) return GL_FRAMEBUFFER_INCOMPLETE_DIMENSIONS_EXT;
     if (formats_differ) return GL_FRAMEBUFFER_INCOMPLETE_FORMATS_EXT;
@@ -323,6 +326,40 @@ static void load_tex_stencil(sgl_fbo *f, const sgl_tex_image *img)
     f->tex_stencil_src = img->stencil;
 }
 
+/* A renderbuffer's depths (or stencil indices) wider than the framebuffer
+ * (GL 3.0 allows mixed sizes; fragment/ indexes them with the framebuffer's
+ * width): its w x h corner is drawn through the same copies as textures. */
+static void load_rb_copy(sgl_fbo *f, const sgl_renderbuffer *rb, int w, int h, bool stencil)
+{
+    size_t n = (size_t)w * (size_t)h, esize = stencil ? 1 : sizeof(uint32_t);
+    void **buf = stencil ? (void **)&f->tex_stencil : (void **)&f->tex_depth;
+    size_t *cap = stencil ? &f->tex_stencil_cap : &f->tex_depth_cap;
+    if (n > *cap) {
+        void *p = realloc(*buf, n * esize);
+        if (!p) return;
+        *buf = p;
+        *cap = n;
+    }
+    const uint8_t *src = stencil ? (const uint8_t *)rb->stencil : (const uint8_t *)rb->depth;
+    for (int j = 0; j < h; j++)
+        memcpy((uint8_t *)*buf + (size_t)j * (size_t)w * esize, src + (size_t)j * (size_t)rb->width * esize,
+               (size_t)w * esize);
+    f->copy_w = w;
+    f->copy_h = h;
+    if (stencil) f->tex_stencil_src = rb->stencil;
+    else f->tex_depth_src = rb->depth;
+}
+
+static void store_rb_copy(const sgl_fbo *f, sgl_renderbuffer *rb, bool stencil)
+{
+    size_t esize = stencil ? 1 : sizeof(uint32_t);
+    const uint8_t *buf = stencil ? (const uint8_t *)f->tex_stencil : (const uint8_t *)f->tex_depth;
+    uint8_t *dst = stencil ? (uint8_t *)rb->stencil : (uint8_t *)rb->depth;
+    for (int j = 0; j < f->copy_h && j < rb->height; j++)
+        memcpy(dst + (size_t)j * (size_t)rb->width * esize, buf + (size_t)j * (size_t)f->copy_w * esize,
+               (size_t)SGL_MIN(f->copy_w, rb->width) * esize);
+}
+
 /* The copies must be loaded from the textures again (at the next validation). */
 static void forget_tex_copies(sgl_fbo *f)
 {
@@ -343,6 +380,11 @@ static void store_tex_copies(sgl_fbo *f)
                 sgl_tex_store_depth(img, sgl_tex_texel(img, i, j, 0),
                                     (float)(f->tex_depth[(size_t)j * (size_t)img->width + (size_t)i] / max));
     }
+    const sgl_fbo_attachment *da = &f->att[SGL_ATT_DEPTH], *sa = &f->att[SGL_ATT_STENCIL];
+    if (da->type == GL_RENDERBUFFER && da->rb->depth && f->tex_depth && f->tex_depth_src == da->rb->depth)
+        store_rb_copy(f, da->rb, false);
+    if (sa->type == GL_RENDERBUFFER && sa->rb->stencil && f->tex_stencil && f->tex_stencil_src == sa->rb->stencil)
+        store_rb_copy(f, sa->rb, true);
     sgl_tex_image *simg = stencil_tex_image(f);
     if (simg && f->tex_stencil && f->tex_stencil_src == simg->stencil)
         for (int j = 0; j < simg->height; j++)
@@ -431,8 +473,13 @@ static void validate(sgl_fbo *f)
     }
     const sgl_fbo_attachment *da = &f->att[SGL_ATT_DEPTH], *sa = &f->att[SGL_ATT_STENCIL];
     if (da->type == GL_RENDERBUFFER && da->rb->depth) {
-        fb->depth = da->rb->depth;
         fb->depth_bits = da->rb->bits[4];
+        if (da->rb->width == w) {
+            fb->depth = da->rb->depth;
+        } else {
+            if (f->tex_depth_src != da->rb->depth) load_rb_copy(f, da->rb, w, h, false);
+            if (f->tex_depth_src == da->rb->depth) fb->depth = f->tex_depth;
+        }
     } else if (depth_tex_image(f)) {
         const sgl_tex_image *img = depth_tex_image(f);
         if (f->tex_depth_src != img->data) load_tex_depth(f, img);
@@ -442,8 +489,13 @@ static void validate(sgl_fbo *f)
         }
     }
     if (sa->type == GL_RENDERBUFFER && sa->rb->stencil) {
-        fb->stencil = sa->rb->stencil;
         fb->stencil_bits = 8;
+        if (sa->rb->width == w) {
+            fb->stencil = sa->rb->stencil;
+        } else {
+            if (f->tex_stencil_src != sa->rb->stencil) load_rb_copy(f, sa->rb, w, h, true);
+            if (f->tex_stencil_src == sa->rb->stencil) fb->stencil = f->tex_stencil;
+        }
     } else if (stencil_tex_image(f)) {
         const sgl_tex_image *img = stencil_tex_image(f);
         if (f->tex_stencil_src != img->stencil) load_tex_stencil(f, img);
@@ -1254,6 +1306,7 @@ SGL_EXPORT void GLAPIENTRY glGenRenderbuffers(GLsizei n, GLuint *ids) { gen_rend
 static void detach_rb(sgl_fbo *f, const sgl_renderbuffer *rb)
 {
     if (!f) return;
+    store_tex_depth(f); /* a copy of rb's depth or stencil goes back first */
     for (int i = 0; i < SGL_ATT_COUNT; i++)
         if (f->att[i].type == GL_RENDERBUFFER && f->att[i].rb == rb) att_clear(&f->att[i]);
 }
@@ -1366,6 +1419,10 @@ static void renderbuffer_storage(GLenum target, GLsizei samples, GLenum internal
         sgl_error_why(ctx, GL_INVALID_OPERATION, "renderbuffer 0 is bound");
         return;
     }
+    /* Copies of its old image in the bound framebuffers go back first and
+     * are reloaded from the new one. */
+    if (s->draw) store_tex_depth(s->draw);
+    if (s->read) forget_tex_copies(s->read);
     rb_release(rb);
     memset(rb->bits, 0, sizeof(rb->bits));
     rb->width = rb->height = 0;

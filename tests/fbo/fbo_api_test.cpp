@@ -188,9 +188,10 @@ TEST_F(FboTest, Completeness)
     EXPECT_EQ(status(), (GLenum)GL_FRAMEBUFFER_COMPLETE_EXT);
     ASSERT_NE(ctx->draw_fb, nullptr);
     EXPECT_EQ(ctx->draw_fb->width, 8);
-    // A depth image wider than the smallest image: not drawable by softgl.
+    // A depth image wider than the smallest image: drawn through a copy.
     glRenderbufferStorageEXT(GL_RENDERBUFFER_EXT, GL_DEPTH_COMPONENT16, 32, 16);
-    EXPECT_EQ(status(), (GLenum)GL_FRAMEBUFFER_UNSUPPORTED_EXT);
+    EXPECT_EQ(status(), (GLenum)GL_FRAMEBUFFER_COMPLETE_EXT);
+    EXPECT_EQ(ctx->draw_fb->width, 16);
     glRenderbufferStorageEXT(GL_RENDERBUFFER_EXT, GL_DEPTH_COMPONENT16, 16, 16);
     EXPECT_EQ(status(), (GLenum)GL_FRAMEBUFFER_COMPLETE_EXT);
     EXPECT_EQ(geti(GL_DEPTH_BITS), 16);
@@ -769,6 +770,35 @@ TEST_F(FboTest, DepthStencilTextureKeepsStencil)
     EXPECT_EQ(glGetError(), (GLenum)GL_INVALID_OPERATION);
     (void)f;
     (void)d;
+}
+
+// A depth renderbuffer wider than the colour image (GL 3.0 mixed sizes):
+// what is drawn lands in its corner, the rest keeps its values.
+TEST_F(FboTest, WiderDepthRenderbufferIsDrawnThrough)
+{
+    GLuint f = make_fbo();
+    GLuint c = make_rb(GL_RGBA8, 4, 4);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, c);
+    GLuint d = make_rb(GL_DEPTH_COMPONENT24, 8, 8);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, d);
+    ASSERT_EQ(status(), (GLenum)GL_FRAMEBUFFER_COMPLETE);
+    EXPECT_EQ(ctx->draw_fb->width, 4);
+    glClearDepth(0.5);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    // The same renderbuffer in a framebuffer of its own size.
+    GLuint g = make_fbo();
+    GLuint c2 = make_rb(GL_RGBA8, 8, 8);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, c2);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, d);
+    ASSERT_EQ(status(), (GLenum)GL_FRAMEBUFFER_COMPLETE);
+    GLuint z = 1;
+    glReadPixels(3, 3, 1, 1, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, &z);
+    EXPECT_NEAR(z / 4294967295.0, 0.5, 1e-6);
+    glReadPixels(6, 6, 1, 1, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, &z);
+    EXPECT_EQ(z, 0u); // outside the 4 x 4 corner: the storage's initial zeros
+    (void)f;
+    (void)g;
+    EXPECT_EQ(glGetError(), (GLenum)GL_NO_ERROR);
 }
 
 // Without a window-system framebuffer, framebuffer 0 is UNDEFINED (GL 3.0 4.4.4.2).
