@@ -91,8 +91,8 @@
  *                                    and GetTexImage), DEPTH24_STENCIL8 renderbuffers and textures (the
  *                                    texture keeps its stencil beside the depths), GL_TEXTURE_STENCIL_SIZE
  *   GL_ARB_framebuffer_object        the unsuffixed framebuffer commands, GL 3.0 4.4 completeness (mixed
- *                                    sizes and formats; UNSUPPORTED when a depth/stencil image is wider
- *                                    than the smallest one), DEPTH_STENCIL_ATTACHMENT, separate READ/DRAW
+ *                                    sizes and formats; UNSUPPORTED when a depth/stencil texture or
+ *                                    multisample renderbuffer is wider than the smallest image), DEPTH_STENCIL_ATTACHMENT, separate READ/DRAW
  *                                    bindings, glFramebufferTextureLayer (3D textures), the attachment's
  *                                    size/type/encoding queries, glBlitFramebuffer, glGenerateMipmap
  *   GL_EXT_texture_sRGB              the SRGB*, SLUMINANCE*, COMPRESSED_S* and sRGB S3TC formats,
