@@ -99,7 +99,10 @@ static int tex_kind(const sgl_tex_image *img)
     case GL_RGB:
     case GL_RGBA: return K_COLOR;
     case GL_DEPTH_COMPONENT: return img->stencil ? K_DS : K_DEPTH;
-    default: return K_NONE; /* ALPHA, LUMINANCE, INTENSITY: not colour-renderable in EXT_fbo */
+    /* ALPHA, LUMINANCE(_ALPHA), INTENSITY: colour-renderable under
+     * ARB_framebuffer_object, but softgl draws no such colour buffer. */
+    case GL_ALPHA: case GL_LUMINANCE: case GL_LUMINANCE_ALPHA: case GL_INTENSITY: return K_UNSUPPORTED_COLOR;
+    default: return K_NONE;
     }
 }
 

@@ -215,13 +215,14 @@ TEST_F(FboTest, Completeness)
     EXPECT_EQ(status(), (GLenum)GL_FRAMEBUFFER_INCOMPLETE_READ_BUFFER_EXT);
     glReadBuffer(GL_COLOR_ATTACHMENT0_EXT);
     EXPECT_EQ(status(), (GLenum)GL_FRAMEBUFFER_COMPLETE_EXT);
-    // A luminance texture is not colour-renderable.
+    // A luminance texture is colour-renderable (ARB_framebuffer_object), but
+    // not drawable by softgl: UNSUPPORTED.
     GLuint tl;
     glGenTextures(1, &tl);
     glBindTexture(GL_TEXTURE_2D, tl);
     glTexImage2D(GL_TEXTURE_2D, 0, GL_LUMINANCE8, 16, 16, 0, GL_LUMINANCE, GL_UNSIGNED_BYTE, nullptr);
     glFramebufferTexture2DEXT(GL_FRAMEBUFFER_EXT, GL_COLOR_ATTACHMENT0_EXT, GL_TEXTURE_2D, tl, 0);
-    EXPECT_EQ(status(), (GLenum)GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT_EXT);
+    EXPECT_EQ(status(), (GLenum)GL_FRAMEBUFFER_UNSUPPORTED_EXT);
     (void)f;
     EXPECT_EQ(glGetError(), (GLenum)GL_NO_ERROR);
 }
