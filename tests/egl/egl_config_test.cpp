@@ -54,8 +54,8 @@ TEST(EglConfigs, HeadlessConfigsArePbufferOnly)
         EXPECT_EQ(attr(&cs.c[i], EGL_SAMPLE_BUFFERS), i < 12 ? 0 : 1);
         EXPECT_EQ(attr(&cs.c[i], EGL_SAMPLES), i < 12 ? 0 : 4);
         EXPECT_EQ(attr(&cs.c[i], EGL_SURFACE_TYPE), EGL_PBUFFER_BIT);
-        EXPECT_EQ(attr(&cs.c[i], EGL_RENDERABLE_TYPE), EGL_OPENGL_BIT | EGL_OPENGL_ES_BIT);
-        EXPECT_EQ(attr(&cs.c[i], EGL_CONFORMANT), EGL_OPENGL_BIT | EGL_OPENGL_ES_BIT);
+        EXPECT_EQ(attr(&cs.c[i], EGL_RENDERABLE_TYPE), EGL_OPENGL_BIT | EGL_OPENGL_ES_BIT | EGL_OPENGL_ES2_BIT);
+        EXPECT_EQ(attr(&cs.c[i], EGL_CONFORMANT), EGL_OPENGL_BIT | EGL_OPENGL_ES_BIT | EGL_OPENGL_ES2_BIT);
         EXPECT_EQ(attr(&cs.c[i], EGL_NATIVE_VISUAL_ID), 0);
         EXPECT_EQ(attr(&cs.c[i], EGL_NATIVE_VISUAL_TYPE), EGL_NONE);
         EXPECT_EQ(attr(&cs.c[i], EGL_BUFFER_SIZE), attr(&cs.c[i], EGL_RED_SIZE) + attr(&cs.c[i], EGL_GREEN_SIZE) +
