@@ -48,6 +48,7 @@ bool *sgl_enable_flag(sgl_context *ctx, GLenum cap)
     case GL_TEXTURE_2D: return &ctx->texture_enabled[ctx->active_texture][1];
     case GL_TEXTURE_3D: return &ctx->texture_enabled[ctx->active_texture][2];
     case GL_TEXTURE_CUBE_MAP: return &ctx->texture_enabled[ctx->active_texture][3];
+    case GL_TEXTURE_RECTANGLE_ARB: return &ctx->texture_enabled[ctx->active_texture][4];
     default: return sgl_texture_enable_flag(ctx, cap); /* GL_TEXTURE_GEN_S/T/R/Q (texture/texgen.c) */
     }
 }

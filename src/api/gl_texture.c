@@ -153,6 +153,7 @@ typedef struct tex_dest {
     int face;
     bool proxy;
     bool cube;                 /* a cube map face or GL_PROXY_TEXTURE_CUBE_MAP */
+    bool rect;                 /* GL_[PROXY_]TEXTURE_RECTANGLE_ARB: level 0, no border */
 } tex_dest;
 
 /* Target of a TexImage command with dims dimensions; false (error raised)
@@ -165,6 +166,13 @@ static bool image_target(sgl_context *ctx, GLenum target, int dims, bool allow_p
     d->face = 0;
     d->proxy = false;
     d->cube = false;
+    d->rect = false;
+    if (dims == 2 && (target == GL_TEXTURE_RECTANGLE_ARB || (allow_proxy && target == GL_PROXY_TEXTURE_RECTANGLE_ARB))) {
+        d->rect = true;
+        d->proxy = target == GL_PROXY_TEXTURE_RECTANGLE_ARB;
+        d->o = d->proxy ? ctx->tex->proxy[SGL_TEX_RECT] : bound_object(ctx, SGL_TEX_RECT);
+        return true;
+    }
     if (target == tex[dims - 1]) {
         d->o = bound_object(ctx, dims - 1);
         return true;
@@ -215,13 +223,18 @@ static bool check_image(sgl_context *ctx, const tex_dest *dst, int dims, GLint l
         sgl_error_why(ctx, GL_INVALID_VALUE, "level is negative or above log2 of the largest size");
         return false;
     }
+    if (dst->rect && level != 0) {
+        /* ARB_texture_rectangle: rectangle textures have level 0 only. */
+        sgl_error_why(ctx, GL_INVALID_VALUE, "a rectangle texture has level 0 only");
+        return false;
+    }
     GLenum base = sgl_tex_base_format(internalformat);
     if (base == 0) {
         sgl_error_why(ctx, GL_INVALID_VALUE, "internalformat is not a texture format");
         return false;
     }
-    if (border != 0 && border != 1) {
-        sgl_error_why(ctx, GL_INVALID_VALUE, "border is not 0 or 1");
+    if ((border != 0 && border != 1) || (dst->rect && border != 0)) {
+        sgl_error_why(ctx, GL_INVALID_VALUE, "border is not 0 or 1 (0 for a rectangle texture)");
         return false;
     }
     if (!size_valid(width, border) || (dims >= 2 && !size_valid(height, border)) ||
@@ -243,6 +256,11 @@ static bool check_image(sgl_context *ctx, const tex_dest *dst, int dims, GLint l
     if (sgl_tex_is_s3tc((GLenum)internalformat)) {
         /* EXT_texture_compression_s3tc: two-dimensional images (2D and cube
          * map faces) without a border only. */
+        if (dst->rect) {
+            /* ARB_texture_rectangle: no compressed rectangle textures. */
+            sgl_error_why(ctx, GL_INVALID_ENUM, "rectangle textures are not compressed");
+            return false;
+        }
         if (dims != 2) {
             sgl_error_why(ctx, GL_INVALID_OPERATION, "S3TC formats are for two-dimensional images only");
             return false;
@@ -391,7 +409,8 @@ static void image_changed(sgl_tex_object *o, int face, int level)
     o->dirty = true;
     /* GL_GENERATE_MIPMAP (3.8.8): a change of the base level rebuilds the
      * levels above it (of that face, for a cube map). */
-    if (o->generate_mipmap && level == o->base_level) sgl_tex_generate_mipmap(o, face);
+    if (o->generate_mipmap && level == o->base_level && o->target != GL_TEXTURE_RECTANGLE_ARB)
+        sgl_tex_generate_mipmap(o, face);
 }
 
 static void tex_image(int dims, GLenum target, GLint level, GLint internalformat, GLsizei width, GLsizei height,
@@ -471,7 +490,7 @@ SGL_API(glTexImage3D)(GLenum target, GLint level, GLint internalformat, GLsizei 
 static sgl_tex_image *check_sub(sgl_context *ctx, const tex_dest *dst, int dims, GLint level, GLint x, GLint y,
                                 GLint z, GLsizei w, GLsizei h, GLsizei d)
 {
-    if (level < 0 || level >= max_levels(dims)) {
+    if (level < 0 || level >= max_levels(dims) || (dst->rect && level != 0)) {
         sgl_error_why(ctx, GL_INVALID_VALUE, "level is negative or above log2 of the largest size");
         return NULL;
     }
@@ -694,8 +713,8 @@ SGL_API(glGetTexImage)(GLenum target, GLint level, GLenum format, GLenum type, G
         sgl_error_why(ctx, err, "format or type is not accepted");
         return;
     }
-    int dims = t == SGL_TEX_CUBE ? 2 : t + 1;
-    if (level < 0 || level >= max_levels(dims)) {
+    int dims = t == SGL_TEX_CUBE || t == SGL_TEX_RECT ? 2 : t + 1;
+    if (level < 0 || level >= max_levels(dims) || (t == SGL_TEX_RECT && level != 0)) {
         sgl_error_why(ctx, GL_INVALID_VALUE, "level is negative or above log2 of the largest size");
         return;
     }
@@ -890,8 +909,8 @@ SGL_API(glGetCompressedTexImage)(GLenum target, GLint level, void *img)
         sgl_error_why(ctx, GL_INVALID_ENUM, "target is not a texture target");
         return;
     }
-    int dims = t == SGL_TEX_CUBE ? 2 : t + 1;
-    if (level < 0 || level >= max_levels(dims)) {
+    int dims = t == SGL_TEX_CUBE || t == SGL_TEX_RECT ? 2 : t + 1;
+    if (level < 0 || level >= max_levels(dims) || (t == SGL_TEX_RECT && level != 0)) {
         sgl_error_why(ctx, GL_INVALID_VALUE, "level is negative or above log2 of the largest size");
         return;
     }

@@ -41,6 +41,20 @@ static void tex_parameter(GLenum target, GLenum pname, const float *v, int count
     if (!o) return;
     GLenum e = (GLenum)(GLint)v[0];
     bool is_enum = (float)(GLint)v[0] == v[0];
+    if (target == GL_TEXTURE_RECTANGLE_ARB) {
+        /* ARB_texture_rectangle: no mipmap minification filters, only the
+         * clamping wrap modes, base level 0. */
+        if ((pname == GL_TEXTURE_MIN_FILTER && e != GL_NEAREST && e != GL_LINEAR) ||
+            ((pname == GL_TEXTURE_WRAP_S || pname == GL_TEXTURE_WRAP_T || pname == GL_TEXTURE_WRAP_R) &&
+             (e == GL_REPEAT || e == GL_MIRRORED_REPEAT))) {
+            sgl_error_why(ctx, GL_INVALID_ENUM, "a rectangle texture takes no mipmap filter or repeating wrap");
+            return;
+        }
+        if (pname == GL_TEXTURE_BASE_LEVEL && lroundf(v[0]) != 0) {
+            sgl_error_why(ctx, GL_INVALID_OPERATION, "a rectangle texture's base level is 0");
+            return;
+        }
+    }
     switch (pname) {
     case GL_TEXTURE_MIN_FILTER:
         if (!is_enum || (e != GL_NEAREST && e != GL_LINEAR && e != GL_NEAREST_MIPMAP_NEAREST &&
@@ -209,9 +223,13 @@ static bool get_level_parameter(sgl_context *ctx, GLenum target, GLint level, GL
     case GL_PROXY_TEXTURE_2D: o = ctx->tex->proxy[1]; dims = 2; proxy = true; break;
     case GL_PROXY_TEXTURE_3D: o = ctx->tex->proxy[2]; dims = 3; proxy = true; break;
     case GL_PROXY_TEXTURE_CUBE_MAP: o = ctx->tex->proxy[SGL_TEX_CUBE]; dims = 2; proxy = true; break;
+    /* ARB_texture_rectangle: level 0 only. */
+    case GL_TEXTURE_RECTANGLE_ARB: o = ctx->tex->unit[ctx->active_texture].bound[SGL_TEX_RECT]; dims = 2; break;
+    case GL_PROXY_TEXTURE_RECTANGLE_ARB: o = ctx->tex->proxy[SGL_TEX_RECT]; dims = 2; proxy = true; break;
     default: sgl_error_why(ctx, GL_INVALID_ENUM, "target is not a texture or proxy target"); return false;
     }
     int maxl = dims == 3 ? SGL_MAX_3D_TEXTURE_LEVELS : SGL_MAX_TEXTURE_LEVELS;
+    if (o->target == GL_TEXTURE_RECTANGLE_ARB) maxl = 1;
     if (level < 0 || level >= maxl) {
         sgl_error_why(ctx, GL_INVALID_VALUE, "level is negative or above the largest level");
         return false;
@@ -565,7 +583,9 @@ bool sgl_texture_get_lookup(sgl_context *ctx, GLenum pname, sgl_get_values *out)
     case GL_TEXTURE_BINDING_2D: out->v[0] = tu->bound[SGL_TEX_2D]->name; return true;
     case GL_TEXTURE_BINDING_3D: out->v[0] = tu->bound[SGL_TEX_3D]->name; return true;
     case GL_TEXTURE_BINDING_CUBE_MAP: out->v[0] = tu->bound[SGL_TEX_CUBE]->name; return true;
+    case GL_TEXTURE_BINDING_RECTANGLE_ARB: out->v[0] = tu->bound[SGL_TEX_RECT]->name; return true;
     case GL_MAX_CUBE_MAP_TEXTURE_SIZE: out->v[0] = SGL_MAX_CUBE_TEXTURE_SIZE; return true;
+    case GL_MAX_RECTANGLE_TEXTURE_SIZE_ARB: out->v[0] = SGL_MAX_TEXTURE_SIZE; return true;
     /* 6.1.3 / table 6.36: the specific compressed formats "suitable for
      * general-purpose usage" (ARB_texture_compression): S3TC without DXT1
      * RGBA, whose 1-bit alpha is not (Mesa leaves it out too). */

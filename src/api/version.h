@@ -47,6 +47,8 @@
  *   GL_ARB_depth_texture             DEPTH_COMPONENT{16,24,32} textures, GL_DEPTH_TEXTURE_MODE,
  *                                    GL_TEXTURE_DEPTH_SIZE, copies from the depth buffer
  *   GL_ARB_shadow, GL_EXT_shadow_funcs  GL_TEXTURE_COMPARE_MODE/FUNC (all eight functions)
+ *   GL_ARB/NV_texture_rectangle      GL_TEXTURE_RECTANGLE_ARB (level 0, clamps, unnormalized
+ *                                    coordinates; texture/), sampler2DRect[Shadow] lookups
  *   GL_EXT_blend_color               glBlendColor{,EXT}, the four CONSTANT factors, GL_BLEND_COLOR
  *   GL_EXT_stencil_wrap              GL_INCR_WRAP/GL_DECR_WRAP (fragment/, tests/fragment, scene stencil_wrap)
  *   GL_ARB_window_pos                glWindowPos{2,3}{s,i,f,d}{,v}{,ARB}
@@ -167,6 +169,8 @@
     X("GL_EXT_texture_compression_s3tc")  \
     X("GL_ARB_texture_non_power_of_two") \
     X("GL_EXT_texture_sRGB") \
+    X("GL_ARB_texture_rectangle") \
+    X("GL_NV_texture_rectangle") \
     /* GLSL (glsl/, api/gl_shader.c, gl_uniform.c; tests/glsl, tests/api): */ \
     X("GL_ARB_shader_objects")            \
     X("GL_ARB_vertex_shader")             \

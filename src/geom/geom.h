@@ -52,12 +52,13 @@ static inline unsigned sgl_geom_tex_coord_units(const sgl_context *ctx)
     /* A fragment program reads gl_TexCoord[u] whether or not unit u has
      * a target enabled (frozen at sgl_geom_begin). */
     unsigned m = (ctx->render_mode == GL_FEEDBACK ? 1u : 0u) | ctx->program.fragment_tex_units;
-    /* Per vertex: a unit's four enables read as one word. */
-    _Static_assert(sizeof ctx->texture_enabled[0] == 4, "four bool enables per unit");
+    /* Per vertex: a unit's four enables (1D..cube) read as one word, and
+     * the rectangle one. */
+    _Static_assert(sizeof ctx->texture_enabled[0] == 5, "five bool enables per unit");
     for (int u = 0; u < SGL_MAX_TEXTURE_UNITS; u++) {
         uint32_t e;
         memcpy(&e, ctx->texture_enabled[u], sizeof e);
-        m |= (unsigned)(e != 0) << u;
+        m |= (unsigned)(e != 0 || ctx->texture_enabled[u][4]) << u;
     }
     return m;
 }

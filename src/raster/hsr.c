@@ -24,7 +24,7 @@ typedef struct snapshot {
     sgl_fog_state fog;
     bool lighting_enabled;
     GLenum color_control;
-    bool texture_enabled[SGL_MAX_TEXTURE_UNITS][4];
+    bool texture_enabled[SGL_MAX_TEXTURE_UNITS][5];
     sgl_tex_unit unit[SGL_MAX_TEX_UNITS];
     const sgl_framebuffer *fb;
     const struct sgl_query *query;

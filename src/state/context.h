@@ -273,7 +273,7 @@ typedef struct sgl_context {
     struct sgl_hsr *hsr;
     bool hsr_filtering;
     int active_texture;        /* 0-based, glActiveTexture */
-    bool texture_enabled[SGL_MAX_TEXTURE_UNITS][4];   /* 1D, 2D, 3D, cube map enables (glEnable) */
+    bool texture_enabled[SGL_MAX_TEXTURE_UNITS][5];   /* 1D, 2D, 3D, cube map, rectangle enables (glEnable) */
     /* ==== BEGIN texture state — owned by texture/ (texture/texture_state.h) ====
      * Texture objects, per-unit bindings, environment and texgen (spec 3.8,
      * 2.11.4); created with the context, never NULL in a live context. */
@@ -448,7 +448,7 @@ typedef struct sgl_context {
         bool clip_plane_enabled[SGL_MAX_CLIP_PLANES];
         double clip_plane[SGL_MAX_CLIP_PLANES][4];
         int active_texture;
-        bool texture_enabled[SGL_MAX_TEXTURE_UNITS][4];
+        bool texture_enabled[SGL_MAX_TEXTURE_UNITS][5];
         bool texgen_enabled[SGL_MAX_TEXTURE_UNITS][4]; /* GL_TEXTURE_GEN_S..Q per unit */
         bool enables[SGL_ATTRIB_MAX_ENABLES]; /* GL_ENABLE_BIT, in gl_attrib.c's cap order */
         struct sgl_rasterpos rasterpos;          /* GL_CURRENT_BIT */

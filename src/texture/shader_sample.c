@@ -5,8 +5,8 @@
 #include "texture/shader_sample.h"
 #include "texture/texture.h"
 
-/* The texture target a sampler type reads (GLSL 1.20 §4.1.7), -1 for
- * those softgl has no target for (rectangle textures). */
+/* The texture target a sampler type reads (GLSL 1.20 §4.1.7, and
+ * ARB_texture_rectangle's sampler2DRect[Shadow]). */
 static int sampler_target(sgl_glsl_sampler_dim dim)
 {
     switch (dim) {
@@ -16,6 +16,8 @@ static int sampler_target(sgl_glsl_sampler_dim dim)
     case SGL_GLSL_SAMPLER_2D_SHADOW: return SGL_TEX_2D;
     case SGL_GLSL_SAMPLER_3D: return SGL_TEX_3D;
     case SGL_GLSL_SAMPLER_CUBE: return SGL_TEX_CUBE;
+    case SGL_GLSL_SAMPLER_2D_RECT:
+    case SGL_GLSL_SAMPLER_2D_RECT_SHADOW: return SGL_TEX_RECT;
     default: return -1;
     }
 }

@@ -504,6 +504,21 @@ void sgl_texture_sample(const sgl_tex_object *o, const float str[3], const float
         sample(o, o->image[face], c, d ? dc : NULL, bias, out);
         return;
     }
+    if (o->target == GL_TEXTURE_RECTANGLE_ARB) {
+        /* ARB_texture_rectangle: s in [0, w], t in [0, h] (unnormalized);
+         * scaled to [0, 1] the lookup is the 2D one (the wrap modes are
+         * clamps only, so nothing depends on the scale). */
+        const sgl_tex_image *img = &o->image[0][0];
+        const float iw = 1.0f / (float)img->width, ih = 1.0f / (float)img->height;
+        const float c[3] = {str[0] * iw, str[1] * ih, str[2]};
+        float dn[8];
+        if (d) {
+            for (int k = 0; k < 8; k++) dn[k] = d[k];
+            dn[0] *= iw, dn[4] *= iw, dn[1] *= ih, dn[5] *= ih;
+        }
+        sample(o, o->image[0], c, d ? dn : NULL, bias, out);
+        return;
+    }
     sample(o, o->image[0], str, d, bias, out);
 }
 

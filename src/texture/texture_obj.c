@@ -16,29 +16,36 @@ int sgl_tex_target_index(GLenum target)
     case GL_TEXTURE_2D: return SGL_TEX_2D;
     case GL_TEXTURE_3D: return SGL_TEX_3D;
     case GL_TEXTURE_CUBE_MAP: return SGL_TEX_CUBE;
+    case GL_TEXTURE_RECTANGLE_ARB: return SGL_TEX_RECT;
     default: return -1;
     }
 }
 
 static const GLenum target_enums[SGL_TEX_TARGETS] = {GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_3D,
-                                                     GL_TEXTURE_CUBE_MAP};
+                                                     GL_TEXTURE_CUBE_MAP, GL_TEXTURE_RECTANGLE_ARB};
 
 void sgl_tex_set_target(sgl_tex_object *o, GLenum target)
 {
     o->target = target;
     o->dims = target == GL_TEXTURE_1D ? 1 : target == GL_TEXTURE_3D ? 3 : 2;
     o->faces = target == GL_TEXTURE_CUBE_MAP ? SGL_TEX_FACES : 1;
+    if (target == GL_TEXTURE_RECTANGLE_ARB) {
+        /* ARB_texture_rectangle: initially CLAMP_TO_EDGE and LINEAR (a new
+         * object's first bind; the default and proxy objects at creation). */
+        o->wrap_s = o->wrap_t = o->wrap_r = GL_CLAMP_TO_EDGE;
+        o->min_filter = GL_LINEAR;
+    }
 }
 
 void sgl_tex_object_init(sgl_tex_object *o, GLuint name, GLenum target)
 {
     memset(o, 0, sizeof(*o));
     o->name = name;
-    sgl_tex_set_target(o, target);
     /* Table 6.17 initial values. */
     o->min_filter = GL_NEAREST_MIPMAP_LINEAR;
     o->mag_filter = GL_LINEAR;
     o->wrap_s = o->wrap_t = o->wrap_r = GL_REPEAT;
+    sgl_tex_set_target(o, target);
     o->min_lod = -1000.0f;
     o->max_lod = 1000.0f;
     o->base_level = 0;
@@ -185,9 +192,11 @@ sgl_tex_object *sgl_tex_gen(sgl_shared *s)
 int sgl_tex_unit_target(const sgl_context *ctx, int unit)
 {
     /* 3.8.15: cube map texturing takes precedence over the others; then
-     * "the one with the highest dimensionality is used" (3D, 2D, 1D). */
+     * "the one with the highest dimensionality is used" (3D, 2D, 1D);
+     * ARB_texture_rectangle puts rectangle textures between cube and 3D. */
     const bool *en = ctx->texture_enabled[unit];
     if (en[3]) return SGL_TEX_CUBE;
+    if (en[4]) return SGL_TEX_RECT;
     if (en[2]) return SGL_TEX_3D;
     if (en[1]) return SGL_TEX_2D;
     if (en[0]) return SGL_TEX_1D;

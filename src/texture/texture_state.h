@@ -20,7 +20,15 @@
 #define SGL_MAX_CUBE_TEXTURE_SIZE SGL_MAX_TEXTURE_SIZE
 #define SGL_TEX_FACES 6                    /* cube maps: +X, -X, +Y, -Y, +Z, -Z (GL_TEXTURE_CUBE_MAP_POSITIVE_X + f) */
 
-enum { SGL_TEX_1D, SGL_TEX_2D, SGL_TEX_3D, SGL_TEX_CUBE, SGL_TEX_TARGETS };
+/* SGL_TEX_RECT: GL_TEXTURE_RECTANGLE_ARB (ARB_texture_rectangle), a 2D
+ * image of level 0 only, addressed with unnormalized coordinates. */
+enum { SGL_TEX_1D, SGL_TEX_2D, SGL_TEX_3D, SGL_TEX_CUBE, SGL_TEX_RECT, SGL_TEX_TARGETS };
+#ifndef GL_TEXTURE_RECTANGLE_ARB
+#define GL_TEXTURE_RECTANGLE_ARB 0x84F5
+#define GL_TEXTURE_BINDING_RECTANGLE_ARB 0x84F6
+#define GL_PROXY_TEXTURE_RECTANGLE_ARB 0x84F7
+#define GL_MAX_RECTANGLE_TEXTURE_SIZE_ARB 0x84F8
+#endif
 
 /* One mipmap level: texels stored as RGBA8 (the base format's components
  * expanded as in table 3.21: ALPHA -> (0,0,0,A), LUMINANCE -> (L,L,L,1),
