@@ -833,7 +833,8 @@ static void framebuffer_texture(GLenum target, GLenum attachment, GLenum textarg
     sgl_tex_object *o = NULL;
     if (texture) {
         bool is_face = textarget >= GL_TEXTURE_CUBE_MAP_POSITIVE_X && textarget <= GL_TEXTURE_CUBE_MAP_NEGATIVE_Z;
-        bool known = textarget == GL_TEXTURE_1D || textarget == GL_TEXTURE_2D || textarget == GL_TEXTURE_3D || is_face;
+        bool known = textarget == GL_TEXTURE_1D || textarget == GL_TEXTURE_2D || textarget == GL_TEXTURE_3D || is_face ||
+                     textarget == GL_TEXTURE_RECTANGLE_ARB;
         if (!known) {
             sgl_error_why(ctx, GL_INVALID_ENUM, "textarget is not a texture image target");
             return;
@@ -846,12 +847,14 @@ static void framebuffer_texture(GLenum target, GLenum attachment, GLenum textarg
         bool ok = dims == 1   ? textarget == GL_TEXTURE_1D && o->target == GL_TEXTURE_1D
                   : dims == 3 ? textarget == GL_TEXTURE_3D && o->target == GL_TEXTURE_3D
                               : (textarget == GL_TEXTURE_2D && o->target == GL_TEXTURE_2D) ||
-                                    (is_face && o->target == GL_TEXTURE_CUBE_MAP);
+                                    (is_face && o->target == GL_TEXTURE_CUBE_MAP) ||
+                                    (textarget == GL_TEXTURE_RECTANGLE_ARB && o->target == GL_TEXTURE_RECTANGLE_ARB);
         if (!ok) {
             sgl_error_why(ctx, GL_INVALID_OPERATION, "textarget does not match the command or the texture's target");
             return;
         }
         int max_level = floor_log2(dims == 3 ? SGL_MAX_3D_TEXTURE_SIZE : SGL_MAX_TEXTURE_SIZE);
+        if (o->target == GL_TEXTURE_RECTANGLE_ARB) max_level = 0; /* ARB_texture_rectangle: level 0 only */
         if (level < 0 || level > max_level) {
             sgl_error_why(ctx, GL_INVALID_VALUE, "level is outside 0..log2(max texture size)");
             return;
@@ -1287,8 +1290,8 @@ static void generate_mipmap(GLenum target)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     int t = sgl_tex_target_index(target);
-    if (t < 0) {
-        sgl_error_why(ctx, GL_INVALID_ENUM, "target is not a texture target");
+    if (t < 0 || t == SGL_TEX_RECT) { /* rectangle textures have no mipmaps */
+        sgl_error_why(ctx, GL_INVALID_ENUM, "target is not a mipmapped texture target");
         return;
     }
     sgl_tex_object *o = sgl_tex_bound(ctx, ctx->active_texture, t);
