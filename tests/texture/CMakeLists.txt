@@ -2,7 +2,7 @@
 # and textured scenes compared with Mesa llvmpipe (tex_probe run twice:
 # LD_LIBRARY_PATH = softgl's lib dir, then unset).
 add_executable(texture_tests texture_api_test.cpp texture_cube_depth_test.cpp texture_compress_test.cpp
-  texture_srgb_test.cpp)
+  texture_srgb_test.cpp texture_rect_test.cpp)
 target_link_libraries(texture_tests PRIVATE softgl_internal GTest::gtest_main)
 target_include_directories(texture_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/common)
 gtest_discover_tests(texture_tests)
