@@ -31,6 +31,7 @@ typedef struct sgl_renderbuffer {
     bool created;              /* bound once: glIsRenderbuffer is true */
     GLenum internal_format;    /* GL_RENDERBUFFER_INTERNAL_FORMAT (GL_RGBA initially) */
     int width, height;
+    bool unsupported;          /* ALPHA/LUMINANCE/INTENSITY formats: no storage, UNSUPPORTED when attached */
     int bits[6];               /* R, G, B, A, depth, stencil as stored */
     sgl_colorbuf color;        /* colour formats: base == NULL otherwise */
     void *color_mem;
@@ -74,6 +75,14 @@ typedef struct sgl_fbo {
     uint32_t *tex_depth;
     size_t tex_depth_cap;              /* values allocated */
     const void *tex_depth_src;         /* the texel memory tex_depth was loaded from (NULL: reload) */
+    /* The same for the stencil indices of a depth-stencil texture at
+     * STENCIL_ATTACHMENT (fragment/ wants width x height bytes). */
+    uint8_t *tex_stencil;
+    size_t tex_stencil_cap;
+    const void *tex_stencil_src;
+    /* A renderbuffer's depth or stencil wider than the framebuffer is drawn
+     * through these copies as well: its copy_w x copy_h corner. */
+    int copy_w, copy_h;
 } sgl_fbo;
 
 /* ctx->fbo: the context's objects and bindings. */
@@ -96,6 +105,13 @@ SGL_HIDDEN void sgl_fbo_winsys_bound(sgl_context *ctx, sgl_framebuffer *draw, sg
 /* A texture image's storage was (re)allocated or freed (texture/): views
  * of it in the current context's bound framebuffer objects are rebuilt. */
 SGL_HIDDEN void sgl_fbo_texture_storage_changed(const struct sgl_tex_image *img);
+/* img's texels are about to be written (glTex(Sub)Image, glCopyTex(Sub)Image):
+ * what the bound draw framebuffer drew into its copies of img's texture
+ * (sgl_fbo.tex_depth/tex_stencil) is stored into it first. */
+SGL_HIDDEN void sgl_fbo_texture_sync(const struct sgl_tex_image *img);
+/* glDeleteTextures deleted o: detach it from the context's bound
+ * framebuffer objects (fbo 4.4.2.3; other objects keep it). */
+SGL_HIDDEN void sgl_fbo_texture_deleted(sgl_context *ctx, const struct sgl_tex_object *o);
 /* Is an application framebuffer object bound for drawing / reading? */
 SGL_HIDDEN bool sgl_fbo_draw_bound(const sgl_context *ctx);
 SGL_HIDDEN bool sgl_fbo_read_bound(const sgl_context *ctx);

@@ -9,6 +9,7 @@
  * list, as Mesa gives them): a name that is neither a shader nor a program
  * is GL_INVALID_VALUE; the name of the other kind of object is
  * GL_INVALID_OPERATION. */
+#include "api/gles2.h"
 #include "api/shader_object.h"
 #include "api/dlist_wrap.h"
 #include "api/get_table.h"
@@ -279,7 +280,7 @@ SGL_EXPORT void GLAPIENTRY glCompileShader(GLuint shader)
     sgl_shader_object *s = lookup_shader(ctx, shader);
     /* Compiling under the share group's lock keeps another thread from
      * replacing the source meanwhile; compilation touches no other object. */
-    if (s) sgl_shader_compile(s);
+    if (s) sgl_shader_compile(s, sgl_is_gles2(ctx));
     sgl_shader_objects_unlock(ctx);
 }
 
@@ -383,6 +384,13 @@ SGL_EXPORT void GLAPIENTRY glAttachShader(GLuint program, GLuint shader)
         sgl_error_why(ctx, GL_INVALID_OPERATION, "the shader is already attached to the program");
         goto out;
     }
+    /* OpenGL ES 2.0 §2.10.3: one shader object per stage ("INVALID_OPERATION
+     * ... if a shader of the same type is already attached"). */
+    for (int i = 0; sgl_is_gles2(ctx) && i < p->shader_count; i++)
+        if (p->shaders[i]->type == s->type) {
+            sgl_error_why(ctx, GL_INVALID_OPERATION, "a shader of the same type is already attached (OpenGL ES)");
+            goto out;
+        }
     if (p->shader_count == p->shader_cap) {
         int cap = p->shader_cap ? p->shader_cap * 2 : 4;
         sgl_shader_object **grown = realloc(p->shaders, (size_t)cap * sizeof *grown);
@@ -447,7 +455,7 @@ SGL_EXPORT void GLAPIENTRY glLinkProgram(GLuint program)
 {
     SGL_GET_CONTEXT_OUTSIDE_BEGIN_END(ctx);
     sgl_program_object *p = sgl_program_lookup(ctx, program);
-    if (p) sgl_program_link(p);
+    if (p) sgl_program_link(p, sgl_is_gles2(ctx));
     /* Spec 2.15.2: relinking the program in use installs the new
      * executable; a failed relink leaves the old one running. */
     if (p && p == ctx->program.current && p->link_status) sgl_program_install_executable(ctx, p);

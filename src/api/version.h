@@ -89,6 +89,14 @@
  *                                    SAMPLE_ALPHA_TO_COVERAGE/ONE, glSampleCoverage{,ARB}; resolved on read)
  *   GL_EXT_framebuffer_multisample   glRenderbufferStorageMultisample{,EXT} (GL_MAX_SAMPLES 4),
  *                                    GL_RENDERBUFFER_SAMPLES, INCOMPLETE_MULTISAMPLE, blits resolving
+ *   GL_EXT_packed_depth_stencil      DEPTH_STENCIL/UNSIGNED_INT_24_8 pixels (Draw/Read/CopyPixels, Tex
+ *                                    and GetTexImage), DEPTH24_STENCIL8 renderbuffers and textures (the
+ *                                    texture keeps its stencil beside the depths), GL_TEXTURE_STENCIL_SIZE
+ *   GL_ARB_framebuffer_object        the unsuffixed framebuffer commands, GL 3.0 4.4 completeness (mixed
+ *                                    sizes and formats; UNSUPPORTED when a depth/stencil texture or
+ *                                    multisample renderbuffer is wider than the smallest image), DEPTH_STENCIL_ATTACHMENT, separate READ/DRAW
+ *                                    bindings, glFramebufferTextureLayer (3D textures), the attachment's
+ *                                    size/type/encoding queries, glBlitFramebuffer, glGenerateMipmap
  *   GL_EXT_texture_sRGB              the SRGB*, SLUMINANCE*, COMPRESSED_S* and sRGB S3TC formats,
  *                                    converted before filtering (texture/texture.c;
  *                                    tests/texture/texture_srgb_test.cpp, srgb_textures scene)
@@ -105,8 +113,8 @@
  * tools/gen_headers.py lists. Not listed: GL_EXT_abgr (glReadPixels does
  * not take GL_ABGR_EXT), GL_EXT_texture_object (its names are not aliases
  * of the core ones in the registry), GL_MESA_window_pos (no glWindowPos4*),
- * GL_EXT_packed_depth_stencil (depth-stencil textures keep no stencil yet),
- * GL_ARB_framebuffer_object (docs/ARCHITECTURE.md). */
+ * GL_ARB_texture_rg, GL_EXT_texture_integer and the float formats (no
+ * such texel storage). */
 #define SGL_EXTENSION_LIST(X)             \
     X("GL_ARB_transpose_matrix")          \
     X("GL_EXT_bgra")                      \
@@ -143,6 +151,8 @@
     X("GL_EXT_framebuffer_object")        \
     X("GL_EXT_framebuffer_blit")          \
     X("GL_EXT_framebuffer_multisample")   \
+    X("GL_EXT_packed_depth_stencil")      \
+    X("GL_ARB_framebuffer_object")        \
     /* Multisample (fb/sample_store.h, fragment/ and raster/multisample.h; tests/multisample): */ \
     X("GL_ARB_multisample")               \
     /* Texturing (texture/, api/gl_texture*.c; tests/texture vs Mesa): */ \
@@ -216,5 +226,27 @@
     X("GL_EXT_multi_draw_arrays")             \
     X("GL_EXT_texture_lod_bias")
 #define SGL_GLES1_EXTENSIONS_STRING SGL_GLES1_EXTENSION_LIST(SGL_EXTENSION_STRING_ITEM)
+
+/* An OpenGL ES 2.0 context (api/gles2.h): "OpenGL ES N.M <vendor
+ * specific>" and "OpenGL ES GLSL ES N.M <vendor specific>" (ES 2.0
+ * §6.1.5; Mesa says "OpenGL ES 2.0 Mesa 22.3.6", "OpenGL ES GLSL ES
+ * 1.0.16"). */
+#define SGL_GLES2_VERSION_STRING "OpenGL ES 2.0 softgl 0.1"
+#define SGL_GLES2_GLSL_VERSION_STRING "OpenGL ES GLSL ES 1.00 softgl 0.1"
+
+/* Its extensions: desktop features of the same enums and commands.
+ *   GL_OES_element_index_uint   glDrawElements of GL_UNSIGNED_INT
+ *   GL_OES_texture_npot         GL 2.0's non-power-of-two textures, every wrap and filter
+ *   GL_OES_rgb8_rgba8, GL_OES_depth24   renderbuffers of GL_RGB8/GL_RGBA8, GL_DEPTH_COMPONENT24
+ *   GL_EXT_blend_minmax         GL_MIN/GL_MAX
+ *   GL_OES_EGL_sync             EGL fence syncs of this context (winsys/egl/egl_sync.c) */
+#define SGL_GLES2_EXTENSION_LIST(X)            \
+    X("GL_OES_element_index_uint")            \
+    X("GL_OES_texture_npot")                  \
+    X("GL_OES_rgb8_rgba8")                    \
+    X("GL_OES_depth24")                       \
+    X("GL_EXT_blend_minmax")                  \
+    X("GL_OES_EGL_sync")
+#define SGL_GLES2_EXTENSIONS_STRING SGL_GLES2_EXTENSION_LIST(SGL_EXTENSION_STRING_ITEM)
 
 #endif

@@ -70,16 +70,23 @@ KINLINE VF KNAME(vmax)(VF a, VF b)
  * does (the sum with 2^23 + 2^22 rounds in the FPU's mode). */
 KINLINE VI KNAME(to_bytes)(VF c)
 {
+#if KW == 8
+    /* cvtps2dq rounds in the same mode, to the same integer */
+    return (VI)_mm256_cvtps_epi32((__m256)(c * 255.0f));
+#elif defined(__SSE2__)
+    return (VI)_mm_cvtps_epi32((__m128)(c * 255.0f));
+#else
     const VF k = (VF){0} + 12582912.0f;
     return __builtin_convertvector((c * 255.0f + k) - k, VI);
+#endif
 }
 
 /* Window z in [0,1] to the depth buffer's integers exactly as
  * sgl_depth_from_float computes them (in double: z * (2^bits - 1) + 0.5,
  * truncated), so every path stores the same value for the same z. */
-KINLINE VU KNAME(depth_quantize)(VF z, double zmax)
+KINLINE VU KNAME(depth_quantize)(VF z, double zmax, bool zsmall)
 {
-    if (zmax < 2147483647.0) {
+    if (zsmall) { /* zmax < 2^31 - 1: the lanes' results fit int32 */
 #if KW == 8
         const __m256d m = _mm256_set1_pd(zmax), h = _mm256_set1_pd(0.5);
         __m256d lo = _mm256_add_pd(_mm256_mul_pd(_mm256_cvtps_pd(_mm256_castps256_ps128((__m256)z)), m), h);
@@ -143,11 +150,19 @@ KINLINE VF KNAME(blend_factor)(GLenum f, int i, const VF *s, const VF *d, const 
     }
 }
 
-/* Blend the source colours c[] with the stored pixels `old` in place. */
-KINLINE void KNAME(blend)(const sgl_bin_target *tg, VF *c, VU old)
+/* Blend the source colours c[] with the stored pixels `old` in place.
+ * `over`: the factors and equations are known to be SRC_ALPHA,
+ * ONE_MINUS_SRC_ALPHA, FUNC_ADD for RGB and alpha (the same expressions,
+ * without the per-vector dispatch). */
+KINLINE void KNAME(blend)(const sgl_bin_target *tg, const int *shift, bool over, VF *c, VU old)
 {
     VF d[4], out[4];
-    for (int k = 0; k < 4; k++) d[k] = __builtin_convertvector((VI)((old >> tg->shift[k]) & 255u), VF) * (1.0f / 255.0f);
+    for (int k = 0; k < 4; k++) d[k] = __builtin_convertvector((VI)((old >> shift[k]) & 255u), VF) * (1.0f / 255.0f);
+    if (over) {
+        const VF one = (VF){0} + 1.0f, sa = c[3], da = one - c[3];
+        for (int k = 0; k < 4; k++) c[k] = KNAME(clamp01)(c[k] * sa + d[k] * da);
+        return;
+    }
     for (int k = 0; k < 4; k++) {
         const int a = k == 3;
         const VF s = c[k] * KNAME(blend_factor)(tg->blend_src[a], k, c, d, tg->blend_color);
@@ -163,10 +178,17 @@ KINLINE void KNAME(blend)(const sgl_bin_target *tg, VF *c, VU old)
     for (int k = 0; k < 4; k++) c[k] = KNAME(clamp01)(out[k]);
 }
 
+/* Any lane of mask m (every lane all ones or all zeros) set. */
 KINLINE bool KNAME(any_lane)(VI m)
 {
+#if KW == 8
+    return !_mm256_testz_si256((__m256i)m, (__m256i)m);
+#elif defined(__SSE2__)
+    return _mm_movemask_ps((__m128)m) != 0;
+#else
     VI z = {0};
     return memcmp(&m, &z, sizeof m) != 0;
+#endif
 }
 
 /* floorf per lane for |x| < 2^30 (texture.c's floor_small). */
@@ -216,21 +238,30 @@ KINLINE void KNAME(wrap_lanes)(GLenum wrap, bool linear, VF s, int n, VI *i0, VI
 }
 
 /* The texels at (i, j) of the lanes in m (others read texel (0, 0)), or
- * the border colour outside the image, as four channel vectors. */
-KINLINE void KNAME(fetch)(const sgl_texture_lookup *lk, VI i, VI j, VI m, VF *ch)
+ * the border colour outside the image, as four channel vectors. `inside`:
+ * the indices are known to be inside (both wraps GL_REPEAT). */
+KINLINE void KNAME(fetch)(const sgl_texture_lookup *lk, VI i, VI j, VI m, bool inside, VF *ch)
 {
-    const VI out = ((VU)i >= (VU){0} + (uint32_t)lk->width) | ((VU)j >= (VU){0} + (uint32_t)lk->height);
+    VI out = {0};
+    if (!inside) out = ((VU)i >= (VU){0} + (uint32_t)lk->width) | ((VU)j >= (VU){0} + (uint32_t)lk->height);
     const VI idx = (j * lk->row_texels + i) & ~out & m;
-    uint32_t border;
-    memcpy(&border, lk->border, 4);
     VU t;
+#if KW == 8
+    t = (VU)_mm256_i32gather_epi32((const int *)(const void *)lk->texels, (__m256i)idx, 4);
+#else
     for (int l = 0; l < KW; l++) {
         uint32_t v;
         memcpy(&v, lk->texels + 4 * (size_t)(uint32_t)idx[l], 4);
         t[l] = v;
     }
-    t = (VU)(((VI)t & ~out) | ((VI)((VU){0} + border) & out));
-    for (int k = 0; k < 4; k++) ch[k] = __builtin_convertvector((VI)((t >> (8 * k)) & 255u), VF);
+#endif
+    if (!inside) {
+        uint32_t border;
+        memcpy(&border, lk->border, 4);
+        t = (VU)(((VI)t & ~out) | ((VI)((VU){0} + border) & out));
+    }
+    for (int k = 0; k < 3; k++) ch[k] = __builtin_convertvector((VI)((t >> (8 * k)) & 255u), VF);
+    ch[3] = __builtin_convertvector((VI)(t >> 24), VF);
 }
 
 /* sample_linear_2d_fast / sample_nearest for every lane of `want` at once:
@@ -242,16 +273,17 @@ KINLINE VI KNAME(sample_direct)(const sgl_texture_lookup *lk, VF s, VF t, VI wan
     KNAME(wrap_lanes)(lk->wrap_s, lk->linear, s, lk->width, &i0, &i1, &a, &ok);
     KNAME(wrap_lanes)(lk->wrap_t, lk->linear, t, lk->height, &j0, &j1, &b, &ok);
     const float inv255 = 1.0f / 255.0f;
+    const bool inside = lk->wrap_s == GL_REPEAT && lk->wrap_t == GL_REPEAT;
     if (!lk->linear) {
-        KNAME(fetch)(lk, i0, j0, ok, tv);
+        KNAME(fetch)(lk, i0, j0, ok, inside, tv);
         for (int k = 0; k < 4; k++) tv[k] *= inv255;
         return ok;
     }
     VF t00[4], t01[4], t10[4], t11[4];
-    KNAME(fetch)(lk, i0, j0, ok, t00);
-    KNAME(fetch)(lk, i1, j0, ok, t01);
-    KNAME(fetch)(lk, i0, j1, ok, t10);
-    KNAME(fetch)(lk, i1, j1, ok, t11);
+    KNAME(fetch)(lk, i0, j0, ok, inside, t00);
+    KNAME(fetch)(lk, i1, j0, ok, inside, t01);
+    KNAME(fetch)(lk, i0, j1, ok, inside, t10);
+    KNAME(fetch)(lk, i1, j1, ok, inside, t11);
     const VF one = (VF){0} + 1.0f;
     const VF w00 = (one - b) * (one - a), w01 = (one - b) * a, w10 = b * (one - a), w11 = b * a;
     for (int k = 0; k < 4; k++) {
@@ -265,12 +297,12 @@ KINLINE VI KNAME(sample_direct)(const sgl_texture_lookup *lk, VF s, VF t, VI wan
 /* Texture the colours c[] (sgl_texture_shade for unit 0's lookup): the
  * coordinates interpolated as raster/interp.c does, divided by q, one
  * texel lookup per covered lane, then GL_MODULATE or GL_REPLACE (3.8.13). */
-KINLINE void KNAME(texture)(const sgl_bin_target *tg, const VF (*tx)[BLOCK / KW], const float *ty, int h, VF inv,
-                            bool persp, VI pass, VF *c)
+KINLINE void KNAME(texture)(const sgl_bin_target *tg, const VF *tx, const float *ty, VF inv, bool persp, VI pass,
+                            VF *c)
 {
     VF tc[3];
     for (int k = 0; k < 3; k++) {
-        tc[k] = tx[k][h] + ty[k];
+        tc[k] = tx[k] + ty[k];
         if (persp) tc[k] *= inv;
     }
     const VF zero = {0};
@@ -314,103 +346,222 @@ KINLINE void KNAME(store_lanes)(uint32_t *p, int n, VU v)
 }
 
 
-/* Shade the pixels of rows r0 .. r0+rows-1, columns px0 .. px0+n-1 (n <= 8)
- * whose bits are set in cover[row]: depth test and write, interpolate,
- * blend, pack and store. */
-KINLINE void KNAME(shade_block)(const sgl_bin_tri *t, int px0, int r0, int rows, int n, const unsigned *cover,
-                                enum depth_kind dk, bool zwrite, bool persp)
+/* Block coverage: the three edge functions at a row's 8 pixels, 4 lanes of
+ * 64 bits per vector (the values need more than 32 bits). A pixel is
+ * covered when all three are >= 0, the integer rule of raster/triangle.c. */
+typedef int64_t KNAME(vq) __attribute__((vector_size(32)));
+#define VQ KNAME(vq)
+
+/* Bit i set when lane i of v is negative (its sign bit). */
+KINLINE unsigned KNAME(sign_bits)(VQ v)
 {
-    enum { PARTS = BLOCK / KW };
+#if KW == 8
+    return (unsigned)_mm256_movemask_pd((__m256d)v);
+#elif defined(__SSE2__)
+    __m128i lo, hi;
+    memcpy(&lo, &v, 16);
+    memcpy(&hi, (const char *)&v + 16, 16);
+    return (unsigned)(_mm_movemask_pd((__m128d)lo) | _mm_movemask_pd((__m128d)hi) << 2);
+#else
+    unsigned m = 0;
+    for (int i = 0; i < 4; i++) m |= (unsigned)(v[i] < 0) << i;
+    return m;
+#endif
+}
+
+/* The covered pixels of the row whose edge values at its 8 columns are
+ * ev[edge][half] (lanes past n are cleared). */
+KINLINE unsigned KNAME(row_cover)(const VQ (*ev)[2], int n)
+{
+    const unsigned out =
+        KNAME(sign_bits)(ev[0][0] | ev[1][0] | ev[2][0]) | KNAME(sign_bits)(ev[0][1] | ev[1][1] | ev[2][1]) << 4;
+    return ~out & ((1u << n) - 1);
+}
+
+/* The planes' x terms of one vector of a row. */
+typedef struct KNAME(xterms) {
+    VF z, w, c[4], t[3];
+} KNAME(xterms);
+
+/* Shade the pixels of rows r0 .. r0+rows-1, columns px0 .. px0+n-1
+ * (n <= KW * maxparts) inside the triangle, whose edge functions at
+ * (px0, r0) are e[] (then n <= 8), or all of them when e is NULL: depth
+ * test and write, interpolate, blend, pack and store. `sk` fixes at
+ * compile time what the state adds to the primary colour (SHADE_ANY asks
+ * the target); xt has room for maxparts vectors. */
+KINLINE void KNAME(shade_rows)(const sgl_bin_tri *t, int px0, int r0, int rows, int n, const int64_t *e,
+                               enum depth_kind dk, bool zwrite, bool persp, enum shade_kind sk, int maxparts,
+                               KNAME(xterms) *xt)
+{
     const sgl_bin_target *tg = t->target;
-    const int parts = (n + KW - 1) / KW;
-    int nh[PARTS];
+    const bool textured = sk == SHADE_ANY && tg->textured;
+    const bool blend = sk == SHADE_BLEND || sk == SHADE_OVER || (sk == SHADE_ANY && tg->blend);
+    /* Without texturing a flat triangle's kernel has no 1/w (select_kernel),
+     * so its colour is the plane c = flat + 0 * x + 0 * y, clamped: the
+     * same value by the smooth code. */
+    const bool flat = sk == SHADE_ANY && t->flat;
+    const bool fold_flat = sk != SHADE_ANY && t->flat;
+    /* The target's integers in locals: the pixel stores (uint32_t) may
+     * alias them, which would reload them for every vector. */
+    const double zmax = tg->depth_max;
+    const bool zsmall = sk != SHADE_ANY || zmax < 2147483647.0; /* select_kernel */
+    const GLenum zfunc = tg->depth_func;
+    const size_t zwidth = (size_t)tg->depth_width;
+    int shift[4];
+    for (int k = 0; k < 4; k++) shift[k] = tg->shift[k];
+    unsigned cover[BLOCK];
+    if (e) {
+        /* Coverage first: a block the corner test keeps may have none. */
+        VQ ev[3][2];
+        unsigned any = 0;
+        for (int i = 0; i < 3; i++) {
+            const int64_t a = t->a[i], a2 = a + a;
+            ev[i][0] = e[i] + (VQ){0, a, a2, a2 + a};
+            ev[i][1] = ev[i][0] + (a2 + a2);
+        }
+        for (int r = 0; r < rows; r++) {
+            cover[r] = KNAME(row_cover)((const VQ(*)[2])ev, n);
+            any |= cover[r];
+            for (int i = 0; i < 3; i++)
+                for (int h = 0; h < 2; h++) ev[i][h] += t->b[i];
+        }
+        if (!any) return;
+    }
+    const int parts = maxparts == 1 ? 1 : (n + KW - 1) / KW;
     /* The planes' x terms per lane, added first: v0 + dvdx * x + dvdy * y
      * in fragment/'s (raster/interp.c's) order, so the sums round alike. */
-    VF zx[PARTS], wx[PARTS], cx[4][PARTS], tx[3][PARTS];
-    for (int h = 0; h < PARTS; h++) {
-        nh[h] = n - KW * h;
-        const VF xs = ((float)px0 + 0.5f) + KNAME(lane_index)[h];
-        zx[h] = t->z0 + t->dzdx * xs;
-        wx[h] = t->w0 + t->dwdx * xs;
-        for (int k = 0; k < 4; k++) cx[k][h] = t->c0[k] + t->dcdx[k] * xs;
-        for (int k = 0; k < 3; k++) tx[k][h] = t->t0[k] + t->dtdx[k] * xs;
+    float dcdy[4];
+    for (int k = 0; k < 4; k++) dcdy[k] = fold_flat ? 0.0f : t->dcdy[k];
+    for (int h = 0; h < parts; h++) {
+        const VF xs = ((float)(px0 + KW * h) + 0.5f) + KNAME(lane_index)[0];
+        xt[h].z = t->z0 + t->dzdx * xs;
+        if (persp) xt[h].w = t->w0 + t->dwdx * xs;
+        for (int k = 0; k < 4; k++)
+            xt[h].c[k] = fold_flat ? KNAME(clamp01)((VF){0} + t->flat_color[k]) : t->c0[k] + t->dcdx[k] * xs;
+        if (textured)
+            for (int k = 0; k < 3; k++) xt[h].t[k] = t->t0[k] + t->dtdx[k] * xs;
     }
     VF flat_c[4];
-    for (int k = 0; k < 4; k++) flat_c[k] = KNAME(clamp01)((VF){0} + t->flat_color[k]);
+    if (flat)
+        for (int k = 0; k < 4; k++) flat_c[k] = KNAME(clamp01)((VF){0} + t->flat_color[k]);
     for (int r = 0; r < rows; r++) {
-        if (!cover[r]) continue;
+        const unsigned cov = e ? cover[r] : 0;
+        if (e && !cov) continue;
         const int py = r0 + r;
         const float fy = (float)py + 0.5f;
-        uint32_t *zrow = dk != DEPTH_OFF ? tg->depth + (size_t)py * (size_t)tg->depth_width + (size_t)px0 : NULL;
+        uint32_t *zrow = dk != DEPTH_OFF ? tg->depth + (size_t)py * zwidth + (size_t)px0 : NULL;
         uint32_t *crow = (uint32_t *)(void *)(tg->color + (ptrdiff_t)py * tg->color_stride + (ptrdiff_t)px0 * 4);
-        const float zy = t->dzdy * fy, wy = t->dwdy * fy;
-        float cy[4], ty[3];
-        for (int k = 0; k < 4; k++) cy[k] = t->dcdy[k] * fy;
-        for (int k = 0; k < 3; k++) ty[k] = t->dtdy[k] * fy;
+        const float zy = t->dzdy * fy, wy = persp ? t->dwdy * fy : 0.0f;
+        float cy[4], ty[3] = {0};
+        for (int k = 0; k < 4; k++) cy[k] = dcdy[k] * fy;
+        if (textured)
+            for (int k = 0; k < 3; k++) ty[k] = t->dtdy[k] * fy;
         for (int h = 0; h < parts; h++) {
-            VI pass = (((VI){0} + (int32_t)cover[r]) & KNAME(lane_bit)[h]) != 0;
-            if (!KNAME(any_lane)(pass)) continue;
+            const int nl = n - KW * h; /* lanes in the row */
+            const bool whole = nl >= KW;
+            VI pass;
+            if (e) {
+                const VI bit = KNAME(lane_bit)[h];
+                pass = (((VI){0} + (int32_t)cov) & bit) == bit;
+                if (maxparts > 1 && !KNAME(any_lane)(pass)) continue;
+            } else {
+                pass = whole ? (VI){0} - 1 : (VI)(KNAME(lane_index)[0] < (VF){0} + (float)nl);
+            }
             if (dk != DEPTH_OFF) {
-                const VU zq = KNAME(depth_quantize)(KNAME(clamp01)(zx[h] + zy), tg->depth_max);
-                const VU old = KNAME(load_lanes)(zrow + KW * h, nh[h]);
-                pass &= KNAME(depth_pass)(dk, tg->depth_func, zq, old);
+                const VU zq = KNAME(depth_quantize)(KNAME(clamp01)(xt[h].z + zy), zmax, zsmall);
+                const VU old = whole ? KNAME(load_lanes)(zrow + KW * h, KW) : KNAME(load_lanes)(zrow + KW * h, nl);
+                pass &= KNAME(depth_pass)(dk, zfunc, zq, old);
                 if (!KNAME(any_lane)(pass)) continue;
-                if (zwrite) KNAME(store_lanes)(zrow + KW * h, nh[h], (VU)(((VI)zq & pass) | ((VI)old & ~pass)));
+                if (zwrite) {
+                    const VU z = (VU)(((VI)zq & pass) | ((VI)old & ~pass));
+                    if (whole)
+                        KNAME(store_lanes)(zrow + KW * h, KW, z);
+                    else
+                        KNAME(store_lanes)(zrow + KW * h, nl, z);
+                }
             }
             VF c[4], inv = {0};
             if (persp) {
-                const VF w = wx[h] + wy, zero = {0};
+                const VF w = xt[h].w + wy, zero = {0};
                 inv = (VF)((VI)(1.0f / w) & (VI)(w != zero));
             }
             for (int k = 0; k < 4; k++) {
-                if (t->flat) {
+                if (flat) {
                     c[k] = flat_c[k];
                 } else {
-                    c[k] = cx[k][h] + cy[k];
+                    c[k] = xt[h].c[k] + cy[k];
                     if (persp) c[k] *= inv;
                     c[k] = KNAME(clamp01)(c[k]);
                 }
             }
-            if (tg->textured) KNAME(texture)(tg, tx, ty, h, inv, persp, pass, c);
-            const VU old = KNAME(load_lanes)(crow + KW * h, nh[h]);
-            if (tg->blend) KNAME(blend)(tg, c, old);
+            if (textured) KNAME(texture)(tg, xt[h].t, ty, inv, persp, pass, c);
+            const VU old = whole ? KNAME(load_lanes)(crow + KW * h, KW) : KNAME(load_lanes)(crow + KW * h, nl);
+            if (blend) KNAME(blend)(tg, shift, sk == SHADE_OVER, c, old);
             VU px = {0};
-            for (int k = 0; k < 4; k++) px |= (VU)KNAME(to_bytes)(c[k]) << tg->shift[k];
-            KNAME(store_lanes)(crow + KW * h, nh[h], (VU)(((VI)px & pass) | ((VI)old & ~pass)));
+            for (int k = 0; k < 4; k++) px |= (VU)KNAME(to_bytes)(c[k]) << shift[k];
+            const VU out = (VU)(((VI)px & pass) | ((VI)old & ~pass));
+            if (whole)
+                KNAME(store_lanes)(crow + KW * h, KW, out);
+            else
+                KNAME(store_lanes)(crow + KW * h, nl, out);
         }
     }
 }
 
-#define BLOCK_KERNEL(NAME, DK, ZW, PERSP)                                                                        \
-    static KTARGET void KNAME(NAME)(const sgl_bin_tri *t, int px0, int r0, int rows, int n, const unsigned *cover) \
+/* A block kernel (columns within one 8x8 block, coverage per row) and a
+ * wide one (up to a tile's width, every pixel covered). */
+#define BLOCK_KERNEL(NAME, DK, ZW, PERSP, SK)                                                                    \
+    static KTARGET void KNAME(NAME)(const sgl_bin_tri *t, int px0, int r0, int rows, int n, const int64_t *e)   \
     {                                                                                                           \
-        KNAME(shade_block)(t, px0, r0, rows, n, cover, DK, ZW, PERSP);                                          \
+        KNAME(xterms) xt[BLOCK / KW];                                                                           \
+        KNAME(shade_rows)(t, px0, r0, rows, n, e, DK, ZW, PERSP, SK, BLOCK / KW, xt);                           \
+    }                                                                                                           \
+    static KTARGET void KNAME(NAME##_wide)(const sgl_bin_tri *t, int px0, int r0, int rows, int n,              \
+                                           const int64_t *e)                                                    \
+    {                                                                                                           \
+        (void)e;                                                                                                \
+        KNAME(xterms) xt[SGL_TILE_SIZE / KW];                                                                   \
+        KNAME(shade_rows)(t, px0, r0, rows, n, NULL, DK, ZW, PERSP, SK, SGL_TILE_SIZE / KW, xt);                \
     }
-BLOCK_KERNEL(off_l, DEPTH_OFF, false, false)
-BLOCK_KERNEL(off_p, DEPTH_OFF, false, true)
-BLOCK_KERNEL(less_w_l, DEPTH_LESS, true, false)
-BLOCK_KERNEL(less_w_p, DEPTH_LESS, true, true)
-BLOCK_KERNEL(less_l, DEPTH_LESS, false, false)
-BLOCK_KERNEL(less_p, DEPTH_LESS, false, true)
-BLOCK_KERNEL(lequal_w_l, DEPTH_LEQUAL, true, false)
-BLOCK_KERNEL(lequal_w_p, DEPTH_LEQUAL, true, true)
-BLOCK_KERNEL(lequal_l, DEPTH_LEQUAL, false, false)
-BLOCK_KERNEL(lequal_p, DEPTH_LEQUAL, false, true)
-BLOCK_KERNEL(other_w_l, DEPTH_OTHER, true, false)
-BLOCK_KERNEL(other_w_p, DEPTH_OTHER, true, true)
-BLOCK_KERNEL(other_l, DEPTH_OTHER, false, false)
-BLOCK_KERNEL(other_p, DEPTH_OTHER, false, true)
+#define BLOCK_KERNELS(NAME, SK)                                                                                  \
+    BLOCK_KERNEL(NAME##_off_l, DEPTH_OFF, false, false, SK)                                                     \
+    BLOCK_KERNEL(NAME##_off_p, DEPTH_OFF, false, true, SK)                                                      \
+    BLOCK_KERNEL(NAME##_less_w_l, DEPTH_LESS, true, false, SK)                                                  \
+    BLOCK_KERNEL(NAME##_less_w_p, DEPTH_LESS, true, true, SK)                                                   \
+    BLOCK_KERNEL(NAME##_less_l, DEPTH_LESS, false, false, SK)                                                   \
+    BLOCK_KERNEL(NAME##_less_p, DEPTH_LESS, false, true, SK)                                                    \
+    BLOCK_KERNEL(NAME##_lequal_w_l, DEPTH_LEQUAL, true, false, SK)                                              \
+    BLOCK_KERNEL(NAME##_lequal_w_p, DEPTH_LEQUAL, true, true, SK)                                               \
+    BLOCK_KERNEL(NAME##_lequal_l, DEPTH_LEQUAL, false, false, SK)                                               \
+    BLOCK_KERNEL(NAME##_lequal_p, DEPTH_LEQUAL, false, true, SK)                                                \
+    BLOCK_KERNEL(NAME##_other_w_l, DEPTH_OTHER, true, false, SK)                                                \
+    BLOCK_KERNEL(NAME##_other_w_p, DEPTH_OTHER, true, true, SK)                                                 \
+    BLOCK_KERNEL(NAME##_other_l, DEPTH_OTHER, false, false, SK)                                                 \
+    BLOCK_KERNEL(NAME##_other_p, DEPTH_OTHER, false, true, SK)
+BLOCK_KERNELS(plain, SHADE_PLAIN)
+BLOCK_KERNELS(blend, SHADE_BLEND)
+BLOCK_KERNELS(over, SHADE_OVER)
+BLOCK_KERNELS(any, SHADE_ANY)
+#undef BLOCK_KERNELS
 #undef BLOCK_KERNEL
 
-/* [depth: off, LESS, LEQUAL, other][depth write][perspective] */
-static const block_fn KNAME(kernels)[4][2][2] = {
-    {{KNAME(off_l), KNAME(off_p)}, {KNAME(off_l), KNAME(off_p)}},
-    {{KNAME(less_l), KNAME(less_p)}, {KNAME(less_w_l), KNAME(less_w_p)}},
-    {{KNAME(lequal_l), KNAME(lequal_p)}, {KNAME(lequal_w_l), KNAME(lequal_w_p)}},
-    {{KNAME(other_l), KNAME(other_p)}, {KNAME(other_w_l), KNAME(other_w_p)}},
-};
+/* [shade kind][depth: off, LESS, LEQUAL, other][depth write][perspective][wide] */
+#define KERNEL_PAIR(NAME) {KNAME(NAME), KNAME(NAME##_wide)}
+#define KERNEL_ROWS(NAME)                                                                                        \
+    {{{KERNEL_PAIR(NAME##_off_l), KERNEL_PAIR(NAME##_off_p)}, {KERNEL_PAIR(NAME##_off_l), KERNEL_PAIR(NAME##_off_p)}}, \
+     {{KERNEL_PAIR(NAME##_less_l), KERNEL_PAIR(NAME##_less_p)},                                                  \
+      {KERNEL_PAIR(NAME##_less_w_l), KERNEL_PAIR(NAME##_less_w_p)}},                                             \
+     {{KERNEL_PAIR(NAME##_lequal_l), KERNEL_PAIR(NAME##_lequal_p)},                                              \
+      {KERNEL_PAIR(NAME##_lequal_w_l), KERNEL_PAIR(NAME##_lequal_w_p)}},                                         \
+     {{KERNEL_PAIR(NAME##_other_l), KERNEL_PAIR(NAME##_other_p)},                                                \
+      {KERNEL_PAIR(NAME##_other_w_l), KERNEL_PAIR(NAME##_other_w_p)}}}
+static const block_fn KNAME(kernels)[4][4][2][2][2] = {KERNEL_ROWS(plain), KERNEL_ROWS(blend), KERNEL_ROWS(over),
+                                                       KERNEL_ROWS(any)};
+#undef KERNEL_PAIR
+#undef KERNEL_ROWS
 
 #undef VF
 #undef VI
 #undef VU
+#undef VQ
 #undef KINLINE

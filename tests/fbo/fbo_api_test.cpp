@@ -182,19 +182,31 @@ TEST_F(FboTest, Completeness)
     glFramebufferRenderbufferEXT(GL_FRAMEBUFFER_EXT, GL_DEPTH_ATTACHMENT_EXT, GL_RENDERBUFFER_EXT, d);
     EXPECT_EQ(status(), (GLenum)GL_FRAMEBUFFER_COMPLETE_EXT);
     EXPECT_EQ(geti(GL_DEPTH_BITS), 24);
-    // Sizes differ.
+    // Sizes differ: ARB_framebuffer_object's rules (as Mesa applies them to
+    // the EXT names too) make it as large as the smallest image.
     glRenderbufferStorageEXT(GL_RENDERBUFFER_EXT, GL_DEPTH_COMPONENT16, 8, 16);
-    EXPECT_EQ(status(), (GLenum)GL_FRAMEBUFFER_INCOMPLETE_DIMENSIONS_EXT);
+    EXPECT_EQ(status(), (GLenum)GL_FRAMEBUFFER_COMPLETE_EXT);
+    ASSERT_NE(ctx->draw_fb, nullptr);
+    EXPECT_EQ(ctx->draw_fb->width, 8);
+    // A depth image wider than the smallest image: drawn through a copy.
+    glRenderbufferStorageEXT(GL_RENDERBUFFER_EXT, GL_DEPTH_COMPONENT16, 32, 16);
+    EXPECT_EQ(status(), (GLenum)GL_FRAMEBUFFER_COMPLETE_EXT);
+    EXPECT_EQ(ctx->draw_fb->width, 16);
     glRenderbufferStorageEXT(GL_RENDERBUFFER_EXT, GL_DEPTH_COMPONENT16, 16, 16);
     EXPECT_EQ(status(), (GLenum)GL_FRAMEBUFFER_COMPLETE_EXT);
     EXPECT_EQ(geti(GL_DEPTH_BITS), 16);
-    // Colour formats differ.
+    // Colour formats differ: complete under ARB rules.
     GLuint c1 = make_rb(GL_RGB8, 16, 16);
     glFramebufferRenderbufferEXT(GL_FRAMEBUFFER_EXT, GL_COLOR_ATTACHMENT1_EXT, GL_RENDERBUFFER_EXT, c1);
-    EXPECT_EQ(status(), (GLenum)GL_FRAMEBUFFER_INCOMPLETE_FORMATS_EXT);
+    EXPECT_EQ(status(), (GLenum)GL_FRAMEBUFFER_COMPLETE_EXT);
+    // ALPHA/LUMINANCE/INTENSITY renderbuffers are accepted, and UNSUPPORTED.
+    glRenderbufferStorageEXT(GL_RENDERBUFFER_EXT, GL_LUMINANCE8, 16, 16);
+    EXPECT_EQ(glGetError(), (GLenum)GL_NO_ERROR);
+    EXPECT_EQ(status(), (GLenum)GL_FRAMEBUFFER_UNSUPPORTED_EXT);
     glRenderbufferStorageEXT(GL_RENDERBUFFER_EXT, GL_RGBA8, 16, 16);
     EXPECT_EQ(status(), (GLenum)GL_FRAMEBUFFER_COMPLETE_EXT);
-    // Draw buffer naming an empty attachment point.
+    // Draw buffer naming an empty attachment point (GL 3.0 keeps these two
+    // rules; only ARB_ES2_compatibility drops them).
     glDrawBuffer(GL_COLOR_ATTACHMENT2_EXT);
     EXPECT_EQ(glGetError(), (GLenum)GL_NO_ERROR);
     EXPECT_EQ(status(), (GLenum)GL_FRAMEBUFFER_INCOMPLETE_DRAW_BUFFER_EXT);
@@ -203,13 +215,14 @@ TEST_F(FboTest, Completeness)
     EXPECT_EQ(status(), (GLenum)GL_FRAMEBUFFER_INCOMPLETE_READ_BUFFER_EXT);
     glReadBuffer(GL_COLOR_ATTACHMENT0_EXT);
     EXPECT_EQ(status(), (GLenum)GL_FRAMEBUFFER_COMPLETE_EXT);
-    // A luminance texture is not colour-renderable.
+    // A luminance texture is colour-renderable (ARB_framebuffer_object), but
+    // not drawable by softgl: UNSUPPORTED.
     GLuint tl;
     glGenTextures(1, &tl);
     glBindTexture(GL_TEXTURE_2D, tl);
     glTexImage2D(GL_TEXTURE_2D, 0, GL_LUMINANCE8, 16, 16, 0, GL_LUMINANCE, GL_UNSIGNED_BYTE, nullptr);
     glFramebufferTexture2DEXT(GL_FRAMEBUFFER_EXT, GL_COLOR_ATTACHMENT0_EXT, GL_TEXTURE_2D, tl, 0);
-    EXPECT_EQ(status(), (GLenum)GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT_EXT);
+    EXPECT_EQ(status(), (GLenum)GL_FRAMEBUFFER_UNSUPPORTED_EXT);
     (void)f;
     EXPECT_EQ(glGetError(), (GLenum)GL_NO_ERROR);
 }
@@ -273,7 +286,7 @@ TEST_F(FboTest, ErrorsChangeNothing)
     glRenderbufferStorageEXT(GL_RENDERBUFFER_EXT, GL_RGBA8, 4, 4);
     EXPECT_EQ(glGetError(), (GLenum)GL_INVALID_OPERATION); // renderbuffer 0 bound
     GLuint rb = make_rb(GL_RGBA8, 4, 4);
-    glRenderbufferStorageEXT(GL_RENDERBUFFER_EXT, GL_LUMINANCE8, 4, 4);
+    glRenderbufferStorageEXT(GL_RENDERBUFFER_EXT, GL_COMPRESSED_RGB, 4, 4);
     EXPECT_EQ(glGetError(), (GLenum)GL_INVALID_ENUM);
     glRenderbufferStorageEXT(GL_RENDERBUFFER_EXT, GL_RGBA8, SGL_MAX_RENDERBUFFER_SIZE + 1, 4);
     EXPECT_EQ(glGetError(), (GLenum)GL_INVALID_VALUE);
@@ -295,9 +308,10 @@ TEST_F(FboTest, ErrorsChangeNothing)
     glCheckFramebufferStatusEXT(GL_TEXTURE_2D);
     EXPECT_EQ(glGetError(), (GLenum)GL_INVALID_ENUM);
     glBindFramebufferEXT(GL_FRAMEBUFFER_EXT, 0);
+    // Framebuffer 0 has FRONT_LEFT, BACK_LEFT, DEPTH, STENCIL (GL 3.0 6.1.13), no attachment points.
     glGetFramebufferAttachmentParameterivEXT(GL_FRAMEBUFFER_EXT, GL_COLOR_ATTACHMENT0_EXT,
                                              GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE_EXT, &type);
-    EXPECT_EQ(glGetError(), (GLenum)GL_INVALID_OPERATION);
+    EXPECT_EQ(glGetError(), (GLenum)GL_INVALID_ENUM);
     glGenerateMipmapEXT(GL_PROXY_TEXTURE_2D);
     EXPECT_EQ(glGetError(), (GLenum)GL_INVALID_ENUM);
     // Not allowed between glBegin and glEnd (spec 2.6.3).
@@ -343,7 +357,20 @@ TEST_F(FboTest, AttachmentQueries)
     q(GL_DEPTH_ATTACHMENT_EXT, GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_LEVEL_EXT);
     EXPECT_EQ(glGetError(), (GLenum)GL_INVALID_ENUM); // not a texture
     q(GL_COLOR_ATTACHMENT1_EXT, GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_LEVEL_EXT);
-    EXPECT_EQ(glGetError(), (GLenum)GL_INVALID_ENUM); // nothing attached
+    EXPECT_EQ(glGetError(), (GLenum)GL_INVALID_OPERATION); // nothing attached (GL 3.0 6.1.13)
+    EXPECT_EQ(q(GL_COLOR_ATTACHMENT1_EXT, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME_EXT), 0);
+    // The image's component sizes and types (ARB_framebuffer_object).
+    EXPECT_EQ(q(GL_COLOR_ATTACHMENT0_EXT, GL_FRAMEBUFFER_ATTACHMENT_RED_SIZE), 8);
+    EXPECT_EQ(q(GL_COLOR_ATTACHMENT0_EXT, GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE), 0);
+    EXPECT_EQ(q(GL_COLOR_ATTACHMENT0_EXT, GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE), GL_UNSIGNED_NORMALIZED);
+    EXPECT_EQ(q(GL_COLOR_ATTACHMENT0_EXT, GL_FRAMEBUFFER_ATTACHMENT_COLOR_ENCODING), GL_LINEAR);
+    EXPECT_EQ(q(GL_DEPTH_ATTACHMENT_EXT, GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE), 24);
+    EXPECT_EQ(q(GL_STENCIL_ATTACHMENT_EXT, GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE), 8);
+    EXPECT_EQ(q(GL_STENCIL_ATTACHMENT_EXT, GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE), GL_INDEX);
+    EXPECT_EQ(q(GL_DEPTH_STENCIL_ATTACHMENT, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME), (GLint)rb);
+    EXPECT_EQ(glGetError(), (GLenum)GL_NO_ERROR);
+    q(GL_DEPTH_STENCIL_ATTACHMENT, GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE);
+    EXPECT_EQ(glGetError(), (GLenum)GL_INVALID_OPERATION);
     EXPECT_EQ(q(GL_COLOR_ATTACHMENT1_EXT, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE_EXT), GL_NONE);
     EXPECT_EQ(status(), (GLenum)GL_FRAMEBUFFER_COMPLETE_EXT);
     EXPECT_EQ(geti(GL_STENCIL_BITS), 8);
@@ -393,13 +420,16 @@ TEST_F(FboTest, DeleteWhileBound)
     EXPECT_EQ(ctx->draw_fb, &win);
     EXPECT_EQ(ctx->read_fb, &win);
     EXPECT_EQ(geti(GL_DRAW_BUFFER), GL_BACK);
-    // A texture deleted while attached stays alive for the attachment.
+    // A texture deleted while attached to an unbound framebuffer stays
+    // alive for the attachment (fbo 4.4.2.3 detaches it only from the bound one).
     GLuint g = make_fbo();
     GLuint t = make_tex(GL_RGBA, 4, 4);
     glFramebufferTexture2DEXT(GL_FRAMEBUFFER_EXT, GL_COLOR_ATTACHMENT0_EXT, GL_TEXTURE_2D, t, 0);
+    glBindFramebufferEXT(GL_FRAMEBUFFER_EXT, 0);
     glDeleteTextures(1, &t);
+    glBindFramebufferEXT(GL_FRAMEBUFFER_EXT, g);
+    EXPECT_EQ(status(), (GLenum)GL_FRAMEBUFFER_COMPLETE_EXT);
     glClear(GL_COLOR_BUFFER_BIT);
-    (void)g;
     EXPECT_EQ(glGetError(), (GLenum)GL_NO_ERROR);
 }
 
@@ -656,6 +686,18 @@ TEST_F(FboTest, DepthTextureAttachment)
     glBindFramebufferEXT(GL_FRAMEBUFFER_EXT, f);
     glReadPixels(1, 4, 1, 1, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, &z);
     EXPECT_NEAR(z / 4294967295.0, 0.5, 1e-6);
+    // Writing the texture while it is attached to the bound framebuffer:
+    // what was drawn lands in it first, the framebuffer sees the new texels.
+    glClearDepth(0.75);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    const float quarter = 0.25f;
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 1, 1, GL_DEPTH_COMPONENT, GL_FLOAT, &quarter);
+    glReadPixels(0, 0, 1, 1, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, &z);
+    EXPECT_NEAR(z / 4294967295.0, 0.25, 1e-6);
+    glReadPixels(5, 5, 1, 1, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, &z);
+    EXPECT_NEAR(z / 4294967295.0, 0.75, 1e-6);
+    glGetTexImage(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT, GL_FLOAT, back.data());
+    EXPECT_NEAR(back[5 * 8 + 5], 0.75f, 1e-5);
     // Deleting the framebuffer keeps what it drew in the texture.
     glClearDepth(0.125);
     glClear(GL_DEPTH_BUFFER_BIT);
@@ -663,6 +705,136 @@ TEST_F(FboTest, DepthTextureAttachment)
     glGetTexImage(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT, GL_FLOAT, back.data());
     EXPECT_NEAR(back[0], 0.125f, 1e-5);
     EXPECT_EQ(glGetError(), (GLenum)GL_NO_ERROR);
+}
+
+// EXT_packed_depth_stencil textures keep their stencil indices: given by
+// glTexImage2D, drawn through DEPTH_STENCIL_ATTACHMENT, read back by
+// glGetTexImage as UNSIGNED_INT_24_8.
+TEST_F(FboTest, DepthStencilTextureKeepsStencil)
+{
+    GLuint f = make_fbo();
+    GLuint c = make_rb(GL_RGBA8, 4, 4);
+    glFramebufferRenderbufferEXT(GL_FRAMEBUFFER_EXT, GL_COLOR_ATTACHMENT0_EXT, GL_RENDERBUFFER_EXT, c);
+    GLuint t;
+    glGenTextures(1, &t);
+    glBindTexture(GL_TEXTURE_2D, t);
+    std::vector<GLuint> init(4 * 4);
+    for (int i = 0; i < 16; i++) init[i] = (0x800000u << 8) | (GLuint)(10 + i); // depth 0.5, stencil 10+i
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH24_STENCIL8, 4, 4, 0, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, init.data());
+    ASSERT_EQ(glGetError(), (GLenum)GL_NO_ERROR);
+    GLint v = -1;
+    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_STENCIL_SIZE, &v);
+    EXPECT_EQ(v, 8);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_TEXTURE_2D, t, 0);
+    ASSERT_EQ(status(), (GLenum)GL_FRAMEBUFFER_COMPLETE);
+    EXPECT_EQ(geti(GL_STENCIL_BITS), 8);
+    GLint type = -1;
+    glGetFramebufferAttachmentParameteriv(GL_FRAMEBUFFER, GL_STENCIL_ATTACHMENT,
+                                          GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE, &type);
+    EXPECT_EQ(type, 8);
+    // The texture's stencil is what the framebuffer holds.
+    GLubyte st = 0;
+    glReadPixels(1, 2, 1, 1, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, &st);
+    EXPECT_EQ(st, 10 + 2 * 4 + 1);
+    // Drawn stencil goes back into the texture when it stops being drawn to.
+    glClearStencil(0x5a);
+    glScissor(0, 0, 2, 4);
+    glEnable(GL_SCISSOR_TEST);
+    glClear(GL_STENCIL_BUFFER_BIT);
+    glDisable(GL_SCISSOR_TEST);
+    glBindFramebufferEXT(GL_FRAMEBUFFER_EXT, 0);
+    std::vector<GLuint> back(16, 0);
+    glBindTexture(GL_TEXTURE_2D, t);
+    glGetTexImage(GL_TEXTURE_2D, 0, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, back.data());
+    EXPECT_EQ(back[0] & 0xff, 0x5au);
+    EXPECT_EQ(back[3] & 0xff, 13u); // outside the scissor: kept
+    EXPECT_EQ(back[3] >> 8, 0x800000u);
+    // The unsized DEPTH_STENCIL format, attached to both points at once.
+    GLuint u;
+    glGenTextures(1, &u);
+    glBindTexture(GL_TEXTURE_2D, u);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_STENCIL, 20, 20, 0, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, nullptr);
+    EXPECT_EQ(glGetError(), (GLenum)GL_NO_ERROR);
+    // Deleting an attached texture detaches it from the bound framebuffer.
+    glBindFramebuffer(GL_FRAMEBUFFER, f);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_TEXTURE_2D, u, 0);
+    glFramebufferRenderbufferEXT(GL_FRAMEBUFFER_EXT, GL_COLOR_ATTACHMENT0_EXT, GL_RENDERBUFFER_EXT, 0);
+    glDrawBuffer(GL_NONE);
+    glReadBuffer(GL_NONE);
+    EXPECT_EQ(status(), (GLenum)GL_FRAMEBUFFER_COMPLETE);
+    glDeleteTextures(1, &u);
+    EXPECT_EQ(status(), (GLenum)GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT);
+    // DEPTH_STENCIL data from a depth-only texture is INVALID_OPERATION (GL 3.0 6.1.4).
+    GLuint d = make_tex(GL_RGBA, 1, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, 1, 1, 0, GL_DEPTH_COMPONENT, GL_FLOAT, nullptr);
+    glGetTexImage(GL_TEXTURE_2D, 0, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, back.data());
+    EXPECT_EQ(glGetError(), (GLenum)GL_INVALID_OPERATION);
+    (void)f;
+    (void)d;
+}
+
+// A depth renderbuffer wider than the colour image (GL 3.0 mixed sizes):
+// what is drawn lands in its corner, the rest keeps its values.
+TEST_F(FboTest, WiderDepthRenderbufferIsDrawnThrough)
+{
+    GLuint f = make_fbo();
+    GLuint c = make_rb(GL_RGBA8, 4, 4);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, c);
+    GLuint d = make_rb(GL_DEPTH_COMPONENT24, 8, 8);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, d);
+    ASSERT_EQ(status(), (GLenum)GL_FRAMEBUFFER_COMPLETE);
+    EXPECT_EQ(ctx->draw_fb->width, 4);
+    glClearDepth(0.5);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    // The same renderbuffer in a framebuffer of its own size.
+    GLuint g = make_fbo();
+    GLuint c2 = make_rb(GL_RGBA8, 8, 8);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, c2);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, d);
+    ASSERT_EQ(status(), (GLenum)GL_FRAMEBUFFER_COMPLETE);
+    GLuint z = 1;
+    glReadPixels(3, 3, 1, 1, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, &z);
+    EXPECT_NEAR(z / 4294967295.0, 0.5, 1e-6);
+    glReadPixels(6, 6, 1, 1, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, &z);
+    EXPECT_EQ(z, 0u); // outside the 4 x 4 corner: the storage's initial zeros
+    (void)f;
+    (void)g;
+    EXPECT_EQ(glGetError(), (GLenum)GL_NO_ERROR);
+}
+
+// Without a window-system framebuffer, framebuffer 0 is UNDEFINED (GL 3.0 4.4.4.2).
+TEST_F(FboTest, NoDefaultFramebufferIsUndefined)
+{
+    EXPECT_EQ(status(), (GLenum)GL_FRAMEBUFFER_COMPLETE);
+    sgl_context_bind_framebuffer(ctx, nullptr, nullptr);
+    EXPECT_EQ(glCheckFramebufferStatus(GL_DRAW_FRAMEBUFFER), (GLenum)GL_FRAMEBUFFER_UNDEFINED);
+    EXPECT_EQ(glCheckFramebufferStatus(GL_READ_FRAMEBUFFER), (GLenum)GL_FRAMEBUFFER_UNDEFINED);
+    GLuint f = make_fbo(); // an object is complete or not on its own
+    GLuint c = make_rb(GL_RGBA8, 4, 4);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, c);
+    EXPECT_EQ(status(), (GLenum)GL_FRAMEBUFFER_COMPLETE);
+    (void)f;
+    EXPECT_EQ(glGetError(), (GLenum)GL_NO_ERROR);
+}
+
+// Framebuffer 0's buffers answer glGetFramebufferAttachmentParameteriv as
+// FRAMEBUFFER_DEFAULT images (GL 3.0 6.1.13).
+TEST_F(FboTest, DefaultFramebufferAttachmentQueries)
+{
+    GLint v = -1;
+    auto q = [&](GLenum att, GLenum pname) {
+        v = -1;
+        glGetFramebufferAttachmentParameteriv(GL_FRAMEBUFFER, att, pname, &v);
+        return v;
+    };
+    EXPECT_EQ(q(GL_BACK_LEFT, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE), GL_FRAMEBUFFER_DEFAULT);
+    EXPECT_EQ(q(GL_BACK_LEFT, GL_FRAMEBUFFER_ATTACHMENT_RED_SIZE), 8);
+    EXPECT_EQ(q(GL_DEPTH, GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE), 24);
+    EXPECT_EQ(q(GL_STENCIL, GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE), 8);
+    EXPECT_EQ(q(GL_FRONT_RIGHT, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE), GL_NONE);
+    EXPECT_EQ(glGetError(), (GLenum)GL_NO_ERROR);
+    q(GL_FRONT_RIGHT, GL_FRAMEBUFFER_ATTACHMENT_RED_SIZE);
+    EXPECT_EQ(glGetError(), (GLenum)GL_INVALID_OPERATION);
 }
 
 TEST_F(FboTest, DepthStencilPixelsRoundTripAndTransfer)
@@ -875,7 +1047,7 @@ TEST_F(FboTest, DrawBuffersFboEveryListedAttachment)
     const GLenum far[1] = {GL_COLOR_ATTACHMENT8};
     glDrawBuffers(1, far);
     EXPECT_EQ(glGetError(), (GLenum)GL_INVALID_OPERATION);
-    // A listed attachment point with no image: incomplete (EXT rules).
+    // A listed attachment point with no image: incomplete (GL 3.0 4.4.4.2).
     const GLenum missing[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT5};
     glDrawBuffers(2, missing);
     EXPECT_EQ(status(), (GLenum)GL_FRAMEBUFFER_INCOMPLETE_DRAW_BUFFER_EXT);
