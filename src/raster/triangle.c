@@ -194,9 +194,11 @@ static bool bin_shaded(sgl_context *ctx, sgl_fs_state *fs, const sgl_raster_prim
     t->front_facing = p->front_facing;
     sgl_fs_triangle_planes(&ft, &t->planes);
     t->planes.a0 = t->planes.dadx = t->planes.dady = NULL; /* in the pool */
-    memcpy(planes, ft.a0, sizeof(float) * (size_t)n);
-    memcpy(planes + n, ft.dadx, sizeof(float) * (size_t)n);
-    memcpy(planes + 2 * n, ft.dady, sizeof(float) * (size_t)n);
+    if (n > 0) { /* a program without inputs gets no pool space (planes NULL) */
+        memcpy(planes, ft.a0, sizeof(float) * (size_t)n);
+        memcpy(planes + n, ft.dadx, sizeof(float) * (size_t)n);
+        memcpy(planes + 2 * n, ft.dady, sizeof(float) * (size_t)n);
+    }
     return true;
 }
 
