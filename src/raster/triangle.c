@@ -273,12 +273,7 @@ void sgl_raster_triangle(sgl_context *ctx, const sgl_raster_prim *p)
         /* Deferred to the tile kernels. */
         sgl_bin_tri *t = sgl_bins_add_triangle(ctx, &target, (int)col0, (int)row0, (int)col1, (int)row1);
         if (t) {
-            for (int i = 0; i < 3; i++) {
-                /* e_i(px, py) = dx*(py*S - y0) - dy*(px*S - x0) - bias */
-                t->a[i] = -e[i].dy * SGL_SUBPIXEL_ONE;
-                t->b[i] = e[i].dx * SGL_SUBPIXEL_ONE;
-                t->c[i] = e[i].dy * e[i].x0 - e[i].dx * e[i].y0 - e[i].bias;
-            }
+            bin_edges(e, t->a, t->b, t->c);
             t->perspective = ip.perspective;
             t->flat = ip.flat;
             t->z0 = ip.z0;
@@ -293,7 +288,7 @@ void sgl_raster_triangle(sgl_context *ctx, const sgl_raster_prim *p)
                 t->dcdy[k] = ip.dady[SGL_INTERP_COLOR + k];
                 t->flat_color[k] = ip.flat ? ip.flat_color[k] : 0.0f;
             }
-                    for (int k = 0; k < 3; k++) {
+            for (int k = 0; k < 3; k++) {
                 const int slot = SGL_INTERP_TEX0_STQ(k);
                 t->t0[k] = target.textured ? ip.a0[slot] : 0.0f;
                 t->dtdx[k] = target.textured ? ip.dadx[slot] : 0.0f;
